@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(sfgm_studio VERSION 0.1.0 LANGUAGES CXX)
+
+# Layers are enforced by the link graph: sfgm_core knows nothing of GL, GLFW or ImGui;
+# the CLI and the core tests link sfgm_core only.
+option(SFGM_BUILD_GUI "Build sfgm-studio and the GUI libraries (needs ImGui, GLFW, OpenGL)" ON)
+option(SFGM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SFGM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+                    -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+# Determinism across machines of this kind: no fused multiply-add contraction surprises.
+add_compile_options(-ffp-contract=off)
+if(SFGM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(box2d 2.4.1 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(SFGM_BUILD_GUI)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  add_subdirectory(render)
+  add_subdirectory(editor)
+endif()
+
+if(SFGM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+#include <exception>
+#include <iostream>
+
+#include "app/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sfgm: headless QL-SFGM guide-robot simulator (validate, run, forces, bench, train, evaluate)"};
+  app.require_subcommand(1);
+  sfgm::cli::add_validate_command(app);
+  sfgm::cli::add_run_command(app);
+  sfgm::cli::add_forces_command(app);
+  sfgm::cli::add_bench_command(app);
+  sfgm::cli::add_train_command(app);
+  sfgm::cli::add_evaluate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "sfgm: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,203 @@
+#include "core/episode.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sfgm {
+namespace {
+
+// PID integral clamp (rad s): stops wind-up while the robot turns in place or waits.
+constexpr double kIntegralLimit = 1.0;
+
+}  // namespace
+
+Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config)
+    : scenario_(scenario),
+      config_(config),
+      rng_(seed),
+      world_(std::make_unique<World>(scenario_)),
+      crowd_(scenario_),
+      lrf_(lrf_model(scenario_.lrf.preset)) {
+  partner_ = std::make_unique<Partner>(scenario_, rng_);
+  trajectory_.scenario_name = scenario_.name;
+  trajectory_.seed = seed;
+  trajectory_.decision_period_s = config_.decision_period_s;
+  trajectory_.head_model = partner_->behaviour().head_model;
+  sense();
+}
+
+void Episode::sense() {
+  Observation& o = observation_;
+  o.scan = world_->scan(lrf_, scenario_.lrf.noise_stddev_m, &rng_);
+  const AgentState robot = world_->robot();
+
+  ForceInputs& in = o.force_inputs;
+  in.robot = {robot.position, robot.heading_rad};
+  in.robot_velocity = robot.velocity;
+  in.goal = scenario_.goal.position;
+
+  // h: the closest static obstacle is the nearest obstacle hit of the scan.
+  in.closest_static_point.reset();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k) {
+    if (o.scan.hit_kinds[k] != HitKind::obstacle) continue;
+    const Vec2 p = o.scan.hit_point(static_cast<int>(k));
+    const double d = (p - robot.position).squaredNorm();
+    if (d < best) {
+      best = d;
+      in.closest_static_point = p;
+    }
+  }
+
+  // kappa: dynamic obstacle positions come from the simulator, as in the paper (Sec. IV-A).
+  in.closest_person.reset();
+  std::vector<DynamicObstacle> people;
+  double best_person = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < world_->person_count(); ++i) {
+    const AgentState p = world_->person(i);
+    people.push_back({p.position, p.radius_m});
+    const double d = (p.position - robot.position).norm() - p.radius_m;
+    if (d < best_person) {
+      best_person = d;
+      in.closest_person = DynamicObstacle{p.position, p.radius_m};
+    }
+  }
+
+  o.partner = partner_->features(*world_);
+  in.partner = partner_->observation(*world_);
+
+  StateInputs state_in;
+  state_in.robot = in.robot;
+  state_in.goal = in.goal;
+  if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
+  state_in.partner_speed_mps = o.partner.speed_mps;
+  state_in.scan = &o.scan;
+  state_in.people = std::move(people);
+  o.features = classify_state(state_in, config_.robot);
+  o.state = encode_state(o.features);
+}
+
+const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
+
+const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLevels& levels) {
+  if (done()) return last_frame_;
+  const Observation before = observation_;
+  const RobotConstants& c = config_.robot;
+  const RobotBodySpec& body = world_->robot_spec();
+
+  // Forces (eq. 1-15) -> desired velocity -> PID on the heading error.
+  const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, c);
+  const Vec2 v_desired = desired_velocity(before.force_inputs, forces, c);
+  const double heading = before.force_inputs.robot.heading_rad;
+  const double speed_desired = v_desired.norm();
+  const double heading_desired = speed_desired > 1e-9 ? angle_of(v_desired) : heading;
+  const double error = wrap_angle(heading_desired - heading);
+  const double T = config_.decision_period_s;
+  heading_integral_ = std::clamp(heading_integral_ + error * T, -kIntegralLimit, kIntegralLimit);
+  const double derivative = has_previous_error_ ? wrap_angle(error - previous_heading_error_) / T : 0.0;
+  previous_heading_error_ = error;
+  has_previous_error_ = true;
+  const double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
+                                 -body.max_turn_rps, body.max_turn_rps);
+  // Forward speed follows the desired speed, reduced while the heading is off.
+  const double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
+
+  Frame frame;
+  frame.index = decisions_;
+  frame.time_s = world_->time_s();
+  frame.robot = world_->robot();
+  frame.robot_forward_mps = forward_target;
+  frame.robot_turn_rps = turn;
+  frame.partner = world_->partner();
+  frame.partner_features = before.partner;
+  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
+  frame.forces = forces;
+  frame.desired_velocity = v_desired;
+  frame.parameters = parameters;
+  frame.levels = levels;
+  frame.state_index = before.state.index;
+  if (config_.record_scans) frame.scan = before.scan;
+
+  // Physics sub-steps; the forward speed relaxes to its target with the exact solution of
+  // eq. (1)'s relaxation, dv/dt = (v_target - v)/tau, so any step length is stable.
+  const int substeps = std::max(1, static_cast<int>(std::lround(T / config_.physics_step_s)));
+  const double dt = T / substeps;
+  const double relax = std::exp(-dt / c.relaxation_time_s);
+  double forward = world_->robot().velocity.dot(unit_from_angle(heading));
+  for (int s = 0; s < substeps; ++s) {
+    world_->command_partner(partner_->update(*world_, dt, rng_));
+    const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
+    forward = forward_target + (forward - forward_target) * relax;
+    world_->command_robot(forward, turn);
+    world_->step(dt);
+    bool robot_hit = false;
+    for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)
+      robot_hit = robot_hit || world_->collisions()[k].a.kind == BodyKind::robot;
+    if (robot_hit) break;
+  }
+  for (; collisions_seen_ < world_->collisions().size(); ++collisions_seen_)
+    frame.collisions.push_back(world_->collisions()[collisions_seen_]);
+  ++decisions_;
+
+  sense();
+  const AgentState robot_after = world_->robot();
+  frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
+                             angle_of(scenario_.goal.position - robot_after.position), c);
+  check_end();
+  if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
+
+  if (config_.record_frames) trajectory_.frames.push_back(frame);
+  last_frame_ = frame;
+
+  if (done() && config_.record_frames) {
+    // A terminal frame with the final state, so replays and metrics see where it ended.
+    Frame terminal;
+    terminal.index = decisions_;
+    terminal.time_s = world_->time_s();
+    terminal.robot = robot_after;
+    terminal.partner = world_->partner();
+    terminal.partner_features = observation_.partner;
+    for (int i = 0; i < world_->person_count(); ++i) terminal.people.push_back(world_->person(i));
+    terminal.forces = evaluate_forces(observation_.force_inputs, parameters, c);
+    terminal.desired_velocity = desired_velocity(observation_.force_inputs, terminal.forces, c);
+    terminal.parameters = parameters;
+    terminal.levels = levels;
+    terminal.state_index = observation_.state.index;
+    if (config_.record_scans) terminal.scan = observation_.scan;
+    trajectory_.frames.push_back(std::move(terminal));
+  }
+  trajectory_.status = status_;
+  trajectory_.end_time_s = world_->time_s();
+  return last_frame_;
+}
+
+void Episode::check_end() {
+  const AgentState robot = world_->robot();
+  for (const CollisionEvent& e : world_->collisions()) {
+    if (e.a.kind == BodyKind::robot) {
+      status_ = EpisodeStatus::collision;
+      return;
+    }
+  }
+  const bool partner_lost = observation_.partner.rho_m > config_.partner_lost_m;
+  if (partner_lost && config_.end_on_partner_lost) {
+    status_ = EpisodeStatus::partner_lost;
+    return;
+  }
+  if ((robot.position - scenario_.goal.position).norm() <= scenario_.goal.radius_m) {
+    status_ = partner_lost ? EpisodeStatus::partner_lost : EpisodeStatus::success;
+    return;
+  }
+  if (world_->time_s() >= scenario_.time_limit_s - 1e-9) status_ = EpisodeStatus::timeout;
+}
+
+Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed, const SfgmParameters& parameters,
+                             EpisodeConfig config) {
+  Episode episode(scenario, seed, config);
+  while (!episode.done()) episode.step(parameters);
+  return episode.trajectory();
+}
+
+}  // namespace sfgm

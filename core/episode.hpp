@@ -1,0 +1,82 @@
+#pragma once
+// One episode's step loop: sense -> state -> (parameters from outside) -> forces -> PID ->
+// physics sub-steps -> record. The caller chooses the parameters each decision, so the
+// same loop serves fixed-parameter runs, Q-learning and the studio.
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "core/forces.hpp"
+#include "core/partner.hpp"
+#include "core/pedestrians.hpp"
+#include "core/state.hpp"
+#include "core/trajectory.hpp"
+#include "core/world.hpp"
+
+namespace sfgm {
+
+struct EpisodeConfig {
+  double decision_period_s = 0.1;  // 10 Hz decisions, as the URG-04LX scans
+  double physics_step_s = 0.025;   // 4 Box2D sub-steps per decision
+  double partner_lost_m = 5.0;     // beyond this the partner counts as lost
+  bool end_on_partner_lost = true;
+  bool record_frames = true;
+  bool record_scans = true;
+  RobotConstants robot;
+};
+
+// What the robot senses at the start of a decision.
+struct Observation {
+  LrfScan scan;
+  ForceInputs force_inputs;
+  PartnerFeatures partner;
+  StateFeatures features;
+  StateCode state;
+};
+
+class Episode {
+ public:
+  Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
+
+  const Observation& observation() const { return observation_; }
+  // Runs one decision with these parameters; returns the frame recorded for it.
+  const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
+  const Frame& step(const SfgmParameters& parameters);
+
+  EpisodeStatus status() const { return status_; }
+  bool done() const { return status_ != EpisodeStatus::running; }
+  const World& world() const { return *world_; }
+  const Crowd& crowd() const { return crowd_; }
+  const Partner& partner() const { return *partner_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const Frame& last_frame() const { return last_frame_; }
+  const EpisodeConfig& config() const { return config_; }
+  int decisions() const { return decisions_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  void sense();
+  void check_end();
+  Scenario scenario_;
+  EpisodeConfig config_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<World> world_;
+  Crowd crowd_;
+  std::unique_ptr<Partner> partner_;
+  LrfModel lrf_;
+  Observation observation_;
+  Trajectory trajectory_;
+  Frame last_frame_;
+  EpisodeStatus status_ = EpisodeStatus::running;
+  double heading_integral_ = 0.0;
+  double previous_heading_error_ = 0.0;
+  bool has_previous_error_ = false;
+  int decisions_ = 0;
+  std::size_t collisions_seen_ = 0;
+};
+
+// Runs a whole episode with one fixed parameter set.
+Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed,
+                             const SfgmParameters& parameters, EpisodeConfig config = {});
+
+}  // namespace sfgm

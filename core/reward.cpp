@@ -1,0 +1,36 @@
+#include "core/reward.hpp"
+
+#include <cmath>
+
+namespace sfgm {
+
+double reward_heading(double robot_heading_rad, double goal_direction_rad) {
+  return 11.0 * std::cos(goal_direction_rad - robot_heading_rad) - 10.0;  // r_Theta
+}
+
+double reward_obstacle_force(double force_N, bool region_ahead, double force_max_N) {
+  if (region_ahead) {  // a firm repulsion of about F^g_max is wanted ahead
+    const double excess = force_N - force_max_N;
+    return 11.0 * std::exp(-excess * excess / (2.0 * force_max_N * force_max_N)) - 10.0;
+  }
+  return 11.0 * std::exp(-force_N / force_max_N) - 10.0;  // elsewhere: the smaller the better
+}
+
+double reward_partner_force(double force_N, bool comfort_region, double force_max_N) {
+  if (!comfort_region) return 1.0;
+  return 11.0 * std::exp(-force_N / force_max_N) - 10.0;
+}
+
+RewardTerms step_reward(const StateFeatures& features, const ForceBreakdown& forces,
+                        double robot_heading_rad, double goal_direction_rad,
+                        const RobotConstants& c) {
+  const double f_max = c.goal_force_max_N;
+  RewardTerms r;
+  r.r_theta = reward_heading(robot_heading_rad, goal_direction_rad);
+  r.r_kappa = reward_obstacle_force(forces.F_kappa.norm(), dynamic_region_ahead(features), f_max);
+  r.r_h = reward_obstacle_force(forces.F_h.norm(), static_region_ahead(features), f_max);
+  r.r_partner = reward_partner_force(forces.F_coord.norm(), partner_in_comfort_region(features), f_max);
+  return r;
+}
+
+}  // namespace sfgm

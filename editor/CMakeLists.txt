@@ -1,0 +1,1 @@
+# The scenario editor (sfgm_editor) lands here later; nothing is built yet.

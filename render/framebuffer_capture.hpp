@@ -1,0 +1,16 @@
+#pragma once
+// Reads the current framebuffer (the back buffer, before the swap) into an RGBA image
+// with the first row at the top.
+#include <cstdint>
+#include <vector>
+
+namespace sfgm::render {
+
+struct RgbaImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> pixels;  // width * height * 4, top row first
+};
+
+RgbaImage capture_back_buffer(int fb_width, int fb_height);
+
+}  // namespace sfgm::render
