@@ -99,8 +99,7 @@ ForceBreakdown evaluate_forces(const ForceInputs& in, const SfgmParameters& p, c
 
 Vec2 desired_velocity(const ForceInputs& in, const ForceBreakdown& f, const RobotConstants& c) {
   const Vec2 e0 = unit_or_zero(in.goal - in.robot.position);
-  const double damping_Ns_per_m = c.goal_force_max_N / c.desired_speed_mps;
-  return c.desired_speed_mps * e0 + (f.F_guide - f.F_g) / damping_Ns_per_m;
+  return c.desired_speed_mps * e0 + (f.F_guide - f.F_g) / c.force_per_speed_Ns_per_m;
 }
 
 }  // namespace sfgm

@@ -18,7 +18,10 @@ struct RobotConstants {
   double ellipse_major_m = 1.8;     // interaction ellipse, along the heading
   double ellipse_minor_m = 0.7;
   double partner_comfort_m = 2.2;   // mu_rho
-  double goal_force_max_N = 200.0;  // F^g_max of Table II
+  double goal_force_max_N = 200.0;  // F^g_max of Table II (reward normaliser)
+  // Force-to-velocity gain of the motion mapping (docs/MODEL.md): 2 k_max / v0_max, so the
+  // largest coordination pull (2 k_max, eq. 9 and 12-13) can hold the robot still.
+  double force_per_speed_Ns_per_m = 40.0;
 };
 
 struct DynamicObstacle {
@@ -64,7 +67,7 @@ ForceBreakdown evaluate_forces(const ForceInputs& in, const SfgmParameters& p,
                                const RobotConstants& c = {});
 
 // The velocity that the guiding force asks for (docs/MODEL.md, "force to motion"):
-// v_d = v0 e0 + (F_guide - F_g) / c with c = F^g_max / v0_max.
+// v_d = v0 e0 + (F_guide - F_g) / c with c = 2 k_max / v0_max = 40 N s/m.
 Vec2 desired_velocity(const ForceInputs& in, const ForceBreakdown& f, const RobotConstants& c = {});
 
 }  // namespace sfgm

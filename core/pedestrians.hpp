@@ -85,7 +85,8 @@ class Crowd {
     double goal_timeout_s = 0.0;  // free kind: give up on the goal after this
     double slow_time_s = 0.0;     // free kind: time spent nearly stuck
   };
-  Vec2 draw_free_goal(const World& world, const PersonSpec& spec, std::mt19937_64& rng) const;
+  Vec2 draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position,
+                      std::mt19937_64& rng) const;
   void advance_goal(int index, const World& world, const Vec2& position, double dt_s,
                     std::mt19937_64& rng);
   void set_free_goal(int index, const World& world, const Vec2& position, std::mt19937_64& rng);

@@ -1,13 +1,43 @@
-// Placeholder until the validate command lands.
+// `sfgm validate FILE...`: loads each scenario with every check of core/scenario_io and
+// prints "FILE: OK" or one line per problem ("file: location: message").
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/cli/commands.hpp"
+#include "core/scenario_io.hpp"
 
 namespace sfgm::cli {
 
+namespace {
+
+// Returns whether the file is a valid scenario; reports on stdout (OK) or stderr (problems).
+bool validate_file(const std::string& file) {
+  try {
+    load_scenario(file);
+  } catch (const ScenarioError& e) {
+    for (const ScenarioIssue& issue : e.issues()) std::cerr << issue.str() << "\n";
+    return false;
+  }
+  std::cout << file << ": OK\n";
+  return true;
+}
+
+}  // namespace
+
 void add_validate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("validate", "(not implemented yet)");
-  cmd->callback([] { std::cerr << "sfgm validate: not implemented yet\n"; std::exit(2); });
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand(
+      "validate",
+      "Check scenario files (docs/SCENARIO.md): prints 'FILE: OK' for each valid file and one line "
+      "'file: location: message' for every problem found; exit code 0 only when all files are valid");
+  cmd->add_option("files", *files, "Scenario files (.json)")->required();
+  cmd->callback([files] {
+    bool all_valid = true;
+    for (const std::string& file : *files) all_valid = validate_file(file) && all_valid;
+    std::cout.flush();
+    if (!all_valid) throw CLI::RuntimeError(1);
+  });
 }
 
 }  // namespace sfgm::cli

@@ -1,0 +1,60 @@
+#pragma once
+// The live episode the studio plays: the open scenario, a seed, the core's Episode and a
+// parameter source (fixed mid levels or a policy). Frames 0..n-1 are the recorded ones;
+// while the episode runs, frame n is a preview of the present state (what the robot
+// senses now, the forces it would apply with the parameters in force).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/episode.hpp"
+#include "core/scenario.hpp"
+
+namespace sfgm::studio {
+
+struct Decision {
+  SfgmParameters parameters;
+  ParameterLevels levels{};
+};
+
+// Chooses the parameters for one decision from the robot's observation.
+using ParameterSource = std::function<Decision(const Observation&)>;
+ParameterSource fixed_mid_levels();
+
+class LiveSimulation {
+ public:
+  LiveSimulation(Scenario scenario, std::uint64_t seed, ParameterSource source);
+
+  void reset(std::uint64_t seed);
+  void set_source(ParameterSource source, std::string name);
+  const std::string& source_name() const { return source_name_; }
+
+  // One decision; false when the episode had already ended.
+  bool step();
+  bool done() const { return episode_->done(); }
+  EpisodeStatus status() const { return episode_->status(); }
+  std::uint64_t seed() const { return seed_; }
+
+  std::size_t frame_count() const;  // recorded frames, plus the preview while running
+  const Frame& frame(std::size_t i) const;
+  const Trajectory& trajectory() const { return episode_->trajectory(); }
+  const Scenario& scenario() const { return scenario_; }
+  Scenario& scenario_for_edit() { return scenario_; }  // reset() rebuilds from it
+  const Episode& episode() const { return *episode_; }
+
+ private:
+  void update_preview();
+  Scenario scenario_;
+  std::uint64_t seed_;
+  ParameterSource source_;
+  std::string source_name_ = "fixed (mid levels)";
+  std::unique_ptr<Episode> episode_;
+  Decision pending_;
+  Frame preview_;
+};
+
+// The frame an Episode would record if it stepped now with `decision`.
+Frame preview_frame(const Episode& episode, const Decision& decision);
+
+}  // namespace sfgm::studio

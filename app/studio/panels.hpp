@@ -1,0 +1,51 @@
+#pragma once
+// The studio's panels, as free functions: what a panel may change is what it takes by
+// non-const reference; everything else it only reads.
+#include <string>
+#include <vector>
+
+#include "app/studio/live_simulation.hpp"
+#include "app/studio/replay.hpp"
+#include "app/studio/settings.hpp"
+#include "app/studio/step_controller.hpp"
+#include "app/studio/studio_state.hpp"
+#include "app/studio/training_worker.hpp"
+#include "core/scene_draw.hpp"
+#include "render/camera.hpp"
+
+struct ImDrawList;
+
+namespace sfgm::studio {
+
+struct QView {
+  bool valid = false;
+  std::string source;
+  int table_count = 0;
+  ActionLayout layout = ActionLayout::per_parameter;
+  std::array<QRow, kParameterCount> rows{};
+  std::uint32_t state = 0;
+  std::uint32_t visits = 0;
+  const std::vector<std::uint32_t>* coverage = nullptr;  // visits of every state
+};
+
+void draw_main_menu(StudioSettings& settings, StepController& steps, Actions& actions, bool training_active);
+void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
+                           StudioSettings& settings, Actions& actions);
+void draw_layers_panel(SceneLayers& layers, double& force_scale_m_per_N, const ScenePalette& palette);
+void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
+void draw_inspector(const Frame& frame, const MetricsCache& metrics, const std::string& source_label);
+void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
+void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
+                         std::int64_t target_episodes, bool has_trained, Actions& actions);
+// Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
+void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, StepController& steps,
+                   Actions& actions, const std::string& label);
+void draw_help_windows(Actions& actions);
+
+// Overlays in the viewport (ImGui draw lists, on top of the batched scene).
+void draw_scale_bar(ImDrawList* list, const render::Camera& camera);
+void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers,
+                 const ScenePalette& palette, double force_scale_m_per_N);
+void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const std::string& text);
+
+}  // namespace sfgm::studio

@@ -1,0 +1,34 @@
+#pragma once
+// What the studio remembers between sessions (window, panels, layers, speed, recent
+// files), saved as JSON under $XDG_CONFIG_HOME/sfgm-studio (or ~/.config/sfgm-studio).
+// Transient UI state (camera, cursor, popups) is not saved.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/scene_draw.hpp"
+
+namespace sfgm::studio {
+
+struct StudioSettings {
+  int window_width = 1280, window_height = 720;
+  bool show_left_panel = true;
+  bool show_right_panel = true;
+  bool show_timeline = true;
+  bool show_legend = true;
+  bool vsync = true;
+  double speed = 1.0;                 // multiple of real time
+  double force_scale_m_per_N = 0.01;
+  SceneLayers layers;
+  std::vector<std::string> recent_files;  // newest first
+
+  void add_recent(const std::string& path);
+};
+
+std::filesystem::path settings_directory();  // XDG config dir / sfgm-studio
+std::filesystem::path settings_file();
+// Missing or unreadable files give the defaults (a broken file is reported on stderr).
+StudioSettings load_settings(const std::filesystem::path& file);
+void save_settings(const StudioSettings& settings, const std::filesystem::path& file);
+
+}  // namespace sfgm::studio

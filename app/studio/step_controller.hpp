@@ -1,0 +1,37 @@
+#pragma once
+// Play, pause, single step and speed as a multiple of real time; no UI here. The caller
+// asks each frame how many decisions are due and carries them out (stepping the live
+// episode or moving the replay cursor), so live and replay play through one code path.
+namespace sfgm::studio {
+
+enum class StepStatus { paused, playing, stepped };
+
+class StepController {
+ public:
+  static constexpr double kMinSpeed = 0.1;
+  static constexpr double kMaxSpeed = 64.0;
+  static constexpr int kMaxDecisionsPerFrame = 16;  // keeps the UI at frame rate at 64x
+
+  void play() { paused_ = false; }
+  void pause() { paused_ = true; accumulator_s_ = 0.0; }
+  void toggle() { paused_ ? play() : pause(); }
+  bool paused() const { return paused_; }
+  void request_single_step() { single_step_ = true; }
+
+  double speed() const { return speed_; }
+  void set_speed(double speed);
+  void faster();  // x2, up to kMaxSpeed
+  void slower();  // /2, down to kMinSpeed
+
+  // Decisions due after `wall_dt_s` of wall time with one decision per `decision_period_s`
+  // of simulated time.
+  int decisions_due(double wall_dt_s, double decision_period_s, StepStatus* status = nullptr);
+
+ private:
+  bool paused_ = true;
+  bool single_step_ = false;
+  double speed_ = 1.0;
+  double accumulator_s_ = 0.0;
+};
+
+}  // namespace sfgm::studio

@@ -1,0 +1,37 @@
+#include "app/studio/studio_options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+
+namespace sfgm::studio {
+
+std::string default_scenario_path() { return std::string(SFGM_SOURCE_DIR) + "/scenarios/test_outdoor.json"; }
+
+std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
+  CLI::App app{"SFGM Studio: real-time visualiser, live learning and replay for QL-SFGM"};
+  app.add_option("scenario", o.scenario_path, "Scenario file (default scenarios/test_outdoor.json)");
+  app.add_option("--policy", o.policy_path, "Policy file from `sfgm train` (greedy parameters)");
+  app.add_option("--seed", o.seed, "Seed of the first episode")->each([&o](const std::string&) { o.seed_given = true; });
+  app.add_option("--width", o.window_width, "Window width in pixels");
+  app.add_option("--height", o.window_height, "Window height in pixels");
+  app.add_option("--screenshot", o.screenshot_path, "Render --frames frames, write the back buffer as PNG, exit");
+  app.add_option("--frames", o.frames, "Frames to render before --screenshot")->check(CLI::PositiveNumber);
+  app.add_option("--bench-frames", o.bench_frames, "Every layer on, play, print frame-time percentiles and fps")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--replay", o.replay_path, "Replay a recording of `sfgm run --record`");
+  app.add_option("--frame", o.replay_frame, "Frame of the replay to show")->check(CLI::NonNegativeNumber);
+  app.add_option("--layers", o.layers, "Layers: all, none, or a list like +lrf,-forces,+zones");
+  app.add_flag("--play", o.play, "Start playing");
+  app.add_option("--info", o.info_path, "With --screenshot: write what was shown (frame, camera) as JSON");
+  app.add_option("--train-episodes", o.train_episodes, "Start a live training of N episodes from the UI")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--no-settings", o.no_settings, "Do not read or write the settings file");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return std::nullopt;
+}
+
+}  // namespace sfgm::studio

@@ -1,0 +1,32 @@
+#pragma once
+// Command line of sfgm-studio, including the automation flags used by tests and users.
+#include <optional>
+#include <string>
+
+namespace sfgm::studio {
+
+struct StudioOptions {
+  std::string scenario_path;             // empty: the default scenario
+  std::string policy_path;
+  std::uint64_t seed = 1;
+  bool seed_given = false;
+  int window_width = 0, window_height = 0;  // 0: from the settings file
+  // Automation.
+  std::string screenshot_path;  // --screenshot OUT.png
+  int frames = 1;               // --frames N before the screenshot
+  int bench_frames = 0;         // --bench-frames N
+  std::string replay_path;      // --replay FILE.jsonl
+  std::optional<int> replay_frame;  // --frame K
+  std::string layers;           // --layers "all", "none", "+lrf,-forces", ...
+  bool play = false;            // --play: start playing
+  std::string info_path;        // --info OUT.json: what was shown (frame, camera, colours)
+  int train_episodes = 0;       // --train-episodes N: start training from the UI first
+  bool no_settings = false;     // --no-settings: neither read nor write the settings file
+};
+
+// Parses argv; returns the exit code when the program should stop (help, bad arguments).
+std::optional<int> parse_options(int argc, char** argv, StudioOptions& options);
+
+std::string default_scenario_path();
+
+}  // namespace sfgm::studio

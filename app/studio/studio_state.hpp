@@ -1,0 +1,71 @@
+#pragma once
+// The studio's transient state shared by the main loop and the panels: what is shown
+// (live episode, a session episode or the training's live episode), the replay cursor,
+// the Training panel's inputs and plot data, the policy in use, and the actions panels
+// request. Actions are queued and done at the top of the next frame (a safe point).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/metrics.hpp"
+#include "core/qlearning.hpp"
+#include "core/trainer.hpp"
+
+namespace sfgm::studio {
+
+enum class ViewSource { live, episode, training };
+
+struct ViewState {
+  ViewSource source = ViewSource::live;
+  std::size_t episode = 0;  // index into the session's episode list
+  std::size_t cursor = 0;   // frame shown
+  bool follow_head = true;  // live: keep showing the newest frame
+};
+
+struct TrainingPlots {
+  std::vector<float> returns, success_rate, epsilon, steps;
+  std::vector<EpisodeSummary> summaries;
+  int success_window = 50;
+  void append(const EpisodeSummary& s);
+  void clear();
+};
+
+struct TrainingInputs {
+  int episodes = 200;
+  int seed = 1;
+  double epsilon_start = 0.6, epsilon_decay = 0.99, epsilon_min = 0.01;
+  int layout = 0;              // ActionLayout index
+  bool training_set = false;   // the three training scenarios instead of the open one
+  int show_every = 1;
+  bool view_live = true;
+};
+
+struct PolicyInUse {
+  std::shared_ptr<const QLearner> learner;  // null: fixed mid levels
+  std::string name = "fixed (mid levels)";
+};
+
+struct Actions {
+  std::optional<std::string> open_path;       // scenario (.json) or recording (.jsonl)
+  std::optional<std::string> save_path;       // scenario save / save as
+  std::optional<std::string> export_png, export_gif, export_csv;
+  std::optional<std::string> load_policy, save_policy;
+  bool reset = false, new_seed = false, fit = false, quit = false;
+  bool start_training = false, pause_training = false, resume_training = false, stop_training = false;
+  bool use_trained_policy = false, use_fixed_parameters = false;
+  bool step_forward = false, step_back = false;
+  bool jump_collision = false, jump_heading = false;
+  bool show_help = false, show_about = false;
+};
+
+struct MetricsCache {
+  ViewSource source = ViewSource::live;
+  std::size_t episode = 0, end = 0, frames = 0;
+  double computed_at_s = -1.0;
+  EpisodeMetrics metrics;
+  bool valid = false;
+};
+
+}  // namespace sfgm::studio

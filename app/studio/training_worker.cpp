@@ -1,0 +1,149 @@
+#include "app/studio/training_worker.hpp"
+
+namespace sfgm::studio {
+
+TrainingWorker::~TrainingWorker() { stop(); }
+
+void TrainingWorker::start(TrainingRequest request) {
+  stop();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    summaries_.clear();
+    has_latest_ = false;
+    finished_.reset();
+    paused_ = false;
+    phase_ = TrainingPhase::running;
+    target_episodes_ = request.episodes;
+    scenarios_ = request.scenarios;
+    q_.valid = false;
+  }
+  stop_ = false;
+  thread_ = std::thread([this, r = std::move(request)]() mutable { run(std::move(r)); });
+}
+
+void TrainingWorker::pause() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (phase_ == TrainingPhase::running) {
+    paused_ = true;
+    phase_ = TrainingPhase::paused;
+  }
+}
+
+void TrainingWorker::resume() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (phase_ != TrainingPhase::paused) return;
+    paused_ = false;
+    phase_ = TrainingPhase::running;
+  }
+  wake_.notify_all();
+}
+
+void TrainingWorker::stop() {
+  stop_ = true;
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+TrainingPhase TrainingWorker::phase() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return phase_;
+}
+
+void TrainingWorker::summaries_since(std::size_t first, std::vector<EpisodeSummary>& out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = first; i < summaries_.size(); ++i) out.push_back(summaries_[i]);
+}
+
+std::size_t TrainingWorker::summary_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return summaries_.size();
+}
+
+std::optional<LiveTrainingFrame> TrainingWorker::latest_frame() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!has_latest_) return std::nullopt;
+  return latest_;
+}
+
+void TrainingWorker::request_q(std::uint32_t state, bool with_coverage) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  q_state_ = state;
+  q_coverage_ = with_coverage;
+  q_requested_ = true;
+}
+
+QSnapshot TrainingWorker::q_snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return q_;
+}
+
+std::shared_ptr<const Trainer> TrainingWorker::finished_trainer() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return finished_;
+}
+
+void TrainingWorker::publish_q(const Trainer& trainer) {
+  std::uint32_t state = 0;
+  bool coverage = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!q_requested_) return;
+    state = q_state_;
+    coverage = q_coverage_;
+  }
+  QSnapshot s;
+  s.state = state;
+  s.table_count = trainer.learner().tables().table_count();
+  for (int t = 0; t < s.table_count; ++t) s.rows[static_cast<std::size_t>(t)] = trainer.q_values(t, state);
+  s.visits = trainer.visits(state);
+  if (coverage) {
+    s.visit_counts.resize(kStateCount);
+    for (std::uint32_t x = 0; x < kStateCount; ++x) s.visit_counts[x] = trainer.visits(x);
+  }
+  s.valid = true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  q_ = std::move(s);
+}
+
+void TrainingWorker::run(TrainingRequest request) {
+  auto trainer = std::make_shared<Trainer>(request.scenarios, request.config, request.seed);
+  std::uint64_t serial = 0;
+  while (!stop_ && trainer->episodes_done() < request.episodes) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return !paused_ || stop_; });
+    }
+    if (stop_) break;
+    const std::int64_t e = trainer->episodes_done();
+    const bool shown = request.show_every > 0 && e % request.show_every == 0;
+    const std::size_t scenario = trainer->scenario_for(e);
+    Trainer::FrameCallback on_frame;
+    if (shown) {
+      on_frame = [&](const Episode& episode, const Frame& frame) {
+        LiveTrainingFrame live;
+        live.episode = e;
+        live.scenario = scenario;
+        live.frame = frame;
+        // Training does not record scans; show the present one.
+        if (live.frame.scan.ranges_m.empty()) live.frame.scan = episode.observation().scan;
+        live.serial = ++serial;
+        std::lock_guard<std::mutex> lock(mutex_);
+        latest_ = std::move(live);
+        has_latest_ = true;
+      };
+    }
+    const EpisodeSummary summary = trainer->run_episode(on_frame);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      summaries_.push_back(summary);
+    }
+    publish_q(*trainer);
+  }
+  publish_q(*trainer);
+  std::lock_guard<std::mutex> lock(mutex_);
+  finished_ = trainer;
+  phase_ = TrainingPhase::finished;
+}
+
+}  // namespace sfgm::studio

@@ -1,0 +1,96 @@
+#pragma once
+// Live learning: a worker thread that runs the core's Trainer episode after episode while
+// the UI stays at frame rate. The UI never touches the trainer while it runs; it reads
+// what the worker publishes under a mutex between decisions and episodes: the summaries
+// (for the plots), the latest frame of a shown episode, and Q rows for one state.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/trainer.hpp"
+
+namespace sfgm::studio {
+
+struct TrainingRequest {
+  std::vector<Scenario> scenarios;
+  std::int64_t episodes = 200;
+  std::uint64_t seed = 1;
+  TrainingConfig config;
+  int show_every = 1;  // publish the frames of every n-th episode (0: none)
+};
+
+struct LiveTrainingFrame {
+  std::int64_t episode = -1;
+  std::size_t scenario = 0;
+  Frame frame;
+  std::uint64_t serial = 0;  // grows with every published frame
+};
+
+struct QSnapshot {
+  std::uint32_t state = 0;
+  std::array<QRow, kParameterCount> rows{};
+  int table_count = 0;
+  std::uint32_t visits = 0;
+  std::vector<std::uint32_t> visit_counts;  // all states, when coverage was asked for
+  bool valid = false;
+};
+
+enum class TrainingPhase { idle, running, paused, finished };
+
+class TrainingWorker {
+ public:
+  TrainingWorker() = default;
+  ~TrainingWorker();
+  TrainingWorker(const TrainingWorker&) = delete;
+  TrainingWorker& operator=(const TrainingWorker&) = delete;
+
+  void start(TrainingRequest request);  // stops a running training first
+  void pause();
+  void resume();
+  void stop();  // waits for the episode in progress to end
+  TrainingPhase phase() const;
+  std::int64_t target_episodes() const { return target_episodes_; }
+
+  // Summaries published so far (the UI keeps its own copy and asks only for new ones).
+  void summaries_since(std::size_t first, std::vector<EpisodeSummary>& out) const;
+  std::size_t summary_count() const;
+  std::optional<LiveTrainingFrame> latest_frame() const;
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+
+  // Q rows (and optionally every state's visit count) for `state`, refreshed between
+  // episodes; the snapshot answers the last request.
+  void request_q(std::uint32_t state, bool with_coverage);
+  QSnapshot q_snapshot() const;
+
+  // After the worker ended: the learner it trained (for greedy replay and saving).
+  std::shared_ptr<const Trainer> finished_trainer() const;
+
+ private:
+  void run(TrainingRequest request);
+  void publish_q(const Trainer& trainer);
+
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::atomic<bool> stop_{false};
+  bool paused_ = false;
+  TrainingPhase phase_ = TrainingPhase::idle;
+  std::int64_t target_episodes_ = 0;
+  std::vector<Scenario> scenarios_;
+  std::vector<EpisodeSummary> summaries_;
+  LiveTrainingFrame latest_;
+  bool has_latest_ = false;
+  std::uint32_t q_state_ = 0;
+  bool q_coverage_ = false;
+  bool q_requested_ = false;
+  QSnapshot q_;
+  std::shared_ptr<const Trainer> finished_;
+};
+
+}  // namespace sfgm::studio

@@ -1,0 +1,54 @@
+#pragma once
+// The policy file (docs/LEARNING.md, "Policy file"): a text first line
+//   SFGM-POLICY <version> <header bytes> <payload bytes> <FNV-1a 64 of header+payload, hex>
+// then a JSON header (training configuration, seed, scenarios, training progress, the tuned
+// baseline) and a binary payload with the Q values of the visited states only. Written
+// atomically; corrupt, truncated or mismatched files are refused with a PolicyError that
+// names the file and what is wrong.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/evaluation.hpp"
+#include "core/trainer.hpp"
+
+namespace sfgm {
+
+constexpr int kPolicyVersion = 1;
+
+struct ScenarioRef {
+  std::string name;
+  std::uint64_t fingerprint = 0;  // scenario_fingerprint
+  bool operator==(const ScenarioRef& o) const { return name == o.name && fingerprint == o.fingerprint; }
+};
+
+struct Policy {
+  TrainingConfig config;
+  std::uint64_t seed = 0;
+  std::vector<ScenarioRef> scenarios;
+  std::vector<EpisodeSummary> history;  // training progress: history.size() episodes done
+  std::optional<TunedLevels> tuned_baseline;
+  QLearner learner;
+};
+
+class PolicyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Policy policy_from_trainer(const Trainer& trainer);
+// Rebuilds a trainer that continues `policy` exactly; throws PolicyError when the scenarios
+// (names and fingerprints, in order) are not those the policy was trained on.
+Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name);
+
+std::string serialize_policy(const Policy& policy);
+Policy parse_policy(const std::string& bytes, const std::string& source_name);
+void save_policy(const Policy& policy, const std::filesystem::path& file);
+Policy load_policy(const std::filesystem::path& file);
+
+std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t hash = 1469598103934665603ULL);
+
+}  // namespace sfgm

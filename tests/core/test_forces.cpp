@@ -1,0 +1,156 @@
+// Each SFGM term of eq. (1)-(15) against values worked out by hand in the comments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/forces.hpp"
+
+namespace sfgm {
+namespace {
+
+constexpr double kTol = 1e-9;
+
+SfgmParameters hand_parameters() {
+  SfgmParameters p;
+  p.k_kappa = 10.0;
+  p.psi_kappa = 2.0;
+  p.k_h = 8.0;
+  p.psi_h = 1.0;
+  p.lambda = 0.5;
+  p.k_rho = 10.0;
+  p.psi_rho = 1.0;
+  p.k_alpha = 4.0;
+  p.k_beta = 6.0;
+  return p;
+}
+
+ForceInputs hand_situation() {
+  ForceInputs in;
+  in.robot = {{0.0, 0.0}, 0.0};
+  in.robot_velocity = {0.5, 0.0};
+  in.goal = {10.0, 0.0};
+  in.closest_person = DynamicObstacle{{1.0, 0.0}, 0.25};
+  in.closest_static_point = Vec2(0.0, 0.5);
+  in.partner = PartnerObservation{{-3.0, 0.0}, 0.0, kPi / 2};
+  return in;
+}
+
+TEST(Anisotropy, FrontIsOneAndBackIsLambda) {
+  EXPECT_NEAR(anisotropy(0.3, 0.0), 1.0, kTol);
+  EXPECT_NEAR(anisotropy(0.3, kPi), 0.3, kTol);
+  EXPECT_NEAR(anisotropy(0.3, kPi / 2), 0.65, kTol);  // 0.3 + 0.5 * 0.7 * 1
+}
+
+TEST(InteractionEllipse, MajorAheadMinorAside) {
+  const RobotConstants c;
+  EXPECT_NEAR(interaction_radius(c, 0.0), 1.8, kTol);
+  EXPECT_NEAR(interaction_radius(c, kPi), 1.8, kTol);
+  EXPECT_NEAR(interaction_radius(c, kPi / 2), 0.7, kTol);
+  // At 45 deg: ab / sqrt((b^2 + a^2)/2) = 1.26 / sqrt(1.865) = 0.922637...
+  EXPECT_NEAR(interaction_radius(c, kPi / 4), 1.26 / std::sqrt(1.865), kTol);
+}
+
+TEST(Forces, GoalTermIsEquationOne) {
+  const ForceBreakdown f = evaluate_forces(hand_situation(), hand_parameters());
+  // m (v0 e0 - v) / tau = 20 (1 - 0.5) / 0.015 = 666.67 N along +x
+  EXPECT_NEAR(f.F_g.x(), 20.0 * 0.5 / 0.015, 1e-9);
+  EXPECT_NEAR(f.F_g.y(), 0.0, kTol);
+}
+
+TEST(Forces, DynamicObstacleTermsAreEquationsTwoToFour) {
+  const ForceBreakdown f = evaluate_forces(hand_situation(), hand_parameters());
+  // Person straight ahead at 1 m: phi = 0, r_Rk = 1.8 + 0.25 = 2.05, omega = 1,
+  // e_Rk = (-1, 0); soc = 10 exp(1.05 / 2) = 16.9046..., phy = 10 * 1.05 = 10.5.
+  EXPECT_NEAR(f.d_R_kappa, 1.0, kTol);
+  EXPECT_NEAR(f.r_R_kappa, 2.05, kTol);
+  EXPECT_NEAR(f.omega_kappa, 1.0, kTol);
+  EXPECT_NEAR(f.f_soc_kappa.x(), -10.0 * std::exp(0.525), 1e-9);
+  EXPECT_NEAR(f.f_phy_kappa.x(), -10.5, 1e-9);
+  EXPECT_NEAR(f.F_kappa.x(), -16.904588483 - 10.5, 1e-6);
+  EXPECT_NEAR(f.F_kappa.y(), 0.0, kTol);
+}
+
+TEST(Forces, StaticObstacleTermsAreEquationsFiveToSeven) {
+  const ForceBreakdown f = evaluate_forces(hand_situation(), hand_parameters());
+  // Wall point 0.5 m to the left: phi = pi/2, r_R = 0.7 (minor radius), omega = 0.75,
+  // soc = 8 exp(0.2) 0.75 = 7.32842..., phy = 8 * 0.2 = 1.6, both along -y.
+  EXPECT_NEAR(f.r_R_h, 0.7, kTol);
+  EXPECT_NEAR(f.omega_h, 0.75, kTol);
+  EXPECT_NEAR(f.f_soc_h.y(), -6.0 * std::exp(0.2), 1e-9);
+  EXPECT_NEAR(f.f_phy_h.y(), -1.6, 1e-9);
+  EXPECT_NEAR(f.F_h.y(), -7.328416549 - 1.6, 1e-6);
+  EXPECT_NEAR(f.F_h.x(), 0.0, 1e-12);
+}
+
+TEST(Forces, PartnerTermsAreEquationsNineToFourteen) {
+  const ForceBreakdown f = evaluate_forces(hand_situation(), hand_parameters());
+  // Partner 3 m behind, e_Rrho = (-1, 0), d - mu = 0.8:
+  // soc = 20 / (1 + e^-0.8) - 10 = 3.79949..., phy = 10 * 0.8 = 8 (both towards him).
+  EXPECT_NEAR(f.d_R_rho, 3.0, kTol);
+  EXPECT_NEAR(f.f_soc_rho.x(), -(20.0 / (1.0 + std::exp(-0.8)) - 10.0), 1e-9);
+  EXPECT_NEAR(f.f_phy_rho.x(), -8.0, 1e-9);
+  // Walking straight at the robot: alpha = 0, no force. Head turned 90 deg: 6 (1 - 0) = 6.
+  EXPECT_NEAR(f.alpha_rad, 0.0, kTol);
+  EXPECT_NEAR(f.F_alpha.norm(), 0.0, kTol);
+  EXPECT_NEAR(f.beta_rad, kPi / 2, kTol);
+  EXPECT_NEAR(f.F_beta.x(), -6.0, 1e-9);
+  EXPECT_NEAR(f.F_coord.x(), -(3.799489622552249 + 8.0 + 6.0), 1e-9);
+}
+
+TEST(Forces, WalkingAwayGivesTheLargestPull) {
+  ForceInputs in = hand_situation();
+  in.partner->movement_direction_rad = kPi;  // away from the robot, which is at +x
+  const ForceBreakdown f = evaluate_forces(in, hand_parameters());
+  EXPECT_NEAR(std::abs(f.alpha_rad), kPi, kTol);
+  EXPECT_NEAR(f.F_alpha.x(), -8.0, 1e-9);  // 2 k_alpha towards the partner
+}
+
+TEST(Forces, SumsAreEquationsEightFourteenFifteen) {
+  const ForceBreakdown f = evaluate_forces(hand_situation(), hand_parameters());
+  const Vec2 nav = f.F_g + f.F_kappa + f.F_h;
+  const Vec2 coord = f.F_rho + f.F_alpha + f.F_beta;
+  EXPECT_NEAR((f.F_nav - nav).norm(), 0.0, kTol);
+  EXPECT_NEAR((f.F_coord - coord).norm(), 0.0, kTol);
+  EXPECT_NEAR((f.F_guide - (nav + coord)).norm(), 0.0, kTol);
+}
+
+TEST(Forces, ObstaclesOutsideTheEllipseAreIgnored) {
+  ForceInputs in = hand_situation();
+  in.closest_person = DynamicObstacle{{2.1, 0.0}, 0.25};  // 2.1 > 1.8 + 0.25
+  in.closest_static_point = Vec2(0.0, 0.71);              // 0.71 > 0.7 to the side
+  const ForceBreakdown f = evaluate_forces(in, hand_parameters());
+  EXPECT_FALSE(f.kappa_active);
+  EXPECT_FALSE(f.h_active);
+  EXPECT_EQ(f.F_kappa.norm(), 0.0);
+  EXPECT_EQ(f.F_h.norm(), 0.0);
+}
+
+TEST(Forces, PartnerAtComfortDistanceGivesNoRhoForce) {
+  ForceInputs in = hand_situation();
+  in.partner->position = {-2.2, 0.0};
+  const ForceBreakdown f = evaluate_forces(in, hand_parameters());
+  EXPECT_NEAR(f.F_rho.norm(), 0.0, 1e-12);
+}
+
+TEST(DesiredVelocity, FreeSpaceIsV0TowardsTheGoal) {
+  ForceInputs in;
+  in.robot = {{0.0, 0.0}, 0.0};
+  in.goal = {0.0, 5.0};
+  const ForceBreakdown f = evaluate_forces(in, hand_parameters());
+  const Vec2 v = desired_velocity(in, f);
+  EXPECT_NEAR(v.x(), 0.0, kTol);
+  EXPECT_NEAR(v.y(), 1.0, kTol);
+}
+
+TEST(DesiredVelocity, PartnerLeftBehindSlowsTheRobot) {
+  const ForceInputs in = hand_situation();
+  const ForceBreakdown f = evaluate_forces(in, hand_parameters());
+  const Vec2 v = desired_velocity(in, f);
+  // v0 e0 + (F_kappa + F_h + F_coord) / 40: every force but F_g, over 40 N s/m.
+  const Vec2 expected = Vec2(1.0, 0.0) + (f.F_kappa + f.F_h + f.F_coord) / 40.0;
+  EXPECT_NEAR((v - expected).norm(), 0.0, 1e-12);
+  EXPECT_LT(v.x(), 1.0);
+}
+
+}  // namespace
+}  // namespace sfgm
