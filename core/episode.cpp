@@ -20,6 +20,8 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
       crowd_(scenario_),
       lrf_(lrf_model(scenario_.lrf.preset)) {
   partner_ = std::make_unique<Partner>(scenario_, rng_);
+  if (auto path = plan_path(scenario_, scenario_.robot_start.position, scenario_.goal.position, config_.planner))
+    follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
   trajectory_.scenario_name = scenario_.name;
   trajectory_.seed = seed;
   trajectory_.decision_period_s = config_.decision_period_s;
@@ -35,7 +37,8 @@ void Episode::sense() {
   ForceInputs& in = o.force_inputs;
   in.robot = {robot.position, robot.heading_rad};
   in.robot_velocity = robot.velocity;
-  in.goal = scenario_.goal.position;
+  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
+  in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
 
   // h: the closest static obstacle is the nearest obstacle hit of the scan.
   in.closest_static_point.reset();
@@ -114,6 +117,7 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
   frame.forces = forces;
   frame.desired_velocity = v_desired;
+  frame.local_goal = before.force_inputs.goal;
   frame.parameters = parameters;
   frame.levels = levels;
   frame.state_index = before.state.index;
@@ -144,7 +148,7 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   sense();
   const AgentState robot_after = world_->robot();
   frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
-                             angle_of(scenario_.goal.position - robot_after.position), c);
+                             angle_of(observation_.force_inputs.goal - robot_after.position), c);
   check_end();
   if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
 
@@ -162,6 +166,7 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
     for (int i = 0; i < world_->person_count(); ++i) terminal.people.push_back(world_->person(i));
     terminal.forces = evaluate_forces(observation_.force_inputs, parameters, c);
     terminal.desired_velocity = desired_velocity(observation_.force_inputs, terminal.forces, c);
+    terminal.local_goal = observation_.force_inputs.goal;
     terminal.parameters = parameters;
     terminal.levels = levels;
     terminal.state_index = observation_.state.index;

@@ -8,6 +8,7 @@
 
 #include "core/forces.hpp"
 #include "core/partner.hpp"
+#include "core/path_planner.hpp"
 #include "core/pedestrians.hpp"
 #include "core/state.hpp"
 #include "core/trajectory.hpp"
@@ -17,12 +18,14 @@ namespace sfgm {
 
 struct EpisodeConfig {
   double decision_period_s = 0.1;  // 10 Hz decisions, as the URG-04LX scans
-  double physics_step_s = 0.025;   // 4 Box2D sub-steps per decision
+  double physics_step_s = 0.05;    // 2 Box2D sub-steps per decision (docs/MODEL.md)
   double partner_lost_m = 5.0;     // beyond this the partner counts as lost
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;
   RobotConstants robot;
+  PlannerConfig planner;
+  double path_lookahead_m = 1.2;
 };
 
 // What the robot senses at the start of a decision.
@@ -53,6 +56,8 @@ class Episode {
   const EpisodeConfig& config() const { return config_; }
   int decisions() const { return decisions_; }
   const Scenario& scenario() const { return scenario_; }
+  // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
+  const Path& planned_path() const { return follower_.path(); }
 
  private:
   void sense();
@@ -64,6 +69,7 @@ class Episode {
   Crowd crowd_;
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
+  PathFollower follower_;
   Observation observation_;
   Trajectory trajectory_;
   Frame last_frame_;

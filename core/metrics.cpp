@@ -1,5 +1,6 @@
 #include "core/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -52,36 +53,53 @@ double mean_jerk_mps3(const std::vector<Frame>& frames, double dt_s) {
   return sum / static_cast<double>(n);
 }
 
+// Frame i stands for the decision interval [t_i, t_i + dt) of the decision period dt. The
+// last frame of a finished episode is the terminal state recorded after the last decision
+// (episode.cpp): a place, not an interval, so it adds no time (but counts as a position).
+std::size_t interval_frame_count(const Trajectory& t) {
+  if (t.status != EpisodeStatus::running && !t.frames.empty()) return t.frames.size() - 1;
+  return t.frames.size();
+}
+
 void add_proxemics(const Trajectory& t, const MetricsConfig& c, EpisodeMetrics& m) {
+  const std::size_t intervals = interval_frame_count(t);
   double min_distance = std::numeric_limits<double>::infinity();
-  for (const Frame& f : t.frames) {
+  for (std::size_t i = 0; i < t.frames.size(); ++i) {
+    const Frame& f = t.frames[i];
+    const double dt = i < intervals ? t.decision_period_s : 0.0;
     for (const AgentState& person : f.people) {
       const double d = (person.position - f.robot.position).norm();
       if (d < min_distance) min_distance = d;
-      if (d < c.intimate_m) m.intimate_time_s += t.decision_period_s;
-      if (d < c.personal_m) m.personal_time_s += t.decision_period_s;
+      if (d < c.intimate_m) m.intimate_time_s += dt;
+      if (d < c.personal_m) m.personal_time_s += dt;
     }
   }
   m.min_person_distance_m = min_distance;
 }
 
+double partner_distance_m(const Frame& f) { return (f.partner.position - f.robot.position).norm(); }
+
 void add_partner(const Trajectory& t, const MetricsConfig& c, EpisodeMetrics& m) {
   if (t.frames.empty()) return;
+  // Mean and comfort share are shares of time: over the interval frames (all frames if the
+  // trajectory is nothing but a terminal state).
+  const std::size_t intervals = std::max<std::size_t>(1, interval_frame_count(t));
   double sum = 0.0;
   int comfortable = 0;
-  bool previously_lost = false;
-  for (std::size_t i = 0; i < t.frames.size(); ++i) {
-    const Frame& f = t.frames[i];
-    const double d = (f.partner.position - f.robot.position).norm();
+  for (std::size_t i = 0; i < intervals; ++i) {
+    const double d = partner_distance_m(t.frames[i]);
     sum += d;
     if (std::abs(d - c.partner_comfort_m) <= c.partner_comfort_band_m) ++comfortable;
-    const bool lost = d > c.partner_lost_m;
-    if (i > 0 && lost && !previously_lost) ++m.partner_lost_events;
+  }
+  m.partner_distance_mean_m = sum / static_cast<double>(intervals);
+  m.partner_comfort_share = comfortable / static_cast<double>(intervals);
+  // Lost events are transitions between states, so the terminal frame takes part.
+  bool previously_lost = partner_distance_m(t.frames[0]) > c.partner_lost_m;
+  for (std::size_t i = 1; i < t.frames.size(); ++i) {
+    const bool lost = partner_distance_m(t.frames[i]) > c.partner_lost_m;
+    if (lost && !previously_lost) ++m.partner_lost_events;
     previously_lost = lost;
   }
-  const double n = static_cast<double>(t.frames.size());
-  m.partner_distance_mean_m = sum / n;
-  m.partner_comfort_share = comfortable / n;
 }
 
 void add_collisions(const Trajectory& t, EpisodeMetrics& m) {

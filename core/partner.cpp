@@ -30,7 +30,7 @@ SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, 
 }  // namespace
 
 Partner::Partner(const Scenario& scenario, std::mt19937_64& rng, PartnerModel model)
-    : spec_(scenario.partner), model_(model) {
+    : spec_(scenario.partner), model_(model), walls_(wall_geometry(scenario)) {
   // The draws always happen in this order, whatever the model, so one engine state gives
   // one episode (Sec. IV-B: model and timing are random per episode).
   const int model_index = std::uniform_int_distribution<int>(0, 2)(rng);
@@ -93,10 +93,17 @@ Vec2 Partner::update(const World& world, double dt_s, std::mt19937_64& rng) {
   if (robot_trail_.empty() || (robot.position - robot_trail_.back()).norm() >= model_.breadcrumb_spacing_m)
     robot_trail_.push_back(robot.position);
   while (robot_trail_.size() > model_.max_breadcrumbs) robot_trail_.pop_front();
-  while (robot_trail_.size() > 1 &&
-         ((me.position - robot_trail_[0]).norm() < model_.breadcrumb_reach_m ||
-          (me.position - robot_trail_[1]).norm() < model_.breadcrumb_reach_m))
-    robot_trail_.pop_front();
+  // A breadcrumb counts as reached when he is near it, or within a spacing of being abreast
+  // of it along the path (walls may hold him off the robot's line by a few decimetres; the
+  // robot may pass closer to a wall than he would walk).
+  auto reached = [&](const Vec2& crumb, const Vec2& next) {
+    const double d = (me.position - crumb).norm();
+    if (d < model_.breadcrumb_reach_m) return true;
+    const Vec2 along = unit_or_zero(next - crumb);
+    return d < model_.breadcrumb_abreast_m &&
+           (me.position - crumb).dot(along) > -model_.breadcrumb_spacing_m;
+  };
+  while (robot_trail_.size() > 1 && reached(robot_trail_[0], robot_trail_[1])) robot_trail_.pop_front();
   const Vec2 target = robot_trail_.size() > 1 ? robot_trail_.front() : robot.position;
 
   // Goal term of the social force model with the drawn speed, slowed smoothly to zero as
@@ -104,13 +111,17 @@ Vec2 Partner::update(const World& world, double dt_s, std::mt19937_64& rng) {
   const Vec2 to_robot = robot.position - me.position;
   const double rho = to_robot.norm();
   const Vec2 e = unit_or_zero(target - me.position);
-  const double v_desired =
-      speed_mps_ * smoothstep((rho - model_.stop_distance_m) / model_.slow_down_range_m);
+  double v_desired = speed_mps_ * smoothstep((rho - model_.stop_distance_m) / model_.slow_down_range_m);
+  const PedestrianModel& social = model_.social;
+  const SocialAgent self = social_agent(me);
+  // Nor into the back of someone on his line (the crowd's headway rule).
+  double headway = 1.0;
+  for (int j = 0; j < world.person_count(); ++j)
+    headway = std::min(headway, headway_factor(self, e, v_desired, social_agent(world.person(j)), social));
+  v_desired *= headway;
   Vec2 a = (v_desired * e - me.velocity) / model_.relaxation_time_s;
 
   // Repulsion from walls and people, as for the crowd (pedestrians.hpp).
-  const PedestrianModel& social = model_.social;
-  const SocialAgent self = social_agent(me);
   const Vec2 heading = v_desired > 1e-6 ? e : unit_or_zero(me.velocity);
   for (int j = 0; j < world.person_count(); ++j) {
     const SocialAgent other = social_agent(world.person(j));
@@ -125,7 +136,7 @@ Vec2 Partner::update(const World& world, double dt_s, std::mt19937_64& rng) {
   const Vec2 away_from_robot = unit_or_zero(-to_robot);
   if (robot.velocity.dot(away_from_robot) > 0.1)
     a += collision_anticipation(self, heading, robot_agent, model_.robot_clearance_m, social);
-  a += wall_repulsion(world.scenario(), me.position, me.radius_m, social);
+  a += wall_repulsion(walls_, me.position, me.radius_m, social);
 
   // Semi-implicit Euler, speed within [0, max].
   Vec2 v = me.velocity + dt_s * a;

@@ -41,7 +41,8 @@ struct PartnerModel {
   double stop_distance_m = 1.0;       // never walks towards the robot when closer than this
   double slow_down_range_m = 0.6;     // full speed beyond stop_distance + this
   double breadcrumb_spacing_m = 0.2;  // the robot's path, sampled every this
-  double breadcrumb_reach_m = 0.35;   // a breadcrumb this close counts as reached
+  double breadcrumb_reach_m = 0.35;   // a breadcrumb this close counts as reached,
+  double breadcrumb_abreast_m = 1.0;  // and one this close once he is abreast of it
   std::size_t max_breadcrumbs = 5000;
   double speed_interval_min_s = 2.0;  // a new speed is drawn after U[min, max] seconds
   double speed_interval_max_s = 6.0;
@@ -82,6 +83,7 @@ class Partner {
  private:
   PartnerSpec spec_;  // a copy: the partner never dangles on a moved scenario
   PartnerModel model_;
+  WallGeometry walls_;
   PartnerBehaviour behaviour_;
   double speed_mps_ = 0.0;
   double next_speed_change_s_ = 0.0;

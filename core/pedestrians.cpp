@@ -45,9 +45,10 @@ Vec2 agent_repulsion(const SocialAgent& self, const Vec2& heading, const SocialA
                      double strength_mps2, double range_m, double lambda) {
   const Vec2 away = self.position - other.position;
   const double d_ij = away.norm();
-  if (d_ij < 1e-9) return {0.0, 0.0};
-  const Vec2 n_ij = away / d_ij;  // other -> self
   const double r_ij = self.radius_m + other.radius_m;
+  // Beyond 12 ranges the term is below 1e-5 of A: skipped, to keep crowds cheap.
+  if (d_ij < 1e-9 || d_ij - r_ij > 12.0 * range_m) return {0.0, 0.0};
+  const Vec2 n_ij = away / d_ij;  // other -> self
   // Helbing & Molnar 1995 / Helbing et al. 2000: A exp((r_ij - d_ij)/B) n_ij w(phi).
   return strength_mps2 * std::exp((r_ij - d_ij) / range_m) *
          anisotropy_weight(heading, -n_ij, lambda) * n_ij;
@@ -78,38 +79,84 @@ Vec2 collision_anticipation(const SocialAgent& self, const Vec2& heading, const 
   return magnitude * weight * side;
 }
 
-Vec2 wall_repulsion(const Scenario& scenario, const Vec2& position, double radius_m,
-                    const PedestrianModel& m) {
-  Vec2 total(0.0, 0.0);
+double headway_factor(const SocialAgent& self, const Vec2& heading, double v0_mps,
+                      const SocialAgent& other, const PedestrianModel& m) {
+  if (v0_mps <= 1e-9 || heading.squaredNorm() < 1e-12) return 1.0;
+  const Vec2 offset = other.position - self.position;
+  const double along = offset.dot(heading);
+  if (along <= 0.0) return 1.0;  // behind
+  const double r_ij = self.radius_m + other.radius_m;
+  const double lateral = std::abs(heading.x() * offset.y() - heading.y() * offset.x());
+  if (lateral >= r_ij + m.headway_lane_margin_m) return 1.0;  // not on the line
+  const double gap_m = offset.norm() - r_ij;
+  return std::clamp(gap_m / (v0_mps * m.headway_time_s), m.headway_floor, 1.0);
+}
+
+WallGeometry wall_geometry(const Scenario& scenario) {
+  WallGeometry g;
   for (const Obstacle& obstacle : scenario.obstacles) {
-    if (const auto* wall = std::get_if<WallObstacle>(&obstacle)) {
-      // A wall is thin: every segment pushes from its own nearest point (also inside a
-      // closed loop), so a corridor's two sides both act.
-      const std::size_t n = wall->points.size();
-      if (n == 1) {
-        const double d = (position - wall->points[0]).norm();
-        total += repulsion_from_point(position, wall->points[0], d, radius_m, m);
-      }
-      const std::size_t edges = n < 2 ? 0 : (wall->closed ? n : n - 1);
-      for (std::size_t i = 0; i < edges; ++i) {
-        Vec2 closest;
-        const double d = distance_to_segment(wall->points[i], wall->points[(i + 1) % n], position, &closest);
-        // Adjacent segments share their end point: count a corner once.
-        if (i > 0 && (closest - wall->points[i]).squaredNorm() < 1e-18) continue;
-        if (wall->closed && i + 1 == edges && (closest - wall->points[0]).squaredNorm() < 1e-18) continue;
-        total += repulsion_from_point(position, closest, d, radius_m, m);
-      }
+    if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
+      g.circles.push_back(*circle);
       continue;
     }
+    const std::vector<Vec2> outline = obstacle_outline(obstacle);
+    const std::size_t n = outline.size();
+    if (n == 1) g.segments.push_back({outline[0], outline[0], false, false});
+    if (n < 2) continue;
+    const bool closed = obstacle_is_closed(obstacle) && n >= 3;
+    const std::size_t edges = closed ? n : n - 1;
+    double twice_area = 0.0;  // > 0: counter-clockwise
+    for (std::size_t i = 0; closed && i < n; ++i) {
+      const Vec2& p = outline[i];
+      const Vec2& q = outline[(i + 1) % n];
+      twice_area += p.x() * q.y() - q.x() * p.y();
+    }
+    for (std::size_t i = 0; i < edges; ++i) {
+      WallGeometry::Segment seg{outline[i], outline[(i + 1) % n], i > 0, closed && i + 1 == edges, {0.0, 0.0}};
+      if (closed) {
+        const Vec2 along = seg.b - seg.a;
+        const Vec2 right(along.y(), -along.x());  // outward of a counter-clockwise outline
+        seg.outward = unit_or_zero(twice_area > 0.0 ? right : Vec2(-right));
+      }
+      g.segments.push_back(seg);
+    }
+  }
+  return g;
+}
+
+Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radius_m,
+                    const PedestrianModel& m) {
+  Vec2 total(0.0, 0.0);
+  for (const WallGeometry::Segment& s : walls.segments) {
     Vec2 closest;
-    const double d = distance_to_obstacle(obstacle, position, &closest);
+    const double d = distance_to_segment(s.a, s.b, position, &closest);
+    if (d > m.wall_cutoff_m) continue;
+    if (s.skip_a && closest == s.a) continue;  // the corner pushes once
+    if (s.skip_b && closest == s.b) continue;
+    if ((position - s.a).dot(s.outward) < 0.0) continue;  // behind a solid's face
     total += repulsion_from_point(position, closest, d, radius_m, m);
+  }
+  for (const CircleObstacle& c : walls.circles) {
+    const Vec2 offset = position - c.center;
+    const double r = offset.norm();
+    if (r < 1e-9) continue;
+    const double d = std::max(0.0, r - c.radius_m);
+    total += repulsion_from_point(position, c.center + offset * (c.radius_m / r), d, radius_m, m);
   }
   return total;
 }
 
+Vec2 wall_repulsion(const Scenario& scenario, const Vec2& position, double radius_m,
+                    const PedestrianModel& m) {
+  return wall_repulsion(wall_geometry(scenario), position, radius_m, m);
+}
+
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
-    : people_(scenario.people), model_(model), states_(scenario.people.size()) {
+    : people_(scenario.people),
+      walls_(wall_geometry(scenario)),
+      people_now_(scenario.people.size()),
+      model_(model),
+      states_(scenario.people.size()) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -205,39 +252,42 @@ void Crowd::advance_goal(int index, const World& world, const Vec2& position, do
   }
 }
 
-Vec2 Crowd::social_acceleration(int index, const World& world) const {
+Vec2 Crowd::social_acceleration(int index) const {
   const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
   const PersonState& s = states_[static_cast<std::size_t>(index)];
-  const AgentState me = world.person(index);
-  const SocialAgent self = social_agent(me);
+  const SocialAgent& self = people_now_[static_cast<std::size_t>(index)];
 
   // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint.
-  const Vec2 to_goal = s.goal - me.position;
+  const Vec2 to_goal = s.goal - self.position;
   const Vec2 e = unit_or_zero(to_goal);
   double v0 = spec.speed_mps;
   if (spec.kind == PersonKind::route && s.route_finished)
     v0 *= std::min(1.0, to_goal.norm() / model_.arrival_distance_m);
-  Vec2 a = (v0 * e - me.velocity) / model_.relaxation_time_s;
-
   // The anisotropy looks along the walking direction (the desired one while walking).
-  const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(me.velocity);
+  const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
+  double headway = 1.0;
+  for (std::size_t j = 0; j < people_now_.size(); ++j)
+    if (static_cast<int>(j) != index)
+      headway = std::min(headway, headway_factor(self, heading, v0, people_now_[j], model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, partner_now_, model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, robot_now_, model_));
+  Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
+
   const double lambda = model_.person_anisotropy;
-  for (int j = 0; j < world.person_count(); ++j) {
-    if (j == index) continue;
-    const SocialAgent other = social_agent(world.person(j));
+  for (std::size_t j = 0; j < people_now_.size(); ++j) {
+    if (static_cast<int>(j) == index) continue;
+    const SocialAgent& other = people_now_[j];
     a += agent_repulsion(self, heading, other, model_.person_strength_mps2, model_.person_range_m, lambda);
     a += collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_);
   }
-  const SocialAgent partner = social_agent(world.partner());
-  a += agent_repulsion(self, heading, partner, model_.person_strength_mps2, model_.person_range_m, lambda);
-  a += collision_anticipation(self, heading, partner, model_.person_passing_clearance_m, model_);
+  a += agent_repulsion(self, heading, partner_now_, model_.person_strength_mps2, model_.person_range_m, lambda);
+  a += collision_anticipation(self, heading, partner_now_, model_.person_passing_clearance_m, model_);
 
   // The robot: stronger and longer-ranged, and a wider passing clearance.
-  const SocialAgent robot = social_agent(world.robot());
-  a += agent_repulsion(self, heading, robot, model_.robot_strength_mps2, model_.robot_range_m, lambda);
-  a += collision_anticipation(self, heading, robot, model_.robot_passing_clearance_m, model_);
+  a += agent_repulsion(self, heading, robot_now_, model_.robot_strength_mps2, model_.robot_range_m, lambda);
+  a += collision_anticipation(self, heading, robot_now_, model_.robot_passing_clearance_m, model_);
 
-  a += wall_repulsion(world.scenario(), me.position, me.radius_m, model_);
+  a += wall_repulsion(walls_, self.position, self.radius_m, model_);
   return a;
 }
 
@@ -252,12 +302,15 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, std::mt19937_64
   // Goals first (each reads only its own person), in index order so the draws are fixed.
   for (int i = 0; i < count; ++i) advance_goal(i, world, world.person(i).position, dt_s, rng);
 
-  // Then every new velocity from the old world state: semi-implicit Euler, v += a dt.
+  // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
+  for (int i = 0; i < count; ++i) people_now_[static_cast<std::size_t>(i)] = social_agent(world.person(i));
+  robot_now_ = social_agent(world.robot());
+  partner_now_ = social_agent(world.partner());
   std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
     if (spec.kind == PersonKind::static_person) continue;
-    const Vec2 v = world.person(i).velocity + dt_s * social_acceleration(i, world);
+    const Vec2 v = people_now_[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i);
     velocities[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i) states_[static_cast<std::size_t>(i)].velocity = velocities[static_cast<std::size_t>(i)];

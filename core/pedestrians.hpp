@@ -31,6 +31,11 @@ struct PedestrianModel {
   double person_passing_clearance_m = 0.3;   // wanted gap beyond the radii: people
   double robot_passing_clearance_m = 0.6;    // and the robot (the wider berth)
   double wall_cutoff_m = 2.0;                // walls further than this are ignored
+  // Someone standing on the walking line ahead: the desired speed drops to keep a time gap
+  // (v0 * clamp(gap / (v0 T), floor, 1)), so nobody pushes into the back of another.
+  double headway_time_s = 1.0;
+  double headway_floor = 0.25;        // never below this share, so stand-offs still resolve
+  double headway_lane_margin_m = 0.1;  // "on the line": lateral offset < r_ij + margin
 
   // Free-moving people.
   double free_goal_margin_m = 0.5;      // from the scenario bounds
@@ -58,10 +63,30 @@ Vec2 agent_repulsion(const SocialAgent& self, const Vec2& heading, const SocialA
 // position, to the right when exactly head-on) by gain * missing / t^2, capped.
 Vec2 collision_anticipation(const SocialAgent& self, const Vec2& heading, const SocialAgent& other,
                             double clearance_m, const PedestrianModel& model);
-// Sum over the static obstacles within the cutoff of W exp((r_i - d_iW)/B_W) n_iW, with the
-// nearest point of each obstacle (each segment of a wall counts as its own obstacle).
+
+// The static obstacles as the wall term sees them: segments of every outline (a shared
+// corner belongs to one segment only, so it pushes once; the far faces of a solid shape do
+// not push through it) and exact circles. Built once.
+struct WallGeometry {
+  struct Segment {
+    Vec2 a{0, 0}, b{0, 0};
+    bool skip_a = false;  // a is the previous segment's b
+    bool skip_b = false;  // b is the first segment's a (closing edge)
+    Vec2 outward{0, 0};   // solid outlines: faces push only to their outer side; zero for walls
+  };
+  std::vector<Segment> segments;
+  std::vector<CircleObstacle> circles;
+};
+WallGeometry wall_geometry(const Scenario& scenario);
+// Sum over the wall segments and circles within the cutoff of W exp((r_i - d_iW)/B_W) n_iW,
+// each from its nearest point (so both sides of a corridor act).
+Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radius_m,
+                    const PedestrianModel& model);
 Vec2 wall_repulsion(const Scenario& scenario, const Vec2& position, double radius_m,
                     const PedestrianModel& model);
+// The share of the desired speed left by `other` standing on self's walking line (1 if not).
+double headway_factor(const SocialAgent& self, const Vec2& heading, double v0_mps,
+                      const SocialAgent& other, const PedestrianModel& model);
 
 class Crowd {
  public:
@@ -90,8 +115,12 @@ class Crowd {
   void advance_goal(int index, const World& world, const Vec2& position, double dt_s,
                     std::mt19937_64& rng);
   void set_free_goal(int index, const World& world, const Vec2& position, std::mt19937_64& rng);
-  Vec2 social_acceleration(int index, const World& world) const;
+  Vec2 social_acceleration(int index) const;
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
+  WallGeometry walls_;
+  // This step's snapshot of everyone, taken before any velocity is computed.
+  std::vector<SocialAgent> people_now_;
+  SocialAgent robot_now_, partner_now_;  // a copy: the crowd never dangles on a moved scenario
   PedestrianModel model_;
   std::vector<PersonState> states_;
   bool initialised_ = false;

@@ -24,6 +24,9 @@ constexpr double kMaxGoalRadius_m = 5.0;
 constexpr double kMaxNoise_m = 0.5;
 constexpr double kMaxTimeLimit_s = 3600.0;
 
+// Lengths in messages, to the millimetre.
+std::string metres(double v) { return format_number(std::round(v * 1000.0) / 1000.0) + " m"; }
+
 std::string point_text(const Vec2& p) { return "[" + format_number(p.x()) + ", " + format_number(p.y()) + "]"; }
 
 std::string index_pointer(const std::string& list, std::size_t i) { return list + "/" + std::to_string(i); }
@@ -252,7 +255,7 @@ class Checker {
         const bool outside = p.x() < b.min.x() || p.y() < b.min.y() || p.x() > b.max.x() || p.y() > b.max.y();
         error(at, what + " " + point_text(p) +
                       (outside ? " is outside the bounds"
-                               : " is closer than its radius " + format_number(radius) + " m to the bounds") +
+                               : " is closer than its radius " + metres(radius) + " to the bounds") +
                       " " + point_text(b.min) + " - " + point_text(b.max));
         return false;
       }
@@ -267,9 +270,8 @@ class Checker {
       }
       const double d = distance_to_obstacle(o, p);
       if (d < radius) {
-        error(at, what + " " + point_text(p) + " is " + format_number(std::round(d * 1000.0) / 1000.0) +
-                      " m from obstacle " + obstacle_at + " (" + type_name(o) + "), less than its radius " +
-                      format_number(radius) + " m");
+        error(at, what + " " + point_text(p) + " is " + metres(d) + " from obstacle " + obstacle_at + " (" +
+                      type_name(o) + "), less than its radius " + metres(radius));
         return false;
       }
     }
@@ -311,7 +313,7 @@ class Checker {
     const bool robot_ok = usable("/robot/start");
     if (robot_ok)
       disc_clear(s_.robot_start.position, robot_r, "/robot/start",
-                 "robot start (footprint radius " + format_number(std::round(robot_r * 1000.0) / 1000.0) + " m)");
+                 "robot start (footprint radius " + metres(robot_r) + ")");
 
     if (usable("/goal/position")) {
       const Vec2& g = s_.goal.position;

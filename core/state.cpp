@@ -132,8 +132,13 @@ StateFeatures classify_state(const StateInputs& in, const RobotConstants& c,
   std::array<double, 5> static_hits{kInf, kInf, kInf, kInf, kInf};
   if (in.scan) {
     const int beams = static_cast<int>(std::min(in.scan->ranges_m.size(), in.scan->hit_kinds.size()));
+    // A hit farther than the longest zone reach plus the sensor's offset cannot be in a zone:
+    // skip it before the trigonometry (most beams of a scan).
+    const double reach_m = std::max({g.static_front_m, g.static_front_side_m, g.static_side_m}) +
+                           (in.scan->sensor.position - robot).norm();
     for (int i = 0; i < beams; ++i) {
       if (in.scan->hit_kinds[static_cast<std::size_t>(i)] != HitKind::obstacle) continue;
+      if (in.scan->ranges_m[static_cast<std::size_t>(i)] > reach_m) continue;
       const Vec2 rel = in.scan->hit_point(i) - robot;
       const double r = rel.norm();
       const int z = obstacle_zone(angle_of(rel) - heading, r, g, g.static_front_m,

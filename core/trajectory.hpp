@@ -28,6 +28,7 @@ struct Frame {
   std::vector<AgentState> people;
   ForceBreakdown forces;           // evaluated at this frame's state, applied until the next
   Vec2 desired_velocity{0, 0};
+  Vec2 local_goal{0, 0};           // where e0 aimed: the look-ahead point on the global path
   SfgmParameters parameters;
   ParameterLevels levels{};
   std::uint32_t state_index = 0;

@@ -497,6 +497,7 @@ nlohmann::json frame_to_json(const Frame& f) {
           {"people", std::move(people)},
           {"forces", forces_to_json(f.forces)},
           {"desired_velocity", vec(f.desired_velocity)},
+          {"local_goal", vec(f.local_goal)},
           {"parameters", std::move(parameters)},
           {"levels", f.levels},
           {"state_index", f.state_index},
@@ -521,6 +522,7 @@ Frame frame_from_json(const nlohmann::json& j, const std::string& source_name, i
   for (std::size_t i = 0, n = people.array_size(); i < n; ++i) f.people.push_back(agent_from(people.element(i)));
   f.forces = forces_from(r.child("forces"));
   f.desired_velocity = r.vec_field("desired_velocity");
+  f.local_goal = r.vec_field("local_goal");
   f.parameters = parameters_from(r.child("parameters"));
   f.levels = levels_from(r.child("levels"));
   f.state_index = r.child("state_index").as_integer<std::uint32_t>();

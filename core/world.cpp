@@ -163,6 +163,7 @@ World::World(const Scenario& scenario, RobotBodySpec robot)
   for (std::size_t i = 0; i < scenario_.people.size(); ++i)
     people_.push_back(make_person_body(scenario_.people[i].start, scenario_.people[i].radius_m, BodyKind::person,
                                        static_cast<int>(i)));
+  refresh_agent_states();
 }
 
 World::~World() = default;
@@ -178,24 +179,6 @@ void World::command_person(int index, const Vec2& velocity) {
   people_.at(static_cast<std::size_t>(index))->SetLinearVelocity(to_b2(velocity));
 }
 
-void World::step(double dt_s) {
-  // Differential drive: the wheels give velocity along the heading only (no side slip).
-  const double heading = robot_->GetAngle();
-  robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
-  robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
-  physics_->Step(static_cast<float>(dt_s), 8, 3);
-  time_s_ += dt_s;
-}
-
-AgentState World::robot() const {
-  AgentState s;
-  s.position = from_b2(robot_->GetPosition());
-  s.velocity = from_b2(robot_->GetLinearVelocity());
-  s.heading_rad = robot_->GetAngle();
-  s.radius_m = 0.5 * std::hypot(robot_spec_.length_m, robot_spec_.width_m);
-  return s;
-}
-
 namespace {
 AgentState person_state(const b2Body* body, double radius_m) {
   AgentState s;
@@ -207,11 +190,30 @@ AgentState person_state(const b2Body* body, double radius_m) {
 }
 }  // namespace
 
-AgentState World::partner() const { return person_state(partner_, scenario_.partner.radius_m); }
+void World::step(double dt_s) {
+  // Differential drive: the wheels give velocity along the heading only (no side slip).
+  const double heading = robot_->GetAngle();
+  robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
+  robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
+  physics_->Step(static_cast<float>(dt_s), 8, 3);
+  time_s_ += dt_s;
+  refresh_agent_states();
+}
 
-AgentState World::person(int index) const {
-  const auto i = static_cast<std::size_t>(index);
-  return person_state(people_.at(i), scenario_.people.at(i).radius_m);
+AgentState World::robot() const {
+  AgentState s;
+  s.position = from_b2(robot_->GetPosition());
+  s.velocity = from_b2(robot_->GetLinearVelocity());
+  s.heading_rad = robot_->GetAngle();
+  s.radius_m = 0.5 * std::hypot(robot_spec_.length_m, robot_spec_.width_m);
+  return s;
+}
+
+void World::refresh_agent_states() {
+  partner_state_ = person_state(partner_, scenario_.partner.radius_m);
+  people_states_.resize(people_.size());
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    people_states_[i] = person_state(people_[i], scenario_.people[i].radius_m);
 }
 
 RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) const {
@@ -270,10 +272,13 @@ LrfScan World::scan(const LrfModel& model, double noise_stddev_m, std::mt19937_6
 
   const double step = n > 1 ? model.field_of_view_rad / (n - 1) : 1.0;
   const double first = -0.5 * model.field_of_view_rad;
+  // Beam directions by successive rotation: one sincos a scan instead of one a beam.
   std::vector<b2Vec2> directions(static_cast<std::size_t>(n));
+  const Vec2 turn = unit_from_angle(step);
+  Vec2 d = unit_from_angle(scan.sensor.heading_rad + first);
   for (int i = 0; i < n; ++i) {
-    const Vec2 d = unit_from_angle(scan.sensor.heading_rad + first + step * i);
     directions[static_cast<std::size_t>(i)] = b2Vec2(static_cast<float>(d.x()) * range, static_cast<float>(d.y()) * range);
+    d = Vec2(turn.x() * d.x() - turn.y() * d.y(), turn.y() * d.x() + turn.x() * d.y());
   }
 
   for (const Candidate& candidate : candidates) {

@@ -63,8 +63,8 @@ class World {
 
   double time_s() const { return time_s_; }
   AgentState robot() const;
-  AgentState partner() const;
-  AgentState person(int index) const;
+  const AgentState& partner() const { return partner_state_; }
+  const AgentState& person(int index) const { return people_states_.at(static_cast<std::size_t>(index)); }
   int person_count() const { return static_cast<int>(people_.size()); }
   const RobotBodySpec& robot_spec() const { return robot_spec_; }
   const Scenario& scenario() const { return scenario_; }
@@ -96,6 +96,9 @@ class World {
   std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances
   std::vector<std::pair<Vec2, double>> circles_;
   double time_s_ = 0.0;
+  void refresh_agent_states();  // once per step: callers read people many times a step
+  AgentState partner_state_;
+  std::vector<AgentState> people_states_;
   double robot_forward_mps_ = 0.0;
   double robot_turn_rps_ = 0.0;
 };

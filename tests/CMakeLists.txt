@@ -17,3 +17,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# test_scenario_io runs `sfgm validate`, so the CLI must be built first.
+if(TARGET test_scenario_io AND TARGET sfgm)
+  add_dependencies(test_scenario_io sfgm)
+endif()

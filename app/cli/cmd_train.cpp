@@ -1,13 +1,192 @@
-// Placeholder until the train command lands.
+// `sfgm train SCENARIO... --episodes N --seed S --out POLICY [--resume] [--checkpoint-every K]`:
+// Q-learning of the SFGM parameters (docs/LEARNING.md). Writes the policy, the learning
+// curve (POLICY.curve.csv / .svg) and, on a fresh run, tunes the fixed-parameter baseline.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/scenario_arg.hpp"
+#include "core/atomic_file.hpp"
+#include "core/evaluation.hpp"
+#include "core/policy_io.hpp"
+#include "core/report.hpp"
+#include "core/trainer.hpp"
 
 namespace sfgm::cli {
+namespace {
+
+struct TrainOptions {
+  std::vector<std::string> scenarios;
+  std::int64_t episodes = 2000;
+  std::uint64_t seed = 1;
+  bool seed_given = false;
+  std::string out;
+  bool resume = false;
+  std::int64_t checkpoint_every = 0;
+  std::string layout = "per-parameter";
+  bool layout_given = false;
+  std::string order = "cycle";
+  double epsilon_decay = QLearningConfig{}.epsilon_decay;
+  double epsilon_min = QLearningConfig{}.epsilon_min;
+  double learning_rate = QLearningConfig{}.learning_rate;
+  double discount = QLearningConfig{}.discount;
+  bool tune_baseline = true;
+  int tune_candidates = TuningConfig{}.random_candidates;
+  int tune_rounds = TuningConfig{}.local_rounds;
+  int threads = 2;
+  bool quiet = false;
+};
+
+double max_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+struct Window {  // success rate and mean return over the last 100 episodes
+  double success = 0.0, mean_return = 0.0;
+};
+Window last_100(const std::vector<EpisodeSummary>& h) {
+  Window w;
+  const std::size_t from = h.size() > 100 ? h.size() - 100 : 0;
+  for (std::size_t i = from; i < h.size(); ++i) {
+    w.success += h[i].success ? 1 : 0;
+    w.mean_return += h[i].return_value;
+  }
+  const double n = std::max<std::size_t>(1, h.size() - from);
+  w.success /= n;
+  w.mean_return /= n;
+  return w;
+}
+
+void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tuned, const std::string& out) {
+  Policy policy = policy_from_trainer(trainer);
+  policy.tuned_baseline = tuned;
+  save_policy(policy, out);
+  write_file_atomically(out + ".curve.csv", learning_curve_csv(trainer.history()));
+  write_file_atomically(out + ".curve.svg", learning_curve_svg(trainer.history()));
+}
+
+void train(const TrainOptions& o) {
+  if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
+
+  TrainingConfig config;
+  const auto layout = layout_from_name(o.layout);
+  if (!layout) throw std::runtime_error("--layout must be per-parameter or joint, not '" + o.layout + "'");
+  config.q.layout = *layout;
+  config.q.epsilon_decay = o.epsilon_decay;
+  config.q.epsilon_min = o.epsilon_min;
+  config.q.learning_rate = o.learning_rate;
+  config.q.discount = o.discount;
+  if (o.order != "cycle" && o.order != "sample") throw std::runtime_error("--order must be cycle or sample");
+  config.order = o.order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
+
+  std::optional<Trainer> trainer;
+  std::optional<TunedLevels> tuned;
+  if (o.resume && std::filesystem::exists(o.out)) {
+    Policy policy = load_policy(o.out);
+    if (o.seed_given && o.seed != policy.seed)
+      throw PolicyError(o.out + ": trained with seed " + std::to_string(policy.seed) + ", --seed " +
+                        std::to_string(o.seed) + " given: resume continues the same run");
+    if (o.layout_given && policy.config.q.layout != config.q.layout)
+      throw PolicyError(o.out + ": trained with layout " + std::string(layout_name(policy.config.q.layout)) +
+                        ", --layout " + o.layout + " given");
+    tuned = policy.tuned_baseline;
+    trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
+    std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
+  } else {
+    trainer.emplace(std::move(scenarios), config, o.seed);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  if (!tuned && o.tune_baseline) {
+    TuningConfig tc;
+    tc.random_candidates = o.tune_candidates;
+    tc.local_rounds = o.tune_rounds;
+    tc.seed = mix_seed(trainer->seed(), 0x62617365ULL);
+    tc.threads = o.threads;
+    if (!o.quiet) std::cerr << "tuning the fixed-parameter baseline (" << 1 + tc.random_candidates + tc.local_rounds
+                            << " candidates x " << tc.episodes_per_scenario << " episodes per scenario) ...\n";
+    tuned = tune_fixed_levels(trainer->scenarios(), tc);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.quiet) std::cerr << "tuned baseline: score " << tuned->score << ", success " << tuned->success_percent
+                            << " % on the training scenarios, " << t << " s\n";
+  }
+
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const std::int64_t first = trainer->episodes_done();
+  const auto train_start = std::chrono::steady_clock::now();
+  const std::int64_t line_every = std::max<std::int64_t>(1, o.episodes / 20);
+  while (trainer->episodes_done() < o.episodes) {
+    trainer->run_episode();
+    const std::int64_t done = trainer->episodes_done();
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
+    const double eta = elapsed / static_cast<double>(done - first) * static_cast<double>(o.episodes - done);
+    const Window w = last_100(trainer->history());
+    if (!o.quiet && (tty || done % line_every == 0 || done == o.episodes)) {
+      char line[256];
+      std::snprintf(line, sizeof line, "episode %lld/%lld  eps %.3f  return(100) %8.2f  success(100) %5.1f%%  ETA %4.0fs",
+                    static_cast<long long>(done), static_cast<long long>(o.episodes), trainer->history().back().epsilon,
+                    w.mean_return, 100.0 * w.success, eta);
+      if (tty) {
+        const int width = 24;
+        const int filled = static_cast<int>(width * done / std::max<std::int64_t>(1, o.episodes));
+        std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+                  << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << line << std::flush;
+      } else {
+        std::cerr << line << "\n";
+      }
+    }
+    if (o.checkpoint_every > 0 && done % o.checkpoint_every == 0 && done < o.episodes)
+      write_outputs(*trainer, tuned, o.out);
+  }
+  if (tty && !o.quiet) std::cerr << "\n";
+  const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - train_start).count();
+  write_outputs(*trainer, tuned, o.out);
+  const Window w = last_100(trainer->history());
+  std::cout << "trained   " << trainer->episodes_done() << " episodes (" << trainer->episodes_done() - first
+            << " this run) in " << train_s << " s wall\n"
+            << "layout    " << layout_name(trainer->config().q.layout) << ", seed " << trainer->seed() << "\n"
+            << "visited   " << trainer->learner().tables().visited_state_count() << " of " << kStateCount << " states\n"
+            << "last 100  success " << 100.0 * w.success << " %, mean return " << w.mean_return << "\n"
+            << "memory    " << max_rss_mib() << " MiB max resident\n"
+            << "wrote     " << o.out << ", " << o.out << ".curve.csv, " << o.out << ".curve.svg\n";
+}
+
+}  // namespace
 
 void add_train_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("train", "(not implemented yet)");
-  cmd->callback([] { std::cerr << "sfgm train: not implemented yet\n"; std::exit(2); });
+  auto o = std::make_shared<TrainOptions>();
+  auto* cmd = app.add_subcommand("train", "Train the QL-SFGM policy on scenarios (docs/LEARNING.md)");
+  cmd->add_option("scenarios", o->scenarios, "Training scenario JSON files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--episodes", o->episodes, "Total training episodes (Table II: 2000)")->check(CLI::PositiveNumber);
+  cmd->add_option_function<std::uint64_t>(
+      "--seed", [o](std::uint64_t s) { o->seed = s, o->seed_given = true; }, "Training seed (default 1)");
+  cmd->add_option("--out", o->out, "Policy file to write (and to continue with --resume)")->required();
+  cmd->add_flag("--resume", o->resume, "Continue the checkpoint at --out up to --episodes in total");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Save the policy every K episodes");
+  cmd->add_option_function<std::string>(
+      "--layout", [o](const std::string& s) { o->layout = s, o->layout_given = true; },
+      "per-parameter (12 tables, default) or joint (one table, 25 actions scale all 12)");
+  cmd->add_option("--order", o->order, "Scenario order: cycle (default) or sample");
+  cmd->add_option("--epsilon-decay", o->epsilon_decay, "Per-episode epsilon factor (default 0.998)");
+  cmd->add_option("--epsilon-min", o->epsilon_min, "Epsilon floor (default 0.01)");
+  cmd->add_option("--learning-rate", o->learning_rate, "eta (Table II: 0.1)");
+  cmd->add_option("--discount", o->discount, "gamma (Table II: 0.7)");
+  cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
+  cmd->add_option("--tune-candidates", o->tune_candidates, "Random candidates of the baseline search (24)");
+  cmd->add_option("--tune-rounds", o->tune_rounds, "Local mutation rounds of the baseline search (24)");
+  cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->callback([o] { train(*o); });
 }
 
 }  // namespace sfgm::cli

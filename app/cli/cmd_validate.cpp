@@ -11,12 +11,13 @@ namespace sfgm::cli {
 
 namespace {
 
-// Returns whether the file is a valid scenario; reports on stdout (OK) or stderr (problems).
+// Returns whether the file is a valid scenario; reports on stdout either way, so the report
+// keeps the order of the files.
 bool validate_file(const std::string& file) {
   try {
     load_scenario(file);
   } catch (const ScenarioError& e) {
-    for (const ScenarioIssue& issue : e.issues()) std::cerr << issue.str() << "\n";
+    for (const ScenarioIssue& issue : e.issues()) std::cout << issue.str() << "\n";
     return false;
   }
   std::cout << file << ": OK\n";

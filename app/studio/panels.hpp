@@ -38,8 +38,8 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
                          std::int64_t target_episodes, bool has_trained, Actions& actions);
 // Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
-void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, StepController& steps,
-                   Actions& actions, const std::string& label);
+void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
+                   StepController& steps, Actions& actions, const std::string& label);
 void draw_help_windows(Actions& actions);
 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).

@@ -118,6 +118,14 @@ TEST(Proxemics, PersonPassingAtKnownDistanceAndAStaticNeighbour) {
   EXPECT_NEAR(m.intimate_time_s, 0.7, 1e-9);
   // Personal (< 1.2 m): x^2 < 1.35 -> |x| <= 1.1: 23 frames, plus person 1 in all 41.
   EXPECT_NEAR(m.personal_time_s, 2.3 + 4.1, 1e-9);
+
+  // Once the episode has ended, its last frame is the terminal state: no time of its own.
+  t.status = EpisodeStatus::timeout;
+  t.frames.back().people[0].position = {0.0, 0.2};  // even if it is the closest
+  const EpisodeMetrics ended = compute_metrics(t);
+  EXPECT_NEAR(ended.min_person_distance_m, 0.2, 1e-12);
+  EXPECT_NEAR(ended.intimate_time_s, 0.7, 1e-9);
+  EXPECT_NEAR(ended.personal_time_s, 2.3 + 4.0, 1e-9);
 }
 
 TEST(Proxemics, NoPeopleGivesInfinityAndMinusOneInJson) {
@@ -141,6 +149,15 @@ TEST(Partner, DistanceMeanAndComfortShare) {
   EXPECT_NEAR(m.partner_distance_mean_m, 12.6 / 6.0, 1e-12);
   EXPECT_NEAR(m.partner_comfort_share, 3.0 / 6.0, 1e-12);  // 2.0, 2.5, 2.6 lie in [1.7, 2.7]
   EXPECT_EQ(m.partner_lost_events, 0);
+
+  // A finished episode: the terminal frame (9 m away) is left out of the time shares but
+  // still ends in a lost event.
+  Trajectory ended = with_partner_distances({2.0, 2.5, 3.0, 1.5, 2.6, 1.0, 9.0});
+  ended.status = EpisodeStatus::partner_lost;
+  const EpisodeMetrics e = compute_metrics(ended);
+  EXPECT_NEAR(e.partner_distance_mean_m, 12.6 / 6.0, 1e-12);
+  EXPECT_NEAR(e.partner_comfort_share, 3.0 / 6.0, 1e-12);
+  EXPECT_EQ(e.partner_lost_events, 1);
 }
 
 TEST(Partner, LostEventsAreTransitionsPastTheLostDistance) {
@@ -217,14 +234,15 @@ TEST(Output, JsonHoldsEveryMetricAndTheTableNamesThem) {
   }
   EXPECT_EQ(j.at("status"), "timeout");
   EXPECT_EQ(j.at("collisions_by_kind").at("person"), 1);
-  EXPECT_NEAR(j.at("partner_distance_mean_m").get<double>(), 2.1, 1e-12);
+  // Timed out: the terminal frame (1.0 m) is not an interval, so the mean is 11.6 / 5.
+  EXPECT_NEAR(j.at("partner_distance_mean_m").get<double>(), 11.6 / 5.0, 1e-12);
 
   const std::string table = metrics_table(m);
   EXPECT_NE(table.find("timeout"), std::string::npos);
   EXPECT_NE(table.find("episode length [s]"), std::string::npos);
   EXPECT_NE(table.find("60.00"), std::string::npos);
   EXPECT_NE(table.find("collisions with person"), std::string::npos);
-  EXPECT_NE(table.find("50.0"), std::string::npos);  // comfort share in percent
+  EXPECT_NE(table.find("60.0"), std::string::npos);  // comfort share 3 of 5, in percent
   EXPECT_NE(table.find("no people"), std::string::npos);
 }
 

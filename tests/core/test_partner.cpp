@@ -112,7 +112,42 @@ TEST(Partner, FollowsRoundACornerAlongTheRobotsPathNotThroughTheObstacle) {
     EXPECT_GT(st.min_rho_m, 0.8) << "seed " << seed;
     EXPECT_LT(st.max_rho_m, 3.0) << "seed " << seed;
     EXPECT_FALSE(st.inside_obstacle) << "seed " << seed;
+    // The robot's path keeps 1 m off the box; so does he (cutting the corner would not).
+    EXPECT_GT(st.min_obstacle_gap_m, 0.7) << "seed " << seed;
+  }
+}
+
+TEST(Partner, FollowsThroughANarrowLShapedCorridor) {
+  // A corridor 1.6 m wide along +x, turning left into one along +y.
+  Scenario s = open_ground();
+  s.obstacles.push_back(WallObstacle{{{-2.0, -0.8}, {11.0, -0.8}, {11.0, 14.0}}, false});
+  s.obstacles.push_back(WallObstacle{{{-2.0, 0.8}, {9.4, 0.8}, {9.4, 14.0}}, false});
+  TestGuide guide;
+  guide.waypoints = {{10.2, 0.0}, {10.2, 12.0}};
+  for (std::uint64_t seed : {7u, 8u, 9u}) {
+    const FollowStats st = follow(s, guide, seed, 90.0);
+    EXPECT_GT(st.finished_at_s, 0.0) << "seed " << seed;
+    EXPECT_GT(st.min_rho_m, 0.8) << "seed " << seed;
+    EXPECT_LT(st.max_rho_m, 3.0) << "seed " << seed;
+    EXPECT_FALSE(st.inside_obstacle) << "seed " << seed << ": never touches a wall";
     EXPECT_GT(st.min_obstacle_gap_m, s.partner.radius_m) << "seed " << seed;
+  }
+}
+
+TEST(Partner, KeepsUpWhenTheRobotHugsAWallCloserThanHeWouldWalk) {
+  // The robot drives 0.36 m off a wall; the wall term holds him about 0.6 m off it, so he
+  // can never step on the breadcrumbs and must count them as passed when abreast.
+  Scenario s = open_ground();
+  s.robot_start.position = {2.0, 0.36};
+  s.partner.start = {0.0, 0.8};
+  s.obstacles.push_back(WallObstacle{{{-5.0, 0.0}, {30.0, 0.0}}, false});
+  TestGuide guide;
+  guide.waypoints = {{16.0, 0.36}};
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const FollowStats st = follow(s, guide, seed, 90.0);
+    EXPECT_GT(st.finished_at_s, 0.0) << "seed " << seed;
+    EXPECT_LT(st.max_rho_m, 3.0) << "seed " << seed;
+    EXPECT_FALSE(st.inside_obstacle) << "seed " << seed;
   }
 }
 
@@ -236,12 +271,17 @@ TEST(PartnerHead, SigmoidTurnsSmoothlyAndSettlesOnItsOffset) {
   const double s0 = 1.0 / (1.0 + std::exp(4.0));
   double previous = 0.0;
   for (const auto& [t, beta] : head_samples(b, 12.0)) {
-    if (t < 2.0) EXPECT_EQ(beta, 0.0);
+    if (t < 2.0) {
+      EXPECT_EQ(beta, 0.0);
+    }
     EXPECT_LE(beta, previous + 1e-12) << "monotone towards the offset, at " << t;
     EXPECT_LE(std::abs(beta - previous), 1.5 * 2.0 / 4.0 * kDt * 1.05) << "no jumps, at " << t;
-    if (std::abs(t - 4.0) < 1e-9)  // half way, 4/k after the start: (1/2 - s0) / (1 - s0)
+    if (std::abs(t - 4.0) < 1e-9) {  // half way, 4/k after the start: (1/2 - s0) / (1 - s0)
       EXPECT_NEAR(beta, -1.5 * (0.5 - s0) / (1.0 - s0), 1e-9);
-    if (t > 8.0) EXPECT_NEAR(beta, -1.5, 0.01) << t;
+    }
+    if (t > 8.0) {
+      EXPECT_NEAR(beta, -1.5, 0.01) << t;
+    }
     previous = beta;
   }
 }

@@ -124,6 +124,25 @@ TEST(SocialForceTerms, AnticipationPushesSidewaysByMissingClearanceOverTimeSquar
   EXPECT_EQ(collision_anticipation(self, {1.0, 0.0}, wide, 0.3, m), Vec2(0.0, 0.0));
 }
 
+TEST(SocialForceTerms, HeadwayKeepsATimeGapToSomeoneOnTheWalkingLine) {
+  PedestrianModel m;
+  const SocialAgent self{{0.0, 0.0}, {1.2, 0.0}, 0.25};
+  const Vec2 heading(1.0, 0.0);
+  // On the line (lateral 0.1 < 0.5 + 0.1): gap |(1, 0.1)| - 0.5 over v0 T = 1.2 m.
+  const SocialAgent ahead{{1.0, 0.1}, {0.0, 0.0}, 0.25};
+  EXPECT_NEAR(headway_factor(self, heading, 1.2, ahead, m), (std::hypot(1.0, 0.1) - 0.5) / 1.2, 1e-12);
+  // Very close: the floor, 0.25.
+  const SocialAgent touching{{0.55, 0.0}, {0.0, 0.0}, 0.25};
+  EXPECT_EQ(headway_factor(self, heading, 1.2, touching, m), 0.25);
+  // Off the line, behind, or far: no slowing.
+  const SocialAgent aside{{1.0, 0.61}, {0.0, 0.0}, 0.25};
+  const SocialAgent behind{{-1.0, 0.0}, {0.0, 0.0}, 0.25};
+  const SocialAgent far{{2.0, 0.0}, {0.0, 0.0}, 0.25};
+  EXPECT_EQ(headway_factor(self, heading, 1.2, aside, m), 1.0);
+  EXPECT_EQ(headway_factor(self, heading, 1.2, behind, m), 1.0);
+  EXPECT_EQ(headway_factor(self, heading, 1.2, far, m), 1.0);
+}
+
 TEST(Crowd, FirstStepIsTheGoalTermIntegratedOnce) {
   Scenario s = hall();
   s.people.push_back(route_person({2.0, 5.0}, {{8.0, 5.0}}, 1.2));
@@ -277,6 +296,25 @@ TEST(Crowd, TwoPeopleWalkingHeadOnPassEachOtherWithoutTouching) {
   EXPECT_FALSE(collided(world, BodyKind::person, BodyKind::person));
   EXPECT_EQ(crowd.waypoint_index(0), 1);
   EXPECT_EQ(crowd.waypoint_index(1), 1);
+}
+
+TEST(Crowd, AFastWalkerOvertakesASlowOneWithoutBumpingIntoHim) {
+  Scenario s = hall();
+  s.people.push_back(route_person({5.0, 6.0}, {{18.0, 6.0}}, 0.5));  // slow, ahead
+  s.people.push_back(route_person({2.0, 6.0}, {{18.0, 6.0}}, 1.3));  // fast, behind
+  World world(s);
+  Crowd crowd(s);
+  std::mt19937_64 rng(5);
+  double closest = std::numeric_limits<double>::infinity();
+  bool overtaken = false;
+  for (int i = 0; i < static_cast<int>(20.0 / kDt); ++i) {
+    step_crowd(world, crowd, rng);
+    closest = std::min(closest, (world.person(0).position - world.person(1).position).norm());
+    overtaken = overtaken || world.person(1).position.x() > world.person(0).position.x() + 1.0;
+  }
+  EXPECT_TRUE(overtaken);
+  EXPECT_GT(closest, 0.5 + 0.1);
+  EXPECT_FALSE(collided(world, BodyKind::person, BodyKind::person));
 }
 
 TEST(Crowd, PersonWalkingAtAStandingRobotStepsAsideAndKeepsADistance) {

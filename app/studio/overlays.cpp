@@ -1,0 +1,88 @@
+// Viewport overlays drawn with ImGui draw lists: scale bar, legend, status line.
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "app/studio/panels.hpp"
+#include "render/grid.hpp"
+
+namespace sfgm::studio {
+namespace {
+
+ImU32 to_u32(const Color& c, float alpha = -1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha < 0 ? c.a : alpha));
+}
+
+}  // namespace
+
+void draw_scale_bar(ImDrawList* list, const render::Camera& camera) {
+  const render::ScreenRect& vp = camera.viewport();
+  const double step = render::grid_step_m(camera.pixels_per_m(), 80.0);
+  const float length = static_cast<float>(step * camera.pixels_per_m());
+  const ImVec2 a(vp.x + 16, vp.y + vp.height - 20), b(a.x + length, a.y);
+  const ImU32 white = IM_COL32(230, 232, 238, 230);
+  list->AddRectFilled(ImVec2(a.x - 8, a.y - 22), ImVec2(b.x + 8, a.y + 8), IM_COL32(20, 22, 26, 170), 4.0f);
+  list->AddLine(a, b, white, 2.0f);
+  list->AddLine(ImVec2(a.x, a.y - 5), ImVec2(a.x, a.y + 3), white, 2.0f);
+  list->AddLine(ImVec2(b.x, b.y - 5), ImVec2(b.x, b.y + 3), white, 2.0f);
+  char text[32];
+  std::snprintf(text, sizeof text, step >= 1.0 ? "%.0f m" : "%.1f m", step);
+  list->AddText(ImVec2(a.x + length * 0.5f - ImGui::CalcTextSize(text).x * 0.5f, a.y - 19), white, text);
+}
+
+void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers, const ScenePalette& p,
+                 double force_scale_m_per_N) {
+  struct Entry {
+    const char* name;
+    Color color;
+  };
+  std::vector<Entry> entries;
+  if (layers.robot) entries.push_back({"robot (P3DX)", p.robot});
+  if (layers.partner) entries.push_back({"partner, head", p.partner});
+  if (layers.people) entries.push_back({"people", p.person});
+  if (layers.goal) entries.push_back({"goal", p.goal});
+  if (layers.lrf) entries.push_back({"LRF hits", p.lrf_hit_obstacle});
+  if (layers.proxemics) {
+    entries.push_back({"intimate 0.45 m", p.intimate});
+    entries.push_back({"personal 1.2 m", p.personal});
+    entries.push_back({"social 3.6 m", p.social});
+  }
+  if (layers.state_zones) {
+    entries.push_back({"static zone lit", p.zone_static_active});
+    entries.push_back({"dynamic zone lit", p.zone_dynamic_active});
+    entries.push_back({"partner zone lit", p.zone_partner_active});
+  }
+  if (layers.forces)
+    for (std::size_t i = 0; i < kForceTermCount; ++i)
+      if (layers.force_terms[i]) entries.push_back({force_term_name(force_term_at(i)), p.forces[i]});
+  if (entries.empty()) return;
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const float width = 150.0f * ImGui::GetFontSize() / 13.0f;
+  const render::ScreenRect& vp = camera.viewport();
+  const float extra = layers.forces ? line : 0.0f;
+  const ImVec2 o(vp.x + vp.width - width - 10, vp.y + 10);
+  list->AddRectFilled(o, ImVec2(o.x + width, o.y + 8 + line * static_cast<float>(entries.size()) + extra),
+                      IM_COL32(20, 22, 26, 200), 5.0f);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const float y = o.y + 4 + line * static_cast<float>(i);
+    const float s = ImGui::GetFontSize();
+    list->AddRectFilled(ImVec2(o.x + 8, y + 2), ImVec2(o.x + 8 + s, y + s), to_u32(entries[i].color, 1.0f), 2.0f);
+    list->AddText(ImVec2(o.x + 14 + s, y), IM_COL32(225, 228, 235, 255), entries[i].name);
+  }
+  if (layers.forces) {
+    char text[48];
+    std::snprintf(text, sizeof text, "1 m arrow = %.0f N", 1.0 / force_scale_m_per_N);
+    list->AddText(ImVec2(o.x + 8, o.y + 4 + line * static_cast<float>(entries.size())), IM_COL32(170, 175, 185, 255),
+                  text);
+  }
+}
+
+void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const std::string& text) {
+  const render::ScreenRect& vp = camera.viewport();
+  const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+  const ImVec2 o(vp.x + 10, vp.y + 10);
+  list->AddRectFilled(o, ImVec2(o.x + size.x + 12, o.y + size.y + 8), IM_COL32(20, 22, 26, 190), 4.0f);
+  list->AddText(ImVec2(o.x + 6, o.y + 4), IM_COL32(225, 228, 235, 255), text.c_str());
+}
+
+}  // namespace sfgm::studio

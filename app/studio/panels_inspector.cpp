@@ -1,0 +1,209 @@
+// The inspector (state, parameters, forces, reward, metrics of the frame shown) and the
+// Q-values of its state with eq. (18)'s probabilities and the state coverage.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/studio/panels.hpp"
+
+namespace sfgm::studio {
+namespace {
+
+const char* segment_name(const char* prefix, int segment, char* buffer, std::size_t size) {
+  if (segment < 0) return "none";
+  std::snprintf(buffer, size, "%s%d", prefix, segment);
+  return buffer;
+}
+
+std::string zones_name(const char* prefix, const std::vector<int>& zones) {
+  if (zones.empty()) return "none";
+  std::string s;
+  for (int z : zones) s += (s.empty() ? "" : "+") + std::string(prefix) + std::to_string(z);
+  return s;
+}
+
+void row(const char* name, const char* fmt, double value) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(name);
+  ImGui::TableNextColumn();
+  ImGui::Text(fmt, value);
+}
+
+void row_text(const char* name, const std::string& value) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(name);
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(value.c_str());
+}
+
+bool begin_table(const char* id) {
+  return ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp);
+}
+
+ImU32 heat(float t) {
+  // Dark blue (low) -> teal -> yellow (high).
+  t = std::clamp(t, 0.0f, 1.0f);
+  const float r = std::clamp(1.6f * t - 0.4f, 0.0f, 1.0f);
+  const float g = std::clamp(0.15f + 0.8f * t, 0.0f, 1.0f);
+  const float b = std::clamp(0.55f - 0.45f * t, 0.0f, 1.0f);
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, 1.0f));
+}
+
+}  // namespace
+
+void draw_inspector(const Frame& f, const MetricsCache& metrics, const std::string& source_label) {
+  ImGui::TextDisabled("%s", source_label.c_str());
+  ImGui::Text("frame %d   t = %.2f s", f.index, f.time_s);
+  if (ImGui::CollapsingHeader("State (eq. 16-17)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const StateFeatures s = decode_state(f.state_index);
+    char b[16];
+    if (begin_table("state")) {
+      row("state index x", "%.0f", f.state_index);
+      row_text("partner position p", segment_name("p", s.partner_zone, b, sizeof b));
+      row_text("partner movement b", segment_name("b", s.partner_movement, b, sizeof b));
+      row_text("partner head f", segment_name("f", s.partner_head, b, sizeof b));
+      row_text("robot heading h", segment_name("h", s.robot_heading, b, sizeof b));
+      row_text("static zones s", zones_name("s", s.static_zones));
+      row_text("dynamic zones d", zones_name("d", s.dynamic_zones));
+      ImGui::EndTable();
+    }
+  }
+  if (ImGui::CollapsingHeader("Parameters in force", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::BeginTable("params", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+      for (std::size_t i = 0; i < kParameterCount; ++i) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(std::string(parameter_name(parameter_at(i))).c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", f.parameters.get(parameter_at(i)));
+        ImGui::TableNextColumn();
+        if (f.levels[i] > 0)
+          ImGui::TextDisabled("level %d", f.levels[i]);
+        else
+          ImGui::TextDisabled("-");
+      }
+      ImGui::EndTable();
+    }
+  }
+  if (ImGui::CollapsingHeader("Forces (eq. 1-15)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (begin_table("forces")) {
+      for (std::size_t i = 0; i < kForceTermCount; ++i) {
+        const Vec2 v = force_term_vector(f.forces, force_term_at(i));
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(force_term_name(force_term_at(i)));
+        ImGui::TableNextColumn();
+        ImGui::Text("%8.2f N  at %4.0f deg", v.norm(), angle_of(v) * 180.0 / kPi);
+      }
+      row("rho (m)", "%.2f", f.partner_features.rho_m);
+      row("alpha (deg)", "%.1f", f.partner_features.alpha_rad * 180.0 / kPi);
+      row("beta (deg)", "%.1f", f.partner_features.beta_rad * 180.0 / kPi);
+      row("forward (m/s)", "%.2f", f.robot_forward_mps);
+      row("turn (deg/s)", "%.1f", f.robot_turn_rps * 180.0 / kPi);
+      ImGui::EndTable();
+    }
+  }
+  if (ImGui::CollapsingHeader("Reward (eq. 19-20)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (begin_table("reward")) {
+      row("r_theta", "%.3f", f.reward.r_theta);
+      row("r_kappa", "%.3f", f.reward.r_kappa);
+      row("r_h", "%.3f", f.reward.r_h);
+      row("r_partner", "%.3f", f.reward.r_partner);
+      row("r_success", "%.1f", f.reward.r_success);
+      row("total", "%.3f", f.reward.total());
+      ImGui::EndTable();
+    }
+  }
+  if (ImGui::CollapsingHeader("Metrics so far") && metrics.valid) {
+    const EpisodeMetrics& m = metrics.metrics;
+    if (begin_table("metrics")) {
+      row_text("status", m.status);
+      row("time (s)", "%.2f", m.time_s);
+      row("smoothness (times)", "%.0f", m.smoothness);
+      row("path length (m)", "%.2f", m.path_length_m);
+      row("min person distance (m)", "%.2f", m.min_person_distance_m);
+      row("intimate time (s)", "%.2f", m.intimate_time_s);
+      row("personal time (s)", "%.2f", m.personal_time_s);
+      row("partner distance mean (m)", "%.2f", m.partner_distance_mean_m);
+      row("partner comfort share", "%.2f", m.partner_comfort_share);
+      row("mean jerk (m/s^3)", "%.2f", m.mean_jerk_mps3);
+      ImGui::EndTable();
+    }
+  }
+}
+
+void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
+  if (!q.valid) {
+    ImGui::TextWrapped("No Q-table: load a policy (Training > Load policy) or start a training.");
+    return;
+  }
+  ImGui::TextDisabled("%s", q.source.c_str());
+  ImGui::Text("state %u, visited %u times", q.state, q.visits);
+  const float label_w = ImGui::CalcTextSize("psi_kappa ").x;
+  const float cell_h = ImGui::GetTextLineHeight();
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  const int tables = q.layout == ActionLayout::joint ? 1 : q.table_count;
+  for (int t = 0; t < tables; ++t) {
+    const QRow& r = q.rows[static_cast<std::size_t>(t)];
+    const Probabilities p = selection_probabilities(r);  // eq. (18)
+    const float lo = *std::min_element(r.begin(), r.end()), hi = *std::max_element(r.begin(), r.end());
+    const std::string name =
+        q.layout == ActionLayout::joint ? std::string("joint") : std::string(parameter_name(parameter_at(static_cast<std::size_t>(t))));
+    ImGui::TextUnformatted(name.c_str());
+    ImGui::SameLine(label_w);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float width = ImGui::GetContentRegionAvail().x;
+    const float cell_w = width / kActionCount;
+    const int chosen = frame.levels[static_cast<std::size_t>(t)] - 1;
+    for (int a = 0; a < kActionCount; ++a) {
+      const float norm = hi > lo ? (r[static_cast<std::size_t>(a)] - lo) / (hi - lo) : 0.5f;
+      const ImVec2 a0(origin.x + a * cell_w, origin.y), a1(origin.x + (a + 1) * cell_w - 1, origin.y + cell_h);
+      list->AddRectFilled(a0, a1, heat(norm));
+      // eq. (18) probability as a bar at the cell's foot.
+      const float ph = static_cast<float>(p[static_cast<std::size_t>(a)]) * cell_h * 0.35f;
+      list->AddRectFilled(ImVec2(a0.x, a1.y - ph), ImVec2(a1.x, a1.y), IM_COL32(255, 255, 255, 110));
+      if (a == chosen) list->AddRect(ImVec2(a0.x - 1, a0.y - 1), ImVec2(a1.x + 1, a1.y + 1), IM_COL32(255, 90, 40, 255), 0, 0, 2.0f);
+    }
+    ImGui::InvisibleButton("##row", ImVec2(width, cell_h));
+    ImGui::PushID(t);
+    if (ImGui::IsItemHovered()) {
+      const int a = std::clamp(static_cast<int>((ImGui::GetIO().MousePos.x - origin.x) / cell_w), 0, kActionCount - 1);
+      ImGui::SetTooltip("level %d: Q = %.3f, p = %.2f%s", a + 1, r[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(a)],
+                        a == chosen ? " (chosen)" : "");
+    }
+    ImGui::PopID();
+  }
+  want_coverage = ImGui::CollapsingHeader("State coverage");
+  if (want_coverage && q.coverage != nullptr && q.coverage->size() == kStateCount) {
+    // Visits summed per (static code x5, dynamic code x6): 12 x 12 cells over 43,200 states.
+    std::array<double, 144> sums{};
+    std::size_t visited = 0;
+    for (std::uint32_t x = 0; x < kStateCount; ++x) {
+      const std::uint32_t n = (*q.coverage)[x];
+      if (n == 0) continue;
+      ++visited;
+      sums[(x / 3600) * 12 + (x % 3600) / 300] += n;
+    }
+    ImGui::Text("%zu of %u states visited", visited, kStateCount);
+    const double top = std::max(1.0, *std::max_element(sums.begin(), sums.end()));
+    const float size = std::min(ImGui::GetContentRegionAvail().x / 12.0f, 18.0f);
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    const std::uint32_t cur_d = q.state / 3600, cur_s = (q.state % 3600) / 300;
+    for (int d = 0; d < 12; ++d)
+      for (int s = 0; s < 12; ++s) {
+        const double v = sums[static_cast<std::size_t>(d * 12 + s)];
+        const ImVec2 a0(o.x + s * size, o.y + d * size), a1(a0.x + size - 1, a0.y + size - 1);
+        list->AddRectFilled(a0, a1, v > 0 ? heat(static_cast<float>(std::log1p(v) / std::log1p(top))) : IM_COL32(40, 42, 48, 255));
+        if (static_cast<std::uint32_t>(d) == cur_d && static_cast<std::uint32_t>(s) == cur_s)
+          list->AddRect(a0, a1, IM_COL32(255, 90, 40, 255), 0, 0, 2.0f);
+      }
+    ImGui::Dummy(ImVec2(12 * size, 12 * size));
+    ImGui::TextDisabled("rows: dynamic code x6/3600, columns: static code x5/300");
+  }
+}
+
+}  // namespace sfgm::studio

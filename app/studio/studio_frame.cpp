@@ -1,0 +1,586 @@
+// One frame of the studio: input, queued actions, stepping, panels and the scene.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "app/studio/export.hpp"
+#include "app/studio/studio_app.hpp"
+#include "core/policy_io.hpp"
+#include "core/scenario_io.hpp"
+#include "render/framebuffer_capture.hpp"
+#include "render/grid.hpp"
+
+namespace sfgm::studio {
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+float left_width(float scale) { return 300.0f * scale; }
+float right_width(float scale) { return 370.0f * scale; }
+float timeline_height() {
+  return ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetStyle().WindowPadding.y * 2.0f;
+}
+
+ParameterSource greedy_source(std::shared_ptr<const QLearner> learner) {
+  return [learner](const Observation& o) {
+    const Action a = learner->greedy(o.state.index);
+    Decision d;
+    d.levels = levels_of(a, learner->tables().layout());
+    d.parameters = parameters_from_levels(d.levels);
+    return d;
+  };
+}
+
+}  // namespace
+
+void Studio::notify(const std::string& message) {
+  notice_ = message;
+  notice_until_s_ = now_s_ + 5.0;
+  std::cerr << "sfgm-studio: " << message << "\n";
+}
+
+void Studio::layout_viewport() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float menu = ImGui::GetFrameHeight();
+  const float left = settings_.show_left_panel ? left_width(ui_scale_) : 0.0f;
+  const float right = settings_.show_right_panel ? right_width(ui_scale_) : 0.0f;
+  const float bottom = settings_.show_timeline ? timeline_height() : 0.0f;
+  const float w = std::max(io.DisplaySize.x, 1.0f), h = std::max(io.DisplaySize.y, 1.0f);
+  camera_.set_viewport({left, menu, std::max(w - left - right, 16.0f), std::max(h - menu - bottom, 16.0f)});
+}
+
+void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::string& name) {
+  policy_.learner = learner;
+  policy_.name = name;
+  policy_coverage_.clear();
+  if (learner) {
+    policy_coverage_.resize(kStateCount);
+    for (std::uint32_t x = 0; x < kStateCount; ++x) policy_coverage_[x] = learner->tables().visits(x);
+    live_->set_source(greedy_source(learner), name);
+  } else {
+    live_->set_source(fixed_mid_levels(), name);
+  }
+}
+
+void Studio::open_scenario(Scenario scenario, const std::string& path) {
+  archive_live_episode();
+  ParameterSource source = policy_.learner ? greedy_source(policy_.learner) : fixed_mid_levels();
+  const std::uint64_t seed = scenario.seed;
+  live_ = std::make_unique<LiveSimulation>(std::move(scenario), seed, source);
+  live_->set_source(source, policy_.name);
+  live_archived_ = false;
+  scenario_path_ = path;
+  view_ = ViewState{};
+  actions_.fit = true;
+}
+
+bool Studio::open_file(const std::string& path) {
+  try {
+    if (ends_with(path, ".jsonl")) {
+      auto recording = std::make_shared<RecordedEpisode>(read_trajectory(path));
+      SessionEpisode e;
+      e.label = std::filesystem::path(path).filename().string() + ": " + status_name(recording->trajectory.status);
+      e.recording = recording;
+      episodes_.push_back(std::move(e));
+      view_.source = ViewSource::episode;
+      view_.episode = episodes_.size() - 1;
+      view_.cursor = 0;
+      view_.follow_head = false;
+      steps_.pause();
+      actions_.fit = true;
+    } else {
+      open_scenario(load_scenario(path), path);
+    }
+    settings_.add_recent(path);
+    return true;
+  } catch (const std::exception& e) {
+    notify(e.what());
+    return false;
+  }
+}
+
+void Studio::archive_live_episode() {
+  if (live_ == nullptr || live_archived_ || live_->trajectory().frames.empty()) return;
+  auto recording = std::make_shared<RecordedEpisode>();
+  recording->scenario = live_->scenario();
+  recording->trajectory = live_->trajectory();
+  SessionEpisode e;
+  e.label = "live " + live_->scenario().name + " seed " + std::to_string(live_->seed()) + ": " +
+            status_name(live_->status());
+  e.recording = recording;
+  episodes_.push_back(std::move(e));
+  live_archived_ = true;
+}
+
+Studio::ShownEpisode Studio::shown() const {
+  ShownEpisode s;
+  if (view_.source == ViewSource::episode && view_.episode < episodes_.size() &&
+      !episodes_[view_.episode].recording->trajectory.frames.empty()) {
+    const RecordedEpisode& r = *episodes_[view_.episode].recording;
+    s.scenario = &r.scenario;
+    s.trajectory = &r.trajectory;
+    s.frame_count = r.trajectory.frames.size();
+    const std::size_t i = std::min(view_.cursor, s.frame_count - 1);
+    s.frame = &r.trajectory.frames[i];
+    s.history = {&r.trajectory.frames, i + 1};
+    s.label = episodes_[view_.episode].label;
+    return s;
+  }
+  if (view_.source == ViewSource::training && has_training_frame_ &&
+      training_frame_.scenario < training_.scenarios().size()) {
+    s.scenario = &training_.scenarios()[training_frame_.scenario];
+    s.frame = &training_frame_.frame;
+    s.frame_count = 1;
+    s.history = {&training_trail_, training_trail_.size()};
+    s.label = "training episode " + std::to_string(training_frame_.episode + 1) + " (live)";
+    return s;
+  }
+  s.scenario = &live_->scenario();
+  s.trajectory = &live_->trajectory();
+  s.frame_count = live_->frame_count();
+  const std::size_t i = std::min(view_.cursor, s.frame_count - 1);
+  s.frame = &live_->frame(i);
+  s.history = {&live_->trajectory().frames, std::min(i + 1, live_->trajectory().frames.size())};
+  s.label = "live " + live_->scenario().name + " seed " + std::to_string(live_->seed());
+  return s;
+}
+
+void Studio::frame_input() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureKeyboard) {
+    auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
+    SceneLayers& l = settings_.layers;
+    if (io.KeyCtrl) {
+      if (pressed(GLFW_KEY_Q)) actions_.quit = true;
+      if (pressed(GLFW_KEY_S)) actions_.save_path = std::string();
+      if (pressed(GLFW_KEY_1)) settings_.show_left_panel = !settings_.show_left_panel;
+      if (pressed(GLFW_KEY_2)) settings_.show_right_panel = !settings_.show_right_panel;
+      if (pressed(GLFW_KEY_3)) settings_.show_timeline = !settings_.show_timeline;
+    } else {
+      if (pressed(GLFW_KEY_SPACE)) steps_.toggle();
+      if (pressed(GLFW_KEY_RIGHT, true)) actions_.step_forward = true;
+      if (pressed(GLFW_KEY_LEFT, true)) actions_.step_back = true;
+      if (pressed(GLFW_KEY_R)) actions_.reset = true;
+      if (pressed(GLFW_KEY_N)) actions_.new_seed = true;
+      if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) steps_.faster();
+      if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) steps_.slower();
+      if (pressed(GLFW_KEY_F)) actions_.fit = true;
+      if (pressed(GLFW_KEY_C)) actions_.jump_collision = true;
+      if (pressed(GLFW_KEY_H)) actions_.jump_heading = true;
+      if (pressed(GLFW_KEY_L)) settings_.show_legend = !settings_.show_legend;
+      if (pressed(GLFW_KEY_F1)) actions_.show_help = !actions_.show_help;
+      if (pressed(GLFW_KEY_F12)) actions_.export_png = std::string("sfgm-studio.png");
+      if (pressed(GLFW_KEY_HOME)) {
+        view_.cursor = 0;
+        view_.follow_head = false;
+      }
+      if (pressed(GLFW_KEY_END)) {
+        view_.cursor = shown().frame_count - 1;
+        view_.follow_head = true;
+      }
+      if (pressed(GLFW_KEY_0)) l.set_all(true);
+      if (pressed(GLFW_KEY_1)) l.forces = !l.forces;
+      if (pressed(GLFW_KEY_2)) l.lrf = !l.lrf;
+      if (pressed(GLFW_KEY_3)) l.proxemics = !l.proxemics;
+      if (pressed(GLFW_KEY_4)) l.interaction_ellipse = !l.interaction_ellipse;
+      if (pressed(GLFW_KEY_5)) l.state_zones = !l.state_zones;
+      if (pressed(GLFW_KEY_6)) l.trails = !l.trails;
+      if (pressed(GLFW_KEY_7)) l.routes = !l.routes;
+    }
+  }
+  // The viewport gets only what ImGui does not want.
+  const render::ScreenRect& vp = camera_.viewport();
+  const ImVec2 m = io.MousePos;
+  const bool inside = m.x >= vp.x && m.x < vp.x + vp.width && m.y >= vp.y && m.y < vp.y + vp.height;
+  if (!io.WantCaptureMouse && inside) {
+    if (io.MouseWheel != 0.0f) camera_.zoom_at({m.x, m.y}, std::pow(1.15, static_cast<double>(io.MouseWheel)));
+  }
+  if (!io.WantCaptureMouse && (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) ||
+                               ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)))
+    camera_.pan_pixels(io.MouseDelta.x, io.MouseDelta.y);
+}
+
+void Studio::frame_actions() {
+  Actions& a = actions_;
+  if (a.open_path) {
+    open_file(*a.open_path);
+    a.open_path.reset();
+  }
+  if (a.save_path) {
+    const std::string path = a.save_path->empty() ? scenario_path_ : *a.save_path;
+    try {
+      save_scenario(live_->scenario(), path);
+      scenario_path_ = path;
+      settings_.add_recent(path);
+      notify("saved " + path);
+    } catch (const std::exception& e) {
+      notify(e.what());
+    }
+    a.save_path.reset();
+  }
+  if (a.fit) {
+    camera_.fit(shown().scenario->bounds);
+    a.fit = false;
+  }
+  if (a.reset || a.new_seed) {
+    archive_live_episode();
+    live_->reset(a.new_seed ? live_->seed() + 1 : live_->seed());
+    live_archived_ = false;
+    view_ = ViewState{};
+    a.reset = a.new_seed = false;
+  }
+  if (a.step_forward) {
+    steps_.request_single_step();
+    a.step_forward = false;
+  }
+  if (a.step_back) {
+    steps_.pause();
+    if (view_.source != ViewSource::training && view_.cursor > 0) {
+      view_.cursor = std::min(view_.cursor, shown().frame_count - 1) - 1;
+      view_.follow_head = false;
+    }
+    a.step_back = false;
+  }
+  if (a.jump_collision || a.jump_heading) {
+    const ShownEpisode s = shown();
+    if (s.trajectory != nullptr) {
+      const auto target = a.jump_collision ? first_collision_frame(*s.trajectory)
+                                           : largest_heading_change_frame(*s.trajectory);
+      if (target) {
+        view_.cursor = *target;
+        view_.follow_head = false;
+        steps_.pause();
+      } else {
+        notify(a.jump_collision ? "no collision in this episode" : "no heading change yet");
+      }
+    }
+    a.jump_collision = a.jump_heading = false;
+  }
+  if (a.export_csv) {
+    const ShownEpisode s = shown();
+    try {
+      if (s.trajectory == nullptr) throw std::runtime_error("the training's live view has no trajectory");
+      write_trajectory_csv(*s.trajectory, *a.export_csv);
+      notify("saved " + *a.export_csv);
+    } catch (const std::exception& e) {
+      notify(e.what());
+    }
+    a.export_csv.reset();
+  }
+  if (a.export_gif) {
+    export_gif(*a.export_gif);
+    a.export_gif.reset();
+  }
+  if (a.start_training) {
+    start_training();
+    a.start_training = false;
+  }
+  if (a.pause_training) training_.pause();
+  if (a.resume_training) training_.resume();
+  if (a.stop_training) training_.stop();
+  a.pause_training = a.resume_training = a.stop_training = false;
+  if (a.use_trained_policy) {
+    if (auto trainer = training_.finished_trainer())
+      use_policy(std::shared_ptr<const QLearner>(trainer, &trainer->learner()), "trained in the studio");
+    else if (loaded_policy_)
+      use_policy(std::shared_ptr<const QLearner>(loaded_policy_, &loaded_policy_->learner), "loaded policy");
+    else
+      notify("no trained policy yet");
+    a.use_trained_policy = false;
+  }
+  if (a.use_fixed_parameters) {
+    use_policy(nullptr, "fixed (mid levels)");
+    a.use_fixed_parameters = false;
+  }
+  if (a.load_policy) {
+    try {
+      auto policy = std::make_shared<Policy>(load_policy(*a.load_policy));
+      loaded_policy_ = policy;
+      use_policy(std::shared_ptr<const QLearner>(policy, &policy->learner),
+                 "policy " + std::filesystem::path(*a.load_policy).filename().string());
+      notify("loaded " + *a.load_policy);
+    } catch (const std::exception& e) {
+      notify(e.what());
+    }
+    a.load_policy.reset();
+  }
+  if (a.save_policy) {
+    try {
+      if (auto trainer = training_.finished_trainer())
+        save_policy(policy_from_trainer(*trainer), *a.save_policy);
+      else if (loaded_policy_)
+        save_policy(*loaded_policy_, *a.save_policy);
+      else
+        throw std::runtime_error("no policy to save: train or load one first");
+      notify("saved " + *a.save_policy);
+    } catch (const std::exception& e) {
+      notify(e.what());
+    }
+    a.save_policy.reset();
+  }
+}
+
+void Studio::frame_advance(double wall_dt_s) {
+  const double period = view_.source == ViewSource::episode && view_.episode < episodes_.size()
+                            ? episodes_[view_.episode].recording->trajectory.decision_period_s
+                            : live_->episode().config().decision_period_s;
+  const int due = steps_.decisions_due(wall_dt_s, period > 0 ? period : 0.1);
+  if (view_.source == ViewSource::training) return;
+  for (int k = 0; k < due; ++k) {
+    const std::size_t head = shown().frame_count - 1;
+    if (view_.cursor < head) {
+      ++view_.cursor;  // replaying what is recorded
+      continue;
+    }
+    if (view_.source == ViewSource::episode) {
+      steps_.pause();
+      break;
+    }
+    if (live_->done()) {
+      archive_live_episode();
+      if (!auto_restart_) {
+        steps_.pause();
+        break;
+      }
+      live_->reset(live_->seed() + 1);
+      live_archived_ = false;
+      view_.cursor = 0;
+      continue;
+    }
+    live_->step();
+    view_.cursor = live_->frame_count() - 1;
+    if (live_->done()) archive_live_episode();
+  }
+  if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
+    view_.cursor = live_->frame_count() - 1;
+}
+
+void Studio::start_training() {
+  TrainingRequest r;
+  const TrainingInputs& in = training_inputs_;
+  if (in.training_set) {
+    for (const char* name : {"train_indoor", "train_outdoor", "train_narrow"}) {
+      const auto path = std::filesystem::path(SFGM_SOURCE_DIR) / "scenarios" / (std::string(name) + ".json");
+      try {
+        r.scenarios.push_back(load_scenario(path));
+      } catch (const std::exception& e) {
+        notify(e.what());
+      }
+    }
+  }
+  if (r.scenarios.empty()) r.scenarios.push_back(live_->scenario());
+  r.episodes = in.episodes;
+  r.seed = static_cast<std::uint64_t>(in.seed);
+  r.config.q.layout = in.layout == 1 ? ActionLayout::joint : ActionLayout::per_parameter;
+  r.config.q.epsilon_start = in.epsilon_start;
+  r.config.q.epsilon_decay = in.epsilon_decay;
+  r.config.q.epsilon_min = in.epsilon_min;
+  r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
+  plots_.clear();
+  has_training_frame_ = false;
+  training_trail_.clear();
+  training_.start(std::move(r));
+  if (in.view_live) view_.source = ViewSource::training;
+}
+
+void Studio::frame_training() {
+  std::vector<EpisodeSummary> fresh;
+  training_.summaries_since(plots_.summaries.size(), fresh);
+  for (const EpisodeSummary& s : fresh) plots_.append(s);
+  if (auto latest = training_.latest_frame()) {
+    if (!has_training_frame_ || latest->serial != training_frame_.serial) {
+      if (has_training_frame_ && latest->episode != training_frame_.episode) training_trail_.clear();
+      training_frame_ = std::move(*latest);
+      has_training_frame_ = true;
+      Frame trail = training_frame_.frame;
+      trail.scan = {};
+      training_trail_.push_back(std::move(trail));
+    }
+  }
+  if (view_.source == ViewSource::training && !has_training_frame_ && training_.phase() == TrainingPhase::idle)
+    view_.source = ViewSource::live;
+}
+
+QView Studio::q_view() {
+  QView q;
+  const ShownEpisode s = shown();
+  const std::uint32_t state = s.frame->state_index;
+  const TrainingPhase phase = training_.phase();
+  if (phase == TrainingPhase::running || phase == TrainingPhase::paused) {
+    training_.request_q(state, want_coverage_);
+    q_snapshot_ = training_.q_snapshot();
+    if (!q_snapshot_.valid) return q;
+    q.valid = true;
+    q.source = "training in progress (refreshed between episodes)";
+    q.table_count = q_snapshot_.table_count;
+    q.layout = q.table_count == 1 ? ActionLayout::joint : ActionLayout::per_parameter;
+    q.rows = q_snapshot_.rows;
+    q.state = q_snapshot_.state;
+    q.visits = q_snapshot_.visits;
+    q.coverage = &q_snapshot_.visit_counts;
+    return q;
+  }
+  if (!policy_.learner) return q;
+  const QTables& t = policy_.learner->tables();
+  q.valid = true;
+  q.source = policy_.name;
+  q.table_count = t.table_count();
+  q.layout = t.layout();
+  for (int i = 0; i < q.table_count; ++i) q.rows[static_cast<std::size_t>(i)] = t.row(i, state);
+  q.state = state;
+  q.visits = t.visits(state);
+  q.coverage = &policy_coverage_;
+  return q;
+}
+
+void Studio::frame_panels() {
+  const TrainingPhase phase = training_.phase();
+  const bool training_active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
+  draw_main_menu(settings_, steps_, actions_, training_active);
+  draw_help_windows(actions_);
+  const ImGuiIO& io = ImGui::GetIO();
+  const render::ScreenRect& vp = camera_.viewport();
+  const ShownEpisode s = shown();
+
+  if (settings_.show_left_panel) {
+    ImGui::SetNextWindowPos(ImVec2(0, vp.y));
+    ImGui::SetNextWindowSize(ImVec2(vp.x, vp.height));
+    if (ImGui::Begin("##left", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
+      if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
+        draw_simulation_panel(steps_, *live_, policy_, settings_, actions_);
+      if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
+        draw_layers_panel(settings_.layers, settings_.force_scale_m_per_N, palette_);
+      if (ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
+        draw_episode_list(episodes_, view_, !live_->done());
+    }
+    ImGui::End();
+  }
+  if (settings_.show_right_panel) {
+    const float x = vp.x + vp.width;
+    ImGui::SetNextWindowPos(ImVec2(x, vp.y));
+    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - x, vp.height));
+    if (ImGui::Begin("##right", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
+      if (ImGui::BeginTabBar("tabs")) {
+        if (ImGui::BeginTabItem("Inspector")) {
+          if (s.trajectory != nullptr && ImGui::IsWindowAppearing()) metrics_.valid = false;
+          const std::size_t end = s.history.end;
+          const bool stale = !metrics_.valid || metrics_.source != view_.source || metrics_.episode != view_.episode ||
+                             metrics_.end != end;
+          if (s.trajectory != nullptr && stale && (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
+            metrics_.metrics = compute_metrics(trajectory_prefix(*s.trajectory, end));
+            metrics_.source = view_.source;
+            metrics_.episode = view_.episode;
+            metrics_.end = end;
+            metrics_.computed_at_s = now_s_;
+            metrics_.valid = true;
+          }
+          draw_inspector(*s.frame, metrics_, s.label);
+          ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Q-values")) {
+          draw_qvalues(q_view(), *s.frame, want_coverage_);
+          ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Training")) {
+          draw_training_panel(training_inputs_, plots_, phase, training_.target_episodes(),
+                              training_.finished_trainer() != nullptr, actions_);
+          ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+      }
+    }
+    ImGui::End();
+  }
+  if (settings_.show_timeline) {
+    ImGui::SetNextWindowPos(ImVec2(0, vp.y + vp.height));
+    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, io.DisplaySize.y - vp.y - vp.height));
+    if (ImGui::Begin("##timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+      draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_, s.label);
+    ImGui::End();
+  }
+
+  ImDrawList* overlay = ImGui::GetBackgroundDrawList();
+  overlay->PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height), true);
+  draw_scale_bar(overlay, camera_);
+  if (settings_.show_legend) draw_legend(overlay, camera_, settings_.layers, palette_, settings_.force_scale_m_per_N);
+  char status[160];
+  std::snprintf(status, sizeof status, "%s  |  frame %d  t %.1f s  |  %s %.1fx  |  %.0f fps", s.scenario->name.c_str(),
+                s.frame->index, s.frame->time_s, steps_.paused() ? "paused" : "playing", steps_.speed(),
+                static_cast<double>(fps_));
+  draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : std::string(status));
+  overlay->PopClipRect();
+}
+
+void Studio::frame_scene() {
+  const ShownEpisode s = shown();
+  int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
+  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  glfwGetWindowSize(glfw_, &win_w, &win_h);
+  renderer_->begin(camera_);
+  render::draw_metric_grid(*renderer_, camera_, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+                           {0.30f, 0.31f, 0.34f, 1.0f});
+  SceneView view;
+  view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
+  view.force_scale_m_per_N = settings_.force_scale_m_per_N;
+  draw_scene(*renderer_, *s.scenario, *s.frame, settings_.layers, view, palette_, s.history);
+  renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
+}
+
+void Studio::export_gif(const std::string& path) {
+  const ShownEpisode s = shown();
+  if (s.trajectory == nullptr || s.trajectory->frames.empty()) {
+    notify("nothing to export: no recorded frames");
+    return;
+  }
+  int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
+  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  glfwGetWindowSize(glfw_, &win_w, &win_h);
+  const float scale = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
+  const render::ScreenRect vp = camera_.viewport();
+  const int x0 = static_cast<int>(vp.x * scale), y0 = static_cast<int>(vp.y * scale);
+  const int w = static_cast<int>(vp.width * scale), h = static_cast<int>(vp.height * scale);
+  const std::size_t n = s.trajectory->frames.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + 299) / 300);  // at most 300 GIF frames
+  const int delay_cs = static_cast<int>(std::lround(100.0 * s.trajectory->decision_period_s * static_cast<double>(stride)));
+  try {
+    GifWriter gif(path, w, h);
+    SceneView view;
+    view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
+    view.force_scale_m_per_N = settings_.force_scale_m_per_N;
+    render::RgbaImage crop;
+    crop.width = w;
+    crop.height = h;
+    crop.pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    for (std::size_t i = 0; i < n; i += stride) {
+      const Color& bg = palette_.background;
+      glClearColor(bg.r, bg.g, bg.b, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      renderer_->begin(camera_);
+      render::draw_metric_grid(*renderer_, camera_, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+                               {0.30f, 0.31f, 0.34f, 1.0f});
+      draw_scene(*renderer_, *s.scenario, s.trajectory->frames[i], settings_.layers, view, palette_,
+                 {&s.trajectory->frames, i + 1});
+      renderer_->flush(fb_w, fb_h, scale);
+      const render::RgbaImage full = render::capture_back_buffer(fb_w, fb_h);
+      for (int y = 0; y < h; ++y)
+        std::copy_n(&full.pixels[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(fb_w) + static_cast<std::size_t>(x0)) * 4],
+                    static_cast<std::size_t>(w) * 4, &crop.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 4]);
+      gif.add_frame(crop, delay_cs);
+    }
+    notify(gif.close() ? "saved " + path : "cannot write " + path);
+  } catch (const std::exception& e) {
+    notify(e.what());
+  }
+}
+
+}  // namespace sfgm::studio

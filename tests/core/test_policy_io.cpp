@@ -1,0 +1,135 @@
+// Policy file: round trip, and corrupt / truncated / foreign files refused by name.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "core/atomic_file.hpp"
+#include "core/policy_io.hpp"
+
+namespace sfgm {
+namespace {
+
+Policy sample_policy() {
+  TrainingConfig config;
+  config.q.epsilon_decay = 0.995;
+  config.order = ScenarioOrder::sample;
+  Policy p{config, 0xfedcba9876543210ULL, {{"room", 0x1234567890abcdefULL}, {"hall", 42}}, {}, std::nullopt,
+           QLearner(config.q)};
+  Action a;
+  for (std::size_t t = 0; t < kParameterCount; ++t) a.index[t] = static_cast<int>(2 * t);
+  p.learner.update(27, a, -3.25, 600, false);
+  p.learner.update(600, a, 101.5, 43199, true);
+  p.learner.update(43199, a, 0.125, 27, false);
+  for (int e = 0; e < 3; ++e) {
+    EpisodeSummary s;
+    s.episode = e;
+    s.scenario = e % 2 ? "hall" : "room";
+    s.return_value = -1.0 / 3.0 + e;
+    s.reward_sum = 1e-17 * e;
+    s.steps = 100 + e;
+    s.success = e == 2;
+    s.status = e == 2 ? EpisodeStatus::success : EpisodeStatus::collision;
+    s.epsilon = epsilon_at(config.q, e);
+    s.explored_steps = 7 * e;
+    s.wall_time_s = 0.01 * e;
+    p.history.push_back(s);
+  }
+  TunedLevels tuned;
+  tuned.levels = mid_levels();
+  tuned.levels[3] = 25;
+  tuned.score = 61.25;
+  tuned.success_percent = 66.0;
+  tuned.candidates_scored = 49;
+  p.tuned_baseline = tuned;
+  return p;
+}
+
+std::string message_of(const std::string& bytes) {
+  try {
+    parse_policy(bytes, "bad.policy");
+  } catch (const PolicyError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(PolicyIo, RoundTripKeepsEverything) {
+  const Policy p = sample_policy();
+  const Policy q = parse_policy(serialize_policy(p), "mem");
+  EXPECT_TRUE(q.config == p.config);
+  EXPECT_EQ(q.seed, p.seed);
+  EXPECT_TRUE(q.scenarios == p.scenarios);
+  ASSERT_EQ(q.history.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(q.history[i].same_run(p.history[i]));
+    EXPECT_EQ(q.history[i].wall_time_s, p.history[i].wall_time_s);
+  }
+  ASSERT_TRUE(q.tuned_baseline.has_value());
+  EXPECT_EQ(q.tuned_baseline->levels, p.tuned_baseline->levels);
+  EXPECT_EQ(q.tuned_baseline->score, 61.25);
+  EXPECT_TRUE(q.learner.tables() == p.learner.tables());
+  EXPECT_NEAR(q.learner.tables().q(0, 27, 0), -0.325, 1e-7);
+  EXPECT_EQ(q.learner.tables().visited_states(), std::vector<std::uint32_t>({27, 600, 43199}));
+  EXPECT_EQ(serialize_policy(q), serialize_policy(p));
+}
+
+TEST(PolicyIo, OnlyVisitedStatesAreStored) {
+  const Policy p = sample_policy();
+  const std::string bytes = serialize_policy(p);
+  // 3 states x (2 x 4 B + 12 tables x 25 x 4 B) of payload; the header is text.
+  const std::size_t payload = 3 * (8 + 12 * 25 * 4);
+  EXPECT_GT(bytes.size(), payload);
+  EXPECT_LT(bytes.size(), payload + 8000);
+}
+
+TEST(PolicyIo, FileRoundTripIsAtomicAndLoadable) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-policy-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "p.policy";
+  save_policy(sample_policy(), file);
+  const Policy q = load_policy(file);
+  EXPECT_EQ(q.history.size(), 3u);
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) entries += entry.is_regular_file();
+  EXPECT_EQ(entries, 1u);  // no temporary left beside it
+  try {
+    load_policy(dir / "missing.policy");
+    FAIL() << "loaded a missing file";
+  } catch (const PolicyError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.policy"), std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PolicyIo, TruncatedFileIsRefused) {
+  const std::string bytes = serialize_policy(sample_policy());
+  const std::string m = message_of(bytes.substr(0, bytes.size() - 100));
+  EXPECT_NE(m.find("bad.policy"), std::string::npos) << m;
+  EXPECT_NE(m.find("truncated"), std::string::npos) << m;
+  EXPECT_NE(message_of(bytes.substr(0, 5)).find("not an SFGM policy"), std::string::npos);
+  EXPECT_NE(message_of(bytes + "x").find("unexpected bytes"), std::string::npos);
+}
+
+TEST(PolicyIo, FlippedByteIsRefusedByTheChecksum) {
+  std::string bytes = serialize_policy(sample_policy());
+  bytes[bytes.size() - 7] ^= 0x10;  // inside a Q value
+  EXPECT_NE(message_of(bytes).find("checksum mismatch"), std::string::npos) << message_of(bytes);
+  std::string header_flip = serialize_policy(sample_policy());
+  const std::size_t at = header_flip.find("\"discount\"");
+  ASSERT_NE(at, std::string::npos);
+  header_flip[at + 1] = 'D';
+  EXPECT_NE(message_of(header_flip).find("checksum mismatch"), std::string::npos);
+}
+
+TEST(PolicyIo, ForeignAndNewerFilesAreRefused) {
+  EXPECT_NE(message_of("{\"format\": \"sfgm-scenario\"}\n").find("not an SFGM policy"), std::string::npos);
+  std::string bytes = serialize_policy(sample_policy());
+  bytes.replace(0, 13, "SFGM-POLICY 9");
+  EXPECT_NE(message_of(bytes).find("version 9"), std::string::npos) << message_of(bytes);
+}
+
+}  // namespace
+}  // namespace sfgm

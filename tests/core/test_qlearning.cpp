@@ -1,0 +1,126 @@
+// Q-learning: eq. (18) on small rows, epsilon decay, greedy ties, one update by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/qlearning.hpp"
+
+namespace sfgm {
+namespace {
+
+QRow filled(float v) {
+  QRow q;
+  q.fill(v);
+  return q;
+}
+
+TEST(QLearning, EpsilonStartsAtTableTwoAndDecaysPerEpisode) {
+  const QLearningConfig c;
+  EXPECT_DOUBLE_EQ(epsilon_at(c, 0), 0.6);
+  EXPECT_DOUBLE_EQ(epsilon_at(c, 1), 0.6 * 0.998);
+  EXPECT_NEAR(epsilon_at(c, 500), 0.6 * std::pow(0.998, 500), 1e-12);  // 0.2205
+  EXPECT_DOUBLE_EQ(epsilon_at(c, 5000), 0.01);                          // floor
+}
+
+TEST(QLearning, EquationEighteenOnASmallRow) {
+  QRow q = filled(-10.0f);
+  q[3] = 10.0f;  // max
+  q[4] = 0.0f;   // half way between min and max
+  q[5] = 5.0f;
+  const Probabilities p = selection_probabilities(q);
+  EXPECT_DOUBLE_EQ(p[3], 1.0);
+  EXPECT_DOUBLE_EQ(p[4], 0.5);
+  EXPECT_DOUBLE_EQ(p[5], 0.75);
+  EXPECT_DOUBLE_EQ(p[0], 0.0);  // the minimum is never explored
+  EXPECT_DOUBLE_EQ(p[24], 0.0);
+  q[7] = 10.0f;  // a second maximum also gets 1
+  EXPECT_DOUBLE_EQ(selection_probabilities(q)[7], 1.0);
+  const Probabilities flat = selection_probabilities(filled(2.0f));
+  for (double v : flat) EXPECT_DOUBLE_EQ(v, 1.0);
+}
+
+TEST(QLearning, GreedyTakesTheMaximumAndBreaksTiesTowardsTheMiddle) {
+  EXPECT_EQ(greedy_action(filled(0.0f)), 12);  // untrained: level 13, the mid level
+  QRow q = filled(0.0f);
+  q[3] = 5.0f;
+  q[20] = 5.0f;
+  EXPECT_EQ(greedy_action(q), 20);  // |20-12| = 8 < |3-12| = 9
+  q[4] = 6.0f;
+  EXPECT_EQ(greedy_action(q), 4);
+  q = filled(-1.0f);
+  q[10] = 0.0f;
+  q[14] = 0.0f;
+  EXPECT_EQ(greedy_action(q), 10);  // equal distance: the lower index
+}
+
+TEST(QLearning, ExplorationSamplesTheNormalisedProbabilities) {
+  QRow q = filled(-10.0f);
+  q[3] = 10.0f;  // p = 1
+  q[4] = 0.0f;   // p = 0.5: normalised 2/3 and 1/3
+  std::mt19937_64 rng(42);
+  int n3 = 0, n4 = 0, other = 0;
+  const int draws = 30000;
+  for (int i = 0; i < draws; ++i) {
+    const int a = sample_action(q, rng);
+    n3 += a == 3;
+    n4 += a == 4;
+    other += a != 3 && a != 4;
+  }
+  EXPECT_EQ(other, 0);
+  EXPECT_NEAR(static_cast<double>(n3) / draws, 2.0 / 3.0, 0.015);
+  EXPECT_NEAR(static_cast<double>(n4) / draws, 1.0 / 3.0, 0.015);
+}
+
+TEST(QLearning, OneUpdateByHandInEveryParameterTable) {
+  QLearner learner;  // eta 0.1, gamma 0.7, Q = 0
+  ASSERT_EQ(learner.tables().table_count(), 12);
+  learner.tables().set_q(0, 9, 2, 4.0f);  // table 0 of the next state: max 4
+  Action a;
+  for (std::size_t t = 0; t < kParameterCount; ++t) a.index[t] = static_cast<int>(t);
+  learner.update(5, a, -3.0, 9, false);
+  // table 0: 0 + 0.1 (-3 + 0.7 * 4 - 0) = -0.02; the others: 0.1 (-3 + 0.7 * 0) = -0.3
+  EXPECT_NEAR(learner.tables().q(0, 5, 0), -0.02, 1e-7);
+  for (int t = 1; t < 12; ++t) EXPECT_NEAR(learner.tables().q(t, 5, t), -0.3, 1e-7);
+  EXPECT_EQ(learner.tables().q(1, 5, 0), 0.0f);  // untouched action
+  EXPECT_EQ(learner.tables().visits(5), 1u);
+  EXPECT_EQ(learner.tables().visits(9), 0u);
+  learner.update(5, a, -3.0, 9, false);
+  // -0.02 + 0.1 (-3 + 2.8 + 0.02) = -0.038
+  EXPECT_NEAR(learner.tables().q(0, 5, 0), -0.038, 1e-7);
+  learner.update(5, a, 100.0, 9, true);  // terminal: no bootstrap
+  EXPECT_NEAR(learner.tables().q(0, 5, 0), -0.038 + 0.1 * (100.0 + 0.038), 1e-6);
+  EXPECT_EQ(learner.tables().visited_states(), std::vector<std::uint32_t>({5}));
+}
+
+TEST(QLearning, JointLayoutScalesAllParametersTogether) {
+  QLearningConfig c;
+  c.layout = ActionLayout::joint;
+  QLearner learner(c);
+  ASSERT_EQ(learner.tables().table_count(), 1);
+  learner.tables().set_q(0, 7, 20, 1.0f);
+  const Action a = learner.greedy(7);
+  const ParameterLevels levels = levels_of(a, ActionLayout::joint);
+  for (int l : levels) EXPECT_EQ(l, 21);
+  learner.update(7, a, -1.0, 0, false);
+  EXPECT_NEAR(learner.tables().q(0, 7, 20), 1.0 + 0.1 * (-1.0 + 0.0 - 1.0), 1e-7);
+}
+
+TEST(QLearning, EpsilonZeroIsGreedyAndOneAlwaysExplores) {
+  QLearner learner;
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 50; ++i) {
+    const Action g = learner.select(11, 0.0, rng);
+    EXPECT_FALSE(g.explored);
+    for (int idx : g.index) EXPECT_EQ(idx, 12);
+    EXPECT_TRUE(learner.select(11, 1.0, rng).explored);
+  }
+}
+
+TEST(QLearning, LayoutNames) {
+  EXPECT_EQ(layout_from_name("joint"), ActionLayout::joint);
+  EXPECT_EQ(layout_from_name(layout_name(ActionLayout::per_parameter)), ActionLayout::per_parameter);
+  EXPECT_FALSE(layout_from_name("both").has_value());
+}
+
+}  // namespace
+}  // namespace sfgm

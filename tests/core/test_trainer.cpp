@@ -1,0 +1,112 @@
+// Training: deterministic seeds, exact resume, live callback, and learning that works.
+#include <gtest/gtest.h>
+
+#include "core/evaluation.hpp"
+#include "core/policy_io.hpp"
+#include "core/trainer.hpp"
+
+namespace sfgm {
+namespace {
+
+// A 10 m x 6 m room with one box beside the straight line to the goal.
+Scenario small_room() {
+  Scenario s;
+  s.name = "small-room";
+  s.bounds = {{0, 0}, {10, 6}};
+  s.obstacles.push_back(WallObstacle{{{0, 0}, {10, 0}, {10, 6}, {0, 6}}, true});
+  s.obstacles.push_back(BoxObstacle{{5.5, 2.4}, {0.5, 0.6}, 0.0});
+  s.robot_start = {{2.5, 3.0}, 0.0};
+  s.goal = {{8.5, 3.0}, 0.5};
+  s.partner.start = {0.8, 3.0};
+  s.time_limit_s = 30;
+  return s;
+}
+
+Scenario open_hall() {
+  Scenario s = small_room();
+  s.name = "open-hall";
+  s.obstacles.resize(1);
+  s.goal.position = {8.0, 4.0};
+  return s;
+}
+
+TEST(Trainer, SeedMixingIsAFunctionOfItsArguments) {
+  EXPECT_EQ(mix_seed(1, 2, 3), mix_seed(1, 2, 3));
+  EXPECT_NE(mix_seed(1, 2, 3), mix_seed(1, 3, 2));
+  EXPECT_NE(mix_seed(1, 2, 0), mix_seed(2, 2, 0));
+  EXPECT_NE(scenario_fingerprint(small_room()), scenario_fingerprint(open_hall()));
+  Scenario moved = small_room();
+  moved.goal.position.x() += 1e-9;
+  EXPECT_NE(scenario_fingerprint(moved), scenario_fingerprint(small_room()));
+}
+
+TEST(Trainer, CyclesScenariosAndRecordsEachEpisode) {
+  Trainer trainer({small_room(), open_hall()}, TrainingConfig{}, 5);
+  int frames = 0;
+  const EpisodeSummary first = trainer.run_episode([&](const Episode& e, const Frame& f) {
+    ++frames;
+    EXPECT_EQ(f.index + 1, e.decisions());
+  });
+  EXPECT_EQ(first.episode, 0);
+  EXPECT_EQ(first.scenario, "small-room");
+  EXPECT_EQ(first.steps, frames);
+  EXPECT_DOUBLE_EQ(first.epsilon, 0.6);
+  EXPECT_EQ(trainer.run_episode().scenario, "open-hall");
+  EXPECT_EQ(trainer.episodes_done(), 2);
+  EXPECT_DOUBLE_EQ(trainer.epsilon(), 0.6 * 0.998 * 0.998);
+  EXPECT_GT(trainer.learner().tables().visited_state_count(), 0u);
+  std::uint64_t visits = 0;
+  for (std::uint32_t x : trainer.learner().tables().visited_states()) visits += trainer.visits(x);
+  EXPECT_EQ(visits, static_cast<std::uint64_t>(first.steps + trainer.history()[1].steps));
+}
+
+TEST(Trainer, ResumeThroughThePolicyFileEqualsAnUninterruptedRun) {
+  const std::vector<Scenario> scenarios = {small_room(), open_hall()};
+  Trainer straight(scenarios, TrainingConfig{}, 11);
+  for (int e = 0; e < 6; ++e) straight.run_episode();
+
+  Trainer first_half(scenarios, TrainingConfig{}, 11);
+  for (int e = 0; e < 3; ++e) first_half.run_episode();
+  const std::string bytes = serialize_policy(policy_from_trainer(first_half));
+  Trainer resumed = resume_trainer(parse_policy(bytes, "checkpoint"), scenarios, "checkpoint");
+  EXPECT_EQ(resumed.episodes_done(), 3);
+  for (int e = 0; e < 3; ++e) resumed.run_episode();
+
+  EXPECT_TRUE(resumed.learner().tables() == straight.learner().tables());
+  ASSERT_EQ(resumed.history().size(), straight.history().size());
+  for (std::size_t i = 0; i < straight.history().size(); ++i)
+    EXPECT_TRUE(resumed.history()[i].same_run(straight.history()[i])) << "episode " << i;
+}
+
+TEST(Trainer, ResumeRefusesOtherScenarios) {
+  Trainer t({small_room()}, TrainingConfig{}, 1);
+  const Policy p = policy_from_trainer(t);
+  try {
+    resume_trainer(p, {open_hall()}, "run.policy");
+    FAIL() << "resume accepted another scenario";
+  } catch (const PolicyError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.policy"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("open-hall"), std::string::npos);
+  }
+}
+
+double greedy_success(const QLearner& learner, const Scenario& s, int trials) {
+  EvaluationConfig config;
+  config.trials = trials;
+  config.seed = 99;
+  int ok = 0;
+  for (const TrialResult& r : evaluate({s}, {greedy_policy_method(learner)}, config)) ok += r.metrics.success;
+  return static_cast<double>(ok) / trials;
+}
+
+TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
+  const Scenario room = small_room();
+  Trainer trainer({room}, TrainingConfig{}, 2024);
+  const double before = greedy_success(trainer.learner(), room, 20);
+  for (int e = 0; e < 250; ++e) trainer.run_episode();
+  const double after = greedy_success(trainer.learner(), room, 20);
+  EXPECT_GE(after, before + 0.3) << "untrained " << before << ", trained " << after;
+}
+
+}  // namespace
+}  // namespace sfgm

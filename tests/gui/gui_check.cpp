@@ -1,0 +1,203 @@
+// Checks for the studio's screenshots and --info files (tests/gui/CMakeLists.txt):
+//   gui_check screenshot SHOT.png INFO.json          size, background, robot and LRF colours
+//   gui_check differ ON.png OFF.png INFO.json        a layer toggle changed the pixels near the robot
+//   gui_check record SCENARIO.json OUT.jsonl SEED    writes a recording with write_trajectory
+//   gui_check replay SHOT.png INFO.json REC.jsonl K  the frame shown is frame K of the recording
+//   gui_check training INFO.json N                   a training of N episodes filled the plots
+#include <stb_image.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/episode.hpp"
+#include "core/parameters.hpp"
+#include "core/scenario_io.hpp"
+#include "core/trajectory_io.hpp"
+
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3]; }
+};
+
+int failures = 0;
+
+void expect(bool ok, const std::string& what) {
+  std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
+  if (!ok) ++failures;
+}
+
+Image load_png(const std::string& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (data == nullptr) {
+    std::cerr << "cannot read " << path << "\n";
+    std::exit(2);
+  }
+  image.rgb.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  stbi_image_free(data);
+  return image;
+}
+
+nlohmann::json load_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "cannot read " << path << "\n";
+    std::exit(2);
+  }
+  return nlohmann::json::parse(in);
+}
+
+std::array<int, 3> rgb_of(const nlohmann::json& color) {
+  return {static_cast<int>(std::lround(color[0].get<double>() * 255)), static_cast<int>(std::lround(color[1].get<double>() * 255)),
+          static_cast<int>(std::lround(color[2].get<double>() * 255))};
+}
+
+bool near(const unsigned char* p, const std::array<int, 3>& c, int tolerance) {
+  return std::abs(p[0] - c[0]) <= tolerance && std::abs(p[1] - c[1]) <= tolerance && std::abs(p[2] - c[2]) <= tolerance;
+}
+
+// Pixels within `radius` of (cx, cy) for which `pred` holds.
+template <class Pred>
+int count_around(const Image& image, double cx, double cy, int radius, Pred pred) {
+  int n = 0;
+  for (int y = static_cast<int>(cy) - radius; y <= static_cast<int>(cy) + radius; ++y)
+    for (int x = static_cast<int>(cx) - radius; x <= static_cast<int>(cx) + radius; ++x) {
+      if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > radius * radius) continue;
+      if (pred(image.at(x, y))) ++n;
+    }
+  return n;
+}
+
+// The LRF rays: red dominant over the dark background.
+bool lrf_like(const unsigned char* p) { return p[0] > p[1] + 25 && p[0] > p[2] + 20 && p[1] < 120; }
+
+int check_screenshot(const std::string& png, const std::string& info_path) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  expect(image.width == 1280 && image.height == 720, "screenshot is 1280x720 (" + std::to_string(image.width) + "x" +
+                                                         std::to_string(image.height) + ")");
+  const auto bg = rgb_of(info["palette"]["background"]);
+  const auto& vp = info["camera"]["viewport"];
+  const int x0 = vp[0].get<int>(), y0 = vp[1].get<int>(), w = vp[2].get<int>(), h = vp[3].get<int>();
+  int background = 0, total = 0;
+  for (int y = y0; y < y0 + h; y += 3)
+    for (int x = x0; x < x0 + w; x += 3, ++total)
+      if (near(image.at(x, y), bg, 3)) ++background;
+  expect(background > total / 3, "the viewport is mostly the background colour (" + std::to_string(background) + " of " +
+                                     std::to_string(total) + ")");
+  const double rx = info["robot_px"][0].get<double>(), ry = info["robot_px"][1].get<double>();
+  expect(rx >= x0 && rx < x0 + w && ry >= y0 && ry < y0 + h, "the robot is inside the viewport");
+  const auto robot = rgb_of(info["palette"]["robot"]);
+  const int robot_pixels = count_around(image, rx, ry, 10, [&](const unsigned char* p) { return near(p, robot, 12); });
+  expect(robot_pixels >= 10, "robot colour at the robot (" + std::to_string(robot_pixels) + " px)");
+  if (info["layers"]["lrf"].get<bool>()) {
+    const int lrf_pixels = count_around(image, rx, ry, 50, lrf_like);
+    expect(lrf_pixels >= 50, "LRF colour around the robot (" + std::to_string(lrf_pixels) + " px)");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int check_differ(const std::string& on_png, const std::string& off_png, const std::string& info_path) {
+  const Image on = load_png(on_png), off = load_png(off_png);
+  const nlohmann::json info = load_json(info_path);
+  const double rx = info["robot_px"][0].get<double>(), ry = info["robot_px"][1].get<double>();
+  expect(on.width == off.width && on.height == off.height, "both screenshots have the same size");
+  int changed = 0;
+  for (int y = static_cast<int>(ry) - 60; y <= static_cast<int>(ry) + 60; ++y)
+    for (int x = static_cast<int>(rx) - 60; x <= static_cast<int>(rx) + 60; ++x) {
+      if (x < 0 || y < 0 || x >= on.width || y >= on.height) continue;
+      const unsigned char *a = on.at(x, y), *b = off.at(x, y);
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 24) ++changed;
+    }
+  expect(changed > 200, "turning the LRF layer off changed pixels near the robot (" + std::to_string(changed) + ")");
+  const int red_on = count_around(on, rx, ry, 50, lrf_like), red_off = count_around(off, rx, ry, 50, lrf_like);
+  expect(red_on > red_off + 100, "the LRF colour is there with the layer and gone without it (" + std::to_string(red_on) +
+                                     " vs " + std::to_string(red_off) + ")");
+  return failures == 0 ? 0 : 1;
+}
+
+int make_recording(const std::string& scenario_path, const std::string& out, std::uint64_t seed) {
+  const sfgm::Scenario scenario = sfgm::load_scenario(scenario_path);
+  const sfgm::Trajectory t = sfgm::run_fixed_episode(scenario, seed, sfgm::default_parameters());
+  sfgm::write_trajectory(t, scenario, out);
+  std::cout << "recorded " << t.frames.size() << " frames of " << scenario.name << "\n";
+  return t.frames.size() > 30 ? 0 : 1;
+}
+
+int check_replay(const std::string& png, const std::string& info_path, const std::string& recording, std::size_t k) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  const sfgm::RecordedEpisode rec = sfgm::read_trajectory(recording);
+  if (k >= rec.trajectory.frames.size()) {
+    std::cerr << "recording has only " << rec.trajectory.frames.size() << " frames\n";
+    return 2;
+  }
+  const sfgm::Frame& f = rec.trajectory.frames[k];
+  expect(info["source"] == "episode", "the studio shows a recorded episode");
+  expect(info["frame_index"].get<int>() == f.index, "frame shown is " + std::to_string(f.index) + " (studio: " +
+                                                        std::to_string(info["frame_index"].get<int>()) + ")");
+  expect(std::abs(info["time_s"].get<double>() - f.time_s) < 1e-9, "time shown is the frame's time");
+  // Where frame K's robot must be on screen, from the camera the studio reports.
+  const auto& cam = info["camera"];
+  const auto& vp = cam["viewport"];
+  const double ppm = cam["pixels_per_m"].get<double>();
+  const double px = vp[0].get<double>() + 0.5 * vp[2].get<double>() + (f.robot.position.x() - cam["center"][0].get<double>()) * ppm;
+  const double py = vp[1].get<double>() + 0.5 * vp[3].get<double>() - (f.robot.position.y() - cam["center"][1].get<double>()) * ppm;
+  const auto robot = rgb_of(info["palette"]["robot"]);
+  const int at_k = count_around(image, px, py, 6, [&](const unsigned char* p) { return near(p, robot, 12); });
+  expect(at_k >= 6, "robot colour where frame K puts the robot (" + std::to_string(at_k) + " px)");
+  // And not where frame 0 put it, when the robot has moved since.
+  const sfgm::Frame& f0 = rec.trajectory.frames.front();
+  if ((f0.robot.position - f.robot.position).norm() * ppm > 30.0) {
+    const double qx = px + (f0.robot.position.x() - f.robot.position.x()) * ppm;
+    const double qy = py - (f0.robot.position.y() - f.robot.position.y()) * ppm;
+    const int at_0 = count_around(image, qx, qy, 4, [&](const unsigned char* p) { return near(p, robot, 12); });
+    expect(at_0 < 10, "no robot body where frame 0 had it (" + std::to_string(at_0) + " px)");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int check_training(const std::string& info_path, std::size_t n) {
+  const nlohmann::json info = load_json(info_path);
+  const auto& t = info["training"];
+  expect(t["episodes_plotted"].get<std::size_t>() == n, "the plots hold " + std::to_string(n) + " episodes (" +
+                                                            std::to_string(t["episodes_plotted"].get<std::size_t>()) + ")");
+  expect(t["returns"].size() == n && t["steps"].size() == n && t["epsilon"].size() == n, "every plot has one point per episode");
+  bool steps_positive = true, epsilon_falls = true;
+  for (std::size_t i = 0; i < t["steps"].size(); ++i) steps_positive = steps_positive && t["steps"][i].get<double>() >= 1.0;
+  for (std::size_t i = 1; i < t["epsilon"].size(); ++i)
+    epsilon_falls = epsilon_falls && t["epsilon"][i].get<double>() <= t["epsilon"][i - 1].get<double>();
+  expect(steps_positive, "every episode took at least one decision");
+  expect(epsilon_falls, "epsilon never grows");
+  expect(!t["epsilon"].empty() && std::abs(t["epsilon"][0].get<double>() - 0.6) < 1e-6, "the first episode explores with epsilon 0.6");
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> a(argv + 1, argv + argc);
+  try {
+    if (a.size() == 3 && a[0] == "screenshot") return check_screenshot(a[1], a[2]);
+    if (a.size() == 4 && a[0] == "differ") return check_differ(a[1], a[2], a[3]);
+    if (a.size() == 4 && a[0] == "record") return make_recording(a[1], a[2], std::stoull(a[3]));
+    if (a.size() == 5 && a[0] == "replay") return check_replay(a[1], a[2], a[3], std::stoul(a[4]));
+    if (a.size() == 3 && a[0] == "training") return check_training(a[1], std::stoul(a[2]));
+  } catch (const std::exception& e) {
+    std::cerr << "gui_check: " << e.what() << "\n";
+    return 2;
+  }
+  std::cerr << "usage: see the top of tests/gui/gui_check.cpp\n";
+  return 2;
+}
