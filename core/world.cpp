@@ -1,6 +1,7 @@
 #include "core/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -287,11 +288,11 @@ LrfScan World::scan(const LrfModel& model, double noise_stddev_m, std::mt19937_6
     const Vec2 lo = from_b2(box.lowerBound), hi = from_b2(box.upperBound), o = from_b2(origin);
     const Vec2 nearest(std::clamp(o.x(), lo.x(), hi.x()), std::clamp(o.y(), lo.y(), hi.y()));
     if ((nearest - o).norm() > model.max_range_m) continue;
-    int i0 = 0, i1 = n - 1;
     const bool contains_origin = nearest == o;
-    std::vector<std::pair<int, int>> ranges;
+    std::array<std::pair<int, int>, 3> ranges;
+    std::size_t range_count = 0;
     if (contains_origin) {
-      ranges.emplace_back(i0, i1);
+      ranges[range_count++] = {0, n - 1};
     } else {
       const Vec2 centre = 0.5 * (lo + hi);
       const double centre_rel = wrap_angle(angle_of(centre - o) - scan.sensor.heading_rad);
@@ -306,11 +307,12 @@ LrfScan World::scan(const LrfModel& model, double noise_stddev_m, std::mt19937_6
         const double a = centre_rel + min_rel + shift, b = centre_rel + max_rel + shift;
         const int lo_i = std::max(0, static_cast<int>(std::floor((a - first) / step)));
         const int hi_i = std::min(n - 1, static_cast<int>(std::ceil((b - first) / step)));
-        if (lo_i <= hi_i) ranges.emplace_back(lo_i, hi_i);
+        if (lo_i <= hi_i) ranges[range_count++] = {lo_i, hi_i};
       }
     }
     const HitKind kind = hit_kind_of(tag_of(candidate.fixture));
-    for (const auto& [from_i, to_i] : ranges) {
+    for (std::size_t which = 0; which < range_count; ++which) {
+      const auto [from_i, to_i] = ranges[which];
       for (int i = from_i; i <= to_i; ++i) {
         const auto k = static_cast<std::size_t>(i);
         b2RayCastInput input;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/obstacle_geometry.hpp"
 #include "core/scenario_io.hpp"
 
 namespace sfgm {
@@ -219,6 +220,25 @@ TEST(ShippedScenarios, PeopleAreThoseOfThePapersFigures) {
     bool walls = false;
     for (const Obstacle& o : s.obstacles) walls = walls || std::holds_alternative<WallObstacle>(o);
     EXPECT_EQ(walls, c.has_walls);
+  }
+}
+
+// Indoor: obstacles stand on the straight line to the goal, so the robot must go round them;
+// narrow: the straight line cuts the corridor's corner; outdoor: the line is free of static
+// obstacles (people are what is in the way there).
+TEST(ShippedScenarios, TheStraightLineToTheGoalIsBlockedIndoorsAndFreeOutdoors) {
+  for (const std::string& name : kShipped) {
+    SCOPED_TRACE(name);
+    const Scenario s = load_scenario(shipped(name));
+    int samples_inside = 0;
+    for (int k = 0; k <= 1000; ++k) {
+      const Vec2 p = s.robot_start.position + (k / 1000.0) * (s.goal.position - s.robot_start.position);
+      for (const Obstacle& o : s.obstacles) samples_inside += point_inside_obstacle(o, p) ? 1 : 0;
+    }
+    if (name.find("outdoor") != std::string::npos)
+      EXPECT_EQ(samples_inside, 0);
+    else
+      EXPECT_GT(samples_inside, 50);  // more than 5 % of the line
   }
 }
 

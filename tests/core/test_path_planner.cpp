@@ -1,0 +1,67 @@
+// Global path on the static map: e0's direction and the editor's reachability check.
+#include <gtest/gtest.h>
+
+#include "core/obstacle_geometry.hpp"
+#include "core/path_planner.hpp"
+#include "tests/support/scenarios.hpp"
+
+namespace sfgm {
+namespace {
+
+// An L-shaped corridor, 2.4 m wide: up along x = 0..2.4, then right along y = 7.6..10.
+Scenario l_corridor() {
+  Scenario s = test::corridor();
+  s.bounds = {{0.0, 0.0}, {12.0, 10.0}};
+  s.obstacles = {WallObstacle{{{0.0, 0.0}, {0.0, 10.0}, {12.0, 10.0}, {12.0, 7.6}}, false},
+                 PolygonObstacle{{{2.4, 0.0}, {12.0, 0.0}, {12.0, 7.6}, {2.4, 7.6}}},
+                 WallObstacle{{{0.0, 0.0}, {2.4, 0.0}}, false}};
+  s.robot_start = {{1.2, 1.0}, kPi / 2};
+  s.goal = {{11.0, 8.8}, 0.5};
+  return s;
+}
+
+TEST(PathPlanner, StraightLineInFreeSpace) {
+  const Scenario s = test::corridor();
+  const auto path = plan_path(s, s.robot_start.position, s.goal.position);
+  ASSERT_TRUE(path);
+  EXPECT_EQ(path->points.size(), 2u);  // string pulling leaves start and goal only
+  EXPECT_NEAR(path->length_m(), 14.0, 1e-9);
+}
+
+TEST(PathPlanner, GoesRoundTheCornerWithClearance) {
+  const Scenario s = l_corridor();
+  const auto path = plan_path(s, s.robot_start.position, s.goal.position);
+  ASSERT_TRUE(path);
+  // Longer than the straight line (which crosses the block), shorter than the corridor's outer edge.
+  EXPECT_GT(path->length_m(), (s.goal.position - s.robot_start.position).norm() + 1.0);
+  EXPECT_LT(path->length_m(), 7.6 + 11.0);
+  // Every point of the path keeps the robot's clearance from every obstacle.
+  for (std::size_t i = 1; i < path->points.size(); ++i) {
+    for (int k = 0; k <= 20; ++k) {
+      const Vec2 p = path->points[i - 1] + (path->points[i] - path->points[i - 1]) * (k / 20.0);
+      for (const Obstacle& o : s.obstacles) EXPECT_GE(distance_to_obstacle(o, p), 0.25) << p.transpose();
+    }
+  }
+}
+
+TEST(PathPlanner, UnreachableGoalGivesNoPath) {
+  Scenario s = l_corridor();
+  s.obstacles.push_back(WallObstacle{{{0.0, 4.0}, {2.4, 4.0}}, false});  // block the corridor
+  EXPECT_FALSE(plan_path(s, s.robot_start.position, s.goal.position));
+  // A gap narrower than the P3DX (0.6 m < 2 x 0.3 m clearance) blocks it too.
+  Scenario narrow = l_corridor();
+  narrow.obstacles.push_back(WallObstacle{{{0.0, 4.0}, {1.8, 4.0}}, false});
+  EXPECT_FALSE(plan_path(narrow, narrow.robot_start.position, narrow.goal.position));
+}
+
+TEST(PathFollower, LooksAheadAlongThePath) {
+  Path path;
+  path.points = {{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}};
+  PathFollower follower(path, 1.0);
+  EXPECT_NEAR((follower.local_goal({0.0, 0.3}) - Vec2(1.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((follower.local_goal({3.5, 0.0}) - Vec2(4.0, 0.5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((follower.local_goal({4.0, 3.8}) - Vec2(4.0, 4.0)).norm(), 0.0, 1e-12);  // clamps at the goal
+}
+
+}  // namespace
+}  // namespace sfgm
