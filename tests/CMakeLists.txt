@@ -8,7 +8,8 @@ foreach(source ${SFGM_CORE_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE SFGM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              SFGM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  add_dependencies(${name} sfgm)  # end-to-end tests run the CLI
 endforeach()
 
 if(SFGM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
@@ -22,3 +23,10 @@ endif()
 if(TARGET test_scenario_io AND TARGET sfgm)
   add_dependencies(test_scenario_io sfgm)
 endif()
+
+find_package(benchmark REQUIRED)
+add_executable(sfgm_benchmarks ${CMAKE_CURRENT_SOURCE_DIR}/bench/core_benchmarks.cpp)
+target_link_libraries(sfgm_benchmarks PRIVATE sfgm_core benchmark::benchmark)
+set_target_properties(sfgm_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+# Smoke run only: the figures are read by people, not asserted.
+add_test(NAME benchmarks_smoke COMMAND sfgm_benchmarks --benchmark_min_time=0.01)

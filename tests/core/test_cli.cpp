@@ -1,0 +1,100 @@
+// The `sfgm` CLI end to end, as a user runs it: run, forces, bench on the shipped scenarios.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(SFGM_BIN_DIR) + "/sfgm " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string scenario(const std::string& name) { return std::string(SFGM_SOURCE_DIR) + "/scenarios/" + name + ".json"; }
+
+TEST(Cli, RunPrintsTheMetricsOfEachTestScenario) {
+  for (const char* name : {"test_indoor", "test_outdoor", "test_narrow"}) {
+    const Result r = run("run " + scenario(name) + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const char* key : {"success", "smoothness", "time_s", "path_length_m", "min_person_distance_m",
+                            "partner_distance_mean_m", "collisions_by_kind", "mean_jerk_mps3"})
+      EXPECT_TRUE(j.contains(key)) << name << " lacks " << key;
+    EXPECT_GT(j.at("path_length_m").get<double>(), 1.0) << name;
+  }
+}
+
+TEST(Cli, RunIsDeterministicAndRecords) {
+  const std::string out = (std::filesystem::temp_directory_path() / "sfgm_cli_run.jsonl").string();
+  const Result a = run("run " + scenario("test_outdoor") + " --seed 5 --json --record " + out);
+  const Result b = run("run " + scenario("test_outdoor") + " --seed 5 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.out;
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  EXPECT_EQ(nlohmann::json::parse(a.out).at("trajectory_hash"), nlohmann::json::parse(b.out).at("trajectory_hash"));
+  EXPECT_GT(std::filesystem::file_size(out), 1000u);
+  std::filesystem::remove(out);
+}
+
+TEST(Cli, ForcesPrintsEveryTermAsXY) {
+  const Result r = run("forces " + scenario("test_indoor"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"F_g", "F_kappa", "F_h", "F_nav", "F_rho", "F_alpha", "F_beta", "F_coord", "F_guide"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j.at(key).size(), 2u) << key;
+  }
+  // F_guide = F_nav + F_coord (eq. 15), as printed.
+  for (int k = 0; k < 2; ++k)
+    EXPECT_NEAR(j["F_guide"][k].get<double>(), j["F_nav"][k].get<double>() + j["F_coord"][k].get<double>(), 1e-9);
+  // The robot starts at rest, so F_g = m v0 / tau = 1333.3 N towards the local goal.
+  EXPECT_NEAR(std::hypot(j["F_g"][0].get<double>(), j["F_g"][1].get<double>()), 20.0 / 0.015, 1e-6);
+}
+
+TEST(Cli, BadParameterFileIsRefusedWithItsLocation) {
+  const std::string file = (std::filesystem::temp_directory_path() / "sfgm_bad_params.json").string();
+  FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("{\"k_kappa\": 10, \"banana\": 1}", f);
+  std::fclose(f);
+  const Result r = run("run " + scenario("test_indoor") + " --params " + file);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("/banana: unknown parameter"), std::string::npos) << r.out;
+  std::filesystem::remove(file);
+}
+
+TEST(Cli, BenchJsonIsKeyedByScenario) {
+  const Result r = run("bench --json --seconds 0.05 " + scenario("test_outdoor"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("test_outdoor"));
+  for (const char* key : {"real_time_factor", "steps_per_s", "peak_rss_mib"})
+    EXPECT_GT(j["test_outdoor"].at(key).get<double>(), 0.0) << key;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* sub : {"validate", "run", "forces", "bench", "train", "evaluate"}) {
+    const Result r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
+  }
+}
+
+}  // namespace
