@@ -94,14 +94,22 @@ void draw_lrf(DebugDraw& draw, const LrfScan& scan, int stride, double metres_pe
   }
 }
 
-void draw_trail(DebugDraw& draw, const SceneHistory& history, std::size_t first, const Color& color,
-                const AgentState& (*pick)(const Frame&, std::size_t), std::size_t agent) {
+// Trails are decimated to points at least `min_step_m` apart (a few pixels), which keeps
+// the vertex count flat however long the episode.
+void draw_trail(DebugDraw& draw, const SceneHistory& history, std::size_t first, double min_step_m,
+                const Color& color, const AgentState& (*pick)(const Frame&, std::size_t), std::size_t agent) {
   const auto& frames = *history.frames;
-  for (std::size_t i = first + 1; i < history.end; ++i) {
-    const Frame& a = frames[i - 1];
-    const Frame& b = frames[i];
-    if (agent != static_cast<std::size_t>(-1) && (agent >= a.people.size() || agent >= b.people.size())) continue;
-    draw.segment(pick(a, agent).position, pick(b, agent).position, color);
+  const bool person = agent != static_cast<std::size_t>(-1);
+  std::size_t i = first;
+  while (i < history.end && person && agent >= frames[i].people.size()) ++i;
+  if (i >= history.end) return;
+  Vec2 last = pick(frames[i], agent).position;
+  for (++i; i < history.end; ++i) {
+    if (person && agent >= frames[i].people.size()) continue;
+    const Vec2& p = pick(frames[i], agent).position;
+    if ((p - last).squaredNorm() < min_step_m * min_step_m && i + 1 < history.end) continue;
+    draw.segment(last, p, color);
+    last = p;
   }
 }
 
@@ -260,11 +268,11 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
     const std::size_t end = std::min(history.end, history.frames->size());
     const SceneHistory h{history.frames, end};
     const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
-    draw_trail(draw, h, first, with_alpha(palette.person, 0.45f), pick_robot, static_cast<std::size_t>(-1));
+    const double step = 4.0 * px;
     for (std::size_t i = 0; i < frame.people.size(); ++i)
-      draw_trail(draw, h, first, with_alpha(palette.person, 0.35f), pick_person, i);
-    draw_trail(draw, h, first, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
-    draw_trail(draw, h, first, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
+      draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
+    draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
+    draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
   }
 
   if (layers.lrf) draw_lrf(draw, frame.scan, view.lrf_ray_stride, px, palette);

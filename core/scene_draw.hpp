@@ -74,7 +74,7 @@ struct ScenePalette {
 
 struct SceneView {
   double metres_per_pixel = 0.025;     // sizes arrows and markers in screen terms
-  double force_scale_m_per_N = 0.01;   // arrow length per newton
+  double force_scale_m_per_N = 0.005;  // arrow length per newton
   std::size_t trail_frames = 600;      // how far back the trails reach
   int lrf_ray_stride = 1;              // draw every n-th beam
   RobotBodySpec robot_body;

@@ -102,23 +102,31 @@ BatchRenderer::~BatchRenderer() {
   glDeleteVertexArrays(1, &vao_);
 }
 
-void BatchRenderer::begin(const Camera& camera) {
+void BatchRenderer::begin(const Camera& camera, float line_width_px) {
   camera_ = camera;
+  half_line_m_ = 0.5 * static_cast<double>(line_width_px) / camera.pixels_per_m();
   vertices_.clear();
-  runs_.clear();
 }
 
-void BatchRenderer::push(Mode mode, const Vec2& p, std::uint32_t rgba) {
-  if (runs_.empty() || runs_.back().mode != mode) runs_.push_back({mode, vertices_.size(), 0});
-  vertices_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), rgba});
-  ++runs_.back().count;
+void BatchRenderer::line(const Vec2& a, const Vec2& b, std::uint32_t rgba) {
+  const Vec2 d = b - a;
+  const double length = d.norm();
+  if (length <= 0.0) return;
+  // A quad one line-width wide, extended by half a width at each end so joints close.
+  const Vec2 u = d * (half_line_m_ / length);
+  const Vec2 n(-u.y(), u.x());
+  const Vec2 p0 = a - u + n, p1 = a - u - n, p2 = b + u - n, p3 = b + u + n;
+  push(p0, rgba);
+  push(p1, rgba);
+  push(p2, rgba);
+  push(p0, rgba);
+  push(p2, rgba);
+  push(p3, rgba);
 }
 
 void BatchRenderer::segment(const Vec2& a, const Vec2& b, const Color& color) {
   if (color.a <= 0.0f) return;
-  const std::uint32_t c = pack_color(color);
-  push(Mode::lines, a, c);
-  push(Mode::lines, b, c);
+  line(a, b, pack_color(color));
 }
 
 void BatchRenderer::polygon(const Vec2* points, int count, const Color& fill, const Color& outline) {
@@ -127,40 +135,36 @@ void BatchRenderer::polygon(const Vec2* points, int count, const Color& fill, co
     const std::uint32_t c = pack_color(fill);
     ear_scratch_.clear();
     triangulate_polygon(points, count, ear_scratch_);
-    for (int index : ear_scratch_) push(Mode::triangles, points[index], c);
+    for (int index : ear_scratch_) push(points[index], c);
   }
   if (outline.a > 0.0f) {
     const std::uint32_t c = pack_color(outline);
-    for (int i = 0; i < count; ++i) {
-      push(Mode::lines, points[i], c);
-      push(Mode::lines, points[(i + 1) % count], c);
-    }
+    for (int i = 0; i < count; ++i) line(points[i], points[(i + 1) % count], c);
   }
 }
 
 int BatchRenderer::circle_segments(double radius_m) const {
   const double radius_px = radius_m * camera_.pixels_per_m();
-  return std::clamp(static_cast<int>(std::ceil(radius_px * 0.6)), 12, 72);
+  return std::clamp(static_cast<int>(std::ceil(radius_px * 0.4)), 12, 64);
 }
 
 void BatchRenderer::circle(const Vec2& center, double radius_m, const Color& fill, const Color& outline) {
   const int n = circle_segments(radius_m);
   const double step = 2.0 * kPi / n;
-  auto at = [&](int i) { return Vec2(center + radius_m * unit_from_angle(step * i)); };
+  circle_scratch_.clear();
+  for (int i = 0; i <= n; ++i) circle_scratch_.push_back(center + radius_m * unit_from_angle(step * i));
   if (fill.a > 0.0f) {
     const std::uint32_t c = pack_color(fill);
     for (int i = 0; i < n; ++i) {
-      push(Mode::triangles, center, c);
-      push(Mode::triangles, at(i), c);
-      push(Mode::triangles, at(i + 1), c);
+      push(center, c);
+      push(circle_scratch_[static_cast<std::size_t>(i)], c);
+      push(circle_scratch_[static_cast<std::size_t>(i + 1)], c);
     }
   }
   if (outline.a > 0.0f) {
     const std::uint32_t c = pack_color(outline);
-    for (int i = 0; i < n; ++i) {
-      push(Mode::lines, at(i), c);
-      push(Mode::lines, at(i + 1), c);
-    }
+    for (int i = 0; i < n; ++i)
+      line(circle_scratch_[static_cast<std::size_t>(i)], circle_scratch_[static_cast<std::size_t>(i + 1)], c);
   }
 }
 
@@ -169,7 +173,7 @@ void BatchRenderer::point(const Vec2& p, float size_px, const Color& color) {
   const double h = 0.5 * size_px / camera_.pixels_per_m();
   const std::uint32_t c = pack_color(color);
   const Vec2 a(p.x() - h, p.y() - h), b(p.x() + h, p.y() - h), cc(p.x() + h, p.y() + h), d(p.x() - h, p.y() + h);
-  for (const Vec2* v : {&a, &b, &cc, &a, &cc, &d}) push(Mode::triangles, *v, c);
+  for (const Vec2* v : {&a, &b, &cc, &a, &cc, &d}) push(*v, c);
 }
 
 RenderStats BatchRenderer::flush(int fb_width, int fb_height, float framebuffer_scale) {
@@ -198,11 +202,8 @@ RenderStats BatchRenderer::flush(int fb_width, int fb_height, float framebuffer_
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vbo_capacity_), nullptr, GL_STREAM_DRAW);
   }
   glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), vertices_.data());
-  for (const Run& run : runs_) {
-    glDrawArrays(run.mode == Mode::triangles ? GL_TRIANGLES : GL_LINES, static_cast<GLint>(run.first),
-                 static_cast<GLsizei>(run.count));
-    ++stats.draw_calls;
-  }
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+  stats.draw_calls = 1;
   glBindVertexArray(0);
   glUseProgram(0);
   glDisable(GL_SCISSOR_TEST);

@@ -1,7 +1,9 @@
 #pragma once
 // The batched 2D renderer behind the viewport: implements the core's DebugDraw by
-// appending vertices to one CPU buffer; flush() uploads it as one VBO and issues one draw
-// call per run of equal primitives (triangles / lines), keeping submission order.
+// appending triangles to one CPU buffer (lines become thin quads of `line_width_px`, so
+// submission order is kept and widths are exact); flush() uploads it as one VBO and draws
+// it with one call. Software rasterisers (Mesa llvmpipe) pay per draw call and per state
+// change, so this keeps the viewport cheap.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,7 +28,7 @@ class BatchRenderer final : public DebugDraw {
   BatchRenderer& operator=(const BatchRenderer&) = delete;
 
   // Starts a frame for this camera (circle tessellation and point sizes follow its zoom).
-  void begin(const Camera& camera);
+  void begin(const Camera& camera, float line_width_px = 1.0f);
   // Draws everything submitted since begin() into the current framebuffer
   // (`fb_width` x `fb_height` pixels), clipped to the camera's viewport.
   RenderStats flush(int fb_width, int fb_height, float framebuffer_scale = 1.0f);
@@ -41,12 +43,10 @@ class BatchRenderer final : public DebugDraw {
     float x, y;
     std::uint32_t rgba;
   };
-  enum class Mode : std::uint8_t { triangles, lines };
-  struct Run {
-    Mode mode;
-    std::size_t first, count;
-  };
-  void push(Mode mode, const Vec2& p, std::uint32_t rgba);
+  void push(const Vec2& p, std::uint32_t rgba) {
+    vertices_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), rgba});
+  }
+  void line(const Vec2& a, const Vec2& b, std::uint32_t rgba);
   int circle_segments(double radius_m) const;
 
   std::unique_ptr<ShaderProgram> program_;
@@ -54,8 +54,9 @@ class BatchRenderer final : public DebugDraw {
   std::size_t vbo_capacity_ = 0;
   int clip_uniform_ = -1;
   Camera camera_;
+  double half_line_m_ = 0.0125;
   std::vector<Vertex> vertices_;
-  std::vector<Run> runs_;
+  std::vector<Vec2> circle_scratch_;
   std::vector<int> ear_scratch_;
 };
 

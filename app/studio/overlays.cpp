@@ -57,23 +57,26 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
       if (layers.force_terms[i]) entries.push_back({force_term_name(force_term_at(i)), p.forces[i]});
   if (entries.empty()) return;
   const float line = ImGui::GetTextLineHeightWithSpacing();
-  const float width = 150.0f * ImGui::GetFontSize() / 13.0f;
+  const float column = 130.0f * ImGui::GetFontSize() / 14.0f;
+  const std::size_t columns = entries.size() > 9 ? 2 : 1;
+  const std::size_t rows = (entries.size() + columns - 1) / columns;
+  const float width = column * static_cast<float>(columns) + 8.0f;
   const render::ScreenRect& vp = camera.viewport();
   const float extra = layers.forces ? line : 0.0f;
   const ImVec2 o(vp.x + vp.width - width - 10, vp.y + 10);
-  list->AddRectFilled(o, ImVec2(o.x + width, o.y + 8 + line * static_cast<float>(entries.size()) + extra),
-                      IM_COL32(20, 22, 26, 200), 5.0f);
+  list->AddRectFilled(o, ImVec2(o.x + width, o.y + 8 + line * static_cast<float>(rows) + extra), IM_COL32(20, 22, 26, 200),
+                      5.0f);
+  const float s = ImGui::GetFontSize();
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    const float y = o.y + 4 + line * static_cast<float>(i);
-    const float s = ImGui::GetFontSize();
-    list->AddRectFilled(ImVec2(o.x + 8, y + 2), ImVec2(o.x + 8 + s, y + s), to_u32(entries[i].color, 1.0f), 2.0f);
-    list->AddText(ImVec2(o.x + 14 + s, y), IM_COL32(225, 228, 235, 255), entries[i].name);
+    const float x = o.x + 8 + column * static_cast<float>(i / rows);
+    const float y = o.y + 4 + line * static_cast<float>(i % rows);
+    list->AddRectFilled(ImVec2(x, y + 2), ImVec2(x + s, y + s), to_u32(entries[i].color, 1.0f), 2.0f);
+    list->AddText(ImVec2(x + 6 + s, y), IM_COL32(225, 228, 235, 255), entries[i].name);
   }
   if (layers.forces) {
     char text[48];
-    std::snprintf(text, sizeof text, "1 m arrow = %.0f N", 1.0 / force_scale_m_per_N);
-    list->AddText(ImVec2(o.x + 8, o.y + 4 + line * static_cast<float>(entries.size())), IM_COL32(170, 175, 185, 255),
-                  text);
+    std::snprintf(text, sizeof text, "arrows: 1 m = %.0f N", 1.0 / force_scale_m_per_N);
+    list->AddText(ImVec2(o.x + 8, o.y + 4 + line * static_cast<float>(rows)), IM_COL32(170, 175, 185, 255), text);
   }
 }
 

@@ -18,7 +18,7 @@ struct StudioSettings {
   bool show_legend = true;
   bool vsync = true;
   double speed = 1.0;                 // multiple of real time
-  double force_scale_m_per_N = 0.01;
+  double force_scale_m_per_N = 0.005;  // 1 m per 200 N (F^g_max of Table II)
   SceneLayers layers;
   std::vector<std::string> recent_files;  // newest first
 

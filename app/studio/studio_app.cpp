@@ -155,11 +155,11 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
                                            frames.empty() ? 0 : frames.size() - 1);
     }
   }
-  if (!options_.layers.empty()) apply_layer_spec(options_.layers);
   if (options_.bench_frames > 0) {
-    settings_.layers.set_all(true);
+    settings_.layers.set_all(true);  // --layers can then take some away, to measure them
     auto_restart_ = true;
   }
+  if (!options_.layers.empty()) apply_layer_spec(options_.layers);
   if (options_.play || options_.bench_frames > 0) steps_.play();
   layout_viewport();
   actions_.fit = true;
@@ -292,6 +292,11 @@ int Studio::run() {
     std::printf("first_frame_ms %.1f\n", first_frame_ms);
     std::printf("frame_ms p50 %.2f p90 %.2f p99 %.2f max %.2f\n", percentile(frame_ms, 0.5), percentile(frame_ms, 0.9),
                 percentile(frame_ms, 0.99), percentile(frame_ms, 1.0));
+    const ImDrawData* ui = ImGui::GetDrawData();
+    int ui_commands = 0;
+    for (int i = 0; ui != nullptr && i < ui->CmdListsCount; ++i) ui_commands += ui->CmdLists[i]->CmdBuffer.Size;
+    std::printf("last frame: scene %zu vertices in %d draw call(s); ui %d vertices in %d draw calls\n",
+                scene_stats_.vertices, scene_stats_.draw_calls, ui != nullptr ? ui->TotalVtxCount : 0, ui_commands);
     const double median = percentile(frame_ms, 0.5);
     std::printf("fps %.1f\n", median > 0 ? 1000.0 / median : 0.0);
     std::fflush(stdout);

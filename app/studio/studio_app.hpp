@@ -95,6 +95,7 @@ class Studio {
   double now_s_ = 0.0;
   float ui_scale_ = 1.0f;
   float fps_ = 0.0f;
+  render::RenderStats scene_stats_;
   std::chrono::steady_clock::time_point start_time_;
 };
 

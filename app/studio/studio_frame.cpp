@@ -533,7 +533,7 @@ void Studio::frame_scene() {
   view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
   view.force_scale_m_per_N = settings_.force_scale_m_per_N;
   draw_scene(*renderer_, *s.scenario, *s.frame, settings_.layers, view, palette_, s.history);
-  renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
+  scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
 }
 
 void Studio::export_gif(const std::string& path) {
