@@ -9,6 +9,9 @@ namespace {
 
 // PID integral clamp (rad s): stops wind-up while the robot turns in place or waits.
 constexpr double kIntegralLimit = 1.0;
+// Below this desired speed the robot is waiting: it keeps facing along the path and only
+// creeps forward, so small sideways residues of the forces cannot spin it on the spot.
+constexpr double kWaitSpeed_mps = 0.2;
 
 }  // namespace
 
@@ -93,8 +96,16 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, c);
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, c);
   const double heading = before.force_inputs.robot.heading_rad;
-  const double speed_desired = v_desired.norm();
-  const double heading_desired = speed_desired > 1e-9 ? angle_of(v_desired) : heading;
+  // A guide robot waits facing its way; it never turns round to walk back to the partner.
+  // So the part of v_d pointing back along e0 is dropped (only its sideways part steers),
+  // and when little is left the heading holds e0 (docs/MODEL.md, "force to motion").
+  const Vec2 e0_vec = before.force_inputs.goal - before.force_inputs.robot.position;
+  const Vec2 e0 = e0_vec.norm() > 1e-9 ? Vec2(e0_vec.normalized()) : unit_from_angle(heading);
+  const double along = v_desired.dot(e0);
+  const Vec2 v_command = along >= 0.0 ? v_desired : Vec2(v_desired - along * e0);
+  const bool waiting = v_command.norm() < kWaitSpeed_mps;
+  const double speed_desired = waiting ? std::max(0.0, along) : v_command.norm();
+  const double heading_desired = waiting ? angle_of(e0) : angle_of(v_command);
   const double error = wrap_angle(heading_desired - heading);
   const double T = config_.decision_period_s;
   heading_integral_ = std::clamp(heading_integral_ + error * T, -kIntegralLimit, kIntegralLimit);
@@ -149,6 +160,8 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   const AgentState robot_after = world_->robot();
   frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
                              angle_of(observation_.force_inputs.goal - robot_after.position), c);
+  frame.reward.r_turn = turn_penalty(turn);
+  frame.reward.r_lag = lag_penalty(observation_.partner.rho_m);
   check_end();
   if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
 

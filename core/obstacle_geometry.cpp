@@ -82,9 +82,11 @@ bool obstacle_is_closed(const Obstacle& obstacle) {
   return true;
 }
 
+bool obstacle_is_solid(const Obstacle& obstacle) { return !std::holds_alternative<WallObstacle>(obstacle); }
+
 bool point_inside_obstacle(const Obstacle& obstacle, const Vec2& p) {
   if (const auto* c = std::get_if<CircleObstacle>(&obstacle)) return (p - c->center).norm() < c->radius_m;
-  if (!obstacle_is_closed(obstacle)) return false;
+  if (!obstacle_is_solid(obstacle)) return false;
   const std::vector<Vec2> outline = obstacle_outline(obstacle);
   return outline.size() >= 3 && point_in_polygon(outline, p);
 }

@@ -113,7 +113,7 @@ WallGeometry wall_geometry(const Scenario& scenario) {
     }
     for (std::size_t i = 0; i < edges; ++i) {
       WallGeometry::Segment seg{outline[i], outline[(i + 1) % n], i > 0, closed && i + 1 == edges, {0.0, 0.0}};
-      if (closed) {
+      if (closed && obstacle_is_solid(obstacle)) {  // a closed wall (a room) pushes from both sides
         const Vec2 along = seg.b - seg.a;
         const Vec2 right(along.y(), -along.x());  // outward of a counter-clockwise outline
         seg.outward = unit_or_zero(twice_area > 0.0 ? right : Vec2(-right));

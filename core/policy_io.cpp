@@ -35,6 +35,8 @@ json config_to_json(const TrainingConfig& c) {
           {"epsilon_min", c.q.epsilon_min},
           {"initial_q", static_cast<double>(c.q.initial_q)},
           {"scenario_order", order_name(c.order)},
+          {"hold_while_state_unchanged", c.hold_while_state_unchanged},
+          {"reward", c.guide_reward ? "guide" : "paper"},
           {"states", kStateCount},
           {"actions", kActionCount},
           {"parameters", kParameterCount}};
@@ -54,6 +56,10 @@ TrainingConfig config_from_json(const json& j, const std::string& source) {
   const std::string order = j.at("scenario_order").get<std::string>();
   if (order != "cycle" && order != "sample") fail(source, "unknown scenario_order '" + order + "'");
   c.order = order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
+  c.hold_while_state_unchanged = j.at("hold_while_state_unchanged").get<bool>();
+  const std::string reward = j.at("reward").get<std::string>();
+  if (reward != "guide" && reward != "paper") fail(source, "unknown reward reading '" + reward + "'");
+  c.guide_reward = reward == "guide";
   if (j.at("states").get<std::uint32_t>() != kStateCount || j.at("actions").get<int>() != kActionCount ||
       j.at("parameters").get<std::size_t>() != kParameterCount)
     fail(source, "made for a different state/action space (states " + j.at("states").dump() + ", actions " +

@@ -53,6 +53,19 @@ int greedy_action(const QRow& q) {
   return best;
 }
 
+int greedy_tried_action(const QRow& q, float initial_q) {
+  constexpr int kMiddle = kActionCount / 2;
+  int best = -1;
+  for (int a = 0; a < kActionCount; ++a) {
+    const float v = q[static_cast<std::size_t>(a)];
+    if (v == initial_q) continue;
+    if (best < 0 || v > q[static_cast<std::size_t>(best)] ||
+        (v == q[static_cast<std::size_t>(best)] && std::abs(a - kMiddle) < std::abs(best - kMiddle)))
+      best = a;
+  }
+  return best < 0 ? kMiddle : best;
+}
+
 int sample_action(const QRow& q, std::mt19937_64& rng) {
   const Probabilities p = selection_probabilities(q);
   double sum = 0.0;
@@ -117,7 +130,7 @@ QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.lay
 Action QLearner::greedy(std::uint32_t state) const {
   Action a;
   for (int t = 0; t < tables_.table_count(); ++t)
-    a.index[static_cast<std::size_t>(t)] = greedy_action(tables_.row(t, state));
+    a.index[static_cast<std::size_t>(t)] = greedy_tried_action(tables_.row(t, state), config_.initial_q);
   if (tables_.table_count() == 1) a.index.fill(a.index[0]);
   return a;
 }
@@ -135,12 +148,17 @@ Action QLearner::select(std::uint32_t state, double epsilon, std::mt19937_64& rn
 
 void QLearner::update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state,
                       bool terminal) {
+  update(state, action, reward, next_state, terminal, config_.discount);
+}
+
+void QLearner::update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state,
+                      bool terminal, double bootstrap_discount) {
   if (state >= kStateCount || next_state >= kStateCount) throw std::out_of_range("Q update: state index out of range");
   for (int t = 0; t < tables_.table_count(); ++t) {
     const int a = action.index[static_cast<std::size_t>(t)];
     const double q = tables_.q(t, state, a);
     const double next = terminal ? 0.0 : static_cast<double>(tables_.max_q(t, next_state));
-    const double target = reward + config_.discount * next;  // Sec. III-B
+    const double target = reward + bootstrap_discount * next;  // Sec. III-B
     tables_.set_q(t, state, a, static_cast<float>(q + config_.learning_rate * (target - q)));
   }
   tables_.add_visit(state);

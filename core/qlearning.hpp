@@ -49,6 +49,10 @@ Probabilities selection_probabilities(const QRow& q);
 // level (index 12, level 13), then to the lower index, so an untrained state acts like the
 // mid-level fixed parameters.
 int greedy_action(const QRow& q);
+// Greedy over the actions already tried in this state (Q differs from the initial value,
+// which an update never leaves exactly in place): an untried action's initial Q says nothing
+// about it. With nothing tried, the middle level. This is what the trained policy runs.
+int greedy_tried_action(const QRow& q, float initial_q);
 // Exploration: draws an action with eq. (18)'s probabilities normalised to sum 1.
 int sample_action(const QRow& q, std::mt19937_64& rng);
 
@@ -103,8 +107,12 @@ class QLearner {
   Action select(std::uint32_t state, double epsilon, std::mt19937_64& rng) const;
   // Q(x,a) += eta (r + gamma max_a' Q(x',a') - Q(x,a)) in every table with its own a and
   // max, the shared reward r; at a terminal step the bootstrap term is dropped.
+  // `bootstrap_discount` is gamma^k after k decisions under one action (semi-MDP); the
+  // plain one-step update passes gamma.
   void update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state,
               bool terminal);
+  void update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state,
+              bool terminal, double bootstrap_discount);
 
  private:
   QLearningConfig config_;

@@ -1,8 +1,22 @@
 #include "core/reward.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+
 namespace sfgm {
+
+double turn_penalty(double turn_rate_rps) {
+  constexpr double kComfortable_rps = 90.0 * 3.14159265358979323846 / 180.0;
+  constexpr double kSudden_rps = 150.0 * 3.14159265358979323846 / 180.0;
+  const double x = (std::abs(turn_rate_rps) - kComfortable_rps) / (kSudden_rps - kComfortable_rps);
+  return -10.0 * std::clamp(x, 0.0, 1.0);
+}
+
+double lag_penalty(double partner_distance_m) {
+  const double x = (partner_distance_m - 2.7) / (5.0 - 2.7);
+  return -10.0 * std::clamp(x, 0.0, 1.0);
+}
 
 double reward_heading(double robot_heading_rad, double goal_direction_rad) {
   return 11.0 * std::cos(goal_direction_rad - robot_heading_rad) - 10.0;  // r_Theta

@@ -11,8 +11,20 @@ struct RewardTerms {
   double r_h = 0.0;        // static obstacle force term
   double r_partner = 0.0;  // r_f^{rho alpha beta}
   double r_success = 0.0;  // +100 / -10 on the episode's last step, else 0
-  double total() const { return r_theta + r_kappa + r_h + r_partner + r_success; }
+  // Guide extension (docs/LEARNING.md, "Reward"), not in the paper: penalties for turning
+  // faster than a person finds comfortable and for leaving the partner behind.
+  double r_turn = 0.0;
+  double r_lag = 0.0;
+  double paper_total() const { return r_theta + r_kappa + r_h + r_partner + r_success; }
+  double total() const { return paper_total() + r_turn + r_lag; }
 };
+
+// The guide extension terms (each in [-10, 0]): r_turn falls linearly from 0 at a turn
+// rate of 90 deg/s to -10 at 150 deg/s (the rate at which the smoothness metric's 30 deg
+// over two decisions is crossed); r_lag from 0 with the partner 2.7 m away (the comfort
+// band's far edge) to -10 at 5 m (lost).
+double turn_penalty(double turn_rate_rps);
+double lag_penalty(double partner_distance_m);
 
 // Step reward of eq. (20) for the forces applied in state `features`, with the robot's
 // heading and goal direction after the step.

@@ -611,4 +611,43 @@ Scenario load_scenario(const std::filesystem::path& file) {
   return parse_scenario(text, name);
 }
 
+Scenario parse_scenario_for_editing(const std::string& json_text, const std::string& source_name,
+                                    std::vector<ScenarioIssue>& geometric_issues) {
+  try {
+    return parse_scenario(json_text, source_name);
+  } catch (const ScenarioError&) {
+    // Read again without the geometric checks: only reading problems are fatal here.
+  }
+  std::vector<ScenarioIssue> issues;
+  std::string text = json_text;
+  std::vector<OverflowLiteral> overflows = mask_overflowing_numbers(text);
+  ParseTracker tracker(source_name, std::move(overflows), issues);
+  Json root;
+  try {
+    root = Json::parse(text, std::ref(tracker), /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const Json::exception&) {
+    return parse_scenario(json_text, source_name);  // throws the same report as parse_scenario
+  }
+  Scenario scenario;
+  std::set<std::string> unreadable;
+  Reader reader(source_name, tracker.overflow_notes, issues, unreadable);
+  if (!read_scenario(reader, root, scenario) || !issues.empty()) return parse_scenario(json_text, source_name);
+  geometric_issues = check_scenario(scenario, source_name);
+  return scenario;
+}
+
+Scenario load_scenario_for_editing(const std::filesystem::path& file, std::vector<ScenarioIssue>& geometric_issues) {
+  try {
+    return load_scenario(file);
+  } catch (const ScenarioError& e) {
+    std::string text;
+    try {
+      text = read_file(file);
+    } catch (const std::runtime_error&) {
+      throw e;  // cannot read it at all: load_scenario's report
+    }
+    return parse_scenario_for_editing(text, file.string(), geometric_issues);
+  }
+}
+
 }  // namespace sfgm

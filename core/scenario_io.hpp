@@ -31,6 +31,12 @@ class ScenarioError : public std::runtime_error {
 
 Scenario load_scenario(const std::filesystem::path& file);  // throws ScenarioError
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name);
+// For the editor: like parse_scenario, but a file that reads well and only fails the geometric
+// checks is returned (its problems in *geometric_issues) so the user can fix it; syntax and
+// structure problems still throw ScenarioError.
+Scenario parse_scenario_for_editing(const std::string& json_text, const std::string& source_name,
+                                    std::vector<ScenarioIssue>& geometric_issues);
+Scenario load_scenario_for_editing(const std::filesystem::path& file, std::vector<ScenarioIssue>& geometric_issues);
 
 // Geometric checks on a well-formed scenario (start inside an obstacle, goal outside the
 // bounds, ...). load_scenario runs these too; the editor runs them while editing.

@@ -207,10 +207,10 @@ void draw_obstacles(DebugDraw& draw, const Scenario& scenario, const ScenePalett
       continue;
     }
     const std::vector<Vec2> outline = obstacle_outline(obstacle);
-    if (obstacle_is_closed(obstacle)) {
+    if (obstacle_is_solid(obstacle)) {
       draw.polygon(outline.data(), static_cast<int>(outline.size()), palette.obstacle_fill, palette.obstacle_outline);
     } else {
-      draw_polyline(draw, outline, false, palette.obstacle_outline);
+      draw_polyline(draw, outline, obstacle_is_closed(obstacle), palette.obstacle_outline);
     }
   }
 }

@@ -145,20 +145,29 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   const double gamma = config_.q.discount;
   double discount = 1.0;
   std::uint32_t state = episode.observation().state.index;
+  Action action = learner_.select(state, s.epsilon, explore);
+  double held_reward = 0.0;   // discounted reward earned since `action` was chosen
+  double held_discount = 1.0; // gamma^k after k decisions under it
   while (!episode.done()) {
-    const Action action = learner_.select(state, s.epsilon, explore);
     const ParameterLevels levels = levels_of(action, config_.q.layout);
     const Frame& frame = episode.step(parameters_from_levels(levels), levels);
-    const double r = frame.reward.total();
+    const double r = config_.guide_reward ? frame.reward.total() : frame.reward.paper_total();
     const std::uint32_t next = episode.observation().state.index;
-    learner_.update(state, action, r, next, episode.done());
+    held_reward += held_discount * r;
+    held_discount *= gamma;
     discount *= gamma;
     s.return_value += discount * (r - frame.reward.r_success) + frame.reward.r_success;  // eq. (21)
     s.reward_sum += r;
     s.explored_steps += action.explored ? 1 : 0;
     ++s.steps;
     if (on_frame) on_frame(episode, frame);
-    state = next;
+    if (episode.done() || next != state || !config_.hold_while_state_unchanged) {
+      learner_.update(state, action, held_reward, next, episode.done(), held_discount);
+      held_reward = 0.0;
+      held_discount = 1.0;
+      state = next;
+      if (!episode.done()) action = learner_.select(state, s.epsilon, explore);
+    }
   }
   s.status = episode.status();
   s.success = s.status == EpisodeStatus::success;

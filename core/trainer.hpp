@@ -28,7 +28,16 @@ enum class ScenarioOrder : std::uint8_t { cycle, sample };  // e mod n, or unifo
 struct TrainingConfig {
   QLearningConfig q;
   ScenarioOrder order = ScenarioOrder::cycle;
-  bool operator==(const TrainingConfig& o) const { return q == o.q && order == o.order; }
+  // Semi-MDP reading of "parameters for each situation": an action is held while the state
+  // index stays the same and updated once when it changes, with the discounted reward it
+  // earned (docs/LEARNING.md). Off: a new action and a one-step update every decision.
+  bool hold_while_state_unchanged = true;
+  // paper (default): eq. (20) alone; guide: plus r_turn and r_lag (docs/LEARNING.md).
+  bool guide_reward = false;
+  bool operator==(const TrainingConfig& o) const {
+    return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
+           guide_reward == o.guide_reward;
+  }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
 };
 

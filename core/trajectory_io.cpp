@@ -87,12 +87,14 @@ const std::array<DoubleField<PartnerFeatures>, 7> kPartnerFeatureFields = {{
     {"head_direction_rad", &PartnerFeatures::head_direction_rad},
     {"speed_mps", &PartnerFeatures::speed_mps},
 }};
-const std::array<DoubleField<RewardTerms>, 5> kRewardFields = {{
+const std::array<DoubleField<RewardTerms>, 7> kRewardFields = {{
     {"r_theta", &RewardTerms::r_theta},
     {"r_kappa", &RewardTerms::r_kappa},
     {"r_h", &RewardTerms::r_h},
     {"r_partner", &RewardTerms::r_partner},
     {"r_success", &RewardTerms::r_success},
+    {"r_turn", &RewardTerms::r_turn},
+    {"r_lag", &RewardTerms::r_lag},
 }};
 
 constexpr std::array<EpisodeStatus, 5> kStatuses = {

@@ -32,6 +32,8 @@ struct TrainOptions {
   std::string layout = "per-parameter";
   bool layout_given = false;
   std::string order = "cycle";
+  bool decide_every_step = false;
+  std::string reward = "paper";
   double epsilon_decay = QLearningConfig{}.epsilon_decay;
   double epsilon_min = QLearningConfig{}.epsilon_min;
   double learning_rate = QLearningConfig{}.learning_rate;
@@ -88,6 +90,9 @@ void train(const TrainOptions& o) {
   config.q.discount = o.discount;
   if (o.order != "cycle" && o.order != "sample") throw std::runtime_error("--order must be cycle or sample");
   config.order = o.order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
+  config.hold_while_state_unchanged = !o.decide_every_step;
+  if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
+  config.guide_reward = o.reward == "guide";
 
   std::optional<Trainer> trainer;
   std::optional<TunedLevels> tuned;
@@ -186,6 +191,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--tune-rounds", o->tune_rounds, "Local mutation rounds of the baseline search (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_option("--reward", o->reward, "paper (default: eq. 20 alone) or guide (eq. 20 plus turn and partner-lag penalties)");
+  cmd->add_flag("--decide-every-step", o->decide_every_step,
+                "A new action and one-step update every decision (default: hold it while the state is unchanged)");
   cmd->callback([o] { train(*o); });
 }
 

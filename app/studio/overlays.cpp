@@ -63,9 +63,9 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
   const float width = column * static_cast<float>(columns) + 8.0f;
   const render::ScreenRect& vp = camera.viewport();
   const float extra = layers.forces ? line : 0.0f;
-  const ImVec2 o(vp.x + vp.width - width - 10, vp.y + 10);
-  list->AddRectFilled(o, ImVec2(o.x + width, o.y + 8 + line * static_cast<float>(rows) + extra), IM_COL32(20, 22, 26, 200),
-                      5.0f);
+  const float height = 8 + line * static_cast<float>(rows) + extra;
+  const ImVec2 o(vp.x + vp.width - width - 10, vp.y + vp.height - height - 10);  // bottom right
+  list->AddRectFilled(o, ImVec2(o.x + width, o.y + height), IM_COL32(20, 22, 26, 200), 5.0f);
   const float s = ImGui::GetFontSize();
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const float x = o.x + 8 + column * static_cast<float>(i / rows);

@@ -143,7 +143,7 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
   }
   ImGui::TextDisabled("%s", q.source.c_str());
   ImGui::Text("state %u, visited %u times", q.state, q.visits);
-  const float label_w = ImGui::CalcTextSize("psi_kappa ").x;
+  const float label_w = ImGui::CalcTextSize("psi_kappa   ").x;
   const float cell_h = ImGui::GetTextLineHeight();
   ImDrawList* list = ImGui::GetWindowDrawList();
   const int tables = q.layout == ActionLayout::joint ? 1 : q.table_count;

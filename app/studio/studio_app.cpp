@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +108,17 @@ void load_font(float scale) {
   io.Fonts->AddFontDefault(&config);
 }
 
+// Glyphs are rasterised at the display size and drawn at whole pixels, so nearest
+// filtering looks the same as linear and is much cheaper for a software rasteriser.
+void use_nearest_font_filtering() {
+  const auto texture = static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (texture == 0) return;
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -161,6 +173,14 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
   }
   if (!options_.layers.empty()) apply_layer_spec(options_.layers);
   if (options_.play || options_.bench_frames > 0) steps_.play();
+  select_tab_ = options_.tab;
+  EditModeConfig edit_config;
+  edit_config.autosave_file = settings_directory() / "autosave.json";
+  edit_config.autosave_period_s = options_.autosave_period_s;
+  edit_config.autosave = !options_.no_settings || options_.autosave_given;
+  edit_ = std::make_unique<EditMode>(edit_config);
+  edit_->start(live_->scenario(), scenario_path_, options_.edit);
+  if (!options_.input_script_path.empty()) input_script_ = InputScript::load(options_.input_script_path);
   layout_viewport();
   actions_.fit = true;
 }
@@ -225,6 +245,8 @@ int Studio::run() {
       glfwSwapInterval(vsync ? 1 : 0);
     }
     glfwPollEvents();
+    if (glfwWindowShouldClose(window_->handle) && !edit_->quit_allowed())
+      glfwSetWindowShouldClose(window_->handle, GLFW_FALSE);  // unsaved edits: it asks first
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -232,12 +254,17 @@ int Studio::run() {
     if (dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(dt, 1e-4));
 
     ImGui_ImplOpenGL3_NewFrame();
+    if (frame == 0) use_nearest_font_filtering();
     ImGui_ImplGlfw_NewFrame();
+    if (input_script_) input_script_->apply(window_->handle, camera_, actions_);
     ImGui::NewFrame();
     layout_viewport();
     frame_input();
     frame_actions();
-    if (actions_.quit) glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
+    if (actions_.quit) {
+      if (edit_->quit_allowed()) glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
+      actions_.quit = false;
+    }
     frame_advance(frame == 0 ? 0.0 : dt);
     frame_training();
     frame_panels();
@@ -308,6 +335,7 @@ int Studio::run() {
     settings_.window_height = h;
     save_settings(settings_, settings_file());
   }
+  edit_->clean_exit();  // a clean exit leaves no autosave behind
   return exit_code;
 }
 

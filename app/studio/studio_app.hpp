@@ -3,9 +3,12 @@
 // new frame -> panels -> batched scene flush -> UI render -> (capture) -> swap -> poll.
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/studio/edit_mode.hpp"
+#include "app/studio/input_script.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/panels.hpp"
 #include "app/studio/replay.hpp"
@@ -95,8 +98,14 @@ class Studio {
   double now_s_ = 0.0;
   float ui_scale_ = 1.0f;
   float fps_ = 0.0f;
+  std::string select_tab_;  // from --tab, applied once
   render::RenderStats scene_stats_;
   std::chrono::steady_clock::time_point start_time_;
+  // Edit mode (docs/EDITOR.md) and the --input-script replay.
+  std::unique_ptr<EditMode> edit_;
+  std::optional<InputScript> input_script_;
+  std::string window_title_;
+  void frame_edit_mode();  // title, notices and the live simulation rebuilt from edits
 };
 
 }  // namespace sfgm::studio

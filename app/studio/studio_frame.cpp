@@ -157,7 +157,8 @@ Studio::ShownEpisode Studio::shown() const {
 
 void Studio::frame_input() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantCaptureKeyboard) {
+  edit_->input(camera_, actions_);  // E, and in edit mode its keys and the left mouse
+  if (!io.WantCaptureKeyboard && !edit_->active()) {
     auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
     SceneLayers& l = settings_.layers;
     if (io.KeyCtrl) {
@@ -212,6 +213,7 @@ void Studio::frame_input() {
 
 void Studio::frame_actions() {
   Actions& a = actions_;
+  frame_edit_mode();  // edit mode takes scenario open/save first (studio_edit.cpp)
   if (a.open_path) {
     open_file(*a.open_path);
     a.open_path.reset();
@@ -387,6 +389,7 @@ void Studio::start_training() {
   r.config.q.epsilon_min = in.epsilon_min;
   r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
   plots_.clear();
+  if (!policy_.learner) policy_coverage_.clear();
   has_training_frame_ = false;
   training_trail_.clear();
   training_.start(std::move(r));
@@ -430,10 +433,23 @@ QView Studio::q_view() {
     q.coverage = &q_snapshot_.visit_counts;
     return q;
   }
-  if (!policy_.learner) return q;
-  const QTables& t = policy_.learner->tables();
+  // The policy driving the robot, else the one a finished training left.
+  std::shared_ptr<const QLearner> learner = policy_.learner;
+  std::string source = policy_.name;
+  if (!learner) {
+    if (auto trainer = training_.finished_trainer()) {
+      learner = std::shared_ptr<const QLearner>(trainer, &trainer->learner());
+      source = "trained in the studio (not driving)";
+      if (policy_coverage_.size() != kStateCount) {
+        policy_coverage_.resize(kStateCount);
+        for (std::uint32_t x = 0; x < kStateCount; ++x) policy_coverage_[x] = learner->tables().visits(x);
+      }
+    }
+  }
+  if (!learner) return q;
+  const QTables& t = learner->tables();
   q.valid = true;
-  q.source = policy_.name;
+  q.source = source;
   q.table_count = t.table_count();
   q.layout = t.layout();
   for (int i = 0; i < q.table_count; ++i) q.rows[static_cast<std::size_t>(i)] = t.row(i, state);
@@ -448,6 +464,7 @@ void Studio::frame_panels() {
   const bool training_active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
   draw_main_menu(settings_, steps_, actions_, training_active);
   draw_help_windows(actions_);
+  edit_->draw_modals();
   const ImGuiIO& io = ImGui::GetIO();
   const render::ScreenRect& vp = camera_.viewport();
   const ShownEpisode s = shown();
@@ -456,11 +473,13 @@ void Studio::frame_panels() {
     ImGui::SetNextWindowPos(ImVec2(0, vp.y));
     ImGui::SetNextWindowSize(ImVec2(vp.x, vp.height));
     if (ImGui::Begin("##left", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
-      if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
+      if (edit_->active()) edit_->draw_left_panel(camera_);
+      else edit_->draw_mode_switch();
+      if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
         draw_simulation_panel(steps_, *live_, policy_, settings_, actions_);
-      if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
+      if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
         draw_layers_panel(settings_.layers, settings_.force_scale_m_per_N, palette_);
-      if (ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
+      if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
         draw_episode_list(episodes_, view_, !live_->done());
     }
     ImGui::End();
@@ -470,13 +489,20 @@ void Studio::frame_panels() {
     ImGui::SetNextWindowPos(ImVec2(x, vp.y));
     ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - x, vp.height));
     if (ImGui::Begin("##right", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
-      if (ImGui::BeginTabBar("tabs")) {
-        if (ImGui::BeginTabItem("Inspector")) {
+      if (edit_->active()) {
+        edit_->draw_right_panel();
+      } else if (ImGui::BeginTabBar("tabs")) {
+        auto tab_flags = [this](const char* name) {
+          return select_tab_ == name ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+        };
+        if (ImGui::BeginTabItem("Inspector", nullptr, tab_flags("inspector"))) {
           if (s.trajectory != nullptr && ImGui::IsWindowAppearing()) metrics_.valid = false;
           const std::size_t end = s.history.end;
           const bool stale = !metrics_.valid || metrics_.source != view_.source || metrics_.episode != view_.episode ||
                              metrics_.end != end;
-          if (s.trajectory != nullptr && stale && (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
+          // Metrics need a path: at least two recorded frames.
+          if (stale && end < 2) metrics_.valid = false;
+          if (s.trajectory != nullptr && end >= 2 && stale && (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
             metrics_.metrics = compute_metrics(trajectory_prefix(*s.trajectory, end));
             metrics_.source = view_.source;
             metrics_.episode = view_.episode;
@@ -487,16 +513,17 @@ void Studio::frame_panels() {
           draw_inspector(*s.frame, metrics_, s.label);
           ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Q-values")) {
+        if (ImGui::BeginTabItem("Q-values", nullptr, tab_flags("q-values"))) {
           draw_qvalues(q_view(), *s.frame, want_coverage_);
           ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Training")) {
+        if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
           draw_training_panel(training_inputs_, plots_, phase, training_.target_episodes(),
                               training_.finished_trainer() != nullptr, actions_);
           ImGui::EndTabItem();
         }
         ImGui::EndTabBar();
+        select_tab_.clear();
       }
     }
     ImGui::End();
@@ -504,19 +531,25 @@ void Studio::frame_panels() {
   if (settings_.show_timeline) {
     ImGui::SetNextWindowPos(ImVec2(0, vp.y + vp.height));
     ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, io.DisplaySize.y - vp.y - vp.height));
-    if (ImGui::Begin("##timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
-      draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_, s.label);
+    if (ImGui::Begin("##timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) {
+      if (edit_->active()) edit_->draw_status_bar(camera_);
+      else draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_, s.label);
+    }
     ImGui::End();
   }
 
   ImDrawList* overlay = ImGui::GetBackgroundDrawList();
   overlay->PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height), true);
   draw_scale_bar(overlay, camera_);
-  if (settings_.show_legend) draw_legend(overlay, camera_, settings_.layers, palette_, settings_.force_scale_m_per_N);
+  if (settings_.show_legend && !edit_->active()) draw_legend(overlay, camera_, settings_.layers, palette_, settings_.force_scale_m_per_N);
   char status[160];
   std::snprintf(status, sizeof status, "%s  |  frame %d  t %.1f s  |  %s %.1fx  |  %.0f fps", s.scenario->name.c_str(),
                 s.frame->index, s.frame->time_s, steps_.paused() ? "paused" : "playing", steps_.speed(),
                 static_cast<double>(fps_));
+  if (edit_->active()) {
+    edit_->draw_overlay(overlay, camera_);
+    std::snprintf(status, sizeof status, "EDIT  %s  |  E: back to simulate", edit_->status_text().c_str());
+  }
   draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : std::string(status));
   overlay->PopClipRect();
 }
@@ -532,7 +565,8 @@ void Studio::frame_scene() {
   SceneView view;
   view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
   view.force_scale_m_per_N = settings_.force_scale_m_per_N;
-  draw_scene(*renderer_, *s.scenario, *s.frame, settings_.layers, view, palette_, s.history);
+  if (edit_->active()) edit_->draw_scene(*renderer_, camera_, palette_);
+  else draw_scene(*renderer_, *s.scenario, *s.frame, settings_.layers, view, palette_, s.history);
   scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
 }
 

@@ -22,6 +22,12 @@ struct StudioOptions {
   std::string info_path;        // --info OUT.json: what was shown (frame, camera, colours)
   int train_episodes = 0;       // --train-episodes N: start training from the UI first
   bool no_settings = false;     // --no-settings: neither read nor write the settings file
+  // Edit mode (docs/EDITOR.md).
+  bool edit = false;                // --edit: start in edit mode
+  std::string input_script_path;    // --input-script FILE: replay mouse and key events
+  double autosave_period_s = 60.0;  // --autosave-period S
+  bool autosave_given = false;      // with --no-settings, autosave only when asked for
+  std::string tab;              // --tab inspector|q-values|training: the right panel's tab
 };
 
 // Parses argv; returns the exit code when the program should stop (help, bad arguments).

@@ -124,3 +124,33 @@ TEST(QLearning, LayoutNames) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+TEST(QLearning, GreedyPolicyIgnoresUntriedActions) {
+  QRow q;
+  q.fill(0.0f);  // initial value: untried
+  EXPECT_EQ(greedy_tried_action(q, 0.0f), 12);  // nothing tried: the middle level
+  q[3] = -4.0f;
+  q[20] = -1.5f;
+  // Untried zeros would win a plain argmax; among the tried ones -1.5 is best.
+  EXPECT_EQ(greedy_action(q), 12);
+  EXPECT_EQ(greedy_tried_action(q, 0.0f), 20);
+}
+
+TEST(QLearning, SemiMdpUpdateBootstrapsWithGammaToTheK) {
+  QLearner learner;
+  QTables& t = learner.tables();
+  for (int table = 0; table < t.table_count(); ++table) t.set_q(table, 7, 4, 10.0f);
+  Action a;
+  a.index.fill(0);
+  // Held for 3 decisions: reward already discounted by the caller, bootstrap gamma^3.
+  learner.update(5, a, -2.0, 7, false, 0.7 * 0.7 * 0.7);
+  // 0 + 0.1 (-2 + 0.343 * 10 - 0) = 0.143
+  EXPECT_NEAR(t.q(0, 5, 0), 0.143f, 1e-6);
+  EXPECT_NEAR(t.q(11, 5, 0), 0.143f, 1e-6);
+}
+
+}  // namespace
+}  // namespace sfgm

@@ -68,3 +68,38 @@ TEST(Reward, StepRewardUsesTheStateRegions) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+TEST(GuideReward, TurnPenaltyRampsFromNinetyToOneFiftyDegreesPerSecond) {
+  const double deg = kPi / 180.0;
+  EXPECT_DOUBLE_EQ(turn_penalty(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(turn_penalty(90.0 * deg), 0.0);
+  EXPECT_NEAR(turn_penalty(120.0 * deg), -5.0, 1e-12);   // half way
+  EXPECT_NEAR(turn_penalty(-120.0 * deg), -5.0, 1e-12);  // either direction
+  EXPECT_DOUBLE_EQ(turn_penalty(300.0 * deg), -10.0);
+}
+
+TEST(GuideReward, LagPenaltyRampsFromTheComfortEdgeToLost) {
+  EXPECT_DOUBLE_EQ(lag_penalty(2.2), 0.0);
+  EXPECT_DOUBLE_EQ(lag_penalty(2.7), 0.0);
+  EXPECT_NEAR(lag_penalty(3.85), -5.0, 1e-12);  // (3.85 - 2.7) / 2.3 = 0.5
+  EXPECT_DOUBLE_EQ(lag_penalty(9.0), -10.0);
+}
+
+TEST(GuideReward, TotalAddsTheExtensionToThePaperTerms) {
+  RewardTerms r;
+  r.r_theta = 1.0;
+  r.r_kappa = -2.0;
+  r.r_h = -3.0;
+  r.r_partner = 1.0;
+  r.r_success = 100.0;
+  r.r_turn = -4.0;
+  r.r_lag = -5.0;
+  EXPECT_DOUBLE_EQ(r.paper_total(), 97.0);
+  EXPECT_DOUBLE_EQ(r.total(), 88.0);
+}
+
+}  // namespace
+}  // namespace sfgm

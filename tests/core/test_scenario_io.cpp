@@ -160,14 +160,16 @@ TEST(ShippedScenarios, EveryOneLoadsAndPassesTheChecks) {
   }
 }
 
-// Sized so that a good run takes about the paper's times (16.7 s, 8.6 s, 15.6 s) at <= 1 m/s.
+// Sized so that a good run takes about the paper's times (16.7 s, 8.6 s, 15.6 s): the robot
+// waits for its partner, who walks at a random 0-0.75 m/s, so the start-goal distances are
+// those of a partner's pace (measured with mid-level parameters, seeds 1-10), not of 1 m/s.
 TEST(ShippedScenarios, StartGoalDistancesAndLimitsMatchThePaperTimes) {
   struct Expected {
     std::string family;
     double min_distance_m, max_distance_m, time_limit_s;
   };
-  const std::vector<Expected> families = {{"indoor", 12.0, 14.0, 60.0}, {"outdoor", 7.0, 8.0, 40.0},
-                                          {"narrow", 11.0, 13.0, 60.0}};
+  const std::vector<Expected> families = {{"indoor", 5.0, 6.0, 60.0}, {"outdoor", 4.0, 4.5, 40.0},
+                                          {"narrow", 4.5, 5.5, 60.0}};
   for (const std::string& name : kShipped) {
     SCOPED_TRACE(name);
     const Scenario s = load_scenario(shipped(name));
@@ -456,10 +458,10 @@ TEST(SyntaxErrors, AnOverflowingNumberDoesNotHideOrShiftALaterSyntaxError) {
 
 TEST(SyntaxErrors, OverflowInsideAnArrayIsLocatedByPointerAndLine) {
   std::string text = read_file(shipped("train_indoor"));
-  const std::string from = "\"start\": [3.0, 5.0]";
+  const std::string from = "\"start\": [2.5, 4.5]";  // train_indoor's robot
   const std::size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, from.size(), "\"start\": [3.0, -2e400]");
+  text.replace(at, from.size(), "\"start\": [2.5, -2e400]");
   const std::vector<ScenarioIssue> issues = issues_of_text(text);
   ASSERT_EQ(issues.size(), 1u) << all_text(issues);
   EXPECT_EQ(issues[0].location, "/robot/start/1");

@@ -243,7 +243,7 @@ void expect_same(const Frame& a, const Frame& b) {
   EXPECT_EQ(a.levels, b.levels);
   EXPECT_EQ(a.state_index, b.state_index);
   for (auto m : {&RewardTerms::r_theta, &RewardTerms::r_kappa, &RewardTerms::r_h, &RewardTerms::r_partner,
-                 &RewardTerms::r_success}) {
+                 &RewardTerms::r_success, &RewardTerms::r_turn, &RewardTerms::r_lag}) {
     EXPECT_TRUE(same_bits(a.reward.*m, b.reward.*m)) << at << " reward";
   }
   expect_same(a.scan.sensor.position, b.scan.sensor.position, at + " sensor");
@@ -277,10 +277,10 @@ TEST(TrajectoryIo, RecordedStructsHaveTheFieldsTheWriterKnows) {
   EXPECT_EQ(sizeof(PartnerFeatures), 56u);
   EXPECT_EQ(sizeof(ForceBreakdown), 352u);  // 15 Vec2, 12 doubles, 3 bools, 16-byte aligned
   EXPECT_EQ(sizeof(SfgmParameters), 12 * 8u);
-  EXPECT_EQ(sizeof(RewardTerms), 40u);
+  EXPECT_EQ(sizeof(RewardTerms), 56u);
   EXPECT_EQ(sizeof(CollisionEvent), 48u);
   EXPECT_EQ(sizeof(LrfScan), 96u);
-  EXPECT_EQ(sizeof(Frame), 912u);
+  EXPECT_EQ(sizeof(Frame), 928u);
 }
 
 TEST(TrajectoryIo, RoundTripIsLosslessFieldByField) {

@@ -40,3 +40,24 @@ sfgm_gui_test(gui_live_training
 
 # The benchmark runs and ends with its fps line (the 60 fps target is measured by hand).
 sfgm_gui_test(gui_bench_smoke "${X} ${STUDIO} --no-settings --bench-frames 30 | tail -n 1 | grep -E '^fps [0-9.]+$'")
+
+# The scenario editor (docs/EDITOR.md), driven through the app's input path by
+# --input-script: mouse and keys reach ImGui as real input does.
+add_executable(editor_check editor_check.cpp)
+target_link_libraries(editor_check PRIVATE sfgm_core)
+set_target_properties(editor_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set(EDITOR_CHECK $<TARGET_FILE:editor_check>)
+set(SFGM_CLI $<TARGET_FILE:sfgm>)
+configure_file(editor_draw.script.in ${GUI_OUT}/editor_draw.script @ONLY)
+set(ED ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Draw a rectangle, a polygon and a route, undo, redo, save as: the JSON holds the shapes at
+# the drawn coordinates and `sfgm validate` accepts it.
+sfgm_gui_test(gui_editor_draw
+  "rm -f ${GUI_OUT}/editor_drawn.json && ${X} ${STUDIO} --no-settings --edit --input-script ${GUI_OUT}/editor_draw.script && ${EDITOR_CHECK} drawn ${GUI_OUT}/editor_drawn.json && ${SFGM_CLI} validate ${GUI_OUT}/editor_drawn.json")
+
+# An unsaved change survives a crash through the autosave: edit, autosave, crash (exit 70
+# without clean-up), restart, restore, save; a clean exit then removes the autosave.
+set(AUTOSAVE_CONFIG ${CMAKE_CURRENT_BINARY_DIR}/config_autosave)
+sfgm_gui_test(gui_editor_autosave
+  "rm -rf ${AUTOSAVE_CONFIG} && cp ${SCENARIOS}/test_indoor.json ${GUI_OUT}/autosave_base.json && export XDG_CONFIG_HOME=${AUTOSAVE_CONFIG} && { ${X} ${STUDIO} ${GUI_OUT}/autosave_base.json --no-settings --autosave-period 0.5 --edit --input-script ${ED}/editor_autosave_crash.script || test $? -eq 70; } && test -f ${AUTOSAVE_CONFIG}/sfgm-studio/autosave.json && ${X} ${STUDIO} ${GUI_OUT}/autosave_base.json --no-settings --autosave-period 0.5 --input-script ${ED}/editor_autosave_restore.script && ${EDITOR_CHECK} circle ${GUI_OUT}/autosave_base.json 3 2 0.5 && ${EDITOR_CHECK} absent ${AUTOSAVE_CONFIG}/sfgm-studio/autosave.json")

@@ -1,0 +1,49 @@
+#pragma once
+// --input-script FILE: replays timed mouse and key events through the same path as real
+// input, for tests and demos. Keys and characters go through the GLFW callbacks that
+// imgui_impl_glfw installed; the mouse position and buttons are set on ImGuiIO between the
+// backend's NewFrame and ImGui::NewFrame (ImGui 1.86 reads them from GLFW there). One
+// step per frame. Lines (world coordinates in metres, converted with the camera):
+//   move X Y | down | up | click X Y | dblclick X Y | drag X1 Y1 X2 Y2
+//   move_px X Y                       screen pixels
+//   key NAME [ctrl] [shift]           NAME: A..Z, 0..9, ENTER, ESCAPE, DELETE, LEFT, ...
+//   text STRING                       typed characters (the rest of the line)
+//   wait N | sleep SECONDS | screenshot PATH | quit | crash (exit at once, no clean-up)
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/studio/studio_state.hpp"
+#include "render/camera.hpp"
+
+struct GLFWwindow;
+
+namespace sfgm::studio {
+
+class InputScript {
+ public:
+  static InputScript load(const std::filesystem::path& file);  // throws std::runtime_error
+  // Before ImGui::NewFrame, after the backend's NewFrame.
+  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions);
+  bool finished() const { return next_ >= steps_.size(); }
+
+ private:
+  struct Step {
+    enum class Type { move_world, move_px, down, up, key_down, key_up, text, wait, sleep, screenshot, quit, crash };
+    Type type = Type::wait;
+    double x = 0, y = 0;
+    int key = 0;
+    bool ctrl = false, shift = false;
+    int frames = 0;
+    std::string text;
+  };
+  std::vector<Step> steps_;
+  std::size_t next_ = 0;
+  int waiting_ = 0;
+  double sleep_until_s_ = 0.0;
+  bool mouse_scripted_ = false, button_down_ = false;
+  float mouse_x_ = 0, mouse_y_ = 0;
+};
+
+}  // namespace sfgm::studio

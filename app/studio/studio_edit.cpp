@@ -1,0 +1,30 @@
+// The studio's side of edit mode: the window title with its dirty marker, edit mode's
+// notices, and the live simulation rebuilt from the edited scenario (switching to simulate,
+// opening, a new scenario, a restored autosave).
+#include <GLFW/glfw3.h>
+
+#include "app/studio/studio_app.hpp"
+
+namespace sfgm::studio {
+
+void Studio::frame_edit_mode() {
+  if (auto rebuild = edit_->actions(actions_, now_s_)) {
+    const bool keep_camera = !rebuild->fit;
+    try {
+      open_scenario(std::move(rebuild->scenario), rebuild->path);
+      if (!rebuild->path.empty()) settings_.add_recent(rebuild->path);
+    } catch (const std::exception& e) {
+      notify(std::string("cannot simulate the edited scenario: ") + e.what());
+    }
+    if (keep_camera) actions_.fit = false;
+  }
+  for (const std::string& text : edit_->take_notices()) notify(text);
+  if (edit_->active()) steps_.pause();
+  const std::string title = edit_->title();
+  if (title != window_title_) {
+    glfwSetWindowTitle(glfw_, title.c_str());
+    window_title_ = title;
+  }
+}
+
+}  // namespace sfgm::studio

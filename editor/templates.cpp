@@ -1,0 +1,90 @@
+#include "editor/templates.hpp"
+
+namespace sfgm::editor {
+namespace {
+
+WallObstacle wall(Vec2 a, Vec2 b) { return WallObstacle{{a, b}, false}; }
+
+void add_room_walls(Scenario& s) {
+  const Vec2 lo = s.bounds.min, hi = s.bounds.max;
+  s.obstacles.emplace_back(wall(lo, {hi.x(), lo.y()}));
+  s.obstacles.emplace_back(wall({hi.x(), lo.y()}, hi));
+  s.obstacles.emplace_back(wall(hi, {lo.x(), hi.y()}));
+  s.obstacles.emplace_back(wall({lo.x(), hi.y()}, lo));
+}
+
+PersonSpec person(std::string name, PersonKind kind, Vec2 start, std::vector<Vec2> waypoints, double speed_mps,
+                  bool loop) {
+  PersonSpec p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.start = start;
+  p.waypoints = std::move(waypoints);
+  p.speed_mps = speed_mps;
+  p.loop = loop;
+  return p;
+}
+
+}  // namespace
+
+const std::vector<Template>& all_templates() {
+  static const std::vector<Template> kAll{Template::empty_room, Template::corridor, Template::plaza};
+  return kAll;
+}
+
+const char* template_name(Template t) {
+  switch (t) {
+    case Template::empty_room: return "empty room";
+    case Template::corridor: return "corridor";
+    case Template::plaza: return "plaza";
+  }
+  return "";
+}
+
+Scenario make_template(Template t) {
+  Scenario s;
+  s.time_limit_s = 60.0;
+  s.seed = 1;
+  s.partner.radius_m = 0.25;
+  s.partner.max_speed_mps = 0.75;
+  switch (t) {
+    case Template::empty_room:
+      s.name = "empty room";
+      s.description = "A 10 m x 8 m room with walls all round; start on the left, goal on the right.";
+      s.bounds = {{0.0, 0.0}, {10.0, 8.0}};
+      add_room_walls(s);
+      s.robot_start = {{1.5, 4.0}, 0.0};
+      s.partner.start = {1.0, 3.0};
+      s.goal = {{8.5, 4.0}, 0.5};
+      break;
+    case Template::corridor:
+      s.name = "corridor";
+      s.description = "A straight corridor 20 m long and 3 m wide; one person walks towards the robot and back.";
+      s.bounds = {{0.0, 0.0}, {20.0, 3.0}};
+      add_room_walls(s);
+      s.robot_start = {{1.5, 1.5}, 0.0};
+      s.partner.start = {0.7, 0.8};
+      s.goal = {{18.5, 1.5}, 0.5};
+      s.people.push_back(person("walker", PersonKind::route, {17.0, 2.2}, {{3.0, 2.2}, {17.0, 2.2}}, 1.0, true));
+      s.time_limit_s = 90.0;
+      break;
+    case Template::plaza:
+      s.name = "plaza";
+      s.description = "An open 20 m x 20 m plaza with a fountain and two pillars, people standing and walking freely.";
+      s.bounds = {{0.0, 0.0}, {20.0, 20.0}};
+      s.obstacles.emplace_back(CircleObstacle{{10.0, 10.0}, 1.5});
+      s.obstacles.emplace_back(CircleObstacle{{6.0, 14.0}, 0.4});
+      s.obstacles.emplace_back(CircleObstacle{{14.0, 6.0}, 0.4});
+      s.robot_start = {{2.0, 2.0}, kPi / 4.0};
+      s.partner.start = {1.2, 2.6};
+      s.goal = {{18.0, 18.0}, 0.5};
+      s.people.push_back(person("standing", PersonKind::static_person, {12.0, 15.0}, {}, 1.0, false));
+      s.people.push_back(person("stroller", PersonKind::free, {15.0, 12.0}, {}, 0.9, false));
+      s.people.push_back(person("crosser", PersonKind::route, {3.0, 7.0}, {{17.0, 7.0}}, 1.1, false));
+      s.time_limit_s = 90.0;
+      break;
+  }
+  return s;
+}
+
+}  // namespace sfgm::editor

@@ -1,0 +1,17 @@
+#pragma once
+// Starting points for File > New: each one is a valid scenario (check_scenario finds
+// nothing and the goal is reachable), so a new user starts from something that runs.
+#include <string>
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace sfgm::editor {
+
+enum class Template { empty_room, corridor, plaza };
+
+const std::vector<Template>& all_templates();
+const char* template_name(Template t);  // "empty room", "corridor", "plaza"
+Scenario make_template(Template t);
+
+}  // namespace sfgm::editor

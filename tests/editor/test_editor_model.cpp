@@ -1,0 +1,124 @@
+// Validation while editing, the JSON-pointer -> item mapping, templates, the undo stack's
+// branch and limit, and the autosave file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/scenario_io.hpp"
+#include "editor/autosave.hpp"
+#include "editor/templates.hpp"
+#include "editor/undo_stack.hpp"
+#include "editor/validation.hpp"
+
+namespace sfgm::editor {
+namespace {
+
+TEST(EditorTemplates, EveryTemplateIsValidAndReachable) {
+  for (Template t : all_templates()) {
+    const Scenario s = make_template(t);
+    const ValidationReport r = validate_for_editing(s);
+    EXPECT_TRUE(r.ok()) << template_name(t) << ": " << (r.issues.empty() ? "" : r.issues[0].message);
+    EXPECT_TRUE(r.goal_reachable) << template_name(t);
+  }
+}
+
+TEST(EditorValidation, WallAcrossTheRoomMakesTheGoalUnreachable) {
+  Scenario s = make_template(Template::empty_room);  // 10 x 8, start (1.5, 4), goal (8.5, 4)
+  s.obstacles.emplace_back(WallObstacle{{{5, 0}, {5, 8}}, false});
+  const ValidationReport r = validate_for_editing(s);
+  EXPECT_FALSE(r.goal_reachable);
+  ASSERT_FALSE(r.issues.empty());
+  EXPECT_EQ(r.issues.back().location, "/goal/position");
+  ASSERT_TRUE(r.issues.back().item);
+  EXPECT_EQ(r.issues.back().item->kind, ItemKind::goal);
+  // A 0.3 m gap is narrower than the robot (0.6 m across): still unreachable; 1.2 m is enough.
+  s.obstacles.back() = WallObstacle{{{5, 0}, {5, 7.7}}, false};
+  EXPECT_FALSE(validate_for_editing(s).goal_reachable);
+  s.obstacles.back() = WallObstacle{{{5, 0}, {5, 6.8}}, false};
+  EXPECT_TRUE(validate_for_editing(s).goal_reachable);
+}
+
+TEST(EditorValidation, StartInsideObstacleAndRouteThroughWallAndOverlappingPeopleAreFlagged) {
+  Scenario s = make_template(Template::empty_room);
+  s.obstacles.emplace_back(CircleObstacle{{1.5, 4.0}, 0.5});  // on the robot start: index 4
+  PersonSpec a;
+  a.name = "a";
+  a.kind = PersonKind::route;
+  a.start = {3, 6};
+  a.waypoints = {{3, 9.5}};  // leaves the room through the top wall
+  PersonSpec b;
+  b.name = "b";
+  b.start = {3.3, 6};  // overlaps a
+  s.people = {a, b};
+  const ValidationReport r = validate_for_editing(s);
+  bool robot = false, route = false, overlap = false;
+  for (const EditIssue& i : r.issues) {
+    if (i.item && i.item->kind == ItemKind::robot) robot = true;
+    if (i.location == "/people/0/waypoints/0") route = true;
+    if (i.location == "/people/1/start" && i.item && i.item->kind == ItemKind::person && i.item->index == 1) overlap = true;
+  }
+  EXPECT_TRUE(robot);
+  EXPECT_TRUE(route);
+  EXPECT_TRUE(overlap);
+  // The same validator as `sfgm validate`: every check_scenario issue is in the list.
+  EXPECT_GE(r.issues.size(), check_scenario(s, "x").size());
+}
+
+TEST(EditorValidation, PointersMapToItems) {
+  EXPECT_EQ(*item_at_pointer("/obstacles/3"), (ItemRef{ItemKind::obstacle, 3, 0}));
+  EXPECT_EQ(*item_at_pointer("/people/2/waypoints/1"), (ItemRef{ItemKind::waypoint, 2, 1}));
+  EXPECT_EQ(*item_at_pointer("/people/2/speed_mps"), (ItemRef{ItemKind::person, 2, 0}));
+  EXPECT_EQ(item_at_pointer("/robot/start")->kind, ItemKind::robot);
+  EXPECT_FALSE(item_at_pointer("/time_limit_s"));
+  EXPECT_FALSE(item_at_pointer("/obstacles/x"));
+}
+
+TEST(EditorUndoStack, CommitAfterUndoDropsTheRedoBranchAndTheLimitHolds) {
+  Scenario s;
+  UndoStack u(3);
+  u.reset(s);
+  EXPECT_FALSE(u.commit(s));  // nothing changed
+  s.seed = 2;
+  EXPECT_TRUE(u.commit(s));
+  s.seed = 3;
+  u.commit(s);
+  EXPECT_EQ(u.undo().seed, 2u);
+  s.seed = 4;
+  u.commit(s);
+  EXPECT_FALSE(u.can_redo());
+  EXPECT_EQ(u.undo().seed, 2u);
+  EXPECT_EQ(u.undo().seed, 1u);
+  s.seed = 5;
+  u.commit(s);
+  s.seed = 6;
+  u.commit(s);
+  s.seed = 7;
+  u.commit(s);
+  EXPECT_EQ(u.size(), 3u);  // the oldest fell off
+  u.undo();
+  EXPECT_EQ(u.undo().seed, 5u);
+  EXPECT_FALSE(u.can_undo());
+}
+
+TEST(EditorAutosave, WritesAfterThePeriodOnlyWhenDirtyAndFindsItBack) {
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "sfgm-editor-test" / "autosave.json";
+  std::filesystem::remove(file);
+  Autosave a(file, 60.0);
+  Scenario s = make_template(Template::corridor);
+  s.obstacles.emplace_back(CircleObstacle{{1.5, 1.5}, 0.4});  // on the robot: a working copy may be invalid
+  EXPECT_FALSE(a.tick(0.0, true, s, "/x/corridor.json"));
+  EXPECT_FALSE(a.tick(59.0, true, s, "/x/corridor.json"));
+  EXPECT_FALSE(a.tick(61.0, false, s, "/x/corridor.json"));  // nothing unsaved
+  EXPECT_FALSE(std::filesystem::exists(file));
+  EXPECT_TRUE(a.tick(61.0, true, s, "/x/corridor.json"));
+  ASSERT_TRUE(std::filesystem::exists(file));
+  const auto found = Autosave::find(file);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->original_path, "/x/corridor.json");
+  EXPECT_TRUE(same_scenario(found->scenario, s));
+  a.remove();
+  EXPECT_FALSE(Autosave::find(file));
+}
+
+}  // namespace
+}  // namespace sfgm::editor
