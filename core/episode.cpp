@@ -44,10 +44,16 @@ void Episode::sense() {
   in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
 
   // h: the closest static obstacle is the nearest obstacle hit of the scan.
+  // Only beams within twice the sensor's offset of the shortest reading can hold the point
+  // nearest the robot's centre; the rest are skipped before any trigonometry.
   in.closest_static_point.reset();
+  float shortest_m = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k)
+    if (o.scan.hit_kinds[k] == HitKind::obstacle) shortest_m = std::min(shortest_m, o.scan.ranges_m[k]);
+  const double reach_m = shortest_m + 2.0 * lrf_.mount_offset_m;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k) {
-    if (o.scan.hit_kinds[k] != HitKind::obstacle) continue;
+    if (o.scan.hit_kinds[k] != HitKind::obstacle || o.scan.ranges_m[k] > reach_m) continue;
     const Vec2 p = o.scan.hit_point(static_cast<int>(k));
     const double d = (p - robot.position).squaredNorm();
     if (d < best) {

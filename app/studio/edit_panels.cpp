@@ -374,12 +374,11 @@ void EditMode::draw_validation() {
   for (std::size_t i = 0; i < r.issues.size(); ++i) {
     const editor::EditIssue& issue = r.issues[i];
     ImGui::PushID(static_cast<int>(i));
-    ImGui::PushTextWrapPos(0.0f);
-    char text[600];
-    std::snprintf(text, sizeof text, "%s: %s", issue.location.c_str(), issue.message.c_str());
-    if (ImGui::Selectable(text, false) && issue.item && editor::item_exists(session_.scenario(), *issue.item))
+    ImGui::Bullet();
+    ImGui::TextWrapped("%s: %s", issue.location.c_str(), issue.message.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("click to select it");
+    if (ImGui::IsItemClicked() && issue.item && editor::item_exists(session_.scenario(), *issue.item))
       session_.selection = {*issue.item};
-    ImGui::PopTextWrapPos();
     ImGui::PopID();
   }
 }
