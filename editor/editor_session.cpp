@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 #include "core/scenario_io.hpp"
 
@@ -13,6 +15,38 @@ constexpr double kSameVertex_m = 1e-6;   // a repeated click (the second of a do
 constexpr double kCloseOnFirst_m = 0.15; // clicking the first vertex again closes the shape
 
 bool contains(const Selection& s, const ItemRef& item) { return std::find(s.begin(), s.end(), item) != s.end(); }
+
+// Lengths to the nanometre, so sums of snapped values save as 7.45, not 7.449999999999999.
+double tidy(double v) { return std::round(v * 1e9) / 1e9; }
+void tidy(Vec2& p) { p = Vec2(tidy(p.x()), tidy(p.y())); }
+void tidy(Scenario& s) {
+  tidy(s.bounds.min);
+  tidy(s.bounds.max);
+  for (Obstacle& o : s.obstacles)
+    std::visit(
+        [](auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, WallObstacle>) {
+            for (Vec2& p : x.points) tidy(p);
+          } else if constexpr (std::is_same_v<T, PolygonObstacle>) {
+            for (Vec2& p : x.vertices) tidy(p);
+          } else if constexpr (std::is_same_v<T, BoxObstacle>) {
+            tidy(x.center);
+            tidy(x.half_extents_m);
+          } else {
+            tidy(x.center);
+            x.radius_m = tidy(x.radius_m);
+          }
+        },
+        o);
+  tidy(s.robot_start.position);
+  tidy(s.goal.position);
+  tidy(s.partner.start);
+  for (PersonSpec& p : s.people) {
+    tidy(p.start);
+    for (Vec2& w : p.waypoints) tidy(w);
+  }
+}
 
 }  // namespace
 
@@ -78,6 +112,7 @@ void EditorSession::mark_saved(const std::string& path) {
 }
 
 bool EditorSession::commit() {
+  tidy(working_);
   if (!undo_.commit(working_)) return false;
   after_change();
   return true;

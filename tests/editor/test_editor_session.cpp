@@ -207,6 +207,17 @@ TEST(EditorSession, SavedStateIsNotDirtyAndTheSavedFileValidates) {
   EXPECT_TRUE(s.dirty());
 }
 
+TEST(EditorSession, SnappedSumsSaveAsShortDecimals) {
+  EditorSession s = room();
+  s.set_tool(Tool::rectangle);
+  drag(s, {6.7, 1.2}, {8.2, 1.9});  // centre 7.45, 1.55 in decimal; the sums in binary are off by 1 ulp
+  const auto& box = std::get<BoxObstacle>(s.scenario().obstacles.back());
+  EXPECT_EQ(box.center.x(), 7.45);
+  EXPECT_EQ(box.center.y(), 1.55);
+  EXPECT_EQ(box.half_extents_m.x(), 0.75);
+  EXPECT_EQ(box.half_extents_m.y(), 0.35);
+}
+
 TEST(EditorSession, SnapOffKeepsExactCoordinates) {
   EditorSession s = room();
   s.snap.enabled = false;
