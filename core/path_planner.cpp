@@ -50,7 +50,7 @@ Grid build_grid(const Scenario& s, double cell_m) {
       const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.3 * cell_m))));
       for (int i = 0; i <= samples; ++i) mark(a + (b - a) * (static_cast<double>(i) / samples));
     }
-    if (!closed) continue;
+    if (!obstacle_is_solid(o) || outline.size() < 3) continue;  // walls, even closed ones, are thin
     Vec2 lo = outline.front(), hi = outline.front();
     for (const Vec2& p : outline) {
       lo = lo.cwiseMin(p);
@@ -60,7 +60,7 @@ Grid build_grid(const Scenario& s, double cell_m) {
     const auto [x1, y1] = g.cell_of(hi);
     for (int y = std::max(0, y0); y <= std::min(g.height - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(g.width - 1, x1); ++x)
-        if (point_inside_obstacle(o, g.centre(x, y))) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
+        if (point_in_polygon(outline, g.centre(x, y))) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
   }
   const float diagonal = std::sqrt(2.0f);
   auto relax = [&](int x, int y, int dx, int dy, float w) {

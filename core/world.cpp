@@ -15,6 +15,22 @@ Vec2 from_b2(const b2Vec2& v) { return {v.x, v.y}; }
 
 constexpr double kPersonMass_kg = 70.0;
 
+// Box2D polygons hold at most b2_maxPolygonVertices convex vertices.
+bool is_small_convex(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n < 3 || n > static_cast<std::size_t>(b2_maxPolygonVertices)) return false;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[(i + 1) % n] - v[i], b = v[(i + 2) % n] - v[(i + 1) % n];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) < 1e-9) return false;  // collinear: leave it to the chain
+    const int s = cross > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return true;
+}
+
 const BodyRef* tag_of(const b2Fixture* fixture) {
   return reinterpret_cast<const BodyRef*>(const_cast<b2Fixture*>(fixture)->GetUserData().pointer);
 }
@@ -93,8 +109,17 @@ World::World(const Scenario& scenario, RobotBodySpec robot)
                      to_b2(box->center), static_cast<float>(box->angle_rad));
       fixture.shape = &shape;
       body->CreateFixture(&fixture);
+    } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
+               polygon && is_small_convex(polygon->vertices)) {
+      // One shape to ray cast instead of one edge per side.
+      std::vector<b2Vec2> points;
+      for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
+      b2PolygonShape shape;
+      shape.Set(points.data(), static_cast<int32>(points.size()));
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
     } else {
-      // Walls and polygons of any vertex count or convexity become edges or chains.
+      // Walls, and polygons that are concave or have more than 8 vertices, become edges or chains.
       const std::vector<Vec2> outline = obstacle_outline(obstacle);
       const bool closed = obstacle_is_closed(obstacle);
       std::vector<b2Vec2> points;
