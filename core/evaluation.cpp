@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/trainer.hpp"
+#include "core/fnv1a.hpp"
 
 namespace sfgm {
 
@@ -23,11 +24,7 @@ Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
 }
 
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : scenario_name) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
+  const std::uint64_t h = fnv1a64(scenario_name.data(), scenario_name.size());
   return mix_seed(seed, h, static_cast<std::uint64_t>(trial));
 }
 

@@ -143,14 +143,6 @@ std::size_t record_bytes(int tables) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t hash) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= p[i];
-    hash *= 1099511628211ULL;
-  }
-  return hash;
-}
 
 Policy policy_from_trainer(const Trainer& trainer) {
   Policy p{trainer.config(), trainer.seed(), {}, trainer.history(), std::nullopt, trainer.learner()};

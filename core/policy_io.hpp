@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fnv1a.hpp"
 #include "core/evaluation.hpp"
 #include "core/trainer.hpp"
 
@@ -49,6 +50,5 @@ Policy parse_policy(const std::string& bytes, const std::string& source_name);
 void save_policy(const Policy& policy, const std::filesystem::path& file);
 Policy load_policy(const std::filesystem::path& file);
 
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t hash = 1469598103934665603ULL);
 
 }  // namespace sfgm

@@ -1,4 +1,5 @@
 #include "core/trainer.hpp"
+#include "core/fnv1a.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -15,34 +16,7 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-class Fingerprint {
- public:
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      hash_ ^= p[i];
-      hash_ *= 1099511628211ULL;
-    }
-  }
-  void number(double v) { bytes(&v, sizeof v); }
-  void integer(std::uint64_t v) { bytes(&v, sizeof v); }
-  void text(const std::string& s) {
-    integer(s.size());
-    bytes(s.data(), s.size());
-  }
-  void vec(const Vec2& v) {
-    number(v.x());
-    number(v.y());
-  }
-  void points(const std::vector<Vec2>& ps) {
-    integer(ps.size());
-    for (const Vec2& p : ps) vec(p);
-  }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 1469598103934665603ULL;
-};
+using Fingerprint = Fnv1a;
 
 }  // namespace
 

@@ -2,33 +2,21 @@
 
 #include <cstring>
 
+#include "core/fnv1a.hpp"
+
 namespace sfgm {
 namespace {
 
-class Fnv1a {
+// Trajectory hashing on top of the shared FNV-1a.
+class Fnv1aHash : public Fnv1a {
  public:
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      hash_ ^= p[i];
-      hash_ *= 1099511628211ULL;
-    }
-  }
-  void number(double v) { bytes(&v, sizeof v); }
-  void number(std::uint64_t v) { bytes(&v, sizeof v); }
-  void vec(const Vec2& v) {
-    number(v.x());
-    number(v.y());
-  }
+  using Fnv1a::number;
+  void number(std::uint64_t v) { integer(v); }
   void agent(const AgentState& a) {
     vec(a.position);
     vec(a.velocity);
     number(a.heading_rad);
   }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 1469598103934665603ULL;
 };
 
 }  // namespace
@@ -45,7 +33,7 @@ const char* status_name(EpisodeStatus s) {
 }
 
 std::uint64_t trajectory_hash(const Trajectory& t) {
-  Fnv1a h;
+  Fnv1aHash h;
   h.number(t.seed);
   h.number(static_cast<std::uint64_t>(t.frames.size()));
   for (const Frame& f : t.frames) {
