@@ -514,17 +514,22 @@ bool read_scenario(Reader& r, const Json& root, Scenario& s) {
     if (auto v = r.vec2(*b, at / "bounds", "max")) s.bounds.max = *v;
   }
 
-  if (const Json* list = r.member(root, at, "obstacles")) {
+  // An array of items, each read on its own; an item with problems is marked unreadable so
+  // later checks that depend on it are skipped instead of piling up knock-on errors.
+  auto read_list = [&](const char* key, const char* what, auto read_item, auto& out) {
+    const Json* list = r.member(root, at, key);
+    if (!list) return;
     if (!list->is_array()) {
-      r.error(at / "obstacles", "expected an array of obstacles, got " + describe_value(*list));
-    } else {
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        const std::size_t before = r.issue_count();
-        s.obstacles.push_back(read_obstacle(r, (*list)[i], at / "obstacles" / i));
-        if (r.issue_count() != before) r.mark_unreadable(at / "obstacles" / i);
-      }
+      r.error(at / key, std::string("expected an array of ") + what + ", got " + describe_value(*list));
+      return;
     }
-  }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::size_t before = r.issue_count();
+      out.push_back(read_item(r, (*list)[i], at / key / i));
+      if (r.issue_count() != before) r.mark_unreadable(at / key / i);
+    }
+  };
+  read_list("obstacles", "obstacles", read_obstacle, s.obstacles);
 
   if (const Json* robot = r.member(root, at, "robot");
       robot && r.object(*robot, at / "robot", {"start"}, {"heading_deg", "heading_rad"})) {
@@ -542,17 +547,7 @@ bool read_scenario(Reader& r, const Json& root, Scenario& s) {
     if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
   }
 
-  if (const Json* list = r.member(root, at, "people")) {
-    if (!list->is_array()) {
-      r.error(at / "people", "expected an array of people, got " + describe_value(*list));
-    } else {
-      for (std::size_t i = 0; i < list->size(); ++i) {
-        const std::size_t before = r.issue_count();
-        s.people.push_back(read_person(r, (*list)[i], at / "people" / i));
-        if (r.issue_count() != before) r.mark_unreadable(at / "people" / i);
-      }
-    }
-  }
+  read_list("people", "people", read_person, s.people);
 
   if (const Json* lrf = r.member(root, at, "lrf"); lrf && r.object(*lrf, at / "lrf", {"preset", "noise_stddev_m"})) {
     if (auto v = r.choice(*lrf, at / "lrf", "preset", {"URG-04LX", "UTM-30LX"}))
