@@ -561,8 +561,12 @@ bool read_scenario(Reader& r, const Json& root, Scenario& s) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& json_text, const std::string& source_name) {
-  std::vector<ScenarioIssue> issues;
+namespace {
+
+// Parses the text and reads it into `scenario`; syntax and reading problems go to `issues`.
+// False when the geometric checks cannot run (a syntax error or an unreadable root).
+bool read_scenario_text(const std::string& json_text, const std::string& source_name, Scenario& scenario,
+                        std::vector<ScenarioIssue>& issues, std::set<std::string>& unreadable) {
   std::string text = json_text;
   std::vector<OverflowLiteral> overflows = mask_overflowing_numbers(text);
   ParseTracker tracker(source_name, std::move(overflows), issues);
@@ -572,77 +576,62 @@ Scenario parse_scenario(const std::string& json_text, const std::string& source_
   } catch (const Json::parse_error& e) {
     // e.byte counts the characters read, the offending one included.
     issues.push_back({source_name, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1), parse_error_message(e)});
-    throw ScenarioError(std::move(issues));
+    return false;
   } catch (const Json::exception& e) {
     issues.push_back({source_name, "", e.what()});
-    throw ScenarioError(std::move(issues));
+    return false;
   }
-
-  Scenario scenario;
-  std::set<std::string> unreadable;
   Reader reader(source_name, tracker.overflow_notes, issues, unreadable);
-  if (read_scenario(reader, root, scenario)) {
-    std::vector<ScenarioIssue> geometric = scenario_detail::check_scenario_except(scenario, source_name, unreadable);
-    issues.insert(issues.end(), geometric.begin(), geometric.end());
-  }
-  if (!issues.empty()) throw ScenarioError(std::move(issues));
-  return scenario;
+  return read_scenario(reader, root, scenario);
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
+std::string read_scenario_file(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw ScenarioError({{name, "", "is a directory, not a scenario file"}});
   if (!std::filesystem::exists(file, ec)) throw ScenarioError({{name, "", "no such file"}});
-  std::string text;
   try {
-    text = read_file(file);
+    return read_file(file);
   } catch (const std::runtime_error& e) {
     std::string what = e.what();  // "<file>: cannot open file: <reason>"
     if (what.rfind(name + ": ", 0) == 0) what = what.substr(name.size() + 2);
     throw ScenarioError({{name, "", what}});
   }
-  return parse_scenario(text, name);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& json_text, const std::string& source_name) {
+  std::vector<ScenarioIssue> geometric;
+  Scenario scenario = parse_scenario_for_editing(json_text, source_name, geometric);
+  if (!geometric.empty()) throw ScenarioError(std::move(geometric));
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  return parse_scenario(read_scenario_file(file), file.string());
 }
 
 Scenario parse_scenario_for_editing(const std::string& json_text, const std::string& source_name,
                                     std::vector<ScenarioIssue>& geometric_issues) {
-  try {
-    return parse_scenario(json_text, source_name);
-  } catch (const ScenarioError&) {
-    // Read again without the geometric checks: only reading problems are fatal here.
-  }
-  std::vector<ScenarioIssue> issues;
-  std::string text = json_text;
-  std::vector<OverflowLiteral> overflows = mask_overflowing_numbers(text);
-  ParseTracker tracker(source_name, std::move(overflows), issues);
-  Json root;
-  try {
-    root = Json::parse(text, std::ref(tracker), /*allow_exceptions=*/true, /*ignore_comments=*/false);
-  } catch (const Json::exception&) {
-    return parse_scenario(json_text, source_name);  // throws the same report as parse_scenario
-  }
+  // Only reading problems are fatal here; geometric ones are handed back to the editor.
   Scenario scenario;
+  std::vector<ScenarioIssue> issues;
   std::set<std::string> unreadable;
-  Reader reader(source_name, tracker.overflow_notes, issues, unreadable);
-  if (!read_scenario(reader, root, scenario) || !issues.empty()) return parse_scenario(json_text, source_name);
-  geometric_issues = check_scenario(scenario, source_name);
+  const bool readable = read_scenario_text(json_text, source_name, scenario, issues, unreadable);
+  std::vector<ScenarioIssue> geometric;
+  if (readable) geometric = scenario_detail::check_scenario_except(scenario, source_name, unreadable);
+  if (!readable || !issues.empty()) {  // the same report as parse_scenario
+    issues.insert(issues.end(), geometric.begin(), geometric.end());
+    throw ScenarioError(std::move(issues));
+  }
+  geometric_issues = std::move(geometric);
   return scenario;
 }
 
 Scenario load_scenario_for_editing(const std::filesystem::path& file, std::vector<ScenarioIssue>& geometric_issues) {
-  try {
-    return load_scenario(file);
-  } catch (const ScenarioError& e) {
-    std::string text;
-    try {
-      text = read_file(file);
-    } catch (const std::runtime_error&) {
-      throw e;  // cannot read it at all: load_scenario's report
-    }
-    return parse_scenario_for_editing(text, file.string(), geometric_issues);
-  }
+  return parse_scenario_for_editing(read_scenario_file(file), file.string(), geometric_issues);
 }
 
 }  // namespace sfgm
