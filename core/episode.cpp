@@ -123,22 +123,9 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   // Forward speed follows the desired speed, reduced while the heading is off.
   const double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
 
-  Frame frame;
-  frame.index = decisions_;
-  frame.time_s = world_->time_s();
-  frame.robot = world_->robot();
+  Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = forward_target;
   frame.robot_turn_rps = turn;
-  frame.partner = world_->partner();
-  frame.partner_features = before.partner;
-  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
-  frame.forces = forces;
-  frame.desired_velocity = v_desired;
-  frame.local_goal = before.force_inputs.goal;
-  frame.parameters = parameters;
-  frame.levels = levels;
-  frame.state_index = before.state.index;
-  if (config_.record_scans) frame.scan = before.scan;
 
   // Physics sub-steps; the forward speed relaxes to its target with the exact solution of
   // eq. (1)'s relaxation, dv/dt = (v_target - v)/tau, so any step length is stable.
@@ -176,25 +163,33 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
 
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
-    Frame terminal;
-    terminal.index = decisions_;
-    terminal.time_s = world_->time_s();
-    terminal.robot = robot_after;
-    terminal.partner = world_->partner();
-    terminal.partner_features = observation_.partner;
-    for (int i = 0; i < world_->person_count(); ++i) terminal.people.push_back(world_->person(i));
-    terminal.forces = evaluate_forces(observation_.force_inputs, parameters, c);
-    terminal.desired_velocity = desired_velocity(observation_.force_inputs, terminal.forces, c);
-    terminal.local_goal = observation_.force_inputs.goal;
-    terminal.parameters = parameters;
-    terminal.levels = levels;
-    terminal.state_index = observation_.state.index;
-    if (config_.record_scans) terminal.scan = observation_.scan;
-    trajectory_.frames.push_back(std::move(terminal));
+    const ForceBreakdown final_forces = evaluate_forces(observation_.force_inputs, parameters, c);
+    trajectory_.frames.push_back(snapshot(observation_, final_forces,
+                                          desired_velocity(observation_.force_inputs, final_forces, c), parameters,
+                                          levels));
   }
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
   return last_frame_;
+}
+
+Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                        const SfgmParameters& parameters, const ParameterLevels& levels) const {
+  Frame frame;
+  frame.index = decisions_;
+  frame.time_s = world_->time_s();
+  frame.robot = world_->robot();
+  frame.partner = world_->partner();
+  frame.partner_features = o.partner;
+  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
+  frame.forces = forces;
+  frame.desired_velocity = v_desired;
+  frame.local_goal = o.force_inputs.goal;
+  frame.parameters = parameters;
+  frame.levels = levels;
+  frame.state_index = o.state.index;
+  if (config_.record_scans) frame.scan = o.scan;
+  return frame;
 }
 
 void Episode::check_end() {

@@ -62,6 +62,9 @@ class Episode {
  private:
   void sense();
   void check_end();
+  // The world as it is now, with the observation it was sensed as and what was decided on it.
+  Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                 const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
   std::mt19937_64 rng_;
