@@ -92,8 +92,24 @@ void Episode::sense() {
 
 const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
 
-const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLevels& levels) {
+const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
+  if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) {
+    applied_ = chosen;
+    has_applied_ = true;
+    return applied_;
+  }
+  const double follow = 1.0 - std::exp(-config_.decision_period_s / config_.parameter_blend_time_s);
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const Parameter p = parameter_at(i);
+    const double now = applied_.get(p);
+    applied_.set(p, now + (chosen.get(p) - now) * follow);  // exactly `now` when unchanged
+  }
+  return applied_;
+}
+
+const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& levels) {
   if (done()) return last_frame_;
+  const SfgmParameters parameters = blend_towards(chosen);
   const Observation before = observation_;
   const RobotConstants& c = config_.robot;
   const RobotBodySpec& body = world_->robot_spec();
@@ -154,7 +170,7 @@ const Frame& Episode::step(const SfgmParameters& parameters, const ParameterLeve
   frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
                              angle_of(observation_.force_inputs.goal - robot_after.position), c);
   frame.reward.r_turn = turn_penalty(turn);
-  frame.reward.r_lag = lag_penalty(observation_.partner.rho_m);
+  frame.reward.r_lag = lag_penalty(before.partner.rho_m, observation_.partner.rho_m);
   check_end();
   if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
 

@@ -26,6 +26,11 @@ struct EpisodeConfig {
   RobotConstants robot;
   PlannerConfig planner;
   double path_lookahead_m = 1.2;
+  // Bumpless gain scheduling: the parameters in force follow the chosen ones with this time
+  // constant (first-order, exact over a decision), so a state change that moves a gain from
+  // level 3 to 22 does not kick the heading. Constant parameters are applied unchanged;
+  // 0 applies every choice at once (docs/MODEL.md, "parameter blending").
+  double parameter_blend_time_s = 1.0;
 };
 
 // What the robot senses at the start of a decision.
@@ -42,7 +47,8 @@ class Episode {
   Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
 
   const Observation& observation() const { return observation_; }
-  // Runs one decision with these parameters; returns the frame recorded for it.
+  // Runs one decision with these parameters (blended into the ones in force, see
+  // EpisodeConfig::parameter_blend_time_s); returns the frame recorded for it.
   const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
   const Frame& step(const SfgmParameters& parameters);
 
@@ -56,12 +62,16 @@ class Episode {
   const EpisodeConfig& config() const { return config_; }
   int decisions() const { return decisions_; }
   const Scenario& scenario() const { return scenario_; }
+  // The parameters in force: those the last decision applied.
+  const SfgmParameters& applied_parameters() const { return applied_; }
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
 
  private:
   void sense();
   void check_end();
+  // Moves the parameters in force towards `chosen` by one decision's blending.
+  const SfgmParameters& blend_towards(const SfgmParameters& chosen);
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
@@ -82,6 +92,8 @@ class Episode {
   bool has_previous_error_ = false;
   int decisions_ = 0;
   std::size_t collisions_seen_ = 0;
+  SfgmParameters applied_;
+  bool has_applied_ = false;
 };
 
 // Runs a whole episode with one fixed parameter set.

@@ -34,6 +34,8 @@ json config_to_json(const TrainingConfig& c) {
           {"epsilon_decay", c.q.epsilon_decay},
           {"epsilon_min", c.q.epsilon_min},
           {"initial_q", static_cast<double>(c.q.initial_q)},
+          {"sample_average_start", c.q.sample_average_start},
+          {"trusted_updates", c.q.trusted_updates},
           {"scenario_order", order_name(c.order)},
           {"hold_while_state_unchanged", c.hold_while_state_unchanged},
           {"reward", c.guide_reward ? "guide" : "paper"},
@@ -53,6 +55,8 @@ TrainingConfig config_from_json(const json& j, const std::string& source) {
   c.q.epsilon_decay = j.at("epsilon_decay").get<double>();
   c.q.epsilon_min = j.at("epsilon_min").get<double>();
   c.q.initial_q = static_cast<float>(j.at("initial_q").get<double>());
+  c.q.sample_average_start = j.at("sample_average_start").get<bool>();
+  c.q.trusted_updates = j.at("trusted_updates").get<std::uint32_t>();
   const std::string order = j.at("scenario_order").get<std::string>();
   if (order != "cycle" && order != "sample") fail(source, "unknown scenario_order '" + order + "'");
   c.order = order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
@@ -138,7 +142,8 @@ T take(const char*& p) {
 }
 
 std::size_t record_bytes(int tables) {
-  return 2 * sizeof(std::uint32_t) + static_cast<std::size_t>(tables) * kActionCount * sizeof(float);
+  return 2 * sizeof(std::uint32_t) +
+         static_cast<std::size_t>(tables) * kActionCount * (sizeof(float) + sizeof(std::uint8_t));
 }
 
 }  // namespace
@@ -194,6 +199,8 @@ std::string serialize_policy(const Policy& policy) {
     put(payload, t.visits(x));
     for (int k = 0; k < t.table_count(); ++k)
       for (int a = 0; a < kActionCount; ++a) put(payload, t.q(k, x, a));
+    for (int k = 0; k < t.table_count(); ++k)
+      for (int a = 0; a < kActionCount; ++a) put(payload, t.update_count(k, x, a));
   }
   const std::string head = header.dump(1) + "\n";
   std::uint64_t sum = fnv1a64(head.data(), head.size());
@@ -268,6 +275,8 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
       t.set_visits(x, visits);
       for (int k = 0; k < t.table_count(); ++k)
         for (int a = 0; a < kActionCount; ++a) t.set_q(k, x, a, take<float>(cursor));
+      for (int k = 0; k < t.table_count(); ++k)
+        for (int a = 0; a < kActionCount; ++a) t.set_update_count(k, x, a, take<std::uint8_t>(cursor));
     }
     return p;
   } catch (const json::exception& e) {

@@ -2,7 +2,7 @@
 // The policy file (docs/LEARNING.md, "Policy file"): a text first line
 //   SFGM-POLICY <version> <header bytes> <payload bytes> <FNV-1a 64 of header+payload, hex>
 // then a JSON header (training configuration, seed, scenarios, training progress, the tuned
-// baseline) and a binary payload with the Q values of the visited states only. Written
+// baseline) and a binary payload with the Q values and update counts of the visited states only. Written
 // atomically; corrupt, truncated or mismatched files are refused with a PolicyError that
 // names the file and what is wrong.
 #include <cstdint>
@@ -18,7 +18,8 @@
 
 namespace sfgm {
 
-constexpr int kPolicyVersion = 1;
+// 2: update counts per entry and the averaging/trust settings (version 1 policies must be retrained).
+constexpr int kPolicyVersion = 2;
 
 struct ScenarioRef {
   std::string name;

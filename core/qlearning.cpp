@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace sfgm {
@@ -20,7 +21,8 @@ std::optional<ActionLayout> layout_from_name(std::string_view name) {
 bool QLearningConfig::operator==(const QLearningConfig& o) const {
   return layout == o.layout && learning_rate == o.learning_rate && discount == o.discount &&
          epsilon_start == o.epsilon_start && epsilon_decay == o.epsilon_decay &&
-         epsilon_min == o.epsilon_min && initial_q == o.initial_q;
+         epsilon_min == o.epsilon_min && initial_q == o.initial_q && sample_average_start == o.sample_average_start &&
+         trusted_updates == o.trusted_updates;
 }
 
 double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
@@ -53,17 +55,29 @@ int greedy_action(const QRow& q) {
   return best;
 }
 
-int greedy_tried_action(const QRow& q, float initial_q) {
+int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates) {
   constexpr int kMiddle = kActionCount / 2;
+  const std::uint32_t least = std::max<std::uint32_t>(1, min_updates);
   int best = -1;
   for (int a = 0; a < kActionCount; ++a) {
-    const float v = q[static_cast<std::size_t>(a)];
-    if (v == initial_q) continue;
-    if (best < 0 || v > q[static_cast<std::size_t>(best)] ||
-        (v == q[static_cast<std::size_t>(best)] && std::abs(a - kMiddle) < std::abs(best - kMiddle)))
+    const auto i = static_cast<std::size_t>(a);
+    if (updates[i] < least) continue;
+    if (best < 0 || q[i] > q[static_cast<std::size_t>(best)] ||
+        (q[i] == q[static_cast<std::size_t>(best)] && std::abs(a - kMiddle) < std::abs(best - kMiddle)))
       best = a;
   }
   return best < 0 ? kMiddle : best;
+}
+
+float max_tried_q(const QRow& q, const CountRow& updates, float initial_q) {
+  bool any = false;
+  float best = initial_q;
+  for (std::size_t a = 0; a < q.size(); ++a) {
+    if (updates[a] == 0) continue;
+    best = any ? std::max(best, q[a]) : q[a];
+    any = true;
+  }
+  return best;
 }
 
 int sample_action(const QRow& q, std::mt19937_64& rng) {
@@ -97,6 +111,7 @@ QTables::QTables(ActionLayout layout, float initial_q)
       table_count_(layout == ActionLayout::joint ? 1 : static_cast<int>(kParameterCount)),
       initial_q_(initial_q),
       values_(static_cast<std::size_t>(table_count_) * kStateCount * kActionCount, initial_q),
+      counts_(values_.size(), std::uint8_t{0}),
       visits_(kStateCount, 0u) {}
 
 QRow QTables::row(int table, std::uint32_t state) const {
@@ -105,9 +120,16 @@ QRow QTables::row(int table, std::uint32_t state) const {
   return r;
 }
 
-float QTables::max_q(int table, std::uint32_t state) const {
-  const auto first = values_.begin() + static_cast<std::ptrdiff_t>(offset(table, state));
-  return *std::max_element(first, first + kActionCount);
+CountRow QTables::update_counts(int table, std::uint32_t state) const {
+  CountRow r;
+  std::copy_n(counts_.begin() + static_cast<std::ptrdiff_t>(offset(table, state)), kActionCount, r.begin());
+  return r;
+}
+
+std::uint32_t QTables::count_update(int table, std::uint32_t state, int action) {
+  std::uint8_t& n = counts_[offset(table, state) + static_cast<std::size_t>(action)];
+  if (n < std::numeric_limits<std::uint8_t>::max()) ++n;
+  return n;
 }
 
 std::size_t QTables::visited_state_count() const {
@@ -122,7 +144,8 @@ std::vector<std::uint32_t> QTables::visited_states() const {
 }
 
 bool QTables::operator==(const QTables& o) const {
-  return layout_ == o.layout_ && initial_q_ == o.initial_q_ && values_ == o.values_ && visits_ == o.visits_;
+  return layout_ == o.layout_ && initial_q_ == o.initial_q_ && values_ == o.values_ && counts_ == o.counts_ &&
+         visits_ == o.visits_;
 }
 
 QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.layout, config.initial_q) {}
@@ -130,7 +153,8 @@ QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.lay
 Action QLearner::greedy(std::uint32_t state) const {
   Action a;
   for (int t = 0; t < tables_.table_count(); ++t)
-    a.index[static_cast<std::size_t>(t)] = greedy_tried_action(tables_.row(t, state), config_.initial_q);
+    a.index[static_cast<std::size_t>(t)] =
+        greedy_trusted_action(tables_.row(t, state), tables_.update_counts(t, state), config_.trusted_updates);
   if (tables_.table_count() == 1) a.index.fill(a.index[0]);
   return a;
 }
@@ -157,9 +181,14 @@ void QLearner::update(std::uint32_t state, const Action& action, double reward, 
   for (int t = 0; t < tables_.table_count(); ++t) {
     const int a = action.index[static_cast<std::size_t>(t)];
     const double q = tables_.q(t, state, a);
-    const double next = terminal ? 0.0 : static_cast<double>(tables_.max_q(t, next_state));
+    const double next =
+        terminal ? 0.0
+                 : static_cast<double>(max_tried_q(tables_.row(t, next_state), tables_.update_counts(t, next_state),
+                                                   config_.initial_q));
     const double target = reward + bootstrap_discount * next;  // Sec. III-B
-    tables_.set_q(t, state, a, static_cast<float>(q + config_.learning_rate * (target - q)));
+    const std::uint32_t n = tables_.count_update(t, state, a);
+    const double eta = config_.sample_average_start ? std::max(config_.learning_rate, 1.0 / n) : config_.learning_rate;
+    tables_.set_q(t, state, a, static_cast<float>(q + eta * (target - q)));
   }
   tables_.add_visit(state);
 }

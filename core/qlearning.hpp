@@ -31,6 +31,14 @@ struct QLearningConfig {
   double epsilon_decay = 0.998; // per episode: eps_e = max(eps_min, eps_0 * decay^e)
   double epsilon_min = 0.01;
   float initial_q = 0.0f;
+  // An entry's first updates average its samples: eta_n = max(eta, 1/n) for its n-th update
+  // (so the first 1/eta updates), and its value no longer depends on how often it was tried.
+  // With eta from the first update, Q after n updates is (1 - 0.9^n) of its target and, the
+  // rewards being mostly negative, the least-tried action looks best. false: eta throughout.
+  bool sample_average_start = true;
+  // The trained policy trusts only actions updated at least this often in a state; where no
+  // action is trusted it plays the middle level (the fixed mid-level parameters).
+  std::uint32_t trusted_updates = 8;
   bool operator==(const QLearningConfig& o) const;
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
 };
@@ -40,6 +48,7 @@ struct QLearningConfig {
 double epsilon_at(const QLearningConfig& config, std::int64_t episode);
 
 using QRow = std::array<float, kActionCount>;
+using CountRow = std::array<std::uint8_t, kActionCount>;  // updates per action, saturating
 using Probabilities = std::array<double, kActionCount>;
 
 // Eq. (18): p = 1 for the maximal Q value(s), else (Q - min)/(max - min). When all
@@ -49,10 +58,12 @@ Probabilities selection_probabilities(const QRow& q);
 // level (index 12, level 13), then to the lower index, so an untrained state acts like the
 // mid-level fixed parameters.
 int greedy_action(const QRow& q);
-// Greedy over the actions already tried in this state (Q differs from the initial value,
-// which an update never leaves exactly in place): an untried action's initial Q says nothing
-// about it. With nothing tried, the middle level. This is what the trained policy runs.
-int greedy_tried_action(const QRow& q, float initial_q);
+// Greedy over the actions updated at least `min_updates` times in this state: an untried
+// action's initial Q says nothing about it, and one tried once or twice is mostly noise.
+// Ties as greedy_action; with nothing trusted, the middle level. What the trained policy runs.
+int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates);
+// The bootstrap value max_a' Q(x', a') over the actions tried in x' (initial_q if none).
+float max_tried_q(const QRow& q, const CountRow& updates, float initial_q);
 // Exploration: draws an action with eq. (18)'s probabilities normalised to sum 1.
 int sample_action(const QRow& q, std::mt19937_64& rng);
 
@@ -65,7 +76,7 @@ struct Action {
 };
 ParameterLevels levels_of(const Action& action, ActionLayout layout);
 
-// Dense float storage: 12 x 43200 x 25 x 4 B = 52 MB for the default layout.
+// Dense storage: 12 x 43200 x 25 x (4 B value + 1 B update count) = 65 MB for the default layout.
 class QTables {
  public:
   QTables(ActionLayout layout, float initial_q);
@@ -73,9 +84,14 @@ class QTables {
   ActionLayout layout() const { return layout_; }
   float initial_q() const { return initial_q_; }
   QRow row(int table, std::uint32_t state) const;
+  CountRow update_counts(int table, std::uint32_t state) const;
+  std::uint8_t update_count(int table, std::uint32_t state, int action) const { return counts_[offset(table, state) + static_cast<std::size_t>(action)]; }
+  void set_update_count(int table, std::uint32_t state, int action, std::uint8_t n) { counts_[offset(table, state) + static_cast<std::size_t>(action)] = n; }
+  // Counts the update and returns the new count (saturating at 255: trust and averaging need
+  // only the first few).
+  std::uint32_t count_update(int table, std::uint32_t state, int action);
   float q(int table, std::uint32_t state, int action) const { return values_[offset(table, state) + static_cast<std::size_t>(action)]; }
   void set_q(int table, std::uint32_t state, int action, float value) { values_[offset(table, state) + static_cast<std::size_t>(action)] = value; }
-  float max_q(int table, std::uint32_t state) const;
   std::uint32_t visits(std::uint32_t state) const { return visits_[state]; }
   void set_visits(std::uint32_t state, std::uint32_t n) { visits_[state] = n; }
   void add_visit(std::uint32_t state) { ++visits_[state]; }
@@ -91,6 +107,7 @@ class QTables {
   int table_count_;
   float initial_q_;
   std::vector<float> values_;
+  std::vector<std::uint8_t> counts_;  // updates per entry, beside values_
   std::vector<std::uint32_t> visits_;
 };
 
@@ -105,8 +122,9 @@ class QLearner {
   // Epsilon-greedy: one draw decides exploration for the whole decision; when exploring
   // every table samples its own eq. (18) distribution.
   Action select(std::uint32_t state, double epsilon, std::mt19937_64& rng) const;
-  // Q(x,a) += eta (r + gamma max_a' Q(x',a') - Q(x,a)) in every table with its own a and
-  // max, the shared reward r; at a terminal step the bootstrap term is dropped.
+  // Q(x,a) += eta_n (r + gamma max_a' Q(x',a') - Q(x,a)) in every table with its own a and
+  // max (over the actions tried in x'), the shared reward r; at a terminal step the bootstrap
+  // term is dropped. eta_n = max(eta, 1/n) for the entry's n-th update (sample_average_start).
   // `bootstrap_discount` is gamma^k after k decisions under one action (semi-MDP); the
   // plain one-step update passes gamma.
   void update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state,

@@ -13,9 +13,12 @@ double turn_penalty(double turn_rate_rps) {
   return -10.0 * std::clamp(x, 0.0, 1.0);
 }
 
-double lag_penalty(double partner_distance_m) {
-  const double x = (partner_distance_m - 2.7) / (5.0 - 2.7);
-  return -10.0 * std::clamp(x, 0.0, 1.0);
+double lag_penalty(double distance_before_m, double distance_after_m) {
+  constexpr double kComfortEdge_m = 2.7;  // far edge of the comfort band around mu = 2.2 m
+  constexpr double kFullStep_m = 0.05;    // 0.5 m/s of separation over one 0.1 s decision
+  const double before = std::max(0.0, distance_before_m - kComfortEdge_m);
+  const double after = std::max(0.0, distance_after_m - kComfortEdge_m);
+  return -10.0 * std::clamp((after - before) / kFullStep_m, -1.0, 1.0);
 }
 
 double reward_heading(double robot_heading_rad, double goal_direction_rad) {

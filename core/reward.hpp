@@ -19,12 +19,14 @@ struct RewardTerms {
   double total() const { return paper_total() + r_turn + r_lag; }
 };
 
-// The guide extension terms (each in [-10, 0]): r_turn falls linearly from 0 at a turn
-// rate of 90 deg/s to -10 at 150 deg/s (the rate at which the smoothness metric's 30 deg
-// over two decisions is crossed); r_lag from 0 with the partner 2.7 m away (the comfort
-// band's far edge) to -10 at 5 m (lost).
+// The guide extension terms. r_turn (in [-10, 0]) falls linearly from 0 at a turn rate of
+// 90 deg/s to -10 at 150 deg/s (the rate at which the smoothness metric's 30 deg over two
+// decisions is crossed). r_lag (in [-10, 10]) rates one decision's change of the partner's
+// distance beyond the comfort band's far edge (2.7 m): -10 when it grows by 5 cm or more
+// (0.5 m/s of separation), +10 when it shrinks as much, 0 inside the band. A change, not a
+// level: the level hardly depends on this decision's parameters, its change does.
 double turn_penalty(double turn_rate_rps);
-double lag_penalty(double partner_distance_m);
+double lag_penalty(double distance_before_m, double distance_after_m);
 
 // Step reward of eq. (20) for the forces applied in state `features`, with the robot's
 // heading and goal direction after the step.

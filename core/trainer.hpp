@@ -32,8 +32,8 @@ struct TrainingConfig {
   // index stays the same and updated once when it changes, with the discounted reward it
   // earned (docs/LEARNING.md). Off: a new action and a one-step update every decision.
   bool hold_while_state_unchanged = true;
-  // paper (default): eq. (20) alone; guide: plus r_turn and r_lag (docs/LEARNING.md).
-  bool guide_reward = false;
+  // guide (default): eq. (20) plus r_turn and r_lag; paper: eq. (20) alone (docs/LEARNING.md).
+  bool guide_reward = true;
   bool operator==(const TrainingConfig& o) const {
     return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
            guide_reward == o.guide_reward;

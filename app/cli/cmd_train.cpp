@@ -33,11 +33,13 @@ struct TrainOptions {
   bool layout_given = false;
   std::string order = "cycle";
   bool decide_every_step = false;
-  std::string reward = "paper";
+  std::string reward = "guide";
   double epsilon_decay = QLearningConfig{}.epsilon_decay;
   double epsilon_min = QLearningConfig{}.epsilon_min;
   double learning_rate = QLearningConfig{}.learning_rate;
   double discount = QLearningConfig{}.discount;
+  bool sample_average_start = QLearningConfig{}.sample_average_start;
+  std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
   bool tune_baseline = true;
   int tune_candidates = TuningConfig{}.random_candidates;
   int tune_rounds = TuningConfig{}.local_rounds;
@@ -88,6 +90,8 @@ void train(const TrainOptions& o) {
   config.q.epsilon_min = o.epsilon_min;
   config.q.learning_rate = o.learning_rate;
   config.q.discount = o.discount;
+  config.q.sample_average_start = o.sample_average_start;
+  config.q.trusted_updates = o.trusted_updates;
   if (o.order != "cycle" && o.order != "sample") throw std::runtime_error("--order must be cycle or sample");
   config.order = o.order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
   config.hold_while_state_unchanged = !o.decide_every_step;
@@ -186,12 +190,17 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--epsilon-min", o->epsilon_min, "Epsilon floor (default 0.01)");
   cmd->add_option("--learning-rate", o->learning_rate, "eta (Table II: 0.1)");
   cmd->add_option("--discount", o->discount, "gamma (Table II: 0.7)");
+  cmd->add_flag("!--constant-learning-rate", o->sample_average_start,
+                "eta from an entry's first update (default: eta_n = max(eta, 1/n), its first updates average)");
+  cmd->add_option("--trusted-updates", o->trusted_updates,
+                  "The trained policy plays only actions updated at least N times in a state, else the mid level (8)")
+      ->check(CLI::Range(1, 255));
   cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
   cmd->add_option("--tune-candidates", o->tune_candidates, "Random candidates of the baseline search (24)");
   cmd->add_option("--tune-rounds", o->tune_rounds, "Local mutation rounds of the baseline search (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
-  cmd->add_option("--reward", o->reward, "paper (default: eq. 20 alone) or guide (eq. 20 plus turn and partner-lag penalties)");
+  cmd->add_option("--reward", o->reward, "guide (default: eq. 20 plus the turn and partner-lag terms) or paper (eq. 20 alone)");
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");
   cmd->callback([o] { train(*o); });

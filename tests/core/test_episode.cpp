@@ -1,4 +1,6 @@
 // End-to-end episodes on small scenarios: success, collision, timeout, determinism.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/episode.hpp"
@@ -66,6 +68,34 @@ TEST(Episode, FramesCarryEveryRecordedValue) {
   EXPECT_GT(f.forces.F_g.norm(), 0.0);
   EXPECT_NE(f.reward.r_theta, 0.0);
   EXPECT_DOUBLE_EQ(e.world().time_s(), 0.1);
+}
+
+TEST(Episode, ChosenParametersAreBlendedInWithTheConfiguredTimeConstant) {
+  const Scenario s = test::corridor();
+  Episode e(s, 1);  // parameter_blend_time_s = 1 s, decisions every 0.1 s
+  const SfgmParameters start = default_parameters();
+  e.step(start);
+  EXPECT_TRUE(e.applied_parameters() == start);  // the first choice is applied as it is
+  SfgmParameters target = start;
+  target.kp = start.kp + 4.0;
+  target.k_h = 0.0;
+  const Frame& f = e.step(target);
+  const double follow = 1.0 - std::exp(-0.1 / 1.0);  // 0.0952
+  EXPECT_NEAR(e.applied_parameters().kp, start.kp + 4.0 * follow, 1e-12);
+  EXPECT_NEAR(e.applied_parameters().k_h, start.k_h * (1.0 - follow), 1e-12);
+  EXPECT_EQ(e.applied_parameters().lambda, start.lambda);  // unchanged ones stay exact
+  EXPECT_NEAR(f.parameters.kp, start.kp + 4.0 * follow, 1e-12);  // the frame shows what acted
+  for (int i = 0; i < 60; ++i) e.step(target);
+  EXPECT_NEAR(e.applied_parameters().kp, target.kp, 4.0 * std::exp(-6.1) + 1e-9);
+}
+
+TEST(Episode, BlendingLeavesFixedParameterRunsUnchanged) {
+  Scenario s = test::corridor();
+  s.people.push_back(PersonSpec{"walker", PersonKind::route, {14.0, 1.0}, {{4.0, 3.0}, {14.0, 1.0}}, 1.0, true, 0.25});
+  EpisodeConfig immediate;
+  immediate.parameter_blend_time_s = 0.0;
+  EXPECT_EQ(trajectory_hash(run_fixed_episode(s, 5, default_parameters())),
+            trajectory_hash(run_fixed_episode(s, 5, default_parameters(), immediate)));
 }
 
 }  // namespace

@@ -71,7 +71,8 @@ TEST(PolicyIo, RoundTripKeepsEverything) {
   EXPECT_EQ(q.tuned_baseline->levels, p.tuned_baseline->levels);
   EXPECT_EQ(q.tuned_baseline->score, 61.25);
   EXPECT_TRUE(q.learner.tables() == p.learner.tables());
-  EXPECT_NEAR(q.learner.tables().q(0, 27, 0), -0.325, 1e-7);
+  EXPECT_NEAR(q.learner.tables().q(0, 27, 0), -3.25, 1e-7);  // a first update takes its target
+  EXPECT_EQ(q.learner.tables().update_count(0, 27, 0), 1u);
   EXPECT_EQ(q.learner.tables().visited_states(), std::vector<std::uint32_t>({27, 600, 43199}));
   EXPECT_EQ(serialize_policy(q), serialize_policy(p));
 }
@@ -79,8 +80,9 @@ TEST(PolicyIo, RoundTripKeepsEverything) {
 TEST(PolicyIo, OnlyVisitedStatesAreStored) {
   const Policy p = sample_policy();
   const std::string bytes = serialize_policy(p);
-  // 3 states x (2 x 4 B + 12 tables x 25 x 4 B) of payload; the header is text.
-  const std::size_t payload = 3 * (8 + 12 * 25 * 4);
+  // 3 states x (2 x 4 B + 12 tables x 25 x (4 B value + 1 B update count)) of payload; the
+  // header is text.
+  const std::size_t payload = 3 * (8 + 12 * 25 * 5);
   EXPECT_GT(bytes.size(), payload);
   EXPECT_LT(bytes.size(), payload + 8000);
 }

@@ -72,9 +72,12 @@ TEST(QLearning, ExplorationSamplesTheNormalisedProbabilities) {
 }
 
 TEST(QLearning, OneUpdateByHandInEveryParameterTable) {
-  QLearner learner;  // eta 0.1, gamma 0.7, Q = 0
+  QLearningConfig paper;
+  paper.sample_average_start = false;  // eta 0.1 from the first update, gamma 0.7, Q = 0
+  QLearner learner(paper);
   ASSERT_EQ(learner.tables().table_count(), 12);
-  learner.tables().set_q(0, 9, 2, 4.0f);  // table 0 of the next state: max 4
+  learner.tables().set_q(0, 9, 2, 4.0f);  // table 0 of the next state: max 4 (a tried action)
+  learner.tables().set_update_count(0, 9, 2, 1);
   Action a;
   for (std::size_t t = 0; t < kParameterCount; ++t) a.index[t] = static_cast<int>(t);
   learner.update(5, a, -3.0, 9, false);
@@ -84,6 +87,8 @@ TEST(QLearning, OneUpdateByHandInEveryParameterTable) {
   EXPECT_EQ(learner.tables().q(1, 5, 0), 0.0f);  // untouched action
   EXPECT_EQ(learner.tables().visits(5), 1u);
   EXPECT_EQ(learner.tables().visits(9), 0u);
+  EXPECT_EQ(learner.tables().update_count(0, 5, 0), 1u);
+  EXPECT_EQ(learner.tables().update_count(0, 5, 1), 0u);
   learner.update(5, a, -3.0, 9, false);
   // -0.02 + 0.1 (-3 + 2.8 + 0.02) = -0.038
   EXPECT_NEAR(learner.tables().q(0, 5, 0), -0.038, 1e-7);
@@ -98,10 +103,11 @@ TEST(QLearning, JointLayoutScalesAllParametersTogether) {
   QLearner learner(c);
   ASSERT_EQ(learner.tables().table_count(), 1);
   learner.tables().set_q(0, 7, 20, 1.0f);
+  learner.tables().set_update_count(0, 7, 20, 20);  // tried often enough to be trusted
   const Action a = learner.greedy(7);
   const ParameterLevels levels = levels_of(a, ActionLayout::joint);
   for (int l : levels) EXPECT_EQ(l, 21);
-  learner.update(7, a, -1.0, 0, false);
+  learner.update(7, a, -1.0, 0, false);  // 21st update: eta 0.1
   EXPECT_NEAR(learner.tables().q(0, 7, 20), 1.0 + 0.1 * (-1.0 + 0.0 - 1.0), 1e-7);
 }
 
@@ -128,28 +134,68 @@ TEST(QLearning, LayoutNames) {
 namespace sfgm {
 namespace {
 
-TEST(QLearning, GreedyPolicyIgnoresUntriedActions) {
+TEST(QLearning, GreedyPolicyTrustsOnlyActionsTriedOftenEnough) {
   QRow q;
-  q.fill(0.0f);  // initial value: untried
-  EXPECT_EQ(greedy_tried_action(q, 0.0f), 12);  // nothing tried: the middle level
+  q.fill(0.0f);
+  CountRow n{};
+  EXPECT_EQ(greedy_trusted_action(q, n, 8), 12);  // nothing tried: the middle level
   q[3] = -4.0f;
+  n[3] = 9;
   q[20] = -1.5f;
-  // Untried zeros would win a plain argmax; among the tried ones -1.5 is best.
+  n[20] = 8;
+  q[7] = -0.5f;  // the best value, but from 2 updates: not trusted
+  n[7] = 2;
+  // Untried zeros would win a plain argmax; among the trusted ones -1.5 is best.
   EXPECT_EQ(greedy_action(q), 12);
-  EXPECT_EQ(greedy_tried_action(q, 0.0f), 20);
+  EXPECT_EQ(greedy_trusted_action(q, n, 8), 20);
+  EXPECT_EQ(greedy_trusted_action(q, n, 2), 7);
+  n[20] = 7;
+  EXPECT_EQ(greedy_trusted_action(q, n, 8), 3);
+}
+
+TEST(QLearning, BootstrapTakesTheBestTriedAction) {
+  QRow q;
+  q.fill(0.0f);
+  CountRow n{};
+  EXPECT_EQ(max_tried_q(q, n, 0.0f), 0.0f);  // nothing tried: the initial value
+  q[5] = -7.0f;
+  n[5] = 1;
+  q[6] = -3.0f;
+  n[6] = 4;
+  EXPECT_EQ(max_tried_q(q, n, 0.0f), -3.0f);  // not the untried zeros
+}
+
+TEST(QLearning, FirstUpdatesAverageTheirSamplesThenEtaTakesOver) {
+  QLearner learner;  // sample_average_start: eta_n = max(0.1, 1/n)
+  Action a;
+  a.index.fill(4);
+  learner.update(2, a, -6.0, 0, true);  // n = 1: the sample itself
+  EXPECT_NEAR(learner.tables().q(0, 2, 4), -6.0, 1e-6);
+  learner.update(2, a, -2.0, 0, true);  // n = 2: mean of -6 and -2
+  EXPECT_NEAR(learner.tables().q(0, 2, 4), -4.0, 1e-6);
+  learner.update(2, a, -1.0, 0, true);  // n = 3: mean of three
+  EXPECT_NEAR(learner.tables().q(0, 2, 4), -3.0, 1e-6);
+  for (int i = 4; i <= 10; ++i) learner.update(2, a, -3.0, 0, true);  // mean stays -3
+  EXPECT_NEAR(learner.tables().q(0, 2, 4), -3.0, 1e-6);
+  learner.update(2, a, 7.0, 0, true);  // n = 11: 1/11 < 0.1, so eta = 0.1
+  EXPECT_NEAR(learner.tables().q(0, 2, 4), -3.0 + 0.1 * (7.0 + 3.0), 1e-6);
+  EXPECT_EQ(learner.tables().update_count(11, 2, 4), 11u);
 }
 
 TEST(QLearning, SemiMdpUpdateBootstrapsWithGammaToTheK) {
   QLearner learner;
   QTables& t = learner.tables();
-  for (int table = 0; table < t.table_count(); ++table) t.set_q(table, 7, 4, 10.0f);
+  for (int table = 0; table < t.table_count(); ++table) {
+    t.set_q(table, 7, 4, 10.0f);
+    t.set_update_count(table, 7, 4, 3);
+  }
   Action a;
   a.index.fill(0);
   // Held for 3 decisions: reward already discounted by the caller, bootstrap gamma^3.
   learner.update(5, a, -2.0, 7, false, 0.7 * 0.7 * 0.7);
-  // 0 + 0.1 (-2 + 0.343 * 10 - 0) = 0.143
-  EXPECT_NEAR(t.q(0, 5, 0), 0.143f, 1e-6);
-  EXPECT_NEAR(t.q(11, 5, 0), 0.143f, 1e-6);
+  // The entry's first update takes the target: -2 + 0.343 * 10 = 1.43
+  EXPECT_NEAR(t.q(0, 5, 0), 1.43f, 1e-6);
+  EXPECT_NEAR(t.q(11, 5, 0), 1.43f, 1e-6);
 }
 
 }  // namespace

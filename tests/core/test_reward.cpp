@@ -81,11 +81,14 @@ TEST(GuideReward, TurnPenaltyRampsFromNinetyToOneFiftyDegreesPerSecond) {
   EXPECT_DOUBLE_EQ(turn_penalty(300.0 * deg), -10.0);
 }
 
-TEST(GuideReward, LagPenaltyRampsFromTheComfortEdgeToLost) {
-  EXPECT_DOUBLE_EQ(lag_penalty(2.2), 0.0);
-  EXPECT_DOUBLE_EQ(lag_penalty(2.7), 0.0);
-  EXPECT_NEAR(lag_penalty(3.85), -5.0, 1e-12);  // (3.85 - 2.7) / 2.3 = 0.5
-  EXPECT_DOUBLE_EQ(lag_penalty(9.0), -10.0);
+TEST(GuideReward, LagTermRatesTheChangeOfTheDistanceBeyondTheComfortBand) {
+  EXPECT_DOUBLE_EQ(lag_penalty(2.2, 2.6), 0.0);          // inside the band: nothing
+  EXPECT_NEAR(lag_penalty(3.0, 3.02), -4.0, 1e-9);        // 2 cm further: -10 x 0.02/0.05
+  EXPECT_NEAR(lag_penalty(3.0, 2.98), 4.0, 1e-9);         // 2 cm closer: as much gained
+  EXPECT_NEAR(lag_penalty(2.68, 2.72), -4.0, 1e-9);       // only the part beyond 2.7 m counts
+  EXPECT_DOUBLE_EQ(lag_penalty(3.0, 3.5), -10.0);         // clamped
+  EXPECT_DOUBLE_EQ(lag_penalty(4.0, 3.0), 10.0);
+  EXPECT_DOUBLE_EQ(lag_penalty(4.0, 4.0), 0.0);           // a level, however far, is not rated
 }
 
 TEST(GuideReward, TotalAddsTheExtensionToThePaperTerms) {

@@ -112,27 +112,29 @@ double greedy_success(const QLearner& learner, const Scenario& s, int trials) {
   return static_cast<double>(ok) / trials;
 }
 
-// The room with a slow partner (at most 0.3 m/s) and the goal further off: the untrained
-// policy (the mid levels everywhere) loses him or runs out of time in a third of the runs.
+// The room with a slow partner (at most 0.2 m/s), the goal further off and time enough for
+// any partner: the untrained policy (the mid levels everywhere) walks away from him in about a
+// quarter of the runs; it has to learn to wait.
 Scenario slow_partner_room() {
   Scenario s = small_room();
   s.name = "slow-partner-room";
-  s.time_limit_s = 40;
-  s.partner.max_speed_mps = 0.3;
+  s.time_limit_s = 150;
+  s.partner.max_speed_mps = 0.2;
   s.goal.position = {9.0, 3.0};
   return s;
 }
 
 TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
   const Scenario room = slow_partner_room();
-  TrainingConfig config;
-  config.hold_while_state_unchanged = false;
+  TrainingConfig config;  // as the shipped policy was trained: held actions, guide reward
+  config.guide_reward = true;
   Trainer trainer({room}, config, 2024);
-  const double before = greedy_success(trainer.learner(), room, 20);
+  const double before = greedy_success(trainer.learner(), room, 40);
   for (int e = 0; e < 300; ++e) trainer.run_episode();
-  const double after = greedy_success(trainer.learner(), room, 20);
-  // Measured: 0.65 untrained (mid levels), 0.80 after 300 episodes.
-  EXPECT_GE(after, before + 0.1) << "untrained " << before << ", trained " << after;
+  const double after = greedy_success(trainer.learner(), room, 40);
+  // Measured: 0.725 untrained (11 of 40 partners lost), 1.0 after 300 episodes. With the
+  // paper's reward alone the same run ends at 0.675 (docs/LEARNING.md).
+  EXPECT_GE(after, before + 0.15) << "untrained " << before << ", trained " << after;
 }
 
 }  // namespace
