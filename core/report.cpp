@@ -132,7 +132,8 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
   o << "- Scenarios:";
   for (const std::string& f : c.scenario_files) o << " `" << f << "`";
   o << "\n- Wall time of the evaluation: " << num(c.wall_time_s, 2) << " s\n\n";
-  o << "Methods: **ql-sfgm** is the trained policy, greedy (eq. 18's top action per parameter); "
+  o << "Methods: **ql-sfgm** is the trained policy, greedy (eq. 18's top action per parameter among the actions "
+       "it tried often enough, else the mid level); "
        "**fixed-mid** holds every parameter at level 13 of 25; **tuned-fixed** holds one parameter set found "
        "offline by black-box search on the training scenarios (the GA-tuned prior work the paper argues against)";
   if (c.tuned) {
@@ -188,6 +189,23 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
     else
       o << "n/a";
     o << " |\n";
+  }
+
+  if (!c.paired.empty()) {
+    o << "\n## Paired comparison (same trials)\n\n";
+    o << "Every method runs the very same trials, so the per-trial difference removes the trial-to-trial "
+         "spread. Smoothness difference = method minus baseline per trial (negative: the method is smoother), "
+         "mean and 95 % confidence interval (Student t); an interval that contains 0 is no evidence either way.\n\n";
+    o << "| scenario | method vs baseline | smoothness difference | 95 % CI | trials smoother / equal / rougher "
+         "| success: both / only method / only baseline / neither |\n|---|---|---|---|---|---|\n";
+    for (const PairedComparison& p : c.paired) {
+      const double lo = p.smoothness_difference_mean - p.smoothness_difference_ci95;
+      const double hi = p.smoothness_difference_mean + p.smoothness_difference_ci95;
+      o << "| " << p.scenario << " | " << p.method << " vs " << p.baseline << " | " << num(p.smoothness_difference_mean)
+        << " | [" << num(lo) << ", " << num(hi) << "]" << (hi < 0.0 ? " smoother" : lo > 0.0 ? " rougher" : "") << " | "
+        << p.smoother << " / " << p.equal << " / " << p.rougher << " | " << p.both_succeed << " / " << p.only_method
+        << " / " << p.only_baseline << " / " << p.neither << " |\n";
+    }
   }
 
   o << "\n## Extended social metrics (means over all trials)\n\n";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/evaluation.hpp"
+#include "core/paired_comparison.hpp"
 #include "core/scenario.hpp"
 #include "core/trainer.hpp"
 
@@ -36,6 +37,7 @@ struct ReportContext {
   std::vector<std::string> scenario_files;
   std::vector<std::string> figure_files;  // relative to the report
   std::string command;
+  std::vector<PairedComparison> paired;  // ql-sfgm against each baseline, trial by trial
 };
 std::string report_markdown(const std::vector<MethodSummary>& summaries, const ReportContext& context);
 

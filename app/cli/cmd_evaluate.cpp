@@ -75,6 +75,11 @@ void evaluate_command(const EvaluateOptions& o) {
   context.wall_time_s = wall_s;
   context.scenario_files = o.scenarios;
   context.command = o.command;
+  for (const Method& m : methods)
+    if (m.name != methods.front().name) {
+      const std::vector<PairedComparison> p = compare_paired(trials, methods.front().name, m.name);
+      context.paired.insert(context.paired.end(), p.begin(), p.end());
+    }
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string name = std::filesystem::path(o.scenarios[i]).stem().string() + ".svg";
     write_file_atomically(dir / name, scenario_svg(scenarios[i], trials));
