@@ -1,6 +1,7 @@
 #pragma once
 // The studio's panels, as free functions: what a panel may change is what it takes by
 // non-const reference; everything else it only reads.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -23,12 +24,24 @@ struct QView {
   int table_count = 0;
   ActionLayout layout = ActionLayout::per_parameter;
   std::array<QRow, kParameterCount> rows{};
+  std::array<CountRow, kParameterCount> counts{};  // updates per entry
+  std::uint32_t trusted_updates = 0;               // the greedy policy's trust threshold
   std::uint32_t state = 0;
   std::uint32_t visits = 0;
   const std::vector<std::uint32_t>* coverage = nullptr;  // visits of every state
 };
 
-void draw_main_menu(StudioSettings& settings, StepController& steps, Actions& actions, bool training_active);
+// The File / Training menus' path prompt (Open, Save as, exports, policies): the path being
+// typed, owned by the studio and kept from frame to frame.
+struct PathPrompt {
+  enum class Kind { none, open, save_as, export_png, export_gif, export_csv, load_policy, save_policy };
+  Kind prompt = Kind::none;
+  std::array<char, 512> path{};
+  bool just_opened = false;
+};
+
+void draw_main_menu(StudioSettings& settings, StepController& steps, PathPrompt& prompt, Actions& actions,
+                    bool training_active);
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
                            StudioSettings& settings, Actions& actions);
 void draw_layers_panel(SceneLayers& layers, double& force_scale_m_per_N, const ScenePalette& palette);

@@ -143,14 +143,36 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
   }
   ImGui::TextDisabled("%s", q.source.c_str());
   ImGui::Text("state %u, visited %u times", q.state, q.visits);
+  const int tables = q.layout == ActionLayout::joint ? 1 : q.table_count;
+  int learned = 0;
+  for (int t = 0; t < tables; ++t) {
+    const CountRow& n = q.counts[static_cast<std::size_t>(t)];
+    learned += std::any_of(n.begin(), n.end(), [&](std::uint8_t c) { return c >= q.trusted_updates; }) ? 1 : 0;
+  }
+  // What the greedy policy does here: its own choice where an action was tried often enough,
+  // else the mid level (docs/LEARNING.md, "Selection").
+  ImGui::TextWrapped("greedy: learned in %d of %d tables, mid level in %d (trusted after %u updates)", learned, tables,
+                     tables - learned, q.trusted_updates);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("heat: Q among the tried levels; grey: untried; dimmed: tried, not yet trusted; bar: eq. (18) p");
+  ImGui::PopStyleColor();
   const float label_w = ImGui::CalcTextSize("psi_kappa   ").x;
   const float cell_h = ImGui::GetTextLineHeight();
   ImDrawList* list = ImGui::GetWindowDrawList();
-  const int tables = q.layout == ActionLayout::joint ? 1 : q.table_count;
   for (int t = 0; t < tables; ++t) {
     const QRow& r = q.rows[static_cast<std::size_t>(t)];
+    const CountRow& n = q.counts[static_cast<std::size_t>(t)];
     const Probabilities p = selection_probabilities(r);  // eq. (18)
-    const float lo = *std::min_element(r.begin(), r.end()), hi = *std::max_element(r.begin(), r.end());
+    // Colour scale over the tried levels only: an untried 0 would flatten every tried value.
+    float lo = 0.0f, hi = 0.0f;
+    bool any = false;
+    for (int a = 0; a < kActionCount; ++a) {
+      if (n[static_cast<std::size_t>(a)] == 0) continue;
+      const float v = r[static_cast<std::size_t>(a)];
+      lo = any ? std::min(lo, v) : v;
+      hi = any ? std::max(hi, v) : v;
+      any = true;
+    }
     const std::string name =
         q.layout == ActionLayout::joint ? std::string("joint") : std::string(parameter_name(parameter_at(static_cast<std::size_t>(t))));
     ImGui::TextUnformatted(name.c_str());
@@ -160,9 +182,15 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
     const float cell_w = width / kActionCount;
     const int chosen = frame.levels[static_cast<std::size_t>(t)] - 1;
     for (int a = 0; a < kActionCount; ++a) {
+      const std::uint8_t updates = n[static_cast<std::size_t>(a)];
       const float norm = hi > lo ? (r[static_cast<std::size_t>(a)] - lo) / (hi - lo) : 0.5f;
       const ImVec2 a0(origin.x + a * cell_w, origin.y), a1(origin.x + (a + 1) * cell_w - 1, origin.y + cell_h);
-      list->AddRectFilled(a0, a1, heat(norm));
+      if (updates == 0) {
+        list->AddRectFilled(a0, a1, IM_COL32(70, 70, 70, 255));
+      } else {
+        list->AddRectFilled(a0, a1, heat(norm));
+        if (updates < q.trusted_updates) list->AddRectFilled(a0, a1, IM_COL32(30, 30, 30, 150));
+      }
       // eq. (18) probability as a bar at the cell's foot.
       const float ph = static_cast<float>(p[static_cast<std::size_t>(a)]) * cell_h * 0.35f;
       list->AddRectFilled(ImVec2(a0.x, a1.y - ph), ImVec2(a1.x, a1.y), IM_COL32(255, 255, 255, 110));
@@ -172,8 +200,11 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
     ImGui::PushID(t);
     if (ImGui::IsItemHovered()) {
       const int a = std::clamp(static_cast<int>((ImGui::GetIO().MousePos.x - origin.x) / cell_w), 0, kActionCount - 1);
-      ImGui::SetTooltip("level %d: Q = %.3f, p = %.2f%s", a + 1, r[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(a)],
-                        a == chosen ? " (chosen)" : "");
+      const std::uint8_t updates = n[static_cast<std::size_t>(a)];
+      ImGui::SetTooltip("level %d: Q = %.3f, p = %.2f, %u updates%s%s", a + 1, r[static_cast<std::size_t>(a)],
+                        p[static_cast<std::size_t>(a)], static_cast<unsigned>(updates),
+                        updates == 0 ? " (untried)" : updates < q.trusted_updates ? " (not trusted yet)" : " (trusted)",
+                        a == chosen ? ", chosen" : "");
     }
     ImGui::PopID();
   }

@@ -10,23 +10,9 @@
 namespace sfgm::studio {
 namespace {
 
-enum class Prompt { none, open, save_as, export_png, export_gif, export_csv, load_policy, save_policy };
+using Prompt = PathPrompt::Kind;
 
-struct PromptState {
-  Prompt prompt = Prompt::none;
-  std::array<char, 512> path{};
-  bool just_opened = false;
-};
-
-// The prompt's text lives in ImGui's per-window storage would be awkward; one static
-// buffer per process is UI-transient state owned by this file.
-PromptState& prompt_state() {
-  static PromptState state;
-  return state;
-}
-
-void open_prompt(Prompt p, const char* initial) {
-  PromptState& s = prompt_state();
+void open_prompt(PathPrompt& s, Prompt p, const char* initial) {
   s.prompt = p;
   std::snprintf(s.path.data(), s.path.size(), "%s", initial);
   s.just_opened = true;
@@ -46,8 +32,7 @@ const char* prompt_title(Prompt p) {
   return "";
 }
 
-void draw_prompt(Actions& actions) {
-  PromptState& s = prompt_state();
+void draw_prompt(PathPrompt& s, Actions& actions) {
   if (s.prompt == Prompt::none) return;
   const char* title = prompt_title(s.prompt);
   if (s.just_opened) {
@@ -99,21 +84,22 @@ void draw_prompt(Actions& actions) {
 
 }  // namespace
 
-void draw_main_menu(StudioSettings& settings, StepController& steps, Actions& actions, bool training_active) {
+void draw_main_menu(StudioSettings& settings, StepController& steps, PathPrompt& prompt, Actions& actions,
+                    bool training_active) {
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("Open...", "Ctrl+O")) open_prompt(Prompt::open, "");
+      if (ImGui::MenuItem("Open...", "Ctrl+O")) open_prompt(prompt, Prompt::open, "");
       if (ImGui::BeginMenu("Open recent", !settings.recent_files.empty())) {
         for (const std::string& path : settings.recent_files)
           if (ImGui::MenuItem(path.c_str())) actions.open_path = path;
         ImGui::EndMenu();
       }
       if (ImGui::MenuItem("Save", "Ctrl+S")) actions.save_path = std::string();
-      if (ImGui::MenuItem("Save as...")) open_prompt(Prompt::save_as, "scenario.json");
+      if (ImGui::MenuItem("Save as...")) open_prompt(prompt, Prompt::save_as, "scenario.json");
       ImGui::Separator();
-      if (ImGui::MenuItem("Export screenshot (PNG)...", "F12")) open_prompt(Prompt::export_png, "sfgm-studio.png");
-      if (ImGui::MenuItem("Export replay (GIF)...")) open_prompt(Prompt::export_gif, "replay.gif");
-      if (ImGui::MenuItem("Export trajectory (CSV)...")) open_prompt(Prompt::export_csv, "trajectory.csv");
+      if (ImGui::MenuItem("Export screenshot (PNG)...", "F12")) open_prompt(prompt, Prompt::export_png, "sfgm-studio.png");
+      if (ImGui::MenuItem("Export replay (GIF)...")) open_prompt(prompt, Prompt::export_gif, "replay.gif");
+      if (ImGui::MenuItem("Export trajectory (CSV)...")) open_prompt(prompt, Prompt::export_csv, "trajectory.csv");
       ImGui::Separator();
       if (ImGui::MenuItem("Quit", "Ctrl+Q")) actions.quit = true;
       ImGui::EndMenu();
@@ -161,8 +147,8 @@ void draw_main_menu(StudioSettings& settings, StepController& steps, Actions& ac
       if (ImGui::MenuItem("Resume", nullptr, false, training_active)) actions.resume_training = true;
       if (ImGui::MenuItem("Stop", nullptr, false, training_active)) actions.stop_training = true;
       ImGui::Separator();
-      if (ImGui::MenuItem("Load policy...")) open_prompt(Prompt::load_policy, "assets/ql-sfgm.policy");
-      if (ImGui::MenuItem("Save policy...")) open_prompt(Prompt::save_policy, "studio.policy");
+      if (ImGui::MenuItem("Load policy...")) open_prompt(prompt, Prompt::load_policy, "assets/ql-sfgm.policy");
+      if (ImGui::MenuItem("Save policy...")) open_prompt(prompt, Prompt::save_policy, "studio.policy");
       if (ImGui::MenuItem("Drive with trained policy")) actions.use_trained_policy = true;
       if (ImGui::MenuItem("Drive with fixed parameters")) actions.use_fixed_parameters = true;
       ImGui::EndMenu();
@@ -175,8 +161,8 @@ void draw_main_menu(StudioSettings& settings, StepController& steps, Actions& ac
     ImGui::EndMainMenuBar();
   }
   if (ImGui::GetIO().KeyCtrl && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('O', false))
-    open_prompt(Prompt::open, "");
-  draw_prompt(actions);
+    open_prompt(prompt, Prompt::open, "");
+  draw_prompt(prompt, actions);
 }
 
 void draw_help_windows(Actions& actions) {

@@ -81,6 +81,7 @@ class Studio {
   std::vector<SessionEpisode> episodes_;
   ViewState view_;
   Actions actions_;
+  PathPrompt prompt_;
   MetricsCache metrics_;
   PolicyInUse policy_;
   std::shared_ptr<const Policy> loaded_policy_;

@@ -428,6 +428,8 @@ QView Studio::q_view() {
     q.table_count = q_snapshot_.table_count;
     q.layout = q.table_count == 1 ? ActionLayout::joint : ActionLayout::per_parameter;
     q.rows = q_snapshot_.rows;
+    q.counts = q_snapshot_.counts;
+    q.trusted_updates = q_snapshot_.trusted_updates;
     q.state = q_snapshot_.state;
     q.visits = q_snapshot_.visits;
     q.coverage = &q_snapshot_.visit_counts;
@@ -452,7 +454,11 @@ QView Studio::q_view() {
   q.source = source;
   q.table_count = t.table_count();
   q.layout = t.layout();
-  for (int i = 0; i < q.table_count; ++i) q.rows[static_cast<std::size_t>(i)] = t.row(i, state);
+  for (int i = 0; i < q.table_count; ++i) {
+    q.rows[static_cast<std::size_t>(i)] = t.row(i, state);
+    q.counts[static_cast<std::size_t>(i)] = t.update_counts(i, state);
+  }
+  q.trusted_updates = learner->config().trusted_updates;
   q.state = state;
   q.visits = t.visits(state);
   q.coverage = &policy_coverage_;
@@ -462,7 +468,7 @@ QView Studio::q_view() {
 void Studio::frame_panels() {
   const TrainingPhase phase = training_.phase();
   const bool training_active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
-  draw_main_menu(settings_, steps_, actions_, training_active);
+  draw_main_menu(settings_, steps_, prompt_, actions_, training_active);
   draw_help_windows(actions_);
   edit_->draw_modals();
   const ImGuiIO& io = ImGui::GetIO();

@@ -95,7 +95,11 @@ void TrainingWorker::publish_q(const Trainer& trainer) {
   QSnapshot s;
   s.state = state;
   s.table_count = trainer.learner().tables().table_count();
-  for (int t = 0; t < s.table_count; ++t) s.rows[static_cast<std::size_t>(t)] = trainer.q_values(t, state);
+  for (int t = 0; t < s.table_count; ++t) {
+    s.rows[static_cast<std::size_t>(t)] = trainer.q_values(t, state);
+    s.counts[static_cast<std::size_t>(t)] = trainer.learner().tables().update_counts(t, state);
+  }
+  s.trusted_updates = trainer.config().q.trusted_updates;
   s.visits = trainer.visits(state);
   if (coverage) {
     s.visit_counts.resize(kStateCount);

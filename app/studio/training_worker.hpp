@@ -35,6 +35,8 @@ struct LiveTrainingFrame {
 struct QSnapshot {
   std::uint32_t state = 0;
   std::array<QRow, kParameterCount> rows{};
+  std::array<CountRow, kParameterCount> counts{};  // updates per entry
+  std::uint32_t trusted_updates = 0;
   int table_count = 0;
   std::uint32_t visits = 0;
   std::vector<std::uint32_t> visit_counts;  // all states, when coverage was asked for
