@@ -87,7 +87,7 @@ StudioSettings load_settings(const std::filesystem::path& file) {
   return s;
 }
 
-void save_settings(const StudioSettings& s, const std::filesystem::path& file) {
+std::string settings_text(const StudioSettings& s) {
   const nlohmann::json j = {{"format", "sfgm-studio-settings"}, {"version", 1},
                             {"window_width", s.window_width}, {"window_height", s.window_height},
                             {"show_left_panel", s.show_left_panel}, {"show_right_panel", s.show_right_panel},
@@ -95,10 +95,14 @@ void save_settings(const StudioSettings& s, const std::filesystem::path& file) {
                             {"vsync", s.vsync}, {"speed", s.speed},
                             {"force_scale_m_per_N", s.force_scale_m_per_N}, {"layers", layers_to_json(s.layers)},
                             {"recent_files", s.recent_files}};
+  return j.dump(2) + "\n";
+}
+
+void save_settings(const StudioSettings& s, const std::filesystem::path& file) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   try {
-    write_file_atomically(file, j.dump(2) + "\n");
+    write_file_atomically(file, settings_text(s));
   } catch (const std::exception& e) {
     std::cerr << "sfgm-studio: cannot save settings " << file << ": " << e.what() << "\n";
   }

@@ -29,6 +29,9 @@ std::filesystem::path settings_directory();  // XDG config dir / sfgm-studio
 std::filesystem::path settings_file();
 // Missing or unreadable files give the defaults (a broken file is reported on stderr).
 StudioSettings load_settings(const std::filesystem::path& file);
+// The file's contents; the studio compares them to know when something changed.
+std::string settings_text(const StudioSettings& settings);
+// Atomic (temporary file + rename): a crash mid-save keeps the previous settings.
 void save_settings(const StudioSettings& settings, const std::filesystem::path& file);
 
 }  // namespace sfgm::studio

@@ -238,6 +238,9 @@ int Studio::run() {
     actions_.start_training = true;
   }
   int exit_code = 0;
+  const bool persist_settings = !options_.no_settings && !bench && !screenshot;
+  std::string saved_settings_text = settings_text(settings_);
+  double settings_checked_s = 0.0;
   while (!glfwWindowShouldClose(window_->handle)) {
     const bool want_vsync = settings_.vsync && !bench && !screenshot;
     if (want_vsync != vsync) {
@@ -304,6 +307,17 @@ int Studio::run() {
     if (bench && frame > 0) frame_ms.push_back(ms + 0.0);
     ++frame;
     if (last_frame) break;
+    if (persist_settings && now_s_ - settings_checked_s >= 1.0) {
+      // Saved as soon as they change (checked once a second), so a crash or a kill loses at
+      // most a second of layout and layer choices, not the whole session's.
+      settings_checked_s = now_s_;
+      glfwGetWindowSize(window_->handle, &settings_.window_width, &settings_.window_height);
+      std::string text = settings_text(settings_);
+      if (text != saved_settings_text) {
+        save_settings(settings_, settings_file());
+        saved_settings_text = std::move(text);
+      }
+    }
     if (training_requested && now_s_ > 300.0) {
       std::cerr << "sfgm-studio: training did not finish in 300 s\n";
       exit_code = 1;
@@ -328,11 +342,8 @@ int Studio::run() {
     std::printf("fps %.1f\n", median > 0 ? 1000.0 / median : 0.0);
     std::fflush(stdout);
   }
-  if (!options_.no_settings && !bench && !screenshot) {
-    int w = 0, h = 0;
-    glfwGetWindowSize(window_->handle, &w, &h);
-    settings_.window_width = w;
-    settings_.window_height = h;
+  if (persist_settings) {
+    glfwGetWindowSize(window_->handle, &settings_.window_width, &settings_.window_height);
     save_settings(settings_, settings_file());
   }
   edit_->clean_exit();  // a clean exit leaves no autosave behind

@@ -61,3 +61,8 @@ sfgm_gui_test(gui_editor_draw
 set(AUTOSAVE_CONFIG ${CMAKE_CURRENT_BINARY_DIR}/config_autosave)
 sfgm_gui_test(gui_editor_autosave
   "rm -rf ${AUTOSAVE_CONFIG} && cp ${SCENARIOS}/test_indoor.json ${GUI_OUT}/autosave_base.json && export XDG_CONFIG_HOME=${AUTOSAVE_CONFIG} && { ${X} ${STUDIO} ${GUI_OUT}/autosave_base.json --no-settings --autosave-period 0.5 --edit --input-script ${ED}/editor_autosave_crash.script || test $? -eq 70; } && test -f ${AUTOSAVE_CONFIG}/sfgm-studio/autosave.json && ${X} ${STUDIO} ${GUI_OUT}/autosave_base.json --no-settings --autosave-period 0.5 --input-script ${ED}/editor_autosave_restore.script && ${EDITOR_CHECK} circle ${GUI_OUT}/autosave_base.json 3 2 0.5 && ${EDITOR_CHECK} absent ${AUTOSAVE_CONFIG}/sfgm-studio/autosave.json")
+
+# Settings survive a crash: a layer turned off is in the settings file before the studio dies.
+set(SETTINGS_CONFIG ${CMAKE_CURRENT_BINARY_DIR}/config_settings)
+sfgm_gui_test(gui_settings_saved_while_running
+  "rm -rf ${SETTINGS_CONFIG} && export XDG_CONFIG_HOME=${SETTINGS_CONFIG} && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --input-script ${ED}/settings_persist_crash.script || test $? -eq 70; } && grep -q '\"lrf\": false' ${SETTINGS_CONFIG}/sfgm-studio/settings.json")
