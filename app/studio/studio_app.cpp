@@ -175,9 +175,11 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
   if (options_.play || options_.bench_frames > 0) steps_.play();
   select_tab_ = options_.tab;
   EditModeConfig edit_config;
-  edit_config.autosave_file = settings_directory() / "autosave.json";
   edit_config.autosave_period_s = options_.autosave_period_s;
   edit_config.autosave = !options_.no_settings || options_.autosave_given;
+  // Only a studio that autosaves takes (and locks) a slot: --no-settings touches nothing.
+  if (edit_config.autosave) autosave_slot_ = std::make_unique<editor::AutosaveSlot>(settings_directory());
+  edit_config.autosave_file = autosave_slot_ ? autosave_slot_->file() : settings_directory() / "autosave.json";
   edit_ = std::make_unique<EditMode>(edit_config);
   edit_->start(live_->scenario(), scenario_path_, options_.edit);
   if (!options_.input_script_path.empty()) input_script_ = InputScript::load(options_.input_script_path);

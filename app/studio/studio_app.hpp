@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/studio/edit_mode.hpp"
+#include "editor/autosave_slot.hpp"
 #include "app/studio/input_script.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/panels.hpp"
@@ -103,6 +104,8 @@ class Studio {
   render::RenderStats scene_stats_;
   std::chrono::steady_clock::time_point start_time_;
   // Edit mode (docs/EDITOR.md) and the --input-script replay.
+  // Declared before edit_ so the lock outlives the edit mode that writes the file.
+  std::unique_ptr<editor::AutosaveSlot> autosave_slot_;
   std::unique_ptr<EditMode> edit_;
   std::optional<InputScript> input_script_;
   std::string window_title_;

@@ -6,6 +6,7 @@
 
 #include "core/scenario_io.hpp"
 #include "editor/autosave.hpp"
+#include "editor/autosave_slot.hpp"
 #include "editor/templates.hpp"
 #include "editor/undo_stack.hpp"
 #include "editor/validation.hpp"
@@ -118,6 +119,25 @@ TEST(EditorAutosave, WritesAfterThePeriodOnlyWhenDirtyAndFindsItBack) {
   EXPECT_TRUE(same_scenario(found->scenario, s));
   a.remove();
   EXPECT_FALSE(Autosave::find(file));
+}
+
+TEST(EditorAutosave, TwoStudiosTakeTwoSlotsAndAFreedSlotIsTakenAgain) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "sfgm-editor-slots";
+  std::filesystem::remove_all(dir);
+  {
+    AutosaveSlot first(dir);
+    ASSERT_TRUE(first.locked());
+    EXPECT_EQ(first.file(), dir / "autosave.json");
+    {
+      AutosaveSlot second(dir);  // another studio while the first runs
+      ASSERT_TRUE(second.locked());
+      EXPECT_EQ(second.file(), dir / "autosave-2.json");
+    }
+    AutosaveSlot third(dir);  // the second one ended (or crashed): its slot is free again
+    EXPECT_EQ(third.file(), dir / "autosave-2.json");
+  }
+  AutosaveSlot after(dir);  // every studio gone: the first slot, where a crashed one's copy waits
+  EXPECT_EQ(after.file(), dir / "autosave.json");
 }
 
 }  // namespace
