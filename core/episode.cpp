@@ -1,4 +1,5 @@
 #include "core/episode.hpp"
+#include "core/motion_safety.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,9 @@ constexpr double kIntegralLimit = 1.0;
 // Below this desired speed the robot is waiting: it keeps facing along the path and only
 // creeps forward, so small sideways residues of the forces cannot spin it on the spot.
 constexpr double kWaitSpeed_mps = 0.2;
+// Band of command speeds over which the heading target turns from e0 to the command.
+constexpr double kTurnBandLow_mps = 0.1;
+constexpr double kTurnBandHigh_mps = 0.3;
 
 }  // namespace
 
@@ -127,17 +131,32 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   const Vec2 v_command = along >= 0.0 ? v_desired : Vec2(v_desired - along * e0);
   const bool waiting = v_command.norm() < kWaitSpeed_mps;
   const double speed_desired = waiting ? std::max(0.0, along) : v_command.norm();
-  const double heading_desired = waiting ? angle_of(e0) : angle_of(v_command);
+  // The heading target turns from e0 to the command's direction as the command speeds up
+  // through the band [0.1, 0.3] m/s: continuous, so a command hovering about the waiting
+  // speed no longer flips the target between the two (docs/MODEL.md, item 8).
+  const double towards_command =
+      std::clamp((v_command.norm() - kTurnBandLow_mps) / (kTurnBandHigh_mps - kTurnBandLow_mps), 0.0, 1.0);
+  const double heading_desired = angle_of(e0) + towards_command * wrap_angle(angle_of(v_command) - angle_of(e0));
   const double error = wrap_angle(heading_desired - heading);
   const double T = config_.decision_period_s;
   heading_integral_ = std::clamp(heading_integral_ + error * T, -kIntegralLimit, kIntegralLimit);
   const double derivative = has_previous_error_ ? wrap_angle(error - previous_heading_error_) / T : 0.0;
   previous_heading_error_ = error;
   has_previous_error_ = true;
-  const double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
+  double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
                                  -body.max_turn_rps, body.max_turn_rps);
   // Forward speed follows the desired speed, reduced while the heading is off.
-  const double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
+  double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
+  if (config_.guard_motion) {
+    // The base's guard against driving or turning onto what the LRF sees (core/motion_safety.hpp).
+    const Footprint footprint{body.length_m, body.width_m, config_.guard_margin_m};
+    // Reach: the footprint's half diagonal (0.30 m), the margin and a decision's travel at
+    // the P3DX's top speed (0.12 m), with room to spare.
+    const std::vector<Vec2> points = nearby_obstacle_points(before.scan, before.force_inputs.robot.position, 0.6);
+    const SafeCommand safe = guard_motion(before.force_inputs.robot, forward_target, turn, T, footprint, points);
+    forward_target = safe.forward_mps;
+    turn = safe.turn_rps;
+  }
 
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = forward_target;

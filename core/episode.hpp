@@ -31,6 +31,10 @@ struct EpisodeConfig {
   // level 3 to 22 does not kick the heading. Constant parameters are applied unchanged;
   // 0 applies every choice at once (docs/MODEL.md, "parameter blending").
   double parameter_blend_time_s = 1.0;
+  // The motion guard (core/motion_safety.hpp): a command that would sweep the footprint onto
+  // an obstacle point the LRF sees is scaled down. The margin is kept clear around the box.
+  bool guard_motion = true;
+  double guard_margin_m = 0.03;
 };
 
 // What the robot senses at the start of a decision.

@@ -21,11 +21,14 @@ TEST(Episode, EmptyCorridorEndsInSuccess) {
 
 TEST(Episode, DrivenIntoAWallEndsWithARecordedCollision) {
   Scenario s = test::corridor();
-  // A wall across the corridor between start and goal, and no static repulsion at all.
+  // A wall across the corridor between start and goal, no static repulsion at all, and the
+  // motion guard off.
   s.obstacles.push_back(WallObstacle{{{8.0, 0.0}, {8.0, 4.0}}, false});
   SfgmParameters p = default_parameters();
   p.k_h = 0.0;
-  const Trajectory t = run_fixed_episode(s, 3, p);
+  EpisodeConfig unguarded;
+  unguarded.guard_motion = false;
+  const Trajectory t = run_fixed_episode(s, 3, p, unguarded);
   ASSERT_EQ(t.status, EpisodeStatus::collision) << status_name(t.status);
   bool recorded = false;
   for (const Frame& f : t.frames)
@@ -33,6 +36,22 @@ TEST(Episode, DrivenIntoAWallEndsWithARecordedCollision) {
       recorded = recorded || (e.a.kind == BodyKind::robot && e.b.kind == BodyKind::obstacle && e.b.index == 2);
   EXPECT_TRUE(recorded);
   EXPECT_NEAR(t.frames.back().robot.position.x(), 8.0 - 0.2275, 0.1);
+}
+
+TEST(Episode, TheMotionGuardStopsTheRobotShortOfAWallItSees) {
+  Scenario s = test::corridor();
+  s.obstacles.push_back(WallObstacle{{{8.0, 0.0}, {8.0, 4.0}}, false});
+  s.time_limit_s = 20.0;
+  SfgmParameters p = default_parameters();
+  p.k_h = 0.0;  // nothing but the guard keeps it off the wall
+  const Trajectory t = run_fixed_episode(s, 3, p);
+  EXPECT_EQ(t.status, EpisodeStatus::timeout) << status_name(t.status);
+  for (const Frame& f : t.frames) EXPECT_TRUE(f.collisions.empty());
+  // Stopped with its front face (0.2275 m ahead of the centre) within a decision's travel of
+  // the 0.03 m margin.
+  const double gap = 8.0 - (t.frames.back().robot.position.x() + 0.2275);
+  EXPECT_GE(gap, 0.0);
+  EXPECT_LT(gap, 0.03 + 0.12);
 }
 
 TEST(Episode, EndsAtTheTimeLimit) {

@@ -133,7 +133,7 @@ TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
   for (int e = 0; e < 300; ++e) trainer.run_episode();
   const double after = greedy_success(trainer.learner(), room, 40);
   // Measured: 0.725 untrained (11 of 40 partners lost), 1.0 after 300 episodes. With the
-  // paper's reward alone the same run ends at 0.675 (docs/LEARNING.md).
+  // paper's reward alone the same run ends at 0.3 (docs/LEARNING.md).
   EXPECT_GE(after, before + 0.15) << "untrained " << before << ", trained " << after;
 }
 
