@@ -144,7 +144,7 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   previous_heading_error_ = error;
   has_previous_error_ = true;
   double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
-                                 -body.max_turn_rps, body.max_turn_rps);
+                           -body.max_turn_rps, body.max_turn_rps);
   // Forward speed follows the desired speed, reduced while the heading is off.
   double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
   if (config_.guard_motion) {
