@@ -169,6 +169,9 @@ std::vector<Vec2> annular_sector(const Vec2& center, double inner_m, double oute
   return points;
 }
 
+// Force arrows longer than this are drawn cut (see draw_scene).
+constexpr double kMaxArrow_m = 2.5;
+
 void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_m, const Color& color) {
   const Vec2 d = to - from;
   const double length = d.norm();
@@ -307,9 +310,23 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
     for (std::size_t i = 0; i < kForceTermCount; ++i) {
       if (!layers.force_terms[i]) continue;
       const Vec2 f = force_term_vector(frame.forces, force_term_at(i));
-      if (f.norm() * view.force_scale_m_per_N < 2.0 * px) continue;
-      draw_arrow(draw, frame.robot.position, frame.robot.position + view.force_scale_m_per_N * f, width,
-                 palette.forces[i]);
+      const double length_m = f.norm() * view.force_scale_m_per_N;
+      if (length_m < 2.0 * px) continue;
+      // F_g is 1333 N at rest (m v0 / tau): at a scale that shows the tens of newtons of the
+      // other forces it would leave the screen, so long arrows are cut at kMaxArrow_m and
+      // marked with a double bar across the shaft (the inspector has the numbers).
+      const Vec2 u = f / f.norm();
+      const double drawn_m = std::min(length_m, kMaxArrow_m);
+      draw_arrow(draw, frame.robot.position, frame.robot.position + drawn_m * u, width, palette.forces[i]);
+      if (length_m > kMaxArrow_m) {
+        const Vec2 n(-u.y(), u.x());
+        for (double at : {0.72, 0.76}) {
+          const Vec2 c = frame.robot.position + at * drawn_m * u;
+          const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
+                               c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
+          draw.polygon(bar, 4, palette.forces[i], kNone);
+        }
+      }
     }
   }
 }
