@@ -96,18 +96,21 @@ void Episode::sense() {
 
 const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
 
-const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
-  if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) {
-    applied_ = chosen;
-    has_applied_ = true;
-    return applied_;
-  }
+SfgmParameters Episode::blended(const SfgmParameters& chosen) const {
+  if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) return chosen;
   const double follow = 1.0 - std::exp(-config_.decision_period_s / config_.parameter_blend_time_s);
+  SfgmParameters out = applied_;
   for (std::size_t i = 0; i < kParameterCount; ++i) {
     const Parameter p = parameter_at(i);
     const double now = applied_.get(p);
-    applied_.set(p, now + (chosen.get(p) - now) * follow);  // exactly `now` when unchanged
+    out.set(p, now + (chosen.get(p) - now) * follow);  // exactly `now` when unchanged
   }
+  return out;
+}
+
+const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
+  applied_ = blended(chosen);
+  has_applied_ = true;
   return applied_;
 }
 

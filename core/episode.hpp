@@ -68,6 +68,8 @@ class Episode {
   const Scenario& scenario() const { return scenario_; }
   // The parameters in force: those the last decision applied.
   const SfgmParameters& applied_parameters() const { return applied_; }
+  // What the next step would apply for `chosen` (the blending), without stepping.
+  SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
 

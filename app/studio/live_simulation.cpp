@@ -21,9 +21,11 @@ Frame preview_frame(const Episode& episode, const Decision& decision) {
   f.partner = world.partner();
   f.partner_features = o.partner;
   for (int i = 0; i < world.person_count(); ++i) f.people.push_back(world.person(i));
-  f.forces = evaluate_forces(o.force_inputs, decision.parameters, episode.config().robot);
+  // The parameters the step would apply: the choice blended into those in force.
+  const SfgmParameters applied = episode.blended(decision.parameters);
+  f.forces = evaluate_forces(o.force_inputs, applied, episode.config().robot);
   f.desired_velocity = desired_velocity(o.force_inputs, f.forces, episode.config().robot);
-  f.parameters = decision.parameters;
+  f.parameters = applied;
   f.levels = decision.levels;
   f.state_index = o.state.index;
   f.scan = o.scan;
@@ -51,6 +53,24 @@ bool LiveSimulation::step() {
   if (episode_->done()) return false;
   // The decision the preview showed is the one applied.
   episode_->step(pending_.parameters, pending_.levels);
+  update_preview();
+  return true;
+}
+
+bool LiveSimulation::branch_at(std::size_t k) {
+  const std::vector<Frame>& frames = episode_->trajectory().frames;
+  const std::size_t decisions = static_cast<std::size_t>(episode_->decisions());
+  if (k >= decisions) return false;  // nothing recorded after k: already the head
+  std::vector<Decision> replay;
+  replay.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Frame& f = frames[i];
+    const bool has_levels = f.levels[0] >= 1;
+    // The choice made then: its levels, or (raw parameters, no levels) the parameters in force.
+    replay.push_back({has_levels ? parameters_from_levels(f.levels) : f.parameters, f.levels});
+  }
+  episode_ = std::make_unique<Episode>(scenario_, seed_);
+  for (const Decision& d : replay) episode_->step(d.parameters, d.levels);  // same seed, same choices
   update_preview();
   return true;
 }

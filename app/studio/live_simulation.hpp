@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/episode.hpp"
 #include "core/scenario.hpp"
@@ -32,6 +33,10 @@ class LiveSimulation {
 
   // One decision; false when the episode had already ended.
   bool step();
+  // Branching: re-simulates the episode up to frame k with the decisions it recorded (same
+  // seed, so the very same frames) and drops what came after; the next step continues from
+  // frame k with the current source. False when k is not before the head.
+  bool branch_at(std::size_t k);
   bool done() const { return episode_->done(); }
   EpisodeStatus status() const { return episode_->status(); }
   std::uint64_t seed() const { return seed_; }

@@ -131,6 +131,7 @@ void draw_main_menu(StudioSettings& settings, StepController& steps, PathPrompt&
       if (ImGui::MenuItem(steps.paused() ? "Play" : "Pause", "Space")) steps.toggle();
       if (ImGui::MenuItem("Step", "Right")) actions.step_forward = true;
       if (ImGui::MenuItem("Step back", "Left")) actions.step_back = true;
+      if (ImGui::MenuItem("Continue from this frame", "B")) actions.branch = true;
       if (ImGui::MenuItem("Faster", "+")) steps.faster();
       if (ImGui::MenuItem("Slower", "-")) steps.slower();
       ImGui::Separator();

@@ -171,6 +171,7 @@ void Studio::frame_input() {
       if (pressed(GLFW_KEY_SPACE)) steps_.toggle();
       if (pressed(GLFW_KEY_RIGHT, true)) actions_.step_forward = true;
       if (pressed(GLFW_KEY_LEFT, true)) actions_.step_back = true;
+      if (pressed(GLFW_KEY_B)) actions_.branch = true;
       if (pressed(GLFW_KEY_R)) actions_.reset = true;
       if (pressed(GLFW_KEY_N)) actions_.new_seed = true;
       if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) steps_.faster();
@@ -252,6 +253,20 @@ void Studio::frame_actions() {
       view_.follow_head = false;
     }
     a.step_back = false;
+  }
+  if (a.branch) {
+    // The episode as it was stays in the episode list; the live one goes on from here.
+    const std::size_t k = view_.cursor;
+    if (view_.source == ViewSource::live && k < static_cast<std::size_t>(live_->episode().decisions())) {
+      archive_live_episode();
+      live_->branch_at(k);
+      live_archived_ = false;
+      view_.follow_head = true;
+      notify("continuing from frame " + std::to_string(k) + " with " + live_->source_name());
+    } else {
+      notify("step back in the live episode first: the frame shown is its head");
+    }
+    a.branch = false;
   }
   if (a.jump_collision || a.jump_heading) {
     const ShownEpisode s = shown();

@@ -56,6 +56,7 @@ struct Actions {
   bool start_training = false, pause_training = false, resume_training = false, stop_training = false;
   bool use_trained_policy = false, use_fixed_parameters = false;
   bool step_forward = false, step_back = false;
+  bool branch = false;  // continue the live episode from the frame shown
   bool jump_collision = false, jump_heading = false;
   bool show_help = false, show_about = false;
 };

@@ -66,3 +66,8 @@ sfgm_gui_test(gui_editor_autosave
 set(SETTINGS_CONFIG ${CMAKE_CURRENT_BINARY_DIR}/config_settings)
 sfgm_gui_test(gui_settings_saved_while_running
   "rm -rf ${SETTINGS_CONFIG} && export XDG_CONFIG_HOME=${SETTINGS_CONFIG} && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --input-script ${ED}/settings_persist_crash.script || test $? -eq 70; } && grep -q '\"lrf\": false' ${SETTINGS_CONFIG}/sfgm-studio/settings.json")
+
+# Continue from an earlier frame (B): eight steps, three back, branch; the live episode is then
+# exactly the five-step one (same frame count, same robot pose, same time).
+sfgm_gui_test(gui_branch
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/branch_steps.script --frames 40 --screenshot ${GUI_OUT}/branch_a.png --info ${GUI_OUT}/branch_a.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/branch_back.script --frames 60 --screenshot ${GUI_OUT}/branch_b.png --info ${GUI_OUT}/branch_b.json && ${CHECK} same_frame ${GUI_OUT}/branch_a.json ${GUI_OUT}/branch_b.json 5")

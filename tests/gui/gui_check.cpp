@@ -4,6 +4,7 @@
 //   gui_check record SCENARIO.json OUT.jsonl SEED    writes a recording with write_trajectory
 //   gui_check replay SHOT.png INFO.json REC.jsonl K  the frame shown is frame K of the recording
 //   gui_check training INFO.json N                   a training of N episodes filled the plots
+//   gui_check same_frame A.json B.json K             both show live frame K of K+1, robot alike
 #include <stb_image.h>
 
 #include <cmath>
@@ -184,6 +185,22 @@ int check_training(const std::string& info_path, std::size_t n) {
   return failures == 0 ? 0 : 1;
 }
 
+int check_same_frame(const std::string& a_path, const std::string& b_path, std::size_t k) {
+  const nlohmann::json a = load_json(a_path), b = load_json(b_path);
+  for (const nlohmann::json* j : {&a, &b}) {
+    expect((*j)["source"] == "live", "the live episode is shown");
+    expect((*j)["cursor"].get<std::size_t>() == k, "the cursor is at frame " + std::to_string(k) + " (" +
+                                                       (*j)["cursor"].dump() + ")");
+    expect((*j)["frame_count"].get<std::size_t>() == k + 1,
+           "k recorded frames and the preview (" + (*j)["frame_count"].dump() + " frames)");
+  }
+  // The same seed and the same choices: bit-identical poses, printed exactly by the JSON.
+  expect(a["robot"] == b["robot"], "the branched episode is the straight one: " + a["robot"].dump() + " vs " +
+                                       b["robot"].dump());
+  expect(a["time_s"] == b["time_s"], "at the same time");
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -194,6 +211,7 @@ int main(int argc, char** argv) {
     if (a.size() == 4 && a[0] == "record") return make_recording(a[1], a[2], std::stoull(a[3]));
     if (a.size() == 5 && a[0] == "replay") return check_replay(a[1], a[2], a[3], std::stoul(a[4]));
     if (a.size() == 3 && a[0] == "training") return check_training(a[1], std::stoul(a[2]));
+    if (a.size() == 4 && a[0] == "same_frame") return check_same_frame(a[1], a[2], std::stoul(a[3]));
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";
     return 2;
