@@ -44,15 +44,9 @@ Probabilities selection_probabilities(const QRow& q) {
 }
 
 int greedy_action(const QRow& q) {
-  constexpr int kMiddle = kActionCount / 2;
-  int best = -1;
-  for (int a = 0; a < kActionCount; ++a) {
-    if (best < 0 || q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)] ||
-        (q[static_cast<std::size_t>(a)] == q[static_cast<std::size_t>(best)] &&
-         std::abs(a - kMiddle) < std::abs(best - kMiddle)))
-      best = a;
-  }
-  return best;
+  CountRow every{};
+  every.fill(1);  // every action counts as tried: the plain argmax with greedy_trusted_action's ties
+  return greedy_trusted_action(q, every, 1);
 }
 
 int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates) {
