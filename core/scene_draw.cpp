@@ -145,9 +145,26 @@ Vec2 force_term_vector(const ForceBreakdown& f, ForceTerm term) {
   return {0, 0};
 }
 
+const std::array<SceneLayerField, 12>& scene_layer_fields() {
+  static constexpr std::array<SceneLayerField, 12> kFields{{
+      {"obstacles", "obstacles", &SceneLayers::obstacles},
+      {"goal", "goal", &SceneLayers::goal},
+      {"robot", "robot", &SceneLayers::robot},
+      {"partner", "partner", &SceneLayers::partner},
+      {"people", "people", &SceneLayers::people},
+      {"routes", "routes", &SceneLayers::routes},
+      {"lrf", "lrf", &SceneLayers::lrf},
+      {"forces", "forces", &SceneLayers::forces},
+      {"proxemics", "proxemics", &SceneLayers::proxemics},
+      {"interaction_ellipse", "ellipse", &SceneLayers::interaction_ellipse},
+      {"state_zones", "zones", &SceneLayers::state_zones},
+      {"trails", "trails", &SceneLayers::trails},
+  }};
+  return kFields;
+}
+
 void SceneLayers::set_all(bool on) {
-  obstacles = goal = robot = partner = people = routes = lrf = forces = on;
-  proxemics = interaction_ellipse = state_zones = trails = on;
+  for (const SceneLayerField& f : scene_layer_fields()) this->*f.member = on;
   force_terms.fill(on);
 }
 

@@ -40,6 +40,16 @@ struct SceneLayers {
   void set_all(bool on);
 };
 
+// Every on/off layer of SceneLayers (force_terms aside) with its key in the studio's settings
+// file and its name in --layers: set_all, the settings file and the command line walk this one
+// list.
+struct SceneLayerField {
+  const char* settings_key;
+  const char* option_name;
+  bool SceneLayers::*member;
+};
+const std::array<SceneLayerField, 12>& scene_layer_fields();
+
 struct ScenePalette {
   Color background{0.106f, 0.114f, 0.125f, 1.0f};
   Color obstacle_fill{0.30f, 0.32f, 0.36f, 1.0f};

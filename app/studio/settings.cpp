@@ -14,30 +14,17 @@ namespace {
 constexpr std::size_t kMaxRecent = 8;
 
 nlohmann::json layers_to_json(const SceneLayers& l) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const SceneLayerField& f : scene_layer_fields()) j[f.settings_key] = l.*f.member;
   nlohmann::json terms = nlohmann::json::array();
   for (bool on : l.force_terms) terms.push_back(on);
-  return {{"obstacles", l.obstacles}, {"goal", l.goal}, {"robot", l.robot}, {"partner", l.partner},
-          {"people", l.people}, {"routes", l.routes}, {"lrf", l.lrf}, {"forces", l.forces},
-          {"proxemics", l.proxemics}, {"interaction_ellipse", l.interaction_ellipse},
-          {"state_zones", l.state_zones}, {"trails", l.trails}, {"force_terms", terms}};
+  j["force_terms"] = terms;
+  return j;
 }
 
 void layers_from_json(const nlohmann::json& j, SceneLayers& l) {
-  auto get = [&](const char* key, bool& value) {
-    if (j.contains(key) && j[key].is_boolean()) value = j[key].get<bool>();
-  };
-  get("obstacles", l.obstacles);
-  get("goal", l.goal);
-  get("robot", l.robot);
-  get("partner", l.partner);
-  get("people", l.people);
-  get("routes", l.routes);
-  get("lrf", l.lrf);
-  get("forces", l.forces);
-  get("proxemics", l.proxemics);
-  get("interaction_ellipse", l.interaction_ellipse);
-  get("state_zones", l.state_zones);
-  get("trails", l.trails);
+  for (const SceneLayerField& f : scene_layer_fields())
+    if (j.contains(f.settings_key) && j[f.settings_key].is_boolean()) l.*f.member = j[f.settings_key].get<bool>();
   if (j.contains("force_terms") && j["force_terms"].is_array())
     for (std::size_t i = 0; i < std::min(j["force_terms"].size(), l.force_terms.size()); ++i)
       if (j["force_terms"][i].is_boolean()) l.force_terms[i] = j["force_terms"][i].get<bool>();

@@ -205,21 +205,21 @@ void Studio::apply_layer_spec(const std::string& spec) {
       on = item[0] == '+';
       item.erase(0, 1);
     }
-    if (item == "all") l.set_all(on);
-    else if (item == "none") l.set_all(!on);
-    else if (item == "forces") l.forces = on;
-    else if (item == "lrf") l.lrf = on;
-    else if (item == "proxemics") l.proxemics = on;
-    else if (item == "ellipse") l.interaction_ellipse = on;
-    else if (item == "zones") l.state_zones = on;
-    else if (item == "trails") l.trails = on;
-    else if (item == "routes") l.routes = on;
-    else if (item == "people") l.people = on;
-    else if (item == "partner") l.partner = on;
-    else if (item == "robot") l.robot = on;
-    else if (item == "obstacles") l.obstacles = on;
-    else if (item == "goal") l.goal = on;
-    else std::cerr << "sfgm-studio: unknown layer '" << item << "' in --layers\n";
+    if (item == "all") {
+      l.set_all(on);
+      continue;
+    }
+    if (item == "none") {
+      l.set_all(!on);
+      continue;
+    }
+    const auto& fields = scene_layer_fields();
+    const auto field = std::find_if(fields.begin(), fields.end(),
+                                    [&](const SceneLayerField& f) { return item == f.option_name; });
+    if (field != fields.end())
+      l.*field->member = on;
+    else
+      std::cerr << "sfgm-studio: unknown layer '" << item << "' in --layers\n";
   }
 }
 
