@@ -1,17 +1,19 @@
 // The `sfgm` CLI end to end, as a user runs it: run, forces, bench on the shipped scenarios.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <unistd.h>
 #include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
 
 namespace {
 
@@ -93,11 +95,6 @@ TEST(Cli, BenchJsonIsKeyedByScenario) {
     EXPECT_GT(j["test_outdoor"].at(key).get<double>(), 0.0) << key;
 }
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-learn-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -111,16 +108,16 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const Result e = run("evaluate " + scenario("test_outdoor") + " --policy " + policy + " --trials 2 --seed 4 --out " +
                        (dir / "report").string());
   ASSERT_EQ(e.exit_code, 0) << e.out;
-  const std::string md = read_text(dir / "report" / "report.md");
+  const std::string md = sfgm::read_file(dir / "report" / "report.md");
   for (const char* section : {"## Table III", "| paper (b) | 10.90 +- 6.77 | 63.33 | 8.59 |", "## Targets (issue 3)",
                               "## Paired comparison (same trials)", "![test_outdoor.svg](test_outdoor.svg)"})
     EXPECT_NE(md.find(section), std::string::npos) << section << "\n" << md;
-  const std::string csv = read_text(dir / "report" / "trials.csv");
+  const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2) << csv;  // header, 2 methods x 2 trials
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "test_outdoor.svg"));
 
   // A truncated policy is refused, naming the file and what is wrong.
-  const std::string bytes = read_text(policy);
+  const std::string bytes = sfgm::read_file(policy);
   std::ofstream(dir / "cut.policy", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   const Result bad = run("evaluate " + scenario("test_outdoor") + " --policy " + (dir / "cut.policy").string() +
                          " --trials 1 --out " + (dir / "bad").string());
