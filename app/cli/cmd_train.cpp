@@ -32,8 +32,8 @@ struct TrainOptions {
   std::string layout = "per-parameter";
   bool layout_given = false;
   std::string order = "cycle";
-  bool decide_every_step = false;
-  std::string reward = "guide";
+  bool decide_every_step = !TrainingConfig{}.hold_while_state_unchanged;
+  std::string reward = TrainingConfig{}.guide_reward ? "guide" : "paper";
   double epsilon_decay = QLearningConfig{}.epsilon_decay;
   double epsilon_min = QLearningConfig{}.epsilon_min;
   double learning_rate = QLearningConfig{}.learning_rate;
