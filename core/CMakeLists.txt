@@ -1,7 +1,9 @@
 # The headless simulation library. Never add a GUI dependency here.
-file(GLOB SFGM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE SFGM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sfgm_core STATIC ${SFGM_CORE_SOURCES})
 target_include_directories(sfgm_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_core PUBLIC box2d::box2d Eigen3::Eigen nlohmann_json::nlohmann_json
                       Threads::Threads)
-target_compile_definitions(sfgm_core PUBLIC SFGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Only source_dir.cpp sees the path, so the other objects do not depend on where the tree is.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/base/source_dir.cpp PROPERTIES
+                            COMPILE_DEFINITIONS SFGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

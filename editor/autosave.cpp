@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "core/atomic_file.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::editor {
 

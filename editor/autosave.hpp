@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "core/scenario.hpp"
+#include "core/base/scenario.hpp"
 
 namespace sfgm::editor {
 

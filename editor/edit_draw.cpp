@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/world.hpp"
+#include "core/sim/world.hpp"
 
 namespace sfgm::editor {
 namespace {

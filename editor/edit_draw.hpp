@@ -3,8 +3,8 @@
 // its heading, goal and radius, partner, people with their routes and waypoints, the
 // planned path when the goal is reachable, flagged items in red, the selection, the snap
 // grid near the cursor and the tool in progress.
-#include "core/debug_draw.hpp"
-#include "core/scene_draw.hpp"
+#include "core/draw/debug_draw.hpp"
+#include "core/draw/scene_draw.hpp"
 #include "editor/editor_session.hpp"
 
 namespace sfgm::editor {

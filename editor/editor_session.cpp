@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::editor {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scenario.hpp"
+#include "core/base/scenario.hpp"
 #include "editor/scene_items.hpp"
 #include "editor/undo_stack.hpp"
 #include "editor/validation.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <variant>
 
-#include "core/obstacle_geometry.hpp"
+#include "core/sim/obstacle_geometry.hpp"
 
 namespace sfgm::editor {
 namespace {

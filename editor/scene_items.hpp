@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/scenario.hpp"
+#include "core/base/scenario.hpp"
 
 namespace sfgm::editor {
 

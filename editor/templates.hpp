@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario.hpp"
+#include "core/base/scenario.hpp"
 
 namespace sfgm::editor {
 

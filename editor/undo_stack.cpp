@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::editor {
 

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::editor {
 namespace {

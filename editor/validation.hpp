@@ -1,13 +1,13 @@
 #pragma once
 // Validation while editing: the checks of `sfgm validate` (check_scenario) plus a
-// reachability check (A* of core/path_planner.hpp from the robot start to the goal for the
+// reachability check (A* of core/sim/path_planner.hpp from the robot start to the goal for the
 // robot's size). Each problem names the item it is about, so the viewport can flag it.
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/path_planner.hpp"
-#include "core/scenario.hpp"
+#include "core/sim/path_planner.hpp"
+#include "core/base/scenario.hpp"
 #include "editor/scene_items.hpp"
 
 namespace sfgm::editor {

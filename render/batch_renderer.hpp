@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/debug_draw.hpp"
+#include "core/draw/debug_draw.hpp"
 #include "render/camera.hpp"
 
 namespace sfgm::render {

@@ -4,8 +4,8 @@
 // ImGui and GLFW); world coordinates are metres, y up.
 #include <array>
 
-#include "core/scenario.hpp"
-#include "core/vec2.hpp"
+#include "core/base/scenario.hpp"
+#include "core/base/vec2.hpp"
 
 namespace sfgm::render {
 

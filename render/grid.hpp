@@ -1,7 +1,7 @@
 #pragma once
 // The metric grid under the scene: minor lines every `step`, major every 5 steps, with the
 // step chosen from 1-2-5 x 10^k so lines stay 40..100 px apart at any zoom.
-#include "core/debug_draw.hpp"
+#include "core/draw/debug_draw.hpp"
 #include "render/camera.hpp"
 
 namespace sfgm::render {

@@ -8,9 +8,10 @@
 #include <iomanip>
 #include <iostream>
 
+#include "core/base/source_dir.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/episode.hpp"
+#include "core/sim/episode.hpp"
 
 namespace sfgm::cli {
 namespace {
@@ -62,7 +63,7 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([json, seconds, files] {
     std::vector<std::string> list = *files;
     if (list.empty()) {
-      for (const auto& entry : std::filesystem::directory_iterator(std::string(SFGM_SOURCE_DIR) + "/scenarios"))
+      for (const auto& entry : std::filesystem::directory_iterator((sfgm::source_dir() / "scenarios")))
         if (entry.path().extension() == ".json") list.push_back(entry.path().string());
       std::sort(list.begin(), list.end());
     }

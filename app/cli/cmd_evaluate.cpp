@@ -8,10 +8,10 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/atomic_file.hpp"
-#include "core/evaluation.hpp"
-#include "core/policy_io.hpp"
-#include "core/report.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/report/report.hpp"
 
 namespace sfgm::cli {
 namespace {

@@ -3,8 +3,8 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/episode.hpp"
-#include "core/parameters_io.hpp"
+#include "core/sim/episode.hpp"
+#include "core/io/parameters_io.hpp"
 
 namespace sfgm::cli {
 namespace {

@@ -3,10 +3,10 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/episode.hpp"
-#include "core/metrics.hpp"
-#include "core/parameters_io.hpp"
-#include "core/trajectory_io.hpp"
+#include "core/sim/episode.hpp"
+#include "core/learn/metrics.hpp"
+#include "core/io/parameters_io.hpp"
+#include "core/io/trajectory_io.hpp"
 
 namespace sfgm::cli {
 namespace {

@@ -12,11 +12,11 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/atomic_file.hpp"
-#include "core/evaluation.hpp"
-#include "core/policy_io.hpp"
-#include "core/report.hpp"
-#include "core/trainer.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/report/report.hpp"
+#include "core/learn/trainer.hpp"
 
 namespace sfgm::cli {
 namespace {

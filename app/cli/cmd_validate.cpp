@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::cli {
 

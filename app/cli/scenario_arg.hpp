@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::cli {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 #include "editor/edit_draw.hpp"
 #include "render/grid.hpp"
 

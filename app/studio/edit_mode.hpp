@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/studio/studio_state.hpp"
-#include "core/debug_draw.hpp"
-#include "core/scene_draw.hpp"
+#include "core/draw/debug_draw.hpp"
+#include "core/draw/scene_draw.hpp"
 #include "editor/autosave.hpp"
 #include "editor/editor_session.hpp"
 #include "editor/templates.hpp"

@@ -10,7 +10,7 @@
 #include <variant>
 
 #include "app/studio/edit_mode.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/atomic_file.hpp"
-#include "core/scene_draw.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/draw/scene_draw.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/trajectory.hpp"
+#include "core/sim/trajectory.hpp"
 #include "render/framebuffer_capture.hpp"
 
 struct st_gif;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/episode.hpp"
-#include "core/scenario.hpp"
+#include "core/sim/episode.hpp"
+#include "core/base/scenario.hpp"
 
 namespace sfgm::studio {
 

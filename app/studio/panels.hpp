@@ -11,7 +11,7 @@
 #include "app/studio/step_controller.hpp"
 #include "app/studio/studio_state.hpp"
 #include "app/studio/training_worker.hpp"
-#include "core/scene_draw.hpp"
+#include "core/draw/scene_draw.hpp"
 #include "render/camera.hpp"
 
 struct ImDrawList;

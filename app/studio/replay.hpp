@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/trajectory_io.hpp"
+#include "core/io/trajectory_io.hpp"
 
 namespace sfgm::studio {
 

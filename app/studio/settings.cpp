@@ -6,7 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_draw.hpp"
+#include "core/draw/scene_draw.hpp"
 
 namespace sfgm::studio {
 

@@ -16,8 +16,8 @@
 #include <stdexcept>
 
 #include "app/studio/export.hpp"
-#include "core/policy_io.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/io/scenario_io.hpp"
 #include "render/framebuffer_capture.hpp"
 
 namespace sfgm::studio {

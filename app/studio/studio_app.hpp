@@ -18,7 +18,7 @@
 #include "app/studio/studio_options.hpp"
 #include "app/studio/studio_state.hpp"
 #include "app/studio/training_worker.hpp"
-#include "core/scene_draw.hpp"
+#include "core/draw/scene_draw.hpp"
 #include "render/batch_renderer.hpp"
 #include "render/camera.hpp"
 

@@ -7,10 +7,11 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/base/source_dir.hpp"
 #include "app/studio/export.hpp"
 #include "app/studio/studio_app.hpp"
-#include "core/policy_io.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/io/scenario_io.hpp"
 #include "render/framebuffer_capture.hpp"
 #include "render/grid.hpp"
 
@@ -387,7 +388,7 @@ void Studio::start_training() {
   const TrainingInputs& in = training_inputs_;
   if (in.training_set) {
     for (const char* name : {"train_indoor", "train_outdoor", "train_narrow"}) {
-      const auto path = std::filesystem::path(SFGM_SOURCE_DIR) / "scenarios" / (std::string(name) + ".json");
+      const auto path = sfgm::source_dir() / "scenarios" / (std::string(name) + ".json");
       try {
         r.scenarios.push_back(load_scenario(path));
       } catch (const std::exception& e) {

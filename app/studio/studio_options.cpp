@@ -1,3 +1,4 @@
+#include "core/base/source_dir.hpp"
 #include "app/studio/studio_options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -5,7 +6,7 @@
 
 namespace sfgm::studio {
 
-std::string default_scenario_path() { return std::string(SFGM_SOURCE_DIR) + "/scenarios/test_outdoor.json"; }
+std::string default_scenario_path() { return (sfgm::source_dir() / "scenarios" / "test_outdoor.json").string(); }
 
 std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   CLI::App app{"SFGM Studio: real-time visualiser, live learning and replay for QL-SFGM"};

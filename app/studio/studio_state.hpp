@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/metrics.hpp"
-#include "core/qlearning.hpp"
-#include "core/trainer.hpp"
+#include "core/learn/metrics.hpp"
+#include "core/learn/qlearning.hpp"
+#include "core/learn/trainer.hpp"
 
 namespace sfgm::studio {
 

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/trainer.hpp"
+#include "core/learn/trainer.hpp"
 
 namespace sfgm::studio {
 

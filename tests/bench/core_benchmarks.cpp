@@ -2,14 +2,15 @@
 // `sfgm bench`, never in timed tests). Run: build/tests/sfgm_benchmarks
 #include <benchmark/benchmark.h>
 
-#include "core/episode.hpp"
-#include "core/path_planner.hpp"
-#include "core/scenario_io.hpp"
+#include "core/base/source_dir.hpp"
+#include "core/sim/episode.hpp"
+#include "core/sim/path_planner.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace {
 
 sfgm::Scenario shipped(const char* name) {
-  return sfgm::load_scenario(std::string(SFGM_SOURCE_DIR) + "/scenarios/" + name + ".json");
+  return sfgm::load_scenario(sfgm::source_dir() / "scenarios" / (std::string(name) + ".json"));
 }
 
 void BM_LrfScanUrg04lx(benchmark::State& state) {

@@ -13,7 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.hpp"
+#include "core/base/source_dir.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace {
 
@@ -34,7 +35,7 @@ Result run(const std::string& args) {
   return r;
 }
 
-std::string scenario(const std::string& name) { return std::string(SFGM_SOURCE_DIR) + "/scenarios/" + name + ".json"; }
+std::string scenario(const std::string& name) { return (sfgm::source_dir() / "scenarios" / (name + ".json")).string(); }
 
 TEST(Cli, RunPrintsTheMetricsOfEachTestScenario) {
   for (const char* name : {"test_indoor", "test_outdoor", "test_narrow"}) {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/episode.hpp"
+#include "core/sim/episode.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace sfgm {

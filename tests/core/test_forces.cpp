@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/forces.hpp"
+#include "core/model/forces.hpp"
 
 namespace sfgm {
 namespace {

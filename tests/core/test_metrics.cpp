@@ -1,5 +1,5 @@
 // Metrics on hand-made trajectories whose answers are computed by hand in each test.
-#include "core/metrics.hpp"
+#include "core/learn/metrics.hpp"
 
 #include <gtest/gtest.h>
 

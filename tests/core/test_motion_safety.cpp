@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/motion_safety.hpp"
+#include "core/sim/motion_safety.hpp"
 
 namespace sfgm {
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 #include <set>
 
-#include "core/partner.hpp"
-#include "core/world.hpp"
+#include "core/sim/partner.hpp"
+#include "core/sim/world.hpp"
 
 namespace sfgm {
 namespace {

@@ -1,8 +1,8 @@
 // Global path on the static map: e0's direction and the editor's reachability check.
 #include <gtest/gtest.h>
 
-#include "core/obstacle_geometry.hpp"
-#include "core/path_planner.hpp"
+#include "core/sim/obstacle_geometry.hpp"
+#include "core/sim/path_planner.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace sfgm {

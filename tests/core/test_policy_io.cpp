@@ -6,8 +6,8 @@
 
 #include <fstream>
 
-#include "core/atomic_file.hpp"
-#include "core/policy_io.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/policy_io.hpp"
 
 namespace sfgm {
 namespace {

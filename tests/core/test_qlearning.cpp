@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/qlearning.hpp"
+#include "core/learn/qlearning.hpp"
 
 namespace sfgm {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/paired_comparison.hpp"
-#include "core/report.hpp"
+#include "core/learn/paired_comparison.hpp"
+#include "core/report/report.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace sfgm {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/reward.hpp"
+#include "core/model/reward.hpp"
 
 namespace sfgm {
 namespace {

@@ -17,16 +17,17 @@
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.hpp"
-#include "core/obstacle_geometry.hpp"
-#include "core/scenario_io.hpp"
+#include "core/base/source_dir.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/sim/obstacle_geometry.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kScenarioDir = fs::path(SFGM_SOURCE_DIR) / "scenarios";
+const fs::path kScenarioDir = sfgm::source_dir() / "scenarios";
 const fs::path kBadDir = fs::path(SFGM_TEST_DATA) / "bad_scenarios";
 const std::vector<std::string> kShipped = {"train_indoor", "train_outdoor", "train_narrow",
                                            "test_indoor",  "test_outdoor",  "test_narrow"};

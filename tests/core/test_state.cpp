@@ -5,7 +5,7 @@
 #include <limits>
 #include <set>
 
-#include "core/state.hpp"
+#include "core/model/state.hpp"
 
 namespace sfgm {
 namespace {

@@ -1,9 +1,9 @@
 // Training: deterministic seeds, exact resume, live callback, and learning that works.
 #include <gtest/gtest.h>
 
-#include "core/evaluation.hpp"
-#include "core/policy_io.hpp"
-#include "core/trainer.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/learn/trainer.hpp"
 
 namespace sfgm {
 namespace {

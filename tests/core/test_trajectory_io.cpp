@@ -1,6 +1,6 @@
 // The JSON Lines recording: a lossless round trip field by field (doubles bit for bit,
 // so trajectory_hash agrees), and truncated or corrupted files refused with their line.
-#include "core/trajectory_io.hpp"
+#include "core/io/trajectory_io.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.hpp"
-#include "core/episode.hpp"
-#include "core/scenario_io.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/sim/episode.hpp"
+#include "core/io/scenario_io.hpp"
 
 namespace sfgm {
 namespace {

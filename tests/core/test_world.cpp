@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/world.hpp"
+#include "core/sim/world.hpp"
 #include "tests/support/scenarios.hpp"
 
 namespace sfgm {

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 #include "editor/autosave.hpp"
 #include "editor/autosave_slot.hpp"
 #include "editor/templates.hpp"

@@ -4,7 +4,7 @@
 
 #include <variant>
 
-#include "core/scenario_io.hpp"
+#include "core/io/scenario_io.hpp"
 #include "editor/editor_session.hpp"
 #include "editor/templates.hpp"
 

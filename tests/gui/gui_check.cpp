@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "core/episode.hpp"
-#include "core/parameters.hpp"
-#include "core/scenario_io.hpp"
-#include "core/trajectory_io.hpp"
+#include "core/sim/episode.hpp"
+#include "core/model/parameters.hpp"
+#include "core/io/scenario_io.hpp"
+#include "core/io/trajectory_io.hpp"
 
 namespace {
 

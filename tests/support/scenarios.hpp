@@ -1,6 +1,6 @@
 #pragma once
 // Small scenarios built in code for the core tests.
-#include "core/scenario.hpp"
+#include "core/base/scenario.hpp"
 
 namespace sfgm::test {
 

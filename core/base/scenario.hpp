@@ -1,0 +1,86 @@
+#pragma once
+// The scenario as plain data: what the JSON file holds, what the editor changes and what
+// World is built from. No behaviour lives here; see scenario_io.hpp for the file format.
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/base/vec2.hpp"
+
+namespace sfgm {
+
+struct Bounds {
+  Vec2 min{0.0, 0.0};
+  Vec2 max{10.0, 10.0};
+};
+
+// A wall is a segment (two points) or an open polyline; a closed one is a loop.
+struct WallObstacle {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+struct BoxObstacle {
+  Vec2 center{0.0, 0.0};
+  Vec2 half_extents_m{0.5, 0.5};
+  double angle_rad = 0.0;
+};
+
+// A simple polygon (convex or not), vertices counter-clockwise or clockwise.
+struct PolygonObstacle {
+  std::vector<Vec2> vertices;
+};
+
+struct CircleObstacle {
+  Vec2 center{0.0, 0.0};
+  double radius_m = 0.5;
+};
+
+using Obstacle = std::variant<WallObstacle, BoxObstacle, PolygonObstacle, CircleObstacle>;
+
+enum class PersonKind { static_person, route, free };
+
+struct PersonSpec {
+  std::string name;
+  PersonKind kind = PersonKind::static_person;
+  Vec2 start{0.0, 0.0};
+  std::vector<Vec2> waypoints;  // route: visited in order after start
+  double speed_mps = 1.0;       // preferred walking speed (route and free)
+  bool loop = false;            // route: start again from the first waypoint
+  double radius_m = 0.25;
+};
+
+struct PartnerSpec {
+  Vec2 start{0.0, 0.0};
+  double radius_m = 0.25;
+  double max_speed_mps = 0.75;  // speeds are drawn uniformly in [0, max]
+};
+
+struct GoalSpec {
+  Vec2 position{0.0, 0.0};
+  double radius_m = 0.5;
+};
+
+enum class LrfPreset { urg_04lx, utm_30lx };
+
+struct LrfSpec {
+  LrfPreset preset = LrfPreset::urg_04lx;
+  double noise_stddev_m = 0.0;  // Gaussian range noise, drawn from the episode's engine
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  Bounds bounds;
+  std::vector<Obstacle> obstacles;
+  Pose robot_start;
+  GoalSpec goal;
+  PartnerSpec partner;
+  std::vector<PersonSpec> people;
+  LrfSpec lrf;
+  double time_limit_s = 60.0;
+  std::uint64_t seed = 1;
+};
+
+}  // namespace sfgm

@@ -1,0 +1,351 @@
+#include "core/draw/scene_draw.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "core/sim/obstacle_geometry.hpp"
+
+namespace sfgm {
+namespace {
+
+Color with_alpha(Color c, float a) {
+  c.a = a;
+  return c;
+}
+
+const Color kNone{0, 0, 0, 0};
+
+// Hall's proxemic distances (docs/MODEL.md): intimate, personal, social.
+constexpr double kIntimate_m = 0.45;
+constexpr double kPersonal_m = 1.2;
+constexpr double kSocial_m = 3.6;
+
+bool contains(const std::vector<int>& zones, int z) {
+  return std::find(zones.begin(), zones.end(), z) != zones.end();
+}
+
+std::vector<Vec2> ellipse_points(const Vec2& center, double semi_major_m, double semi_minor_m,
+                                 double angle_rad, int segments) {
+  std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(segments));
+  for (int i = 0; i < segments; ++i) {
+    const double t = 2.0 * kPi * i / segments;
+    points.push_back(center + rotate(Vec2(semi_major_m * std::cos(t), semi_minor_m * std::sin(t)), angle_rad));
+  }
+  return points;
+}
+
+void draw_polyline(DebugDraw& draw, const std::vector<Vec2>& points, bool closed, const Color& color) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) draw.segment(points[i], points[i + 1], color);
+  if (closed && points.size() > 2) draw.segment(points.back(), points.front(), color);
+}
+
+// Fig. 3 (e)/(f): five sectors s0..s4 (d0..d4) around the heading, with the reaches of
+// StateGeometry (state.hpp): s0 left, s1 front-left, s4 front, s2 front-right, s3 right.
+void draw_obstacle_zones(DebugDraw& draw, const Pose& robot, const StateGeometry& g, double front_m,
+                         double front_side_m, double side_m, const std::vector<int>& active,
+                         const Color& lit, const Color& outline) {
+  struct Sector {
+    int zone;
+    double from_rad, to_rad, reach_m;
+  };
+  const Sector sectors[] = {
+      {0, g.front_side_rad, g.side_rad, side_m},      {1, g.front_half_rad, g.front_side_rad, front_side_m},
+      {4, -g.front_half_rad, g.front_half_rad, front_m}, {2, -g.front_side_rad, -g.front_half_rad, front_side_m},
+      {3, -g.side_rad, -g.front_side_rad, side_m}};
+  for (const Sector& s : sectors) {
+    const auto points = annular_sector(robot.position, 0.0, s.reach_m, robot.heading_rad + s.from_rad,
+                                       robot.heading_rad + s.to_rad, 12);
+    const bool on = contains(active, s.zone);
+    draw.polygon(points.data(), static_cast<int>(points.size()), on ? lit : kNone,
+                 on ? with_alpha(lit, 0.9f) : outline);
+  }
+}
+
+// Fig. 3 (a): p0 near disc, p1 comfort band behind, p3 comfort band ahead, p2 beyond.
+void draw_partner_zones(DebugDraw& draw, const Pose& robot, const StateGeometry& g, int active,
+                        const Color& lit, const Color& outline) {
+  const double h = robot.heading_rad, b = g.partner_behind_rad;
+  auto fill = [&](int zone) { return zone == active ? lit : kNone; };
+  auto line = [&](int zone) { return zone == active ? with_alpha(lit, 0.9f) : outline; };
+  const auto p0 = annular_sector(robot.position, 0.0, g.partner_near_m, h - kPi, h + kPi, 48);
+  draw.polygon(p0.data(), static_cast<int>(p0.size()), fill(0), line(0));
+  const auto p1 = annular_sector(robot.position, g.partner_near_m, g.partner_far_m, h + b, h + 2.0 * kPi - b, 32);
+  draw.polygon(p1.data(), static_cast<int>(p1.size()), fill(1), line(1));
+  const auto p3 = annular_sector(robot.position, g.partner_near_m, g.partner_far_m, h - b, h + b, 32);
+  draw.polygon(p3.data(), static_cast<int>(p3.size()), fill(3), line(3));
+  const double outer = g.partner_far_m + 0.5;
+  const auto p2 = annular_sector(robot.position, g.partner_far_m, outer, h - kPi, h + kPi, 64);
+  draw.polygon(p2.data(), static_cast<int>(p2.size()), fill(2), active == 2 ? line(2) : kNone);
+}
+
+void draw_lrf(DebugDraw& draw, const LrfScan& scan, int stride, double metres_per_pixel,
+              const ScenePalette& palette) {
+  const int beams = static_cast<int>(std::min(scan.ranges_m.size(), scan.hit_kinds.size()));
+  if (beams == 0) return;
+  const int step = std::max(1, stride);
+  for (int i = 0; i < beams; i += step) draw.segment(scan.sensor.position, scan.hit_point(i), palette.lrf_ray);
+  (void)metres_per_pixel;
+  for (int i = 0; i < beams; i += step) {
+    const HitKind kind = scan.hit_kinds[static_cast<std::size_t>(i)];
+    if (kind == HitKind::none) continue;
+    draw.point(scan.hit_point(i), 3.0f, kind == HitKind::obstacle ? palette.lrf_hit_obstacle : palette.lrf_hit_agent);
+  }
+}
+
+// Trails are decimated to points at least `min_step_m` apart (a few pixels), which keeps
+// the vertex count flat however long the episode.
+void draw_trail(DebugDraw& draw, const SceneHistory& history, std::size_t first, double min_step_m,
+                const Color& color, const AgentState& (*pick)(const Frame&, std::size_t), std::size_t agent) {
+  const auto& frames = *history.frames;
+  const bool person = agent != static_cast<std::size_t>(-1);
+  std::size_t i = first;
+  while (i < history.end && person && agent >= frames[i].people.size()) ++i;
+  if (i >= history.end) return;
+  Vec2 last = pick(frames[i], agent).position;
+  for (++i; i < history.end; ++i) {
+    if (person && agent >= frames[i].people.size()) continue;
+    const Vec2& p = pick(frames[i], agent).position;
+    if ((p - last).squaredNorm() < min_step_m * min_step_m && i + 1 < history.end) continue;
+    draw.segment(last, p, color);
+    last = p;
+  }
+}
+
+const AgentState& pick_robot(const Frame& f, std::size_t) { return f.robot; }
+const AgentState& pick_partner(const Frame& f, std::size_t) { return f.partner; }
+const AgentState& pick_person(const Frame& f, std::size_t i) { return f.people[i]; }
+
+}  // namespace
+
+const char* force_term_name(ForceTerm term) {
+  switch (term) {
+    case ForceTerm::g: return "F_g";
+    case ForceTerm::kappa: return "F_kappa";
+    case ForceTerm::h: return "F_h";
+    case ForceTerm::rho: return "F_rho";
+    case ForceTerm::alpha: return "F_alpha";
+    case ForceTerm::beta: return "F_beta";
+    case ForceTerm::guide: return "F_guide";
+  }
+  return "?";
+}
+
+Vec2 force_term_vector(const ForceBreakdown& f, ForceTerm term) {
+  switch (term) {
+    case ForceTerm::g: return f.F_g;          // eq. (2)
+    case ForceTerm::kappa: return f.F_kappa;  // eq. (3)-(5)
+    case ForceTerm::h: return f.F_h;          // eq. (6)-(8)
+    case ForceTerm::rho: return f.F_rho;      // eq. (9)-(11)
+    case ForceTerm::alpha: return f.F_alpha;  // eq. (12)
+    case ForceTerm::beta: return f.F_beta;    // eq. (13)
+    case ForceTerm::guide: return f.F_guide;  // eq. (1), (15)
+  }
+  return {0, 0};
+}
+
+const std::array<SceneLayerField, 12>& scene_layer_fields() {
+  static constexpr std::array<SceneLayerField, 12> kFields{{
+      {"obstacles", "obstacles", &SceneLayers::obstacles},
+      {"goal", "goal", &SceneLayers::goal},
+      {"robot", "robot", &SceneLayers::robot},
+      {"partner", "partner", &SceneLayers::partner},
+      {"people", "people", &SceneLayers::people},
+      {"routes", "routes", &SceneLayers::routes},
+      {"lrf", "lrf", &SceneLayers::lrf},
+      {"forces", "forces", &SceneLayers::forces},
+      {"proxemics", "proxemics", &SceneLayers::proxemics},
+      {"interaction_ellipse", "ellipse", &SceneLayers::interaction_ellipse},
+      {"state_zones", "zones", &SceneLayers::state_zones},
+      {"trails", "trails", &SceneLayers::trails},
+  }};
+  return kFields;
+}
+
+void SceneLayers::set_all(bool on) {
+  for (const SceneLayerField& f : scene_layer_fields()) this->*f.member = on;
+  force_terms.fill(on);
+}
+
+std::vector<Vec2> annular_sector(const Vec2& center, double inner_m, double outer_m, double start_rad,
+                                 double end_rad, int segments) {
+  std::vector<Vec2> points;
+  const int n = std::max(1, segments);
+  const bool full = end_rad - start_rad >= 2.0 * kPi - 1e-9;
+  const int outer_count = full ? n : n + 1;
+  for (int i = 0; i < outer_count; ++i)
+    points.push_back(center + outer_m * unit_from_angle(start_rad + (end_rad - start_rad) * i / n));
+  if (full && inner_m <= 0.0) return points;
+  if (inner_m <= 0.0) {
+    points.push_back(center);
+    return points;
+  }
+  for (int i = outer_count - 1; i >= 0; --i)
+    points.push_back(center + inner_m * unit_from_angle(start_rad + (end_rad - start_rad) * i / n));
+  return points;
+}
+
+// Force arrows longer than this are drawn cut (see draw_scene).
+constexpr double kMaxArrow_m = 2.5;
+
+void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_m, const Color& color) {
+  const Vec2 d = to - from;
+  const double length = d.norm();
+  if (length < 1e-9) return;
+  const Vec2 u = d / length;
+  const Vec2 n(-u.y(), u.x());
+  const double head = std::min(length * 0.45, width_m * 4.0);
+  const Vec2 base = to - head * u;
+  const Vec2 shaft[4] = {from + 0.5 * width_m * n, from - 0.5 * width_m * n, base - 0.5 * width_m * n,
+                         base + 0.5 * width_m * n};
+  draw.polygon(shaft, 4, color, kNone);
+  const Vec2 tip[3] = {to, base - 1.6 * width_m * n, base + 1.6 * width_m * n};
+  draw.polygon(tip, 3, color, kNone);
+}
+
+void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotBodySpec& body, const Color& fill,
+               const Color& outline) {
+  const double hl = 0.5 * body.length_m, hw = 0.5 * body.width_m;
+  const Vec2& c = robot.position;
+  const double h = robot.heading_rad;
+  // The P3DX's rounded nose: a rectangle with its front corners cut.
+  const Vec2 corners[6] = {c + rotate({-hl, -hw}, h),        c + rotate({hl * 0.7, -hw}, h),
+                           c + rotate({hl, -hw * 0.55}, h),  c + rotate({hl, hw * 0.55}, h),
+                           c + rotate({hl * 0.7, hw}, h),    c + rotate({-hl, hw}, h)};
+  draw.polygon(corners, 6, fill, outline);
+  // Heading: a chevron from the centre to the nose.
+  const Vec2 tip = c + rotate({hl * 0.85, 0.0}, h);
+  const Vec2 chevron[3] = {tip, c + rotate({-hl * 0.2, hw * 0.55}, h), c + rotate({-hl * 0.2, -hw * 0.55}, h)};
+  draw.polygon(chevron, 3, outline, kNone);
+}
+
+void draw_obstacles(DebugDraw& draw, const Scenario& scenario, const ScenePalette& palette) {
+  for (const Obstacle& obstacle : scenario.obstacles) {
+    if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
+      draw.circle(circle->center, circle->radius_m, palette.obstacle_fill, palette.obstacle_outline);
+      continue;
+    }
+    const std::vector<Vec2> outline = obstacle_outline(obstacle);
+    if (obstacle_is_solid(obstacle)) {
+      draw.polygon(outline.data(), static_cast<int>(outline.size()), palette.obstacle_fill, palette.obstacle_outline);
+    } else {
+      draw_polyline(draw, outline, obstacle_is_closed(obstacle), palette.obstacle_outline);
+    }
+  }
+}
+
+void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, const SceneLayers& layers,
+                const SceneView& view, const ScenePalette& palette, const SceneHistory& history) {
+  const double px = view.metres_per_pixel;
+  const Pose robot_pose{frame.robot.position, frame.robot.heading_rad};
+
+  // Scenario bounds.
+  const Vec2 b[4] = {scenario.bounds.min, {scenario.bounds.max.x(), scenario.bounds.min.y()}, scenario.bounds.max,
+                     {scenario.bounds.min.x(), scenario.bounds.max.y()}};
+  draw.polygon(b, 4, kNone, palette.bounds);
+
+  if (layers.state_zones) {
+    const StateFeatures active = decode_state(frame.state_index);
+    const StateGeometry& g = view.zones;
+    draw_partner_zones(draw, robot_pose, g, active.partner_zone, palette.zone_partner_active, palette.zone_outline);
+    draw_obstacle_zones(draw, robot_pose, g, g.dynamic_front_m, g.dynamic_front_side_m, g.dynamic_side_m,
+                        active.dynamic_zones, palette.zone_dynamic_active, palette.zone_outline);
+    draw_obstacle_zones(draw, robot_pose, g, g.static_front_m, g.static_front_side_m, g.static_side_m,
+                        active.static_zones, palette.zone_static_active, palette.zone_outline);
+  }
+
+  if (layers.proxemics) {
+    for (const AgentState& person : frame.people) {
+      draw.circle(person.position, kSocial_m, kNone, palette.social);
+      draw.circle(person.position, kPersonal_m, palette.personal, with_alpha(palette.personal, 0.5f));
+      draw.circle(person.position, kIntimate_m, palette.intimate, with_alpha(palette.intimate, 0.7f));
+    }
+  }
+
+  if (layers.obstacles) draw_obstacles(draw, scenario, palette);
+
+  if (layers.routes) {
+    const Color route = with_alpha(palette.person, 0.35f);
+    for (const PersonSpec& person : scenario.people) {
+      if (person.kind != PersonKind::route || person.waypoints.empty()) continue;
+      std::vector<Vec2> path{person.start};
+      path.insert(path.end(), person.waypoints.begin(), person.waypoints.end());
+      draw_polyline(draw, path, person.loop, route);
+      for (const Vec2& w : person.waypoints) draw.point(w, 4.0f, route);
+    }
+  }
+
+  if (layers.goal) {
+    const GoalSpec& goal = scenario.goal;
+    draw.circle(goal.position, goal.radius_m, with_alpha(palette.goal, 0.18f), palette.goal);
+    const double s = goal.radius_m * 0.5;
+    draw.segment(goal.position - Vec2(s, 0), goal.position + Vec2(s, 0), palette.goal);
+    draw.segment(goal.position - Vec2(0, s), goal.position + Vec2(0, s), palette.goal);
+  }
+
+  if (layers.trails && history.frames != nullptr && history.end > 1) {
+    const std::size_t end = std::min(history.end, history.frames->size());
+    const SceneHistory h{history.frames, end};
+    const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
+    const double step = 4.0 * px;
+    for (std::size_t i = 0; i < frame.people.size(); ++i)
+      draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
+    draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
+    draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
+  }
+
+  if (layers.lrf) draw_lrf(draw, frame.scan, view.lrf_ray_stride, px, palette);
+
+  if (layers.people) {
+    for (const AgentState& person : frame.people) {
+      draw.circle(person.position, person.radius_m, with_alpha(palette.person, 0.85f), palette.person);
+      if (person.velocity.norm() > 0.05)
+        draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(palette.person, 0.8f));
+    }
+  }
+
+  if (layers.partner) {
+    const AgentState& p = frame.partner;
+    draw.circle(p.position, p.radius_m, with_alpha(palette.partner, 0.85f), palette.partner);
+    // Head orientation (beta's reference): a line from the centre out past the body.
+    const Vec2 head = p.position + (p.radius_m + 0.45) * unit_from_angle(frame.partner_features.head_direction_rad);
+    draw.segment(p.position, head, {1, 1, 1, 0.95f});
+    draw.circle(head, 4.0 * px, {1, 1, 1, 0.95f}, kNone);
+  }
+
+  if (layers.interaction_ellipse) {
+    const RobotConstants c;
+    const auto e = ellipse_points(frame.robot.position, c.ellipse_major_m, c.ellipse_minor_m, frame.robot.heading_rad, 64);
+    draw.polygon(e.data(), static_cast<int>(e.size()), with_alpha(palette.ellipse, 0.06f), palette.ellipse);
+  }
+
+  if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);
+
+  if (layers.forces) {
+    const double width = 3.0 * px;
+    for (std::size_t i = 0; i < kForceTermCount; ++i) {
+      if (!layers.force_terms[i]) continue;
+      const Vec2 f = force_term_vector(frame.forces, force_term_at(i));
+      const double length_m = f.norm() * view.force_scale_m_per_N;
+      if (length_m < 2.0 * px) continue;
+      // F_g is 1333 N at rest (m v0 / tau): at a scale that shows the tens of newtons of the
+      // other forces it would leave the screen, so long arrows are cut at kMaxArrow_m and
+      // marked with a double bar across the shaft (the inspector has the numbers).
+      const Vec2 u = f / f.norm();
+      const double drawn_m = std::min(length_m, kMaxArrow_m);
+      draw_arrow(draw, frame.robot.position, frame.robot.position + drawn_m * u, width, palette.forces[i]);
+      if (length_m > kMaxArrow_m) {
+        const Vec2 n(-u.y(), u.x());
+        for (double at : {0.72, 0.76}) {
+          const Vec2 c = frame.robot.position + at * drawn_m * u;
+          const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
+                               c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
+          draw.polygon(bar, 4, palette.forces[i], kNone);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace sfgm

@@ -1,0 +1,113 @@
+#pragma once
+// What the viewport shows, as DebugDraw calls: the scenario's obstacles and goal, the
+// agents of one recorded Frame and the layers that explain the robot's decision (force
+// vectors of eq. 1-15, LRF scan, Hall's proxemic zones, the interaction ellipse, the state
+// zones of Fig. 3, trails). Headless: no GL here; the studio's renderer implements
+// DebugDraw.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/draw/debug_draw.hpp"
+#include "core/base/scenario.hpp"
+#include "core/model/state.hpp"
+#include "core/sim/trajectory.hpp"
+
+namespace sfgm {
+
+// The force terms drawn at the robot, in the order of the legend.
+enum class ForceTerm : std::size_t { g, kappa, h, rho, alpha, beta, guide };
+constexpr std::size_t kForceTermCount = 7;
+const char* force_term_name(ForceTerm term);  // "F_g", "F_kappa", ...
+Vec2 force_term_vector(const ForceBreakdown& forces, ForceTerm term);
+inline ForceTerm force_term_at(std::size_t i) { return static_cast<ForceTerm>(i); }
+
+struct SceneLayers {
+  bool obstacles = true;
+  bool goal = true;
+  bool robot = true;
+  bool partner = true;
+  bool people = true;
+  bool routes = true;
+  bool lrf = true;                 // rays and hit points
+  bool forces = true;
+  bool proxemics = false;          // Hall: intimate 0.45, personal 1.2, social 3.6 m
+  bool interaction_ellipse = false;
+  bool state_zones = false;        // Fig. 3, active zones lit
+  bool trails = true;
+  std::array<bool, kForceTermCount> force_terms{true, true, true, true, true, true, true};
+
+  void set_all(bool on);
+};
+
+// Every on/off layer of SceneLayers (force_terms aside) with its key in the studio's settings
+// file and its name in --layers: set_all, the settings file and the command line walk this one
+// list.
+struct SceneLayerField {
+  const char* settings_key;
+  const char* option_name;
+  bool SceneLayers::*member;
+};
+const std::array<SceneLayerField, 12>& scene_layer_fields();
+
+struct ScenePalette {
+  Color background{0.106f, 0.114f, 0.125f, 1.0f};
+  Color obstacle_fill{0.30f, 0.32f, 0.36f, 1.0f};
+  Color obstacle_outline{0.58f, 0.60f, 0.66f, 1.0f};
+  Color bounds{0.32f, 0.34f, 0.38f, 1.0f};
+  Color robot{1.00f, 0.60f, 0.12f, 1.0f};
+  Color robot_outline{1.00f, 0.85f, 0.55f, 1.0f};
+  Color partner{0.22f, 0.80f, 0.95f, 1.0f};
+  Color person{0.74f, 0.58f, 0.96f, 1.0f};
+  Color goal{0.30f, 0.86f, 0.42f, 1.0f};
+  Color lrf_ray{0.95f, 0.20f, 0.26f, 0.16f};
+  Color lrf_hit_obstacle{1.00f, 0.28f, 0.32f, 1.0f};
+  Color lrf_hit_agent{1.00f, 0.55f, 0.75f, 1.0f};
+  Color intimate{0.95f, 0.25f, 0.25f, 0.16f};
+  Color personal{0.95f, 0.70f, 0.20f, 0.08f};
+  Color social{0.35f, 0.60f, 0.95f, 0.45f};
+  Color ellipse{1.00f, 0.60f, 0.12f, 0.75f};
+  Color zone_outline{0.70f, 0.72f, 0.78f, 0.22f};
+  Color zone_static_active{1.00f, 0.85f, 0.20f, 0.30f};
+  Color zone_dynamic_active{1.00f, 0.35f, 0.65f, 0.30f};
+  Color zone_partner_active{0.22f, 0.80f, 0.95f, 0.22f};
+  std::array<Color, kForceTermCount> forces{{
+      {0.60f, 0.95f, 0.20f, 1.0f},  // F_g
+      {1.00f, 0.40f, 0.72f, 1.0f},  // F_kappa
+      {0.95f, 0.80f, 0.25f, 1.0f},  // F_h
+      {0.35f, 0.62f, 1.00f, 1.0f},  // F_rho
+      {0.30f, 0.95f, 0.85f, 1.0f},  // F_alpha
+      {0.72f, 0.50f, 1.00f, 1.0f},  // F_beta
+      {0.97f, 0.97f, 0.97f, 1.0f},  // F_guide
+  }};
+};
+
+struct SceneView {
+  double metres_per_pixel = 0.025;     // sizes arrows and markers in screen terms
+  double force_scale_m_per_N = 0.005;  // arrow length per newton
+  std::size_t trail_frames = 600;      // how far back the trails reach
+  int lrf_ray_stride = 1;              // draw every n-th beam
+  RobotBodySpec robot_body;
+  StateGeometry zones;
+};
+
+// Frames [0, end) of one episode, for the trails; end is one past the frame shown.
+struct SceneHistory {
+  const std::vector<Frame>* frames = nullptr;
+  std::size_t end = 0;
+};
+
+void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame,
+                const SceneLayers& layers, const SceneView& view, const ScenePalette& palette,
+                const SceneHistory& history = {});
+
+// Pieces, for the editor and tests.
+void draw_obstacles(DebugDraw& draw, const Scenario& scenario, const ScenePalette& palette);
+void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotBodySpec& body,
+               const Color& fill, const Color& outline);
+void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_m, const Color& color);
+// Outline of an annular sector (bearing from `start_rad` to `end_rad` counter-clockwise).
+std::vector<Vec2> annular_sector(const Vec2& center, double inner_m, double outer_m,
+                                 double start_rad, double end_rad, int segments);
+
+}  // namespace sfgm

@@ -1,0 +1,55 @@
+#pragma once
+// The policy file (docs/LEARNING.md, "Policy file"): a text first line
+//   SFGM-POLICY <version> <header bytes> <payload bytes> <FNV-1a 64 of header+payload, hex>
+// then a JSON header (training configuration, seed, scenarios, training progress, the tuned
+// baseline) and a binary payload with the Q values and update counts of the visited states only. Written
+// atomically; corrupt, truncated or mismatched files are refused with a PolicyError that
+// names the file and what is wrong.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/base/fnv1a.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/learn/trainer.hpp"
+
+namespace sfgm {
+
+// 2: update counts per entry and the averaging/trust settings (version 1 policies must be retrained).
+constexpr int kPolicyVersion = 2;
+
+struct ScenarioRef {
+  std::string name;
+  std::uint64_t fingerprint = 0;  // scenario_fingerprint
+  bool operator==(const ScenarioRef& o) const { return name == o.name && fingerprint == o.fingerprint; }
+};
+
+struct Policy {
+  TrainingConfig config;
+  std::uint64_t seed = 0;
+  std::vector<ScenarioRef> scenarios;
+  std::vector<EpisodeSummary> history;  // training progress: history.size() episodes done
+  std::optional<TunedLevels> tuned_baseline;
+  QLearner learner;
+};
+
+class PolicyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Policy policy_from_trainer(const Trainer& trainer);
+// Rebuilds a trainer that continues `policy` exactly; throws PolicyError when the scenarios
+// (names and fingerprints, in order) are not those the policy was trained on.
+Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name);
+
+std::string serialize_policy(const Policy& policy);
+Policy parse_policy(const std::string& bytes, const std::string& source_name);
+void save_policy(const Policy& policy, const std::filesystem::path& file);
+Policy load_policy(const std::filesystem::path& file);
+
+
+}  // namespace sfgm

@@ -1,0 +1,54 @@
+#pragma once
+// The trajectory recording (`sfgm run --record OUT`, the studio's replay): JSON Lines,
+// "format": "sfgm-trajectory", "version": 1, field by field in docs/RECORDING.md.
+// Line 1 is a header (the full scenario, seed, decision period, head model), then one
+// line per Frame with every field, then a footer {"end": {...}}. Doubles round-trip bit
+// for bit, so trajectory_hash of a read-back trajectory equals the original's.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/base/scenario.hpp"
+#include "core/sim/trajectory.hpp"
+
+namespace sfgm {
+
+constexpr const char* kTrajectoryFormat = "sfgm-trajectory";
+constexpr int kTrajectoryVersion = 1;
+
+struct RecordedEpisode {
+  Scenario scenario;
+  Trajectory trajectory;
+};
+
+// A refused recording: what() is "file: line N: what is wrong".
+class TrajectoryFileError : public std::runtime_error {
+ public:
+  TrajectoryFileError(std::string file, int line, std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based line of the file
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+};
+
+// Writes atomically (core/io/atomic_file.hpp): a reader never sees half a file.
+void write_trajectory(const Trajectory& t, const Scenario& scenario,
+                      const std::filesystem::path& file);
+// Throws TrajectoryFileError (format errors) or std::runtime_error (unreadable file).
+RecordedEpisode read_trajectory(const std::filesystem::path& file);
+
+// The same, on text in memory; `source_name` stands for the file in error messages.
+std::string trajectory_to_jsonl(const Trajectory& t, const Scenario& scenario);
+RecordedEpisode parse_trajectory(const std::string& jsonl, const std::string& source_name);
+
+// One frame line's object, and back (errors name JSON pointers inside the frame).
+nlohmann::json frame_to_json(const Frame& frame);
+Frame frame_from_json(const nlohmann::json& j, const std::string& source_name, int line);
+
+}  // namespace sfgm

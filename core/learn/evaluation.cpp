@@ -1,0 +1,195 @@
+#include "core/learn/evaluation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "core/learn/trainer.hpp"
+#include "core/base/fnv1a.hpp"
+
+namespace sfgm {
+
+Method greedy_policy_method(const QLearner& learner, std::string name) {
+  const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
+  return {std::move(name), [q](const Observation& o) {
+            return levels_of(q->greedy(o.state.index), q->config().layout);
+          }};
+}
+
+Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
+  return {std::move(name), [levels](const Observation&) { return levels; }};
+}
+
+std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
+  const std::uint64_t h = fnv1a64(scenario_name.data(), scenario_name.size());
+  return mix_seed(seed, h, static_cast<std::uint64_t>(trial));
+}
+
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
+  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(n)));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        fn(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed) {
+  EpisodeConfig config;
+  config.record_scans = false;
+  Episode episode(scenario, seed, config);
+  while (!episode.done()) {
+    const ParameterLevels levels = method.controller(episode.observation());
+    episode.step(parameters_from_levels(levels), levels);
+  }
+  TrialResult r;
+  r.scenario = scenario.name;
+  r.method = method.name;
+  r.trial = trial;
+  r.seed = seed;
+  r.metrics = compute_metrics(episode.trajectory());
+  for (const Frame& f : episode.trajectory().frames) {
+    r.robot_path.push_back(f.robot.position);
+    r.partner_path.push_back(f.partner.position);
+  }
+  return r;
+}
+
+std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                                  const EvaluationConfig& config) {
+  const std::size_t per_scenario = methods.size() * static_cast<std::size_t>(config.trials);
+  std::vector<TrialResult> results(scenarios.size() * per_scenario);
+  parallel_for(results.size(), config.threads, [&](std::size_t i) {
+    const Scenario& s = scenarios[i / per_scenario];
+    const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
+    const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
+    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial));
+  });
+  return results;
+}
+
+std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
+  std::vector<MethodSummary> out;
+  auto find = [&](const TrialResult& t) -> MethodSummary& {
+    for (MethodSummary& m : out)
+      if (m.scenario == t.scenario && m.method == t.method) return m;
+    out.push_back({});
+    out.back().scenario = t.scenario;
+    out.back().method = t.method;
+    return out.back();
+  };
+  for (const TrialResult& t : trials) {
+    MethodSummary& m = find(t);
+    const EpisodeMetrics& e = t.metrics;
+    ++m.trials;
+    m.successes += e.success ? 1 : 0;
+    m.smoothness_mean += e.smoothness;
+    if (e.success) m.time_mean_s += e.time_s;
+    m.path_length_mean_m += e.path_length_m;
+    m.min_person_distance_mean_m += e.min_person_distance_m;
+    m.intimate_time_mean_s += e.intimate_time_s;
+    m.personal_time_mean_s += e.personal_time_s;
+    m.partner_distance_mean_m += e.partner_distance_mean_m;
+    m.partner_comfort_share_mean += e.partner_comfort_share;
+    m.mean_jerk_mps3 += e.mean_jerk_mps3;
+    for (const auto& [kind, n] : e.collisions_by_kind) m.collisions += n;
+    m.partner_lost += e.status == "partner_lost" ? 1 : 0;
+    m.timeouts += e.status == "timeout" ? 1 : 0;
+  }
+  for (MethodSummary& m : out) {
+    const double n = m.trials;
+    m.success_percent = 100.0 * m.successes / n;
+    m.smoothness_mean /= n;
+    m.time_mean_s = m.successes > 0 ? m.time_mean_s / m.successes : 0.0;
+    m.path_length_mean_m /= n;
+    m.min_person_distance_mean_m /= n;
+    m.intimate_time_mean_s /= n;
+    m.personal_time_mean_s /= n;
+    m.partner_distance_mean_m /= n;
+    m.partner_comfort_share_mean /= n;
+    m.mean_jerk_mps3 /= n;
+  }
+  for (MethodSummary& m : out) {  // sample standard deviation of the smoothness counts
+    double ss = 0.0;
+    for (const TrialResult& t : trials)
+      if (t.scenario == m.scenario && t.method == m.method)
+        ss += (t.metrics.smoothness - m.smoothness_mean) * (t.metrics.smoothness - m.smoothness_mean);
+    m.smoothness_std = m.trials > 1 ? std::sqrt(ss / (m.trials - 1)) : 0.0;
+  }
+  return out;
+}
+
+double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
+                          const TuningConfig& config, double* success_percent) {
+  const Method m = fixed_levels_method(levels, "candidate");
+  const std::size_t per = static_cast<std::size_t>(config.episodes_per_scenario);
+  std::vector<EpisodeMetrics> metrics(scenarios.size() * per);
+  parallel_for(metrics.size(), config.threads, [&](std::size_t i) {
+    const Scenario& s = scenarios[i / per];
+    const int k = static_cast<int>(i % per);
+    // Tuning seeds are a stream of their own: never the evaluation trials' seeds.
+    metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k)).metrics;
+  });
+  double successes = 0, smooth = 0, time = 0;
+  for (const EpisodeMetrics& e : metrics) {
+    successes += e.success ? 1 : 0;
+    smooth += e.smoothness;
+    time += e.time_s;
+  }
+  const double n = static_cast<double>(metrics.size());
+  if (success_percent) *success_percent = 100.0 * successes / n;
+  return 100.0 * successes / n - smooth / n - 0.1 * time / n;
+}
+
+TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config) {
+  std::mt19937_64 rng(mix_seed(config.seed, 0x74756e65ULL));
+  std::uniform_int_distribution<int> level(1, kLevelCount);
+  TunedLevels best;
+  best.levels = mid_levels();
+  best.score = score_fixed_levels(scenarios, best.levels, config, &best.success_percent);
+  best.candidates_scored = 1;
+  auto consider = [&](const ParameterLevels& candidate) {
+    double success = 0.0;
+    const double score = score_fixed_levels(scenarios, candidate, config, &success);
+    ++best.candidates_scored;
+    if (score > best.score) {
+      best.levels = candidate;
+      best.score = score;
+      best.success_percent = success;
+    }
+  };
+  for (int c = 0; c < config.random_candidates; ++c) {
+    ParameterLevels candidate{};
+    for (int& l : candidate) l = level(rng);
+    consider(candidate);
+  }
+  std::uniform_int_distribution<int> how_many(1, 3), which(0, static_cast<int>(kParameterCount) - 1), step(-3, 3);
+  for (int r = 0; r < config.local_rounds; ++r) {
+    ParameterLevels candidate = best.levels;
+    const int moves = how_many(rng);
+    for (int k = 0; k < moves; ++k) {
+      int& l = candidate[static_cast<std::size_t>(which(rng))];
+      l = std::clamp(l + step(rng), 1, kLevelCount);
+    }
+    consider(candidate);
+  }
+  return best;
+}
+
+}  // namespace sfgm

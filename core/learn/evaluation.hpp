@@ -1,0 +1,94 @@
+#pragma once
+// Evaluation (Sec. IV-D): greedy-policy trials and the baselines on the very same trials,
+// run on a fixed number of threads with results that do not depend on it; and the offline
+// black-box tuning of one fixed parameter set (the "GA-tuned" prior work). docs/LEARNING.md.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/sim/episode.hpp"
+#include "core/learn/metrics.hpp"
+#include "core/learn/qlearning.hpp"
+#include "core/base/scenario.hpp"
+
+namespace sfgm {
+
+// Chooses the levels for one decision. Called concurrently from several threads: it must
+// only read shared data.
+using Controller = std::function<ParameterLevels(const Observation&)>;
+
+struct Method {
+  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed"
+  Controller controller;
+};
+
+Method greedy_policy_method(const QLearner& learner, std::string name = "ql-sfgm");
+Method fixed_levels_method(const ParameterLevels& levels, std::string name);
+
+// Seed of trial `trial` on the scenario named `scenario_name`: the same for every method.
+std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial);
+
+struct TrialResult {
+  std::string scenario;
+  std::string method;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  EpisodeMetrics metrics;
+  std::vector<Vec2> robot_path;    // one point per frame, for the report's figures
+  std::vector<Vec2> partner_path;
+};
+
+struct EvaluationConfig {
+  int trials = 30;          // the paper's 30 trials per scenario
+  std::uint64_t seed = 1;
+  int threads = 2;
+};
+
+// Every (scenario, method, trial); ordered by scenario, then method, then trial.
+std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                                  const EvaluationConfig& config);
+// One trial on the calling thread.
+TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed);
+
+struct MethodSummary {
+  std::string scenario, method;
+  int trials = 0, successes = 0;
+  double success_percent = 0.0;
+  double smoothness_mean = 0.0, smoothness_std = 0.0;  // Table III, over all trials
+  double time_mean_s = 0.0;                            // over successful trials (0 if none)
+  double path_length_mean_m = 0.0, min_person_distance_mean_m = 0.0;
+  double intimate_time_mean_s = 0.0, personal_time_mean_s = 0.0;
+  double partner_distance_mean_m = 0.0, partner_comfort_share_mean = 0.0;
+  double mean_jerk_mps3 = 0.0;
+  int collisions = 0, partner_lost = 0, timeouts = 0;
+};
+std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials);
+
+// Offline black-box tuning of one fixed level set: mid levels, then `random_candidates`
+// uniform draws, then `local_rounds` mutations of the best (1-3 parameters moved by up to
+// +-3 levels), each scored on `episodes_per_scenario` seeded episodes of every scenario by
+// score = 100 x success rate - mean smoothness - 0.1 x mean episode time.
+struct TuningConfig {
+  int random_candidates = 24;
+  int local_rounds = 24;
+  int episodes_per_scenario = 3;
+  std::uint64_t seed = 7;
+  int threads = 2;
+};
+struct TunedLevels {
+  ParameterLevels levels{};
+  double score = 0.0;
+  double success_percent = 0.0;
+  int candidates_scored = 0;
+  std::string method = "random search + local mutation";
+};
+double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
+                          const TuningConfig& config, double* success_percent = nullptr);
+TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config);
+
+// Runs fn(i) for i in [0, n) on `threads` threads (the caller's included); fn writes its
+// result to slot i, so the outcome is independent of the thread count.
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
+
+}  // namespace sfgm

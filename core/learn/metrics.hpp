@@ -1,0 +1,56 @@
+#pragma once
+// Episode metrics: the paper's (smoothness, success, time to goal) and the social
+// navigation metrics users expect. Computed from a Trajectory alone.
+// Definitions, edge cases and units: docs/RECORDING.md, "Metrics".
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sim/trajectory.hpp"
+
+namespace sfgm {
+
+struct MetricsConfig {
+  double smoothness_threshold_rad = 30.0 * kPi / 180.0;
+  double intimate_m = 0.45;
+  double personal_m = 1.2;
+  double partner_comfort_m = 2.2;
+  double partner_comfort_band_m = 0.5;
+  double partner_lost_m = 5.0;
+};
+
+struct EpisodeMetrics {
+  bool success = false;
+  std::string status;
+  double time_s = 0.0;               // time to goal when successful, else episode length
+  int smoothness = 0;                // |[-1,0,1] * heading| > 30 deg count
+  double path_length_m = 0.0;
+  double min_person_distance_m = 0.0;  // centre to centre; +inf shown as -1 when no people
+  double intimate_time_s = 0.0;       // summed over people
+  double personal_time_s = 0.0;
+  double partner_distance_mean_m = 0.0;
+  double partner_comfort_share = 0.0;  // share of time within 2.2 +- 0.5 m
+  int partner_lost_events = 0;
+  std::map<std::string, int> collisions_by_kind;  // "obstacle", "person", "partner"
+  double mean_jerk_mps3 = 0.0;
+  int frames = 0;                // frames the metrics were computed over
+  int non_robot_contacts = 0;    // recorded contacts without the robot (not in collisions_by_kind)
+};
+
+EpisodeMetrics compute_metrics(const Trajectory& t, const MetricsConfig& c = {});
+
+// The robot's heading per frame, unwrapped (no +-2 pi jumps between consecutive frames).
+std::vector<double> unwrapped_headings_rad(const Trajectory& t);
+// The heading filtered with the kernel [-1, 0, 1]: element i is h[i+2] - h[i] of the
+// unwrapped heading (centred on frame i+1); empty with fewer than 3 frames.
+std::vector<double> heading_changes_rad(const Trajectory& t);
+
+// One JSON object, keys as the EpisodeMetrics fields; min_person_distance_m is -1 when
+// the trajectory has no people. `sfgm run --json` prints this.
+nlohmann::json metrics_to_json(const EpisodeMetrics& m);
+// A human-readable two-column table, one metric a line, units in the labels.
+std::string metrics_table(const EpisodeMetrics& m);
+
+}  // namespace sfgm

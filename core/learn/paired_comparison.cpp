@@ -1,0 +1,68 @@
+#include "core/learn/paired_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sfgm {
+
+double student_t95(int degrees) {
+  // Table values for 1..30 degrees of freedom; the normal quantile beyond.
+  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (degrees < 1) return 0.0;
+  if (degrees <= 30) return kTable[degrees - 1];
+  return 1.96;
+}
+
+std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& trials, const std::string& method,
+                                             const std::string& baseline) {
+  std::vector<std::string> order;
+  for (const TrialResult& t : trials)
+    if (std::find(order.begin(), order.end(), t.scenario) == order.end()) order.push_back(t.scenario);
+
+  std::vector<PairedComparison> out;
+  for (const std::string& scenario : order) {
+    std::map<int, const TrialResult*> a, b;
+    for (const TrialResult& t : trials) {
+      if (t.scenario != scenario) continue;
+      if (t.method == method) a[t.trial] = &t;
+      if (t.method == baseline) b[t.trial] = &t;
+    }
+    PairedComparison c;
+    c.scenario = scenario;
+    c.method = method;
+    c.baseline = baseline;
+    std::vector<double> differences;
+    for (const auto& [trial, x] : a) {
+      const auto y = b.find(trial);
+      if (y == b.end()) continue;
+      const int dx = x->metrics.smoothness, dy = y->second->metrics.smoothness;
+      differences.push_back(static_cast<double>(dx - dy));
+      c.smoother += dx < dy;
+      c.equal += dx == dy;
+      c.rougher += dx > dy;
+      const bool sx = x->metrics.success, sy = y->second->metrics.success;
+      c.both_succeed += sx && sy;
+      c.only_method += sx && !sy;
+      c.only_baseline += !sx && sy;
+      c.neither += !sx && !sy;
+    }
+    c.pairs = static_cast<int>(differences.size());
+    if (c.pairs == 0) continue;
+    double sum = 0.0;
+    for (double d : differences) sum += d;
+    c.smoothness_difference_mean = sum / c.pairs;
+    if (c.pairs > 1) {
+      double squares = 0.0;
+      for (double d : differences) squares += (d - c.smoothness_difference_mean) * (d - c.smoothness_difference_mean);
+      const double sd = std::sqrt(squares / (c.pairs - 1));
+      c.smoothness_difference_ci95 = student_t95(c.pairs - 1) * sd / std::sqrt(static_cast<double>(c.pairs));
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace sfgm

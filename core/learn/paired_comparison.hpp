@@ -1,0 +1,33 @@
+#pragma once
+// Paired comparison of two methods on the same trials (same scenario, same trial seed):
+// every method of `sfgm evaluate` runs the very same trials, so per-trial differences remove
+// the trial-to-trial spread (partner speed, head model, people) that dominates Table III's
+// standard deviations. Used by the report to say whether a difference is more than noise.
+#include <string>
+#include <vector>
+
+#include "core/learn/evaluation.hpp"
+
+namespace sfgm {
+
+struct PairedComparison {
+  std::string scenario;
+  std::string method, baseline;
+  int pairs = 0;
+  // Smoothness of method minus baseline, per trial: mean and the half-width of its 95 %
+  // confidence interval (Student t with pairs - 1 degrees of freedom).
+  double smoothness_difference_mean = 0.0;
+  double smoothness_difference_ci95 = 0.0;
+  int smoother = 0, equal = 0, rougher = 0;  // trials where method's count is <, =, > baseline's
+  int both_succeed = 0, only_method = 0, only_baseline = 0, neither = 0;
+};
+
+// One comparison per scenario (in first-seen order) that has trials of both methods; trials
+// are paired by their trial number.
+std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& trials, const std::string& method,
+                                             const std::string& baseline);
+
+// Two-sided 95 % quantile of Student's t with `degrees` degrees of freedom (1.96 beyond 30).
+double student_t95(int degrees);
+
+}  // namespace sfgm

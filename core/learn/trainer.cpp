@@ -1,0 +1,153 @@
+#include "core/learn/trainer.hpp"
+#include "core/base/fnv1a.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
+
+namespace sfgm {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+using Fingerprint = Fnv1a;
+
+}  // namespace
+
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  return splitmix64(splitmix64(splitmix64(seed) ^ a) ^ b);
+}
+
+std::uint64_t scenario_fingerprint(const Scenario& s) {
+  Fingerprint f;
+  f.text(s.name);
+  f.vec(s.bounds.min);
+  f.vec(s.bounds.max);
+  f.integer(s.obstacles.size());
+  for (const Obstacle& o : s.obstacles) {
+    f.integer(o.index());
+    if (const auto* w = std::get_if<WallObstacle>(&o)) {
+      f.points(w->points);
+      f.integer(w->closed ? 1 : 0);
+    } else if (const auto* b = std::get_if<BoxObstacle>(&o)) {
+      f.vec(b->center);
+      f.vec(b->half_extents_m);
+      f.number(b->angle_rad);
+    } else if (const auto* p = std::get_if<PolygonObstacle>(&o)) {
+      f.points(p->vertices);
+    } else if (const auto* c = std::get_if<CircleObstacle>(&o)) {
+      f.vec(c->center);
+      f.number(c->radius_m);
+    }
+  }
+  f.vec(s.robot_start.position);
+  f.number(s.robot_start.heading_rad);
+  f.vec(s.goal.position);
+  f.number(s.goal.radius_m);
+  f.vec(s.partner.start);
+  f.number(s.partner.radius_m);
+  f.number(s.partner.max_speed_mps);
+  f.integer(s.people.size());
+  for (const PersonSpec& p : s.people) {
+    f.text(p.name);
+    f.integer(static_cast<std::uint64_t>(p.kind));
+    f.vec(p.start);
+    f.points(p.waypoints);
+    f.number(p.speed_mps);
+    f.integer(p.loop ? 1 : 0);
+    f.number(p.radius_m);
+  }
+  f.integer(static_cast<std::uint64_t>(s.lrf.preset));
+  f.number(s.lrf.noise_stddev_m);
+  f.number(s.time_limit_s);
+  f.integer(s.seed);
+  return f.value();
+}
+
+bool EpisodeSummary::same_run(const EpisodeSummary& o) const {
+  return episode == o.episode && scenario == o.scenario && return_value == o.return_value &&
+         reward_sum == o.reward_sum && steps == o.steps && success == o.success && status == o.status &&
+         epsilon == o.epsilon && explored_steps == o.explored_steps;
+}
+
+Trainer::Trainer(std::vector<Scenario> scenarios, TrainingConfig config, std::uint64_t seed)
+    : Trainer(std::move(scenarios), config, seed, QLearner(config.q), {}) {}
+
+Trainer::Trainer(std::vector<Scenario> scenarios, TrainingConfig config, std::uint64_t seed, QLearner learner,
+                 std::vector<EpisodeSummary> history)
+    : scenarios_(std::move(scenarios)),
+      config_(config),
+      seed_(seed),
+      learner_(std::move(learner)),
+      history_(std::move(history)) {
+  if (scenarios_.empty()) throw std::invalid_argument("training needs at least one scenario");
+  if (learner_.config() != config_.q) throw std::invalid_argument("learner configuration differs from the training configuration");
+}
+
+EpisodeConfig Trainer::episode_config() {
+  EpisodeConfig c;
+  c.record_frames = false;
+  c.record_scans = false;
+  return c;
+}
+
+std::size_t Trainer::scenario_for(std::int64_t episode) const {
+  const auto e = static_cast<std::uint64_t>(episode);
+  if (config_.order == ScenarioOrder::cycle) return static_cast<std::size_t>(e % scenarios_.size());
+  std::mt19937_64 rng(mix_seed(seed_, e, static_cast<std::uint64_t>(SeedStream::scenario_choice)));
+  return static_cast<std::size_t>(rng() % scenarios_.size());
+}
+
+EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::int64_t e = episodes_done();
+  const auto ue = static_cast<std::uint64_t>(e);
+  const Scenario& scenario = scenarios_[scenario_for(e)];
+  std::mt19937_64 explore(mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
+  Episode episode(scenario, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::episode)), episode_config());
+
+  EpisodeSummary s;
+  s.episode = e;
+  s.scenario = scenario.name;
+  s.epsilon = epsilon();
+  const double gamma = config_.q.discount;
+  double discount = 1.0;
+  std::uint32_t state = episode.observation().state.index;
+  Action action = learner_.select(state, s.epsilon, explore);
+  double held_reward = 0.0;   // discounted reward earned since `action` was chosen
+  double held_discount = 1.0; // gamma^k after k decisions under it
+  while (!episode.done()) {
+    const ParameterLevels levels = levels_of(action, config_.q.layout);
+    const Frame& frame = episode.step(parameters_from_levels(levels), levels);
+    const double r = config_.guide_reward ? frame.reward.total() : frame.reward.paper_total();
+    const std::uint32_t next = episode.observation().state.index;
+    held_reward += held_discount * r;
+    held_discount *= gamma;
+    discount *= gamma;
+    s.return_value += discount * (r - frame.reward.r_success) + frame.reward.r_success;  // eq. (21)
+    s.reward_sum += r;
+    s.explored_steps += action.explored ? 1 : 0;
+    ++s.steps;
+    if (on_frame) on_frame(episode, frame);
+    if (episode.done() || next != state || !config_.hold_while_state_unchanged) {
+      learner_.update(state, action, held_reward, next, episode.done(), held_discount);
+      held_reward = 0.0;
+      held_discount = 1.0;
+      state = next;
+      if (!episode.done()) action = learner_.select(state, s.epsilon, explore);
+    }
+  }
+  s.status = episode.status();
+  s.success = s.status == EpisodeStatus::success;
+  s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  history_.push_back(s);
+  return s;
+}
+
+}  // namespace sfgm

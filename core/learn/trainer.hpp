@@ -1,0 +1,91 @@
+#pragma once
+// Training (Sec. III, IV-C): runs Q-learning episodes on the training scenarios. No
+// globals and no threads of its own: run_episode() runs on whatever thread calls it, so the
+// CLI loops over it and the studio drives it from its training thread. docs/LEARNING.md.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/sim/episode.hpp"
+#include "core/learn/qlearning.hpp"
+#include "core/base/scenario.hpp"
+
+namespace sfgm {
+
+// Deterministic seed streams: splitmix64(splitmix64(splitmix64(seed) ^ a) ^ b). Every episode
+// and every trial draws its randomness from (training seed, episode, stream), never from a
+// shared engine, so resuming or reordering gives the very same runs.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0);
+// Streams of a training episode.
+enum class SeedStream : std::uint64_t { episode = 0, exploration = 1, scenario_choice = 2 };
+
+// FNV-1a 64 over every field of a scenario: resuming refuses other scenarios.
+std::uint64_t scenario_fingerprint(const Scenario& scenario);
+
+enum class ScenarioOrder : std::uint8_t { cycle, sample };  // e mod n, or uniform per episode
+
+struct TrainingConfig {
+  QLearningConfig q;
+  ScenarioOrder order = ScenarioOrder::cycle;
+  // Semi-MDP reading of "parameters for each situation": an action is held while the state
+  // index stays the same and updated once when it changes, with the discounted reward it
+  // earned (docs/LEARNING.md). Off: a new action and a one-step update every decision.
+  bool hold_while_state_unchanged = true;
+  // guide (default): eq. (20) plus r_turn and r_lag; paper: eq. (20) alone (docs/LEARNING.md).
+  bool guide_reward = true;
+  bool operator==(const TrainingConfig& o) const {
+    return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
+           guide_reward == o.guide_reward;
+  }
+  bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
+};
+
+struct EpisodeSummary {
+  std::int64_t episode = 0;   // 0-based
+  std::string scenario;
+  double return_value = 0.0;  // R of eq. (21): sum gamma^i r_i + r_success
+  double reward_sum = 0.0;    // undiscounted sum of the step rewards, r_success included
+  int steps = 0;
+  bool success = false;
+  EpisodeStatus status = EpisodeStatus::running;
+  double epsilon = 0.0;
+  int explored_steps = 0;
+  double wall_time_s = 0.0;   // measured, so the one field that is not reproducible
+  bool same_run(const EpisodeSummary& o) const;  // every field but wall_time_s
+};
+
+class Trainer {
+ public:
+  // Called after every decision with the running episode and the frame it recorded.
+  using FrameCallback = std::function<void(const Episode&, const Frame&)>;
+
+  Trainer(std::vector<Scenario> scenarios, TrainingConfig config, std::uint64_t seed);
+  // Continues a run: the learner and history as saved after history.size() episodes.
+  Trainer(std::vector<Scenario> scenarios, TrainingConfig config, std::uint64_t seed, QLearner learner,
+          std::vector<EpisodeSummary> history);
+
+  EpisodeSummary run_episode(const FrameCallback& on_frame = {});
+
+  std::int64_t episodes_done() const { return static_cast<std::int64_t>(history_.size()); }
+  double epsilon() const { return epsilon_at(config_.q, episodes_done()); }  // of the next episode
+  std::size_t scenario_for(std::int64_t episode) const;
+  std::uint64_t seed() const { return seed_; }
+  const TrainingConfig& config() const { return config_; }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const QLearner& learner() const { return learner_; }
+  const std::vector<EpisodeSummary>& history() const { return history_; }
+  QRow q_values(int table, std::uint32_t state) const { return learner_.tables().row(table, state); }
+  std::uint32_t visits(std::uint32_t state) const { return learner_.tables().visits(state); }
+  // The episode settings used for training (no frame or scan recording, for speed).
+  static EpisodeConfig episode_config();
+
+ private:
+  std::vector<Scenario> scenarios_;
+  TrainingConfig config_;
+  std::uint64_t seed_;
+  QLearner learner_;
+  std::vector<EpisodeSummary> history_;
+};
+
+}  // namespace sfgm

@@ -1,0 +1,260 @@
+#include "core/sim/episode.hpp"
+#include "core/sim/motion_safety.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sfgm {
+namespace {
+
+// PID integral clamp (rad s): stops wind-up while the robot turns in place or waits.
+constexpr double kIntegralLimit = 1.0;
+// Below this desired speed the robot is waiting: it keeps facing along the path and only
+// creeps forward, so small sideways residues of the forces cannot spin it on the spot.
+constexpr double kWaitSpeed_mps = 0.2;
+// Band of command speeds over which the heading target turns from e0 to the command.
+constexpr double kTurnBandLow_mps = 0.1;
+constexpr double kTurnBandHigh_mps = 0.3;
+
+}  // namespace
+
+Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config)
+    : scenario_(scenario),
+      config_(config),
+      rng_(seed),
+      world_(std::make_unique<World>(scenario_)),
+      crowd_(scenario_),
+      lrf_(lrf_model(scenario_.lrf.preset)) {
+  partner_ = std::make_unique<Partner>(scenario_, rng_);
+  if (auto path = plan_path(scenario_, scenario_.robot_start.position, scenario_.goal.position, config_.planner))
+    follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
+  trajectory_.scenario_name = scenario_.name;
+  trajectory_.seed = seed;
+  trajectory_.decision_period_s = config_.decision_period_s;
+  trajectory_.head_model = partner_->behaviour().head_model;
+  sense();
+}
+
+void Episode::sense() {
+  Observation& o = observation_;
+  o.scan = world_->scan(lrf_, scenario_.lrf.noise_stddev_m, &rng_);
+  const AgentState robot = world_->robot();
+
+  ForceInputs& in = o.force_inputs;
+  in.robot = {robot.position, robot.heading_rad};
+  in.robot_velocity = robot.velocity;
+  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
+  in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
+
+  // h: the closest static obstacle is the nearest obstacle hit of the scan.
+  // Only beams within twice the sensor's offset of the shortest reading can hold the point
+  // nearest the robot's centre; the rest are skipped before any trigonometry.
+  in.closest_static_point.reset();
+  float shortest_m = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k)
+    if (o.scan.hit_kinds[k] == HitKind::obstacle) shortest_m = std::min(shortest_m, o.scan.ranges_m[k]);
+  const double reach_m = shortest_m + 2.0 * lrf_.mount_offset_m;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k) {
+    if (o.scan.hit_kinds[k] != HitKind::obstacle || o.scan.ranges_m[k] > reach_m) continue;
+    const Vec2 p = o.scan.hit_point(static_cast<int>(k));
+    const double d = (p - robot.position).squaredNorm();
+    if (d < best) {
+      best = d;
+      in.closest_static_point = p;
+    }
+  }
+
+  // kappa: dynamic obstacle positions come from the simulator, as in the paper (Sec. IV-A).
+  in.closest_person.reset();
+  std::vector<DynamicObstacle> people;
+  double best_person = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < world_->person_count(); ++i) {
+    const AgentState p = world_->person(i);
+    people.push_back({p.position, p.radius_m});
+    const double d = (p.position - robot.position).norm() - p.radius_m;
+    if (d < best_person) {
+      best_person = d;
+      in.closest_person = DynamicObstacle{p.position, p.radius_m};
+    }
+  }
+
+  o.partner = partner_->features(*world_);
+  in.partner = partner_->observation(*world_);
+
+  StateInputs state_in;
+  state_in.robot = in.robot;
+  state_in.goal = in.goal;
+  if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
+  state_in.partner_speed_mps = o.partner.speed_mps;
+  state_in.scan = &o.scan;
+  state_in.people = std::move(people);
+  o.features = classify_state(state_in, config_.robot);
+  o.state = encode_state(o.features);
+}
+
+const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
+
+SfgmParameters Episode::blended(const SfgmParameters& chosen) const {
+  if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) return chosen;
+  const double follow = 1.0 - std::exp(-config_.decision_period_s / config_.parameter_blend_time_s);
+  SfgmParameters out = applied_;
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const Parameter p = parameter_at(i);
+    const double now = applied_.get(p);
+    out.set(p, now + (chosen.get(p) - now) * follow);  // exactly `now` when unchanged
+  }
+  return out;
+}
+
+const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
+  applied_ = blended(chosen);
+  has_applied_ = true;
+  return applied_;
+}
+
+const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& levels) {
+  if (done()) return last_frame_;
+  const SfgmParameters parameters = blend_towards(chosen);
+  const Observation before = observation_;
+  const RobotConstants& c = config_.robot;
+  const RobotBodySpec& body = world_->robot_spec();
+
+  // Forces (eq. 1-15) -> desired velocity -> PID on the heading error.
+  const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, c);
+  const Vec2 v_desired = desired_velocity(before.force_inputs, forces, c);
+  const double heading = before.force_inputs.robot.heading_rad;
+  // A guide robot waits facing its way; it never turns round to walk back to the partner.
+  // So the part of v_d pointing back along e0 is dropped (only its sideways part steers),
+  // and when little is left the heading holds e0 (docs/MODEL.md, "force to motion").
+  const Vec2 e0_vec = before.force_inputs.goal - before.force_inputs.robot.position;
+  const Vec2 e0 = e0_vec.norm() > 1e-9 ? Vec2(e0_vec.normalized()) : unit_from_angle(heading);
+  const double along = v_desired.dot(e0);
+  const Vec2 v_command = along >= 0.0 ? v_desired : Vec2(v_desired - along * e0);
+  const bool waiting = v_command.norm() < kWaitSpeed_mps;
+  const double speed_desired = waiting ? std::max(0.0, along) : v_command.norm();
+  // The heading target turns from e0 to the command's direction as the command speeds up
+  // through the band [0.1, 0.3] m/s: continuous, so a command hovering about the waiting
+  // speed no longer flips the target between the two (docs/MODEL.md, item 8).
+  const double towards_command =
+      std::clamp((v_command.norm() - kTurnBandLow_mps) / (kTurnBandHigh_mps - kTurnBandLow_mps), 0.0, 1.0);
+  const double heading_desired = angle_of(e0) + towards_command * wrap_angle(angle_of(v_command) - angle_of(e0));
+  const double error = wrap_angle(heading_desired - heading);
+  const double T = config_.decision_period_s;
+  heading_integral_ = std::clamp(heading_integral_ + error * T, -kIntegralLimit, kIntegralLimit);
+  const double derivative = has_previous_error_ ? wrap_angle(error - previous_heading_error_) / T : 0.0;
+  previous_heading_error_ = error;
+  has_previous_error_ = true;
+  double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
+                           -body.max_turn_rps, body.max_turn_rps);
+  // Forward speed follows the desired speed, reduced while the heading is off.
+  double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
+  if (config_.guard_motion) {
+    // The base's guard against driving or turning onto what the LRF sees (core/sim/motion_safety.hpp).
+    const Footprint footprint{body.length_m, body.width_m, config_.guard_margin_m};
+    // Reach: the footprint's half diagonal (0.30 m), the margin and a decision's travel at
+    // the P3DX's top speed (0.12 m), with room to spare.
+    const std::vector<Vec2> points = nearby_obstacle_points(before.scan, before.force_inputs.robot.position, 0.6);
+    const SafeCommand safe = guard_motion(before.force_inputs.robot, forward_target, turn, T, footprint, points);
+    forward_target = safe.forward_mps;
+    turn = safe.turn_rps;
+  }
+
+  Frame frame = snapshot(before, forces, v_desired, parameters, levels);
+  frame.robot_forward_mps = forward_target;
+  frame.robot_turn_rps = turn;
+
+  // Physics sub-steps; the forward speed relaxes to its target with the exact solution of
+  // eq. (1)'s relaxation, dv/dt = (v_target - v)/tau, so any step length is stable.
+  const int substeps = std::max(1, static_cast<int>(std::lround(T / config_.physics_step_s)));
+  const double dt = T / substeps;
+  const double relax = std::exp(-dt / c.relaxation_time_s);
+  double forward = world_->robot().velocity.dot(unit_from_angle(heading));
+  for (int s = 0; s < substeps; ++s) {
+    world_->command_partner(partner_->update(*world_, dt, rng_));
+    const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
+    forward = forward_target + (forward - forward_target) * relax;
+    world_->command_robot(forward, turn);
+    world_->step(dt);
+    bool robot_hit = false;
+    for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)
+      robot_hit = robot_hit || world_->collisions()[k].a.kind == BodyKind::robot;
+    if (robot_hit) break;
+  }
+  for (; collisions_seen_ < world_->collisions().size(); ++collisions_seen_)
+    frame.collisions.push_back(world_->collisions()[collisions_seen_]);
+  ++decisions_;
+
+  sense();
+  const AgentState robot_after = world_->robot();
+  frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
+                             angle_of(observation_.force_inputs.goal - robot_after.position), c);
+  frame.reward.r_turn = turn_penalty(turn);
+  frame.reward.r_lag = lag_penalty(before.partner.rho_m, observation_.partner.rho_m);
+  check_end();
+  if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
+
+  if (config_.record_frames) trajectory_.frames.push_back(frame);
+  last_frame_ = frame;
+
+  if (done() && config_.record_frames) {
+    // A terminal frame with the final state, so replays and metrics see where it ended.
+    const ForceBreakdown final_forces = evaluate_forces(observation_.force_inputs, parameters, c);
+    trajectory_.frames.push_back(snapshot(observation_, final_forces,
+                                          desired_velocity(observation_.force_inputs, final_forces, c), parameters,
+                                          levels));
+  }
+  trajectory_.status = status_;
+  trajectory_.end_time_s = world_->time_s();
+  return last_frame_;
+}
+
+Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                        const SfgmParameters& parameters, const ParameterLevels& levels) const {
+  Frame frame;
+  frame.index = decisions_;
+  frame.time_s = world_->time_s();
+  frame.robot = world_->robot();
+  frame.partner = world_->partner();
+  frame.partner_features = o.partner;
+  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
+  frame.forces = forces;
+  frame.desired_velocity = v_desired;
+  frame.local_goal = o.force_inputs.goal;
+  frame.parameters = parameters;
+  frame.levels = levels;
+  frame.state_index = o.state.index;
+  if (config_.record_scans) frame.scan = o.scan;
+  return frame;
+}
+
+void Episode::check_end() {
+  const AgentState robot = world_->robot();
+  for (const CollisionEvent& e : world_->collisions()) {
+    if (e.a.kind == BodyKind::robot) {
+      status_ = EpisodeStatus::collision;
+      return;
+    }
+  }
+  const bool partner_lost = observation_.partner.rho_m > config_.partner_lost_m;
+  if (partner_lost && config_.end_on_partner_lost) {
+    status_ = EpisodeStatus::partner_lost;
+    return;
+  }
+  if ((robot.position - scenario_.goal.position).norm() <= scenario_.goal.radius_m) {
+    status_ = partner_lost ? EpisodeStatus::partner_lost : EpisodeStatus::success;
+    return;
+  }
+  if (world_->time_s() >= scenario_.time_limit_s - 1e-9) status_ = EpisodeStatus::timeout;
+}
+
+Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed, const SfgmParameters& parameters,
+                             EpisodeConfig config) {
+  Episode episode(scenario, seed, config);
+  while (!episode.done()) episode.step(parameters);
+  return episode.trajectory();
+}
+
+}  // namespace sfgm

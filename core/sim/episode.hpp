@@ -1,0 +1,109 @@
+#pragma once
+// One episode's step loop: sense -> state -> (parameters from outside) -> forces -> PID ->
+// physics sub-steps -> record. The caller chooses the parameters each decision, so the
+// same loop serves fixed-parameter runs, Q-learning and the studio.
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "core/model/forces.hpp"
+#include "core/sim/partner.hpp"
+#include "core/sim/path_planner.hpp"
+#include "core/sim/pedestrians.hpp"
+#include "core/model/state.hpp"
+#include "core/sim/trajectory.hpp"
+#include "core/sim/world.hpp"
+
+namespace sfgm {
+
+struct EpisodeConfig {
+  double decision_period_s = 0.1;  // 10 Hz decisions, as the URG-04LX scans
+  double physics_step_s = 0.05;    // 2 Box2D sub-steps per decision (docs/MODEL.md)
+  double partner_lost_m = 5.0;     // beyond this the partner counts as lost
+  bool end_on_partner_lost = true;
+  bool record_frames = true;
+  bool record_scans = true;
+  RobotConstants robot;
+  PlannerConfig planner;
+  double path_lookahead_m = 1.2;
+  // Bumpless gain scheduling: the parameters in force follow the chosen ones with this time
+  // constant (first-order, exact over a decision), so a state change that moves a gain from
+  // level 3 to 22 does not kick the heading. Constant parameters are applied unchanged;
+  // 0 applies every choice at once (docs/MODEL.md, "parameter blending").
+  double parameter_blend_time_s = 1.0;
+  // The motion guard (core/sim/motion_safety.hpp): a command that would sweep the footprint onto
+  // an obstacle point the LRF sees is scaled down. The margin is kept clear around the box.
+  bool guard_motion = true;
+  double guard_margin_m = 0.03;
+};
+
+// What the robot senses at the start of a decision.
+struct Observation {
+  LrfScan scan;
+  ForceInputs force_inputs;
+  PartnerFeatures partner;
+  StateFeatures features;
+  StateCode state;
+};
+
+class Episode {
+ public:
+  Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
+
+  const Observation& observation() const { return observation_; }
+  // Runs one decision with these parameters (blended into the ones in force, see
+  // EpisodeConfig::parameter_blend_time_s); returns the frame recorded for it.
+  const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
+  const Frame& step(const SfgmParameters& parameters);
+
+  EpisodeStatus status() const { return status_; }
+  bool done() const { return status_ != EpisodeStatus::running; }
+  const World& world() const { return *world_; }
+  const Crowd& crowd() const { return crowd_; }
+  const Partner& partner() const { return *partner_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const Frame& last_frame() const { return last_frame_; }
+  const EpisodeConfig& config() const { return config_; }
+  int decisions() const { return decisions_; }
+  const Scenario& scenario() const { return scenario_; }
+  // The parameters in force: those the last decision applied.
+  const SfgmParameters& applied_parameters() const { return applied_; }
+  // What the next step would apply for `chosen` (the blending), without stepping.
+  SfgmParameters blended(const SfgmParameters& chosen) const;
+  // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
+  const Path& planned_path() const { return follower_.path(); }
+
+ private:
+  void sense();
+  void check_end();
+  // Moves the parameters in force towards `chosen` by one decision's blending.
+  const SfgmParameters& blend_towards(const SfgmParameters& chosen);
+  // The world as it is now, with the observation it was sensed as and what was decided on it.
+  Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                 const SfgmParameters& parameters, const ParameterLevels& levels) const;
+  Scenario scenario_;
+  EpisodeConfig config_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<World> world_;
+  Crowd crowd_;
+  std::unique_ptr<Partner> partner_;
+  LrfModel lrf_;
+  PathFollower follower_;
+  Observation observation_;
+  Trajectory trajectory_;
+  Frame last_frame_;
+  EpisodeStatus status_ = EpisodeStatus::running;
+  double heading_integral_ = 0.0;
+  double previous_heading_error_ = 0.0;
+  bool has_previous_error_ = false;
+  int decisions_ = 0;
+  std::size_t collisions_seen_ = 0;
+  SfgmParameters applied_;
+  bool has_applied_ = false;
+};
+
+// Runs a whole episode with one fixed parameter set.
+Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed,
+                             const SfgmParameters& parameters, EpisodeConfig config = {});
+
+}  // namespace sfgm

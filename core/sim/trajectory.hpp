@@ -1,0 +1,53 @@
+#pragma once
+// One recorded frame per decision, and the episode's trajectory. These are what the
+// studio replays, the metrics read and `sfgm run --record` writes (trajectory_io.hpp).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/model/forces.hpp"
+#include "core/sim/lrf.hpp"
+#include "core/model/parameters.hpp"
+#include "core/sim/partner.hpp"
+#include "core/model/reward.hpp"
+#include "core/sim/world.hpp"
+
+namespace sfgm {
+
+enum class EpisodeStatus { running, success, collision, partner_lost, timeout };
+const char* status_name(EpisodeStatus s);
+
+struct Frame {
+  int index = 0;
+  double time_s = 0.0;
+  AgentState robot;
+  double robot_forward_mps = 0.0;
+  double robot_turn_rps = 0.0;
+  AgentState partner;
+  PartnerFeatures partner_features;
+  std::vector<AgentState> people;
+  ForceBreakdown forces;           // evaluated at this frame's state, applied until the next
+  Vec2 desired_velocity{0, 0};
+  Vec2 local_goal{0, 0};           // where e0 aimed: the look-ahead point on the global path
+  SfgmParameters parameters;
+  ParameterLevels levels{};
+  std::uint32_t state_index = 0;
+  RewardTerms reward;              // for the transition from this frame to the next
+  LrfScan scan;
+  std::vector<CollisionEvent> collisions;  // contacts that began since the previous frame
+};
+
+struct Trajectory {
+  std::string scenario_name;
+  std::uint64_t seed = 0;
+  double decision_period_s = 0.1;
+  HeadModel head_model = HeadModel::look_at_robot;
+  std::vector<Frame> frames;
+  EpisodeStatus status = EpisodeStatus::running;
+  double end_time_s = 0.0;
+};
+
+// FNV-1a over every number of every frame, bit for bit: the determinism check.
+std::uint64_t trajectory_hash(const Trajectory& t);
+
+}  // namespace sfgm

@@ -1,0 +1,399 @@
+#include "core/sim/world.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "core/sim/obstacle_geometry.hpp"
+
+namespace sfgm {
+namespace {
+
+b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+Vec2 from_b2(const b2Vec2& v) { return {v.x, v.y}; }
+
+constexpr double kPersonMass_kg = 70.0;
+
+// Box2D polygons hold at most b2_maxPolygonVertices convex vertices.
+bool is_small_convex(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n < 3 || n > static_cast<std::size_t>(b2_maxPolygonVertices)) return false;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[(i + 1) % n] - v[i], b = v[(i + 2) % n] - v[(i + 1) % n];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) < 1e-9) return false;  // collinear: leave it to the chain
+    const int s = cross > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return true;
+}
+
+const BodyRef* tag_of(const b2Fixture* fixture) {
+  return reinterpret_cast<const BodyRef*>(const_cast<b2Fixture*>(fixture)->GetUserData().pointer);
+}
+
+HitKind hit_kind_of(const BodyRef* tag) {
+  if (!tag) return HitKind::obstacle;
+  switch (tag->kind) {
+    case BodyKind::person: return HitKind::person;
+    case BodyKind::partner: return HitKind::partner;
+    case BodyKind::robot: return HitKind::none;
+    case BodyKind::obstacle: return HitKind::obstacle;
+  }
+  return HitKind::obstacle;
+}
+
+}  // namespace
+
+// Records every contact that begins between two bodies, unless both are static obstacles.
+class World::ContactRecorder : public b2ContactListener {
+ public:
+  explicit ContactRecorder(World& world) : world_(world) {}
+  void BeginContact(b2Contact* contact) override {
+    const BodyRef* a = tag_of(contact->GetFixtureA());
+    const BodyRef* b = tag_of(contact->GetFixtureB());
+    if (!a || !b) return;
+    if (a->kind == BodyKind::obstacle && b->kind == BodyKind::obstacle) return;
+    CollisionEvent event;
+    event.time_s = world_.time_s_;
+    event.a = *a;
+    event.b = *b;
+    if (event.b.kind == BodyKind::robot) std::swap(event.a, event.b);
+    b2WorldManifold manifold;
+    contact->GetWorldManifold(&manifold);
+    const int points = contact->GetManifold()->pointCount;
+    event.point = points > 0 ? from_b2(manifold.points[0])
+                             : 0.5 * (from_b2(contact->GetFixtureA()->GetBody()->GetPosition()) +
+                                      from_b2(contact->GetFixtureB()->GetBody()->GetPosition()));
+    world_.collisions_.push_back(event);
+  }
+
+ private:
+  World& world_;
+};
+
+World::World(const Scenario& scenario, RobotBodySpec robot)
+    : scenario_(scenario),
+      robot_spec_(robot),
+      physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
+      contacts_(std::make_unique<ContactRecorder>(*this)) {
+  physics_->SetContactListener(contacts_.get());
+
+  auto make_tag = [this](BodyKind kind, int index) {
+    tags_.push_back(std::make_unique<BodyRef>(BodyRef{kind, index}));
+    b2FixtureUserData data;
+    data.pointer = reinterpret_cast<uintptr_t>(tags_.back().get());
+    return data;
+  };
+
+  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    b2Body* body = physics_->CreateBody(&def);
+    b2FixtureDef fixture;
+    fixture.userData = make_tag(BodyKind::obstacle, static_cast<int>(i));
+    fixture.friction = 0.3f;
+    const Obstacle& obstacle = scenario_.obstacles[i];
+    if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
+      b2CircleShape shape;
+      shape.m_p = to_b2(circle->center);
+      shape.m_radius = static_cast<float>(circle->radius_m);
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
+    } else if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+      b2PolygonShape shape;
+      shape.SetAsBox(static_cast<float>(box->half_extents_m.x()), static_cast<float>(box->half_extents_m.y()),
+                     to_b2(box->center), static_cast<float>(box->angle_rad));
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
+    } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
+               polygon && is_small_convex(polygon->vertices)) {
+      // One shape to ray cast instead of one edge per side.
+      std::vector<b2Vec2> points;
+      for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
+      b2PolygonShape shape;
+      shape.Set(points.data(), static_cast<int32>(points.size()));
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
+    } else {
+      // Walls, and polygons that are concave or have more than 8 vertices, become edges or chains.
+      const std::vector<Vec2> outline = obstacle_outline(obstacle);
+      const bool closed = obstacle_is_closed(obstacle);
+      std::vector<b2Vec2> points;
+      for (const Vec2& p : outline) points.push_back(to_b2(p));
+      if (points.size() == 2) {
+        b2EdgeShape shape;
+        shape.SetTwoSided(points[0], points[1]);
+        fixture.shape = &shape;
+        body->CreateFixture(&fixture);
+      } else if (points.size() > 2) {
+        b2ChainShape shape;
+        if (closed) {
+          shape.CreateLoop(points.data(), static_cast<int32>(points.size()));
+        } else {
+          const b2Vec2 before = points[0] + (points[0] - points[1]);
+          const b2Vec2 after = points.back() + (points.back() - points[points.size() - 2]);
+          shape.CreateChain(points.data(), static_cast<int32>(points.size()), before, after);
+        }
+        fixture.shape = &shape;
+        body->CreateFixture(&fixture);
+      }
+    }
+    obstacles_.push_back(body);
+    const std::vector<Vec2> outline = obstacle_outline(obstacle);
+    if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
+      circles_.push_back({circle->center, circle->radius_m});
+    } else {
+      const std::size_t n = outline.size();
+      const std::size_t edges = obstacle_is_closed(obstacle) ? n : n - 1;
+      for (std::size_t e = 0; e < edges && n >= 2; ++e) segments_.push_back({outline[e], outline[(e + 1) % n]});
+    }
+  }
+
+  {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = to_b2(scenario_.robot_start.position);
+    def.angle = static_cast<float>(scenario_.robot_start.heading_rad);
+    robot_ = physics_->CreateBody(&def);
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>(0.5 * robot_spec_.length_m), static_cast<float>(0.5 * robot_spec_.width_m));
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = static_cast<float>(robot_spec_.mass_kg / (robot_spec_.length_m * robot_spec_.width_m));
+    fixture.friction = 0.3f;
+    fixture.userData = make_tag(BodyKind::robot, 0);
+    robot_->CreateFixture(&fixture);
+  }
+
+  auto make_person_body = [&](const Vec2& start, double radius_m, BodyKind kind, int index) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = to_b2(start);
+    def.fixedRotation = true;
+    b2Body* body = physics_->CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(radius_m);
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = static_cast<float>(kPersonMass_kg / (kPi * radius_m * radius_m));
+    fixture.friction = 0.3f;
+    fixture.userData = make_tag(kind, index);
+    body->CreateFixture(&fixture);
+    return body;
+  };
+  partner_ = make_person_body(scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0);
+  for (std::size_t i = 0; i < scenario_.people.size(); ++i)
+    people_.push_back(make_person_body(scenario_.people[i].start, scenario_.people[i].radius_m, BodyKind::person,
+                                       static_cast<int>(i)));
+  refresh_agent_states();
+}
+
+World::~World() = default;
+
+void World::command_robot(double forward_mps, double turn_rps) {
+  robot_forward_mps_ = std::clamp(forward_mps, -robot_spec_.max_forward_mps, robot_spec_.max_forward_mps);
+  robot_turn_rps_ = std::clamp(turn_rps, -robot_spec_.max_turn_rps, robot_spec_.max_turn_rps);
+}
+
+void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(to_b2(velocity)); }
+
+void World::command_person(int index, const Vec2& velocity) {
+  people_.at(static_cast<std::size_t>(index))->SetLinearVelocity(to_b2(velocity));
+}
+
+namespace {
+AgentState person_state(const b2Body* body, double radius_m) {
+  AgentState s;
+  s.position = from_b2(body->GetPosition());
+  s.velocity = from_b2(body->GetLinearVelocity());
+  s.heading_rad = s.velocity.norm() > 1e-6 ? angle_of(s.velocity) : 0.0;
+  s.radius_m = radius_m;
+  return s;
+}
+}  // namespace
+
+void World::step(double dt_s) {
+  // Differential drive: the wheels give velocity along the heading only (no side slip).
+  const double heading = robot_->GetAngle();
+  robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
+  robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
+  physics_->Step(static_cast<float>(dt_s), 8, 3);
+  time_s_ += dt_s;
+  refresh_agent_states();
+}
+
+AgentState World::robot() const {
+  AgentState s;
+  s.position = from_b2(robot_->GetPosition());
+  s.velocity = from_b2(robot_->GetLinearVelocity());
+  s.heading_rad = robot_->GetAngle();
+  s.radius_m = 0.5 * std::hypot(robot_spec_.length_m, robot_spec_.width_m);
+  return s;
+}
+
+void World::refresh_agent_states() {
+  partner_state_ = person_state(partner_, scenario_.partner.radius_m);
+  people_states_.resize(people_.size());
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    people_states_[i] = person_state(people_[i], scenario_.people[i].radius_m);
+}
+
+RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) const {
+  struct Closest : b2RayCastCallback {
+    bool ignore_robot = true;
+    RayHit hit;
+    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+      const BodyRef* tag = tag_of(fixture);
+      if (ignore_robot && tag && tag->kind == BodyKind::robot) return -1.0f;
+      hit.fraction = fraction;
+      hit.kind = hit_kind_of(tag);
+      return fraction;
+    }
+  } callback;
+  callback.ignore_robot = ignore_robot;
+  if ((to - from).squaredNorm() <= 0.0) return {};
+  physics_->RayCast(&callback, to_b2(from), to_b2(to));
+  return callback.hit;
+}
+
+LrfScan World::scan(const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng) const {
+  const AgentState r = robot();
+  LrfScan scan;
+  scan.sensor.heading_rad = r.heading_rad;
+  scan.sensor.position = r.position + model.mount_offset_m * unit_from_angle(r.heading_rad);
+  scan.max_range_m = model.max_range_m;
+  scan.field_of_view_rad = model.field_of_view_rad;
+  const int n = model.beam_count;
+  std::vector<float> fraction(static_cast<std::size_t>(n), 1.0f);
+  scan.hit_kinds.assign(static_cast<std::size_t>(n), HitKind::none);
+
+  // Candidates from one AABB query of the sensor's range, then each candidate is ray cast
+  // only against the beams inside its angular extent: the same Box2D shape ray casts as
+  // b2World::RayCast, without a tree walk per beam.
+  const b2Vec2 origin = to_b2(scan.sensor.position);
+  const float range = static_cast<float>(model.max_range_m);
+  struct Candidate {
+    const b2Fixture* fixture;
+    int32 child;
+  };
+  std::vector<Candidate> candidates;
+  struct Query : b2QueryCallback {
+    std::vector<Candidate>* out = nullptr;
+    bool ReportFixture(b2Fixture* fixture) override {
+      const BodyRef* tag = tag_of(fixture);
+      if (tag && tag->kind == BodyKind::robot) return true;
+      for (int32 c = 0; c < fixture->GetShape()->GetChildCount(); ++c) out->push_back({fixture, c});
+      return true;
+    }
+  } query;
+  query.out = &candidates;
+  b2AABB area;
+  area.lowerBound = origin - b2Vec2(range, range);
+  area.upperBound = origin + b2Vec2(range, range);
+  physics_->QueryAABB(&query, area);
+
+  const double step = n > 1 ? model.field_of_view_rad / (n - 1) : 1.0;
+  const double first = -0.5 * model.field_of_view_rad;
+  // Beam directions by successive rotation: one sincos a scan instead of one a beam.
+  std::vector<b2Vec2> directions(static_cast<std::size_t>(n));
+  const Vec2 turn = unit_from_angle(step);
+  Vec2 d = unit_from_angle(scan.sensor.heading_rad + first);
+  for (int i = 0; i < n; ++i) {
+    directions[static_cast<std::size_t>(i)] = b2Vec2(static_cast<float>(d.x()) * range, static_cast<float>(d.y()) * range);
+    d = Vec2(turn.x() * d.x() - turn.y() * d.y(), turn.y() * d.x() + turn.x() * d.y());
+  }
+
+  for (const Candidate& candidate : candidates) {
+    b2AABB box;
+    candidate.fixture->GetShape()->ComputeAABB(&box, candidate.fixture->GetBody()->GetTransform(), candidate.child);
+    const Vec2 lo = from_b2(box.lowerBound), hi = from_b2(box.upperBound), o = from_b2(origin);
+    const Vec2 nearest(std::clamp(o.x(), lo.x(), hi.x()), std::clamp(o.y(), lo.y(), hi.y()));
+    if ((nearest - o).norm() > model.max_range_m) continue;
+    const bool contains_origin = nearest == o;
+    std::array<std::pair<int, int>, 3> ranges;
+    std::size_t range_count = 0;
+    if (contains_origin) {
+      ranges[range_count++] = {0, n - 1};
+    } else {
+      const Vec2 centre = 0.5 * (lo + hi);
+      const double centre_rel = wrap_angle(angle_of(centre - o) - scan.sensor.heading_rad);
+      double min_rel = 0.0, max_rel = 0.0;
+      const Vec2 corners[4] = {lo, hi, {lo.x(), hi.y()}, {hi.x(), lo.y()}};
+      for (const Vec2& corner : corners) {
+        const double rel = wrap_angle(angle_of(corner - o) - scan.sensor.heading_rad - centre_rel);
+        min_rel = std::min(min_rel, rel);
+        max_rel = std::max(max_rel, rel);
+      }
+      for (double shift : {0.0, 2.0 * kPi, -2.0 * kPi}) {
+        const double a = centre_rel + min_rel + shift, b = centre_rel + max_rel + shift;
+        const int lo_i = std::max(0, static_cast<int>(std::floor((a - first) / step)));
+        const int hi_i = std::min(n - 1, static_cast<int>(std::ceil((b - first) / step)));
+        if (lo_i <= hi_i) ranges[range_count++] = {lo_i, hi_i};
+      }
+    }
+    const HitKind kind = hit_kind_of(tag_of(candidate.fixture));
+    for (std::size_t which = 0; which < range_count; ++which) {
+      const auto [from_i, to_i] = ranges[which];
+      for (int i = from_i; i <= to_i; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        b2RayCastInput input;
+        input.p1 = origin;
+        input.p2 = origin + directions[k];
+        input.maxFraction = fraction[k];
+        b2RayCastOutput output;
+        if (candidate.fixture->RayCast(&output, input, candidate.child) && output.fraction < fraction[k]) {
+          fraction[k] = output.fraction;
+          scan.hit_kinds[k] = kind;
+        }
+      }
+    }
+  }
+
+  std::normal_distribution<double> noise(0.0, noise_stddev_m > 0.0 ? noise_stddev_m : 1.0);
+  scan.ranges_m.resize(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    double r_m = fraction[k] * model.max_range_m;
+    if (scan.hit_kinds[k] != HitKind::none) {
+      if (noise_stddev_m > 0.0 && rng) r_m += noise(*rng);
+      r_m = std::clamp(r_m, model.min_range_m, model.max_range_m);
+    } else {
+      r_m = model.max_range_m;
+    }
+    scan.ranges_m[k] = static_cast<float>(r_m);
+  }
+  return scan;
+}
+
+double World::distance_to_obstacles(const Vec2& point, Vec2* closest) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : segments_) {
+    Vec2 c;
+    const double d = distance_to_segment(a, b, point, &c);
+    if (d < best) {
+      best = d;
+      if (closest) *closest = c;
+    }
+  }
+  for (const auto& [centre, radius] : circles_) {
+    const Vec2 offset = point - centre;
+    const double r = offset.norm();
+    const double d = std::max(0.0, r - radius);
+    if (d < best) {
+      best = d;
+      if (closest) *closest = r > 0.0 ? Vec2(centre + offset * (radius / r)) : centre;
+    }
+  }
+  return best;
+}
+
+bool World::point_in_obstacle(const Vec2& point, double clearance_m) const {
+  for (const Obstacle& obstacle : scenario_.obstacles)
+    if (point_inside_obstacle(obstacle, point) || distance_to_obstacle(obstacle, point) < clearance_m) return true;
+  return false;
+}
+
+}  // namespace sfgm

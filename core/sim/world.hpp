@@ -1,0 +1,106 @@
+#pragma once
+// The physical world: Box2D bodies for the robot, the partner, the people and the static
+// obstacles, built from a Scenario. World moves bodies by the velocities it is given and
+// records contacts; it decides nothing (see episode.hpp for the step loop).
+#include <box2d/box2d.h>
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "core/sim/lrf.hpp"
+#include "core/base/scenario.hpp"
+
+namespace sfgm {
+
+enum class BodyKind : std::uint8_t { robot, partner, person, obstacle };
+
+struct BodyRef {
+  BodyKind kind = BodyKind::obstacle;
+  int index = 0;  // person index, obstacle index; 0 for robot and partner
+};
+
+struct CollisionEvent {
+  double time_s = 0.0;
+  BodyRef a, b;  // a is the robot whenever the robot is involved
+  Vec2 point{0, 0};
+};
+
+struct AgentState {
+  Vec2 position{0, 0};
+  Vec2 velocity{0, 0};
+  double heading_rad = 0.0;
+  double radius_m = 0.25;
+};
+
+// P3DX footprint and limits.
+struct RobotBodySpec {
+  double length_m = 0.455;
+  double width_m = 0.381;
+  double mass_kg = 20.0;
+  double max_forward_mps = 1.2;
+  double max_turn_rps = 300.0 * kPi / 180.0;
+};
+
+struct RayHit {
+  double fraction = 1.0;
+  HitKind kind = HitKind::none;
+};
+
+class World {
+ public:
+  explicit World(const Scenario& scenario, RobotBodySpec robot = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Differential drive: forward speed and turn rate, clamped to the P3DX limits.
+  void command_robot(double forward_mps, double turn_rps);
+  void command_partner(const Vec2& velocity);
+  void command_person(int index, const Vec2& velocity);
+  void step(double dt_s);
+
+  double time_s() const { return time_s_; }
+  AgentState robot() const;
+  const AgentState& partner() const { return partner_state_; }
+  const AgentState& person(int index) const { return people_states_.at(static_cast<std::size_t>(index)); }
+  int person_count() const { return static_cast<int>(people_.size()); }
+  const RobotBodySpec& robot_spec() const { return robot_spec_; }
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<CollisionEvent>& collisions() const { return collisions_; }
+
+  // One Box2D ray cast, closest hit. `ignore_robot` skips the robot's own body.
+  RayHit ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot = true) const;
+  LrfScan scan(const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng) const;
+
+  // Distance from a point to the nearest static obstacle surface (exact geometry;
+  // for pedestrians and validation, not for the robot, which senses through the LRF).
+  double distance_to_obstacles(const Vec2& point, Vec2* closest = nullptr) const;
+  bool point_in_obstacle(const Vec2& point, double clearance_m = 0.0) const;
+
+  const b2World& physics() const { return *physics_; }
+
+ private:
+  class ContactRecorder;
+  Scenario scenario_;
+  RobotBodySpec robot_spec_;
+  std::unique_ptr<b2World> physics_;
+  std::unique_ptr<ContactRecorder> contacts_;
+  std::vector<std::unique_ptr<BodyRef>> tags_;  // fixture user data, owned here
+  b2Body* robot_ = nullptr;
+  b2Body* partner_ = nullptr;
+  std::vector<b2Body*> people_;
+  std::vector<b2Body*> obstacles_;
+  std::vector<CollisionEvent> collisions_;
+  std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances
+  std::vector<std::pair<Vec2, double>> circles_;
+  double time_s_ = 0.0;
+  void refresh_agent_states();  // once per step: callers read people many times a step
+  AgentState partner_state_;
+  std::vector<AgentState> people_states_;
+  double robot_forward_mps_ = 0.0;
+  double robot_turn_rps_ = 0.0;
+};
+
+}  // namespace sfgm
