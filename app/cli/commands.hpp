@@ -10,5 +10,6 @@ void add_forces_command(CLI::App& app);    // cmd_forces.cpp
 void add_bench_command(CLI::App& app);     // cmd_bench.cpp
 void add_train_command(CLI::App& app);     // cmd_train.cpp
 void add_evaluate_command(CLI::App& app);  // cmd_evaluate.cpp
+void add_generate_command(CLI::App& app);  // cmd_generate.cpp
 
 }  // namespace sfgm::cli

@@ -1,0 +1,43 @@
+#pragma once
+// Procedural scenario families (docs/SCENARIO.md, "Generated families"): corridors with
+// turns, doorways between rooms, open plazas with a crowd, counter-flow corridors and the
+// paper's three kinds. Each scenario is a pure function of (family, seed, index): the same
+// call gives the same file on every machine, and every scenario it returns passes the
+// loader's checks and has a planned path from the robot to the goal.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/scenario.hpp"
+
+namespace sfgm {
+
+enum class ScenarioFamily { corridor, doorway, plaza, counterflow, indoor, outdoor, narrow };
+
+inline constexpr ScenarioFamily kAllFamilies[] = {ScenarioFamily::corridor,    ScenarioFamily::doorway,
+                                                  ScenarioFamily::plaza,       ScenarioFamily::counterflow,
+                                                  ScenarioFamily::indoor,      ScenarioFamily::outdoor,
+                                                  ScenarioFamily::narrow};
+
+std::string_view family_name(ScenarioFamily family);
+std::optional<ScenarioFamily> family_from_name(std::string_view name);
+
+struct GeneratorLimits {
+  double min_start_goal_m = 6.0;   // straight-line robot start to goal
+  double max_start_goal_m = 25.0;
+  int max_attempts = 200;          // draws tried before giving up on one index
+};
+
+// Scenario `index` of `family` for `seed`, named "<family>_<index, 3 digits>". Throws
+// std::runtime_error if no valid, reachable draw is found within max_attempts.
+Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index, const GeneratorLimits& limits = {});
+std::vector<Scenario> generate_family(ScenarioFamily family, int count, std::uint64_t seed,
+                                      const GeneratorLimits& limits = {});
+
+// The family a scenario was generated in, read from its name ("doorway_004" -> doorway);
+// nothing for hand-made scenarios.
+std::optional<ScenarioFamily> family_of(const std::string& scenario_name);
+
+}  // namespace sfgm
