@@ -2,6 +2,7 @@
 // The scenario as plain data: what the JSON file holds, what the editor changes and what
 // World is built from. No behaviour lives here; see scenario_io.hpp for the file format.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -49,12 +50,19 @@ struct PersonSpec {
   double speed_mps = 1.0;       // preferred walking speed (route and free)
   bool loop = false;            // route: start again from the first waypoint
   double radius_m = 0.25;
+  // Format version 2 (docs/SCENARIO.md); the defaults are what version 1 files mean.
+  double start_delay_s = 0.0;   // stands at the start until then
+  bool leave_at_end = false;    // route: leaves the scene at the last waypoint (not with loop)
+  std::optional<Bounds> region; // free: draws its goals inside this box, not the whole bounds
 };
 
 struct PartnerSpec {
   Vec2 start{0.0, 0.0};
   double radius_m = 0.25;
   double max_speed_mps = 0.75;  // speeds are drawn uniformly in [0, max]
+  // Version 2: the partner has arrived when within this of the robot with a clear line of
+  // sight (success needs the robot at the goal and the partner arrived).
+  double arrival_m = 3.0;
 };
 
 struct GoalSpec {

@@ -23,6 +23,7 @@ constexpr double kMaxPartnerSpeed_mps = 2.0;
 constexpr double kMaxGoalRadius_m = 5.0;
 constexpr double kMaxNoise_m = 0.5;
 constexpr double kMaxTimeLimit_s = 3600.0;
+constexpr double kMaxArrival_m = 20.0;
 
 // Lengths in messages, to the millimetre.
 std::string metres(double v) { return format_number(std::round(v * 1000.0) / 1000.0) + " m"; }
@@ -152,6 +153,7 @@ class Checker {
     finite(s_.partner.start, "/partner/start");
     positive(s_.partner.radius_m, "/partner/radius_m", kMaxPersonRadius_m);
     positive(s_.partner.max_speed_mps, "/partner/max_speed_mps", kMaxPartnerSpeed_mps);
+    positive(s_.partner.arrival_m, "/partner/arrival_m", kMaxArrival_m);
 
     for (std::size_t i = 0; i < s_.people.size(); ++i) check_person_values(i);
 
@@ -241,6 +243,26 @@ class Checker {
                                    std::string(p.kind == PersonKind::free ? "free" : "static") + "\"");
     if (p.kind != PersonKind::route && p.loop && usable(at + "/loop"))
       error(at + "/loop", "only route persons loop; use false for this kind");
+    // Version 2 fields.
+    in_range(p.start_delay_s, at + "/start_delay_s", 0.0, true, kMaxTimeLimit_s);
+    if (p.leave_at_end && usable(at + "/leave_at_end")) {
+      if (p.kind != PersonKind::route)
+        error(at + "/leave_at_end", "only route persons leave at the end of their route");
+      else if (p.loop)
+        error(at + "/leave_at_end", "a looping route has no end to leave at; set loop or leave_at_end, not both");
+    }
+    if (p.region && usable(at + "/region")) {
+      finite(p.region->min, at + "/region/min");
+      finite(p.region->max, at + "/region/max");
+      if (p.kind != PersonKind::free)
+        error(at + "/region", "only free persons keep to a region");
+      else if (p.region->min.x() >= p.region->max.x() || p.region->min.y() >= p.region->max.y())
+        error(at + "/region", "min " + point_text(p.region->min) + " must be below max " + point_text(p.region->max) +
+                                  " in both x and y");
+      else if (p.start.x() < p.region->min.x() || p.start.y() < p.region->min.y() ||
+               p.start.x() > p.region->max.x() || p.start.y() > p.region->max.y())
+        error(at + "/region", "the start " + point_text(p.start) + " is outside the person's region");
+    }
   }
 
   // ---- geometry ------------------------------------------------------------------------------

@@ -42,7 +42,7 @@ using Json = nlohmann::json;
 using Pointer = Json::json_pointer;
 
 constexpr const char* kFormatName = "sfgm-scenario";
-constexpr std::uint64_t kFormatVersion = 1;
+constexpr std::uint64_t kFormatVersion = 2;  // reads 1 and 2
 
 // ---- positions in the text ------------------------------------------------------------
 
@@ -464,9 +464,12 @@ Obstacle read_obstacle(Reader& r, const Json& v, const Pointer& at) {
   }
 }
 
-PersonSpec read_person(Reader& r, const Json& v, const Pointer& at) {
+PersonSpec read_person(Reader& r, const Json& v, const Pointer& at, std::uint64_t version) {
   PersonSpec person;
-  if (!r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"})) return person;
+  const bool read = version >= 2 ? r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"},
+                                            {"start_delay_s", "leave_at_end", "region"})
+                                 : r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"});
+  if (!read) return person;
   if (auto s = r.string(v, at, "name")) person.name = *s;
   if (auto k = r.choice(v, at, "kind", {"static", "route", "free"}))
     person.kind = *k == 0 ? PersonKind::static_person : *k == 1 ? PersonKind::route : PersonKind::free;
@@ -475,6 +478,18 @@ PersonSpec read_person(Reader& r, const Json& v, const Pointer& at) {
   if (auto s = r.number(v, at, "speed_mps")) person.speed_mps = *s;
   if (auto l = r.boolean(v, at, "loop")) person.loop = *l;
   if (auto radius = r.number(v, at, "radius_m")) person.radius_m = *radius;
+  // Version 2.
+  if (v.contains("start_delay_s"))
+    if (auto d = r.number(v, at, "start_delay_s")) person.start_delay_s = *d;
+  if (v.contains("leave_at_end"))
+    if (auto l = r.boolean(v, at, "leave_at_end")) person.leave_at_end = *l;
+  if (const Json* region = v.contains("region") ? r.member(v, at, "region") : nullptr;
+      region && r.object(*region, at / "region", {"min", "max"})) {
+    Bounds b;
+    if (auto lo = r.vec2(*region, at / "region", "min")) b.min = *lo;
+    if (auto hi = r.vec2(*region, at / "region", "max")) b.max = *hi;
+    person.region = b;
+  }
   return person;
 }
 
@@ -497,11 +512,13 @@ bool read_scenario(Reader& r, const Json& root, Scenario& s) {
   if (!root.contains("version")) {
     r.error(at / "version", "missing required key \"version\" (must be 1)");
     recognised = false;
-  } else if (!root.at("version").is_number_unsigned() || root.at("version").get<std::uint64_t>() != kFormatVersion) {
-    r.error(at / "version", "unsupported version " + root.at("version").dump() + " (this build reads version 1)");
+  } else if (!root.at("version").is_number_unsigned() || root.at("version").get<std::uint64_t>() < 1 ||
+             root.at("version").get<std::uint64_t>() > kFormatVersion) {
+    r.error(at / "version", "unsupported version " + root.at("version").dump() + " (this build reads versions 1 and 2)");
     recognised = false;
   }
   if (!recognised) return false;
+  const std::uint64_t version = root.at("version").get<std::uint64_t>();
 
   r.object(root, at,
            {"format", "version", "name", "description", "bounds", "obstacles", "robot", "goal", "partner", "people",
@@ -541,13 +558,18 @@ bool read_scenario(Reader& r, const Json& root, Scenario& s) {
     if (auto v = r.number(*goal, at / "goal", "radius_m")) s.goal.radius_m = *v;
   }
   if (const Json* partner = r.member(root, at, "partner");
-      partner && r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"})) {
+      partner && (version >= 2 ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m"})
+                               : r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}))) {
     if (auto v = r.vec2(*partner, at / "partner", "start")) s.partner.start = *v;
     if (auto v = r.number(*partner, at / "partner", "radius_m")) s.partner.radius_m = *v;
     if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
+    if (partner->contains("arrival_m"))
+      if (auto v = r.number(*partner, at / "partner", "arrival_m")) s.partner.arrival_m = *v;
   }
 
-  read_list("people", "people", read_person, s.people);
+  read_list(
+      "people", "people", [version](Reader& rr, const Json& v, const Pointer& p) { return read_person(rr, v, p, version); },
+      s.people);
 
   if (const Json* lrf = r.member(root, at, "lrf"); lrf && r.object(*lrf, at / "lrf", {"preset", "noise_stddev_m"})) {
     if (auto v = r.choice(*lrf, at / "lrf", "preset", {"URG-04LX", "UTM-30LX"}))

@@ -90,11 +90,21 @@ const char* kind_name(PersonKind kind) {
   }
 }
 
+// Version 2 only when a version-2 field differs from what version 1 means, so files made
+// before it are written back byte for byte.
+bool needs_version_2(const Scenario& s) {
+  if (s.partner.arrival_m != PartnerSpec{}.arrival_m) return true;
+  for (const PersonSpec& p : s.people)
+    if (p.start_delay_s != 0.0 || p.leave_at_end || p.region) return true;
+  return false;
+}
+
 template <class J>
 J to_json(const Scenario& s) {
   J root;
+  const bool v2 = needs_version_2(s);
   root["format"] = "sfgm-scenario";
-  root["version"] = std::uint64_t{1};
+  root["version"] = std::uint64_t{v2 ? 2u : 1u};
   root["name"] = s.name;
   root["description"] = s.description;
   root["bounds"]["min"] = point<J>(s.bounds.min);
@@ -108,6 +118,7 @@ J to_json(const Scenario& s) {
   root["partner"]["start"] = point<J>(s.partner.start);
   root["partner"]["radius_m"] = s.partner.radius_m;
   root["partner"]["max_speed_mps"] = s.partner.max_speed_mps;
+  if (v2) root["partner"]["arrival_m"] = s.partner.arrival_m;
   root["people"] = J::array();
   for (const PersonSpec& p : s.people) {
     J person;
@@ -118,6 +129,12 @@ J to_json(const Scenario& s) {
     person["speed_mps"] = p.speed_mps;
     person["loop"] = p.loop;
     person["radius_m"] = p.radius_m;
+    if (p.start_delay_s != 0.0) person["start_delay_s"] = p.start_delay_s;
+    if (p.leave_at_end) person["leave_at_end"] = true;
+    if (p.region) {
+      person["region"]["min"] = point<J>(p.region->min);
+      person["region"]["max"] = point<J>(p.region->max);
+    }
     root["people"].push_back(std::move(person));
   }
   root["lrf"]["preset"] = s.lrf.preset == LrfPreset::urg_04lx ? "URG-04LX" : "UTM-30LX";

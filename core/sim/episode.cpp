@@ -71,6 +71,7 @@ void Episode::sense() {
   std::vector<DynamicObstacle> people;
   double best_person = std::numeric_limits<double>::infinity();
   for (int i = 0; i < world_->person_count(); ++i) {
+    if (!world_->person_present(i)) continue;
     const AgentState p = world_->person(i);
     people.push_back({p.position, p.radius_m});
     const double d = (p.position - robot.position).norm() - p.radius_m;
@@ -174,7 +175,10 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   for (int s = 0; s < substeps; ++s) {
     world_->command_partner(partner_->update(*world_, dt, rng_));
     const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
-    for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
+    for (std::size_t i = 0; i < velocities.size(); ++i) {
+      if (crowd_.has_left(static_cast<int>(i))) world_->remove_person(static_cast<int>(i));
+      else world_->command_person(static_cast<int>(i), velocities[i]);
+    }
     forward = forward_target + (forward - forward_target) * relax;
     world_->command_robot(forward, turn);
     world_->step(dt);

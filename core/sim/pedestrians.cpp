@@ -179,7 +179,7 @@ int Crowd::waypoint_index(int person) const {
 
 Vec2 Crowd::draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position,
                            std::mt19937_64& rng) const {
-  const Bounds& b = world.scenario().bounds;
+  const Bounds& b = spec.region ? *spec.region : world.scenario().bounds;
   const double margin = model_.free_goal_margin_m + spec.radius_m;
   auto axis = [&](double lo, double hi) {
     lo += margin;
@@ -230,6 +230,11 @@ void Crowd::advance_goal(int index, const World& world, const Vec2& position, do
         if (s.next_waypoint >= count) {
           if (spec.loop) {
             s.next_waypoint = 0;
+          } else if (spec.leave_at_end) {
+            s.next_waypoint = count - 1;
+            s.route_finished = true;
+            s.left = true;  // the episode takes the body out of the world
+            break;
           } else {
             s.next_waypoint = count;
             s.route_finished = true;
@@ -309,7 +314,9 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, std::mt19937_64
   std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
-    if (spec.kind == PersonKind::static_person) continue;
+    if (spec.kind == PersonKind::static_person || states_[static_cast<std::size_t>(i)].left) continue;
+    // A start delay (format 2): he stands where he is until then.
+    if (world.time_s() < spec.start_delay_s) continue;
     const Vec2 v = people_now_[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i);
     velocities[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }

@@ -98,6 +98,9 @@ class Crowd {
 
   Vec2 current_goal(int person) const;
   int waypoint_index(int person) const;  // route kind: next waypoint
+  // Route persons with leave_at_end who reached their last waypoint: the episode removes them
+  // from the world (World::remove_person).
+  bool has_left(int person) const { return states_.at(static_cast<std::size_t>(person)).left; }
   const PedestrianModel& model() const { return model_; }
 
  private:
@@ -106,6 +109,7 @@ class Crowd {
     Vec2 velocity{0, 0};
     int next_waypoint = 0;
     bool route_finished = false;
+    bool left = false;  // left the scene at the end of its route
     double time_towards_goal_s = 0.0;
     double goal_timeout_s = 0.0;  // free kind: give up on the goal after this
     double slow_time_s = 0.0;     // free kind: time spent nearly stuck

@@ -201,6 +201,17 @@ void World::command_robot(double forward_mps, double turn_rps) {
 
 void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(to_b2(velocity)); }
 
+void World::remove_person(int index) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  if (!body->IsEnabled()) return;
+  const b2Vec2 parking(static_cast<float>(scenario_.bounds.max.x() + 1000.0 + 10.0 * index),
+                       static_cast<float>(scenario_.bounds.max.y() + 1000.0));
+  body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  body->SetTransform(parking, 0.0f);
+  body->SetEnabled(false);
+  refresh_agent_states();
+}
+
 void World::command_person(int index, const Vec2& velocity) {
   people_.at(static_cast<std::size_t>(index))->SetLinearVelocity(to_b2(velocity));
 }

@@ -59,6 +59,11 @@ class World {
   void command_robot(double forward_mps, double turn_rps);
   void command_partner(const Vec2& velocity);
   void command_person(int index, const Vec2& velocity);
+  // A person who leaves the scene (a route's end, scenario format 2): the body is taken out of
+  // the physics (no contacts, no LRF hits) and parked far outside the bounds, so every
+  // distance-based term of the others falls to nothing. There is no way back.
+  void remove_person(int index);
+  bool person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
   void step(double dt_s);
 
   double time_s() const { return time_s_; }
