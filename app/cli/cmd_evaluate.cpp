@@ -12,6 +12,7 @@
 #include "core/learn/evaluation.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/report/report.hpp"
+#include "core/report/significance_report.hpp"
 
 namespace sfgm::cli {
 namespace {
@@ -19,6 +20,8 @@ namespace {
 struct EvaluateOptions {
   std::vector<std::string> scenarios;
   std::string policy;
+  std::vector<std::string> policies;
+  bool random_levels = true;
   int trials = 30;
   std::uint64_t seed = 1;
   std::string out;
@@ -28,29 +31,63 @@ struct EvaluateOptions {
   std::string command;
 };
 
+// Method names of policy i: "ql-sfgm" / "tuned-fixed" with one policy; with several,
+// suffixed by the training seed (or by the file's position when two share a seed).
+std::string policy_suffix(const std::vector<Policy>& policies, std::size_t i) {
+  if (policies.size() == 1) return "";
+  int same_seed = 0;
+  for (const Policy& p : policies) same_seed += p.seed == policies[i].seed ? 1 : 0;
+  return same_seed == 1 ? "/s" + std::to_string(policies[i].seed) : "/p" + std::to_string(i + 1);
+}
+
 void evaluate_command(const EvaluateOptions& o) {
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
-  const Policy policy = load_policy(o.policy);
+  std::vector<std::string> files = o.policies;
+  if (!o.policy.empty()) files.insert(files.begin(), o.policy);
+  if (files.empty()) throw std::runtime_error("--policy POLICY or --policies POLICY... is required");
+  std::vector<Policy> policies;
+  for (const std::string& f : files) policies.push_back(load_policy(f));
 
-  std::vector<Method> methods{greedy_policy_method(policy.learner)};
-  std::optional<TunedLevels> tuned = policy.tuned_baseline;
+  std::vector<Scenario> training;
+  for (const std::string& f : o.tune_on) training.push_back(load_scenario_or_exit(f));
+  std::vector<Method> methods, tuned_methods;  // the policies, then fixed-mid, the tuned levels, random levels
+  std::vector<std::optional<TunedLevels>> tuned(policies.size());
+  SignificanceConfig significance;
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    const std::string suffix = policy_suffix(policies, i);
+    methods.push_back(greedy_policy_method(policies[i].learner, "ql-sfgm" + suffix));
+    PolicyUnderTest put{"ql-sfgm" + suffix, "", policies[i].seed};
+    if (o.baselines) {
+      tuned[i] = policies[i].tuned_baseline;
+      if (!tuned[i] && !training.empty()) {
+        TuningConfig tc;
+        tc.threads = o.threads;
+        tc.seed = mix_seed(policies[i].seed, 0x62617365ULL);
+        std::cerr << "tuning the fixed-parameter baseline of " << files[i] << " on " << training.size()
+                  << " scenarios ...\n";
+        tuned[i] = tune_fixed_levels(training, tc);
+      }
+      if (tuned[i]) {
+        tuned_methods.push_back(fixed_levels_method(tuned[i]->levels, "tuned-fixed" + suffix));
+        put.tuned_method = tuned_methods.back().name;
+      } else {
+        std::cerr << "note: " << files[i] << " holds no tuned baseline and no --tune-on was given: tuned-fixed"
+                  << suffix << " skipped\n";
+      }
+    }
+    significance.policies.push_back(put);
+  }
   if (o.baselines) {
     methods.push_back(fixed_levels_method(mid_levels(), "fixed-mid"));
-    if (!tuned && !o.tune_on.empty()) {
-      std::vector<Scenario> training;
-      for (const std::string& f : o.tune_on) training.push_back(load_scenario_or_exit(f));
-      TuningConfig tc;
-      tc.threads = o.threads;
-      tc.seed = mix_seed(policy.seed, 0x62617365ULL);
-      std::cerr << "tuning the fixed-parameter baseline on " << training.size() << " scenarios ...\n";
-      tuned = tune_fixed_levels(training, tc);
+    significance.shared_baselines.push_back("fixed-mid");
+    methods.insert(methods.end(), tuned_methods.begin(), tuned_methods.end());
+    if (o.random_levels) {
+      methods.push_back(random_levels_method());
+      significance.shared_baselines.push_back("random-levels");
     }
-    if (tuned)
-      methods.push_back(fixed_levels_method(tuned->levels, "tuned-fixed"));
-    else
-      std::cerr << "note: " << o.policy << " holds no tuned baseline and no --tune-on was given: tuned-fixed skipped\n";
   }
+  const Policy& policy = policies.front();
 
   EvaluationConfig config;
   config.trials = o.trials;
@@ -64,33 +101,30 @@ void evaluate_command(const EvaluateOptions& o) {
   std::filesystem::create_directories(o.out);
   const std::filesystem::path dir(o.out);
   ReportContext context;
-  context.policy_file = o.policy;
+  for (const std::string& f : files) context.policy_file += (context.policy_file.empty() ? "" : ", ") + f;
   context.policy_summary = std::string(layout_name(policy.config.q.layout)) + " layout, " +
                            std::to_string(policy.history.size()) + " training episodes on";
   for (const ScenarioRef& s : policy.scenarios) context.policy_summary += " " + s.name;
   context.policy_summary += ", seed " + std::to_string(policy.seed) + ", " +
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
-  context.tuned = tuned;
+  context.tuned = tuned.front();
   context.evaluation = config;
   context.wall_time_s = wall_s;
   context.scenario_files = o.scenarios;
   context.command = o.command;
-  for (const Method& m : methods)
-    if (m.name != methods.front().name) {
-      const std::vector<PairedComparison> p = compare_paired(trials, methods.front().name, m.name);
-      context.paired.insert(context.paired.end(), p.begin(), p.end());
-    }
+  context.paired = policy_comparisons(trials, significance);
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string name = std::filesystem::path(o.scenarios[i]).stem().string() + ".svg";
     write_file_atomically(dir / name, scenario_svg(scenarios[i], trials));
     context.figure_files.push_back(name);
   }
   write_file_atomically(dir / "trials.csv", trials_csv(trials));
-  write_file_atomically(dir / "report.md", report_markdown(summaries, context));
+  write_file_atomically(dir / "report.md",
+                        report_markdown(summaries, context) + significance_markdown(trials, significance));
 
-  std::printf("%-28s %-12s %18s %10s %9s\n", "scenario", "method", "smoothness", "success %", "time s");
+  std::printf("%-28s %-16s %18s %10s %9s\n", "scenario", "method", "smoothness", "success %", "time s");
   for (const MethodSummary& m : summaries)
-    std::printf("%-28s %-12s %8.2f +- %6.2f %10.2f %9.2f\n", m.scenario.c_str(), m.method.c_str(), m.smoothness_mean,
+    std::printf("%-28s %-16s %8.2f +- %6.2f %10.2f %9.2f\n", m.scenario.c_str(), m.method.c_str(), m.smoothness_mean,
                 m.smoothness_std, m.success_percent, m.time_mean_s);
   std::printf("%zu trials in %.2f s wall on %d threads; wrote %s\n", trials.size(), wall_s, config.threads,
               (dir / "report.md").string().c_str());
@@ -102,7 +136,12 @@ void add_evaluate_command(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   auto* cmd = app.add_subcommand("evaluate", "Evaluate a policy and the baselines on the same trials");
   cmd->add_option("scenarios", o->scenarios, "Test scenario JSON files")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--policy", o->policy, "Policy file from `sfgm train`")->required()->check(CLI::ExistingFile);
+  auto* one = cmd->add_option("--policy", o->policy, "Policy file from `sfgm train`")->check(CLI::ExistingFile);
+  cmd->add_option("--policies", o->policies,
+                  "Several policies (e.g. one per training seed): per-seed rows and the mean across seeds")
+      ->check(CLI::ExistingFile)
+      ->excludes(one);
+  cmd->add_flag("!--no-random-levels", o->random_levels, "Skip the random-levels baseline");
   cmd->add_option("--trials", o->trials, "Trials per scenario and method (the paper: 30)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Evaluation seed (default 1)");
   cmd->add_option("--out", o->out, "Output directory")->required();
@@ -113,7 +152,10 @@ void add_evaluate_command(CLI::App& app) {
   cmd->callback([o, cmd] {
     o->command = "sfgm evaluate";
     for (const std::string& s : o->scenarios) o->command += " " + s;
-    o->command += " --policy " + o->policy + " --trials " + std::to_string(o->trials) + " --seed " +
+    if (!o->policy.empty()) o->command += " --policy " + o->policy;
+    if (!o->policies.empty()) o->command += " --policies";
+    for (const std::string& p : o->policies) o->command += " " + p;
+    o->command += " --trials " + std::to_string(o->trials) + " --seed " +
                   std::to_string(o->seed) + " --out " + o->out;
     (void)cmd;
     evaluate_command(*o);

@@ -16,11 +16,34 @@ Method greedy_policy_method(const QLearner& learner, std::string name) {
   const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
   return {std::move(name), [q](const Observation& o) {
             return levels_of(q->greedy(o.state.index), q->config().layout);
-          }};
+          }, {}};
 }
 
 Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
-  return {std::move(name), [levels](const Observation&) { return levels; }};
+  return {std::move(name), [levels](const Observation&) { return levels; }, {}};
+}
+
+const Controller& Method::controller_for(std::uint64_t trial_seed, Controller& storage) const {
+  if (!for_trial) return controller;
+  storage = for_trial(trial_seed);
+  return storage;
+}
+
+ParameterLevels random_levels_for_state(std::uint64_t trial_seed, std::uint32_t state) {
+  ParameterLevels levels{};
+  const std::uint64_t stream = mix_seed(trial_seed, 0x72616e646f6dULL);  // "random": not the episode's own streams
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    levels[k] = 1 + static_cast<int>(mix_seed(stream, state, k) % static_cast<std::uint64_t>(kLevelCount));
+  return levels;
+}
+
+Method random_levels_method(std::string name) {
+  Method m;
+  m.name = std::move(name);
+  m.for_trial = [](std::uint64_t seed) -> Controller {
+    return [seed](const Observation& o) { return random_levels_for_state(seed, o.state.index); };
+  };
+  return m;
 }
 
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
@@ -54,8 +77,10 @@ TrialResult run_trial(const Scenario& scenario, const Method& method, int trial,
   EpisodeConfig config;
   config.record_scans = false;
   Episode episode(scenario, seed, config);
+  Controller storage;
+  const Controller& controller = method.controller_for(seed, storage);
   while (!episode.done()) {
-    const ParameterLevels levels = method.controller(episode.observation());
+    const ParameterLevels levels = controller(episode.observation());
     episode.step(parameters_from_levels(levels), levels);
   }
   TrialResult r;

@@ -19,12 +19,22 @@ namespace sfgm {
 using Controller = std::function<ParameterLevels(const Observation&)>;
 
 struct Method {
-  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed"
+  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed", "random-levels"
   Controller controller;
+  // If set, the controller of one trial, made from the trial's seed (a method whose choices
+  // are drawn per trial); `controller` is then unused.
+  std::function<Controller(std::uint64_t trial_seed)> for_trial;
+  const Controller& controller_for(std::uint64_t trial_seed, Controller& storage) const;
 };
 
 Method greedy_policy_method(const QLearner& learner, std::string name = "ql-sfgm");
 Method fixed_levels_method(const ParameterLevels& levels, std::string name);
+// Levels drawn uniformly from 1..25, per parameter and per state index, from the trial's seed:
+// fixed for the whole trial (a state seen twice gets the same levels), different between
+// trials. A pure function of (trial seed, state), so independent of the thread count. The
+// control for "does learning pick better levels than chance per state".
+Method random_levels_method(std::string name = "random-levels");
+ParameterLevels random_levels_for_state(std::uint64_t trial_seed, std::uint32_t state);
 
 // Seed of trial `trial` on the scenario named `scenario_name`: the same for every method.
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "core/learn/statistics.hpp"
+
 namespace sfgm {
 
 double student_t95(int degrees) {
@@ -51,15 +53,11 @@ std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& tri
     }
     c.pairs = static_cast<int>(differences.size());
     if (c.pairs == 0) continue;
-    double sum = 0.0;
-    for (double d : differences) sum += d;
-    c.smoothness_difference_mean = sum / c.pairs;
-    if (c.pairs > 1) {
-      double squares = 0.0;
-      for (double d : differences) squares += (d - c.smoothness_difference_mean) * (d - c.smoothness_difference_mean);
-      const double sd = std::sqrt(squares / (c.pairs - 1));
-      c.smoothness_difference_ci95 = student_t95(c.pairs - 1) * sd / std::sqrt(static_cast<double>(c.pairs));
-    }
+    const MeanInterval d = mean_interval(differences);
+    c.smoothness_difference_mean = d.mean;
+    c.smoothness_difference_ci95 = d.half_width;
+    c.smoothness_difference_p = d.p_value;
+    c.success_mcnemar_p = mcnemar_exact_p(c.only_method, c.only_baseline);
     out.push_back(c);
   }
   return out;

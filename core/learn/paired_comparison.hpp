@@ -18,8 +18,10 @@ struct PairedComparison {
   // confidence interval (Student t with pairs - 1 degrees of freedom).
   double smoothness_difference_mean = 0.0;
   double smoothness_difference_ci95 = 0.0;
+  double smoothness_difference_p = 1.0;  // two-sided paired t test of a mean difference 0
   int smoother = 0, equal = 0, rougher = 0;  // trials where method's count is <, =, > baseline's
   int both_succeed = 0, only_method = 0, only_baseline = 0, neither = 0;
+  double success_mcnemar_p = 1.0;  // exact McNemar test on only_method vs only_baseline
 };
 
 // One comparison per scenario (in first-seen order) that has trials of both methods; trials
@@ -27,7 +29,8 @@ struct PairedComparison {
 std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& trials, const std::string& method,
                                              const std::string& baseline);
 
-// Two-sided 95 % quantile of Student's t with `degrees` degrees of freedom (1.96 beyond 30).
+// Two-sided 95 % quantile of Student's t with `degrees` degrees of freedom, 3 decimals (1.96
+// beyond 30). The comparisons use the exact quantile (core/learn/statistics.hpp).
 double student_t95(int degrees);
 
 }  // namespace sfgm

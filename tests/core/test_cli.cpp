@@ -114,7 +114,10 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
                               "## Paired comparison (same trials)", "![test_outdoor.svg](test_outdoor.svg)"})
     EXPECT_NE(md.find(section), std::string::npos) << section << "\n" << md;
   const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2) << csv;  // header, 2 methods x 2 trials
+  // header, 3 methods (ql-sfgm, fixed-mid, random-levels) x 2 trials
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2) << csv;
+  EXPECT_NE(md.find("## Significance (same trials"), std::string::npos) << md;
+  EXPECT_NE(md.find("Holm-Bonferroni over m = 4 tests (2 comparisons"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "test_outdoor.svg"));
 
   // A truncated policy is refused, naming the file and what is wrong.
@@ -124,6 +127,33 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
                          " --trials 1 --out " + (dir / "bad").string());
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.out.find((dir / "cut.policy").string() + ": truncated"), std::string::npos) << bad.out;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, EvaluateSeveralPoliciesGivesPerSeedRowsAndTheMeanAcrossSeeds) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-seeds-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string policies;
+  for (int seed : {3, 4}) {
+    const std::string policy = (dir / ("s" + std::to_string(seed) + ".policy")).string();
+    const Result t = run("train " + scenario("train_outdoor") + " --episodes 2 --seed " + std::to_string(seed) +
+                         " --out " + policy + " --no-tune-baseline --quiet");
+    ASSERT_EQ(t.exit_code, 0) << t.out;
+    policies += " " + policy;
+  }
+  const Result e = run("evaluate " + scenario("test_outdoor") + " --policies" + policies + " --trials 2 --seed 4 --out " +
+                       (dir / "report").string());
+  ASSERT_EQ(e.exit_code, 0) << e.out;
+  const std::string md = sfgm::read_file(dir / "report" / "report.md");
+  for (const char* section : {"### ql-sfgm/s3", "### ql-sfgm/s4", "## Across training seeds (2 seeds)",
+                              "| test_outdoor (Fig. 6b) | 3 |", "| test_outdoor (Fig. 6b) | 4 |", "| test_outdoor (Fig. 6b) | ql-sfgm |",
+                              "| test_outdoor (Fig. 6b) | random-levels |"})
+    EXPECT_NE(md.find(section), std::string::npos) << section << "\n" << md;
+  const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 2) << csv;  // 2 policies, mid, random x 2 trials
+  const Result both = run("evaluate " + scenario("test_outdoor") + " --policy " + (dir / "s3.policy").string() +
+                          " --policies" + policies + " --trials 1 --out " + (dir / "bad").string());
+  EXPECT_NE(both.exit_code, 0) << both.out;
   std::filesystem::remove_all(dir);
 }
 

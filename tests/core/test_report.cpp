@@ -36,8 +36,11 @@ TEST(PairedComparison, DifferencesAgainstHandComputedFigures) {
   EXPECT_EQ(c[0].scenario, "room");
   EXPECT_EQ(c[0].pairs, 4);
   EXPECT_DOUBLE_EQ(c[0].smoothness_difference_mean, -1.0);
-  // sd = sqrt((0 + 1 + 9 + 4) / 3) = 2.1602; t(3) = 3.182; half-width 3.182 x 2.1602 / 2 = 3.437
-  EXPECT_NEAR(c[0].smoothness_difference_ci95, 3.182 * std::sqrt(14.0 / 3.0) / 2.0, 1e-12);
+  // sd = sqrt((0 + 1 + 9 + 4) / 3) = 2.1602; t(3) = 3.1824463; half-width 3.182 x 2.1602 / 2 = 3.437
+  EXPECT_NEAR(c[0].smoothness_difference_ci95, 3.1824463 * std::sqrt(14.0 / 3.0) / 2.0, 1e-6);
+  // t = -1 / (2.1602 / 2) = -0.9258 on 3 degrees of freedom: p = 0.4228 (t table).
+  EXPECT_NEAR(c[0].smoothness_difference_p, 0.4228, 5e-4);
+  EXPECT_DOUBLE_EQ(c[0].success_mcnemar_p, 1.0);  // one discordant pair each way
   EXPECT_EQ(c[0].smoother, 2);
   EXPECT_EQ(c[0].equal, 1);
   EXPECT_EQ(c[0].rougher, 1);

@@ -1,0 +1,44 @@
+#pragma once
+// The report's significance section: each trained policy against the fixed mid levels, its
+// own tuned fixed levels and random levels, trial by trial (exact McNemar test for success,
+// paired t for smoothness), Holm-Bonferroni over the stated family of comparisons; with
+// several training seeds, the per-seed rows and the mean and 95 % interval across seeds.
+// docs/LEARNING.md, "Statistics".
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/learn/evaluation.hpp"
+#include "core/learn/paired_comparison.hpp"
+
+namespace sfgm {
+
+struct PolicyUnderTest {
+  std::string method;        // its method name in the trials, e.g. "ql-sfgm/s3"
+  std::string tuned_method;  // its own tuned baseline's method name, empty if none
+  std::uint64_t seed = 0;    // training seed
+};
+
+struct SignificanceConfig {
+  std::vector<PolicyUnderTest> policies;
+  std::vector<std::string> shared_baselines;  // e.g. fixed-mid, random-levels
+  double alpha = 0.05;                        // family-wise level
+};
+
+// Every policy against the shared baselines and its own tuned baseline, per scenario.
+std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>& trials,
+                                                 const SignificanceConfig& config);
+
+// Outcome of one comparison after the correction: +1 the policy is better (more successes
+// or fewer sudden turns at adjusted p < alpha, not worse in the other), -1 worse, 0 neither
+// (or better in one and worse in the other).
+struct Verdict {
+  double success_p_adjusted = 1.0, smoothness_p_adjusted = 1.0;
+  int direction = 0;
+};
+// Holm-Bonferroni over all 2 x comparisons.size() tests (success and smoothness of each).
+std::vector<Verdict> judge(const std::vector<PairedComparison>& comparisons, double alpha);
+
+std::string significance_markdown(const std::vector<TrialResult>& trials, const SignificanceConfig& config);
+
+}  // namespace sfgm
