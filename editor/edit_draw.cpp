@@ -78,7 +78,7 @@ void draw_edit_scene(DebugDraw& d, const EditorSession& session, const EditView&
   AgentState robot;
   robot.position = s.robot_start.position;
   robot.heading_rad = s.robot_start.heading_rad;
-  draw_p3dx(d, robot, RobotBodySpec{}, palette.robot, palette.robot_outline);
+  draw_p3dx(d, robot, RobotSpec{}, palette.robot, palette.robot_outline);
   draw_arrow(d, robot.position, robot.position + 0.6 * unit_from_angle(robot.heading_rad), 2.0 * px, palette.robot_outline);
 
   // Problems, then the selection on top.

@@ -204,7 +204,7 @@ void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_
   draw.polygon(tip, 3, color, kNone);
 }
 
-void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotBodySpec& body, const Color& fill,
+void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotSpec& body, const Color& fill,
                const Color& outline) {
   const double hl = 0.5 * body.length_m, hw = 0.5 * body.width_m;
   const Vec2& c = robot.position;

@@ -11,6 +11,7 @@
 #include "core/draw/debug_draw.hpp"
 #include "core/base/scenario.hpp"
 #include "core/model/state.hpp"
+#include "core/sim/robot_spec.hpp"
 #include "core/sim/trajectory.hpp"
 
 namespace sfgm {
@@ -87,7 +88,7 @@ struct SceneView {
   double force_scale_m_per_N = 0.005;  // arrow length per newton
   std::size_t trail_frames = 600;      // how far back the trails reach
   int lrf_ray_stride = 1;              // draw every n-th beam
-  RobotBodySpec robot_body;
+  RobotSpec robot_body;
   StateGeometry zones;
 };
 
@@ -103,7 +104,7 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame,
 
 // Pieces, for the editor and tests.
 void draw_obstacles(DebugDraw& draw, const Scenario& scenario, const ScenePalette& palette);
-void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotBodySpec& body,
+void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotSpec& body,
                const Color& fill, const Color& outline);
 void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_m, const Color& color);
 // Outline of an annular sector (bearing from `start_rad` to `end_rad` counter-clockwise).

@@ -90,7 +90,7 @@ class Checker {
  public:
   Checker(const Scenario& s, std::string file, const std::set<std::string>& unreadable)
       : s_(s), file_(std::move(file)), skip_(unreadable) {
-    const RobotBodySpec robot;
+    const RobotSpec robot;
     robot_radius_m_ = 0.5 * std::hypot(robot.length_m, robot.width_m);
   }
 

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/model/constants.hpp"
 #include "core/sim/trajectory.hpp"
 
 namespace sfgm {
@@ -16,9 +17,9 @@ struct MetricsConfig {
   double smoothness_threshold_rad = 30.0 * kPi / 180.0;
   double intimate_m = 0.45;
   double personal_m = 1.2;
-  double partner_comfort_m = 2.2;
-  double partner_comfort_band_m = 0.5;
-  double partner_lost_m = 5.0;
+  double partner_comfort_m = kPartnerComfort_m;
+  double partner_comfort_band_m = kComfortBandHalfWidth_m;
+  double partner_lost_m = kPartnerLost_m;
 };
 
 struct EpisodeMetrics {
@@ -31,7 +32,7 @@ struct EpisodeMetrics {
   double intimate_time_s = 0.0;       // summed over people
   double personal_time_s = 0.0;
   double partner_distance_mean_m = 0.0;
-  double partner_comfort_share = 0.0;  // share of time within 2.2 +- 0.5 m
+  double partner_comfort_share = 0.0;  // share of time within mu_rho +- the half band (2.2 +- 0.5 m)
   int partner_lost_events = 0;
   std::map<std::string, int> collisions_by_kind;  // "obstacle", "person", "partner"
   double mean_jerk_mps3 = 0.0;

@@ -5,6 +5,7 @@
 // check each term by hand.
 #include <optional>
 
+#include "core/model/constants.hpp"
 #include "core/model/parameters.hpp"
 #include "core/base/vec2.hpp"
 
@@ -12,12 +13,12 @@ namespace sfgm {
 
 // Constants the paper fixes (Sec. IV-C-1) or that MODEL-NOTES reads for it.
 struct RobotConstants {
-  double mass_kg = 20.0;
+  double mass_kg = kRobotMass_kg;
   double desired_speed_mps = 1.0;   // v0_max
   double relaxation_time_s = 0.015; // tau
   double ellipse_major_m = 1.8;     // interaction ellipse, along the heading
   double ellipse_minor_m = 0.7;
-  double partner_comfort_m = 2.2;   // mu_rho
+  double partner_comfort_m = kPartnerComfort_m;  // mu_rho
   double goal_force_max_N = 200.0;  // F^g_max of Table II (reward normaliser)
   // Force-to-velocity gain of the motion mapping (docs/MODEL.md): 2 k_max / v0_max, so the
   // largest coordination pull (2 k_max, eq. 9 and 12-13) can hold the robot still.

@@ -1,8 +1,8 @@
 #include "core/model/reward.hpp"
+#include "core/model/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
-
 
 namespace sfgm {
 
@@ -14,7 +14,7 @@ double turn_penalty(double turn_rate_rps) {
 }
 
 double lag_penalty(double distance_before_m, double distance_after_m) {
-  constexpr double kComfortEdge_m = 2.7;  // far edge of the comfort band around mu = 2.2 m
+  constexpr double kComfortEdge_m = kComfortBandFar_m;
   constexpr double kFullStep_m = 0.05;    // 0.5 m/s of separation over one 0.1 s decision
   const double before = std::max(0.0, distance_before_m - kComfortEdge_m);
   const double after = std::max(0.0, distance_after_m - kComfortEdge_m);
@@ -47,6 +47,16 @@ RewardTerms step_reward(const StateFeatures& features, const ForceBreakdown& for
   r.r_kappa = reward_obstacle_force(forces.F_kappa.norm(), dynamic_region_ahead(features), f_max);
   r.r_h = reward_obstacle_force(forces.F_h.norm(), static_region_ahead(features), f_max);
   r.r_partner = reward_partner_force(forces.F_coord.norm(), partner_in_comfort_region(features), f_max);
+  return r;
+}
+
+RewardTerms decision_reward(const StateFeatures& features, const ForceBreakdown& forces,
+                            const DecisionAftermath& after, const RobotConstants& c) {
+  RewardTerms r = step_reward(features, forces, after.robot_heading_rad, after.goal_direction_rad, c);
+  r.r_turn = turn_penalty(after.turn_rps);
+  r.r_lag = lag_penalty(after.partner_distance_before_m, after.partner_distance_after_m);
+  if (after.end == DecisionEnd::success) r.r_success = kSuccessReward;
+  if (after.end == DecisionEnd::failure) r.r_success = kFailureReward;
   return r;
 }
 

@@ -5,6 +5,9 @@
 
 namespace sfgm {
 
+constexpr double kSuccessReward = 100.0;
+constexpr double kFailureReward = -10.0;
+
 struct RewardTerms {
   double r_theta = 0.0;    // 11 cos(theta - Theta) - 10
   double r_kappa = 0.0;    // dynamic obstacle force term
@@ -34,14 +37,29 @@ RewardTerms step_reward(const StateFeatures& features, const ForceBreakdown& for
                         double robot_heading_rad, double goal_direction_rad,
                         const RobotConstants& c = {});
 
+// How the episode ended with this decision, for r_success.
+enum class DecisionEnd { none, success, failure };
+
+// What one decision led to, as the reward reads it.
+struct DecisionAftermath {
+  double robot_heading_rad = 0.0;     // after the step
+  double goal_direction_rad = 0.0;    // direction of e0's goal after the step
+  double turn_rps = 0.0;              // the commanded turn rate
+  double partner_distance_before_m = 0.0;
+  double partner_distance_after_m = 0.0;
+  DecisionEnd end = DecisionEnd::none;
+};
+
+// The whole reward of one decision: eq. (20)'s terms, r_success (+100 / -10 on the last
+// decision) and the guide extension's r_turn and r_lag.
+RewardTerms decision_reward(const StateFeatures& features, const ForceBreakdown& forces,
+                            const DecisionAftermath& after, const RobotConstants& c = {});
+
 // The single terms, for tests and display (eq. 19 with m = 11, c = -10).
 double reward_heading(double robot_heading_rad, double goal_direction_rad);  // r_Theta
 // r_f^kappa / r_f^h: Gaussian around F^g_max when the region is ahead, else exp(-F/F^g_max).
 double reward_obstacle_force(double force_N, bool region_ahead, double force_max_N);
 // r_f^{rho alpha beta}: exp(-F/F^g_max) in the comfort regions p1, p3, else +1.
 double reward_partner_force(double force_N, bool comfort_region, double force_max_N);
-
-constexpr double kSuccessReward = 100.0;
-constexpr double kFailureReward = -10.0;
 
 }  // namespace sfgm

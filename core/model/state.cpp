@@ -90,7 +90,7 @@ StateFeatures classify_state(const StateInputs& in, const RobotConstants& c) {
 
 StateFeatures classify_state(const StateInputs& in, const RobotConstants& c,
                              const StateGeometry& g) {
-  (void)c;  // mu_rho = 2.2 m sits in the middle of g's comfort band
+  (void)c;  // mu_rho (kPartnerComfort_m) sits in the middle of g's comfort band
   StateFeatures f;
   const Vec2& robot = in.robot.position;
   const double heading = in.robot.heading_rad;

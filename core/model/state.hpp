@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/model/constants.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/lrf.hpp"
 
@@ -40,8 +41,8 @@ struct StateInputs {
 // Zone geometry of Fig. 3 (docs/LEARNING.md, "State"). Bearings are measured from the
 // robot's heading (positive = left), ranges from the robot's centre.
 struct StateGeometry {
-  double partner_near_m = 1.7;          // p0 below, comfort band [near, far] around mu = 2.2
-  double partner_far_m = 2.7;           // p2 above
+  double partner_near_m = kComfortBandNear_m;  // p0 below, comfort band [near, far] around mu_rho
+  double partner_far_m = kComfortBandFar_m;    // p2 above
   double partner_behind_rad = 90.0 * kPi / 180.0;  // p1: comfort band and |bearing| > this
   double partner_still_mps = 0.05;      // movement b: none below this speed
   double movement_towards_rad = 45.0 * kPi / 180.0;  // b0 |alpha| < 45, b1 < 135, b2 beyond

@@ -1,31 +1,18 @@
 #include "core/sim/episode.hpp"
-#include "core/sim/motion_safety.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace sfgm {
-namespace {
-
-// PID integral clamp (rad s): stops wind-up while the robot turns in place or waits.
-constexpr double kIntegralLimit = 1.0;
-// Below this desired speed the robot is waiting: it keeps facing along the path and only
-// creeps forward, so small sideways residues of the forces cannot spin it on the spot.
-constexpr double kWaitSpeed_mps = 0.2;
-// Band of command speeds over which the heading target turns from e0 to the command.
-constexpr double kTurnBandLow_mps = 0.1;
-constexpr double kTurnBandHigh_mps = 0.3;
-
-}  // namespace
-
 Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config)
     : scenario_(scenario),
       config_(config),
       rng_(seed),
       world_(std::make_unique<World>(scenario_)),
       crowd_(scenario_),
-      lrf_(lrf_model(scenario_.lrf.preset)) {
+      lrf_(lrf_model(scenario_.lrf.preset)),
+      drive_(world_->robot_spec(), DriveConfig{config_.guard_motion, config_.guard_margin_m}) {
   partner_ = std::make_unique<Partner>(scenario_, rng_);
   if (auto path = plan_path(scenario_, scenario_.robot_start.position, scenario_.goal.position, config_.planner))
     follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
@@ -116,91 +103,72 @@ const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
 
 const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& levels) {
   if (done()) return last_frame_;
+  const double T = config_.decision_period_s;
   const SfgmParameters parameters = blend_towards(chosen);
   const Observation before = observation_;
-  const RobotConstants& c = config_.robot;
-  const RobotBodySpec& body = world_->robot_spec();
-
-  // Forces (eq. 1-15) -> desired velocity -> PID on the heading error.
-  const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, c);
-  const Vec2 v_desired = desired_velocity(before.force_inputs, forces, c);
-  const double heading = before.force_inputs.robot.heading_rad;
-  // A guide robot waits facing its way; it never turns round to walk back to the partner.
-  // So the part of v_d pointing back along e0 is dropped (only its sideways part steers),
-  // and when little is left the heading holds e0 (docs/MODEL.md, "force to motion").
-  const Vec2 e0_vec = before.force_inputs.goal - before.force_inputs.robot.position;
-  const Vec2 e0 = e0_vec.norm() > 1e-9 ? Vec2(e0_vec.normalized()) : unit_from_angle(heading);
-  const double along = v_desired.dot(e0);
-  const Vec2 v_command = along >= 0.0 ? v_desired : Vec2(v_desired - along * e0);
-  const bool waiting = v_command.norm() < kWaitSpeed_mps;
-  const double speed_desired = waiting ? std::max(0.0, along) : v_command.norm();
-  // The heading target turns from e0 to the command's direction as the command speeds up
-  // through the band [0.1, 0.3] m/s: continuous, so a command hovering about the waiting
-  // speed no longer flips the target between the two (docs/MODEL.md, item 8).
-  const double towards_command =
-      std::clamp((v_command.norm() - kTurnBandLow_mps) / (kTurnBandHigh_mps - kTurnBandLow_mps), 0.0, 1.0);
-  const double heading_desired = angle_of(e0) + towards_command * wrap_angle(angle_of(v_command) - angle_of(e0));
-  const double error = wrap_angle(heading_desired - heading);
-  const double T = config_.decision_period_s;
-  heading_integral_ = std::clamp(heading_integral_ + error * T, -kIntegralLimit, kIntegralLimit);
-  const double derivative = has_previous_error_ ? wrap_angle(error - previous_heading_error_) / T : 0.0;
-  previous_heading_error_ = error;
-  has_previous_error_ = true;
-  double turn = std::clamp(parameters.kp * error + parameters.ki * heading_integral_ + parameters.kd * derivative,
-                           -body.max_turn_rps, body.max_turn_rps);
-  // Forward speed follows the desired speed, reduced while the heading is off.
-  double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
-  if (config_.guard_motion) {
-    // The base's guard against driving or turning onto what the LRF sees (core/sim/motion_safety.hpp).
-    const Footprint footprint{body.length_m, body.width_m, config_.guard_margin_m};
-    // Reach: the footprint's half diagonal (0.30 m), the margin and a decision's travel at
-    // the P3DX's top speed (0.12 m), with room to spare.
-    const std::vector<Vec2> points = nearby_obstacle_points(before.scan, before.force_inputs.robot.position, 0.6);
-    const SafeCommand safe = guard_motion(before.force_inputs.robot, forward_target, turn, T, footprint, points);
-    forward_target = safe.forward_mps;
-    turn = safe.turn_rps;
-  }
-
+  const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, config_.robot);  // eq. 1-15
+  const Vec2 v_desired = desired_velocity(before.force_inputs, forces, config_.robot);
+  const RobotCommand command = drive_.command(before.force_inputs, before.scan, v_desired, parameters, T);
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
-  frame.robot_forward_mps = forward_target;
-  frame.robot_turn_rps = turn;
+  frame.robot_forward_mps = command.forward_mps;
+  frame.robot_turn_rps = command.turn_rps;
+  advance(command);
+  take_new_collisions(frame);
+  ++decisions_;
+  sense();  // the next decision's observation, eq. (16)-(17)
+  check_end();
+  frame.reward = reward_of(before, forces, command);  // eq. (19)-(21)
+  record(frame, parameters, levels);
+  return last_frame_;
+}
 
+void Episode::advance(const RobotCommand& command) {
   // Physics sub-steps; the forward speed relaxes to its target with the exact solution of
   // eq. (1)'s relaxation, dv/dt = (v_target - v)/tau, so any step length is stable.
+  const double T = config_.decision_period_s;
   const int substeps = std::max(1, static_cast<int>(std::lround(T / config_.physics_step_s)));
   const double dt = T / substeps;
-  const double relax = std::exp(-dt / c.relaxation_time_s);
-  double forward = world_->robot().velocity.dot(unit_from_angle(heading));
+  const double relax = std::exp(-dt / config_.robot.relaxation_time_s);
+  const AgentState robot = world_->robot();
+  double forward = robot.velocity.dot(unit_from_angle(robot.heading_rad));
   for (int s = 0; s < substeps; ++s) {
     world_->command_partner(partner_->update(*world_, dt, rng_));
     const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
     for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
-    forward = forward_target + (forward - forward_target) * relax;
-    world_->command_robot(forward, turn);
+    forward = command.forward_mps + (forward - command.forward_mps) * relax;
+    world_->command_robot(forward, command.turn_rps);
     world_->step(dt);
     bool robot_hit = false;
     for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)
       robot_hit = robot_hit || world_->collisions()[k].a.kind == BodyKind::robot;
     if (robot_hit) break;
   }
+}
+
+void Episode::take_new_collisions(Frame& frame) {
   for (; collisions_seen_ < world_->collisions().size(); ++collisions_seen_)
     frame.collisions.push_back(world_->collisions()[collisions_seen_]);
-  ++decisions_;
+}
 
-  sense();
+RewardTerms Episode::reward_of(const Observation& before, const ForceBreakdown& forces,
+                               const RobotCommand& command) const {
   const AgentState robot_after = world_->robot();
-  frame.reward = step_reward(before.features, forces, robot_after.heading_rad,
-                             angle_of(observation_.force_inputs.goal - robot_after.position), c);
-  frame.reward.r_turn = turn_penalty(turn);
-  frame.reward.r_lag = lag_penalty(before.partner.rho_m, observation_.partner.rho_m);
-  check_end();
-  if (done()) frame.reward.r_success = status_ == EpisodeStatus::success ? kSuccessReward : kFailureReward;
+  DecisionAftermath after;
+  after.robot_heading_rad = robot_after.heading_rad;
+  after.goal_direction_rad = angle_of(observation_.force_inputs.goal - robot_after.position);
+  after.turn_rps = command.turn_rps;
+  after.partner_distance_before_m = before.partner.rho_m;
+  after.partner_distance_after_m = observation_.partner.rho_m;
+  if (done()) after.end = status_ == EpisodeStatus::success ? DecisionEnd::success : DecisionEnd::failure;
+  return decision_reward(before.features, forces, after, config_.robot);
+}
 
+void Episode::record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels) {
   if (config_.record_frames) trajectory_.frames.push_back(frame);
   last_frame_ = frame;
-
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
+    const RobotConstants& c = config_.robot;
     const ForceBreakdown final_forces = evaluate_forces(observation_.force_inputs, parameters, c);
     trajectory_.frames.push_back(snapshot(observation_, final_forces,
                                           desired_velocity(observation_.force_inputs, final_forces, c), parameters,
@@ -208,7 +176,6 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   }
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
-  return last_frame_;
 }
 
 Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,

@@ -10,6 +10,7 @@
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
 #include "core/sim/pedestrians.hpp"
+#include "core/sim/robot.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -19,7 +20,7 @@ namespace sfgm {
 struct EpisodeConfig {
   double decision_period_s = 0.1;  // 10 Hz decisions, as the URG-04LX scans
   double physics_step_s = 0.05;    // 2 Box2D sub-steps per decision (docs/MODEL.md)
-  double partner_lost_m = 5.0;     // beyond this the partner counts as lost
+  double partner_lost_m = kPartnerLost_m;  // beyond this the partner counts as lost
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;
@@ -78,6 +79,14 @@ class Episode {
   void check_end();
   // Moves the parameters in force towards `chosen` by one decision's blending.
   const SfgmParameters& blend_towards(const SfgmParameters& chosen);
+  // Physics sub-steps with the people, the partner and the robot driven by `command`.
+  void advance(const RobotCommand& command);
+  // Contacts since the last decision go into the frame.
+  void take_new_collisions(Frame& frame);
+  // The decision's reward (core/model/reward.hpp), read after sensing the new state.
+  RewardTerms reward_of(const Observation& before, const ForceBreakdown& forces, const RobotCommand& command) const;
+  // Appends the frame (and, at the end, a terminal frame) to the trajectory.
+  void record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
@@ -89,13 +98,11 @@ class Episode {
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
   PathFollower follower_;
+  RobotDrive drive_;
   Observation observation_;
   Trajectory trajectory_;
   Frame last_frame_;
   EpisodeStatus status_ = EpisodeStatus::running;
-  double heading_integral_ = 0.0;
-  double previous_heading_error_ = 0.0;
-  bool has_previous_error_ = false;
   int decisions_ = 0;
   std::size_t collisions_seen_ = 0;
   SfgmParameters applied_;

@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "core/sim/lrf.hpp"
+#include "core/sim/robot_spec.hpp"
 #include "core/base/vec2.hpp"
 
 namespace sfgm {
 
 struct Footprint {
-  double length_m = 0.455;  // P3DX
-  double width_m = 0.381;
+  double length_m = RobotSpec{}.length_m;
+  double width_m = RobotSpec{}.width_m;
   double margin_m = 0.03;   // kept clear around the box
 };
 

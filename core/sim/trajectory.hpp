@@ -10,7 +10,7 @@
 #include "core/model/parameters.hpp"
 #include "core/sim/partner.hpp"
 #include "core/model/reward.hpp"
-#include "core/sim/world.hpp"
+#include "core/sim/agents.hpp"
 
 namespace sfgm {
 

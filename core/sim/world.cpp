@@ -75,7 +75,7 @@ class World::ContactRecorder : public b2ContactListener {
   World& world_;
 };
 
-World::World(const Scenario& scenario, RobotBodySpec robot)
+World::World(const Scenario& scenario, RobotSpec robot)
     : scenario_(scenario),
       robot_spec_(robot),
       physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),

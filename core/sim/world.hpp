@@ -9,39 +9,12 @@
 #include <random>
 #include <vector>
 
-#include "core/sim/lrf.hpp"
 #include "core/base/scenario.hpp"
+#include "core/sim/agents.hpp"
+#include "core/sim/lrf.hpp"
+#include "core/sim/robot_spec.hpp"
 
 namespace sfgm {
-
-enum class BodyKind : std::uint8_t { robot, partner, person, obstacle };
-
-struct BodyRef {
-  BodyKind kind = BodyKind::obstacle;
-  int index = 0;  // person index, obstacle index; 0 for robot and partner
-};
-
-struct CollisionEvent {
-  double time_s = 0.0;
-  BodyRef a, b;  // a is the robot whenever the robot is involved
-  Vec2 point{0, 0};
-};
-
-struct AgentState {
-  Vec2 position{0, 0};
-  Vec2 velocity{0, 0};
-  double heading_rad = 0.0;
-  double radius_m = 0.25;
-};
-
-// P3DX footprint and limits.
-struct RobotBodySpec {
-  double length_m = 0.455;
-  double width_m = 0.381;
-  double mass_kg = 20.0;
-  double max_forward_mps = 1.2;
-  double max_turn_rps = 300.0 * kPi / 180.0;
-};
 
 struct RayHit {
   double fraction = 1.0;
@@ -50,7 +23,7 @@ struct RayHit {
 
 class World {
  public:
-  explicit World(const Scenario& scenario, RobotBodySpec robot = {});
+  explicit World(const Scenario& scenario, RobotSpec robot = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -66,7 +39,7 @@ class World {
   const AgentState& partner() const { return partner_state_; }
   const AgentState& person(int index) const { return people_states_.at(static_cast<std::size_t>(index)); }
   int person_count() const { return static_cast<int>(people_.size()); }
-  const RobotBodySpec& robot_spec() const { return robot_spec_; }
+  const RobotSpec& robot_spec() const { return robot_spec_; }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
 
@@ -84,7 +57,7 @@ class World {
  private:
   class ContactRecorder;
   Scenario scenario_;
-  RobotBodySpec robot_spec_;
+  RobotSpec robot_spec_;
   std::unique_ptr<b2World> physics_;
   std::unique_ptr<ContactRecorder> contacts_;
   std::vector<std::unique_ptr<BodyRef>> tags_;  // fixture user data, owned here

@@ -1,0 +1,69 @@
+#include "core/sim/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/sim/motion_safety.hpp"
+
+namespace sfgm {
+namespace {
+
+// PID integral clamp (rad s): stops wind-up while the robot turns in place or waits.
+constexpr double kIntegralLimit = 1.0;
+// Below this desired speed the robot is waiting: it keeps facing along the path and only
+// creeps forward, so small sideways residues of the forces cannot spin it on the spot.
+constexpr double kWaitSpeed_mps = 0.2;
+// Band of command speeds over which the heading target turns from e0 to the command.
+constexpr double kTurnBandLow_mps = 0.1;
+constexpr double kTurnBandHigh_mps = 0.3;
+// Reach of the guard's obstacle points: the footprint's half diagonal (0.30 m), the margin
+// and a decision's travel at the P3DX's top speed (0.12 m), with room to spare.
+constexpr double kGuardReach_m = 0.6;
+
+}  // namespace
+
+MotionTarget motion_target(const ForceInputs& in, const Vec2& v_desired) {
+  const double heading = in.robot.heading_rad;
+  const Vec2 e0_vec = in.goal - in.robot.position;
+  const Vec2 e0 = e0_vec.norm() > 1e-9 ? Vec2(e0_vec.normalized()) : unit_from_angle(heading);
+  const double along = v_desired.dot(e0);
+  const Vec2 v_command = along >= 0.0 ? v_desired : Vec2(v_desired - along * e0);
+  const bool waiting = v_command.norm() < kWaitSpeed_mps;
+  MotionTarget target;
+  target.speed_mps = waiting ? std::max(0.0, along) : v_command.norm();
+  // Continuous in the command speed, so a command hovering about the waiting speed does not
+  // flip the target between e0 and the command (docs/MODEL.md, item 8).
+  const double towards_command =
+      std::clamp((v_command.norm() - kTurnBandLow_mps) / (kTurnBandHigh_mps - kTurnBandLow_mps), 0.0, 1.0);
+  target.heading_rad = angle_of(e0) + towards_command * wrap_angle(angle_of(v_command) - angle_of(e0));
+  return target;
+}
+
+double HeadingPid::turn_rps(double error_rad, const SfgmParameters& gains, double period_s) {
+  integral_ = std::clamp(integral_ + error_rad * period_s, -kIntegralLimit, kIntegralLimit);
+  const double derivative = has_previous_error_ ? wrap_angle(error_rad - previous_error_rad_) / period_s : 0.0;
+  previous_error_rad_ = error_rad;
+  has_previous_error_ = true;
+  return gains.kp * error_rad + gains.ki * integral_ + gains.kd * derivative;
+}
+
+RobotCommand RobotDrive::command(const ForceInputs& in, const LrfScan& scan, const Vec2& v_desired,
+                                 const SfgmParameters& gains, double period_s) {
+  const MotionTarget target = motion_target(in, v_desired);
+  const double error = wrap_angle(target.heading_rad - in.robot.heading_rad);
+  RobotCommand c;
+  c.turn_rps = std::clamp(pid_.turn_rps(error, gains, period_s), -spec_.max_turn_rps, spec_.max_turn_rps);
+  // Forward speed follows the target speed, reduced while the heading is off.
+  c.forward_mps = std::clamp(target.speed_mps * std::max(0.0, std::cos(error)), 0.0, spec_.max_forward_mps);
+  if (config_.guard_motion) {
+    const Footprint footprint{spec_.length_m, spec_.width_m, config_.guard_margin_m};
+    const std::vector<Vec2> points = nearby_obstacle_points(scan, in.robot.position, kGuardReach_m);
+    const SafeCommand safe = guard_motion(in.robot, c.forward_mps, c.turn_rps, period_s, footprint, points);
+    c.forward_mps = safe.forward_mps;
+    c.turn_rps = safe.turn_rps;
+  }
+  return c;
+}
+
+}  // namespace sfgm
