@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/lrf_option.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/sim/episode.hpp"
 #include "core/learn/metrics.hpp"
@@ -18,13 +19,16 @@ struct RunOptions {
   bool seed_given = false;
   std::string record;
   bool json = false;
+  LrfMethod lrf = LrfMethod::analytic;
 };
 
 void run(const RunOptions& o) {
   const Scenario scenario = load_scenario_or_exit(o.scenario);
   const SfgmParameters parameters = o.params.empty() ? default_parameters() : load_parameters(o.params);
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.seed;
-  const Trajectory trajectory = run_fixed_episode(scenario, seed, parameters);
+  EpisodeConfig config;
+  config.lrf_method = o.lrf;
+  const Trajectory trajectory = run_fixed_episode(scenario, seed, parameters, config);
   const EpisodeMetrics metrics = compute_metrics(trajectory);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);
   if (o.json) {
@@ -54,6 +58,7 @@ void add_run_command(CLI::App& app) {
       "Random seed (default: the scenario's)");
   cmd->add_option("--record", options->record, "Write the trajectory as JSON Lines (docs/RECORDING.md)");
   cmd->add_flag("--json", options->json, "Print the metrics as one JSON object");
+  add_lrf_reference_option(cmd, options->lrf);
   cmd->callback([options] { run(*options); });
 }
 

@@ -25,7 +25,8 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
       rng_(seed),
       world_(std::make_unique<World>(scenario_)),
       crowd_(scenario_),
-      lrf_(lrf_model(scenario_.lrf.preset)) {
+      lrf_(lrf_model(scenario_.lrf.preset)),
+      scanner_(*world_, lrf_) {
   partner_ = std::make_unique<Partner>(scenario_, rng_);
   if (auto path = plan_path(scenario_, scenario_.robot_start.position, scenario_.goal.position, config_.planner))
     follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
@@ -38,7 +39,10 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
 
 void Episode::sense() {
   Observation& o = observation_;
-  o.scan = world_->scan(lrf_, scenario_.lrf.noise_stddev_m, &rng_);
+  if (config_.lrf_method == LrfMethod::box2d)
+    reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  else
+    scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
   const AgentState robot = world_->robot();
 
   ForceInputs& in = o.force_inputs;

@@ -9,6 +9,7 @@
 #include "core/model/forces.hpp"
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
+#include "core/sim/lrf_scan.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
@@ -35,6 +36,9 @@ struct EpisodeConfig {
   // an obstacle point the LRF sees is scaled down. The margin is kept clear around the box.
   bool guard_motion = true;
   double guard_margin_m = 0.03;
+  // The analytic scan, or the plain Box2D ray cast per beam it is checked against (same
+  // readings; the reference is several times slower).
+  LrfMethod lrf_method = LrfMethod::analytic;
 };
 
 // What the robot senses at the start of a decision.
@@ -88,6 +92,7 @@ class Episode {
   Crowd crowd_;
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
+  LrfScanner scanner_;
   PathFollower follower_;
   Observation observation_;
   Trajectory trajectory_;

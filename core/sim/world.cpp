@@ -1,7 +1,6 @@
 #include "core/sim/world.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -35,7 +34,7 @@ const BodyRef* tag_of(const b2Fixture* fixture) {
   return reinterpret_cast<const BodyRef*>(const_cast<b2Fixture*>(fixture)->GetUserData().pointer);
 }
 
-HitKind hit_kind_of(const BodyRef* tag) {
+HitKind hit_kind_of_tag(const BodyRef* tag) {
   if (!tag) return HitKind::obstacle;
   switch (tag->kind) {
     case BodyKind::person: return HitKind::person;
@@ -47,6 +46,8 @@ HitKind hit_kind_of(const BodyRef* tag) {
 }
 
 }  // namespace
+
+HitKind hit_kind_of(const b2Fixture& fixture) { return hit_kind_of_tag(tag_of(&fixture)); }
 
 // Records every contact that begins between two bodies, unless both are static obstacles.
 class World::ContactRecorder : public b2ContactListener {
@@ -250,7 +251,7 @@ RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) cons
       const BodyRef* tag = tag_of(fixture);
       if (ignore_robot && tag && tag->kind == BodyKind::robot) return -1.0f;
       hit.fraction = fraction;
-      hit.kind = hit_kind_of(tag);
+      hit.kind = hit_kind_of_tag(tag);
       return fraction;
     }
   } callback;
@@ -258,114 +259,6 @@ RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) cons
   if ((to - from).squaredNorm() <= 0.0) return {};
   physics_->RayCast(&callback, to_b2(from), to_b2(to));
   return callback.hit;
-}
-
-LrfScan World::scan(const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng) const {
-  const AgentState r = robot();
-  LrfScan scan;
-  scan.sensor.heading_rad = r.heading_rad;
-  scan.sensor.position = r.position + model.mount_offset_m * unit_from_angle(r.heading_rad);
-  scan.max_range_m = model.max_range_m;
-  scan.field_of_view_rad = model.field_of_view_rad;
-  const int n = model.beam_count;
-  std::vector<float> fraction(static_cast<std::size_t>(n), 1.0f);
-  scan.hit_kinds.assign(static_cast<std::size_t>(n), HitKind::none);
-
-  // Candidates from one AABB query of the sensor's range, then each candidate is ray cast
-  // only against the beams inside its angular extent: the same Box2D shape ray casts as
-  // b2World::RayCast, without a tree walk per beam.
-  const b2Vec2 origin = to_b2(scan.sensor.position);
-  const float range = static_cast<float>(model.max_range_m);
-  struct Candidate {
-    const b2Fixture* fixture;
-    int32 child;
-  };
-  std::vector<Candidate> candidates;
-  struct Query : b2QueryCallback {
-    std::vector<Candidate>* out = nullptr;
-    bool ReportFixture(b2Fixture* fixture) override {
-      const BodyRef* tag = tag_of(fixture);
-      if (tag && tag->kind == BodyKind::robot) return true;
-      for (int32 c = 0; c < fixture->GetShape()->GetChildCount(); ++c) out->push_back({fixture, c});
-      return true;
-    }
-  } query;
-  query.out = &candidates;
-  b2AABB area;
-  area.lowerBound = origin - b2Vec2(range, range);
-  area.upperBound = origin + b2Vec2(range, range);
-  physics_->QueryAABB(&query, area);
-
-  const double step = n > 1 ? model.field_of_view_rad / (n - 1) : 1.0;
-  const double first = -0.5 * model.field_of_view_rad;
-  // Beam directions by successive rotation: one sincos a scan instead of one a beam.
-  std::vector<b2Vec2> directions(static_cast<std::size_t>(n));
-  const Vec2 turn = unit_from_angle(step);
-  Vec2 d = unit_from_angle(scan.sensor.heading_rad + first);
-  for (int i = 0; i < n; ++i) {
-    directions[static_cast<std::size_t>(i)] = b2Vec2(static_cast<float>(d.x()) * range, static_cast<float>(d.y()) * range);
-    d = Vec2(turn.x() * d.x() - turn.y() * d.y(), turn.y() * d.x() + turn.x() * d.y());
-  }
-
-  for (const Candidate& candidate : candidates) {
-    b2AABB box;
-    candidate.fixture->GetShape()->ComputeAABB(&box, candidate.fixture->GetBody()->GetTransform(), candidate.child);
-    const Vec2 lo = from_b2(box.lowerBound), hi = from_b2(box.upperBound), o = from_b2(origin);
-    const Vec2 nearest(std::clamp(o.x(), lo.x(), hi.x()), std::clamp(o.y(), lo.y(), hi.y()));
-    if ((nearest - o).norm() > model.max_range_m) continue;
-    const bool contains_origin = nearest == o;
-    std::array<std::pair<int, int>, 3> ranges;
-    std::size_t range_count = 0;
-    if (contains_origin) {
-      ranges[range_count++] = {0, n - 1};
-    } else {
-      const Vec2 centre = 0.5 * (lo + hi);
-      const double centre_rel = wrap_angle(angle_of(centre - o) - scan.sensor.heading_rad);
-      double min_rel = 0.0, max_rel = 0.0;
-      const Vec2 corners[4] = {lo, hi, {lo.x(), hi.y()}, {hi.x(), lo.y()}};
-      for (const Vec2& corner : corners) {
-        const double rel = wrap_angle(angle_of(corner - o) - scan.sensor.heading_rad - centre_rel);
-        min_rel = std::min(min_rel, rel);
-        max_rel = std::max(max_rel, rel);
-      }
-      for (double shift : {0.0, 2.0 * kPi, -2.0 * kPi}) {
-        const double a = centre_rel + min_rel + shift, b = centre_rel + max_rel + shift;
-        const int lo_i = std::max(0, static_cast<int>(std::floor((a - first) / step)));
-        const int hi_i = std::min(n - 1, static_cast<int>(std::ceil((b - first) / step)));
-        if (lo_i <= hi_i) ranges[range_count++] = {lo_i, hi_i};
-      }
-    }
-    const HitKind kind = hit_kind_of(tag_of(candidate.fixture));
-    for (std::size_t which = 0; which < range_count; ++which) {
-      const auto [from_i, to_i] = ranges[which];
-      for (int i = from_i; i <= to_i; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        b2RayCastInput input;
-        input.p1 = origin;
-        input.p2 = origin + directions[k];
-        input.maxFraction = fraction[k];
-        b2RayCastOutput output;
-        if (candidate.fixture->RayCast(&output, input, candidate.child) && output.fraction < fraction[k]) {
-          fraction[k] = output.fraction;
-          scan.hit_kinds[k] = kind;
-        }
-      }
-    }
-  }
-
-  std::normal_distribution<double> noise(0.0, noise_stddev_m > 0.0 ? noise_stddev_m : 1.0);
-  scan.ranges_m.resize(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
-    double r_m = fraction[k] * model.max_range_m;
-    if (scan.hit_kinds[k] != HitKind::none) {
-      if (noise_stddev_m > 0.0 && rng) r_m += noise(*rng);
-      r_m = std::clamp(r_m, model.min_range_m, model.max_range_m);
-    } else {
-      r_m = model.max_range_m;
-    }
-    scan.ranges_m[k] = static_cast<float>(r_m);
-  }
-  return scan;
 }
 
 double World::distance_to_obstacles(const Vec2& point, Vec2* closest) const {

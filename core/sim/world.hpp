@@ -1,7 +1,8 @@
 #pragma once
 // The physical world: Box2D bodies for the robot, the partner, the people and the static
 // obstacles, built from a Scenario. World moves bodies by the velocities it is given and
-// records contacts; it decides nothing (see episode.hpp for the step loop).
+// records contacts; it decides nothing (see episode.hpp for the step loop). The LRF scans
+// it (lrf_scan.hpp).
 #include <box2d/box2d.h>
 
 #include <memory>
@@ -48,6 +49,9 @@ struct RayHit {
   HitKind kind = HitKind::none;
 };
 
+// What a beam hitting this fixture sees (none for the robot's own body).
+HitKind hit_kind_of(const b2Fixture& fixture);
+
 class World {
  public:
   explicit World(const Scenario& scenario, RobotBodySpec robot = {});
@@ -72,7 +76,6 @@ class World {
 
   // One Box2D ray cast, closest hit. `ignore_robot` skips the robot's own body.
   RayHit ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot = true) const;
-  LrfScan scan(const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng) const;
 
   // Distance from a point to the nearest static obstacle surface (exact geometry;
   // for pedestrians and validation, not for the robot, which senses through the LRF).

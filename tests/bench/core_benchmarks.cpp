@@ -17,8 +17,13 @@ void BM_LrfScanUrg04lx(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_outdoor");
   const sfgm::World world(s);
   const sfgm::LrfModel model = sfgm::lrf_model(sfgm::LrfPreset::urg_04lx);
+  sfgm::LrfScanner scanner(world, model);
+  sfgm::LrfScan scan;
   std::mt19937_64 rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(world.scan(model, 0.01, &rng));
+  for (auto _ : state) {
+    scanner.scan(world, 0.01, &rng, scan);
+    benchmark::DoNotOptimize(scan.ranges_m.data());
+  }
   state.SetItemsProcessed(state.iterations() * model.beam_count);
 }
 BENCHMARK(BM_LrfScanUrg04lx);

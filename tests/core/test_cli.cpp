@@ -60,6 +60,18 @@ TEST(Cli, RunIsDeterministicAndRecords) {
   std::filesystem::remove(out);
 }
 
+TEST(Cli, RunWithTheBox2DReferenceScanGivesTheSameTrajectory) {
+  // The analytic LRF reads what one b2World::RayCast per beam reads, so the whole episode,
+  // noise draws included, is the same.
+  const Result fast = run("run " + scenario("test_narrow") + " --seed 3 --json");
+  const Result reference = run("run " + scenario("test_narrow") + " --seed 3 --json --lrf-reference box2d");
+  ASSERT_EQ(fast.exit_code, 0) << fast.out;
+  ASSERT_EQ(reference.exit_code, 0) << reference.out;
+  EXPECT_EQ(nlohmann::json::parse(fast.out).at("trajectory_hash"),
+            nlohmann::json::parse(reference.out).at("trajectory_hash"));
+  EXPECT_NE(run("run " + scenario("test_narrow") + " --lrf-reference grid").exit_code, 0);
+}
+
 TEST(Cli, ForcesPrintsEveryTermAsXY) {
   const Result r = run("forces " + scenario("test_indoor"));
   ASSERT_EQ(r.exit_code, 0) << r.out;

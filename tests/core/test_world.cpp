@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/sim/lrf_scan.hpp"
 #include "core/sim/world.hpp"
 #include "tests/support/scenarios.hpp"
 
@@ -35,7 +36,7 @@ TEST(Lrf, PresetsMatchTheDatasheets) {
 TEST(Lrf, WallAtKnownDistance) {
   const World world(wall_ahead(3.0));
   const LrfModel m = lrf_model(LrfPreset::urg_04lx);
-  const LrfScan scan = world.scan(m, 0.0, nullptr);
+  const LrfScan scan = LrfScanner(world, m).scan(world, 0.0, nullptr);
   ASSERT_EQ(scan.ranges_m.size(), 683u);
   // The sensor sits 0.17 m ahead of the centre: the centre beam reads 3 - 0.17 = 2.83 m.
   EXPECT_NEAR(scan.ranges_m[341], 2.83, 1e-4);
@@ -53,16 +54,16 @@ TEST(Lrf, WallAtKnownDistance) {
 
 TEST(Lrf, BeamThatMissesReadsMaxRange) {
   const World world(wall_ahead(3.0));
-  const LrfScan scan = world.scan(lrf_model(LrfPreset::urg_04lx), 0.0, nullptr);
+  const LrfScan scan = LrfScanner(world, lrf_model(LrfPreset::urg_04lx)).scan(world, 0.0, nullptr);
   // Beam 0 looks 120 deg to the right, away from the wall: nothing within 5.6 m.
   EXPECT_EQ(scan.hit_kinds[0], HitKind::none);
   EXPECT_FLOAT_EQ(scan.ranges_m[0], 5.6f);
   // The wall beyond range is not seen either.
   const World far(wall_ahead(7.0));
-  const LrfScan far_scan = far.scan(lrf_model(LrfPreset::urg_04lx), 0.0, nullptr);
+  const LrfScan far_scan = LrfScanner(far, lrf_model(LrfPreset::urg_04lx)).scan(far, 0.0, nullptr);
   EXPECT_EQ(far_scan.hit_kinds[341], HitKind::none);
   // ...but the UTM-30LX reaches it: 7 - 0.17 m.
-  const LrfScan utm = far.scan(lrf_model(LrfPreset::utm_30lx), 0.0, nullptr);
+  const LrfScan utm = LrfScanner(far, lrf_model(LrfPreset::utm_30lx)).scan(far, 0.0, nullptr);
   EXPECT_NEAR(utm.ranges_m[540], 6.83, 2e-4);
 }
 
@@ -74,7 +75,7 @@ TEST(Lrf, AgreesWithBox2DWorldRayCastOnEveryBeam) {
   s.people.push_back(PersonSpec{"p", PersonKind::static_person, {1.6, -0.4}, {}, 1.0, false, 0.25});
   const World world(s);
   const LrfModel m = lrf_model(LrfPreset::urg_04lx);
-  const LrfScan scan = world.scan(m, 0.0, nullptr);
+  const LrfScan scan = LrfScanner(world, m).scan(world, 0.0, nullptr);
   for (int i = 0; i < m.beam_count; ++i) {
     const Vec2 dir = unit_from_angle(scan.sensor.heading_rad + m.beam_angle_rad(i));
     const RayHit hit = world.ray_cast(scan.sensor.position, scan.sensor.position + m.max_range_m * dir);
@@ -87,7 +88,7 @@ TEST(Lrf, NoiseComesFromTheSeededEngine) {
   const World world(wall_ahead(3.0));
   const LrfModel m = lrf_model(LrfPreset::urg_04lx);
   std::mt19937_64 a(5), b(5);
-  const LrfScan s1 = world.scan(m, 0.01, &a), s2 = world.scan(m, 0.01, &b);
+  const LrfScan s1 = LrfScanner(world, m).scan(world, 0.01, &a), s2 = LrfScanner(world, m).scan(world, 0.01, &b);
   EXPECT_EQ(s1.ranges_m, s2.ranges_m);
   double sum_sq = 0;
   int hits = 0;

@@ -1,0 +1,314 @@
+#include "core/sim/lrf_scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/sim/world.hpp"
+
+namespace sfgm {
+namespace {
+
+// Beams added on each side of a shape's angular interval: the interval is computed in double
+// from the shape's float geometry, the beams are rotated in double and rounded to float, so
+// the true interval can differ from it by far less than one beam (0.35 deg for a URG-04LX).
+constexpr int kMarginBeams = 2;
+// A shape farther than the range by more than this cannot be hit by a beam of that length.
+constexpr double kRangeSlack_m = 0.01;
+
+bool is_identity(const b2Transform& xf) { return xf.p.x == 0.0f && xf.p.y == 0.0f && xf.q.s == 0.0f && xf.q.c == 1.0f; }
+
+double distance_to_segment(double px, double py, double ax, double ay, double bx, double by) {
+  const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+  double t = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(px - (ax + t * ex), py - (ay + t * ey));
+}
+
+}  // namespace
+
+namespace lrf_detail {
+
+void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1x, float& p1y,
+              std::vector<float>& p2x, std::vector<float>& p2y) {
+  const AgentState r = world.robot();
+  out.sensor.heading_rad = r.heading_rad;
+  out.sensor.position = r.position + model.mount_offset_m * unit_from_angle(r.heading_rad);
+  out.max_range_m = model.max_range_m;
+  out.field_of_view_rad = model.field_of_view_rad;
+  const int n = model.beam_count;
+  out.hit_kinds.assign(static_cast<std::size_t>(n), HitKind::none);
+  p2x.resize(static_cast<std::size_t>(n));
+  p2y.resize(static_cast<std::size_t>(n));
+  const b2Vec2 origin(static_cast<float>(out.sensor.position.x()), static_cast<float>(out.sensor.position.y()));
+  p1x = origin.x;
+  p1y = origin.y;
+  const float range = static_cast<float>(model.max_range_m);
+  const double step = n > 1 ? model.field_of_view_rad / (n - 1) : 1.0;
+  // Beam directions by successive rotation: one sincos a scan instead of one a beam.
+  const Vec2 turn = unit_from_angle(step);
+  Vec2 d = unit_from_angle(out.sensor.heading_rad - 0.5 * model.field_of_view_rad);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    const b2Vec2 p2 = origin + b2Vec2(static_cast<float>(d.x()) * range, static_cast<float>(d.y()) * range);
+    p2x[k] = p2.x;
+    p2y[k] = p2.y;
+    d = Vec2(turn.x() * d.x() - turn.y() * d.y(), turn.y() * d.x() + turn.x() * d.y());
+  }
+}
+
+void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
+                   std::mt19937_64* rng, LrfScan& out) {
+  std::normal_distribution<double> noise(0.0, noise_stddev_m > 0.0 ? noise_stddev_m : 1.0);
+  const std::size_t n = fraction.size();
+  out.ranges_m.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    double r_m = fraction[k] * model.max_range_m;
+    if (out.hit_kinds[k] != HitKind::none) {
+      if (noise_stddev_m > 0.0 && rng) r_m += noise(*rng);
+      r_m = std::clamp(r_m, model.min_range_m, model.max_range_m);
+    } else {
+      r_m = model.max_range_m;
+    }
+    out.ranges_m[k] = static_cast<float>(r_m);
+  }
+}
+
+}  // namespace lrf_detail
+
+LrfScanner::LrfScanner(const World& world, const LrfModel& model) : model_(model) {
+  for (const b2Body* body = world.physics().GetBodyList(); body; body = body->GetNext()) {
+    if (body->GetType() != b2_staticBody) continue;
+    const b2Transform& xf = body->GetTransform();
+    if (!is_identity(xf)) throw std::logic_error("LrfScanner: static bodies are expected at the origin");
+    for (const b2Fixture* fixture = body->GetFixtureList(); fixture; fixture = fixture->GetNext()) {
+      const b2Shape* shape = fixture->GetShape();
+      auto add_edge = [this](const b2Vec2& v1, const b2Vec2& v2) {
+        Edge e;
+        e.v1x = v1.x, e.v1y = v1.y, e.v2x = v2.x, e.v2y = v2.y;
+        const b2Vec2 r = v2 - v1;
+        b2Vec2 normal(r.y, -r.x);
+        normal.Normalize();  // as b2EdgeShape::RayCast does on every call
+        e.nx = normal.x, e.ny = normal.y, e.rx = r.x, e.ry = r.y, e.rr = b2Dot(r, r);
+        if (e.rr != 0.0f) edges_.push_back(e);  // Box2D never reports a hit on a zero-length edge
+      };
+      switch (shape->GetType()) {
+        case b2Shape::e_circle: {
+          const auto* c = static_cast<const b2CircleShape*>(shape);
+          const b2Vec2 p = xf.p + b2Mul(xf.q, c->m_p);
+          static_circles_.push_back({p.x, p.y, c->m_radius, hit_kind_of(*fixture)});
+          break;
+        }
+        case b2Shape::e_polygon: {
+          const auto* s = static_cast<const b2PolygonShape*>(shape);
+          Polygon p;
+          p.count = s->m_count;
+          for (int i = 0; i < s->m_count; ++i) {
+            p.vx[i] = s->m_vertices[i].x, p.vy[i] = s->m_vertices[i].y;
+            p.nx[i] = s->m_normals[i].x, p.ny[i] = s->m_normals[i].y;
+          }
+          polygons_.push_back(p);
+          break;
+        }
+        case b2Shape::e_edge: {
+          const auto* s = static_cast<const b2EdgeShape*>(shape);
+          add_edge(s->m_vertex1, s->m_vertex2);
+          break;
+        }
+        case b2Shape::e_chain: {
+          // b2ChainShape::RayCast casts against a default (two-sided) edge per child.
+          const auto* s = static_cast<const b2ChainShape*>(shape);
+          for (int i = 0; i + 1 < s->m_count; ++i) add_edge(s->m_vertices[i], s->m_vertices[i + 1]);
+          break;
+        }
+        default: break;
+      }
+    }
+  }
+}
+
+LrfScan LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64* rng) {
+  LrfScan out;
+  scan(world, noise_stddev_m, rng, out);
+  return out;
+}
+
+void LrfScanner::begin_fan(const World& world, LrfScan& out) {
+  lrf_detail::beam_fan(world, model_, out, p1x_, p1y_, dx_, dy_);
+  heading_rad_ = out.sensor.heading_rad;
+  const std::size_t n = dx_.size();
+  dd_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    // p2 - p1 and its squared length, as each Box2D shape computes them from the segment.
+    dx_[k] = dx_[k] - p1x_;
+    dy_[k] = dy_[k] - p1y_;
+    dd_[k] = dx_[k] * dx_[k] + dy_[k] * dy_[k];
+  }
+  fraction_.assign(n, 1.0f);
+  kind_.assign(n, HitKind::none);
+}
+
+void LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64* rng, LrfScan& out) {
+  begin_fan(world, out);
+  for (const Polygon& p : polygons_) sweep_polygon(p);
+  for (const Edge& e : edges_) sweep_edge(e);
+  for (const Circle& c : static_circles_) sweep_circle(c);
+  for (int i = 0; i < world.person_count(); ++i) {
+    const AgentState& a = world.person(i);
+    sweep_circle({static_cast<float>(a.position.x()), static_cast<float>(a.position.y()),
+                  static_cast<float>(a.radius_m), HitKind::person});
+  }
+  const AgentState& partner = world.partner();
+  sweep_circle({static_cast<float>(partner.position.x()), static_cast<float>(partner.position.y()),
+                static_cast<float>(partner.radius_m), HitKind::partner});
+  out.hit_kinds = kind_;
+  lrf_detail::finish_ranges(model_, fraction_, noise_stddev_m, rng, out);
+}
+
+// Beam index ranges covering [centre + low, centre + high] (relative to the heading), with a
+// margin; up to three pieces, since the interval may wrap past +-180 deg.
+void LrfScanner::add_ranges(double centre_rel_rad, double low_rad, double high_rad) {
+  range_count_ = 0;
+  const int n = model_.beam_count;
+  const double step = n > 1 ? model_.field_of_view_rad / (n - 1) : 1.0;
+  const double first = -0.5 * model_.field_of_view_rad;
+  for (double shift : {0.0, 2.0 * kPi, -2.0 * kPi}) {
+    const double a = centre_rel_rad + low_rad + shift, b = centre_rel_rad + high_rad + shift;
+    if (b < first - kMarginBeams * step || a > -first + kMarginBeams * step) continue;
+    const int lo = std::max(0, static_cast<int>(std::floor((a - first) / step)) - kMarginBeams);
+    const int hi = std::min(n - 1, static_cast<int>(std::ceil((b - first) / step)) + kMarginBeams);
+    if (lo <= hi) ranges_[static_cast<std::size_t>(range_count_++)] = {lo, hi};
+  }
+}
+
+namespace {
+double relative_angle(double x, double y, double ox, double oy, double reference_rad) {
+  return wrap_angle(std::atan2(y - oy, x - ox) - reference_rad);
+}
+}  // namespace
+
+void LrfScanner::sweep_polygon(const Polygon& p) {
+  // b2PolygonShape::RayCast with the ray in the polygon's frame (the identity for static bodies).
+  std::array<float, 8> numerator{};
+  bool outside = false;
+  for (int i = 0; i < p.count; ++i) {
+    numerator[i] = p.nx[i] * (p.vx[i] - p1x_) + p.ny[i] * (p.vy[i] - p1y_);
+    outside = outside || numerator[i] < 0.0f;
+  }
+  // With the start inside (every numerator >= 0) Box2D's lower bound never leaves 0: no hit.
+  if (!outside) return;
+  const double ox = p1x_, oy = p1y_;
+  double cx = 0, cy = 0, nearest = 1e300;
+  for (int i = 0; i < p.count; ++i) {
+    cx += p.vx[i], cy += p.vy[i];
+    const int j = (i + 1) % p.count;
+    nearest = std::min(nearest, distance_to_segment(ox, oy, p.vx[i], p.vy[i], p.vx[j], p.vy[j]));
+  }
+  if (nearest > model_.max_range_m + kRangeSlack_m) return;
+  cx /= p.count, cy /= p.count;
+  const double centre = relative_angle(cx, cy, ox, oy, heading_rad_);
+  double low = 0, high = 0;
+  for (int i = 0; i < p.count; ++i) {
+    const double a = relative_angle(p.vx[i], p.vy[i], ox, oy, heading_rad_ + centre);
+    low = std::min(low, a), high = std::max(high, a);
+  }
+  add_ranges(centre, low, high);
+  for (int r = 0; r < range_count_; ++r) {
+    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
+      const auto b = static_cast<std::size_t>(k);
+      const float dx = dx_[b], dy = dy_[b];
+      float lower = 0.0f, upper = fraction_[b];
+      int index = -1;
+      bool miss = false;
+      for (int i = 0; i < p.count; ++i) {
+        const float denominator = p.nx[i] * dx + p.ny[i] * dy;
+        if (denominator == 0.0f) {
+          if (numerator[i] < 0.0f) {
+            miss = true;
+            break;
+          }
+        } else if (denominator < 0.0f && numerator[i] < lower * denominator) {
+          lower = numerator[i] / denominator;
+          index = i;
+        } else if (denominator > 0.0f && numerator[i] < upper * denominator) {
+          upper = numerator[i] / denominator;
+        }
+        if (upper < lower) {
+          miss = true;
+          break;
+        }
+      }
+      if (!miss && index >= 0 && lower < fraction_[b]) {
+        fraction_[b] = lower;
+        kind_[b] = HitKind::obstacle;
+      }
+    }
+  }
+}
+
+void LrfScanner::sweep_edge(const Edge& e) {
+  // b2EdgeShape::RayCast, two-sided.
+  const double ox = p1x_, oy = p1y_;
+  const double distance = distance_to_segment(ox, oy, e.v1x, e.v1y, e.v2x, e.v2y);
+  if (distance > model_.max_range_m + kRangeSlack_m) return;
+  if (distance < 1e-6) {
+    range_count_ = 1;  // the ray starts on the edge: every beam may report it
+    ranges_[0] = {0, model_.beam_count - 1};
+  } else {
+    const double centre = relative_angle(0.5 * (double(e.v1x) + e.v2x), 0.5 * (double(e.v1y) + e.v2y), ox, oy, heading_rad_);
+    const double a1 = relative_angle(e.v1x, e.v1y, ox, oy, heading_rad_ + centre);
+    const double a2 = relative_angle(e.v2x, e.v2y, ox, oy, heading_rad_ + centre);
+    add_ranges(centre, std::min(a1, a2), std::max(a1, a2));
+  }
+  const float numerator = e.nx * (e.v1x - p1x_) + e.ny * (e.v1y - p1y_);
+  for (int r = 0; r < range_count_; ++r) {
+    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
+      const auto b = static_cast<std::size_t>(k);
+      const float dx = dx_[b], dy = dy_[b];
+      const float denominator = e.nx * dx + e.ny * dy;
+      if (denominator == 0.0f) continue;
+      const float t = numerator / denominator;
+      if (t < 0.0f || fraction_[b] < t) continue;
+      const float qx = p1x_ + t * dx, qy = p1y_ + t * dy;
+      const float s = ((qx - e.v1x) * e.rx + (qy - e.v1y) * e.ry) / e.rr;
+      if (s < 0.0f || 1.0f < s) continue;
+      if (t < fraction_[b]) {
+        fraction_[b] = t;
+        kind_[b] = HitKind::obstacle;
+      }
+    }
+  }
+}
+
+void LrfScanner::sweep_circle(const Circle& c) {
+  // b2CircleShape::RayCast.
+  const float sx = p1x_ - c.x, sy = p1y_ - c.y;
+  const float b = (sx * sx + sy * sy) - c.radius * c.radius;
+  const double distance = std::hypot(double(sx), double(sy));
+  if (distance - c.radius > model_.max_range_m + kRangeSlack_m) return;
+  if (b <= 0.0f) {
+    range_count_ = 1;  // the ray starts inside or on the circle: let the formula decide per beam
+    ranges_[0] = {0, model_.beam_count - 1};
+  } else {
+    const double half = std::asin(std::min(1.0, c.radius / distance));
+    add_ranges(relative_angle(c.x, c.y, p1x_, p1y_, heading_rad_), -half, half);
+  }
+  for (int r = 0; r < range_count_; ++r) {
+    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const float cc = sx * dx_[i] + sy * dy_[i];
+      const float rr = dd_[i];
+      const float sigma = cc * cc - rr * b;
+      if (sigma < 0.0f || rr < b2_epsilon) continue;
+      float a = -(cc + std::sqrt(sigma));
+      if (0.0f <= a && a <= fraction_[i] * rr) {
+        a /= rr;
+        if (a < fraction_[i]) {
+          fraction_[i] = a;
+          kind_[i] = c.kind;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace sfgm
