@@ -18,17 +18,52 @@ bool is_recording(const std::string& path) {
   return path.size() >= 6 && path.compare(path.size() - 6, 6, ".jsonl") == 0;
 }
 
-// Tool hotkeys (docs/EDITOR.md).
-struct ToolKey {
-  int key;
-  editor::Tool tool;
+// Edit mode's keys (docs/EDITOR.md) as one table: the dispatch and the F1 help read it.
+struct EditKeyContext {
+  editor::EditorSession& session;
+  render::Camera& camera;
+  bool shift;
 };
-constexpr ToolKey kToolKeys[] = {{GLFW_KEY_V, editor::Tool::select},   {GLFW_KEY_B, editor::Tool::rectangle},
-                                 {GLFW_KEY_P, editor::Tool::polygon},  {GLFW_KEY_W, editor::Tool::wall},
-                                 {GLFW_KEY_C, editor::Tool::circle},   {GLFW_KEY_X, editor::Tool::eraser},
-                                 {GLFW_KEY_S, editor::Tool::robot},    {GLFW_KEY_G, editor::Tool::goal},
-                                 {GLFW_KEY_A, editor::Tool::partner},  {GLFW_KEY_H, editor::Tool::person},
-                                 {GLFW_KEY_D, editor::Tool::bounds}};
+struct EditKey {
+  int key;
+  bool ctrl;
+  bool repeat;
+  const char* keys;  // as the help shows them
+  const char* what;
+  void (*run)(EditKeyContext&);
+};
+
+double nudge_step(const EditKeyContext& c) { return (c.session.snap.enabled ? c.session.snap.step_m : 0.01) * (c.shift ? 10.0 : 1.0); }
+double turn_step(const EditKeyContext& c) { return (c.shift ? 1.0 : 15.0) * kPi / 180.0; }
+
+const EditKey kEditKeys[] = {
+    {GLFW_KEY_V, false, false, "V", "select / move", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::select); }},
+    {GLFW_KEY_B, false, false, "B", "box (rectangle)", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::rectangle); }},
+    {GLFW_KEY_P, false, false, "P", "polygon", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::polygon); }},
+    {GLFW_KEY_W, false, false, "W", "wall", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::wall); }},
+    {GLFW_KEY_C, false, false, "C", "circle", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::circle); }},
+    {GLFW_KEY_X, false, false, "X", "eraser", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::eraser); }},
+    {GLFW_KEY_S, false, false, "S", "robot start", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::robot); }},
+    {GLFW_KEY_G, false, false, "G", "goal", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::goal); }},
+    {GLFW_KEY_A, false, false, "A", "partner", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::partner); }},
+    {GLFW_KEY_H, false, false, "H", "person (click: add route points)", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::person); }},
+    {GLFW_KEY_D, false, false, "D", "bounds", [](EditKeyContext& c) { c.session.set_tool(editor::Tool::bounds); }},
+    {GLFW_KEY_ENTER, false, false, "Enter", "finish the polygon or route", [](EditKeyContext& c) { c.session.finish(); }},
+    {GLFW_KEY_KP_ENTER, false, false, "", "", [](EditKeyContext& c) { c.session.finish(); }},
+    {GLFW_KEY_ESCAPE, false, false, "Esc", "cancel the shape being drawn", [](EditKeyContext& c) { c.session.cancel(); }},
+    {GLFW_KEY_DELETE, false, false, "Delete / Backspace", "delete the selection", [](EditKeyContext& c) { c.session.erase_selection(); }},
+    {GLFW_KEY_BACKSPACE, false, false, "", "", [](EditKeyContext& c) { c.session.erase_selection(); }},
+    {GLFW_KEY_F, false, false, "F", "fit the scenario", [](EditKeyContext& c) { c.camera.fit(c.session.scenario().bounds); }},
+    {GLFW_KEY_LEFT, false, true, "Arrows", "nudge the selection one snap step (Shift: x10)", [](EditKeyContext& c) { c.session.nudge({-nudge_step(c), 0}); }},
+    {GLFW_KEY_RIGHT, false, true, "", "", [](EditKeyContext& c) { c.session.nudge({nudge_step(c), 0}); }},
+    {GLFW_KEY_UP, false, true, "", "", [](EditKeyContext& c) { c.session.nudge({0, nudge_step(c)}); }},
+    {GLFW_KEY_DOWN, false, true, "", "", [](EditKeyContext& c) { c.session.nudge({0, -nudge_step(c)}); }},
+    {GLFW_KEY_LEFT_BRACKET, false, true, "[ / ]", "rotate the selection 15 deg (Shift: 1 deg)", [](EditKeyContext& c) { c.session.rotate_selection(turn_step(c)); }},
+    {GLFW_KEY_RIGHT_BRACKET, false, true, "", "", [](EditKeyContext& c) { c.session.rotate_selection(-turn_step(c)); }},
+    {GLFW_KEY_Z, true, true, "Ctrl+Z", "undo (Ctrl+Shift+Z: redo)", [](EditKeyContext& c) { c.shift ? c.session.redo() : c.session.undo(); }},
+    {GLFW_KEY_Y, true, true, "Ctrl+Y", "redo", [](EditKeyContext& c) { c.session.redo(); }},
+    {GLFW_KEY_G, true, false, "Ctrl+G", "snap to the grid on / off", [](EditKeyContext& c) { c.session.snap.enabled = !c.session.snap.enabled; }},
+};
 
 }  // namespace
 
@@ -71,45 +106,32 @@ std::string EditMode::status_text() const {
   return name + (session_.dirty() ? " *" : "") + "  |  " + editor::tool_name(session_.tool());
 }
 
-void EditMode::input(render::Camera& camera, Actions& actions) {
+std::vector<HelpRow> EditMode::key_help() {
+  std::vector<HelpRow> rows;
+  for (const EditKey& k : kEditKeys)
+    if (k.keys[0] != '\0') rows.push_back({k.keys, k.what});
+  rows.push_back({"Ctrl+N", "new scenario from a template"});
+  rows.push_back({"Left drag", "draw with the tool, move with select"});
+  rows.push_back({"Wheel / middle or right drag", "zoom / pan"});
+  return rows;
+}
+
+void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presses) {
   const ImGuiIO& io = ImGui::GetIO();
-  auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
-  if (!io.WantCaptureKeyboard && !io.KeyCtrl && !io.KeyAlt && pressed(GLFW_KEY_E)) set_active(!active_);
   if (!active_) return;
 
   editor::EditorSession& s = session_;
-  if (!io.WantCaptureKeyboard) {
-    if (io.KeyCtrl) {
-      if (pressed(GLFW_KEY_Z, true)) io.KeyShift ? s.redo() : s.undo();
-      if (pressed(GLFW_KEY_Y, true)) s.redo();
-      if (pressed(GLFW_KEY_S)) {
-        if (io.KeyShift || s.path().empty()) {
-          save_as_path_ = s.path().empty() ? "scenario.json" : s.path();
-          open_save_as_ = true;
-          after_save_as_ = Pending::none;
-        } else {
-          actions.save_path = std::string();
-        }
-      }
-      if (pressed(GLFW_KEY_N)) ask_unsaved(Pending::new_scenario);
-      if (pressed(GLFW_KEY_Q)) actions.quit = true;
-      if (pressed(GLFW_KEY_G)) s.snap.enabled = !s.snap.enabled;
-    } else {
-      for (const ToolKey& k : kToolKeys)
-        if (pressed(k.key)) s.set_tool(k.tool);
-      if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) s.finish();
-      if (pressed(GLFW_KEY_ESCAPE)) s.cancel();
-      if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) s.erase_selection();
-      if (pressed(GLFW_KEY_F)) camera.fit(s.scenario().bounds);
-      if (pressed(GLFW_KEY_F1)) actions.show_help = !actions.show_help;
-      const double step = (s.snap.enabled ? s.snap.step_m : 0.01) * (io.KeyShift ? 10.0 : 1.0);
-      if (pressed(GLFW_KEY_LEFT, true)) s.nudge({-step, 0});
-      if (pressed(GLFW_KEY_RIGHT, true)) s.nudge({step, 0});
-      if (pressed(GLFW_KEY_UP, true)) s.nudge({0, step});
-      if (pressed(GLFW_KEY_DOWN, true)) s.nudge({0, -step});
-      const double turn = (io.KeyShift ? 1.0 : 15.0) * kPi / 180.0;
-      if (pressed(GLFW_KEY_LEFT_BRACKET, true)) s.rotate_selection(turn);
-      if (pressed(GLFW_KEY_RIGHT_BRACKET, true)) s.rotate_selection(-turn);
+  for (const KeyPress& p : presses) {
+    if (p.alt) continue;
+    if (p.ctrl && p.key == GLFW_KEY_N && !p.repeat) {
+      ask_unsaved(Pending::new_scenario);
+      continue;
+    }
+    EditKeyContext context{s, camera, p.shift};
+    for (const EditKey& k : kEditKeys) {
+      if (k.key != p.key || k.ctrl != p.ctrl || (p.repeat && !k.repeat)) continue;
+      k.run(context);
+      break;
     }
   }
 
@@ -130,6 +152,12 @@ void EditMode::input(render::Camera& camera, Actions& actions) {
   } else if (pressed_in_viewport_ || (cursor_inside_ && !io.WantCaptureMouse)) {
     s.pointer_move(world);
   }
+}
+
+void EditMode::request_save_as() {
+  save_as_path_ = session_.path().empty() ? "scenario.json" : session_.path();
+  open_save_as_ = true;
+  after_save_as_ = Pending::none;
 }
 
 void EditMode::ask_unsaved(Pending then) {

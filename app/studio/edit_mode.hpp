@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/action_table.hpp"
+#include "app/studio/key_queue.hpp"
 #include "app/studio/studio_state.hpp"
 #include "core/draw/debug_draw.hpp"
 #include "core/draw/scene_draw.hpp"
@@ -38,8 +40,13 @@ class EditMode {
   editor::EditorSession& session() { return session_; }
   const editor::EditorSession& session() const { return session_; }
 
-  // Every frame, after ImGui::NewFrame: E and the edit shortcuts, the viewport's left mouse.
-  void input(render::Camera& camera, Actions& actions);
+  // Every frame, after ImGui::NewFrame: the edit shortcuts among this frame's key presses
+  // (those no text field took) and the viewport's left mouse.
+  void input(render::Camera& camera, const std::vector<KeyPress>& presses);
+  // The keys of edit mode, as the F1 help lists them (the same table dispatches them).
+  static std::vector<HelpRow> key_help();
+  // Edit mode's own Save as (a scenario without a path, or Ctrl+Shift+S).
+  void request_save_as();
   // Takes over the studio's scenario requests (open a .json, save, save as, quit) at the
   // safe point; returns the scenario the live simulation is to be rebuilt from, if any.
   struct Rebuild {

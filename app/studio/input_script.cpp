@@ -22,7 +22,8 @@ int key_code(const std::string& name) {
       {"LEFT", GLFW_KEY_LEFT},     {"RIGHT", GLFW_KEY_RIGHT},   {"UP", GLFW_KEY_UP},
       {"DOWN", GLFW_KEY_DOWN},     {"HOME", GLFW_KEY_HOME},     {"END", GLFW_KEY_END},
       {"LEFT_BRACKET", GLFW_KEY_LEFT_BRACKET}, {"RIGHT_BRACKET", GLFW_KEY_RIGHT_BRACKET},
-      {"F1", GLFW_KEY_F1},         {"F12", GLFW_KEY_F12}};
+      {"F1", GLFW_KEY_F1},         {"F12", GLFW_KEY_F12},       {"EQUAL", GLFW_KEY_EQUAL},
+      {"MINUS", GLFW_KEY_MINUS}};
   const auto it = kNames.find(name);
   if (it == kNames.end()) throw std::runtime_error("unknown key " + name);
   return it->second;
@@ -106,6 +107,14 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       up.type = T::key_up;
       add(down);
       add(up);
+    } else if (op == "tap") {
+      std::string name;
+      if (!(words >> name)) fail();
+      Step s = step_of(T::key_tap);
+      s.key = key_code(name);
+      s.frames = 1;
+      words >> s.frames;
+      add(s);
     } else if (op == "text") {
       Step s = step_of(T::text);
       std::getline(words >> std::ws, s.text);
@@ -165,6 +174,12 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
         if (s.type == T::key_up && s.ctrl) key_event(window, GLFW_KEY_LEFT_CONTROL, action, 0);
         break;
       }
+      case T::key_tap:
+        for (int i = 0; i < s.frames; ++i) {
+          key_event(window, s.key, GLFW_PRESS, 0);
+          key_event(window, s.key, GLFW_RELEASE, 0);
+        }
+        break;
       case T::text:
         for (unsigned char c : s.text) char_event(window, c);
         break;

@@ -7,6 +7,8 @@
 //   move X Y | down | up | click X Y | dblclick X Y | drag X1 Y1 X2 Y2
 //   move_px X Y                       screen pixels
 //   key NAME [ctrl] [shift]           NAME: A..Z, 0..9, ENTER, ESCAPE, DELETE, LEFT, ...
+//                                     (pressed on one frame, released on the next)
+//   tap NAME [N]                      N presses and releases all within one frame (a fast typist)
 //   text STRING                       typed characters (the rest of the line)
 //   wait N | sleep SECONDS | screenshot PATH | quit | crash (exit at once, no clean-up)
 #include <filesystem>
@@ -30,7 +32,7 @@ class InputScript {
 
  private:
   struct Step {
-    enum class Type { move_world, move_px, down, up, key_down, key_up, text, wait, sleep, screenshot, quit, crash };
+    enum class Type { move_world, move_px, down, up, key_down, key_up, key_tap, text, wait, sleep, screenshot, quit, crash };
     Type type = Type::wait;
     double x = 0, y = 0;
     int key = 0;

@@ -1,5 +1,7 @@
 #include "app/studio/live_simulation.hpp"
 
+#include <algorithm>
+
 namespace sfgm::studio {
 
 ParameterSource fixed_mid_levels() {
@@ -58,10 +60,17 @@ bool LiveSimulation::step() {
 }
 
 bool LiveSimulation::branch_at(std::size_t k) {
-  const std::vector<Frame>& frames = episode_->trajectory().frames;
   const std::size_t decisions = static_cast<std::size_t>(episode_->decisions());
   if (k >= decisions) return false;  // nothing recorded after k: already the head
+  const std::vector<Frame> frames(episode_->trajectory().frames.begin(),
+                                  episode_->trajectory().frames.begin() + static_cast<std::ptrdiff_t>(k));
+  replay_decisions(frames, k);
+  return true;
+}
+
+void LiveSimulation::replay_decisions(const std::vector<Frame>& frames, std::size_t k) {
   std::vector<Decision> replay;
+  k = std::min(k, frames.size());
   replay.reserve(k);
   for (std::size_t i = 0; i < k; ++i) {
     const Frame& f = frames[i];
@@ -70,9 +79,11 @@ bool LiveSimulation::branch_at(std::size_t k) {
     replay.push_back({has_levels ? parameters_from_levels(f.levels) : f.parameters, f.levels});
   }
   episode_ = std::make_unique<Episode>(scenario_, seed_);
-  for (const Decision& d : replay) episode_->step(d.parameters, d.levels);  // same seed, same choices
+  for (const Decision& d : replay) {
+    if (episode_->done()) break;
+    episode_->step(d.parameters, d.levels);  // same seed, same choices
+  }
   update_preview();
-  return true;
 }
 
 void LiveSimulation::update_preview() {

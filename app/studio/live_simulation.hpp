@@ -37,6 +37,9 @@ class LiveSimulation {
   // seed, so the very same frames) and drops what came after; the next step continues from
   // frame k with the current source. False when k is not before the head.
   bool branch_at(std::size_t k);
+  // Restarts the episode and steps it with the decisions recorded in frames [0, k) (a
+  // recording of the same scenario and seed gives the very same frames).
+  void replay_decisions(const std::vector<Frame>& frames, std::size_t k);
   bool done() const { return episode_->done(); }
   EpisodeStatus status() const { return episode_->status(); }
   std::uint64_t seed() const { return seed_; }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/action_table.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/replay.hpp"
 #include "app/studio/settings.hpp"
@@ -40,10 +41,12 @@ struct PathPrompt {
   bool just_opened = false;
 };
 
-void draw_main_menu(StudioSettings& settings, StepController& steps, PathPrompt& prompt, Actions& actions,
-                    bool training_active);
+// Opens the path prompt of `kind` with `initial` typed in; draw_path_prompt shows it and, on
+// OK, sets the matching request in `actions`.
+void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* initial);
+void draw_path_prompt(PathPrompt& prompt, Actions& actions);
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
-                           StudioSettings& settings, Actions& actions);
+                           Actions& actions);
 void draw_layers_panel(SceneLayers& layers, double& force_scale_m_per_N, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
 void draw_inspector(const Frame& frame, const MetricsCache& metrics, const std::string& source_label);
@@ -53,7 +56,8 @@ void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, Tra
 // Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
                    StepController& steps, Actions& actions, const std::string& label);
-void draw_help_windows(Actions& actions);
+// The F1 help lists `rows` (from the action table, so it always matches the keys).
+void draw_help_windows(Actions& actions, const std::vector<HelpRow>& rows, bool edit_mode);
 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);

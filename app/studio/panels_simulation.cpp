@@ -31,24 +31,23 @@ void layer_row(const char* label, const char* key, bool& on, const Color& color)
 }  // namespace
 
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
-                           StudioSettings& settings, Actions& actions) {
+                           Actions& actions) {
   const float w = ImGui::GetContentRegionAvail().x;
   const float bw = (w - 3 * ImGui::GetStyle().ItemSpacing.x) / 4.0f;
   if (ImGui::Button(steps.paused() ? "Play" : "Pause", ImVec2(bw, 0))) steps.toggle();
   ImGui::SameLine();
-  if (ImGui::Button("Step", ImVec2(bw, 0))) actions.step_forward = true;
+  if (ImGui::Button("Step", ImVec2(bw, 0))) actions.request(Command::step_forward);
   ImGui::SameLine();
-  if (ImGui::Button("Back", ImVec2(bw, 0))) actions.step_back = true;
+  if (ImGui::Button("Back", ImVec2(bw, 0))) actions.request(Command::step_back);
   ImGui::SameLine();
-  if (ImGui::Button("Reset", ImVec2(bw, 0))) actions.reset = true;
+  if (ImGui::Button("Reset", ImVec2(bw, 0))) actions.request(Command::reset);
   float speed = static_cast<float>(steps.speed());
   ImGui::SetNextItemWidth(w - ImGui::CalcTextSize("New seed").x - 3 * ImGui::GetStyle().ItemSpacing.x - 8);
   if (ImGui::SliderFloat("##speed", &speed, static_cast<float>(StepController::kMinSpeed),
                          static_cast<float>(StepController::kMaxSpeed), "speed %.1fx", ImGuiSliderFlags_Logarithmic))
     steps.set_speed(speed);
-  settings.speed = steps.speed();
   ImGui::SameLine();
-  if (ImGui::Button("New seed")) actions.new_seed = true;
+  if (ImGui::Button("New seed")) actions.request(Command::new_seed);
   ImGui::Text("seed %llu   %s", static_cast<unsigned long long>(live.seed()), status_name(live.status()));
   ImGui::Text("t = %.1f s of %.0f s", live.episode().world().time_s(), live.scenario().time_limit_s);
   ImGui::TextDisabled("parameters: %s", policy.name.c_str());
@@ -112,20 +111,20 @@ void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* t
     view.follow_head = false;
   }
   ImGui::SameLine();
-  if (ImGui::Button("<")) actions.step_back = true;
+  if (ImGui::Button("<")) actions.request(Command::step_back);
   ImGui::SameLine();
   if (ImGui::Button(steps.paused() ? " Play " : "Pause ")) steps.toggle();
   ImGui::SameLine();
-  if (ImGui::Button(">")) actions.step_forward = true;
+  if (ImGui::Button(">")) actions.request(Command::step_forward);
   ImGui::SameLine();
   if (ImGui::Button(">|")) {
     view.cursor = static_cast<std::size_t>(last);
     view.follow_head = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Collision")) actions.jump_collision = true;
+  if (ImGui::Button("Collision")) actions.request(Command::jump_collision);
   ImGui::SameLine();
-  if (ImGui::Button("Largest turn")) actions.jump_heading = true;
+  if (ImGui::Button("Largest turn")) actions.request(Command::jump_heading);
   ImGui::SameLine();
   ImGui::Text("frame %d / %d   t = %.2f s   %s", cursor, last, time_s, label.c_str());
 

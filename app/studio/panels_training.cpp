@@ -59,16 +59,16 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
   ImGui::Checkbox("show the training live in the viewport", &in.view_live);
 
   if (!active) {
-    if (ImGui::Button("Start")) actions.start_training = true;
+    if (ImGui::Button("Start")) actions.request(Command::start_training);
   } else {
     if (phase == TrainingPhase::running ? ImGui::Button("Pause") : ImGui::Button("Resume"))
-      (phase == TrainingPhase::running ? actions.pause_training : actions.resume_training) = true;
+      actions.request(phase == TrainingPhase::running ? Command::pause_training : Command::resume_training);
     ImGui::SameLine();
-    if (ImGui::Button("Stop")) actions.stop_training = true;
+    if (ImGui::Button("Stop")) actions.request(Command::stop_training);
   }
   ImGui::SameLine();
   ImGui::BeginDisabled(!has_trained);
-  if (ImGui::Button("Drive with it")) actions.use_trained_policy = true;
+  if (ImGui::Button("Drive with it")) actions.request(Command::use_trained_policy);
   ImGui::SameLine();
   if (ImGui::Button("Save policy")) actions.save_policy = std::string("studio.policy");
   ImGui::EndDisabled();

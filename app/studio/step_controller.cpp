@@ -10,12 +10,14 @@ void StepController::faster() { set_speed(speed_ * 2.0); }
 void StepController::slower() { set_speed(speed_ * 0.5); }
 
 int StepController::decisions_due(double wall_dt_s, double decision_period_s, StepStatus* status) {
-  if (single_step_) {
-    single_step_ = false;
+  if (single_steps_ > 0) {
+    // Every step asked for is taken (five quick taps, five steps), at most a frame's worth now.
+    const int due = std::min(single_steps_, kMaxDecisionsPerFrame);
+    single_steps_ -= due;
     paused_ = true;
     accumulator_s_ = 0.0;
     if (status) *status = StepStatus::stepped;
-    return 1;
+    return due;
   }
   if (paused_) {
     if (status) *status = StepStatus::paused;

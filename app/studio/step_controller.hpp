@@ -16,7 +16,7 @@ class StepController {
   void pause() { paused_ = true; accumulator_s_ = 0.0; }
   void toggle() { paused_ ? play() : pause(); }
   bool paused() const { return paused_; }
-  void request_single_step() { single_step_ = true; }
+  void request_single_step() { ++single_steps_; }
 
   double speed() const { return speed_; }
   void set_speed(double speed);
@@ -29,7 +29,7 @@ class StepController {
 
  private:
   bool paused_ = true;
-  bool single_step_ = false;
+  int single_steps_ = 0;  // asked for and not yet taken
   double speed_ = 1.0;
   double accumulator_s_ = 0.0;
 };

@@ -1,4 +1,4 @@
-// Window and context set-up, the main loop and the automation flags.
+// Window and context set-up and the main loop, frame by frame as a recipe.
 #include "app/studio/studio_app.hpp"
 
 #include <GLFW/glfw3.h>
@@ -26,7 +26,7 @@ struct Studio::Window {
   GLFWwindow* handle = nullptr;
   bool imgui_glfw = false, imgui_gl = false;
 
-  Window(int width, int height, bool visible) {
+  Window(int width, int height, bool visible, KeyQueue& keys) {
     glfwSetErrorCallback([](int code, const char* text) { std::cerr << "GLFW error " << code << ": " << text << "\n"; });
     if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is DISPLAY set? try xvfb-run)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -41,6 +41,7 @@ struct Studio::Window {
       throw std::runtime_error("cannot create a window with an OpenGL 3.3 core context");
     }
     glfwMakeContextCurrent(handle);
+    keys.install(handle);  // before ImGui's backend, which chains its key callback to it
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // panel state lives in our settings file
@@ -119,25 +120,16 @@ void use_nearest_font_filtering() {
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  const double frac = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1.0 - frac) + v[i + 1] * frac : v[i];
-}
-
 }  // namespace
 
-Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time_(std::chrono::steady_clock::now()) {
+Studio::Studio(StudioOptions options)
+    : options_(std::move(options)), automation_(options_), start_time_(std::chrono::steady_clock::now()) {
   if (!options_.no_settings) settings_ = load_settings(settings_file());
-  const bool automated = !options_.screenshot_path.empty() || options_.bench_frames > 0;
   int width = settings_.window_width, height = settings_.window_height;
-  if (automated) width = 1280, height = 720;
+  if (automation_.automated()) width = 1280, height = 720;
   if (options_.window_width > 0) width = options_.window_width;
   if (options_.window_height > 0) height = options_.window_height;
-  window_ = std::make_unique<Window>(width, height, true);
+  window_ = std::make_unique<Window>(width, height, true, keys_);
   glfw_ = window_->handle;
   float xs = 1.0f, ys = 1.0f;
   glfwGetWindowContentScale(window_->handle, &xs, &ys);
@@ -153,12 +145,8 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
                                            fixed_mid_levels());
   scenario_path_ = path;
   settings_.add_recent(path);
-  if (!options_.policy_path.empty()) {
-    auto policy = std::make_shared<Policy>(load_policy(options_.policy_path));
-    loaded_policy_ = policy;
-    use_policy(std::shared_ptr<const QLearner>(policy, &policy->learner),
-               "policy " + std::filesystem::path(options_.policy_path).filename().string());
-  }
+  if (!options_.policy_path.empty() && !load_policy_file(options_.policy_path))
+    throw std::runtime_error("cannot load the policy " + options_.policy_path);
   if (!options_.replay_path.empty()) {
     if (!open_file(options_.replay_path)) throw std::runtime_error("cannot replay " + options_.replay_path);
     if (options_.replay_frame) {
@@ -167,12 +155,17 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
                                            frames.empty() ? 0 : frames.size() - 1);
     }
   }
-  if (options_.bench_frames > 0) {
+  if (automation_.bench()) {
     settings_.layers.set_all(true);  // --layers can then take some away, to measure them
     auto_restart_ = true;
   }
   if (!options_.layers.empty()) apply_layer_spec(options_.layers);
-  if (options_.play || options_.bench_frames > 0) steps_.play();
+  if (options_.play || automation_.bench()) steps_.play();
+  if (automation_.wants_training()) {
+    training_.inputs.episodes = automation_.train_episodes();
+    training_.inputs.view_live = true;
+    actions_.request(Command::start_training);
+  }
   select_tab_ = options_.tab;
   EditModeConfig edit_config;
   edit_config.autosave_period_s = options_.autosave_period_s;
@@ -183,12 +176,16 @@ Studio::Studio(StudioOptions options) : options_(std::move(options)), start_time
   edit_ = std::make_unique<EditMode>(edit_config);
   edit_->start(live_->scenario(), scenario_path_, options_.edit);
   if (!options_.input_script_path.empty()) input_script_ = InputScript::load(options_.input_script_path);
+  build_actions();
   layout_viewport();
   actions_.fit = true;
+  vsync_ = !settings_.vsync;  // forces the first glfwSwapInterval call
+  saved_settings_text_ = settings_text(settings_);
+  last_frame_start_ = std::chrono::steady_clock::now();
 }
 
 Studio::~Studio() {
-  training_.stop();
+  training_.worker.stop();
   renderer_.reset();
 }
 
@@ -224,142 +221,141 @@ void Studio::apply_layer_spec(const std::string& spec) {
 }
 
 int Studio::run() {
-  const bool bench = options_.bench_frames > 0;
-  const bool screenshot = !options_.screenshot_path.empty();
-  const int frame_limit = bench ? options_.bench_frames : (screenshot ? std::max(1, options_.frames) : -1);
-  std::vector<double> frame_ms;
-  frame_ms.reserve(static_cast<std::size_t>(std::max(0, frame_limit)));
-  double first_frame_ms = -1.0;
-  bool vsync = !settings_.vsync;  // forces the first glfwSwapInterval call
-  auto last = std::chrono::steady_clock::now();
-  int frame = 0;
-  bool training_requested = options_.train_episodes > 0;
-  if (training_requested) {
-    training_inputs_.episodes = options_.train_episodes;
-    training_inputs_.view_live = true;
-    actions_.start_training = true;
-  }
   int exit_code = 0;
-  const bool persist_settings = !options_.no_settings && !bench && !screenshot;
-  std::string saved_settings_text = settings_text(settings_);
-  double settings_checked_s = 0.0;
-  while (!glfwWindowShouldClose(window_->handle)) {
-    const bool want_vsync = settings_.vsync && !bench && !screenshot;
-    if (want_vsync != vsync) {
-      vsync = want_vsync;
-      glfwSwapInterval(vsync ? 1 : 0);
-    }
-    glfwPollEvents();
-    if (glfwWindowShouldClose(window_->handle) && !edit_->quit_allowed())
-      glfwSetWindowShouldClose(window_->handle, GLFW_FALSE);  // unsaved edits: it asks first
-    const auto now = std::chrono::steady_clock::now();
-    const double dt = std::chrono::duration<double>(now - last).count();
-    last = now;
-    now_s_ = std::chrono::duration<double>(now - start_time_).count();
-    if (dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(dt, 1e-4));
-
-    ImGui_ImplOpenGL3_NewFrame();
-    if (frame == 0) use_nearest_font_filtering();
-    ImGui_ImplGlfw_NewFrame();
-    if (input_script_) input_script_->apply(window_->handle, camera_, actions_);
-    ImGui::NewFrame();
-    layout_viewport();
+  while (!glfwWindowShouldClose(glfw_)) {
+    const double dt = begin_frame();
     frame_input();
     frame_actions();
-    if (actions_.quit) {
-      if (edit_->quit_allowed()) glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
-      actions_.quit = false;
-    }
-    frame_advance(frame == 0 ? 0.0 : dt);
+    frame_advance(frame_ == 0 ? 0.0 : dt);
     frame_training();
     frame_panels();
-
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(window_->handle, &fb_w, &fb_h);
-    glViewport(0, 0, fb_w, fb_h);
-    const Color& bg = palette_.background;
-    glClearColor(bg.r, bg.g, bg.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    frame_scene();
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
-    // Automation: a training started from the UI holds the screenshot until it is done.
-    const bool training_busy = training_requested && (training_.phase() == TrainingPhase::running ||
-                                                       plots_.summaries.size() < static_cast<std::size_t>(options_.train_episodes));
-    const bool last_frame = frame_limit > 0 && frame + 1 >= frame_limit && !training_busy;
-    if (screenshot && last_frame) {
-      const render::RgbaImage image = render::capture_back_buffer(fb_w, fb_h);
-      if (!write_png(options_.screenshot_path, image)) {
-        std::cerr << "sfgm-studio: cannot write " << options_.screenshot_path << "\n";
-        exit_code = 1;
-      }
-      if (!options_.info_path.empty()) write_info(options_.info_path);
-    }
-    if (actions_.export_png) {
-      const render::RgbaImage image = render::capture_back_buffer(fb_w, fb_h);
-      notify(write_png(*actions_.export_png, image) ? "saved " + *actions_.export_png
-                                                    : "cannot write " + *actions_.export_png);
-      actions_.export_png.reset();
-    }
-    glfwSwapBuffers(window_->handle);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
-    if (first_frame_ms < 0)
-      first_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time_).count();
-    if (bench && frame > 0) frame_ms.push_back(ms + 0.0);
-    ++frame;
-    if (last_frame) break;
-    if (persist_settings && now_s_ - settings_checked_s >= 1.0) {
-      // Saved as soon as they change (checked once a second), so a crash or a kill loses at
-      // most a second of layout and layer choices, not the whole session's.
-      settings_checked_s = now_s_;
-      glfwGetWindowSize(window_->handle, &settings_.window_width, &settings_.window_height);
-      std::string text = settings_text(settings_);
-      if (text != saved_settings_text) {
-        save_settings(settings_, settings_file());
-        saved_settings_text = std::move(text);
-      }
-    }
-    if (training_requested && now_s_ > 300.0) {
+    render_frame();
+    const bool stop = frame_automation();
+    end_frame();
+    if (stop) break;
+    if (automation_.training_overdue(now_s_)) {
       std::cerr << "sfgm-studio: training did not finish in 300 s\n";
       exit_code = 1;
       break;
     }
   }
-  if (bench) {
-    // Frame time: wall time from one frame's start to the next one's, vsync off.
-    std::vector<double> intervals;
-    std::printf("sfgm-studio bench: %d frames at %dx%d, every layer on, scenario %s\n", frame,
-                static_cast<int>(ImGui::GetIO().DisplaySize.x), static_cast<int>(ImGui::GetIO().DisplaySize.y),
-                live_->scenario().name.c_str());
-    std::printf("first_frame_ms %.1f\n", first_frame_ms);
-    std::printf("frame_ms p50 %.2f p90 %.2f p99 %.2f max %.2f\n", percentile(frame_ms, 0.5), percentile(frame_ms, 0.9),
-                percentile(frame_ms, 0.99), percentile(frame_ms, 1.0));
+  if (automation_.failed()) exit_code = 1;
+  if (automation_.bench()) {
+    BenchFrameStats stats;
+    stats.width = static_cast<int>(ImGui::GetIO().DisplaySize.x);
+    stats.height = static_cast<int>(ImGui::GetIO().DisplaySize.y);
+    stats.scenario = live_->scenario().name;
+    stats.scene_vertices = scene_stats_.vertices;
+    stats.scene_draw_calls = scene_stats_.draw_calls;
     const ImDrawData* ui = ImGui::GetDrawData();
-    int ui_commands = 0;
-    for (int i = 0; ui != nullptr && i < ui->CmdListsCount; ++i) ui_commands += ui->CmdLists[i]->CmdBuffer.Size;
-    std::printf("last frame: scene %zu vertices in %d draw call(s); ui %d vertices in %d draw calls\n",
-                scene_stats_.vertices, scene_stats_.draw_calls, ui != nullptr ? ui->TotalVtxCount : 0, ui_commands);
-    const double median = percentile(frame_ms, 0.5);
-    std::printf("fps %.1f\n", median > 0 ? 1000.0 / median : 0.0);
-    std::fflush(stdout);
+    for (int i = 0; ui != nullptr && i < ui->CmdListsCount; ++i) stats.ui_draw_calls += ui->CmdLists[i]->CmdBuffer.Size;
+    stats.ui_vertices = ui != nullptr ? ui->TotalVtxCount : 0;
+    automation_.print_bench(stats, frame_);
   }
-  if (persist_settings) {
-    glfwGetWindowSize(window_->handle, &settings_.window_width, &settings_.window_height);
-    save_settings(settings_, settings_file());
-  }
+  save_settings_if_changed(true);
   edit_->clean_exit();  // a clean exit leaves no autosave behind
   return exit_code;
 }
 
-void Studio::write_info(const std::string& path) const {
+double Studio::begin_frame() {
+  const bool want_vsync = settings_.vsync && !automation_.automated();
+  if (want_vsync != vsync_) {
+    vsync_ = want_vsync;
+    glfwSwapInterval(vsync_ ? 1 : 0);
+  }
+  glfwPollEvents();
+  if (glfwWindowShouldClose(glfw_) && !quit_allowed())
+    glfwSetWindowShouldClose(glfw_, GLFW_FALSE);  // unsaved edits or a training: it asks first
+  frame_start_ = std::chrono::steady_clock::now();
+  const double dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
+  last_frame_start_ = frame_start_;
+  now_s_ = std::chrono::duration<double>(frame_start_ - start_time_).count();
+  if (dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(dt, 1e-4));
+  ImGui_ImplOpenGL3_NewFrame();
+  if (frame_ == 0) use_nearest_font_filtering();
+  ImGui_ImplGlfw_NewFrame();
+  if (input_script_) input_script_->apply(glfw_, camera_, actions_);
+  ImGui::NewFrame();
+  layout_viewport();
+  return dt;
+}
+
+void Studio::render_frame() {
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  glViewport(0, 0, fb_w, fb_h);
+  const Color& bg = palette_.background;
+  glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const ShownEpisode s = shown();
+  if (edit_->active()) {
+    int win_w = 1, win_h = 1;
+    glfwGetWindowSize(glfw_, &win_w, &win_h);
+    renderer_->begin(camera_);
+    edit_->draw_scene(*renderer_, camera_, palette_);
+    scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
+  } else {
+    draw_viewport_scene(*s.scenario, *s.frame, s.history);
+  }
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+bool Studio::frame_automation() {
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  // A training started by --train-episodes holds the screenshot until it is done.
+  const bool training_busy = automation_.wants_training() &&
+                             (training_.worker.phase() == TrainingPhase::running ||
+                              training_.plots.summaries.size() < static_cast<std::size_t>(automation_.train_episodes()));
+  const bool last = automation_.is_last_frame(frame_, training_busy);
+  // Read from the back buffer before the swap.
+  if (last && automation_.screenshot())
+    automation_.write_outputs(render::capture_back_buffer(fb_w, fb_h), info());
+  if (actions_.export_png) {
+    const render::RgbaImage image = render::capture_back_buffer(fb_w, fb_h);
+    notify(write_png(*actions_.export_png, image) ? "saved " + *actions_.export_png
+                                                  : "cannot write " + *actions_.export_png);
+    actions_.export_png.reset();
+  }
+  return last;
+}
+
+void Studio::end_frame() {
+  glfwSwapBuffers(glfw_);
+  const auto end = std::chrono::steady_clock::now();
+  automation_.frame_done(frame_, std::chrono::duration<double, std::milli>(end - frame_start_).count(),
+                         std::chrono::duration<double, std::milli>(end - start_time_).count());
+  ++frame_;
+  if (now_s_ - settings_checked_s_ >= 1.0) {
+    // Saved as soon as they change (checked once a second), so a crash or a kill loses at
+    // most a second of layout and layer choices, not the whole session's.
+    settings_checked_s_ = now_s_;
+    save_settings_if_changed(false);
+  }
+}
+
+void Studio::save_settings_if_changed(bool force) {
+  if (!automation_.persists_settings()) return;
+  glfwGetWindowSize(glfw_, &settings_.window_width, &settings_.window_height);
+  settings_.speed = steps_.speed();  // the step controller owns the speed; the file keeps a copy
+  std::string text = settings_text(settings_);
+  if (!force && text == saved_settings_text_) return;
+  save_settings(settings_, settings_file());
+  saved_settings_text_ = std::move(text);
+}
+
+nlohmann::json Studio::info() const {
   const ShownEpisode s = shown();
   const Frame& f = *s.frame;
   const Vec2 px = camera_.world_to_screen(f.robot.position);
   const render::ScreenRect& vp = camera_.viewport();
   auto color = [](const Color& c) { return nlohmann::json::array({c.r, c.g, c.b, c.a}); };
   const SceneLayers& l = settings_.layers;
-  nlohmann::json info = {
+  const TrainingPlots& plots = training_.plots;
+  nlohmann::json help_json = nlohmann::json::array();
+  for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
+  return {
       {"source", view_.source == ViewSource::live ? "live" : view_.source == ViewSource::episode ? "episode" : "training"},
       {"cursor", view_.cursor},
       {"frame_index", f.index},
@@ -375,14 +371,19 @@ void Studio::write_info(const std::string& path) const {
                   {"ellipse", l.interaction_ellipse}, {"zones", l.state_zones}, {"trails", l.trails}}},
       {"palette", {{"background", color(palette_.background)}, {"robot", color(palette_.robot)},
                    {"lrf_ray", color(palette_.lrf_ray)}, {"lrf_hit", color(palette_.lrf_hit_obstacle)}}},
-      {"training", {{"episodes_plotted", plots_.returns.size()},
-                    {"returns", plots_.returns},
-                    {"success_rate", plots_.success_rate},
-                    {"epsilon", plots_.epsilon},
-                    {"steps", plots_.steps}}},
+      {"training", {{"episodes_plotted", plots.returns.size()},
+                    {"returns", plots.returns},
+                    {"success_rate", plots.success_rate},
+                    {"epsilon", plots.epsilon},
+                    {"steps", plots.steps}}},
       {"scan_beams", f.scan.ranges_m.size()},
-      {"scenario", s.scenario->name}};
-  std::ofstream(path) << info.dump(2) << "\n";
+      {"scenario", s.scenario->name},
+      {"live_scenario", live_->scenario().name},
+      {"paused", steps_.paused()},
+      {"speed", steps_.speed()},
+      {"episodes", episodes_.size()},
+      {"help_rows", help_json},
+      {"title", window_title_}};
 }
 
 }  // namespace sfgm::studio

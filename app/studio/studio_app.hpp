@@ -1,15 +1,22 @@
 #pragma once
-// The studio's main loop, as a recipe: input -> queued actions -> step -> camera -> UI
-// new frame -> panels -> batched scene flush -> UI render -> (capture) -> swap -> poll.
+// The studio's main loop, as a recipe (studio_app.cpp):
+//   begin frame (events, timing, UI new frame) -> input (keys and mouse to actions) ->
+//   actions (queued at a safe point) -> advance (play, step, replay) -> training (pull the
+//   worker's results) -> panels -> scene -> automation (screenshot, bench) -> swap.
+// The commands are one table (studio_actions.cpp) that the keys, the menus and the F1 help
+// read; the automation flags are their own unit (automation.hpp).
+#include <array>
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/studio/action_table.hpp"
+#include "app/studio/automation.hpp"
 #include "app/studio/edit_mode.hpp"
-#include "editor/autosave_slot.hpp"
 #include "app/studio/input_script.hpp"
+#include "app/studio/key_queue.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/panels.hpp"
 #include "app/studio/replay.hpp"
@@ -19,6 +26,7 @@
 #include "app/studio/studio_state.hpp"
 #include "app/studio/training_worker.hpp"
 #include "core/draw/scene_draw.hpp"
+#include "editor/autosave_slot.hpp"
 #include "render/batch_renderer.hpp"
 #include "render/camera.hpp"
 
@@ -41,75 +49,116 @@ class Studio {
   struct ShownEpisode {
     const Scenario* scenario = nullptr;
     const Frame* frame = nullptr;
+    const Frame* previous = nullptr;          // the frame before, if any (its step led here)
     const Trajectory* trajectory = nullptr;  // null for the training's live view
     std::size_t frame_count = 0;
     SceneHistory history;
     std::string label;
   };
+  // The policies the studio knows: the one driving the robot, the last loaded file.
+  struct Policies {
+    PolicyInUse in_use;
+    std::shared_ptr<const Policy> loaded;
+    std::vector<std::uint32_t> coverage;  // visits per state of the policy shown
+  };
+  // A training on the worker thread and what the studio shows of it.
+  struct TrainingView {
+    TrainingWorker worker;
+    TrainingInputs inputs;
+    TrainingPlots plots;
+    LiveTrainingFrame frame;
+    bool has_frame = false;
+    std::vector<Frame> trail;
+    QSnapshot q;
+    bool want_coverage = false;
+    bool unsaved = false;  // a training ran and its policy has not been saved since
+    bool active() const;
+  };
+
+  // Frame recipe (studio_app.cpp, studio_frame.cpp).
+  double begin_frame();      // events, timing, UI new frame; returns the wall time since the last
+  void frame_input();        // keys (through the action table) and viewport mouse
+  void frame_actions();      // queued actions, at a safe point
+  void frame_advance(double wall_dt_s);
+  void frame_training();     // pull the worker's summaries and live frame
+  void frame_panels();
+  void render_frame();       // clear, batched scene, UI
+  bool frame_automation();   // screenshot / exports before the swap; true: stop
+  void end_frame();          // swap, settings
+  void frame_edit_mode();    // title, notices and the live simulation rebuilt from edits
+
+  // The action table (studio_actions.cpp).
+  void build_actions();
+  void run_command(Command c);
 
   bool open_file(const std::string& path);
   void open_scenario(Scenario scenario, const std::string& path);
   void apply_layer_spec(const std::string& spec);
   void use_policy(std::shared_ptr<const QLearner> learner, const std::string& name);
-
-  void frame_input();        // keys and viewport mouse
-  void frame_actions();      // queued actions, at a safe point
-  void frame_advance(double wall_dt_s);
-  void frame_training();     // pull the worker's summaries and live frame
-  void frame_panels();
-  void frame_scene();        // the batched scene into the viewport
+  bool load_policy_file(const std::string& path);  // the one policy loader
+  bool save_trained_policy(const std::string& path);
+  void branch_here();  // B: the live episode goes on from the frame shown (live or replay)
+  ParameterSource current_source() const;
   ShownEpisode shown() const;
   QView q_view();
   void archive_live_episode();
   void start_training();
   void export_gif(const std::string& path);
-  void write_info(const std::string& path) const;
+  void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history);
+  nlohmann::json info() const;  // what is shown, for --info
   void layout_viewport();
   void notify(const std::string& message);
+  void save_settings_if_changed(bool force);
+  // Closing the window or Quit: false while unsaved edits or a training's unsaved policy
+  // wait for the user's answer (Save / Discard / Cancel).
+  bool quit_allowed();
+  void draw_quit_prompt();
 
   StudioOptions options_;
+  Automation automation_;
   StudioSettings settings_;
+  KeyQueue keys_;  // before window_: the window's key callback points at it
   std::unique_ptr<Window> window_;
   GLFWwindow* glfw_ = nullptr;  // owned by window_
   std::unique_ptr<render::BatchRenderer> renderer_;
   render::Camera camera_;
   ScenePalette palette_;
-  StepController steps_;
+  ActionTable table_;
+  StepController steps_;  // play, pause and the speed (the settings copy it when saved)
+  // The live episode, the session's episodes and what is shown of them.
   std::unique_ptr<LiveSimulation> live_;
   std::string scenario_path_;
   bool live_archived_ = false;
   bool auto_restart_ = false;
   std::vector<SessionEpisode> episodes_;
   ViewState view_;
+  MetricsCache metrics_;
   Actions actions_;
   PathPrompt prompt_;
-  MetricsCache metrics_;
-  PolicyInUse policy_;
-  std::shared_ptr<const Policy> loaded_policy_;
-  std::vector<std::uint32_t> policy_coverage_;
-  TrainingWorker training_;
-  TrainingInputs training_inputs_;
-  TrainingPlots plots_;
-  LiveTrainingFrame training_frame_;
-  bool has_training_frame_ = false;
-  std::vector<Frame> training_trail_;
-  QSnapshot q_snapshot_;
-  bool want_coverage_ = false;
+  Policies policies_;
+  TrainingView training_;
+  // Frame timing and notices.
   std::string notice_;
   double notice_until_s_ = 0.0;
   double now_s_ = 0.0;
   float ui_scale_ = 1.0f;
   float fps_ = 0.0f;
+  int frame_ = 0;
+  bool vsync_ = false;
+  std::chrono::steady_clock::time_point start_time_, frame_start_, last_frame_start_;
+  std::string saved_settings_text_;
+  double settings_checked_s_ = 0.0;
   std::string select_tab_;  // from --tab, applied once
   render::RenderStats scene_stats_;
-  std::chrono::steady_clock::time_point start_time_;
   // Edit mode (docs/EDITOR.md) and the --input-script replay.
   // Declared before edit_ so the lock outlives the edit mode that writes the file.
   std::unique_ptr<editor::AutosaveSlot> autosave_slot_;
   std::unique_ptr<EditMode> edit_;
   std::optional<InputScript> input_script_;
   std::string window_title_;
-  void frame_edit_mode();  // title, notices and the live simulation rebuilt from edits
+  std::vector<HelpRow> help_rows_shown_;  // what the F1 help lists now (also in --info)
+  bool ask_training_quit_ = false, training_quit_confirmed_ = false;
+  std::array<char, 512> quit_policy_path_{};
 };
 
 }  // namespace sfgm::studio

@@ -32,6 +32,10 @@ float timeline_height() {
   return ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetStyle().WindowPadding.y * 2.0f;
 }
 
+std::vector<HelpRow> mouse_help() {
+  return {{"Wheel", "zoom about the cursor"}, {"Middle / right drag", "pan"}};
+}
+
 ParameterSource greedy_source(std::shared_ptr<const QLearner> learner) {
   return [learner](const Observation& o) {
     const Action a = learner->greedy(o.state.index);
@@ -61,24 +65,33 @@ void Studio::layout_viewport() {
 }
 
 void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::string& name) {
-  policy_.learner = learner;
-  policy_.name = name;
-  policy_coverage_.clear();
+  policies_.in_use.learner = learner;
+  policies_.in_use.name = name;
+  policies_.coverage.clear();
   if (learner) {
-    policy_coverage_.resize(kStateCount);
-    for (std::uint32_t x = 0; x < kStateCount; ++x) policy_coverage_[x] = learner->tables().visits(x);
+    policies_.coverage.resize(kStateCount);
+    for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
     live_->set_source(greedy_source(learner), name);
   } else {
     live_->set_source(fixed_mid_levels(), name);
   }
 }
 
+ParameterSource Studio::current_source() const {
+  return policies_.in_use.learner ? greedy_source(policies_.in_use.learner) : fixed_mid_levels();
+}
+
+bool Studio::TrainingView::active() const {
+  const TrainingPhase phase = worker.phase();
+  return phase == TrainingPhase::running || phase == TrainingPhase::paused;
+}
+
 void Studio::open_scenario(Scenario scenario, const std::string& path) {
   archive_live_episode();
-  ParameterSource source = policy_.learner ? greedy_source(policy_.learner) : fixed_mid_levels();
+  ParameterSource source = current_source();
   const std::uint64_t seed = scenario.seed;
   live_ = std::make_unique<LiveSimulation>(std::move(scenario), seed, source);
-  live_->set_source(source, policy_.name);
+  live_->set_source(source, policies_.in_use.name);
   live_archived_ = false;
   scenario_path_ = path;
   view_ = ViewState{};
@@ -137,13 +150,13 @@ Studio::ShownEpisode Studio::shown() const {
     s.label = episodes_[view_.episode].label;
     return s;
   }
-  if (view_.source == ViewSource::training && has_training_frame_ &&
-      training_frame_.scenario < training_.scenarios().size()) {
-    s.scenario = &training_.scenarios()[training_frame_.scenario];
-    s.frame = &training_frame_.frame;
+  if (view_.source == ViewSource::training && training_.has_frame &&
+      training_.frame.scenario < training_.worker.scenarios().size()) {
+    s.scenario = &training_.worker.scenarios()[training_.frame.scenario];
+    s.frame = &training_.frame.frame;
     s.frame_count = 1;
-    s.history = {&training_trail_, training_trail_.size()};
-    s.label = "training episode " + std::to_string(training_frame_.episode + 1) + " (live)";
+    s.history = {&training_.trail, training_.trail.size()};
+    s.label = "training episode " + std::to_string(training_.frame.episode + 1) + " (live)";
     return s;
   }
   s.scenario = &live_->scenario();
@@ -158,49 +171,15 @@ Studio::ShownEpisode Studio::shown() const {
 
 void Studio::frame_input() {
   const ImGuiIO& io = ImGui::GetIO();
-  edit_->input(camera_, actions_);  // E, and in edit mode its keys and the left mouse
-  if (!io.WantCaptureKeyboard && !edit_->active()) {
-    auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
-    SceneLayers& l = settings_.layers;
-    if (io.KeyCtrl) {
-      if (pressed(GLFW_KEY_Q)) actions_.quit = true;
-      if (pressed(GLFW_KEY_S)) actions_.save_path = std::string();
-      if (pressed(GLFW_KEY_1)) settings_.show_left_panel = !settings_.show_left_panel;
-      if (pressed(GLFW_KEY_2)) settings_.show_right_panel = !settings_.show_right_panel;
-      if (pressed(GLFW_KEY_3)) settings_.show_timeline = !settings_.show_timeline;
-    } else {
-      if (pressed(GLFW_KEY_SPACE)) steps_.toggle();
-      if (pressed(GLFW_KEY_RIGHT, true)) actions_.step_forward = true;
-      if (pressed(GLFW_KEY_LEFT, true)) actions_.step_back = true;
-      if (pressed(GLFW_KEY_B)) actions_.branch = true;
-      if (pressed(GLFW_KEY_R)) actions_.reset = true;
-      if (pressed(GLFW_KEY_N)) actions_.new_seed = true;
-      if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) steps_.faster();
-      if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) steps_.slower();
-      if (pressed(GLFW_KEY_F)) actions_.fit = true;
-      if (pressed(GLFW_KEY_C)) actions_.jump_collision = true;
-      if (pressed(GLFW_KEY_H)) actions_.jump_heading = true;
-      if (pressed(GLFW_KEY_L)) settings_.show_legend = !settings_.show_legend;
-      if (pressed(GLFW_KEY_F1)) actions_.show_help = !actions_.show_help;
-      if (pressed(GLFW_KEY_F12)) actions_.export_png = std::string("sfgm-studio.png");
-      if (pressed(GLFW_KEY_HOME)) {
-        view_.cursor = 0;
-        view_.follow_head = false;
-      }
-      if (pressed(GLFW_KEY_END)) {
-        view_.cursor = shown().frame_count - 1;
-        view_.follow_head = true;
-      }
-      if (pressed(GLFW_KEY_0)) l.set_all(true);
-      if (pressed(GLFW_KEY_1)) l.forces = !l.forces;
-      if (pressed(GLFW_KEY_2)) l.lrf = !l.lrf;
-      if (pressed(GLFW_KEY_3)) l.proxemics = !l.proxemics;
-      if (pressed(GLFW_KEY_4)) l.interaction_ellipse = !l.interaction_ellipse;
-      if (pressed(GLFW_KEY_5)) l.state_zones = !l.state_zones;
-      if (pressed(GLFW_KEY_6)) l.trails = !l.trails;
-      if (pressed(GLFW_KEY_7)) l.routes = !l.routes;
-    }
-  }
+  // Every press since the last frame (short taps included), unless a text field has focus.
+  std::vector<KeyPress> presses = keys_.take();
+  if (io.WantCaptureKeyboard || io.WantTextInput) presses.clear();
+  // The editor's keys first in edit mode (they reuse letters); the table then runs the
+  // studio's actions whose keys work in the current mode.
+  const bool editing = edit_->active();
+  table_.dispatch(presses, editing);
+  if (editing && edit_->active()) edit_->input(camera_, presses);
+  else if (edit_->active()) edit_->input(camera_, {});
   // The viewport gets only what ImGui does not want.
   const render::ScreenRect& vp = camera_.viewport();
   const ImVec2 m = io.MousePos;
@@ -213,15 +192,72 @@ void Studio::frame_input() {
     camera_.pan_pixels(io.MouseDelta.x, io.MouseDelta.y);
 }
 
+bool Studio::load_policy_file(const std::string& path) {
+  try {
+    auto policy = std::make_shared<Policy>(load_policy(path));
+    policies_.loaded = policy;
+    use_policy(std::shared_ptr<const QLearner>(policy, &policy->learner),
+               "policy " + std::filesystem::path(path).filename().string());
+    return true;
+  } catch (const std::exception& e) {
+    notify(e.what());
+    return false;
+  }
+}
+
+void Studio::branch_here() {
+  const std::size_t k = view_.cursor;
+  if (view_.source == ViewSource::episode && view_.episode < episodes_.size()) {
+    // A replay: the live episode becomes the recorded one up to the frame shown, then goes
+    // on with the parameter source now selected.
+    const RecordedEpisode& r = *episodes_[view_.episode].recording;
+    if (k >= r.trajectory.frames.size()) return;
+    archive_live_episode();
+    live_ = std::make_unique<LiveSimulation>(r.scenario, r.trajectory.seed, current_source());
+    live_->set_source(current_source(), policies_.in_use.name);
+    live_->replay_decisions(r.trajectory.frames, k);
+    live_archived_ = false;
+    view_ = ViewState{};
+    view_.cursor = live_->frame_count() - 1;
+    notify("continuing the recording from frame " + std::to_string(k) + " with " + live_->source_name());
+    return;
+  }
+  // The episode as it was stays in the episode list; the live one goes on from here.
+  if (view_.source == ViewSource::live && k < static_cast<std::size_t>(live_->episode().decisions())) {
+    archive_live_episode();
+    live_->branch_at(k);
+    live_archived_ = false;
+    view_.follow_head = true;
+    notify("continuing from frame " + std::to_string(k) + " with " + live_->source_name());
+  } else {
+    notify("step back in the live episode first: the frame shown is its head");
+  }
+}
+
 void Studio::frame_actions() {
   Actions& a = actions_;
   frame_edit_mode();  // edit mode takes scenario open/save first (studio_edit.cpp)
-  if (a.open_path) {
-    open_file(*a.open_path);
-    a.open_path.reset();
+  std::vector<Command> commands;
+  commands.swap(a.commands);
+  for (Command c : commands) run_command(c);
+  if (a.quit) {
+    if (quit_allowed()) glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+    a.quit = false;
   }
-  if (a.save_path) {
-    const std::string path = a.save_path->empty() ? scenario_path_ : *a.save_path;
+  if (a.fit) {
+    camera_.fit(shown().scenario->bounds);
+    a.fit = false;
+  }
+  // Requests that carry a path: each with what it does.
+  auto take = [](std::optional<std::string>& request, auto&& run) {
+    if (!request) return;
+    const std::string path = *request;
+    request.reset();
+    run(path);
+  };
+  take(a.open_path, [this](const std::string& path) { open_file(path); });
+  take(a.save_path, [this](const std::string& requested) {
+    const std::string path = requested.empty() ? scenario_path_ : requested;
     try {
       save_scenario(live_->scenario(), path);
       scenario_path_ = path;
@@ -230,121 +266,39 @@ void Studio::frame_actions() {
     } catch (const std::exception& e) {
       notify(e.what());
     }
-    a.save_path.reset();
-  }
-  if (a.fit) {
-    camera_.fit(shown().scenario->bounds);
-    a.fit = false;
-  }
-  if (a.reset || a.new_seed) {
-    archive_live_episode();
-    live_->reset(a.new_seed ? live_->seed() + 1 : live_->seed());
-    live_archived_ = false;
-    view_ = ViewState{};
-    a.reset = a.new_seed = false;
-  }
-  if (a.step_forward) {
-    steps_.request_single_step();
-    a.step_forward = false;
-  }
-  if (a.step_back) {
-    steps_.pause();
-    if (view_.source != ViewSource::training && view_.cursor > 0) {
-      view_.cursor = std::min(view_.cursor, shown().frame_count - 1) - 1;
-      view_.follow_head = false;
-    }
-    a.step_back = false;
-  }
-  if (a.branch) {
-    // The episode as it was stays in the episode list; the live one goes on from here.
-    const std::size_t k = view_.cursor;
-    if (view_.source == ViewSource::live && k < static_cast<std::size_t>(live_->episode().decisions())) {
-      archive_live_episode();
-      live_->branch_at(k);
-      live_archived_ = false;
-      view_.follow_head = true;
-      notify("continuing from frame " + std::to_string(k) + " with " + live_->source_name());
-    } else {
-      notify("step back in the live episode first: the frame shown is its head");
-    }
-    a.branch = false;
-  }
-  if (a.jump_collision || a.jump_heading) {
-    const ShownEpisode s = shown();
-    if (s.trajectory != nullptr) {
-      const auto target = a.jump_collision ? first_collision_frame(*s.trajectory)
-                                           : largest_heading_change_frame(*s.trajectory);
-      if (target) {
-        view_.cursor = *target;
-        view_.follow_head = false;
-        steps_.pause();
-      } else {
-        notify(a.jump_collision ? "no collision in this episode" : "no heading change yet");
-      }
-    }
-    a.jump_collision = a.jump_heading = false;
-  }
-  if (a.export_csv) {
+  });
+  take(a.export_csv, [this](const std::string& path) {
     const ShownEpisode s = shown();
     try {
       if (s.trajectory == nullptr) throw std::runtime_error("the training's live view has no trajectory");
-      write_trajectory_csv(*s.trajectory, *a.export_csv);
-      notify("saved " + *a.export_csv);
+      write_trajectory_csv(*s.trajectory, path);
+      notify("saved " + path);
     } catch (const std::exception& e) {
       notify(e.what());
     }
-    a.export_csv.reset();
-  }
-  if (a.export_gif) {
-    export_gif(*a.export_gif);
-    a.export_gif.reset();
-  }
-  if (a.start_training) {
-    start_training();
-    a.start_training = false;
-  }
-  if (a.pause_training) training_.pause();
-  if (a.resume_training) training_.resume();
-  if (a.stop_training) training_.stop();
-  a.pause_training = a.resume_training = a.stop_training = false;
-  if (a.use_trained_policy) {
-    if (auto trainer = training_.finished_trainer())
-      use_policy(std::shared_ptr<const QLearner>(trainer, &trainer->learner()), "trained in the studio");
-    else if (loaded_policy_)
-      use_policy(std::shared_ptr<const QLearner>(loaded_policy_, &loaded_policy_->learner), "loaded policy");
-    else
-      notify("no trained policy yet");
-    a.use_trained_policy = false;
-  }
-  if (a.use_fixed_parameters) {
-    use_policy(nullptr, "fixed (mid levels)");
-    a.use_fixed_parameters = false;
-  }
-  if (a.load_policy) {
-    try {
-      auto policy = std::make_shared<Policy>(load_policy(*a.load_policy));
-      loaded_policy_ = policy;
-      use_policy(std::shared_ptr<const QLearner>(policy, &policy->learner),
-                 "policy " + std::filesystem::path(*a.load_policy).filename().string());
-      notify("loaded " + *a.load_policy);
-    } catch (const std::exception& e) {
-      notify(e.what());
+  });
+  take(a.export_gif, [this](const std::string& path) { export_gif(path); });
+  take(a.load_policy, [this](const std::string& path) {
+    if (load_policy_file(path)) notify("loaded " + path);
+  });
+  take(a.save_policy, [this](const std::string& path) { save_trained_policy(path); });
+}
+
+bool Studio::save_trained_policy(const std::string& path) {
+  try {
+    if (auto trainer = training_.worker.finished_trainer()) {
+      save_policy(policy_from_trainer(*trainer), path);
+      training_.unsaved = false;
+    } else if (policies_.loaded) {
+      save_policy(*policies_.loaded, path);
+    } else {
+      throw std::runtime_error("no policy to save: train or load one first");
     }
-    a.load_policy.reset();
-  }
-  if (a.save_policy) {
-    try {
-      if (auto trainer = training_.finished_trainer())
-        save_policy(policy_from_trainer(*trainer), *a.save_policy);
-      else if (loaded_policy_)
-        save_policy(*loaded_policy_, *a.save_policy);
-      else
-        throw std::runtime_error("no policy to save: train or load one first");
-      notify("saved " + *a.save_policy);
-    } catch (const std::exception& e) {
-      notify(e.what());
-    }
-    a.save_policy.reset();
+    notify("saved " + path);
+    return true;
+  } catch (const std::exception& e) {
+    notify(e.what());
+    return false;
   }
 }
 
@@ -385,7 +339,7 @@ void Studio::frame_advance(double wall_dt_s) {
 
 void Studio::start_training() {
   TrainingRequest r;
-  const TrainingInputs& in = training_inputs_;
+  const TrainingInputs& in = training_.inputs;
   if (in.training_set) {
     for (const char* name : {"train_indoor", "train_outdoor", "train_narrow"}) {
       const auto path = sfgm::source_dir() / "scenarios" / (std::string(name) + ".json");
@@ -404,29 +358,31 @@ void Studio::start_training() {
   r.config.q.epsilon_decay = in.epsilon_decay;
   r.config.q.epsilon_min = in.epsilon_min;
   r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
-  plots_.clear();
-  if (!policy_.learner) policy_coverage_.clear();
-  has_training_frame_ = false;
-  training_trail_.clear();
-  training_.start(std::move(r));
+  training_.plots.clear();
+  if (!policies_.in_use.learner) policies_.coverage.clear();
+  training_.has_frame = false;
+  training_.trail.clear();
+  training_.worker.start(std::move(r));
+  training_.unsaved = true;
+  training_quit_confirmed_ = false;
   if (in.view_live) view_.source = ViewSource::training;
 }
 
 void Studio::frame_training() {
   std::vector<EpisodeSummary> fresh;
-  training_.summaries_since(plots_.summaries.size(), fresh);
-  for (const EpisodeSummary& s : fresh) plots_.append(s);
-  if (auto latest = training_.latest_frame()) {
-    if (!has_training_frame_ || latest->serial != training_frame_.serial) {
-      if (has_training_frame_ && latest->episode != training_frame_.episode) training_trail_.clear();
-      training_frame_ = std::move(*latest);
-      has_training_frame_ = true;
-      Frame trail = training_frame_.frame;
+  training_.worker.summaries_since(training_.plots.summaries.size(), fresh);
+  for (const EpisodeSummary& s : fresh) training_.plots.append(s);
+  if (auto latest = training_.worker.latest_frame()) {
+    if (!training_.has_frame || latest->serial != training_.frame.serial) {
+      if (training_.has_frame && latest->episode != training_.frame.episode) training_.trail.clear();
+      training_.frame = std::move(*latest);
+      training_.has_frame = true;
+      Frame trail = training_.frame.frame;
       trail.scan = {};
-      training_trail_.push_back(std::move(trail));
+      training_.trail.push_back(std::move(trail));
     }
   }
-  if (view_.source == ViewSource::training && !has_training_frame_ && training_.phase() == TrainingPhase::idle)
+  if (view_.source == ViewSource::training && !training_.has_frame && training_.worker.phase() == TrainingPhase::idle)
     view_.source = ViewSource::live;
 }
 
@@ -434,33 +390,33 @@ QView Studio::q_view() {
   QView q;
   const ShownEpisode s = shown();
   const std::uint32_t state = s.frame->state_index;
-  const TrainingPhase phase = training_.phase();
+  const TrainingPhase phase = training_.worker.phase();
   if (phase == TrainingPhase::running || phase == TrainingPhase::paused) {
-    training_.request_q(state, want_coverage_);
-    q_snapshot_ = training_.q_snapshot();
-    if (!q_snapshot_.valid) return q;
+    training_.worker.request_q(state, training_.want_coverage);
+    training_.q = training_.worker.q_snapshot();
+    if (!training_.q.valid) return q;
     q.valid = true;
     q.source = "training in progress (refreshed between episodes)";
-    q.table_count = q_snapshot_.table_count;
+    q.table_count = training_.q.table_count;
     q.layout = q.table_count == 1 ? ActionLayout::joint : ActionLayout::per_parameter;
-    q.rows = q_snapshot_.rows;
-    q.counts = q_snapshot_.counts;
-    q.trusted_updates = q_snapshot_.trusted_updates;
-    q.state = q_snapshot_.state;
-    q.visits = q_snapshot_.visits;
-    q.coverage = &q_snapshot_.visit_counts;
+    q.rows = training_.q.rows;
+    q.counts = training_.q.counts;
+    q.trusted_updates = training_.q.trusted_updates;
+    q.state = training_.q.state;
+    q.visits = training_.q.visits;
+    q.coverage = &training_.q.visit_counts;
     return q;
   }
   // The policy driving the robot, else the one a finished training left.
-  std::shared_ptr<const QLearner> learner = policy_.learner;
-  std::string source = policy_.name;
+  std::shared_ptr<const QLearner> learner = policies_.in_use.learner;
+  std::string source = policies_.in_use.name;
   if (!learner) {
-    if (auto trainer = training_.finished_trainer()) {
+    if (auto trainer = training_.worker.finished_trainer()) {
       learner = std::shared_ptr<const QLearner>(trainer, &trainer->learner());
       source = "trained in the studio (not driving)";
-      if (policy_coverage_.size() != kStateCount) {
-        policy_coverage_.resize(kStateCount);
-        for (std::uint32_t x = 0; x < kStateCount; ++x) policy_coverage_[x] = learner->tables().visits(x);
+      if (policies_.coverage.size() != kStateCount) {
+        policies_.coverage.resize(kStateCount);
+        for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
       }
     }
   }
@@ -477,16 +433,20 @@ QView Studio::q_view() {
   q.trusted_updates = learner->config().trusted_updates;
   q.state = state;
   q.visits = t.visits(state);
-  q.coverage = &policy_coverage_;
+  q.coverage = &policies_.coverage;
   return q;
 }
 
 void Studio::frame_panels() {
-  const TrainingPhase phase = training_.phase();
-  const bool training_active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
-  draw_main_menu(settings_, steps_, prompt_, actions_, training_active);
-  draw_help_windows(actions_);
+  const TrainingPhase phase = training_.worker.phase();
+  table_.draw_menu_bar(edit_->active());
+  draw_path_prompt(prompt_, actions_);
+  help_rows_shown_ = actions_.show_help
+                         ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
+                         : std::vector<HelpRow>{};
+  draw_help_windows(actions_, help_rows_shown_, edit_->active());
   edit_->draw_modals();
+  draw_quit_prompt();
   const ImGuiIO& io = ImGui::GetIO();
   const render::ScreenRect& vp = camera_.viewport();
   const ShownEpisode s = shown();
@@ -498,7 +458,7 @@ void Studio::frame_panels() {
       if (edit_->active()) edit_->draw_left_panel(camera_);
       else edit_->draw_mode_switch();
       if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_simulation_panel(steps_, *live_, policy_, settings_, actions_);
+        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
       if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
         draw_layers_panel(settings_.layers, settings_.force_scale_m_per_N, palette_);
       if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
@@ -536,12 +496,12 @@ void Studio::frame_panels() {
           ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Q-values", nullptr, tab_flags("q-values"))) {
-          draw_qvalues(q_view(), *s.frame, want_coverage_);
+          draw_qvalues(q_view(), *s.frame, training_.want_coverage);
           ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
-          draw_training_panel(training_inputs_, plots_, phase, training_.target_episodes(),
-                              training_.finished_trainer() != nullptr, actions_);
+          draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
+                              training_.worker.finished_trainer() != nullptr, actions_);
           ImGui::EndTabItem();
         }
         ImGui::EndTabBar();
@@ -576,8 +536,7 @@ void Studio::frame_panels() {
   overlay->PopClipRect();
 }
 
-void Studio::frame_scene() {
-  const ShownEpisode s = shown();
+void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history) {
   int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
   glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
   glfwGetWindowSize(glfw_, &win_w, &win_h);
@@ -587,8 +546,7 @@ void Studio::frame_scene() {
   SceneView view;
   view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
   view.force_scale_m_per_N = settings_.force_scale_m_per_N;
-  if (edit_->active()) edit_->draw_scene(*renderer_, camera_, palette_);
-  else draw_scene(*renderer_, *s.scenario, *s.frame, settings_.layers, view, palette_, s.history);
+  draw_scene(*renderer_, scenario, frame, settings_.layers, view, palette_, history);
   scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
 }
 
@@ -610,9 +568,6 @@ void Studio::export_gif(const std::string& path) {
   const int delay_cs = static_cast<int>(std::lround(100.0 * s.trajectory->decision_period_s * static_cast<double>(stride)));
   try {
     GifWriter gif(path, w, h);
-    SceneView view;
-    view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
-    view.force_scale_m_per_N = settings_.force_scale_m_per_N;
     render::RgbaImage crop;
     crop.width = w;
     crop.height = h;
@@ -621,12 +576,7 @@ void Studio::export_gif(const std::string& path) {
       const Color& bg = palette_.background;
       glClearColor(bg.r, bg.g, bg.b, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT);
-      renderer_->begin(camera_);
-      render::draw_metric_grid(*renderer_, camera_, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
-                               {0.30f, 0.31f, 0.34f, 1.0f});
-      draw_scene(*renderer_, *s.scenario, s.trajectory->frames[i], settings_.layers, view, palette_,
-                 {&s.trajectory->frames, i + 1});
-      renderer_->flush(fb_w, fb_h, scale);
+      draw_viewport_scene(*s.scenario, s.trajectory->frames[i], {&s.trajectory->frames, i + 1});
       const render::RgbaImage full = render::capture_back_buffer(fb_w, fb_h);
       for (int y = 0; y < h; ++y)
         std::copy_n(&full.pixels[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(fb_w) + static_cast<std::size_t>(x0)) * 4],

@@ -47,18 +47,23 @@ struct PolicyInUse {
   std::string name = "fixed (mid levels)";
 };
 
+// A command of the action table (action_table.hpp) that a panel's button asks for; it runs
+// at the next safe point, exactly as its key or menu entry would.
+enum class Command {
+  play_pause, step_forward, step_back, branch, faster, slower, reset, new_seed, first_frame, last_frame,
+  jump_collision, jump_heading, start_training, pause_training, resume_training, stop_training,
+  use_trained_policy, use_fixed_parameters
+};
+
 struct Actions {
+  std::vector<Command> commands;              // from panels' buttons, run in order
   std::optional<std::string> open_path;       // scenario (.json) or recording (.jsonl)
   std::optional<std::string> save_path;       // scenario save / save as
   std::optional<std::string> export_png, export_gif, export_csv;
   std::optional<std::string> load_policy, save_policy;
-  bool reset = false, new_seed = false, fit = false, quit = false;
-  bool start_training = false, pause_training = false, resume_training = false, stop_training = false;
-  bool use_trained_policy = false, use_fixed_parameters = false;
-  bool step_forward = false, step_back = false;
-  bool branch = false;  // continue the live episode from the frame shown
-  bool jump_collision = false, jump_heading = false;
+  bool fit = false, quit = false;
   bool show_help = false, show_about = false;
+  void request(Command c) { commands.push_back(c); }
 };
 
 struct MetricsCache {

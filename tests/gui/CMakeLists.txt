@@ -71,3 +71,12 @@ sfgm_gui_test(gui_settings_saved_while_running
 # exactly the five-step one (same frame count, same robot pose, same time).
 sfgm_gui_test(gui_branch
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/branch_steps.script --frames 40 --screenshot ${GUI_OUT}/branch_a.png --info ${GUI_OUT}/branch_a.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/branch_back.script --frames 60 --screenshot ${GUI_OUT}/branch_b.png --info ${GUI_OUT}/branch_b.json && ${CHECK} same_frame ${GUI_OUT}/branch_a.json ${GUI_OUT}/branch_b.json 5")
+
+# The F1 help is generated from the action table: in simulate mode it lists E and B and the
+# layer keys; in edit mode the editor's keys (B is the box tool there) and not the simulation's.
+sfgm_gui_test(gui_help_matches_keys
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/help_sim.png --info ${GUI_OUT}/help_sim.json && ${CHECK} info ${GUI_OUT}/help_sim.json help:E=Edit help:B=Continue help:Space=Play help:1=Force help:Ctrl+O=Open nohelp:Ctrl+Z=undo && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys_edit.script --frames 14 --screenshot ${GUI_OUT}/help_edit.png --info ${GUI_OUT}/help_edit.json && ${CHECK} info ${GUI_OUT}/help_edit.json help:B=box help:Ctrl+Z=undo help:E=Edit help:F1=Keyboard nohelp:B=Continue nohelp:Space=Play")
+
+# Short key taps are not dropped: five Right presses and releases within one frame step five times.
+sfgm_gui_test(gui_short_key_taps
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/key_taps.script --frames 12 --screenshot ${GUI_OUT}/taps.png --info ${GUI_OUT}/taps.json && ${CHECK} info ${GUI_OUT}/taps.json /frame_index=5 /paused=true")

@@ -5,6 +5,13 @@
 //   gui_check replay SHOT.png INFO.json REC.jsonl K  the frame shown is frame K of the recording
 //   gui_check training INFO.json N                   a training of N episodes filled the plots
 //   gui_check same_frame A.json B.json K             both show live frame K of K+1, robot alike
+//   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
+//       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
+//       /pointer~TEXT     the string there contains TEXT
+//       /pointer!=VALUE   not equal
+//       /pointer>NUMBER   greater;  /pointer<NUMBER  less
+//       help:KEY=TEXT     the F1 help lists KEY with a line containing TEXT
+//       nohelp:KEY=TEXT   it does not
 #include <stb_image.h>
 
 #include <cmath>
@@ -201,6 +208,49 @@ int check_same_frame(const std::string& a_path, const std::string& b_path, std::
   return failures == 0 ? 0 : 1;
 }
 
+bool help_lists(const nlohmann::json& info, const std::string& key, const std::string& text) {
+  for (const auto& row : info.value("help_rows", nlohmann::json::array()))
+    if (row.at(0).get<std::string>() == key && row.at(1).get<std::string>().find(text) != std::string::npos) return true;
+  return false;
+}
+
+int check_info(const std::string& path, const std::vector<std::string>& checks) {
+  const nlohmann::json info = load_json(path);
+  for (const std::string& c : checks) {
+    if (c.rfind("help:", 0) == 0 || c.rfind("nohelp:", 0) == 0) {
+      const bool want = c[0] == 'h';
+      const std::string rest = c.substr(want ? 5 : 7);
+      const std::size_t eq = rest.find('=');
+      const bool has = help_lists(info, rest.substr(0, eq), eq == std::string::npos ? "" : rest.substr(eq + 1));
+      expect(has == want, c + " (help has " + std::to_string(info.value("help_rows", nlohmann::json::array()).size()) + " rows)");
+      continue;
+    }
+    const std::size_t op = c.find_first_of("=~!<>");
+    if (op == std::string::npos) throw std::runtime_error("cannot read the check " + c);
+    const nlohmann::json::json_pointer pointer(c.substr(0, op));
+    const bool negate = c[op] == '!';
+    const char kind = negate ? '=' : c[op];
+    const std::string value = c.substr(op + (negate ? 2 : 1));
+    if (!info.contains(pointer)) {
+      expect(false, c + ": " + c.substr(0, op) + " is not in " + path);
+      continue;
+    }
+    const nlohmann::json& got = info.at(pointer);
+    bool ok = false;
+    if (kind == '=') {
+      const nlohmann::json want = nlohmann::json::parse(value);
+      ok = want.is_number() && got.is_number() ? std::abs(want.get<double>() - got.get<double>()) < 1e-9 : want == got;
+      if (negate) ok = !ok;
+    } else if (kind == '~') {
+      ok = got.is_string() && got.get<std::string>().find(value) != std::string::npos;
+    } else {
+      ok = got.is_number() && (kind == '>' ? got.get<double>() > std::stod(value) : got.get<double>() < std::stod(value));
+    }
+    expect(ok, c + " (is " + got.dump() + ")");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -212,6 +262,7 @@ int main(int argc, char** argv) {
     if (a.size() == 5 && a[0] == "replay") return check_replay(a[1], a[2], a[3], std::stoul(a[4]));
     if (a.size() == 3 && a[0] == "training") return check_training(a[1], std::stoul(a[2]));
     if (a.size() == 4 && a[0] == "same_frame") return check_same_frame(a[1], a[2], std::stoul(a[3]));
+    if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";
     return 2;

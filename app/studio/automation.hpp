@@ -1,0 +1,57 @@
+#pragma once
+// The studio's automation flags (docs/STUDIO.md, "Automation"): --screenshot after N frames,
+// --info (what was shown), --bench-frames (frame-time percentiles and an fps line), and
+// --train-episodes (a training started from the UI that the screenshot waits for). The main
+// loop asks it, once per frame, whether to capture and whether to stop.
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/studio/studio_options.hpp"
+#include "render/framebuffer_capture.hpp"
+
+namespace sfgm::studio {
+
+struct BenchFrameStats {
+  int width = 0, height = 0;
+  std::string scenario;
+  std::size_t scene_vertices = 0;
+  int scene_draw_calls = 0;
+  int ui_vertices = 0, ui_draw_calls = 0;
+};
+
+class Automation {
+ public:
+  explicit Automation(const StudioOptions& options);
+
+  bool bench() const { return options_.bench_frames > 0; }
+  bool screenshot() const { return !options_.screenshot_path.empty(); }
+  bool automated() const { return bench() || screenshot(); }
+  bool wants_training() const { return options_.train_episodes > 0; }
+  int train_episodes() const { return options_.train_episodes; }
+  // Settings are neither read nor written by tests and benchmarks.
+  bool persists_settings() const { return !options_.no_settings && !automated(); }
+
+  // True when `frame` (0-based) is the last one: the screenshot is taken, the loop ends.
+  // A training asked for by --train-episodes holds it while `training_busy`.
+  bool is_last_frame(int frame, bool training_busy) const;
+  // Writes the screenshot (and --info) of the last frame; false if it could not be written.
+  bool write_outputs(const render::RgbaImage& image, const nlohmann::json& info);
+  bool failed() const { return failed_; }
+  // A training from --train-episodes must end within this wall time.
+  bool training_overdue(double now_s) const { return wants_training() && now_s > 300.0; }
+
+  void frame_done(int frame, double frame_ms, double since_start_ms);
+  void print_bench(const BenchFrameStats& stats, int frames) const;
+
+ private:
+  StudioOptions options_;
+  int frame_limit_ = -1;
+  std::vector<double> frame_ms_;
+  double first_frame_ms_ = -1.0;
+  bool failed_ = false;
+};
+
+}  // namespace sfgm::studio
