@@ -30,6 +30,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# pagmo2 (Debian libpagmo-dev): CMA-ES and the genetic algorithm of the tuned baseline.
+find_package(Pagmo REQUIRED)
 
 if(SFGM_BUILD_GUI)
   find_package(PkgConfig REQUIRED)

@@ -41,6 +41,9 @@ struct TrainOptions {
   bool sample_average_start = QLearningConfig{}.sample_average_start;
   std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
   bool tune_baseline = true;
+  std::string tune_method = "cmaes";
+  int tune_budget = TuningConfig{}.budget;
+  int tune_episodes = TuningConfig{}.episodes_per_scenario;
   int tune_candidates = TuningConfig{}.random_candidates;
   int tune_rounds = TuningConfig{}.local_rounds;
   int threads = 2;
@@ -118,12 +121,20 @@ void train(const TrainOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   if (!tuned && o.tune_baseline) {
     TuningConfig tc;
+    const auto method = tuning_method_from_name(o.tune_method);
+    if (!method) throw std::runtime_error("--tune-method must be cmaes, sga or random-local, not '" + o.tune_method + "'");
+    tc.method = *method;
+    tc.budget = o.tune_budget;
+    tc.episodes_per_scenario = o.tune_episodes;
     tc.random_candidates = o.tune_candidates;
     tc.local_rounds = o.tune_rounds;
     tc.seed = mix_seed(trainer->seed(), 0x62617365ULL);
     tc.threads = o.threads;
-    if (!o.quiet) std::cerr << "tuning the fixed-parameter baseline (" << 1 + tc.random_candidates + tc.local_rounds
-                            << " candidates x " << tc.episodes_per_scenario << " episodes per scenario) ...\n";
+    if (!o.quiet)
+      std::cerr << "tuning the fixed-parameter baseline (" << o.tune_method << ", "
+                << (tc.method == TuningMethod::random_local ? 1 + tc.random_candidates + tc.local_rounds : tc.budget)
+                << " candidates x " << tc.episodes_per_scenario << " episodes per scenario, at most "
+                << tc.max_episodes_per_candidate << " per candidate) ...\n";
     tuned = tune_fixed_levels(trainer->scenarios(), tc);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!o.quiet) std::cerr << "tuned baseline: score " << tuned->score << ", success " << tuned->success_percent
@@ -196,8 +207,14 @@ void add_train_command(CLI::App& app) {
                   "The trained policy plays only actions updated at least N times in a state, else the mid level (8)")
       ->check(CLI::Range(1, 255));
   cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
-  cmd->add_option("--tune-candidates", o->tune_candidates, "Random candidates of the baseline search (24)");
-  cmd->add_option("--tune-rounds", o->tune_rounds, "Local mutation rounds of the baseline search (24)");
+  cmd->add_option("--tune-method", o->tune_method,
+                  "Baseline search: cmaes (pagmo2 CMA-ES, default), sga (pagmo2 genetic algorithm) or random-local");
+  cmd->add_option("--tune-budget", o->tune_budget, "Candidate evaluations of the cmaes/sga search (1000)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tune-episodes", o->tune_episodes, "Episodes per training scenario per candidate (3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tune-candidates", o->tune_candidates, "random-local: random candidates (24)");
+  cmd->add_option("--tune-rounds", o->tune_rounds, "random-local: local mutation rounds (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->add_option("--reward", o->reward, "guide (default: eq. 20 plus the turn and partner-lag terms) or paper (eq. 20 alone)");

@@ -160,15 +160,26 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
   return out;
 }
 
+std::vector<std::pair<std::size_t, int>> tuning_episodes(std::size_t scenario_count, const TuningConfig& config) {
+  const std::size_t all = scenario_count * static_cast<std::size_t>(config.episodes_per_scenario);
+  const std::size_t n = config.max_episodes_per_candidate > 0
+                            ? std::min(all, static_cast<std::size_t>(config.max_episodes_per_candidate))
+                            : all;
+  std::vector<std::pair<std::size_t, int>> out;
+  for (std::size_t i = 0; i < n; ++i) out.emplace_back(i % scenario_count, static_cast<int>(i / scenario_count));
+  return out;
+}
+
 double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
                           const TuningConfig& config, double* success_percent) {
   const Method m = fixed_levels_method(levels, "candidate");
-  const std::size_t per = static_cast<std::size_t>(config.episodes_per_scenario);
-  std::vector<EpisodeMetrics> metrics(scenarios.size() * per);
+  const std::vector<std::pair<std::size_t, int>> episodes = tuning_episodes(scenarios.size(), config);
+  std::vector<EpisodeMetrics> metrics(episodes.size());
   parallel_for(metrics.size(), config.threads, [&](std::size_t i) {
-    const Scenario& s = scenarios[i / per];
-    const int k = static_cast<int>(i % per);
-    // Tuning seeds are a stream of their own: never the evaluation trials' seeds.
+    const Scenario& s = scenarios[episodes[i].first];
+    const int k = episodes[i].second;
+    // Tuning seeds are a stream of their own: never the evaluation trials' seeds. Every
+    // candidate meets the very same episodes (common random numbers).
     metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k)).metrics;
   });
   double successes = 0, smooth = 0, time = 0;
@@ -180,41 +191,6 @@ double score_fixed_levels(const std::vector<Scenario>& scenarios, const Paramete
   const double n = static_cast<double>(metrics.size());
   if (success_percent) *success_percent = 100.0 * successes / n;
   return 100.0 * successes / n - smooth / n - 0.1 * time / n;
-}
-
-TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config) {
-  std::mt19937_64 rng(mix_seed(config.seed, 0x74756e65ULL));
-  std::uniform_int_distribution<int> level(1, kLevelCount);
-  TunedLevels best;
-  best.levels = mid_levels();
-  best.score = score_fixed_levels(scenarios, best.levels, config, &best.success_percent);
-  best.candidates_scored = 1;
-  auto consider = [&](const ParameterLevels& candidate) {
-    double success = 0.0;
-    const double score = score_fixed_levels(scenarios, candidate, config, &success);
-    ++best.candidates_scored;
-    if (score > best.score) {
-      best.levels = candidate;
-      best.score = score;
-      best.success_percent = success;
-    }
-  };
-  for (int c = 0; c < config.random_candidates; ++c) {
-    ParameterLevels candidate{};
-    for (int& l : candidate) l = level(rng);
-    consider(candidate);
-  }
-  std::uniform_int_distribution<int> how_many(1, 3), which(0, static_cast<int>(kParameterCount) - 1), step(-3, 3);
-  for (int r = 0; r < config.local_rounds; ++r) {
-    ParameterLevels candidate = best.levels;
-    const int moves = how_many(rng);
-    for (int k = 0; k < moves; ++k) {
-      int& l = candidate[static_cast<std::size_t>(which(rng))];
-      l = std::clamp(l + step(rng), 1, kLevelCount);
-    }
-    consider(candidate);
-  }
-  return best;
 }
 
 }  // namespace sfgm

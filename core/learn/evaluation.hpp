@@ -4,6 +4,7 @@
 // black-box tuning of one fixed parameter set (the "GA-tuned" prior work). docs/LEARNING.md.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,14 +76,26 @@ struct MethodSummary {
 };
 std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials);
 
-// Offline black-box tuning of one fixed level set: mid levels, then `random_candidates`
-// uniform draws, then `local_rounds` mutations of the best (1-3 parameters moved by up to
-// +-3 levels), each scored on `episodes_per_scenario` seeded episodes of every scenario by
-// score = 100 x success rate - mean smoothness - 0.1 x mean episode time.
+// Offline black-box tuning of one fixed level set (the GA-tuned prior work), tuned on the
+// learner's own training scenarios. Score of a level set on the tuning episodes:
+// 100 x success rate - mean smoothness - 0.1 x mean episode time. Tuning episode i plays
+// scenario i mod n with seed index i / n, for i < min(n x episodes_per_scenario,
+// max_episodes_per_candidate): every candidate meets the same episodes.
+enum class TuningMethod : std::uint8_t {
+  cmaes,        // pagmo2 CMA-ES on the unit cube, level = 1 + round(24 x); the mid levels start in its population
+  sga,          // pagmo2 simple genetic algorithm on the integer levels
+  random_local  // the mid levels, random_candidates uniform draws, local_rounds mutations of the best
+};
+std::optional<TuningMethod> tuning_method_from_name(const std::string& name);  // cmaes, sga, random-local
 struct TuningConfig {
-  int random_candidates = 24;
-  int local_rounds = 24;
+  TuningMethod method = TuningMethod::cmaes;
+  int budget = 1000;          // candidate evaluations (pagmo methods)
+  int population = 16;        // pagmo population size
+  double cmaes_sigma0 = 0.3;  // initial CMA-ES step, in units of the level range
+  int random_candidates = 24; // random-local only
+  int local_rounds = 24;      // random-local only
   int episodes_per_scenario = 3;
+  int max_episodes_per_candidate = 30;  // caps the cost on a large curriculum (0: no cap)
   std::uint64_t seed = 7;
   int threads = 2;
 };
@@ -90,12 +103,13 @@ struct TunedLevels {
   ParameterLevels levels{};
   double score = 0.0;
   double success_percent = 0.0;
-  int candidates_scored = 0;
+  int candidates_scored = 0;  // distinct level sets scored
+  int evaluations = 0;        // candidate evaluations, repeated level sets included
   std::string method = "random search + local mutation";
 };
 double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
                           const TuningConfig& config, double* success_percent = nullptr);
-TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config);
+TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config);  // tuning.cpp
 
 // Runs fn(i) for i in [0, n) on `threads` threads (the caller's included); fn writes its
 // result to slot i, so the outcome is independent of the thread count.
