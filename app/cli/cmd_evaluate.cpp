@@ -104,7 +104,11 @@ void evaluate_command(const EvaluateOptions& o) {
   for (const std::string& f : files) context.policy_file += (context.policy_file.empty() ? "" : ", ") + f;
   context.policy_summary = std::string(layout_name(policy.config.q.layout)) + " layout, " +
                            std::to_string(policy.history.size()) + " training episodes on";
-  for (const ScenarioRef& s : policy.scenarios) context.policy_summary += " " + s.name;
+  if (policy.scenarios.size() <= 6)
+    for (const ScenarioRef& s : policy.scenarios) context.policy_summary += " " + s.name;
+  else
+    context.policy_summary += " " + std::to_string(policy.scenarios.size()) + " scenarios (" +
+                              policy.scenarios.front().name + " ... " + policy.scenarios.back().name + ")";
   context.policy_summary += ", seed " + std::to_string(policy.seed) + ", " +
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
   context.tuned = tuned.front();

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/learn/curriculum.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/report/report.hpp"
@@ -32,6 +34,11 @@ struct TrainOptions {
   std::string layout = "per-parameter";
   bool layout_given = false;
   std::string order = "cycle";
+  bool order_given = false;
+  std::string generate;  // families of a generated curriculum
+  int per_family = 20;
+  std::uint64_t generate_seed = 0;
+  bool generate_seed_given = false;
   bool decide_every_step = !TrainingConfig{}.hold_while_state_unchanged;
   std::string reward = TrainingConfig{}.guide_reward ? "guide" : "paper";
   double epsilon_decay = QLearningConfig{}.epsilon_decay;
@@ -80,10 +87,43 @@ void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tun
   write_file_atomically(out + ".curve.svg", learning_curve_svg(trainer.history()));
 }
 
+// Files as given; a folder stands for its *.json files in name order.
+std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    if (!std::filesystem::is_directory(a)) {
+      out.push_back(a);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& e : std::filesystem::directory_iterator(a))
+      if (e.is_regular_file() && e.path().extension() == ".json") inside.push_back(e.path().string());
+    std::sort(inside.begin(), inside.end());
+    if (inside.empty()) throw std::runtime_error(a + ": no .json scenario in this folder");
+    out.insert(out.end(), inside.begin(), inside.end());
+  }
+  return out;
+}
+
 void train(const TrainOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
   std::vector<Scenario> scenarios;
-  for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
+  for (const std::string& f : scenario_files(o.scenarios)) scenarios.push_back(load_scenario_or_exit(f));
+  std::string order = o.order;
+  if (!o.generate.empty()) {
+    CurriculumSpec spec;
+    spec.families = parse_families(o.generate);
+    spec.per_family = o.per_family;
+    spec.seed = o.generate_seed_given ? o.generate_seed : curriculum_seed(o.seed);
+    if (!o.quiet)
+      std::cerr << "generating " << spec.per_family << " scenarios per family (" << o.generate << ", generator seed "
+                << spec.seed << ") ...\n";
+    std::vector<Scenario> generated = curriculum_scenarios(spec);
+    scenarios.insert(scenarios.end(), std::make_move_iterator(generated.begin()),
+                     std::make_move_iterator(generated.end()));
+    if (!o.order_given) order = "sample";  // a fresh draw from the curriculum every episode
+  }
+  if (scenarios.empty()) throw std::runtime_error("no training scenario: give files, a folder or --generate");
 
   TrainingConfig config;
   const auto layout = layout_from_name(o.layout);
@@ -95,8 +135,8 @@ void train(const TrainOptions& o) {
   config.q.discount = o.discount;
   config.q.sample_average_start = o.sample_average_start;
   config.q.trusted_updates = o.trusted_updates;
-  if (o.order != "cycle" && o.order != "sample") throw std::runtime_error("--order must be cycle or sample");
-  config.order = o.order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
+  if (order != "cycle" && order != "sample") throw std::runtime_error("--order must be cycle or sample");
+  config.order = order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
   config.hold_while_state_unchanged = !o.decide_every_step;
   if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
   config.guide_reward = o.reward == "guide";
@@ -186,7 +226,15 @@ void train(const TrainOptions& o) {
 void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   auto* cmd = app.add_subcommand("train", "Train the QL-SFGM policy on scenarios (docs/LEARNING.md)");
-  cmd->add_option("scenarios", o->scenarios, "Training scenario JSON files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenarios", o->scenarios, "Training scenario JSON files or folders of them")
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--generate", o->generate,
+                  "Also train on generated families, e.g. corridor,doorway,plaza,counterflow,paper (paper = indoor, "
+                  "outdoor, narrow); one scenario drawn per episode");
+  cmd->add_option("--per-family", o->per_family, "Generated scenarios per family (20)")->check(CLI::PositiveNumber);
+  cmd->add_option_function<std::uint64_t>(
+      "--generate-seed", [o](std::uint64_t s) { o->generate_seed = s, o->generate_seed_given = true; },
+      "Generator seed (default: derived from --seed, never the validation set's)");
   cmd->add_option("--episodes", o->episodes, "Total training episodes (Table II: 2000)")->check(CLI::PositiveNumber);
   cmd->add_option_function<std::uint64_t>(
       "--seed", [o](std::uint64_t s) { o->seed = s, o->seed_given = true; }, "Training seed (default 1)");
@@ -196,7 +244,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option_function<std::string>(
       "--layout", [o](const std::string& s) { o->layout = s, o->layout_given = true; },
       "per-parameter (12 tables, default) or joint (one table, 25 actions scale all 12)");
-  cmd->add_option("--order", o->order, "Scenario order: cycle (default) or sample");
+  cmd->add_option_function<std::string>(
+      "--order", [o](const std::string& s) { o->order = s, o->order_given = true; },
+      "Scenario order: cycle (default) or sample (default with --generate)");
   cmd->add_option("--epsilon-decay", o->epsilon_decay, "Per-episode epsilon factor (default 0.998)");
   cmd->add_option("--epsilon-min", o->epsilon_min, "Epsilon floor (default 0.01)");
   cmd->add_option("--learning-rate", o->learning_rate, "eta (Table II: 0.1)");
