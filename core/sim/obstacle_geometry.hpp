@@ -19,6 +19,9 @@ bool point_in_polygon(const std::vector<Vec2>& vertices, const Vec2& p);
 std::vector<Vec2> box_corners(const BoxObstacle& box);  // counter-clockwise
 // Outline of any obstacle as a polyline (circles approximated with `circle_segments`).
 std::vector<Vec2> obstacle_outline(const Obstacle& obstacle, int circle_segments = 32);
-bool obstacle_is_closed(const Obstacle& obstacle);  // the outline's last point joins its first
+bool obstacle_is_closed(const Obstacle& obstacle);
+// Whether the segment a-b crosses no obstacle outline (and enters no solid shape): a clear
+// line of sight between two people.
+bool line_of_sight(const std::vector<Obstacle>& obstacles, const Vec2& a, const Vec2& b);  // the outline's last point joins its first
 
 }  // namespace sfgm

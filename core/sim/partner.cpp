@@ -142,6 +142,12 @@ Vec2 Partner::update(const World& world, double dt_s, std::mt19937_64& rng) {
   Vec2 v = me.velocity + dt_s * a;
   const double speed = v.norm();
   if (speed > spec_.max_speed_mps) v *= spec_.max_speed_mps / speed;
+  // He holds his ground on the guide's trail: people coming the other way may push him
+  // aside but not back along it (a follower steps aside, he does not retreat).
+  if (v_desired > 1e-6) {
+    const double backwards = v.dot(e);
+    if (backwards < 0.0) v -= backwards * e;
+  }
   // He never walks into the robot: inside stop_distance the approaching part is removed.
   if (rho < model_.stop_distance_m && rho > 1e-9) {
     const Vec2 towards = to_robot / rho;

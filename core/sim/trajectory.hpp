@@ -10,7 +10,7 @@
 #include "core/model/parameters.hpp"
 #include "core/sim/partner.hpp"
 #include "core/model/reward.hpp"
-#include "core/sim/world.hpp"
+#include "core/sim/agents.hpp"
 
 namespace sfgm {
 
@@ -45,6 +45,10 @@ struct Trajectory {
   std::vector<Frame> frames;
   EpisodeStatus status = EpisodeStatus::running;
   double end_time_s = 0.0;
+  // Reported apart from the status: the robot reached the goal (at some decision), and the
+  // partner had arrived (within the scenario's arrival_m, clear line of sight) when it ended.
+  bool robot_arrived = false;
+  bool partner_arrived = false;
 };
 
 // FNV-1a over every number of every frame, bit for bit: the determinism check.

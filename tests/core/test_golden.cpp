@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x88008ce7099ad863ull, 0xba3d50d86def729full}},
-    {"test_narrow", {0x7c47e7056d54de71ull, 0xa21f5bc9a4664d90ull}},
-    {"test_outdoor", {0x81a5641834894e04ull, 0xb8c2a7b0e0c40e27ull}},
-    {"train_indoor", {0xe80689dc6e8158feull, 0x2b391a985bae01f4ull}},
-    {"train_narrow", {0x4996fb72ef8bf973ull, 0x79705d6742fd7b8eull}},
-    {"train_outdoor", {0xddddd8e661aaa9a7ull, 0xc035f5b10690fe2bull}},
+    {"test_indoor", {0x3ceedecebc262a73ull, 0x73efe9c06c554e18ull}},
+    {"test_narrow", {0x1d150b6e088d8776ull, 0xbe277ceaa98c9623ull}},
+    {"test_outdoor", {0x6118190c1765460cull, 0x61758832e7e70eedull}},
+    {"train_indoor", {0x38f8a188d0f4ab9full, 0x261aeb88adfb57f2ull}},
+    {"train_narrow", {0xc57ae157003996d7ull, 0x0e8bcbd975120a37ull}},
+    {"train_outdoor", {0xf60f16a97177dc7aull, 0x26442a5cf95fb10aull}},
     // END GOLDEN
 };
 
