@@ -158,5 +158,26 @@ TEST(Outcome, PersonalSpaceFromBodyEdges) {
   EXPECT_EQ(o.failure_cause, "timeout");  // 1 s is too short to call it a deadlock
 }
 
+TEST(GuideWaits, NeverEndsFarFromAPartnerWhoStands) {
+  // A partner who (nearly) stands - speeds drawn in [0, 0.01] m/s - 1.8 m behind the robot,
+  // the goal 15 m ahead: over 30 s and several seeds the robot stops by 4 m and never ends
+  // more than 4 m from him (a little momentum over the band is allowed while moving).
+  Scenario s = room();
+  s.bounds = {{0.0, 0.0}, {20.0, 10.0}};
+  s.robot_start = {{3.3, 5.0}, 0.0};
+  s.partner.start = {1.5, 5.0};
+  s.partner.max_speed_mps = 0.01;
+  s.goal.position = {18.3, 5.0};
+  s.time_limit_s = 30.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Trajectory t = run_fixed_episode(s, seed, parameters_from_levels(mid_levels()));
+    double farthest = 0.0;
+    for (const Frame& f : t.frames) farthest = std::max(farthest, (f.robot.position - f.partner.position).norm());
+    EXPECT_LE(farthest, 4.1) << "seed " << seed;
+    EXPECT_LE((t.frames.back().robot.position - t.frames.back().partner.position).norm(), 4.0) << "seed " << seed;
+    EXPECT_NE(t.status, EpisodeStatus::partner_lost);
+  }
+}
+
 }  // namespace
 }  // namespace sfgm
