@@ -41,11 +41,21 @@ if(SFGM_BUILD_GUI)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(editor)  # no GL, no ImGui: builds and is tested headless too
 if(SFGM_BUILD_GUI)
   add_subdirectory(render)
-  add_subdirectory(editor)
 endif()
 add_subdirectory(app)
+
+# `cmake --install build --prefix P`: binaries in P/bin, the shipped data in P/share/sfgm
+# (found by core/base/source_dir.hpp's data_dir() relative to the binary), docs in
+# P/share/doc/sfgm.
+include(GNUInstallDirs)
+install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/sfgm)
+install(FILES assets/ql-sfgm.policy assets/ql-sfgm.policy.curve.csv assets/ql-sfgm.policy.curve.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/sfgm/assets)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(SFGM_BUILD_TESTS)
   enable_testing()

@@ -12,21 +12,11 @@ foreach(source ${SFGM_CORE_TEST_SOURCES})
   add_dependencies(${name} sfgm)  # end-to-end tests run the CLI
 endforeach()
 
-if(SFGM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+if(SFGM_BUILD_GUI)
   add_subdirectory(gui)
 endif()
-# The editor's model (needs the GUI build, which adds sfgm_editor).
-if(TARGET sfgm_editor)
-  add_subdirectory(editor)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
-
-# test_scenario_io runs `sfgm validate`, so the CLI must be built first.
-if(TARGET test_scenario_io AND TARGET sfgm)
-  add_dependencies(test_scenario_io sfgm)
-endif()
+# The editor's model: no GL, so headless builds test it too.
+add_subdirectory(editor)
 
 find_package(benchmark REQUIRED)
 add_executable(sfgm_benchmarks ${CMAKE_CURRENT_SOURCE_DIR}/bench/core_benchmarks.cpp)
@@ -34,3 +24,22 @@ target_link_libraries(sfgm_benchmarks PRIVATE sfgm_core benchmark::benchmark)
 set_target_properties(sfgm_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # Smoke run only: the figures are read by people, not asserted.
 add_test(NAME benchmarks_smoke COMMAND sfgm_benchmarks --benchmark_min_time=0.01)
+
+# Two identical trainings and evaluations write byte-identical files (scripts/regenerate runs
+# the full-length version against the shipped files).
+add_test(NAME reproducible_outputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/reproducible.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproducible_outputs PROPERTIES TIMEOUT 300)
+
+# An installed copy runs from another directory (data found relative to the binaries).
+if(SFGM_BUILD_GUI)
+  set(SFGM_RUN_UNDER_X ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_under_x.sh)
+endif()
+add_test(NAME installed_copy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/installed.sh ${CMAKE_BINARY_DIR} ${SFGM_RUN_UNDER_X})
+set_tests_properties(installed_copy PROPERTIES TIMEOUT 300)
+
+# The draw and editor headers do not reach Box2D.
+get_target_property(SFGM_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET SFGM_EIGEN_INCLUDES 0 SFGM_EIGEN_INCLUDE)
+add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_free_headers.sh ${CMAKE_CXX_COMPILER}
+                                         ${PROJECT_SOURCE_DIR} ${SFGM_EIGEN_INCLUDE})

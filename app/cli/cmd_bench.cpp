@@ -34,12 +34,12 @@ struct BenchResult {
 BenchResult bench_scenario(const Scenario& scenario, double min_wall_s) {
   EpisodeConfig config;
   config.record_frames = false;  // throughput of the simulation, not of recording
-  const SfgmParameters parameters = default_parameters();
+  const Decision decision = Decision::of_levels(mid_levels());
   BenchResult r;
   const auto start = std::chrono::steady_clock::now();
   do {
     Episode episode(scenario, static_cast<std::uint64_t>(r.episodes + 1), config);
-    while (!episode.done()) episode.step(parameters);
+    while (!episode.done()) episode.step(decision);
     r.simulated_s += episode.world().time_s();
     r.decisions += episode.decisions();
     ++r.episodes;
@@ -63,7 +63,7 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([json, seconds, files] {
     std::vector<std::string> list = *files;
     if (list.empty()) {
-      for (const auto& entry : std::filesystem::directory_iterator((sfgm::source_dir() / "scenarios")))
+      for (const auto& entry : std::filesystem::directory_iterator(sfgm::data_dir() / "scenarios"))
         if (entry.path().extension() == ".json") list.push_back(entry.path().string());
       std::sort(list.begin(), list.end());
     }

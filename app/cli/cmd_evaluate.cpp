@@ -72,7 +72,6 @@ void evaluate_command(const EvaluateOptions& o) {
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
   context.tuned = tuned;
   context.evaluation = config;
-  context.wall_time_s = wall_s;
   context.scenario_files = o.scenarios;
   context.command = o.command;
   for (const Method& m : methods)

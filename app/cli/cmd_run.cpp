@@ -1,9 +1,11 @@
-// `sfgm run SCENARIO`: one episode with fixed parameters; prints the metrics.
+// `sfgm run SCENARIO`: one episode with fixed parameters, a trained policy or random levels;
+// prints the metrics.
 #include <iostream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/sim/episode.hpp"
+#include "core/learn/parameter_source.hpp"
+#include "core/io/policy_io.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/io/parameters_io.hpp"
 #include "core/io/trajectory_io.hpp"
@@ -14,6 +16,8 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::string params;
+  std::string policy;
+  bool random_levels = false;
   std::uint64_t seed = 0;
   bool seed_given = false;
   std::string record;
@@ -22,9 +26,18 @@ struct RunOptions {
 
 void run(const RunOptions& o) {
   const Scenario scenario = load_scenario_or_exit(o.scenario);
-  const SfgmParameters parameters = o.params.empty() ? default_parameters() : load_parameters(o.params);
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.seed;
-  const Trajectory trajectory = run_fixed_episode(scenario, seed, parameters);
+  std::unique_ptr<ParameterSource> source;
+  if (!o.policy.empty()) {
+    Policy policy = load_policy(o.policy);
+    source = std::make_unique<GreedyPolicySource>(std::make_shared<const QLearner>(std::move(policy.learner)));
+  } else if (o.random_levels) {
+    source = std::make_unique<RandomSource>(seed);
+  } else {
+    source = std::make_unique<FixedSource>(
+        Decision::of_parameters(o.params.empty() ? default_parameters() : load_parameters(o.params)));
+  }
+  const Trajectory trajectory = run_episode(scenario, seed, *source);
   const EpisodeMetrics metrics = compute_metrics(trajectory);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);
   if (o.json) {
@@ -45,10 +58,15 @@ void run(const RunOptions& o) {
 
 void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand("run", "Run one episode with fixed SFGM parameters and print its metrics");
+  auto* cmd = app.add_subcommand("run", "Run one episode and print its metrics");
   cmd->add_option("scenario", options->scenario, "Scenario JSON file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--params", options->params, "Parameter JSON file (default: level 13 of 25 for all 12)")
       ->check(CLI::ExistingFile);
+  auto* policy = cmd->add_option("--policy", options->policy, "Trained policy: its greedy decisions instead of fixed parameters")
+                     ->check(CLI::ExistingFile);
+  cmd->add_flag("--random-levels", options->random_levels, "Uniform random levels each decision (a baseline)")
+      ->excludes(policy);
+  cmd->get_option("--params")->excludes(policy);
   cmd->add_option_function<std::uint64_t>(
       "--seed", [options](std::uint64_t s) { options->seed = s, options->seed_given = true; },
       "Random seed (default: the scenario's)");

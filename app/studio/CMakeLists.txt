@@ -7,3 +7,4 @@ target_link_libraries(sfgm-studio PRIVATE sfgm_core sfgm_render sfgm_editor PkgC
 # ImGui's headers are third-party: keep their warnings out of ours.
 get_target_property(SFGM_IMGUI_INCLUDES PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(sfgm-studio SYSTEM PRIVATE ${SFGM_IMGUI_INCLUDES})
+install(TARGETS sfgm-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

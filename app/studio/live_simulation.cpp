@@ -2,37 +2,11 @@
 
 namespace sfgm::studio {
 
-ParameterSource fixed_mid_levels() {
-  return [](const Observation&) {
-    Decision d;
-    d.levels = mid_levels();
-    d.parameters = parameters_from_levels(d.levels);
-    return d;
-  };
+std::shared_ptr<ParameterSource> fixed_mid_levels() {
+  return std::make_shared<FixedSource>(Decision::of_levels(mid_levels()));
 }
 
-Frame preview_frame(const Episode& episode, const Decision& decision) {
-  const World& world = episode.world();
-  const Observation& o = episode.observation();
-  Frame f;
-  f.index = episode.decisions();
-  f.time_s = world.time_s();
-  f.robot = world.robot();
-  f.partner = world.partner();
-  f.partner_features = o.partner;
-  for (int i = 0; i < world.person_count(); ++i) f.people.push_back(world.person(i));
-  // The parameters the step would apply: the choice blended into those in force.
-  const SfgmParameters applied = episode.blended(decision.parameters);
-  f.forces = evaluate_forces(o.force_inputs, applied, episode.config().robot);
-  f.desired_velocity = desired_velocity(o.force_inputs, f.forces, episode.config().robot);
-  f.parameters = applied;
-  f.levels = decision.levels;
-  f.state_index = o.state.index;
-  f.scan = o.scan;
-  return f;
-}
-
-LiveSimulation::LiveSimulation(Scenario scenario, std::uint64_t seed, ParameterSource source)
+LiveSimulation::LiveSimulation(Scenario scenario, std::uint64_t seed, std::shared_ptr<ParameterSource> source)
     : scenario_(std::move(scenario)), seed_(seed), source_(std::move(source)) {
   reset(seed);
 }
@@ -43,7 +17,7 @@ void LiveSimulation::reset(std::uint64_t seed) {
   update_preview();
 }
 
-void LiveSimulation::set_source(ParameterSource source, std::string name) {
+void LiveSimulation::set_source(std::shared_ptr<ParameterSource> source, std::string name) {
   source_ = std::move(source);
   source_name_ = std::move(name);
   update_preview();
@@ -52,7 +26,7 @@ void LiveSimulation::set_source(ParameterSource source, std::string name) {
 bool LiveSimulation::step() {
   if (episode_->done()) return false;
   // The decision the preview showed is the one applied.
-  episode_->step(pending_.parameters, pending_.levels);
+  episode_->step(pending_);
   update_preview();
   return true;
 }
@@ -65,20 +39,20 @@ bool LiveSimulation::branch_at(std::size_t k) {
   replay.reserve(k);
   for (std::size_t i = 0; i < k; ++i) {
     const Frame& f = frames[i];
-    const bool has_levels = f.levels[0] >= 1;
     // The choice made then: its levels, or (raw parameters, no levels) the parameters in force.
-    replay.push_back({has_levels ? parameters_from_levels(f.levels) : f.parameters, f.levels});
+    const bool has_levels = f.levels[0] >= 1;
+    replay.push_back(has_levels ? Decision::of_levels(f.levels) : Decision::of_parameters(f.parameters));
   }
   episode_ = std::make_unique<Episode>(scenario_, seed_);
-  for (const Decision& d : replay) episode_->step(d.parameters, d.levels);  // same seed, same choices
+  for (const Decision& d : replay) episode_->step(d);  // same seed, same choices
   update_preview();
   return true;
 }
 
 void LiveSimulation::update_preview() {
   if (episode_->done()) return;
-  pending_ = source_(episode_->observation());
-  preview_ = preview_frame(*episode_, pending_);
+  pending_ = source_->decide(episode_->observation());
+  preview_ = episode_->preview(pending_);
 }
 
 std::size_t LiveSimulation::frame_count() const {

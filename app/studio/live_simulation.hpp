@@ -4,31 +4,25 @@
 // while the episode runs, frame n is a preview of the present state (what the robot
 // senses now, the forces it would apply with the parameters in force).
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/learn/parameter_source.hpp"
 #include "core/sim/episode.hpp"
 #include "core/base/scenario.hpp"
 
 namespace sfgm::studio {
 
-struct Decision {
-  SfgmParameters parameters;
-  ParameterLevels levels{};
-};
-
-// Chooses the parameters for one decision from the robot's observation.
-using ParameterSource = std::function<Decision(const Observation&)>;
-ParameterSource fixed_mid_levels();
+// The mid levels of Table II every decision (core/learn/parameter_source.hpp).
+std::shared_ptr<ParameterSource> fixed_mid_levels();
 
 class LiveSimulation {
  public:
-  LiveSimulation(Scenario scenario, std::uint64_t seed, ParameterSource source);
+  LiveSimulation(Scenario scenario, std::uint64_t seed, std::shared_ptr<ParameterSource> source);
 
   void reset(std::uint64_t seed);
-  void set_source(ParameterSource source, std::string name);
+  void set_source(std::shared_ptr<ParameterSource> source, std::string name);
   const std::string& source_name() const { return source_name_; }
 
   // One decision; false when the episode had already ended.
@@ -52,14 +46,11 @@ class LiveSimulation {
   void update_preview();
   Scenario scenario_;
   std::uint64_t seed_;
-  ParameterSource source_;
+  std::shared_ptr<ParameterSource> source_;
   std::string source_name_ = "fixed (mid levels)";
   std::unique_ptr<Episode> episode_;
   Decision pending_;
   Frame preview_;
 };
-
-// The frame an Episode would record if it stepped now with `decision`.
-Frame preview_frame(const Episode& episode, const Decision& decision);
 
 }  // namespace sfgm::studio

@@ -50,7 +50,7 @@ void draw_prompt(PathPrompt& s, Actions& actions) {
   const bool enter = ImGui::InputText("path", s.path.data(), s.path.size(), ImGuiInputTextFlags_EnterReturnsTrue);
   if (s.prompt == Prompt::open) {
     // The project's scenarios, one click away.
-    const std::filesystem::path dir = sfgm::source_dir() / "scenarios";
+    const std::filesystem::path dir = sfgm::data_dir() / "scenarios";
     std::error_code ec;
     ImGui::BeginChild("files", ImVec2(0, 180), true);
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {

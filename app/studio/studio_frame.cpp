@@ -32,16 +32,6 @@ float timeline_height() {
   return ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetStyle().WindowPadding.y * 2.0f;
 }
 
-ParameterSource greedy_source(std::shared_ptr<const QLearner> learner) {
-  return [learner](const Observation& o) {
-    const Action a = learner->greedy(o.state.index);
-    Decision d;
-    d.levels = levels_of(a, learner->tables().layout());
-    d.parameters = parameters_from_levels(d.levels);
-    return d;
-  };
-}
-
 }  // namespace
 
 void Studio::notify(const std::string& message) {
@@ -67,15 +57,13 @@ void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::stri
   if (learner) {
     policy_coverage_.resize(kStateCount);
     for (std::uint32_t x = 0; x < kStateCount; ++x) policy_coverage_[x] = learner->tables().visits(x);
-    live_->set_source(greedy_source(learner), name);
-  } else {
-    live_->set_source(fixed_mid_levels(), name);
   }
+  live_->set_source(policy_.source(), name);
 }
 
 void Studio::open_scenario(Scenario scenario, const std::string& path) {
   archive_live_episode();
-  ParameterSource source = policy_.learner ? greedy_source(policy_.learner) : fixed_mid_levels();
+  const std::shared_ptr<ParameterSource> source = policy_.source();
   const std::uint64_t seed = scenario.seed;
   live_ = std::make_unique<LiveSimulation>(std::move(scenario), seed, source);
   live_->set_source(source, policy_.name);
@@ -388,7 +376,7 @@ void Studio::start_training() {
   const TrainingInputs& in = training_inputs_;
   if (in.training_set) {
     for (const char* name : {"train_indoor", "train_outdoor", "train_narrow"}) {
-      const auto path = sfgm::source_dir() / "scenarios" / (std::string(name) + ".json");
+      const auto path = sfgm::data_dir() / "scenarios" / (std::string(name) + ".json");
       try {
         r.scenarios.push_back(load_scenario(path));
       } catch (const std::exception& e) {

@@ -6,7 +6,7 @@
 
 namespace sfgm::studio {
 
-std::string default_scenario_path() { return (sfgm::source_dir() / "scenarios" / "test_outdoor.json").string(); }
+std::string default_scenario_path() { return (sfgm::data_dir() / "scenarios" / "test_outdoor.json").string(); }
 
 std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   CLI::App app{"SFGM Studio: real-time visualiser, live learning and replay for QL-SFGM"};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/learn/metrics.hpp"
+#include "core/learn/parameter_source.hpp"
 #include "core/learn/qlearning.hpp"
 #include "core/learn/trainer.hpp"
 
@@ -45,6 +46,11 @@ struct TrainingInputs {
 struct PolicyInUse {
   std::shared_ptr<const QLearner> learner;  // null: fixed mid levels
   std::string name = "fixed (mid levels)";
+  // Who picks the live episode's parameters: the policy's greedy decisions, or mid levels.
+  std::shared_ptr<ParameterSource> source() const {
+    if (learner) return std::make_shared<GreedyPolicySource>(learner);
+    return std::make_shared<FixedSource>(Decision::of_levels(mid_levels()));
+  }
 };
 
 struct Actions {

@@ -145,26 +145,17 @@ Vec2 force_term_vector(const ForceBreakdown& f, ForceTerm term) {
   return {0, 0};
 }
 
-const std::array<SceneLayerField, 12>& scene_layer_fields() {
-  static constexpr std::array<SceneLayerField, 12> kFields{{
-      {"obstacles", "obstacles", &SceneLayers::obstacles},
-      {"goal", "goal", &SceneLayers::goal},
-      {"robot", "robot", &SceneLayers::robot},
-      {"partner", "partner", &SceneLayers::partner},
-      {"people", "people", &SceneLayers::people},
-      {"routes", "routes", &SceneLayers::routes},
-      {"lrf", "lrf", &SceneLayers::lrf},
-      {"forces", "forces", &SceneLayers::forces},
-      {"proxemics", "proxemics", &SceneLayers::proxemics},
-      {"interaction_ellipse", "ellipse", &SceneLayers::interaction_ellipse},
-      {"state_zones", "zones", &SceneLayers::state_zones},
-      {"trails", "trails", &SceneLayers::trails},
-  }};
-  return kFields;
+const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members() {
+  static constexpr std::array<bool SceneLayers::*, kSceneLayerCount> kMembers{
+      &SceneLayers::obstacles, &SceneLayers::goal,   &SceneLayers::robot,     &SceneLayers::partner,
+      &SceneLayers::people,    &SceneLayers::routes, &SceneLayers::lrf,       &SceneLayers::forces,
+      &SceneLayers::proxemics, &SceneLayers::interaction_ellipse, &SceneLayers::state_zones, &SceneLayers::trails,
+  };
+  return kMembers;
 }
 
 void SceneLayers::set_all(bool on) {
-  for (const SceneLayerField& f : scene_layer_fields()) this->*f.member = on;
+  for (bool SceneLayers::*member : scene_layer_members()) this->*member = on;
   force_terms.fill(on);
 }
 

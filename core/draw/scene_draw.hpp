@@ -41,15 +41,10 @@ struct SceneLayers {
   void set_all(bool on);
 };
 
-// Every on/off layer of SceneLayers (force_terms aside) with its key in the studio's settings
-// file and its name in --layers: set_all, the settings file and the command line walk this one
-// list.
-struct SceneLayerField {
-  const char* settings_key;
-  const char* option_name;
-  bool SceneLayers::*member;
-};
-const std::array<SceneLayerField, 12>& scene_layer_fields();
+// Every on/off layer of SceneLayers (force_terms aside): set_all walks this list, and the
+// studio names each entry for its settings file and --layers (app/studio/scene_layer_names).
+constexpr std::size_t kSceneLayerCount = 12;
+const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members();
 
 struct ScenePalette {
   Color background{0.106f, 0.114f, 0.125f, 1.0f};

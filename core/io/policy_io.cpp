@@ -84,14 +84,15 @@ json history_to_json(const std::vector<EpisodeSummary>& history) {
   json rows = json::array();
   for (const EpisodeSummary& s : history)
     rows.push_back({s.episode, s.scenario, s.return_value, s.reward_sum, s.steps, s.success, status_name(s.status),
-                    s.epsilon, s.explored_steps, s.wall_time_s});
+                    s.epsilon, s.explored_steps});
   return rows;
 }
 
 std::vector<EpisodeSummary> history_from_json(const json& rows, const std::string& source) {
   std::vector<EpisodeSummary> history;
   for (const json& r : rows) {
-    if (!r.is_array() || r.size() != 10) fail(source, "malformed training history row " + std::to_string(history.size()));
+    // Nine fields; files written before the wall time left the history have a tenth, ignored.
+    if (!r.is_array() || (r.size() != 9 && r.size() != 10)) fail(source, "malformed training history row " + std::to_string(history.size()));
     EpisodeSummary s;
     s.episode = r[0].get<std::int64_t>();
     s.scenario = r[1].get<std::string>();
@@ -102,7 +103,6 @@ std::vector<EpisodeSummary> history_from_json(const json& rows, const std::strin
     s.status = status_from_name(r[6].get<std::string>(), source);
     s.epsilon = r[7].get<double>();
     s.explored_steps = r[8].get<int>();
-    s.wall_time_s = r[9].get<double>();
     if (s.episode != static_cast<std::int64_t>(history.size()))
       fail(source, "training history is out of order at row " + std::to_string(history.size()));
     history.push_back(s);

@@ -14,13 +14,19 @@ namespace sfgm {
 
 Method greedy_policy_method(const QLearner& learner, std::string name) {
   const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
-  return {std::move(name), [q](const Observation& o) {
-            return levels_of(q->greedy(o.state.index), q->config().layout);
-          }};
+  return {std::move(name), [q](std::uint64_t) { return std::make_unique<GreedyPolicySource>(*q); }};
 }
 
 Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
-  return {std::move(name), [levels](const Observation&) { return levels; }};
+  const Decision decision = Decision::of_levels(levels);
+  return {std::move(name), [decision](std::uint64_t) { return std::make_unique<FixedSource>(decision); }};
+}
+
+Method random_levels_method(std::string name) {
+  // Its own stream, not the episode's: the draws of levels and of the world stay apart.
+  constexpr std::uint64_t kRandomLevelsStream = 0x72616e646f6dULL;  // "random"
+  return {std::move(name),
+          [](std::uint64_t seed) { return std::make_unique<RandomSource>(mix_seed(seed, kRandomLevelsStream, 0)); }};
 }
 
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
@@ -53,18 +59,15 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed) {
   EpisodeConfig config;
   config.record_scans = false;
-  Episode episode(scenario, seed, config);
-  while (!episode.done()) {
-    const ParameterLevels levels = method.controller(episode.observation());
-    episode.step(parameters_from_levels(levels), levels);
-  }
+  const std::unique_ptr<ParameterSource> source = method.source(seed);
+  const Trajectory trajectory = run_episode(scenario, seed, *source, config);
   TrialResult r;
   r.scenario = scenario.name;
   r.method = method.name;
   r.trial = trial;
   r.seed = seed;
-  r.metrics = compute_metrics(episode.trajectory());
-  for (const Frame& f : episode.trajectory().frames) {
+  r.metrics = compute_metrics(trajectory);
+  for (const Frame& f : trajectory.frames) {
     r.robot_path.push_back(f.robot.position);
     r.partner_path.push_back(f.partner.position);
   }

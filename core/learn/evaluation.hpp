@@ -9,22 +9,23 @@
 
 #include "core/sim/episode.hpp"
 #include "core/learn/metrics.hpp"
+#include "core/learn/parameter_source.hpp"
 #include "core/learn/qlearning.hpp"
 #include "core/base/scenario.hpp"
 
 namespace sfgm {
 
-// Chooses the levels for one decision. Called concurrently from several threads: it must
-// only read shared data.
-using Controller = std::function<ParameterLevels(const Observation&)>;
-
+// A method under evaluation: a name and, per trial, the source of its decisions.
 struct Method {
-  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed"
-  Controller controller;
+  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed", "random"
+  SourceFactory source;
 };
 
+// The caller keeps `learner` alive while evaluating.
 Method greedy_policy_method(const QLearner& learner, std::string name = "ql-sfgm");
 Method fixed_levels_method(const ParameterLevels& levels, std::string name);
+// Uniform random levels each decision, seeded by the trial's seed.
+Method random_levels_method(std::string name = "random");
 
 // Seed of trial `trial` on the scenario named `scenario_name`: the same for every method.
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial);

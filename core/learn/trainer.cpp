@@ -1,5 +1,6 @@
 #include "core/learn/trainer.hpp"
 #include "core/base/fnv1a.hpp"
+#include "core/learn/parameter_source.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -109,7 +110,6 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   const std::int64_t e = episodes_done();
   const auto ue = static_cast<std::uint64_t>(e);
   const Scenario& scenario = scenarios_[scenario_for(e)];
-  std::mt19937_64 explore(mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
   Episode episode(scenario, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::episode)), episode_config());
 
   EpisodeSummary s;
@@ -118,13 +118,14 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   s.epsilon = epsilon();
   const double gamma = config_.q.discount;
   double discount = 1.0;
+  ExploringSource source(learner_, s.epsilon, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
   std::uint32_t state = episode.observation().state.index;
-  Action action = learner_.select(state, s.epsilon, explore);
+  Decision decision = source.decide(episode.observation());
+  Action action = source.last_action();
   double held_reward = 0.0;   // discounted reward earned since `action` was chosen
   double held_discount = 1.0; // gamma^k after k decisions under it
   while (!episode.done()) {
-    const ParameterLevels levels = levels_of(action, config_.q.layout);
-    const Frame& frame = episode.step(parameters_from_levels(levels), levels);
+    const Frame& frame = episode.step(decision);
     const double r = config_.guide_reward ? frame.reward.total() : frame.reward.paper_total();
     const std::uint32_t next = episode.observation().state.index;
     held_reward += held_discount * r;
@@ -140,7 +141,10 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
       held_reward = 0.0;
       held_discount = 1.0;
       state = next;
-      if (!episode.done()) action = learner_.select(state, s.epsilon, explore);
+      if (!episode.done()) {
+        decision = source.decide(episode.observation());
+        action = source.last_action();
+      }
     }
   }
   s.status = episode.status();

@@ -51,7 +51,7 @@ struct EpisodeSummary {
   EpisodeStatus status = EpisodeStatus::running;
   double epsilon = 0.0;
   int explored_steps = 0;
-  double wall_time_s = 0.0;   // measured, so the one field that is not reproducible
+  double wall_time_s = 0.0;   // measured, so not reproducible: shown live, never written to a file
   bool same_run(const EpisodeSummary& o) const;  // every field but wall_time_s
 };
 

@@ -7,6 +7,7 @@
 
 #include "core/model/constants.hpp"
 #include "core/model/parameters.hpp"
+#include "core/model/perception.hpp"
 #include "core/base/vec2.hpp"
 
 namespace sfgm {
@@ -23,17 +24,6 @@ struct RobotConstants {
   // Force-to-velocity gain of the motion mapping (docs/MODEL.md): 2 k_max / v0_max, so the
   // largest coordination pull (2 k_max, eq. 9 and 12-13) can hold the robot still.
   double force_per_speed_Ns_per_m = 40.0;
-};
-
-struct DynamicObstacle {
-  Vec2 position;
-  double radius_m = 0.25;
-};
-
-struct PartnerObservation {
-  Vec2 position;
-  double movement_direction_rad = 0.0;  // world angle of the partner's walking direction
-  double head_direction_rad = 0.0;      // world angle the partner's head points to
 };
 
 struct ForceInputs {

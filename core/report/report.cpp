@@ -37,11 +37,11 @@ std::string polyline(const std::vector<std::pair<double, double>>& pts, const st
 
 std::string learning_curve_csv(const std::vector<EpisodeSummary>& history) {
   std::ostringstream o;
-  o << "episode,scenario,return,reward_sum,steps,success,status,epsilon,explored_steps,time_s\n";
+  o << "episode,scenario,return,reward_sum,steps,success,status,epsilon,explored_steps\n";
   for (const EpisodeSummary& s : history)
     o << s.episode << ',' << s.scenario << ',' << full(s.return_value) << ',' << full(s.reward_sum) << ',' << s.steps
       << ',' << (s.success ? 1 : 0) << ',' << status_name(s.status) << ',' << full(s.epsilon) << ','
-      << s.explored_steps << ',' << num(s.wall_time_s, 6) << '\n';
+      << s.explored_steps << '\n';
   return o.str();
 }
 
@@ -131,7 +131,7 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
     << " (results do not depend on it).\n";
   o << "- Scenarios:";
   for (const std::string& f : c.scenario_files) o << " `" << f << "`";
-  o << "\n- Wall time of the evaluation: " << num(c.wall_time_s, 2) << " s\n\n";
+  o << "\n";
   o << "Methods: **ql-sfgm** is the trained policy, greedy (eq. 18's top action per parameter among the actions "
        "it tried often enough, else the mid level); "
        "**fixed-mid** holds every parameter at level 13 of 25; **tuned-fixed** holds one parameter set found "
@@ -162,7 +162,7 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
         << " | " << num(p->success_percent) << " | " << num(p->time_s) << " |\n";
   }
 
-  o << "\n## Targets (issue 3)\n\n";
+  o << "\n## Targets\n\n";
   o << "| scenario | success >= 90 % | smoothness <= paper | ql-sfgm smoother than fixed-mid at >= its success |\n|---|---|---|---|\n";
   for (const std::string& s : order) {
     const MethodSummary* q = nullptr;

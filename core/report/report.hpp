@@ -33,7 +33,6 @@ struct ReportContext {
   std::string policy_summary;  // layout, episodes, visited states ...
   std::optional<TunedLevels> tuned;
   EvaluationConfig evaluation;
-  double wall_time_s = 0.0;
   std::vector<std::string> scenario_files;
   std::vector<std::string> figure_files;  // relative to the report
   std::string command;

@@ -81,8 +81,6 @@ void Episode::sense() {
   o.state = encode_state(o.features);
 }
 
-const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
-
 SfgmParameters Episode::blended(const SfgmParameters& chosen) const {
   if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) return chosen;
   const double follow = 1.0 - std::exp(-config_.decision_period_s / config_.parameter_blend_time_s);
@@ -101,10 +99,11 @@ const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
   return applied_;
 }
 
-const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& levels) {
+const Frame& Episode::step(const Decision& decision) {
   if (done()) return last_frame_;
   const double T = config_.decision_period_s;
-  const SfgmParameters parameters = blend_towards(chosen);
+  const ParameterLevels& levels = decision.levels;
+  const SfgmParameters parameters = blend_towards(decision.parameters);
   const Observation before = observation_;
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, config_.robot);  // eq. 1-15
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, config_.robot);
@@ -168,14 +167,20 @@ void Episode::record(const Frame& frame, const SfgmParameters& parameters, const
   last_frame_ = frame;
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
-    const RobotConstants& c = config_.robot;
-    const ForceBreakdown final_forces = evaluate_forces(observation_.force_inputs, parameters, c);
-    trajectory_.frames.push_back(snapshot(observation_, final_forces,
-                                          desired_velocity(observation_.force_inputs, final_forces, c), parameters,
-                                          levels));
+    trajectory_.frames.push_back(snapshot_with(observation_, parameters, levels));
   }
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
+}
+
+Frame Episode::preview(const Decision& decision) const {
+  return snapshot_with(observation_, blended(decision.parameters), decision.levels);
+}
+
+Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& parameters,
+                             const ParameterLevels& levels) const {
+  const ForceBreakdown forces = evaluate_forces(o.force_inputs, parameters, config_.robot);
+  return snapshot(o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
 }
 
 Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
@@ -220,7 +225,8 @@ void Episode::check_end() {
 Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed, const SfgmParameters& parameters,
                              EpisodeConfig config) {
   Episode episode(scenario, seed, config);
-  while (!episode.done()) episode.step(parameters);
+  const Decision decision = Decision::of_parameters(parameters);
+  while (!episode.done()) episode.step(decision);
   return episode.trajectory();
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 
+#include "core/model/decision.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
@@ -52,10 +53,12 @@ class Episode {
   Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
 
   const Observation& observation() const { return observation_; }
-  // Runs one decision with these parameters (blended into the ones in force, see
+  // Runs one decision: its parameters are blended into the ones in force (see
   // EpisodeConfig::parameter_blend_time_s); returns the frame recorded for it.
-  const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
-  const Frame& step(const SfgmParameters& parameters);
+  const Frame& step(const Decision& decision);
+  // The frame step(decision) would record for the present state, without stepping: what the
+  // robot senses now and the forces it would apply.
+  Frame preview(const Decision& decision) const;
 
   EpisodeStatus status() const { return status_; }
   bool done() const { return status_ != EpisodeStatus::running; }
@@ -90,6 +93,8 @@ class Episode {
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
+  // snapshot() with the forces the parameters give in observation `o`.
+  Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
   std::mt19937_64 rng_;
@@ -109,7 +114,9 @@ class Episode {
   bool has_applied_ = false;
 };
 
-// Runs a whole episode with one fixed parameter set.
+
+// Runs a whole episode with one fixed parameter set (no levels); see
+// core/learn/parameter_source.hpp for episodes driven by a policy.
 Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed,
                              const SfgmParameters& parameters, EpisodeConfig config = {});
 

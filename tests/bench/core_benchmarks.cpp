@@ -27,12 +27,12 @@ void BM_DecisionStep(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_outdoor");
   sfgm::EpisodeConfig config;
   config.record_frames = false;
-  const sfgm::SfgmParameters p = sfgm::default_parameters();
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
   std::uint64_t seed = 1;
   auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
   for (auto _ : state) {
     if (episode->done()) episode = std::make_unique<sfgm::Episode>(s, ++seed, config);
-    episode->step(p);
+    episode->step(d);
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -110,7 +110,7 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
                        (dir / "report").string());
   ASSERT_EQ(e.exit_code, 0) << e.out;
   const std::string md = sfgm::read_file(dir / "report" / "report.md");
-  for (const char* section : {"## Table III", "| paper (b) | 10.90 +- 6.77 | 63.33 | 8.59 |", "## Targets (issue 3)",
+  for (const char* section : {"## Table III", "| paper (b) | 10.90 +- 6.77 | 63.33 | 8.59 |", "## Targets",
                               "## Paired comparison (same trials)", "![test_outdoor.svg](test_outdoor.svg)"})
     EXPECT_NE(md.find(section), std::string::npos) << section << "\n" << md;
   const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");

@@ -78,7 +78,7 @@ TEST(Episode, SameSeedGivesABitIdenticalTrajectory) {
 TEST(Episode, FramesCarryEveryRecordedValue) {
   const Scenario s = test::corridor();
   Episode e(s, 1);
-  const Frame& f = e.step(default_parameters(), mid_levels());
+  const Frame& f = e.step(Decision{mid_levels(), default_parameters()});
   EXPECT_EQ(f.index, 0);
   EXPECT_EQ(f.scan.ranges_m.size(), 683u);
   EXPECT_EQ(f.levels, mid_levels());
@@ -93,18 +93,18 @@ TEST(Episode, ChosenParametersAreBlendedInWithTheConfiguredTimeConstant) {
   const Scenario s = test::corridor();
   Episode e(s, 1);  // parameter_blend_time_s = 1 s, decisions every 0.1 s
   const SfgmParameters start = default_parameters();
-  e.step(start);
+  e.step(Decision::of_parameters(start));
   EXPECT_TRUE(e.applied_parameters() == start);  // the first choice is applied as it is
   SfgmParameters target = start;
   target.kp = start.kp + 4.0;
   target.k_h = 0.0;
-  const Frame& f = e.step(target);
+  const Frame& f = e.step(Decision::of_parameters(target));
   const double follow = 1.0 - std::exp(-0.1 / 1.0);  // 0.0952
   EXPECT_NEAR(e.applied_parameters().kp, start.kp + 4.0 * follow, 1e-12);
   EXPECT_NEAR(e.applied_parameters().k_h, start.k_h * (1.0 - follow), 1e-12);
   EXPECT_EQ(e.applied_parameters().lambda, start.lambda);  // unchanged ones stay exact
   EXPECT_NEAR(f.parameters.kp, start.kp + 4.0 * follow, 1e-12);  // the frame shows what acted
-  for (int i = 0; i < 60; ++i) e.step(target);
+  for (int i = 0; i < 60; ++i) e.step(Decision::of_parameters(target));
   EXPECT_NEAR(e.applied_parameters().kp, target.kp, 4.0 * std::exp(-6.1) + 1e-9);
 }
 

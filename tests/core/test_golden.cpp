@@ -40,12 +40,9 @@ const std::map<std::string, Golden> kGolden = {
 };
 
 std::uint64_t hash_with(const Scenario& scenario, const Method& method) {
-  Episode episode(scenario, kGoldenSeed);  // default config: frames and scans recorded
-  while (!episode.done()) {
-    const ParameterLevels levels = method.controller(episode.observation());
-    episode.step(parameters_from_levels(levels), levels);
-  }
-  return trajectory_hash(episode.trajectory());
+  const std::unique_ptr<ParameterSource> source = method.source(kGoldenSeed);
+  // Default config: frames and scans recorded.
+  return trajectory_hash(run_episode(scenario, kGoldenSeed, *source));
 }
 
 TEST(Golden, EveryShippedScenarioRecordsThePinnedTrajectory) {

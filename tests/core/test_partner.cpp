@@ -9,12 +9,14 @@
 #include <set>
 
 #include "core/sim/partner.hpp"
+#include "core/sim/episode.hpp"
 #include "core/sim/world.hpp"
 
 namespace sfgm {
 namespace {
 
-constexpr double kDt = 0.025;  // the episode's physics step
+// The episode's physics step, so the tests see the motion the episodes see.
+const double kDt = sfgm::EpisodeConfig{}.physics_step_s;
 
 Scenario open_ground() {
   Scenario s;

@@ -8,12 +8,14 @@
 #include <random>
 
 #include "core/sim/pedestrians.hpp"
+#include "core/sim/episode.hpp"
 #include "core/sim/world.hpp"
 
 namespace sfgm {
 namespace {
 
-constexpr double kDt = 0.025;  // the episode's physics step
+// The episode's physics step, so the tests see the motion the episodes see.
+const double kDt = sfgm::EpisodeConfig{}.physics_step_s;
 
 // An empty 20 m x 12 m hall; the robot and the partner stand far off in a corner unless a
 // test moves them.

@@ -65,7 +65,7 @@ TEST(PolicyIo, RoundTripKeepsEverything) {
   ASSERT_EQ(q.history.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_TRUE(q.history[i].same_run(p.history[i]));
-    EXPECT_EQ(q.history[i].wall_time_s, p.history[i].wall_time_s);
+    EXPECT_EQ(q.history[i].wall_time_s, 0.0);  // measured, so never written: files stay reproducible
   }
   ASSERT_TRUE(q.tuned_baseline.has_value());
   EXPECT_EQ(q.tuned_baseline->levels, p.tuned_baseline->levels);

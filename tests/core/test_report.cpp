@@ -100,7 +100,7 @@ TEST(Report, HoldsTableThreeThePapersRowsTheTargetsAndThePairedComparison) {
   const std::string md = report_markdown(summarise(trials), c);
   EXPECT_NE(md.find("| test_indoor (Fig. 6a) | ql-sfgm | 1.00 +- 0.00 | 100.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| test_indoor (Fig. 6a) | paper (a) | 4.53 +- 4.24 | 70.00 | 16.73 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("## Targets (issue 3)"), std::string::npos);
+  EXPECT_NE(md.find("## Targets"), std::string::npos);
   EXPECT_NE(md.find("| met (100.0 %) | met (1.00 vs 4.53) | met (1.00 at 100.0 % vs 3.00 at 66.7 %) |"),
             std::string::npos)
       << md;

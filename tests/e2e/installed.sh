@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix and runs the installed binaries from another
+# directory, so they must find the scenarios and the policy relative to themselves.
+# Usage: installed.sh BUILD_DIR [RUN_UNDER_X]   (RUN_UNDER_X: also run the installed studio)
+set -euo pipefail
+build=$1
+under_x=${2:-}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+mkdir "$tmp/elsewhere"
+cd "$tmp/elsewhere"
+test -f "$tmp/prefix/share/sfgm/assets/ql-sfgm.policy"
+test -f "$tmp/prefix/share/doc/sfgm/README.md"
+"$tmp/prefix/bin/sfgm" bench --seconds 0.2 >/dev/null
+"$tmp/prefix/bin/sfgm" validate | grep -q 'test_outdoor.json: OK'
+if [[ -n $under_x && -x $tmp/prefix/bin/sfgm-studio ]] && { [[ -n ${DISPLAY:-} ]] || command -v xvfb-run >/dev/null; }; then
+  # The default scenario comes from the install prefix; a screenshot proves it loaded.
+  "$under_x" "$tmp/prefix/bin/sfgm-studio" --screenshot "$tmp/shot.png" --frames 2 >/dev/null
+  test -s "$tmp/shot.png"
+fi
+echo "installed: sfgm and the shipped data work from $tmp/elsewhere"
