@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/lrf_option.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/learn/parameter_source.hpp"
 #include "core/io/policy_io.hpp"
@@ -22,6 +23,7 @@ struct RunOptions {
   bool seed_given = false;
   std::string record;
   bool json = false;
+  LrfMethod lrf = LrfMethod::analytic;
 };
 
 void run(const RunOptions& o) {
@@ -37,7 +39,9 @@ void run(const RunOptions& o) {
     source = std::make_unique<FixedSource>(
         Decision::of_parameters(o.params.empty() ? default_parameters() : load_parameters(o.params)));
   }
-  const Trajectory trajectory = run_episode(scenario, seed, *source);
+  EpisodeConfig config;
+  config.lrf_method = o.lrf;
+  const Trajectory trajectory = run_episode(scenario, seed, *source, config);
   const EpisodeMetrics metrics = compute_metrics(trajectory);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);
   if (o.json) {
@@ -64,7 +68,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   auto* policy = cmd->add_option("--policy", options->policy, "Trained policy: its greedy decisions instead of fixed parameters")
                      ->check(CLI::ExistingFile);
-  cmd->add_flag("--random-levels", options->random_levels, "Uniform random levels each decision (a baseline)")
+  cmd->add_flag("--random-levels", options->random_levels, "Uniform random levels per state, from the seed (a baseline)")
       ->excludes(policy);
   cmd->get_option("--params")->excludes(policy);
   cmd->add_option_function<std::uint64_t>(
@@ -72,6 +76,7 @@ void add_run_command(CLI::App& app) {
       "Random seed (default: the scenario's)");
   cmd->add_option("--record", options->record, "Write the trajectory as JSON Lines (docs/RECORDING.md)");
   cmd->add_flag("--json", options->json, "Print the metrics as one JSON object");
+  add_lrf_reference_option(cmd, options->lrf);
   cmd->callback([options] { run(*options); });
 }
 

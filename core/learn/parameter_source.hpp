@@ -61,15 +61,19 @@ class ExploringSource final : public ParameterSource {
   Action last_action_;
 };
 
-// Uniform random levels for every parameter, drawn anew each decision: a floor that any
-// tuned or learned choice should beat.
+// Levels drawn uniformly from 1..25, per parameter and per state index, from a trial's seed:
+// fixed for the whole trial (a state seen twice gets the same levels), different between
+// trials. A pure function of (seed, state), so independent of the thread count. The control
+// for "does learning pick better levels than chance per state".
+ParameterLevels random_levels_for_state(std::uint64_t trial_seed, std::uint32_t state);
+
 class RandomSource final : public ParameterSource {
  public:
-  explicit RandomSource(std::uint64_t seed) : rng_(seed) {}
+  explicit RandomSource(std::uint64_t trial_seed) : seed_(trial_seed) {}
   Decision decide(const Observation& observation) override;
 
  private:
-  std::mt19937_64 rng_;
+  std::uint64_t seed_;
 };
 
 // Makes one source per episode; `seed` is the episode's seed, for sources that draw.

@@ -18,7 +18,7 @@ TEST(Decision, OfLevelsCarriesTheirTableTwoValues) {
   EXPECT_FALSE(Decision::of_parameters(default_parameters()).has_levels());
 }
 
-TEST(ParameterSource, RandomLevelsAreInRangeAndRepeatWithTheSeed) {
+TEST(ParameterSource, RandomLevelsAreInRangeAndFollowTheSeedAndState) {
   const Scenario s = test::corridor();
   const Episode e(s, 1);
   RandomSource a(42), b(42), c(43);
