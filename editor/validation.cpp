@@ -46,7 +46,7 @@ std::optional<ItemRef> item_at_pointer(const std::string& pointer) {
 ValidationReport validate_for_editing(const Scenario& scenario, const PlannerConfig& planner) {
   ValidationReport report;
   for (const ScenarioIssue& issue : check_scenario(scenario, "editor"))
-    report.issues.push_back({issue.location, issue.message, item_at_pointer(issue.location)});
+    report.issues.push_back({issue.pointer, issue.message, item_at_pointer(issue.pointer)});
   try {
     report.path = plan_path(scenario, scenario.robot_start.position, scenario.goal.position, planner);
   } catch (const std::exception& e) {

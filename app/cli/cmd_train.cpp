@@ -103,10 +103,10 @@ void train(const TrainOptions& o) {
   if (o.resume && std::filesystem::exists(o.out)) {
     Policy policy = load_policy(o.out);
     if (o.seed_given && o.seed != policy.seed)
-      throw PolicyError(o.out + ": trained with seed " + std::to_string(policy.seed) + ", --seed " +
+      throw PolicyError(o.out, "trained with seed " + std::to_string(policy.seed) + ", --seed " +
                         std::to_string(o.seed) + " given: resume continues the same run");
     if (o.layout_given && policy.config.q.layout != config.q.layout)
-      throw PolicyError(o.out + ": trained with layout " + std::string(layout_name(policy.config.q.layout)) +
+      throw PolicyError(o.out, "trained with layout " + std::string(layout_name(policy.config.q.layout)) +
                         ", --layout " + o.layout + " given");
     tuned = policy.tuned_baseline;
     trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));

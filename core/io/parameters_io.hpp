@@ -10,7 +10,7 @@
 
 namespace sfgm {
 
-SfgmParameters load_parameters(const std::filesystem::path& file);  // throws std::runtime_error
+SfgmParameters load_parameters(const std::filesystem::path& file);  // throws FileError
 SfgmParameters parameters_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::json parameters_to_json(const SfgmParameters& p);
 

@@ -4,7 +4,8 @@
 // then a JSON header (training configuration, seed, scenarios, training progress, the tuned
 // baseline) and a binary payload with the Q values and update counts of the visited states only. Written
 // atomically; corrupt, truncated or mismatched files are refused with a PolicyError that
-// names the file and what is wrong.
+// names the file and what is wrong. The checksum detects corruption (a
+// damaged or truncated copy); it is no authentication: anyone can write a matching one.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/base/fnv1a.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/trainer.hpp"
 
@@ -36,10 +38,9 @@ struct Policy {
   QLearner learner;
 };
 
-class PolicyError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A refused policy file: the reader's FileError (file, and for the JSON header line, column
+// and key of each problem).
+using PolicyError = FileError;
 
 Policy policy_from_trainer(const Trainer& trainer);
 // Rebuilds a trainer that continues `policy` exactly; throws PolicyError when the scenarios

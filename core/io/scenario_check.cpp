@@ -9,82 +9,21 @@
 #include "core/sim/obstacle_geometry.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/io/scenario_io_detail.hpp"
+#include "core/io/scenario_limits.hpp"
+#include "core/io/segment_geometry.hpp"
 #include "core/sim/world.hpp"
 
 namespace sfgm {
 namespace {
 
 using scenario_detail::format_number;
-
-constexpr double kMinEdge_m = 0.005;  // Box2D's linear slop: shorter edges cannot be built
-constexpr double kMaxPersonRadius_m = 1.0;
-constexpr double kMaxPersonSpeed_mps = 3.0;
-constexpr double kMaxPartnerSpeed_mps = 2.0;
-constexpr double kMaxGoalRadius_m = 5.0;
-constexpr double kMaxNoise_m = 0.5;
-constexpr double kMaxTimeLimit_s = 3600.0;
-
-// Lengths in messages, to the millimetre.
-std::string metres(double v) { return format_number(std::round(v * 1000.0) / 1000.0) + " m"; }
-
-std::string point_text(const Vec2& p) { return "[" + format_number(p.x()) + ", " + format_number(p.y()) + "]"; }
-
-std::string index_pointer(const std::string& list, std::size_t i) { return list + "/" + std::to_string(i); }
-
-const char* type_name(const Obstacle& o) {
-  switch (o.index()) {
-    case 0:
-      return "wall";
-    case 1:
-      return "box";
-    case 2:
-      return "polygon";
-    default:
-      return "circle";
-  }
-}
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  const auto on_segment = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on pq, given collinear
-    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= r.y() &&
-           r.y() <= std::max(p.y(), q.y());
-  };
-  return (d1 == 0 && on_segment(a, b, c)) || (d2 == 0 && on_segment(a, b, d)) || (d3 == 0 && on_segment(c, d, a)) ||
-         (d4 == 0 && on_segment(c, d, b));
-}
-
-double segment_segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  if (segments_intersect(a, b, c, d)) return 0.0;
-  return std::min({distance_to_segment(c, d, a), distance_to_segment(c, d, b), distance_to_segment(a, b, c),
-                   distance_to_segment(a, b, d)});
-}
-
-// Distance from the segment ab to the obstacle's surface (0 if it touches or enters it).
-double segment_obstacle_distance(const Obstacle& o, const Vec2& a, const Vec2& b) {
-  if (const auto* circle = std::get_if<CircleObstacle>(&o))
-    return std::max(0.0, distance_to_segment(a, b, circle->center) - circle->radius_m);
-  if (point_inside_obstacle(o, a) || point_inside_obstacle(o, b)) return 0.0;
-  const std::vector<Vec2> outline = obstacle_outline(o);
-  const std::size_t n = outline.size();
-  if (n == 0) return INFINITY;
-  if (n == 1) return distance_to_segment(a, b, outline[0]);
-  double best = INFINITY;
-  const std::size_t edges = obstacle_is_closed(o) ? n : n - 1;
-  for (std::size_t i = 0; i < edges; ++i)
-    best = std::min(best, segment_segment_distance(a, b, outline[i], outline[(i + 1) % n]));
-  return best;
-}
-
-double signed_area(const std::vector<Vec2>& v) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) twice += cross(v[i], v[(i + 1) % v.size()]);
-  return 0.5 * twice;
-}
+using scenario_detail::index_pointer;
+using scenario_detail::metres;
+using scenario_detail::point_text;
+using scenario_detail::type_name;
+using scenario_detail::segment_obstacle_distance;
+using scenario_detail::segments_intersect;
+using scenario_detail::signed_area;
 
 class Checker {
  public:
@@ -102,16 +41,18 @@ class Checker {
 
  private:
   // A pointer may be used when nothing at, above or below it was unreadable or wrong.
+  // Looks up each ancestor and the first entry below, so the cost does not grow with the
+  // number of problems found (a thousand overlapping people stay fast).
   bool usable(const std::string& p) const {
-    for (const std::string& u : skip_) {
-      if (u == p || u.empty() || p.empty()) return false;
-      if (p.compare(0, u.size(), u) == 0 && p[u.size()] == '/') return false;
-      if (u.compare(0, p.size(), p) == 0 && u[p.size()] == '/') return false;
-    }
-    return true;
+    if (skip_.empty()) return true;
+    if (p.empty() || skip_.count("") != 0) return false;
+    for (std::size_t slash = p.size(); slash != std::string::npos && slash > 0; slash = p.rfind('/', slash - 1))
+      if (skip_.count(p.substr(0, slash)) != 0) return false;
+    const auto below = skip_.lower_bound(p + "/");
+    return below == skip_.end() || below->compare(0, p.size() + 1, p + "/") != 0;
   }
   void error(const std::string& at, const std::string& message) {
-    issues_.push_back({file_, at, message});
+    issues_.push_back({file_, at, 0, 0, message});
     skip_.insert(at);
   }
   void finite(double v, const std::string& at) {
@@ -136,7 +77,43 @@ class Checker {
 
   // ---- values and shapes -------------------------------------------------------------------
 
+  // The caps of scenario_limits.hpp, checked first: a list over its cap is reported once
+  // and its items are not checked one by one.
+  void check_limits() {
+    const auto cap = [this](std::size_t count, std::size_t limit, const std::string& at, const char* what) {
+      if (count > limit)
+        error(at, "holds " + std::to_string(count) + " " + what + ", more than the limit of " + std::to_string(limit));
+    };
+    cap(s_.obstacles.size(), kMaxObstacles, "/obstacles", "obstacles");
+    cap(s_.people.size(), kMaxPeople, "/people", "people");
+    if (usable("/name") && s_.name.size() > kMaxNameBytes)
+      error("/name", "is " + std::to_string(s_.name.size()) + " bytes long, more than the limit of " +
+                         std::to_string(kMaxNameBytes));
+    if (usable("/bounds") && std::isfinite(s_.bounds.min.x()) && std::isfinite(s_.bounds.max.x()) &&
+        std::isfinite(s_.bounds.min.y()) && std::isfinite(s_.bounds.max.y())) {
+      const Vec2 size = s_.bounds.max - s_.bounds.min;
+      if (size.x() > kMaxBoundsSide_m || size.y() > kMaxBoundsSide_m)
+        error("/bounds", "spans " + metres(size.x()) + " x " + metres(size.y()) + ", more than the limit of " +
+                             metres(kMaxBoundsSide_m) + " a side");
+    }
+    for (std::size_t i = 0; i < s_.obstacles.size() && usable("/obstacles"); ++i) {
+      const Obstacle& o = s_.obstacles[i];
+      const std::string at = index_pointer("/obstacles", i);
+      if (const auto* wall = std::get_if<WallObstacle>(&o))
+        cap(wall->points.size(), kMaxShapePoints, at + "/points", "points");
+      else if (const auto* polygon = std::get_if<PolygonObstacle>(&o))
+        cap(polygon->vertices.size(), kMaxShapePoints, at + "/vertices", "vertices");
+    }
+    for (std::size_t i = 0; i < s_.people.size() && usable("/people"); ++i) {
+      const std::string at = index_pointer("/people", i);
+      cap(s_.people[i].waypoints.size(), kMaxWaypoints, at + "/waypoints", "waypoints");
+      if (s_.people[i].name.size() > kMaxNameBytes && usable(at + "/name"))
+        error(at + "/name", "is longer than the limit of " + std::to_string(kMaxNameBytes) + " bytes");
+    }
+  }
+
   void check_values() {
+    check_limits();
     if (usable("/name") && s_.name.empty()) error("/name", "must not be empty");
     finite(s_.bounds.min, "/bounds/min");
     finite(s_.bounds.max, "/bounds/max");

@@ -3,31 +3,20 @@
 // Loading validates everything and reports each problem with the file, the JSON location
 // and what is wrong; nothing is silently defaulted. Saving is atomic.
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/scenario.hpp"
+#include "core/io/json_reader.hpp"
 
 namespace sfgm {
 
-struct ScenarioIssue {
-  std::string file;      // as given by the caller
-  std::string location;  // "line 12, column 5" or a JSON pointer such as "/people/1/speed_mps"
-  std::string message;
-  std::string str() const;  // "file: location: message"
-};
-
-class ScenarioError : public std::runtime_error {
- public:
-  explicit ScenarioError(std::vector<ScenarioIssue> issues);
-  const std::vector<ScenarioIssue>& issues() const { return issues_; }
-
- private:
-  std::vector<ScenarioIssue> issues_;
-};
+// One problem, and the refusal carrying them all: the reader's FileIssue and FileError
+// (core/io/json_reader.hpp) under the names the scenario's callers know.
+using ScenarioIssue = FileIssue;
+using ScenarioError = FileError;
 
 Scenario load_scenario(const std::filesystem::path& file);  // throws ScenarioError
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name);

@@ -5,12 +5,12 @@
 // line per Frame with every field, then a footer {"end": {...}}. Doubles round-trip bit
 // for bit, so trajectory_hash of a read-back trajectory equals the original's.
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/scenario.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/sim/trajectory.hpp"
 
 namespace sfgm {
@@ -23,31 +23,22 @@ struct RecordedEpisode {
   Trajectory trajectory;
 };
 
-// A refused recording: what() is "file: line N: what is wrong".
-class TrajectoryFileError : public std::runtime_error {
- public:
-  TrajectoryFileError(std::string file, int line, std::string message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }  // 1-based line of the file
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string message_;
-};
+// A refused recording: the reader's FileError, each issue with its line (and column and
+// JSON pointer inside that line's object where there is one).
+using TrajectoryFileError = FileError;
 
 // Writes atomically (core/io/atomic_file.hpp): a reader never sees half a file.
 void write_trajectory(const Trajectory& t, const Scenario& scenario,
                       const std::filesystem::path& file);
-// Throws TrajectoryFileError (format errors) or std::runtime_error (unreadable file).
+// Throws FileError (unreadable file, format errors).
 RecordedEpisode read_trajectory(const std::filesystem::path& file);
 
 // The same, on text in memory; `source_name` stands for the file in error messages.
 std::string trajectory_to_jsonl(const Trajectory& t, const Scenario& scenario);
 RecordedEpisode parse_trajectory(const std::string& jsonl, const std::string& source_name);
 
-// One frame line's object, and back (errors name JSON pointers inside the frame).
+// One frame line's object, and back (errors name JSON pointers inside the frame; `line` is
+// the frame's line in the file).
 nlohmann::json frame_to_json(const Frame& frame);
 Frame frame_from_json(const nlohmann::json& j, const std::string& source_name, int line);
 

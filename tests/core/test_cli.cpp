@@ -83,7 +83,7 @@ TEST(Cli, BadParameterFileIsRefusedWithItsLocation) {
   std::fclose(f);
   const Result r = run("run " + scenario("test_indoor") + " --params " + file);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.out.find("/banana: unknown parameter"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("line 1, column 27: /banana: unknown key \"banana\""), std::string::npos) << r.out;
   std::filesystem::remove(file);
 }
 

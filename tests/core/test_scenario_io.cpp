@@ -337,6 +337,10 @@ TEST(RoundTrip, SavedTextLeadsWithFormatAndVersionAndKeepsPointsOnOneLine) {
 
 // ---- bad files -------------------------------------------------------------------------------
 
+std::string position_text(const ScenarioIssue& issue) {
+  return "line " + std::to_string(issue.line) + ", column " + std::to_string(issue.column);
+}
+
 struct BadFile {
   const char* file;
   const char* location;  // exact
@@ -391,7 +395,11 @@ TEST(BadFiles, EachGivesItsOwnErrorWithFileLocationAndMessage) {
     const std::vector<ScenarioIssue> issues = issues_of_file(file);
     ASSERT_EQ(issues.size(), 1u) << all_text(issues);
     EXPECT_EQ(issues[0].file, file.string());
-    EXPECT_EQ(issues[0].location, bad.location) << issues[0].str();
+    // Every problem in a file has its line and column, and its JSON pointer where it has one.
+    EXPECT_GT(issues[0].line, 0u) << issues[0].str();
+    const std::string expected = bad.location;
+    EXPECT_EQ(expected.rfind("line ", 0) == 0 ? position_text(issues[0]) : issues[0].pointer, expected)
+        << issues[0].str();
     EXPECT_NE(issues[0].message.find(bad.message), std::string::npos) << issues[0].str();
     ++checked;
   }
@@ -414,11 +422,11 @@ TEST(BadFiles, EveryFileInTheFolderIsCoveredAndRejected) {
 TEST(BadFiles, AllProblemsOfAFileAreReportedNotJustTheFirst) {
   const std::vector<ScenarioIssue> issues = issues_of_file(kBadDir / "many_problems.json");
   ASSERT_EQ(issues.size(), 5u) << all_text(issues);
-  EXPECT_EQ(issues[0].location, "/description");
-  EXPECT_EQ(issues[1].location, "/lrf/range_m");
-  EXPECT_EQ(issues[2].location, "/people/0/speed_mps");
-  EXPECT_EQ(issues[3].location, "/robot/start");
-  EXPECT_EQ(issues[4].location, "/goal/position");
+  EXPECT_EQ(issues[0].pointer, "/description");
+  EXPECT_EQ(issues[1].pointer, "/lrf/range_m");
+  EXPECT_EQ(issues[2].pointer, "/people/0/speed_mps");
+  EXPECT_EQ(issues[3].pointer, "/robot/start");
+  EXPECT_EQ(issues[4].pointer, "/goal/position");
   EXPECT_NE(issues[4].message.find("outside the bounds"), std::string::npos);
 }
 
@@ -437,7 +445,8 @@ TEST(BadFiles, ErrorTextNamesFileLocationAndMessage) {
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
-              (kBadDir / "wrong_type.json").string() + ": /people/0/speed_mps: expected a number, got string \"fast\"");
+              (kBadDir / "wrong_type.json").string() +
+                  ": line 62, column 20: /people/0/speed_mps: expected a number, got string \"fast\"");
   }
 }
 
@@ -447,14 +456,14 @@ TEST(SyntaxErrors, ColumnsCountCharactersNotBytes) {
   // 'ë' is two bytes; the stray x is the 11th character of the line.
   const std::vector<ScenarioIssue> issues = issues_of_text("{\"n\": \"\xc3\xab\" x}");
   ASSERT_EQ(issues.size(), 1u);
-  EXPECT_EQ(issues[0].location, "line 1, column 11");
+  EXPECT_EQ(position_text(issues[0]), "line 1, column 11");
   EXPECT_EQ(issues[0].file, "inline.json");
 }
 
 TEST(SyntaxErrors, AnOverflowingNumberDoesNotHideOrShiftALaterSyntaxError) {
   const std::vector<ScenarioIssue> issues = issues_of_text("{\"a\": 1e999,\n  ,}");
   ASSERT_EQ(issues.size(), 1u) << all_text(issues);
-  EXPECT_EQ(issues[0].location, "line 2, column 3");
+  EXPECT_EQ(position_text(issues[0]), "line 2, column 3");
 }
 
 TEST(SyntaxErrors, OverflowInsideAnArrayIsLocatedByPointerAndLine) {
@@ -465,7 +474,7 @@ TEST(SyntaxErrors, OverflowInsideAnArrayIsLocatedByPointerAndLine) {
   text.replace(at, from.size(), "\"start\": [2.5, -2e400]");
   const std::vector<ScenarioIssue> issues = issues_of_text(text);
   ASSERT_EQ(issues.size(), 1u) << all_text(issues);
-  EXPECT_EQ(issues[0].location, "/robot/start/1");
+  EXPECT_EQ(issues[0].pointer, "/robot/start/1");
   EXPECT_NE(issues[0].message.find("-2e400 at line"), std::string::npos) << issues[0].message;
 }
 
@@ -490,7 +499,7 @@ TEST(CheckScenario, SelfCrossingPolygonAndOverlappingStartsAreFound) {
   s.partner.start = {2.3, 4.0};  // 0.3 m from the robot's centre
   const std::vector<ScenarioIssue> issues = check_scenario(s, "room");
   ASSERT_EQ(issues.size(), 2u) << all_text(issues);
-  EXPECT_EQ(issues[0].location, "/obstacles/4/vertices");
+  EXPECT_EQ(issues[0].pointer, "/obstacles/4/vertices");
   EXPECT_NE(issues[0].message.find("edges 0-1 and 2-3 cross"), std::string::npos) << issues[0].message;
   EXPECT_EQ(issues[1].str(), "room: /partner/start: partner start overlaps the robot");
 }
@@ -507,7 +516,7 @@ TEST(CheckScenario, ALoopingRouteIsCheckedOnItsWayBackToo) {
   s.people[0].loop = true;
   issues = check_scenario(s, "room");
   ASSERT_EQ(issues.size(), 1u) << all_text(issues);
-  EXPECT_EQ(issues[0].location, "/people/0/loop");
+  EXPECT_EQ(issues[0].pointer, "/people/0/loop");
   EXPECT_NE(issues[0].message.find("[5.0, 6.8] -> [5.0, 1.2] passes closer than the person's radius to obstacle "
                                    "/obstacles/1 (box)"),
             std::string::npos)
@@ -595,7 +604,7 @@ TEST(ValidateCommand, FailsWithFileLocationAndMessageForABadFile) {
   const CommandResult r = run(kSfgm + " validate '" + shipped("test_indoor").string() + "' '" + bad.string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find(shipped("test_indoor").string() + ": OK\n"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(bad.string() + ": /goal/position: goal [12.0, 4.0] is outside the bounds"), std::string::npos)
+  EXPECT_NE(r.output.find(bad.string() + ": line 48, column 17: /goal/position: goal [12.0, 4.0] is outside the bounds"), std::string::npos)
       << r.output;
 }
 

@@ -396,7 +396,7 @@ void expect_refused(const std::string& text, int line, const std::string& what) 
   } catch (const TrajectoryFileError& e) {
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.file(), file.string());
-    EXPECT_NE(std::string(e.what()).find(file.string() + ": line " + std::to_string(line) + ": "),
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": line " + std::to_string(line) + ", column "),
               std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
@@ -445,19 +445,19 @@ TEST(TrajectoryIo, CorruptedFieldsAreRefusedWithLineAndPointer) {
   };
   expect_refused(edit_line(text, 1, replace_last("\"version\":1", "\"version\":2")), 1,
                  "/version: unsupported version 2");
-  expect_refused(edit_line(text, 1, replace("\"sigmoid_turn\"", "\"wobble\"")), 1, "unknown head model");
+  expect_refused(edit_line(text, 1, replace("\"sigmoid_turn\"", "\"wobble\"")), 1, "unknown head_model \"wobble\"");
   expect_refused(edit_line(text, 3, replace("\"heading_rad\":", "\"heading_rad\":\"north\",\"x\":")), 3,
                  "/partner/heading_rad: expected a number");
   expect_refused(edit_line(text, 2, replace("\"state_index\":", "\"mystery\":1,\"state_index\":")), 2,
-                 "unknown field \"mystery\"");
+                 "/mystery: unknown key \"mystery\"");
   expect_refused(edit_line(text, 4, replace("\"hit_kinds\":\"0123", "\"hit_kinds\":\"0129")), 4,
                  "/scan/hit_kinds: character 3 is '9'");
   expect_refused(edit_line(text, 4, replace("\"hit_kinds\":\"0123", "\"hit_kinds\":\"012")), 4,
                  "682 hit kinds for 683 ranges");
   expect_refused(edit_line(text, 3, replace("\"kind\":\"obstacle\"", "\"kind\":\"tree\"")), 3,
-                 "/collisions/0/b/kind: unknown body kind \"tree\"");
+                 "/collisions/0/b/kind: unknown kind \"tree\"");
   expect_refused(edit_line(text, 2, replace("\"levels\":[", "\"levels\":[1,")), 2,
-                 "/levels: expected an array of 12 integers");
+                 "/levels: expected an array of 12, got an array of 13");
   expect_refused(edit_line(text, 6, replace("\"partner_lost\"", "\"lost\"")), 6, "/end/status: unknown status");
   expect_refused(text + "{\"index\":9}\n", 7, "content after the footer");
 }

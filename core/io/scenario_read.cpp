@@ -1,0 +1,161 @@
+// Reading the scenario's fields (docs/SCENARIO.md) with the strict JSON reader: structure
+// and types, each problem at its JSON pointer. The geometric checks are in scenario_check.cpp.
+#include <string>
+
+#include "core/io/json_reader.hpp"
+#include "core/io/scenario_io_detail.hpp"
+
+namespace sfgm {
+namespace {
+
+using Json = nlohmann::json;
+using Pointer = Json::json_pointer;
+
+// ---- the scenario's parts ----------------------------------------------------------------
+
+Obstacle read_obstacle(JsonReader& r, const Json& v, const Pointer& at) {
+  if (!v.is_object()) {
+    r.error(at, "expected an obstacle object {\"type\": ...}, got " + describe_json(v));
+    return CircleObstacle{};
+  }
+  const std::optional<std::size_t> type = r.choice(v, at, "type", {"wall", "box", "polygon", "circle"});
+  if (!v.contains("type")) r.error(at / "type", "missing required key \"type\"");
+  if (!type) {
+    r.mark_unreadable(at);
+    return CircleObstacle{};
+  }
+  switch (*type) {
+    case 0: {
+      WallObstacle wall;
+      r.object(v, at, {"type", "points"}, {"closed"});
+      if (auto p = r.points(v, at, "points")) wall.points = *p;
+      if (v.contains("closed")) {
+        if (auto c = r.boolean(v, at, "closed")) wall.closed = *c;
+      }
+      return wall;
+    }
+    case 1: {
+      BoxObstacle box;
+      r.object(v, at, {"type", "center", "half_extents_m"}, {"angle_deg", "angle_rad"});
+      if (auto c = r.vec2(v, at, "center")) box.center = *c;
+      if (auto h = r.vec2(v, at, "half_extents_m")) box.half_extents_m = *h;
+      if (auto a = r.angle(v, at, "angle")) box.angle_rad = *a;
+      return box;
+    }
+    case 2: {
+      PolygonObstacle polygon;
+      r.object(v, at, {"type", "vertices"});
+      if (auto p = r.points(v, at, "vertices")) polygon.vertices = *p;
+      return polygon;
+    }
+    default: {
+      CircleObstacle circle;
+      r.object(v, at, {"type", "center", "radius_m"});
+      if (auto c = r.vec2(v, at, "center")) circle.center = *c;
+      if (auto radius = r.number(v, at, "radius_m")) circle.radius_m = *radius;
+      return circle;
+    }
+  }
+}
+
+PersonSpec read_person(JsonReader& r, const Json& v, const Pointer& at) {
+  PersonSpec person;
+  if (!r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"})) return person;
+  if (auto s = r.string(v, at, "name")) person.name = *s;
+  if (auto k = r.choice(v, at, "kind", {"static", "route", "free"}))
+    person.kind = *k == 0 ? PersonKind::static_person : *k == 1 ? PersonKind::route : PersonKind::free;
+  if (auto p = r.vec2(v, at, "start")) person.start = *p;
+  if (auto w = r.points(v, at, "waypoints")) person.waypoints = *w;
+  if (auto s = r.number(v, at, "speed_mps")) person.speed_mps = *s;
+  if (auto l = r.boolean(v, at, "loop")) person.loop = *l;
+  if (auto radius = r.number(v, at, "radius_m")) person.radius_m = *radius;
+  return person;
+}
+
+}  // namespace
+
+namespace scenario_detail {
+
+// Reads every part it can; returns false when the file is no sfgm-scenario version 1 at all.
+bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Scenario& s) {
+  if (!root.is_object()) {
+    r.error(at, "expected the scenario object {\"format\": \"sfgm-scenario\", ...}, got " + describe_json(root));
+    return false;
+  }
+  bool recognised = true;
+  if (!root.contains("format")) {
+    r.error(at / "format", std::string("missing required key \"format\" (must be \"") + kFormatName + "\")");
+    recognised = false;
+  } else if (!root.at("format").is_string() || root.at("format").get<std::string>() != kFormatName) {
+    r.error(at / "format", std::string("not a scenario file: expected \"") + kFormatName + "\", got " +
+                               describe_json(root.at("format")));
+    recognised = false;
+  }
+  if (!root.contains("version")) {
+    r.error(at / "version", "missing required key \"version\" (must be 1)");
+    recognised = false;
+  } else if (!root.at("version").is_number_unsigned() || root.at("version").get<std::uint64_t>() != kFormatVersion) {
+    r.error(at / "version", "unsupported version " +
+                                (root.at("version").is_primitive() ? root.at("version").dump() : describe_json(root.at("version"))) + " (this build reads version 1)");
+    recognised = false;
+  }
+  if (!recognised) return false;
+
+  r.object(root, at,
+           {"format", "version", "name", "description", "bounds", "obstacles", "robot", "goal", "partner", "people",
+            "lrf", "time_limit_s", "seed"});
+  if (auto v = r.string(root, at, "name")) s.name = *v;
+  if (auto v = r.string(root, at, "description")) s.description = *v;
+
+  if (const Json* b = r.member(root, at, "bounds"); b && r.object(*b, at / "bounds", {"min", "max"})) {
+    if (auto v = r.vec2(*b, at / "bounds", "min")) s.bounds.min = *v;
+    if (auto v = r.vec2(*b, at / "bounds", "max")) s.bounds.max = *v;
+  }
+
+  // An array of items, each read on its own; an item with problems is marked unreadable so
+  // later checks that depend on it are skipped instead of piling up knock-on errors.
+  auto read_list = [&](const char* key, const char* what, auto read_item, auto& out) {
+    const Json* list = r.member(root, at, key);
+    if (!list) return;
+    if (!list->is_array()) {
+      r.error(at / key, std::string("expected an array of ") + what + ", got " + describe_json(*list));
+      return;
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::size_t before = r.issue_count();
+      out.push_back(read_item(r, (*list)[i], at / key / i));
+      if (r.issue_count() != before) r.mark_unreadable(at / key / i);
+    }
+  };
+  read_list("obstacles", "obstacles", read_obstacle, s.obstacles);
+
+  if (const Json* robot = r.member(root, at, "robot");
+      robot && r.object(*robot, at / "robot", {"start"}, {"heading_deg", "heading_rad"})) {
+    if (auto v = r.vec2(*robot, at / "robot", "start")) s.robot_start.position = *v;
+    if (auto v = r.angle(*robot, at / "robot", "heading")) s.robot_start.heading_rad = *v;
+  }
+  if (const Json* goal = r.member(root, at, "goal"); goal && r.object(*goal, at / "goal", {"position", "radius_m"})) {
+    if (auto v = r.vec2(*goal, at / "goal", "position")) s.goal.position = *v;
+    if (auto v = r.number(*goal, at / "goal", "radius_m")) s.goal.radius_m = *v;
+  }
+  if (const Json* partner = r.member(root, at, "partner");
+      partner && r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"})) {
+    if (auto v = r.vec2(*partner, at / "partner", "start")) s.partner.start = *v;
+    if (auto v = r.number(*partner, at / "partner", "radius_m")) s.partner.radius_m = *v;
+    if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
+  }
+
+  read_list("people", "people", read_person, s.people);
+
+  if (const Json* lrf = r.member(root, at, "lrf"); lrf && r.object(*lrf, at / "lrf", {"preset", "noise_stddev_m"})) {
+    if (auto v = r.choice(*lrf, at / "lrf", "preset", {"URG-04LX", "UTM-30LX"}))
+      s.lrf.preset = *v == 0 ? LrfPreset::urg_04lx : LrfPreset::utm_30lx;
+    if (auto v = r.number(*lrf, at / "lrf", "noise_stddev_m")) s.lrf.noise_stddev_m = *v;
+  }
+  if (auto v = r.number(root, at, "time_limit_s")) s.time_limit_s = *v;
+  if (auto v = r.unsigned_integer(root, at, "seed")) s.seed = *v;
+  return true;
+}
+
+}  // namespace scenario_detail
+}  // namespace sfgm
