@@ -1,0 +1,268 @@
+// Inputs built to break the readers: each one was a crash or a silent acceptance once, and
+// must now be refused with a located message (or read correctly).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include "core/base/fnv1a.hpp"
+#include "core/base/source_dir.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/parameters_io.hpp"
+#include "core/io/policy_io.hpp"
+#include "core/io/scenario_io.hpp"
+#include "core/io/trajectory_io.hpp"
+
+namespace sfgm {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string shipped_text(const std::string& name) {
+  return read_file(source_dir() / "scenarios" / (name + ".json"));
+}
+
+// Every issue text of refusing `text` as a scenario ("accepted" when it reads).
+std::string scenario_refusal(const std::string& text) {
+  try {
+    parse_scenario(text, "s.json");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+json shipped_json(const std::string& name) { return json::parse(shipped_text(name)); }
+
+// ---- nesting, NUL, DEL, control characters ----------------------------------------------
+
+TEST(HostileScenario, DeepNestingIsRefusedWithItsPositionNotAStackOverflow) {
+  std::string text = shipped_text("test_indoor");
+  const std::size_t at = text.find("\"version\": 1");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 12, "\"version\": " + std::string(100000, '[') + std::string(100000, ']'));
+  const std::string why = scenario_refusal(text);
+  EXPECT_NE(why.find("nested deeper than 16 arrays and objects"), std::string::npos) << why;
+  EXPECT_NE(why.find("s.json: line "), std::string::npos) << why;
+}
+
+TEST(HostileScenario, ContentAfterANulByteIsRefused) {
+  const std::string text = shipped_text("test_indoor") + std::string(1, '\0') + "garbage";
+  EXPECT_NE(scenario_refusal(text).find("NUL byte"), std::string::npos);
+}
+
+TEST(HostileScenario, ANameOfDelCharactersIsAStringNotAnOverflowMarker) {
+  json j = shipped_json("test_indoor");
+  j["name"] = "\x7f\x7f\x7f";
+  const Scenario s = parse_scenario(j.dump(), "s.json");
+  EXPECT_EQ(s.name, "\x7f\x7f\x7f");
+}
+
+TEST(HostileScenario, ControlCharactersInKeysAreEscapedInMessages) {
+  std::string text = shipped_text("test_indoor");
+  text.insert(text.find('{') + 1, "\"x\\nFILE: OK\": 1,");
+  const std::string why = scenario_refusal(text);
+  EXPECT_NE(why.find("unknown key \"x\\nFILE: OK\""), std::string::npos) << why;
+  EXPECT_EQ(why.find('\n'), std::string::npos) << why;  // one issue: one line, nothing forged
+}
+
+TEST(HostileScenario, AnOverflowAfterAValidNumberIsLocated) {
+  json j = shipped_json("test_indoor");
+  std::string text = j.dump(1);
+  const std::size_t at = text.find("\"time_limit_s\": ");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t value = at + 16;
+  text.replace(value, text.find_first_of(",\n}", value) - value, "1e999");
+  const std::string why = scenario_refusal(text);
+  EXPECT_NE(why.find("/time_limit_s: number is not finite (1e999 at line"), std::string::npos) << why;
+}
+
+// ---- limits and bounded work ---------------------------------------------------------------
+
+TEST(HostileScenario, HugeBoundsAreRefusedBeforeAnyPlannerRuns) {
+  for (const double side : {6554.0, 1e5, 1e300}) {
+    json j = shipped_json("test_indoor");
+    j["bounds"]["max"] = {side, side};
+    const std::string why = scenario_refusal(j.dump());
+    EXPECT_NE(why.find("/bounds: spans"), std::string::npos) << why;
+    EXPECT_NE(why.find("more than the limit of 1000.0 m a side"), std::string::npos) << why;
+  }
+}
+
+TEST(HostileScenario, AThousandOverlappingPeopleAreCheckedQuickly) {
+  json j = shipped_json("test_indoor");
+  const json person = {{"name", "p"}, {"kind", "static"}, {"start", {7.57, 6.2}}, {"waypoints", json::array()},
+                       {"speed_mps", 1.0}, {"loop", false}, {"radius_m", 0.3}};
+  j["people"] = json::array();
+  for (int i = 0; i < 1000; ++i) {
+    json p = person;
+    p["name"] = "p" + std::to_string(i);
+    j["people"].push_back(p);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string why = scenario_refusal(j.dump());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(why.find("overlaps /people/0"), std::string::npos) << why.substr(0, 600);
+  EXPECT_LT(seconds, 3.0) << "was 6.6 s when each pair rescanned every recorded problem";
+  j["people"].push_back(person);  // 1001: over the cap, refused once instead of checked pair by pair
+  EXPECT_NE(scenario_refusal(j.dump()).find("/people: holds 1001 people, more than the limit of 1000"),
+            std::string::npos);
+}
+
+TEST(HostileFiles, DevZeroIsRefusedAtTheSizeLimit) {
+  try {
+    load_scenario("/dev/zero");
+    FAIL() << "read /dev/zero";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: larger than the limit of 8 MiB"), std::string::npos) << e.what();
+  }
+}
+
+// ---- parameter files ----------------------------------------------------------------------
+
+std::string parameters_refusal(const std::string& text) {
+  const fs::path file = fs::temp_directory_path() / ("sfgm-hostile-params-" + std::to_string(::getpid()) + ".json");
+  write_file_atomically(file, text);
+  std::string why = "accepted";
+  try {
+    load_parameters(file);
+  } catch (const FileError& e) {
+    why = e.what();
+  }
+  fs::remove(file);
+  return why;
+}
+
+std::string mid_parameters_text() { return parameters_to_json(parameters_from_levels(mid_levels())).dump(); }
+
+TEST(HostileParameters, OverflowAndDuplicateKeysAreRefusedWithFileAndKey) {
+  std::string text = mid_parameters_text();
+  text.replace(text.find("\"kd\":") + 5, text.find_first_of(",}", text.find("\"kd\":")) - text.find("\"kd\":") - 5,
+               "1e999");
+  std::string why = parameters_refusal(text);
+  EXPECT_NE(why.find("sfgm-hostile-params"), std::string::npos) << why;
+  EXPECT_NE(why.find("/kd: number is not finite (1e999"), std::string::npos) << why;
+  why = parameters_refusal("{\"kd\": 1, " + mid_parameters_text().substr(1));
+  EXPECT_NE(why.find("duplicate key \"kd\""), std::string::npos) << why;
+}
+
+// ---- policy headers -----------------------------------------------------------------------
+
+// A policy file whose JSON header went through `edit`, with sizes and checksum made to fit,
+// so only the header's content can refuse it.
+std::string policy_with_header(const std::function<void(json&)>& edit) {
+  TrainingConfig config;
+  Policy p{config, 5, {{"room", 42}}, {}, std::nullopt, QLearner(config.q)};
+  Action a;
+  p.learner.update(27, a, -3.25, 600, false);
+  const std::string bytes = serialize_policy(p);
+  const std::size_t eol = bytes.find('\n');
+  std::istringstream first(bytes.substr(0, eol));
+  std::string magic, sum;
+  long long version = 0, head_size = 0, payload_size = 0;
+  first >> magic >> version >> head_size >> payload_size >> sum;
+  json header = json::parse(bytes.substr(eol + 1, static_cast<std::size_t>(head_size)));
+  edit(header);
+  const std::string head = header.dump(1) + "\n";
+  const std::string payload = bytes.substr(eol + 1 + static_cast<std::size_t>(head_size));
+  std::uint64_t h = fnv1a64(head.data(), head.size());
+  h = fnv1a64(payload.data(), payload.size(), h);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return magic + " " + std::to_string(version) + " " + std::to_string(head.size()) + " " +
+         std::to_string(payload.size()) + " " + hex + "\n" + head + payload;
+}
+
+json levels_as_json(double level) {
+  json j = json::object();
+  for (std::size_t i = 0; i < kParameterCount; ++i) j[std::string(parameter_name(parameter_at(i)))] = level;
+  return j;
+}
+
+std::string policy_refusal(const std::string& bytes) {
+  try {
+    parse_policy(bytes, "p.policy");
+  } catch (const PolicyError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(HostilePolicy, AnUnchangedHeaderIsAccepted) {
+  EXPECT_EQ(policy_refusal(policy_with_header([](json&) {})), "accepted");
+}
+
+TEST(HostilePolicy, AHugeVisitedStateCountCannotWrapTheSizeCheck) {
+  const std::string why = policy_refusal(policy_with_header([](json& h) { h["visited_states"] = 1ULL << 62; }));
+  EXPECT_NE(why.find("/visited_states: expected an integer in 0..43200"), std::string::npos) << why;
+}
+
+TEST(HostilePolicy, NonsenseConfigurationsAreRefusedNamingTheKey) {
+  const std::vector<std::pair<std::function<void(json&)>, std::string>> cases = {
+      {[](json& h) { h["config"]["trusted_updates"] = 1000; }, "/config/trusted_updates: expected an integer in 0..255"},
+      {[](json& h) { h["config"]["trusted_updates"] = -1; }, "/config/trusted_updates: expected an integer in 0..255"},
+      {[](json& h) { h["config"]["learning_rate"] = -1; }, "/config/learning_rate: must lie in"},
+      {[](json& h) { h["config"]["discount"] = 2; }, "/config/discount: must lie in [0.0, 1.0], got 2.0"},
+      {[](json& h) { h["seed"] = "5abc"; }, "/seed: expected a decimal number as text"},
+      {[](json& h) { h["config"]["epsilon_min"] = nullptr; }, "/config/epsilon_min: expected a number, got null"},
+      {[](json& h) { h["tuned_baseline"] = {{"levels", levels_as_json(1.5)}, {"score", 1}, {"success_percent", 1},
+                                            {"candidates_scored", 1}, {"method", "m"}}; },
+       "/tuned_baseline/levels/k_kappa: expected an integer in 1..25, got number 1.5"},
+  };
+  for (const auto& [edit, expected] : cases) {
+    const std::string why = policy_refusal(policy_with_header(edit));
+    EXPECT_NE(why.find("p.policy: line "), std::string::npos) << why;
+    EXPECT_NE(why.find(expected), std::string::npos) << why;
+  }
+}
+
+// ---- recordings -------------------------------------------------------------------------
+
+std::string recording_refusal(const std::function<void(json&)>& edit_frame) {
+  const Scenario scenario = load_scenario(source_dir() / "scenarios" / "test_indoor.json");
+  Trajectory t;
+  t.scenario_name = scenario.name;
+  t.frames.emplace_back();
+  t.frames.back().levels = mid_levels();
+  const std::string text = trajectory_to_jsonl(t, scenario);
+  const std::size_t line2 = text.find('\n') + 1, line3 = text.find('\n', line2) + 1;
+  json frame = json::parse(text.substr(line2, line3 - line2));
+  edit_frame(frame);
+  try {
+    parse_trajectory(text.substr(0, line2) + frame.dump() + "\n" + text.substr(line3), "r.jsonl");
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(HostileRecording, StateIndexAndLevelsOutOfRangeAreRefusedWithLineAndPointer) {
+  EXPECT_EQ(recording_refusal([](json&) {}), "accepted");
+  std::string why = recording_refusal([](json& f) { f["state_index"] = 50000; });
+  EXPECT_NE(why.find("r.jsonl: line 2, column "), std::string::npos) << why;
+  EXPECT_NE(why.find("/state_index: expected an integer in 0..43199, got number 50000"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["levels"][3] = 26; });
+  EXPECT_NE(why.find("/levels/3: expected an integer in 0..25, got number 26"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["levels"][0] = -5; });
+  EXPECT_NE(why.find("/levels/0: expected an integer in 0..25, got number -5"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["levels"][0] = 0; });
+  EXPECT_NE(why.find("/levels: levels are either all 0"), std::string::npos) << why;
+}
+
+TEST(HostileRecording, DeepNestingInARecordingIsRefused) {
+  const std::string why = recording_refusal([](json& f) {
+    json deep = 1;
+    for (int i = 0; i < 100; ++i) deep = json::array({deep});
+    f["robot_turn_rps"] = deep;
+  });
+  EXPECT_NE(why.find("r.jsonl: line 2, column "), std::string::npos) << why;
+  EXPECT_NE(why.find("nested deeper than 16"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace sfgm
