@@ -39,17 +39,23 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
 
 void Episode::sense() {
   Observation& o = observation_;
-  if (config_.lrf_method == LrfMethod::box2d)
-    reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
-  else
-    scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  {
+    const StageTimer timer(profile_, Stage::scan);
+    if (config_.lrf_method == LrfMethod::box2d)
+      reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+    else
+      scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  }
   const AgentState robot = world_->robot();
-
   ForceInputs& in = o.force_inputs;
+  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
+  {
+    const StageTimer timer(profile_, Stage::planner);
+    in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
+  }
+  StageTimer state_timer(profile_, Stage::state);
   in.robot = {robot.position, robot.heading_rad};
   in.robot_velocity = robot.velocity;
-  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
-  in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
 
   // h: the closest static obstacle is the nearest obstacle hit of the scan.
   // Only beams within twice the sensor's offset of the shortest reading can hold the point
@@ -84,8 +90,13 @@ void Episode::sense() {
     }
   }
 
-  o.partner = partner_->features(*world_);
-  in.partner = partner_->observation(*world_);
+  state_timer.stop();
+  {
+    const StageTimer timer(profile_, Stage::partner);
+    o.partner = partner_->features(*world_);
+    in.partner = partner_->observation(*world_);
+  }
+  const StageTimer classify_timer(profile_, Stage::state);
 
   StateInputs state_in;
   state_in.robot = in.robot;
@@ -126,6 +137,7 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   const RobotBodySpec& body = world_->robot_spec();
 
   // Forces (eq. 1-15) -> desired velocity -> PID on the heading error.
+  StageTimer forces_timer(profile_, Stage::forces);
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, c);
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, c);
   const double heading = before.force_inputs.robot.heading_rad;
@@ -154,7 +166,9 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
                            -body.max_turn_rps, body.max_turn_rps);
   // Forward speed follows the desired speed, reduced while the heading is off.
   double forward_target = std::clamp(speed_desired * std::max(0.0, std::cos(error)), 0.0, body.max_forward_mps);
+  forces_timer.stop();
   if (config_.guard_motion) {
+    const StageTimer timer(profile_, Stage::guard);
     // The base's guard against driving or turning onto what the LRF sees (core/sim/motion_safety.hpp).
     const Footprint footprint{body.length_m, body.width_m, config_.guard_margin_m};
     // Reach: the footprint's half diagonal (0.30 m), the margin and a decision's travel at
@@ -176,8 +190,13 @@ const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& 
   const double relax = std::exp(-dt / c.relaxation_time_s);
   double forward = world_->robot().velocity.dot(unit_from_angle(heading));
   for (int s = 0; s < substeps; ++s) {
+    StageTimer partner_timer(profile_, Stage::partner);
     world_->command_partner(partner_->update(*world_, dt, rng_));
+    partner_timer.stop();
+    StageTimer crowd_timer(profile_, Stage::pedestrians);
     const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    crowd_timer.stop();
+    const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
     forward = forward_target + (forward - forward_target) * relax;
     world_->command_robot(forward, turn);

@@ -11,6 +11,7 @@
 #include "core/sim/path_planner.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/pedestrians.hpp"
+#include "core/sim/stage_profile.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -76,6 +77,8 @@ class Episode {
   SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
+  // Adds each stage's time of the following steps to `profile` (null: no clock is read).
+  void set_profile(StageProfile* profile) { profile_ = profile; }
 
  private:
   void sense();
@@ -105,6 +108,7 @@ class Episode {
   std::size_t collisions_seen_ = 0;
   SfgmParameters applied_;
   bool has_applied_ = false;
+  StageProfile* profile_ = nullptr;
 };
 
 // Runs a whole episode with one fixed parameter set.

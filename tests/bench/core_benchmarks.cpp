@@ -28,6 +28,63 @@ void BM_LrfScanUrg04lx(benchmark::State& state) {
 }
 BENCHMARK(BM_LrfScanUrg04lx);
 
+// The reference: one b2World::RayCast closest-hit cast per beam.
+void BM_LrfReferenceScanUrg04lx(benchmark::State& state) {
+  const sfgm::Scenario s = shipped("test_outdoor");
+  const sfgm::World world(s);
+  const sfgm::LrfModel model = sfgm::lrf_model(sfgm::LrfPreset::urg_04lx);
+  sfgm::LrfScan scan;
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    sfgm::reference_scan(world, model, 0.01, &rng, scan);
+    benchmark::DoNotOptimize(scan.ranges_m.data());
+  }
+  state.SetItemsProcessed(state.iterations() * model.beam_count);
+}
+BENCHMARK(BM_LrfReferenceScanUrg04lx);
+
+// A decision of the 20 x 20 m bench workload (4 boxes, 10 free persons), and the naive
+// program's decision on it (two Box2D steps and the reference scan): their ratio is what
+// `sfgm bench` reports.
+sfgm::Scenario bench_workload() {
+  return sfgm::load_scenario(sfgm::source_dir() / "scenarios" / "bench" / "bench_20x20.json");
+}
+
+void BM_DecisionStep20x20(benchmark::State& state) {
+  const sfgm::Scenario s = bench_workload();
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  const sfgm::SfgmParameters p = sfgm::default_parameters();
+  std::uint64_t seed = 1;
+  auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
+  for (auto _ : state) {
+    if (episode->done()) episode = std::make_unique<sfgm::Episode>(s, ++seed, config);
+    episode->step(p);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DecisionStep20x20);
+
+void BM_NaiveDecision20x20(benchmark::State& state) {
+  const sfgm::Scenario s = bench_workload();
+  const sfgm::LrfModel model = sfgm::lrf_model(s.lrf.preset);
+  auto world = std::make_unique<sfgm::World>(s);
+  sfgm::LrfScan scan;
+  std::mt19937_64 rng(1);
+  int steps = 0;
+  for (auto _ : state) {
+    if (++steps > 600) world = std::make_unique<sfgm::World>(s), steps = 0;
+    for (int i = 0; i < world->person_count(); ++i)
+      world->command_person(i, 1.2 * sfgm::unit_from_angle(0.7 * world->time_s() + i));
+    world->command_robot(0.5, 0.3);
+    world->step(0.05);
+    world->step(0.05);
+    sfgm::reference_scan(*world, model, s.lrf.noise_stddev_m, &rng, scan);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_NaiveDecision20x20);
+
 void BM_DecisionStep(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_outdoor");
   sfgm::EpisodeConfig config;

@@ -104,8 +104,25 @@ TEST(Cli, BenchJsonIsKeyedByScenario) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("test_outdoor"));
-  for (const char* key : {"real_time_factor", "steps_per_s", "peak_rss_mib"})
+  for (const char* key : {"real_time_factor", "steps_per_s", "peak_rss_mib", "naive_steps_per_s"})
     EXPECT_GT(j["test_outdoor"].at(key).get<double>(), 0.0) << key;
+  const nlohmann::json& row = j["test_outdoor"];
+  EXPECT_NEAR(row.at("ratio_to_naive").get<double>(),
+              row.at("steps_per_s").get<double>() / row.at("naive_steps_per_s").get<double>(), 1e-9);
+}
+
+TEST(Cli, BenchProfileSharesCoverTheDecision) {
+  const Result r = run("bench --json --profile --seconds 0.1 " + scenario("test_indoor"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json profile = nlohmann::json::parse(r.out).at("test_indoor").at("profile");
+  double sum = 0.0;
+  for (const char* stage : {"scan", "pedestrians", "partner", "forces", "planner", "guard", "state", "physics", "other"}) {
+    ASSERT_TRUE(profile.contains(stage)) << stage;
+    sum += profile.at(stage).get<double>();
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  EXPECT_GT(profile.at("scan").get<double>(), 0.0);
+  EXPECT_GT(profile.at("physics").get<double>(), 0.0);
 }
 
 TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {

@@ -90,6 +90,25 @@ TEST(LrfScan, AgreesWithBox2DOnEveryBeamOfRandomPosesInEachShippedScenario) {
   }
 }
 
+TEST(LrfScan, AgreesWithBox2DOnTheGeneratedValidationScenarios) {
+  // scenarios/validation/: `sfgm generate`'s families (corridors, doorways, plazas, ...).
+  Agreement tally;
+  int files = 0;
+  std::mt19937_64 rng(17);
+  for (const auto& entry : std::filesystem::directory_iterator(source_dir() / "scenarios" / "validation")) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const Scenario scenario = load_scenario(entry.path());
+    for (int pose = 0; pose < 30; ++pose) {
+      const World world(shuffled(scenario, rng));
+      expect_agreement(world, lrf_model(scenario.lrf.preset), tally, entry.path().stem().string());
+      if (HasFatalFailure()) return;
+    }
+  }
+  EXPECT_GE(files, 10);
+  EXPECT_EQ(tally.bit_identical, tally.beams);
+}
+
 // Random rooms: walls (segments and polylines), boxes, convex and concave polygons, circles.
 Scenario generated(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
