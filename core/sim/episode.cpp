@@ -26,17 +26,23 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
 
 void Episode::sense() {
   Observation& o = observation_;
-  if (config_.lrf_method == LrfMethod::box2d)
-    reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
-  else
-    scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  {
+    const StageTimer timer(profile_, Stage::scan);
+    if (config_.lrf_method == LrfMethod::box2d)
+      reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+    else
+      scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  }
   const AgentState robot = world_->robot();
-
   ForceInputs& in = o.force_inputs;
+  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
+  {
+    const StageTimer timer(profile_, Stage::planner);
+    in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
+  }
+  StageTimer state_timer(profile_, Stage::state);
   in.robot = {robot.position, robot.heading_rad};
   in.robot_velocity = robot.velocity;
-  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
-  in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
 
   // h: the closest static obstacle is the nearest obstacle hit of the scan.
   // Only beams within twice the sensor's offset of the shortest reading can hold the point
@@ -71,8 +77,13 @@ void Episode::sense() {
     }
   }
 
-  o.partner = partner_->features(*world_);
-  in.partner = partner_->observation(*world_);
+  state_timer.stop();
+  {
+    const StageTimer timer(profile_, Stage::partner);
+    o.partner = partner_->features(*world_);
+    in.partner = partner_->observation(*world_);
+  }
+  const StageTimer classify_timer(profile_, Stage::state);
 
   StateInputs state_in;
   state_in.robot = in.robot;
@@ -109,9 +120,13 @@ const Frame& Episode::step(const Decision& decision) {
   const ParameterLevels& levels = decision.levels;
   const SfgmParameters parameters = blend_towards(decision.parameters);
   const Observation before = observation_;
+  StageTimer forces_timer(profile_, Stage::forces);
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, config_.robot);  // eq. 1-15
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, config_.robot);
+  forces_timer.stop();
+  StageTimer guard_timer(profile_, Stage::guard);  // the drive: PID and motion guard
   const RobotCommand command = drive_.command(before.force_inputs, before.scan, v_desired, parameters, T);
+  guard_timer.stop();
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;
   frame.robot_turn_rps = command.turn_rps;
@@ -135,8 +150,13 @@ void Episode::advance(const RobotCommand& command) {
   const AgentState robot = world_->robot();
   double forward = robot.velocity.dot(unit_from_angle(robot.heading_rad));
   for (int s = 0; s < substeps; ++s) {
+    StageTimer partner_timer(profile_, Stage::partner);
     world_->command_partner(partner_->update(*world_, dt, rng_));
+    partner_timer.stop();
+    StageTimer crowd_timer(profile_, Stage::pedestrians);
     const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    crowd_timer.stop();
+    const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);

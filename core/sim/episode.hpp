@@ -13,6 +13,7 @@
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/robot.hpp"
+#include "core/sim/stage_profile.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -80,6 +81,8 @@ class Episode {
   SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
+  // Adds each stage's time of the following steps to `profile` (null: no clock is read).
+  void set_profile(StageProfile* profile) { profile_ = profile; }
 
  private:
   void sense();
@@ -117,6 +120,7 @@ class Episode {
   std::size_t collisions_seen_ = 0;
   SfgmParameters applied_;
   bool has_applied_ = false;
+  StageProfile* profile_ = nullptr;
 };
 
 
