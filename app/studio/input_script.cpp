@@ -131,7 +131,12 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       Step s = step_of(T::screenshot);
       if (!(words >> s.text)) fail();
       add(s);
-    } else if (op == "quit") add(step_of(T::quit));
+    } else if (op == "click_px") {
+      add(point(T::move_px));
+      add(step_of(T::down));
+      add(step_of(T::up));
+    } else if (op == "close") add(step_of(T::close));
+    else if (op == "quit") add(step_of(T::quit));
     else if (op == "crash") add(step_of(T::crash));
     else fail();
   }
@@ -187,6 +192,7 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
       case T::sleep: sleep_until_s_ = now_s + s.x; break;
       case T::screenshot: actions.export_png = s.text; break;
       case T::quit: actions.quit = true; break;
+      case T::close: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
       case T::crash:
         std::cerr << "sfgm-studio: input script: crash (exit without cleaning up)\n";
         std::_Exit(70);

@@ -11,6 +11,8 @@
 //   tap NAME [N]                      N presses and releases all within one frame (a fast typist)
 //   text STRING                       typed characters (the rest of the line)
 //   wait N | sleep SECONDS | screenshot PATH | quit | crash (exit at once, no clean-up)
+//   close                             the window manager's close button (glfwSetWindowShouldClose)
+//   click_px X Y                      move to screen pixels and click
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -32,7 +34,7 @@ class InputScript {
 
  private:
   struct Step {
-    enum class Type { move_world, move_px, down, up, key_down, key_up, key_tap, text, wait, sleep, screenshot, quit, crash };
+    enum class Type { move_world, move_px, down, up, key_down, key_up, key_tap, text, wait, sleep, screenshot, quit, close, crash };
     Type type = Type::wait;
     double x = 0, y = 0;
     int key = 0;

@@ -49,7 +49,13 @@ void draw_simulation_panel(StepController& steps, const LiveSimulation& live, co
                            Actions& actions);
 void draw_layers_panel(SceneLayers& layers, double& force_scale_m_per_N, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
-void draw_inspector(const Frame& frame, const MetricsCache& metrics, const std::string& source_label);
+// The reward terms of the step into the frame shown and of the step from it (null: none).
+struct ShownReward {
+  const RewardTerms* into = nullptr;
+  const RewardTerms* from = nullptr;
+};
+void draw_inspector(const Frame& frame, const ShownReward& reward, const MetricsCache& metrics,
+                    const std::string& source_label);
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
                          std::int64_t target_episodes, bool has_trained, Actions& actions);

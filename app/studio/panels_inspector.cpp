@@ -55,7 +55,7 @@ ImU32 heat(float t) {
 
 }  // namespace
 
-void draw_inspector(const Frame& f, const MetricsCache& metrics, const std::string& source_label) {
+void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCache& metrics, const std::string& source_label) {
   ImGui::TextDisabled("%s", source_label.c_str());
   ImGui::Text("frame %d   t = %.2f s", f.index, f.time_s);
   if (ImGui::CollapsingHeader("State (eq. 16-17)", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -108,13 +108,40 @@ void draw_inspector(const Frame& f, const MetricsCache& metrics, const std::stri
     }
   }
   if (ImGui::CollapsingHeader("Reward (eq. 19-20)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (begin_table("reward")) {
-      row("r_theta", "%.3f", f.reward.r_theta);
-      row("r_kappa", "%.3f", f.reward.r_kappa);
-      row("r_h", "%.3f", f.reward.r_h);
-      row("r_partner", "%.3f", f.reward.r_partner);
-      row("r_success", "%.1f", f.reward.r_success);
-      row("total", "%.3f", f.reward.total());
+    // A frame's reward rates the step from it to the next; the step into the frame shown is
+    // the previous frame's. The live head has not stepped yet: only the step into it exists.
+    const RewardTerms* into = reward.into;
+    const RewardTerms* from = reward.from;
+    if (ImGui::BeginTable("reward", 3, ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn("term");
+      ImGui::TableSetupColumn("step into this frame");
+      ImGui::TableSetupColumn(from != nullptr ? "step from it" : "step from it (not yet)");
+      ImGui::TableHeadersRow();
+      auto term = [&](const char* name, double RewardTerms::*member) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(name);
+        ImGui::TableNextColumn();
+        if (into != nullptr) ImGui::Text("%.3f", into->*member);
+        else ImGui::TextDisabled("-");
+        ImGui::TableNextColumn();
+        if (from != nullptr) ImGui::Text("%.3f", from->*member);
+        else ImGui::TextDisabled("-");
+      };
+      term("r_theta", &RewardTerms::r_theta);
+      term("r_kappa", &RewardTerms::r_kappa);
+      term("r_h", &RewardTerms::r_h);
+      term("r_partner", &RewardTerms::r_partner);
+      term("r_success", &RewardTerms::r_success);
+      term("r_turn", &RewardTerms::r_turn);
+      term("r_lag", &RewardTerms::r_lag);
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted("total");
+      ImGui::TableNextColumn();
+      if (into != nullptr) ImGui::Text("%.3f", into->total());
+      ImGui::TableNextColumn();
+      if (from != nullptr) ImGui::Text("%.3f", from->total());
       ImGui::EndTable();
     }
   }

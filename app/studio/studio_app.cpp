@@ -144,7 +144,7 @@ Studio::Studio(StudioOptions options)
   live_ = std::make_unique<LiveSimulation>(scenario, options_.seed_given ? options_.seed : scenario.seed,
                                            fixed_mid_levels());
   scenario_path_ = path;
-  settings_.add_recent(path);
+  if (!options_.scenario_path.empty()) settings_.add_recent(path);
   if (!options_.policy_path.empty() && !load_policy_file(options_.policy_path))
     throw std::runtime_error("cannot load the policy " + options_.policy_path);
   if (!options_.replay_path.empty()) {
@@ -222,7 +222,7 @@ void Studio::apply_layer_spec(const std::string& spec) {
 
 int Studio::run() {
   int exit_code = 0;
-  while (!glfwWindowShouldClose(glfw_)) {
+  while (!should_close()) {
     const double dt = begin_frame();
     frame_input();
     frame_actions();
@@ -257,6 +257,13 @@ int Studio::run() {
   return exit_code;
 }
 
+bool Studio::should_close() {
+  if (!glfwWindowShouldClose(glfw_)) return false;
+  if (quit_allowed()) return true;
+  glfwSetWindowShouldClose(glfw_, GLFW_FALSE);  // unsaved edits or a training: it asks first
+  return false;
+}
+
 double Studio::begin_frame() {
   const bool want_vsync = settings_.vsync && !automation_.automated();
   if (want_vsync != vsync_) {
@@ -264,8 +271,6 @@ double Studio::begin_frame() {
     glfwSwapInterval(vsync_ ? 1 : 0);
   }
   glfwPollEvents();
-  if (glfwWindowShouldClose(glfw_) && !quit_allowed())
-    glfwSetWindowShouldClose(glfw_, GLFW_FALSE);  // unsaved edits or a training: it asks first
   frame_start_ = std::chrono::steady_clock::now();
   const double dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
   last_frame_start_ = frame_start_;
@@ -353,6 +358,11 @@ nlohmann::json Studio::info() const {
   auto color = [](const Color& c) { return nlohmann::json::array({c.r, c.g, c.b, c.a}); };
   const SceneLayers& l = settings_.layers;
   const TrainingPlots& plots = training_.plots;
+  const ShownReward reward = shown_reward(s);
+  nlohmann::json inspector_json = {
+      {"reward_into_total", reward.into != nullptr ? nlohmann::json(reward.into->total()) : nlohmann::json()},
+      {"reward_from_total", reward.from != nullptr ? nlohmann::json(reward.from->total()) : nlohmann::json()},
+      {"preview", s.preview}};
   nlohmann::json help_json = nlohmann::json::array();
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
   return {
@@ -379,10 +389,14 @@ nlohmann::json Studio::info() const {
       {"scan_beams", f.scan.ranges_m.size()},
       {"scenario", s.scenario->name},
       {"live_scenario", live_->scenario().name},
+      {"live_seed", live_->seed()},
+      {"editor_scenario", edit_->session().scenario().name},
+      {"edit_mode", edit_->active()},
       {"paused", steps_.paused()},
       {"speed", steps_.speed()},
       {"episodes", episodes_.size()},
       {"help_rows", help_json},
+      {"inspector", inspector_json},
       {"title", window_title_}};
 }
 

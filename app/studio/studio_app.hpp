@@ -51,6 +51,7 @@ class Studio {
     const Frame* frame = nullptr;
     const Frame* previous = nullptr;          // the frame before, if any (its step led here)
     const Trajectory* trajectory = nullptr;  // null for the training's live view
+    bool preview = false;  // the live head: the present, not yet stepped from
     std::size_t frame_count = 0;
     SceneHistory history;
     std::string label;
@@ -76,6 +77,7 @@ class Studio {
   };
 
   // Frame recipe (studio_app.cpp, studio_frame.cpp).
+  bool should_close();       // the window's close button or Quit, once nothing is left unsaved
   double begin_frame();      // events, timing, UI new frame; returns the wall time since the last
   void frame_input();        // keys (through the action table) and viewport mouse
   void frame_actions();      // queued actions, at a safe point
@@ -100,6 +102,7 @@ class Studio {
   void branch_here();  // B: the live episode goes on from the frame shown (live or replay)
   ParameterSource current_source() const;
   ShownEpisode shown() const;
+  static ShownReward shown_reward(const ShownEpisode& s);
   QView q_view();
   void archive_live_episode();
   void start_training();
@@ -127,7 +130,8 @@ class Studio {
   StepController steps_;  // play, pause and the speed (the settings copy it when saved)
   // The live episode, the session's episodes and what is shown of them.
   std::unique_ptr<LiveSimulation> live_;
-  std::string scenario_path_;
+  std::string scenario_path_;  // empty: not from a scenario file (a recording's, a new one)
+  std::string replay_name_;    // the recording opened last
   bool live_archived_ = false;
   bool auto_restart_ = false;
   std::vector<SessionEpisode> episodes_;

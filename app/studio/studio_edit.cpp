@@ -20,7 +20,9 @@ void Studio::frame_edit_mode() {
   }
   for (const std::string& text : edit_->take_notices()) notify(text);
   if (edit_->active()) steps_.pause();
-  const std::string title = edit_->title();
+  std::string title = edit_->title();
+  if (!edit_->active() && view_.source == ViewSource::episode && view_.episode < episodes_.size())
+    title = "SFGM Studio - replay " + episodes_[view_.episode].label;
   if (title != window_title_) {
     glfwSetWindowTitle(glfw_, title.c_str());
     window_title_ = title;

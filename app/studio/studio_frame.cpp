@@ -101,9 +101,16 @@ void Studio::open_scenario(Scenario scenario, const std::string& path) {
 bool Studio::open_file(const std::string& path) {
   try {
     if (ends_with(path, ".jsonl")) {
+      // A recording is whole: the live episode, the title, the editor (E) and B all take the
+      // recorded scenario and seed, not whatever was open before.
       auto recording = std::make_shared<RecordedEpisode>(read_trajectory(path));
+      Scenario scenario = recording->scenario;
+      open_scenario(std::move(scenario), "");
+      live_->reset(recording->trajectory.seed);
+      replay_name_ = std::filesystem::path(path).filename().string();
+      if (edit_ && !edit_->session().dirty()) edit_->session().open(recording->scenario, "");
       SessionEpisode e;
-      e.label = std::filesystem::path(path).filename().string() + ": " + status_name(recording->trajectory.status);
+      e.label = replay_name_ + ": " + status_name(recording->trajectory.status);
       e.recording = recording;
       episodes_.push_back(std::move(e));
       view_.source = ViewSource::episode;
@@ -114,6 +121,7 @@ bool Studio::open_file(const std::string& path) {
       actions_.fit = true;
     } else {
       open_scenario(load_scenario(path), path);
+      replay_name_.clear();
     }
     settings_.add_recent(path);
     return true;
@@ -147,6 +155,7 @@ Studio::ShownEpisode Studio::shown() const {
     const std::size_t i = std::min(view_.cursor, s.frame_count - 1);
     s.frame = &r.trajectory.frames[i];
     s.history = {&r.trajectory.frames, i + 1};
+    if (i > 0) s.previous = &r.trajectory.frames[i - 1];
     s.label = episodes_[view_.episode].label;
     return s;
   }
@@ -165,8 +174,17 @@ Studio::ShownEpisode Studio::shown() const {
   const std::size_t i = std::min(view_.cursor, s.frame_count - 1);
   s.frame = &live_->frame(i);
   s.history = {&live_->trajectory().frames, std::min(i + 1, live_->trajectory().frames.size())};
+  if (i > 0) s.previous = &live_->frame(i - 1);
+  s.preview = i >= live_->trajectory().frames.size();
   s.label = "live " + live_->scenario().name + " seed " + std::to_string(live_->seed());
   return s;
+}
+
+ShownReward Studio::shown_reward(const ShownEpisode& s) {
+  ShownReward r;
+  if (s.previous != nullptr) r.into = &s.previous->reward;
+  if (!s.preview) r.from = &s.frame->reward;
+  return r;
 }
 
 void Studio::frame_input() {
@@ -258,6 +276,10 @@ void Studio::frame_actions() {
   take(a.open_path, [this](const std::string& path) { open_file(path); });
   take(a.save_path, [this](const std::string& requested) {
     const std::string path = requested.empty() ? scenario_path_ : requested;
+    if (path.empty()) {
+      open_path_prompt(prompt_, PathPrompt::Kind::save_as, "scenario.json");
+      return;
+    }
     try {
       save_scenario(live_->scenario(), path);
       scenario_path_ = path;
@@ -492,7 +514,7 @@ void Studio::frame_panels() {
             metrics_.computed_at_s = now_s_;
             metrics_.valid = true;
           }
-          draw_inspector(*s.frame, metrics_, s.label);
+          draw_inspector(*s.frame, shown_reward(s), metrics_, s.label);
           ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Q-values", nullptr, tab_flags("q-values"))) {

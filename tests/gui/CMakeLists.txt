@@ -80,3 +80,18 @@ sfgm_gui_test(gui_help_matches_keys
 # Short key taps are not dropped: five Right presses and releases within one frame step five times.
 sfgm_gui_test(gui_short_key_taps
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/key_taps.script --frames 12 --screenshot ${GUI_OUT}/taps.png --info ${GUI_OUT}/taps.json && ${CHECK} info ${GUI_OUT}/taps.json /frame_index=5 /paused=true")
+
+# Closing the window after a training asks Save / Discard / Cancel; "Save and quit" writes
+# the policy (before, the window closed and the training was lost).
+sfgm_gui_test(gui_training_close_asks
+  "cd ${GUI_OUT} && rm -f studio.policy quit_prompt.png && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --input-script ${ED}/quit_training.script && test -f quit_prompt.png && test -s studio.policy && head -c 12 studio.policy | grep -q SFGM-POLICY")
+
+# A replay is whole: the title names the recording, the live episode is the recorded scenario
+# (not the default one), B continues the recording from the frame shown and E edits the
+# recorded scenario.
+sfgm_gui_test(gui_replay_is_whole
+  "${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/whole.jsonl 5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/whole.jsonl --frame 25 --frames 3 --screenshot ${GUI_OUT}/whole_a.png --info ${GUI_OUT}/whole_a.json && ${CHECK} info ${GUI_OUT}/whole_a.json /title~whole.jsonl /live_scenario~indoor /source=\\\"episode\\\" && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/whole.jsonl --frame 25 --input-script ${ED}/replay_branch.script --frames 10 --screenshot ${GUI_OUT}/whole_b.png --info ${GUI_OUT}/whole_b.json && ${CHECK} info ${GUI_OUT}/whole_b.json /source=\\\"live\\\" /live_scenario~indoor /frame_index=25 /live_seed=5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/whole.jsonl --input-script ${ED}/replay_edit.script --frames 10 --screenshot ${GUI_OUT}/whole_e.png --info ${GUI_OUT}/whole_e.json && ${CHECK} info ${GUI_OUT}/whole_e.json /edit_mode=true /editor_scenario~indoor")
+
+# The inspector's reward on the watched live head: the step into it, not zeros.
+sfgm_gui_test(gui_reward_on_head
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 40 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
