@@ -54,7 +54,7 @@ void BM_DecisionStep20x20(benchmark::State& state) {
   const sfgm::Scenario s = bench_workload();
   sfgm::EpisodeConfig config;
   config.record_frames = false;
-  const sfgm::SfgmParameters p = sfgm::default_parameters();
+  const sfgm::Decision p = sfgm::Decision::of_levels(sfgm::mid_levels());
   std::uint64_t seed = 1;
   auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
   for (auto _ : state) {
