@@ -16,6 +16,12 @@ constexpr int kMarginBeams = 2;
 // A shape farther than the range by more than this cannot be hit by a beam of that length.
 constexpr double kRangeSlack_m = 0.01;
 
+// A beam whose closest hit so far is nearer than `nearest_m` (less a slack far above the
+// float error of a fraction) cannot be improved by a shape that far away: skipped, exactly.
+float occluded_below(double nearest_m, double max_range_m) {
+  return static_cast<float>((nearest_m - 1e-3) / max_range_m);
+}
+
 bool is_identity(const b2Transform& xf) { return xf.p.x == 0.0f && xf.p.y == 0.0f && xf.q.s == 0.0f && xf.q.c == 1.0f; }
 
 double distance_to_segment(double px, double py, double ax, double ay, double bx, double by) {
@@ -149,9 +155,7 @@ void LrfScanner::begin_fan(const World& world, LrfScan& out) {
 
 void LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64* rng, LrfScan& out) {
   begin_fan(world, out);
-  for (const Polygon& p : polygons_) sweep_polygon(p);
-  for (const Edge& e : edges_) sweep_edge(e);
-  for (const Circle& c : static_circles_) sweep_circle(c);
+  // Near things first, so that farther shapes find their beams already short (skipped).
   for (int i = 0; i < world.person_count(); ++i) {
     const AgentState& a = world.person(i);
     sweep_circle({static_cast<float>(a.position.x()), static_cast<float>(a.position.y()),
@@ -160,6 +164,16 @@ void LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64
   const AgentState& partner = world.partner();
   sweep_circle({static_cast<float>(partner.position.x()), static_cast<float>(partner.position.y()),
                 static_cast<float>(partner.radius_m), HitKind::partner});
+  for (const Polygon& p : polygons_) sweep_polygon(p);
+  for (const Circle& c : static_circles_) sweep_circle(c);
+  edge_order_.clear();
+  for (std::size_t i = 0; i < edges_.size(); ++i) {
+    const Edge& e = edges_[i];
+    edge_order_.push_back({static_cast<float>(distance_to_segment(p1x_, p1y_, e.v1x, e.v1y, e.v2x, e.v2y)),
+                           static_cast<int>(i)});
+  }
+  std::sort(edge_order_.begin(), edge_order_.end());
+  for (const auto& [distance, i] : edge_order_) sweep_edge(edges_[static_cast<std::size_t>(i)]);
   out.hit_kinds = kind_;
   lrf_detail::finish_ranges(model_, fraction_, noise_stddev_m, rng, out);
 }
@@ -205,6 +219,7 @@ void LrfScanner::sweep_polygon(const Polygon& p) {
   }
   if (nearest > model_.max_range_m + kRangeSlack_m) return;
   cx /= p.count, cy /= p.count;
+  const float occluded = occluded_below(nearest, model_.max_range_m);
   const double centre = relative_angle(cx, cy, ox, oy, heading_rad_);
   double low = 0, high = 0;
   for (int i = 0; i < p.count; ++i) {
@@ -215,6 +230,7 @@ void LrfScanner::sweep_polygon(const Polygon& p) {
   for (int r = 0; r < range_count_; ++r) {
     for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
       const auto b = static_cast<std::size_t>(k);
+      if (fraction_[b] < occluded) continue;
       const float dx = dx_[b], dy = dy_[b];
       float lower = 0.0f, upper = fraction_[b];
       int index = -1;
@@ -260,9 +276,11 @@ void LrfScanner::sweep_edge(const Edge& e) {
     add_ranges(centre, std::min(a1, a2), std::max(a1, a2));
   }
   const float numerator = e.nx * (e.v1x - p1x_) + e.ny * (e.v1y - p1y_);
+  const float occluded = occluded_below(distance, model_.max_range_m);
   for (int r = 0; r < range_count_; ++r) {
     for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
       const auto b = static_cast<std::size_t>(k);
+      if (fraction_[b] < occluded) continue;
       const float dx = dx_[b], dy = dy_[b];
       const float denominator = e.nx * dx + e.ny * dy;
       if (denominator == 0.0f) continue;
@@ -285,6 +303,7 @@ void LrfScanner::sweep_circle(const Circle& c) {
   const float b = (sx * sx + sy * sy) - c.radius * c.radius;
   const double distance = std::hypot(double(sx), double(sy));
   if (distance - c.radius > model_.max_range_m + kRangeSlack_m) return;
+  const float occluded = occluded_below(distance - c.radius, model_.max_range_m);
   if (b <= 0.0f) {
     range_count_ = 1;  // the ray starts inside or on the circle: let the formula decide per beam
     ranges_[0] = {0, model_.beam_count - 1};
@@ -295,6 +314,7 @@ void LrfScanner::sweep_circle(const Circle& c) {
   for (int r = 0; r < range_count_; ++r) {
     for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
       const auto i = static_cast<std::size_t>(k);
+      if (fraction_[i] < occluded) continue;
       const float cc = sx * dx_[i] + sy * dy_[i];
       const float rr = dd_[i];
       const float sigma = cc * cc - rr * b;

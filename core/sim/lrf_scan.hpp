@@ -64,6 +64,7 @@ class LrfScanner {
   double heading_rad_ = 0;
   std::vector<float> dx_, dy_, dd_, fraction_;
   std::vector<HitKind> kind_;
+  std::vector<std::pair<float, int>> edge_order_;  // edges by distance from the sensor
   std::array<std::pair<int, int>, 3> ranges_{};
   int range_count_ = 0;
 };
