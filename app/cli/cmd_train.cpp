@@ -55,6 +55,9 @@ struct TrainOptions {
   int tune_rounds = TuningConfig{}.local_rounds;
   int threads = 2;
   bool quiet = false;
+  std::vector<std::string> validate_on;
+  std::int64_t validate_every = 100;
+  int validate_trials = 1;
 };
 
 double max_rss_mib() {
@@ -79,12 +82,22 @@ Window last_100(const std::vector<EpisodeSummary>& h) {
   return w;
 }
 
+std::string validation_csv(const std::vector<ValidationPoint>& points) {
+  std::string csv = "episode,trials,success_rate,smoothness_mean\n";
+  for (const ValidationPoint& p : points)
+    csv += std::to_string(p.episode) + "," + std::to_string(p.trials) + "," + std::to_string(p.success_rate) + "," +
+           std::to_string(p.smoothness_mean) + "\n";
+  return csv;
+}
+
 void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tuned, const std::string& out) {
   Policy policy = policy_from_trainer(trainer);
   policy.tuned_baseline = tuned;
   save_policy(policy, out);
   write_file_atomically(out + ".curve.csv", learning_curve_csv(trainer.history()));
   write_file_atomically(out + ".curve.svg", learning_curve_svg(trainer.history()));
+  if (!trainer.validation_history().empty())
+    write_file_atomically(out + ".validation.csv", validation_csv(trainer.validation_history()));
 }
 
 // Files as given; a folder stands for its *.json files in name order.
@@ -158,6 +171,14 @@ void train(const TrainOptions& o) {
     trainer.emplace(std::move(scenarios), config, o.seed);
   }
 
+  if (!o.validate_on.empty()) {
+    ValidationConfig v;
+    for (const std::string& f : scenario_files(o.validate_on)) v.scenarios.push_back(load_scenario_or_exit(f));
+    v.every_episodes = o.validate_every;
+    v.trials_per_scenario = o.validate_trials;
+    trainer->set_validation(std::move(v));
+  }
+
   const auto start = std::chrono::steady_clock::now();
   if (!tuned && o.tune_baseline) {
     TuningConfig tc;
@@ -196,13 +217,16 @@ void train(const TrainOptions& o) {
       std::snprintf(line, sizeof line, "episode %lld/%lld  eps %.3f  return(100) %8.2f  success(100) %5.1f%%  ETA %4.0fs",
                     static_cast<long long>(done), static_cast<long long>(o.episodes), trainer->history().back().epsilon,
                     w.mean_return, 100.0 * w.success, eta);
+      std::string text = line;
+      if (!trainer->validation_history().empty())
+        text += "  validation " + std::to_string(static_cast<int>(100.0 * trainer->validation_history().back().success_rate + 0.5)) + "%";
       if (tty) {
         const int width = 24;
         const int filled = static_cast<int>(width * done / std::max<std::int64_t>(1, o.episodes));
         std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-                  << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << line << std::flush;
+                  << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << text << std::flush;
       } else {
-        std::cerr << line << "\n";
+        std::cerr << text << "\n";
       }
     }
     if (o.checkpoint_every > 0 && done % o.checkpoint_every == 0 && done < o.episodes)
@@ -267,6 +291,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--tune-rounds", o->tune_rounds, "random-local: local mutation rounds (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_option("--validate-on", o->validate_on,
+                  "Held-out scenario files or folders: the greedy policy's success every --validate-every episodes, "
+                  "written to POLICY.validation.csv")
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--validate-every", o->validate_every, "Episodes between validations (100)")->check(CLI::PositiveNumber);
+  cmd->add_option("--validate-trials", o->validate_trials, "Trials per validation scenario (1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--reward", o->reward, "guide (default: eq. 20 plus the turn and partner-lag terms) or paper (eq. 20 alone)");
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");

@@ -1,6 +1,9 @@
 #include "core/learn/trainer.hpp"
 #include "core/base/fnv1a.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/learn/metrics.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -110,7 +113,9 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   const auto ue = static_cast<std::uint64_t>(e);
   const Scenario& scenario = scenarios_[scenario_for(e)];
   std::mt19937_64 explore(mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
-  Episode episode(scenario, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::episode)), episode_config());
+  EpisodeConfig episode_settings = episode_config();
+  episode_settings.record_frames = recording_.keep_last > 0;  // recording does not change the run
+  Episode episode(scenario, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::episode)), episode_settings);
 
   EpisodeSummary s;
   s.episode = e;
@@ -147,7 +152,56 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   s.success = s.status == EpisodeStatus::success;
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   history_.push_back(s);
+  if (recording_.keep_last > 0) keep_recording(s, episode.trajectory());
+  if (validation_.every_episodes > 0 && !validation_.scenarios.empty() &&
+      episodes_done() % validation_.every_episodes == 0)
+    validation_history_.push_back(validate_now());
   return s;
+}
+
+void Trainer::set_recording(const RecordingConfig& recording) {
+  recording_ = recording;
+  recording_.keep_every = std::max<std::int64_t>(1, recording_.keep_every);
+  recording_.max_milestones = std::max<std::size_t>(1, recording_.max_milestones);
+  milestone_every_ = recording_.keep_every;
+  while (recent_.size() > recording_.keep_last) recent_.pop_front();
+}
+
+void Trainer::keep_recording(const EpisodeSummary& summary, const Trajectory& trajectory) {
+  auto kept = std::make_shared<const RecordedEpisode>(RecordedEpisode{summary, trajectory});
+  recent_.push_back(kept);
+  while (recent_.size() > recording_.keep_last) recent_.pop_front();
+  if (summary.episode % milestone_every_ != 0) return;
+  if (milestones_.size() >= recording_.max_milestones) {  // thin out: keep multiples of twice the interval
+    milestone_every_ *= 2;
+    std::vector<std::shared_ptr<const RecordedEpisode>> thinned;
+    for (auto& m : milestones_)
+      if (m->summary.episode % milestone_every_ == 0) thinned.push_back(std::move(m));
+    milestones_ = std::move(thinned);
+    if (summary.episode % milestone_every_ != 0) return;
+  }
+  milestones_.push_back(std::move(kept));
+}
+
+void Trainer::set_validation(ValidationConfig validation) { validation_ = std::move(validation); }
+
+ValidationPoint Trainer::validate_now() const {
+  ValidationPoint p;
+  p.episode = episodes_done();
+  const Method greedy = greedy_policy_method(learner_);
+  double successes = 0.0, turns = 0.0;
+  for (const Scenario& scenario : validation_.scenarios)
+    for (int t = 0; t < validation_.trials_per_scenario; ++t) {
+      const TrialResult r = run_trial(scenario, greedy, t, trial_seed(validation_.seed, scenario.name, t));
+      successes += r.metrics.success ? 1.0 : 0.0;
+      turns += r.metrics.smoothness;
+      ++p.trials;
+    }
+  if (p.trials > 0) {
+    p.success_rate = successes / p.trials;
+    p.smoothness_mean = turns / p.trials;
+  }
+  return p;
 }
 
 }  // namespace sfgm

@@ -3,7 +3,9 @@
 // globals and no threads of its own: run_episode() runs on whatever thread calls it, so the
 // CLI loops over it and the studio drives it from its training thread. docs/LEARNING.md.
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,37 @@ struct EpisodeSummary {
   bool same_run(const EpisodeSummary& o) const;  // every field but wall_time_s
 };
 
+// What the trainer keeps of its episodes, for watching a training (the studio): the
+// recordings of the last `keep_last` episodes and of every `keep_every`-th (episode numbers
+// divisible by it), at most `max_milestones` of those: when full, every second one is dropped
+// and the interval doubles. Memory stays bounded whatever the length of the run.
+struct RecordingConfig {
+  std::size_t keep_last = 0;  // 0: record nothing (the CLI's default: recording costs time)
+  std::int64_t keep_every = 100;
+  std::size_t max_milestones = 200;
+};
+struct RecordedEpisode {
+  EpisodeSummary summary;
+  Trajectory trajectory;  // every frame, no LRF scans
+};
+
+// Validation of the greedy policy (what `sfgm evaluate` plays) every `every_episodes`
+// training episodes on held-out scenarios, `trials_per_scenario` trials each with the
+// evaluation's trial seeds, so the curve shows what the policy would do, not the exploring
+// training episodes.
+struct ValidationConfig {
+  std::vector<Scenario> scenarios;
+  std::int64_t every_episodes = 0;  // 0: off
+  int trials_per_scenario = 1;
+  std::uint64_t seed = 7;
+};
+struct ValidationPoint {
+  std::int64_t episode = 0;  // training episodes done when it was measured
+  int trials = 0;
+  double success_rate = 0.0;     // 0..1
+  double smoothness_mean = 0.0;  // sudden turns per trial
+};
+
 class Trainer {
  public:
   // Called after every decision with the running episode and the frame it recorded.
@@ -80,12 +113,33 @@ class Trainer {
   // The episode settings used for training (no frame or scan recording, for speed).
   static EpisodeConfig episode_config();
 
+  // Watching: recordings kept (shared, so a viewer may hold one while the ring moves on).
+  void set_recording(const RecordingConfig& recording);
+  const RecordingConfig& recording() const { return recording_; }
+  const std::deque<std::shared_ptr<const RecordedEpisode>>& recent_episodes() const { return recent_; }
+  const std::vector<std::shared_ptr<const RecordedEpisode>>& milestone_episodes() const { return milestones_; }
+  std::int64_t milestone_interval() const { return milestone_every_; }
+  // Validation: measured inside run_episode() when episodes_done() reaches a multiple of
+  // every_episodes (on the calling thread, after the episode's summary is in the history).
+  void set_validation(ValidationConfig validation);
+  const ValidationConfig& validation() const { return validation_; }
+  const std::vector<ValidationPoint>& validation_history() const { return validation_history_; }
+  ValidationPoint validate_now() const;  // the greedy policy as it is now
+
  private:
   std::vector<Scenario> scenarios_;
   TrainingConfig config_;
   std::uint64_t seed_;
   QLearner learner_;
   std::vector<EpisodeSummary> history_;
+  RecordingConfig recording_;
+  std::int64_t milestone_every_ = 100;
+  std::deque<std::shared_ptr<const RecordedEpisode>> recent_;
+  std::vector<std::shared_ptr<const RecordedEpisode>> milestones_;
+  ValidationConfig validation_;
+  std::vector<ValidationPoint> validation_history_;
+
+  void keep_recording(const EpisodeSummary& summary, const Trajectory& trajectory);
 };
 
 }  // namespace sfgm

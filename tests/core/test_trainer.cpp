@@ -139,3 +139,63 @@ TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+TEST(TrainerWatching, KeepsABoundedRingAndThinnedMilestones) {
+  Scenario s = small_room();
+  s.time_limit_s = 3.0;  // short episodes: this is about bookkeeping
+  Trainer trainer({s}, TrainingConfig{}, 9);
+  Trainer plain({s}, TrainingConfig{}, 9);
+  trainer.set_recording({3, 2, 2});  // last 3, every 2nd, at most 2 milestones
+  for (int e = 0; e < 9; ++e) {
+    const EpisodeSummary a = trainer.run_episode();
+    EXPECT_TRUE(a.same_run(plain.run_episode())) << e;  // recording does not change the run
+  }
+  ASSERT_EQ(trainer.recent_episodes().size(), 3u);
+  EXPECT_EQ(trainer.recent_episodes().front()->summary.episode, 6);
+  EXPECT_EQ(trainer.recent_episodes().back()->summary.episode, 8);
+  for (const auto& r : trainer.recent_episodes()) {
+    EXPECT_EQ(static_cast<int>(r->trajectory.frames.size()), r->summary.steps + 1);  // and the final state
+    EXPECT_EQ(r->trajectory.status, r->summary.status);
+  }
+  // Milestones 0, 2 -> full at 4: thinned to {0}, interval 4, then 4 -> {0, 4}; 6 skipped;
+  // 8: full again, thinned to {0} with interval 8, then 8 -> {0, 8}.
+  ASSERT_EQ(trainer.milestone_episodes().size(), 2u);
+  EXPECT_EQ(trainer.milestone_episodes()[0]->summary.episode, 0);
+  EXPECT_EQ(trainer.milestone_episodes()[1]->summary.episode, 8);
+  EXPECT_EQ(trainer.milestone_interval(), 8);
+  EXPECT_TRUE(plain.recent_episodes().empty());  // off by default
+}
+
+TEST(TrainerWatching, ValidatesTheGreedyPolicyEveryKEpisodes) {
+  Scenario s = small_room();
+  s.time_limit_s = 3.0;
+  Scenario held_out = open_hall();
+  held_out.time_limit_s = 3.0;
+  Trainer trainer({s}, TrainingConfig{}, 9);
+  ValidationConfig v;
+  v.scenarios = {held_out};
+  v.every_episodes = 2;
+  v.trials_per_scenario = 2;
+  trainer.set_validation(v);
+  for (int e = 0; e < 5; ++e) trainer.run_episode();
+  ASSERT_EQ(trainer.validation_history().size(), 2u);
+  EXPECT_EQ(trainer.validation_history()[0].episode, 2);
+  EXPECT_EQ(trainer.validation_history()[1].episode, 4);
+  for (const ValidationPoint& p : trainer.validation_history()) {
+    EXPECT_EQ(p.trials, 2);
+    EXPECT_GE(p.success_rate, 0.0);
+    EXPECT_LE(p.success_rate, 1.0);
+  }
+  // The same as an evaluation of the greedy policy on those trials.
+  const ValidationPoint now = trainer.validate_now();
+  const Method greedy = greedy_policy_method(trainer.learner());
+  double turns = 0.0;
+  for (int t = 0; t < 2; ++t) turns += run_trial(held_out, greedy, t, trial_seed(7, held_out.name, t)).metrics.smoothness;
+  EXPECT_DOUBLE_EQ(now.smoothness_mean, turns / 2.0);
+}
+
+}  // namespace
+}  // namespace sfgm
