@@ -93,6 +93,7 @@ void evaluate_command(const EvaluateOptions& o) {
   config.trials = o.trials;
   config.seed = o.seed;
   config.threads = o.threads;
+  config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
   const auto start = std::chrono::steady_clock::now();
   const std::vector<TrialResult> trials = evaluate(scenarios, methods, config);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -55,6 +55,7 @@ struct TrainOptions {
   int tune_rounds = TuningConfig{}.local_rounds;
   int threads = 2;
   bool quiet = false;
+  double blend_time_s = TrainingConfig{}.parameter_blend_time_s;
   std::vector<std::string> validate_on;
   std::int64_t validate_every = 100;
   int validate_trials = 1;
@@ -153,6 +154,7 @@ void train(const TrainOptions& o) {
   config.hold_while_state_unchanged = !o.decide_every_step;
   if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
   config.guide_reward = o.reward == "guide";
+  config.parameter_blend_time_s = o.blend_time_s;
 
   std::optional<Trainer> trainer;
   std::optional<TunedLevels> tuned;
@@ -291,6 +293,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--tune-rounds", o->tune_rounds, "random-local: local mutation rounds (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_option("--blend-time", o->blend_time_s,
+                  "Parameter blending time constant in s (1; 0: a choice acts at once), stored in the policy")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--validate-on", o->validate_on,
                   "Held-out scenario files or folders: the greedy policy's success every --validate-every episodes, "
                   "written to POLICY.validation.csv")

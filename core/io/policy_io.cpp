@@ -39,6 +39,7 @@ json config_to_json(const TrainingConfig& c) {
           {"scenario_order", order_name(c.order)},
           {"hold_while_state_unchanged", c.hold_while_state_unchanged},
           {"reward", c.guide_reward ? "guide" : "paper"},
+          {"parameter_blend_time_s", c.parameter_blend_time_s},
           {"states", kStateCount},
           {"actions", kActionCount},
           {"parameters", kParameterCount}};
@@ -64,6 +65,7 @@ TrainingConfig config_from_json(const json& j, const std::string& source) {
   const std::string reward = j.at("reward").get<std::string>();
   if (reward != "guide" && reward != "paper") fail(source, "unknown reward reading '" + reward + "'");
   c.guide_reward = reward == "guide";
+  c.parameter_blend_time_s = j.value("parameter_blend_time_s", c.parameter_blend_time_s);  // absent before it was an option
   if (j.at("states").get<std::uint32_t>() != kStateCount || j.at("actions").get<int>() != kActionCount ||
       j.at("parameters").get<std::size_t>() != kParameterCount)
     fail(source, "made for a different state/action space (states " + j.at("states").dump() + ", actions " +

@@ -73,8 +73,8 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   if (error) std::rethrow_exception(error);
 }
 
-TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed) {
-  EpisodeConfig config;
+TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
+                      EpisodeConfig config) {
   config.record_scans = false;
   Episode episode(scenario, seed, config);
   Controller storage;
@@ -104,7 +104,9 @@ std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const 
     const Scenario& s = scenarios[i / per_scenario];
     const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
     const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
-    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial));
+    EpisodeConfig settings;
+    settings.parameter_blend_time_s = config.parameter_blend_time_s;
+    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
   });
   return results;
 }

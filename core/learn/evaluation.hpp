@@ -54,13 +54,15 @@ struct EvaluationConfig {
   int trials = 30;          // the paper's 30 trials per scenario
   std::uint64_t seed = 1;
   int threads = 2;
+  double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;  // the policy's (0: no blending)
 };
 
 // Every (scenario, method, trial); ordered by scenario, then method, then trial.
 std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
                                   const EvaluationConfig& config);
 // One trial on the calling thread.
-TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed);
+TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
+                      EpisodeConfig config = {});  // scans are never recorded
 
 struct MethodSummary {
   std::string scenario, method;

@@ -115,6 +115,7 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   std::mt19937_64 explore(mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
   EpisodeConfig episode_settings = episode_config();
   episode_settings.record_frames = recording_.keep_last > 0;  // recording does not change the run
+  episode_settings.parameter_blend_time_s = config_.parameter_blend_time_s;
   Episode episode(scenario, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::episode)), episode_settings);
 
   EpisodeSummary s;
@@ -192,7 +193,9 @@ ValidationPoint Trainer::validate_now() const {
   double successes = 0.0, turns = 0.0;
   for (const Scenario& scenario : validation_.scenarios)
     for (int t = 0; t < validation_.trials_per_scenario; ++t) {
-      const TrialResult r = run_trial(scenario, greedy, t, trial_seed(validation_.seed, scenario.name, t));
+      EpisodeConfig settings;
+      settings.parameter_blend_time_s = config_.parameter_blend_time_s;
+      const TrialResult r = run_trial(scenario, greedy, t, trial_seed(validation_.seed, scenario.name, t), settings);
       successes += r.metrics.success ? 1.0 : 0.0;
       turns += r.metrics.smoothness;
       ++p.trials;

@@ -36,9 +36,12 @@ struct TrainingConfig {
   bool hold_while_state_unchanged = true;
   // guide (default): eq. (20) plus r_turn and r_lag; paper: eq. (20) alone (docs/LEARNING.md).
   bool guide_reward = true;
+  // Parameter blending time constant of the training episodes (EpisodeConfig; 0: off), an
+  // ablation switch; the evaluation uses the policy's.
+  double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;
   bool operator==(const TrainingConfig& o) const {
     return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
-           guide_reward == o.guide_reward;
+           guide_reward == o.guide_reward && parameter_blend_time_s == o.parameter_blend_time_s;
   }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
 };
