@@ -114,7 +114,6 @@ void evaluate_command(const EvaluateOptions& o) {
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
   context.tuned = tuned.front();
   context.evaluation = config;
-  context.wall_time_s = wall_s;
   context.scenario_files = o.scenarios;
   context.command = o.command;
   context.paired = policy_comparisons(trials, significance);

@@ -11,6 +11,7 @@
 #include "core/draw/debug_draw.hpp"
 #include "core/base/scenario.hpp"
 #include "core/model/state.hpp"
+#include "core/sim/robot_spec.hpp"
 #include "core/sim/trajectory.hpp"
 
 namespace sfgm {
@@ -40,15 +41,10 @@ struct SceneLayers {
   void set_all(bool on);
 };
 
-// Every on/off layer of SceneLayers (force_terms aside) with its key in the studio's settings
-// file and its name in --layers: set_all, the settings file and the command line walk this one
-// list.
-struct SceneLayerField {
-  const char* settings_key;
-  const char* option_name;
-  bool SceneLayers::*member;
-};
-const std::array<SceneLayerField, 12>& scene_layer_fields();
+// Every on/off layer of SceneLayers (force_terms aside): set_all walks this list, and the
+// studio names each entry for its settings file and --layers (app/studio/scene_layer_names).
+constexpr std::size_t kSceneLayerCount = 12;
+const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members();
 
 struct ScenePalette {
   Color background{0.106f, 0.114f, 0.125f, 1.0f};
@@ -87,7 +83,7 @@ struct SceneView {
   double force_scale_m_per_N = 0.005;  // arrow length per newton
   std::size_t trail_frames = 600;      // how far back the trails reach
   int lrf_ray_stride = 1;              // draw every n-th beam
-  RobotBodySpec robot_body;
+  RobotSpec robot_body;
   StateGeometry zones;
 };
 
@@ -103,7 +99,7 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame,
 
 // Pieces, for the editor and tests.
 void draw_obstacles(DebugDraw& draw, const Scenario& scenario, const ScenePalette& palette);
-void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotBodySpec& body,
+void draw_p3dx(DebugDraw& draw, const AgentState& robot, const RobotSpec& body,
                const Color& fill, const Color& outline);
 void draw_arrow(DebugDraw& draw, const Vec2& from, const Vec2& to, double width_m, const Color& color);
 // Outline of an annular sector (bearing from `start_rad` to `end_rad` counter-clockwise).

@@ -2,6 +2,7 @@
 #include "core/base/fnv1a.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/metrics.hpp"
+#include "core/learn/parameter_source.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -112,7 +113,6 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   const std::int64_t e = episodes_done();
   const auto ue = static_cast<std::uint64_t>(e);
   const Scenario& scenario = scenarios_[scenario_for(e)];
-  std::mt19937_64 explore(mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
   EpisodeConfig episode_settings = episode_config();
   episode_settings.record_frames = recording_.keep_last > 0;  // recording does not change the run
   episode_settings.parameter_blend_time_s = config_.parameter_blend_time_s;
@@ -124,13 +124,14 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   s.epsilon = epsilon();
   const double gamma = config_.q.discount;
   double discount = 1.0;
+  ExploringSource source(learner_, s.epsilon, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
   std::uint32_t state = episode.observation().state.index;
-  Action action = learner_.select(state, s.epsilon, explore);
+  Decision decision = source.decide(episode.observation());
+  Action action = source.last_action();
   double held_reward = 0.0;   // discounted reward earned since `action` was chosen
   double held_discount = 1.0; // gamma^k after k decisions under it
   while (!episode.done()) {
-    const ParameterLevels levels = levels_of(action, config_.q.layout);
-    const Frame& frame = episode.step(parameters_from_levels(levels), levels);
+    const Frame& frame = episode.step(decision);
     const double r = config_.guide_reward ? frame.reward.total() : frame.reward.paper_total();
     const std::uint32_t next = episode.observation().state.index;
     held_reward += held_discount * r;
@@ -146,7 +147,10 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
       held_reward = 0.0;
       held_discount = 1.0;
       state = next;
-      if (!episode.done()) action = learner_.select(state, s.epsilon, explore);
+      if (!episode.done()) {
+        decision = source.decide(episode.observation());
+        action = source.last_action();
+      }
     }
   }
   s.status = episode.status();
@@ -169,13 +173,13 @@ void Trainer::set_recording(const RecordingConfig& recording) {
 }
 
 void Trainer::keep_recording(const EpisodeSummary& summary, const Trajectory& trajectory) {
-  auto kept = std::make_shared<const RecordedEpisode>(RecordedEpisode{summary, trajectory});
+  auto kept = std::make_shared<const TrainingRecording>(TrainingRecording{summary, trajectory});
   recent_.push_back(kept);
   while (recent_.size() > recording_.keep_last) recent_.pop_front();
   if (summary.episode % milestone_every_ != 0) return;
   if (milestones_.size() >= recording_.max_milestones) {  // thin out: keep multiples of twice the interval
     milestone_every_ *= 2;
-    std::vector<std::shared_ptr<const RecordedEpisode>> thinned;
+    std::vector<std::shared_ptr<const TrainingRecording>> thinned;
     for (auto& m : milestones_)
       if (m->summary.episode % milestone_every_ == 0) thinned.push_back(std::move(m));
     milestones_ = std::move(thinned);

@@ -56,7 +56,7 @@ struct EpisodeSummary {
   EpisodeStatus status = EpisodeStatus::running;
   double epsilon = 0.0;
   int explored_steps = 0;
-  double wall_time_s = 0.0;   // measured, so the one field that is not reproducible
+  double wall_time_s = 0.0;   // measured, so not reproducible: shown live, never written to a file
   bool same_run(const EpisodeSummary& o) const;  // every field but wall_time_s
 };
 
@@ -69,7 +69,7 @@ struct RecordingConfig {
   std::int64_t keep_every = 100;
   std::size_t max_milestones = 200;
 };
-struct RecordedEpisode {
+struct TrainingRecording {
   EpisodeSummary summary;
   Trajectory trajectory;  // every frame, no LRF scans
 };
@@ -119,8 +119,8 @@ class Trainer {
   // Watching: recordings kept (shared, so a viewer may hold one while the ring moves on).
   void set_recording(const RecordingConfig& recording);
   const RecordingConfig& recording() const { return recording_; }
-  const std::deque<std::shared_ptr<const RecordedEpisode>>& recent_episodes() const { return recent_; }
-  const std::vector<std::shared_ptr<const RecordedEpisode>>& milestone_episodes() const { return milestones_; }
+  const std::deque<std::shared_ptr<const TrainingRecording>>& recent_episodes() const { return recent_; }
+  const std::vector<std::shared_ptr<const TrainingRecording>>& milestone_episodes() const { return milestones_; }
   std::int64_t milestone_interval() const { return milestone_every_; }
   // Validation: measured inside run_episode() when episodes_done() reaches a multiple of
   // every_episodes (on the calling thread, after the episode's summary is in the history).
@@ -137,8 +137,8 @@ class Trainer {
   std::vector<EpisodeSummary> history_;
   RecordingConfig recording_;
   std::int64_t milestone_every_ = 100;
-  std::deque<std::shared_ptr<const RecordedEpisode>> recent_;
-  std::vector<std::shared_ptr<const RecordedEpisode>> milestones_;
+  std::deque<std::shared_ptr<const TrainingRecording>> recent_;
+  std::vector<std::shared_ptr<const TrainingRecording>> milestones_;
   ValidationConfig validation_;
   std::vector<ValidationPoint> validation_history_;
 

@@ -6,10 +6,14 @@
 #include <memory>
 #include <random>
 
+#include "core/model/decision.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
+#include "core/sim/lrf_scan.hpp"
 #include "core/sim/pedestrians.hpp"
+#include "core/sim/robot.hpp"
+#include "core/sim/stage_profile.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -19,7 +23,7 @@ namespace sfgm {
 struct EpisodeConfig {
   double decision_period_s = 0.1;  // 10 Hz decisions, as the URG-04LX scans
   double physics_step_s = 0.05;    // 2 Box2D sub-steps per decision (docs/MODEL.md)
-  double partner_lost_m = 5.0;     // beyond this the partner counts as lost
+  double partner_lost_m = kPartnerLost_m;  // beyond this the partner counts as lost
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;
@@ -35,6 +39,9 @@ struct EpisodeConfig {
   // an obstacle point the LRF sees is scaled down. The margin is kept clear around the box.
   bool guard_motion = true;
   double guard_margin_m = 0.03;
+  // The analytic scan, or the plain Box2D ray cast per beam it is checked against (same
+  // readings; the reference is several times slower).
+  LrfMethod lrf_method = LrfMethod::analytic;
 };
 
 // What the robot senses at the start of a decision.
@@ -51,10 +58,12 @@ class Episode {
   Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
 
   const Observation& observation() const { return observation_; }
-  // Runs one decision with these parameters (blended into the ones in force, see
+  // Runs one decision: its parameters are blended into the ones in force (see
   // EpisodeConfig::parameter_blend_time_s); returns the frame recorded for it.
-  const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
-  const Frame& step(const SfgmParameters& parameters);
+  const Frame& step(const Decision& decision);
+  // The frame step(decision) would record for the present state, without stepping: what the
+  // robot senses now and the forces it would apply.
+  Frame preview(const Decision& decision) const;
 
   EpisodeStatus status() const { return status_; }
   bool done() const { return status_ != EpisodeStatus::running; }
@@ -72,15 +81,27 @@ class Episode {
   SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
+  // Adds each stage's time of the following steps to `profile` (null: no clock is read).
+  void set_profile(StageProfile* profile) { profile_ = profile; }
 
  private:
   void sense();
   void check_end();
   // Moves the parameters in force towards `chosen` by one decision's blending.
   const SfgmParameters& blend_towards(const SfgmParameters& chosen);
+  // Physics sub-steps with the people, the partner and the robot driven by `command`.
+  void advance(const RobotCommand& command);
+  // Contacts since the last decision go into the frame.
+  void take_new_collisions(Frame& frame);
+  // The decision's reward (core/model/reward.hpp), read after sensing the new state.
+  RewardTerms reward_of(const Observation& before, const ForceBreakdown& forces, const RobotCommand& command) const;
+  // Appends the frame (and, at the end, a terminal frame) to the trajectory.
+  void record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
+  // snapshot() with the forces the parameters give in observation `o`.
+  Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
   std::mt19937_64 rng_;
@@ -88,21 +109,23 @@ class Episode {
   Crowd crowd_;
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
+  LrfScanner scanner_;
   PathFollower follower_;
+  RobotDrive drive_;
   Observation observation_;
   Trajectory trajectory_;
   Frame last_frame_;
   EpisodeStatus status_ = EpisodeStatus::running;
-  double heading_integral_ = 0.0;
-  double previous_heading_error_ = 0.0;
-  bool has_previous_error_ = false;
   int decisions_ = 0;
   std::size_t collisions_seen_ = 0;
   SfgmParameters applied_;
   bool has_applied_ = false;
+  StageProfile* profile_ = nullptr;
 };
 
-// Runs a whole episode with one fixed parameter set.
+
+// Runs a whole episode with one fixed parameter set (no levels); see
+// core/learn/parameter_source.hpp for episodes driven by a policy.
 Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed,
                              const SfgmParameters& parameters, EpisodeConfig config = {});
 
