@@ -39,6 +39,7 @@ Json config_to_json(const TrainingConfig& c) {
           {"scenario_order", c.order == ScenarioOrder::sample ? "sample" : "cycle"},
           {"hold_while_state_unchanged", c.hold_while_state_unchanged},
           {"reward", c.guide_reward ? "guide" : "paper"},
+          {"parameter_blend_time_s", c.parameter_blend_time_s},
           {"states", kStateCount},
           {"actions", kActionCount},
           {"parameters", kParameterCount}};
@@ -49,7 +50,8 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
   if (!r.object(j, at,
                 {"layout", "learning_rate", "discount", "epsilon_start", "epsilon_decay", "epsilon_min", "initial_q",
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
-                 "states", "actions", "parameters"}))
+                 "states", "actions", "parameters"},
+                {"parameter_blend_time_s"}))  // optional: absent in files from before it was an option
     return c;
   if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
     c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;
@@ -67,6 +69,9 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
     c.order = *order == 0 ? ScenarioOrder::cycle : ScenarioOrder::sample;
   c.hold_while_state_unchanged = r.boolean(j, at, "hold_while_state_unchanged").value_or(true);
   if (const auto reward = r.choice(j, at, "reward", {"guide", "paper"})) c.guide_reward = *reward == 0;
+  if (j.contains("parameter_blend_time_s"))
+    c.parameter_blend_time_s =
+        r.number_in(j, at, "parameter_blend_time_s", 0.0, 1e3).value_or(c.parameter_blend_time_s);
   const auto space = [&](const char* key, std::int64_t expected) {
     const Json* v = r.member(j, at, key);
     if (v && !(v->is_number_integer() && v->get<std::int64_t>() == expected))
