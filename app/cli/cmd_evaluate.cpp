@@ -94,6 +94,7 @@ void evaluate_command(const EvaluateOptions& o) {
   config.trials = o.trials;
   config.seed = o.seed;
   config.threads = o.threads;
+  config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
   const auto start = std::chrono::steady_clock::now();
   const std::vector<TrialResult> trials = evaluate(scenarios, methods, config);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -114,7 +115,6 @@ void evaluate_command(const EvaluateOptions& o) {
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
   context.tuned = tuned.front();
   context.evaluation = config;
-  context.wall_time_s = wall_s;
   context.scenario_files = o.scenarios;
   context.command = o.command;
   context.paired = policy_comparisons(trials, significance);

@@ -55,6 +55,10 @@ struct TrainOptions {
   int tune_rounds = TuningConfig{}.local_rounds;
   int threads = 2;
   bool quiet = false;
+  double blend_time_s = TrainingConfig{}.parameter_blend_time_s;
+  std::vector<std::string> validate_on;
+  std::int64_t validate_every = 100;
+  int validate_trials = 1;
 };
 
 double max_rss_mib() {
@@ -79,12 +83,22 @@ Window last_100(const std::vector<EpisodeSummary>& h) {
   return w;
 }
 
+std::string validation_csv(const std::vector<ValidationPoint>& points) {
+  std::string csv = "episode,trials,success_rate,smoothness_mean\n";
+  for (const ValidationPoint& p : points)
+    csv += std::to_string(p.episode) + "," + std::to_string(p.trials) + "," + std::to_string(p.success_rate) + "," +
+           std::to_string(p.smoothness_mean) + "\n";
+  return csv;
+}
+
 void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tuned, const std::string& out) {
   Policy policy = policy_from_trainer(trainer);
   policy.tuned_baseline = tuned;
   save_policy(policy, out);
   write_file_atomically(out + ".curve.csv", learning_curve_csv(trainer.history()));
   write_file_atomically(out + ".curve.svg", learning_curve_svg(trainer.history()));
+  if (!trainer.validation_history().empty())
+    write_file_atomically(out + ".validation.csv", validation_csv(trainer.validation_history()));
 }
 
 // Files as given; a folder stands for its *.json files in name order.
@@ -140,22 +154,31 @@ void train(const TrainOptions& o) {
   config.hold_while_state_unchanged = !o.decide_every_step;
   if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
   config.guide_reward = o.reward == "guide";
+  config.parameter_blend_time_s = o.blend_time_s;
 
   std::optional<Trainer> trainer;
   std::optional<TunedLevels> tuned;
   if (o.resume && std::filesystem::exists(o.out)) {
     Policy policy = load_policy(o.out);
     if (o.seed_given && o.seed != policy.seed)
-      throw PolicyError(o.out + ": trained with seed " + std::to_string(policy.seed) + ", --seed " +
+      throw PolicyError(o.out, "trained with seed " + std::to_string(policy.seed) + ", --seed " +
                         std::to_string(o.seed) + " given: resume continues the same run");
     if (o.layout_given && policy.config.q.layout != config.q.layout)
-      throw PolicyError(o.out + ": trained with layout " + std::string(layout_name(policy.config.q.layout)) +
+      throw PolicyError(o.out, "trained with layout " + std::string(layout_name(policy.config.q.layout)) +
                         ", --layout " + o.layout + " given");
     tuned = policy.tuned_baseline;
     trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
     std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
   } else {
     trainer.emplace(std::move(scenarios), config, o.seed);
+  }
+
+  if (!o.validate_on.empty()) {
+    ValidationConfig v;
+    for (const std::string& f : scenario_files(o.validate_on)) v.scenarios.push_back(load_scenario_or_exit(f));
+    v.every_episodes = o.validate_every;
+    v.trials_per_scenario = o.validate_trials;
+    trainer->set_validation(std::move(v));
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -196,13 +219,16 @@ void train(const TrainOptions& o) {
       std::snprintf(line, sizeof line, "episode %lld/%lld  eps %.3f  return(100) %8.2f  success(100) %5.1f%%  ETA %4.0fs",
                     static_cast<long long>(done), static_cast<long long>(o.episodes), trainer->history().back().epsilon,
                     w.mean_return, 100.0 * w.success, eta);
+      std::string text = line;
+      if (!trainer->validation_history().empty())
+        text += "  validation " + std::to_string(static_cast<int>(100.0 * trainer->validation_history().back().success_rate + 0.5)) + "%";
       if (tty) {
         const int width = 24;
         const int filled = static_cast<int>(width * done / std::max<std::int64_t>(1, o.episodes));
         std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-                  << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << line << std::flush;
+                  << std::string(static_cast<std::size_t>(width - filled), '-') << "] " << text << std::flush;
       } else {
-        std::cerr << line << "\n";
+        std::cerr << text << "\n";
       }
     }
     if (o.checkpoint_every > 0 && done % o.checkpoint_every == 0 && done < o.episodes)
@@ -267,6 +293,16 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--tune-rounds", o->tune_rounds, "random-local: local mutation rounds (24)");
   cmd->add_option("--threads", o->threads, "Threads for the baseline search (2)")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_option("--blend-time", o->blend_time_s,
+                  "Parameter blending time constant in s (1; 0: a choice acts at once), stored in the policy")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--validate-on", o->validate_on,
+                  "Held-out scenario files or folders: the greedy policy's success every --validate-every episodes, "
+                  "written to POLICY.validation.csv")
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--validate-every", o->validate_every, "Episodes between validations (100)")->check(CLI::PositiveNumber);
+  cmd->add_option("--validate-trials", o->validate_trials, "Trials per validation scenario (1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--reward", o->reward, "guide (default: eq. 20 plus the turn and partner-lag terms) or paper (eq. 20 alone)");
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");

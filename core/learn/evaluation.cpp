@@ -14,36 +14,16 @@ namespace sfgm {
 
 Method greedy_policy_method(const QLearner& learner, std::string name) {
   const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
-  return {std::move(name), [q](const Observation& o) {
-            return levels_of(q->greedy(o.state.index), q->config().layout);
-          }, {}};
+  return {std::move(name), [q](std::uint64_t) { return std::make_unique<GreedyPolicySource>(*q); }};
 }
 
 Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
-  return {std::move(name), [levels](const Observation&) { return levels; }, {}};
-}
-
-const Controller& Method::controller_for(std::uint64_t trial_seed, Controller& storage) const {
-  if (!for_trial) return controller;
-  storage = for_trial(trial_seed);
-  return storage;
-}
-
-ParameterLevels random_levels_for_state(std::uint64_t trial_seed, std::uint32_t state) {
-  ParameterLevels levels{};
-  const std::uint64_t stream = mix_seed(trial_seed, 0x72616e646f6dULL);  // "random": not the episode's own streams
-  for (std::size_t k = 0; k < levels.size(); ++k)
-    levels[k] = 1 + static_cast<int>(mix_seed(stream, state, k) % static_cast<std::uint64_t>(kLevelCount));
-  return levels;
+  const Decision decision = Decision::of_levels(levels);
+  return {std::move(name), [decision](std::uint64_t) { return std::make_unique<FixedSource>(decision); }};
 }
 
 Method random_levels_method(std::string name) {
-  Method m;
-  m.name = std::move(name);
-  m.for_trial = [](std::uint64_t seed) -> Controller {
-    return [seed](const Observation& o) { return random_levels_for_state(seed, o.state.index); };
-  };
-  return m;
+  return {std::move(name), [](std::uint64_t seed) { return std::make_unique<RandomSource>(seed); }};
 }
 
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
@@ -73,24 +53,19 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   if (error) std::rethrow_exception(error);
 }
 
-TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed) {
-  EpisodeConfig config;
+TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
+                      EpisodeConfig config) {
   config.record_scans = false;
-  Episode episode(scenario, seed, config);
-  Controller storage;
-  const Controller& controller = method.controller_for(seed, storage);
-  while (!episode.done()) {
-    const ParameterLevels levels = controller(episode.observation());
-    episode.step(parameters_from_levels(levels), levels);
-  }
+  const std::unique_ptr<ParameterSource> source = method.source(seed);
+  const Trajectory trajectory = run_episode(scenario, seed, *source, config);
   TrialResult r;
   r.scenario = scenario.name;
   r.method = method.name;
   r.trial = trial;
   r.seed = seed;
-  r.metrics = compute_metrics(episode.trajectory());
-  r.outcome = guide_outcome(episode.trajectory());
-  for (const Frame& f : episode.trajectory().frames) {
+  r.metrics = compute_metrics(trajectory);
+  r.outcome = guide_outcome(trajectory);
+  for (const Frame& f : trajectory.frames) {
     r.robot_path.push_back(f.robot.position);
     r.partner_path.push_back(f.partner.position);
   }
@@ -105,7 +80,9 @@ std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const 
     const Scenario& s = scenarios[i / per_scenario];
     const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
     const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
-    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial));
+    EpisodeConfig settings;
+    settings.parameter_blend_time_s = config.parameter_blend_time_s;
+    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
   });
   return results;
 }

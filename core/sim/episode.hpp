@@ -6,12 +6,14 @@
 #include <memory>
 #include <random>
 
+#include "core/model/decision.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/robot.hpp"
+#include "core/sim/stage_profile.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -60,10 +62,12 @@ class Episode {
   Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
 
   const Observation& observation() const { return observation_; }
-  // Runs one decision with these parameters (blended into the ones in force, see
+  // Runs one decision: its parameters are blended into the ones in force (see
   // EpisodeConfig::parameter_blend_time_s); returns the frame recorded for it.
-  const Frame& step(const SfgmParameters& parameters, const ParameterLevels& levels);
-  const Frame& step(const SfgmParameters& parameters);
+  const Frame& step(const Decision& decision);
+  // The frame step(decision) would record for the present state, without stepping: what the
+  // robot senses now and the forces it would apply.
+  Frame preview(const Decision& decision) const;
 
   EpisodeStatus status() const { return status_; }
   bool done() const { return status_ != EpisodeStatus::running; }
@@ -81,6 +85,8 @@ class Episode {
   SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
+  // Adds each stage's time of the following steps to `profile` (null: no clock is read).
+  void set_profile(StageProfile* profile) { profile_ = profile; }
 
  private:
   void sense();
@@ -98,6 +104,8 @@ class Episode {
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
+  // snapshot() with the forces the parameters give in observation `o`.
+  Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
   std::mt19937_64 rng_;
@@ -116,9 +124,12 @@ class Episode {
   std::size_t collisions_seen_ = 0;
   SfgmParameters applied_;
   bool has_applied_ = false;
+  StageProfile* profile_ = nullptr;
 };
 
-// Runs a whole episode with one fixed parameter set.
+
+// Runs a whole episode with one fixed parameter set (no levels); see
+// core/learn/parameter_source.hpp for episodes driven by a policy.
 Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed,
                              const SfgmParameters& parameters, EpisodeConfig config = {});
 

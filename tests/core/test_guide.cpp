@@ -91,7 +91,7 @@ TEST(Success, NeedsThePartnerWithinReachAndInSight) {
   s.goal.position = s.robot_start.position;
   {
     Episode e(s, 1);
-    e.step(parameters_from_levels(mid_levels()));
+    e.step(Decision::of_levels(mid_levels()));
     EXPECT_EQ(e.status(), EpisodeStatus::success);
     EXPECT_TRUE(e.trajectory().robot_arrived);
     EXPECT_TRUE(e.trajectory().partner_arrived);
@@ -99,7 +99,7 @@ TEST(Success, NeedsThePartnerWithinReachAndInSight) {
   // The same with a wall between them: the robot waits at the goal; not a success.
   s.obstacles.push_back(WallObstacle{{{4.3, 3.0}, {4.3, 7.0}}, false});
   Episode e(s, 1);
-  for (int k = 0; k < 5; ++k) e.step(parameters_from_levels(mid_levels()));
+  for (int k = 0; k < 5; ++k) e.step(Decision::of_levels(mid_levels()));
   EXPECT_EQ(e.status(), EpisodeStatus::running);
   EXPECT_TRUE(e.trajectory().robot_arrived);
   EXPECT_FALSE(e.trajectory().partner_arrived);

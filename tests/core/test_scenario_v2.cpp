@@ -85,7 +85,7 @@ TEST(ScenarioV2, VersionOneRefusesTheNewKeysAndBadValuesAreReported) {
     parse_scenario(both, "both.json");
     FAIL() << "loop with leave_at_end accepted";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.issues().at(0).location, "/people/0/leave_at_end");
+    EXPECT_EQ(e.issues().at(0).pointer, "/people/0/leave_at_end");
   }
   std::string outside = kV2;
   outside.replace(outside.find("[7, 2]"), 6, "[2, 8]");
