@@ -55,8 +55,12 @@ SfgmParameters parameters_from_json(const nlohmann::json& j, const std::string& 
 }
 
 SfgmParameters load_parameters(const std::filesystem::path& file) {
-  JsonReader r(file.string());
-  const std::optional<nlohmann::json> j = r.parse(read_text_file(file.string(), kMaxParametersFileBytes));
+  return parse_parameters(read_text_file(file.string(), kMaxParametersFileBytes), file.string());
+}
+
+SfgmParameters parse_parameters(const std::string& text, const std::string& source) {
+  JsonReader r(source);
+  const std::optional<nlohmann::json> j = r.parse(text);
   r.throw_if_any();
   const SfgmParameters p = read_parameters_document(r, *j);
   r.throw_if_any();

@@ -11,6 +11,7 @@
 namespace sfgm {
 
 SfgmParameters load_parameters(const std::filesystem::path& file);  // throws FileError
+SfgmParameters parse_parameters(const std::string& text, const std::string& source);  // the file's text
 SfgmParameters parameters_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::json parameters_to_json(const SfgmParameters& p);
 

@@ -19,11 +19,34 @@ struct Grid {
   int index(int x, int y) const { return y * width + x; }
   Vec2 centre(int x, int y) const { return origin + Vec2((x + 0.5) * cell, (y + 0.5) * cell); }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+  // Points far outside (or not finite) map to -1, never to an int the cast cannot hold.
   std::pair<int, int> cell_of(const Vec2& p) const {
-    return {static_cast<int>(std::floor((p.x() - origin.x()) / cell)),
-            static_cast<int>(std::floor((p.y() - origin.y()) / cell))};
+    const auto axis = [this](double offset, int size) {
+      const double c = std::floor(offset / cell);
+      return c >= 0.0 && c < static_cast<double>(size) ? static_cast<int>(c) : -1;
+    };
+    return {axis(p.x() - origin.x(), width), axis(p.y() - origin.y(), height)};
+  }
+  // The cell, clamped to -1 .. size on each axis (for loops over a bounding box).
+  std::pair<int, int> cell_clamped(const Vec2& p) const {
+    const auto axis = [this](double offset, int size) {
+      const double c = std::floor(offset / cell);
+      return !(c >= -1.0) ? -1 : c > static_cast<double>(size) ? size : static_cast<int>(c);
+    };
+    return {axis(p.x() - origin.x(), width), axis(p.y() - origin.y(), height)};
   }
 };
+
+// The grid's cell size: the configured one, or coarser where the bounds would need more than
+// kMaxPlannerCells cells at it (sizes computed in 64-bit floating point, never in int).
+double grid_cell_m(const Bounds& b, double cell_m) {
+  const double w = b.max.x() - b.min.x(), h = b.max.y() - b.min.y();
+  if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return 0.0;
+  double cell = cell_m;
+  while (std::ceil(w / cell) * std::ceil(h / cell) > static_cast<double>(kMaxPlannerCells))
+    cell *= std::max(1.01, std::sqrt(std::ceil(w / cell) * std::ceil(h / cell) / static_cast<double>(kMaxPlannerCells)));
+  return cell;
+}
 
 // Rasterises the obstacles, then a two-pass chamfer distance transform (weights 1 and
 // sqrt 2) gives every cell's clearance in O(cells): a few milliseconds less per episode than
@@ -31,11 +54,13 @@ struct Grid {
 Grid build_grid(const Scenario& s, double cell_m) {
   Grid g;
   g.origin = s.bounds.min;
+  cell_m = grid_cell_m(s.bounds, cell_m);
+  if (cell_m <= 0.0) return g;  // no area: an empty grid, every cell outside
   g.cell = cell_m;
   g.width = std::max(1, static_cast<int>(std::ceil((s.bounds.max.x() - s.bounds.min.x()) / cell_m)));
   g.height = std::max(1, static_cast<int>(std::ceil((s.bounds.max.y() - s.bounds.min.y()) / cell_m)));
   const float inf = std::numeric_limits<float>::infinity();
-  g.clearance.assign(static_cast<std::size_t>(g.width * g.height), inf);
+  g.clearance.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), inf);
   auto mark = [&](const Vec2& p) {
     const auto [x, y] = g.cell_of(p);
     if (g.inside(x, y)) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
@@ -47,7 +72,8 @@ Grid build_grid(const Scenario& s, double cell_m) {
     const std::size_t edges = closed ? n : (n == 0 ? 0 : n - 1);
     for (std::size_t e = 0; e < edges && n >= 2; ++e) {
       const Vec2 a = outline[e], b = outline[(e + 1) % n];
-      const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.3 * cell_m))));
+      const double wanted = std::ceil((b - a).norm() / (0.3 * cell_m));
+      const int samples = wanted >= 1.0 && wanted < 1e7 ? static_cast<int>(wanted) : wanted >= 1e7 ? 10'000'000 : 1;
       for (int i = 0; i <= samples; ++i) mark(a + (b - a) * (static_cast<double>(i) / samples));
     }
     if (!obstacle_is_solid(o) || outline.size() < 3) continue;  // walls, even closed ones, are thin
@@ -56,8 +82,8 @@ Grid build_grid(const Scenario& s, double cell_m) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    const auto [x0, y0] = g.cell_of(lo);
-    const auto [x1, y1] = g.cell_of(hi);
+    const auto [x0, y0] = g.cell_clamped(lo);
+    const auto [x1, y1] = g.cell_clamped(hi);
     for (int y = std::max(0, y0); y <= std::min(g.height - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(g.width - 1, x1); ++x)
         if (point_in_polygon(outline, g.centre(x, y))) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
@@ -90,7 +116,8 @@ Grid build_grid(const Scenario& s, double cell_m) {
 
 bool line_of_sight(const Grid& g, const Vec2& a, const Vec2& b, double clearance_m) {
   const double length = (b - a).norm();
-  const int samples = std::max(1, static_cast<int>(std::ceil(length / (0.5 * g.cell))));
+  const double wanted = std::ceil(length / (0.5 * g.cell));
+  const int samples = wanted >= 1.0 && wanted < 1e7 ? static_cast<int>(wanted) : wanted >= 1e7 ? 10'000'000 : 1;
   for (int i = 0; i <= samples; ++i) {
     const auto [x, y] = g.cell_of(a + (b - a) * (static_cast<double>(i) / samples));
     if (!g.inside(x, y) || g.clearance[static_cast<std::size_t>(g.index(x, y))] < clearance_m) return false;
@@ -119,7 +146,7 @@ std::optional<Path> plan_path(const Scenario& scenario, const Vec2& from, const 
     return c.wall_cost * (c.comfort_m - d) / (c.comfort_m - c.clearance_m);
   };
 
-  const std::size_t n = static_cast<std::size_t>(g.width * g.height);
+  const std::size_t n = static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height);
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
   using Entry = std::pair<double, int>;

@@ -9,6 +9,10 @@
 
 namespace sfgm {
 
+// The grid holds at most this many cells (16 MB of clearances): bounds that would need more
+// at PlannerConfig::cell_m get a coarser grid instead (a 1000 m square: 0.5 m cells).
+constexpr long long kMaxPlannerCells = 4'000'000;
+
 struct PlannerConfig {
   double cell_m = 0.1;
   double clearance_m = 0.3;     // the P3DX's half diagonal (0.296 m): closer cells are blocked

@@ -266,3 +266,27 @@ TEST(HostileRecording, DeepNestingInARecordingIsRefused) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+TEST(AtomicSave, SavingThroughASymlinkKeepsTheLinkAndTheFilesMode) {
+  const fs::path dir = fs::temp_directory_path() / ("sfgm-hostile-link-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path real = dir / "real.json", link = dir / "link.json";
+  write_file_atomically(real, "old");
+  fs::permissions(real, fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink("real.json", link);
+  write_file_atomically(link, "new");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read_file(real), "new");
+  EXPECT_EQ(fs::status(real).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2u) << "a temporary file was left behind";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sfgm

@@ -1,6 +1,8 @@
 // Global path on the static map: e0's direction and the editor's reachability check.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/sim/obstacle_geometry.hpp"
 #include "core/sim/path_planner.hpp"
 #include "tests/support/scenarios.hpp"
@@ -61,6 +63,32 @@ TEST(PathFollower, LooksAheadAlongThePath) {
   EXPECT_NEAR((follower.local_goal({0.0, 0.3}) - Vec2(1.0, 0.0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((follower.local_goal({3.5, 0.0}) - Vec2(4.0, 0.5)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((follower.local_goal({4.0, 3.8}) - Vec2(4.0, 4.0)).norm(), 0.0, 1e-12);  // clamps at the goal
+}
+
+}  // namespace
+}  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+// Bounds that once overflowed the int grid size (6,554 m) or asked for more memory than
+// exists: the grid now coarsens to its cell budget, so planning is bounded and succeeds.
+TEST(PathPlanner, HugeBoundsGetACoarserGridNotAnOverflow) {
+  for (const double side : {1000.0, 6554.0, 1e5}) {
+    Scenario s;
+    s.bounds = {Vec2(0, 0), Vec2(side, side)};
+    s.robot_start.position = Vec2(1.0, 1.0);
+    s.goal.position = Vec2(side - 5.0, side - 5.0);
+    const auto path = plan_path(s, s.robot_start.position, s.goal.position);
+    ASSERT_TRUE(path) << side;
+    EXPECT_NEAR(path->length_m(), std::hypot(side - 6.0, side - 6.0), 0.02 * side) << side;
+  }
+}
+
+TEST(PathPlanner, NonFiniteBoundsGiveNoPath) {
+  Scenario s;
+  s.bounds = {Vec2(0, 0), Vec2(INFINITY, 10.0)};
+  EXPECT_FALSE(plan_path(s, Vec2(1, 1), Vec2(5, 5)));
 }
 
 }  // namespace
