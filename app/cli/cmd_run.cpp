@@ -3,6 +3,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/io/output_path.hpp"
 #include "core/sim/episode.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/io/parameters_io.hpp"
@@ -21,6 +22,7 @@ struct RunOptions {
 };
 
 void run(const RunOptions& o) {
+  if (!o.record.empty()) check_output_path(o.record, {o.scenario});
   const Scenario scenario = load_scenario_or_exit(o.scenario);
   const SfgmParameters parameters = o.params.empty() ? default_parameters() : load_parameters(o.params);
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.seed;

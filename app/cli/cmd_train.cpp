@@ -12,6 +12,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/io/output_path.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/io/policy_io.hpp"
@@ -79,6 +80,7 @@ void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tun
 
 void train(const TrainOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
+  for (const std::string& out : {o.out, o.out + ".curve.csv", o.out + ".curve.svg"}) check_output_path(out, o.scenarios);
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
 

@@ -1,0 +1,27 @@
+#include "core/io/output_path.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "core/io/json_reader.hpp"
+
+namespace sfgm {
+
+void check_output_path(const std::string& output, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& input : inputs) {
+    const bool same = fs::exists(output, ec) ? fs::equivalent(output, input, ec)
+                                             : fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec);
+    if (same) throw FileError(output, "is also an input (" + input + "); the output would replace it");
+  }
+  fs::path dir = fs::path(output).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec)) throw FileError(output, "cannot be written: no directory " + dir.string());
+  if (::access(dir.c_str(), W_OK) != 0) throw FileError(output, "cannot be written: directory " + dir.string() + " is not writable");
+  if (fs::exists(output, ec) && ::access(output.c_str(), W_OK) != 0 && !fs::is_symlink(output, ec))
+    throw FileError(output, "cannot be written: the file is read-only");
+}
+
+}  // namespace sfgm

@@ -1,0 +1,14 @@
+#pragma once
+// Checks on an output path made before any work: it must not be one of the inputs (a run
+// that overwrites its own scenario) and its directory must be writable (found now, not after
+// an hour of training).
+#include <string>
+#include <vector>
+
+namespace sfgm {
+
+// Throws FileError naming `output` when it is (the same file as) one of `inputs`, or when
+// the directory it goes into does not exist or cannot be written.
+void check_output_path(const std::string& output, const std::vector<std::string>& inputs);
+
+}  // namespace sfgm

@@ -1,0 +1,69 @@
+// Outputs never replace inputs, and an unwritable output is found before any work.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+#include "core/base/source_dir.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/json_reader.hpp"
+#include "core/io/output_path.hpp"
+
+namespace sfgm {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& command) {
+  const int status = std::system((command + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("sfgm-output-paths-" + std::to_string(::getpid()));
+  Scratch() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+};
+
+TEST(OutputPaths, RunAndTrainRefuseToOverwriteTheirScenario) {
+  const Scratch s;
+  const fs::path scenario = s.dir / "x.json";
+  fs::copy_file(source_dir() / "scenarios" / "test_narrow.json", scenario);
+  const std::string before = read_file(scenario);
+  const std::string sfgm = std::string(SFGM_BIN_DIR) + "/sfgm";
+  EXPECT_EQ(run(sfgm + " run " + scenario.string() + " --record " + scenario.string()), 1);
+  EXPECT_EQ(run(sfgm + " train " + scenario.string() + " --episodes 1 --no-tune-baseline --quiet --out " +
+                scenario.string()),
+            1);
+  // Also through another spelling of the same file.
+  EXPECT_EQ(run("cd " + s.dir.string() + " && " + sfgm + " run x.json --record ./../" +
+                s.dir.filename().string() + "/x.json"),
+            1);
+  EXPECT_EQ(read_file(scenario), before);
+}
+
+TEST(OutputPaths, AnUnwritableOutputIsRefusedBeforeTraining) {
+  const Scratch s;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string sfgm = std::string(SFGM_BIN_DIR) + "/sfgm";
+  const std::string scenario = (source_dir() / "scenarios" / "train_indoor.json").string();
+  EXPECT_EQ(run(sfgm + " train " + scenario + " --episodes 2000 --quiet --out " + (s.dir / "no/such/dir/p.policy").string()), 1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0)
+      << "the failure came after the training";
+  try {
+    check_output_path((s.dir / "missing" / "out.jsonl").string(), {scenario});
+    FAIL() << "accepted a path in a missing directory";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be written: no directory"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sfgm
