@@ -13,6 +13,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/io/output_path.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/learn/curriculum.hpp"
 #include "core/learn/evaluation.hpp"
@@ -121,6 +122,7 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
 
 void train(const TrainOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
+  for (const std::string& out : {o.out, o.out + ".curve.csv", o.out + ".curve.svg"}) check_output_path(out, o.scenarios);
   std::vector<Scenario> scenarios;
   for (const std::string& f : scenario_files(o.scenarios)) scenarios.push_back(load_scenario_or_exit(f));
   std::string order = o.order;
