@@ -31,7 +31,7 @@ void draw_scale_bar(ImDrawList* list, const render::Camera& camera) {
 }
 
 void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers, const ScenePalette& p,
-                 double force_scale_m_per_N) {
+                 const std::string& arrow_note) {
   struct Entry {
     const char* name;
     Color color;
@@ -74,9 +74,8 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
     list->AddText(ImVec2(x + 6 + s, y), IM_COL32(225, 228, 235, 255), entries[i].name);
   }
   if (layers.forces) {
-    char text[48];
-    std::snprintf(text, sizeof text, "arrows: 1 m = %.0f N", 1.0 / force_scale_m_per_N);
-    list->AddText(ImVec2(o.x + 8, o.y + 4 + line * static_cast<float>(rows)), IM_COL32(170, 175, 185, 255), text);
+    list->AddText(ImVec2(o.x + 8, o.y + 4 + line * static_cast<float>(rows)), IM_COL32(170, 175, 185, 255),
+                  arrow_note.c_str());
   }
 }
 

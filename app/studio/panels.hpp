@@ -16,6 +16,7 @@
 #include "render/camera.hpp"
 
 struct ImDrawList;
+struct ImVec2;
 
 namespace sfgm::studio {
 
@@ -47,7 +48,7 @@ void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* ini
 void draw_path_prompt(PathPrompt& prompt, Actions& actions);
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
                            Actions& actions);
-void draw_layers_panel(SceneLayers& layers, double& force_scale_m_per_N, const ScenePalette& palette);
+void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
 // The reward terms of the step into the frame shown and of the step from it (null: none).
 struct ShownReward {
@@ -68,7 +69,16 @@ void draw_help_windows(Actions& actions, const std::vector<HelpRow>& rows, bool 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);
 void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers,
-                 const ScenePalette& palette, double force_scale_m_per_N);
+                 const ScenePalette& palette, const std::string& arrow_note);
 void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const std::string& text);
+// Each arrow's name and magnitude at its tip (labels pushed apart so they do not overlap).
+void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ForceArrow>& arrows,
+                       const ScenePalette& palette);
+// The robot, partner, people (by their scenario names) and the goal: named when the mouse is
+// over them, with their numbers; named always when `always`. Returns the name hovered.
+std::string draw_agent_labels(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
+                              const Frame& frame, ImVec2 mouse, bool always);
+// "SUCCESS: ...", "COLLISION with Anna at 12.3 s", ... ("" while running).
+std::string outcome_text(const Trajectory& t, const Scenario& scenario);
 
 }  // namespace sfgm::studio

@@ -53,7 +53,8 @@ void draw_simulation_panel(StepController& steps, const LiveSimulation& live, co
   ImGui::TextDisabled("parameters: %s", policy.name.c_str());
 }
 
-void draw_layers_panel(SceneLayers& l, double& force_scale_m_per_N, const ScenePalette& p) {
+void draw_layers_panel(SceneLayers& l, StudioSettings& settings, const ScenePalette& p) {
+  double& force_scale_m_per_N = settings.force_scale_m_per_N;
   layer_row("Forces at the robot", "1", l.forces, p.forces[static_cast<std::size_t>(ForceTerm::guide)]);
   if (l.forces) {
     ImGui::Indent();
@@ -65,10 +66,21 @@ void draw_layers_panel(SceneLayers& l, double& force_scale_m_per_N, const SceneP
       ImGui::PopID();
       if (i % 2 == 0 && i + 1 < kForceTermCount) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f + 20.0f);
     }
-    float scale = static_cast<float>(force_scale_m_per_N * 100.0);
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::SliderFloat("##force_scale", &scale, 0.05f, 20.0f, "arrows: %.2f m per 100 N", ImGuiSliderFlags_Logarithmic))
-      force_scale_m_per_N = scale / 100.0;
+    int length = settings.force_log ? 0 : 1;
+    ImGui::TextUnformatted("length");
+    ImGui::SameLine();
+    ImGui::RadioButton("log", &length, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("linear", &length, 1);
+    settings.force_log = length == 0;
+    if (!settings.force_log) {
+      float scale = static_cast<float>(force_scale_m_per_N * 100.0);
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::SliderFloat("##force_scale", &scale, 0.05f, 20.0f, "arrows: %.2f m per 100 N", ImGuiSliderFlags_Logarithmic))
+        force_scale_m_per_N = scale / 100.0;
+    }
+    ImGui::Checkbox("F_g, F_guide as velocity (m/s)", &settings.drive_as_velocity);
+    ImGui::Checkbox("labels (name, N)", &settings.force_labels);
     ImGui::Unindent();
   }
   layer_row("LRF rays and hits", "2", l.lrf, p.lrf_hit_obstacle);
@@ -82,6 +94,7 @@ void draw_layers_panel(SceneLayers& l, double& force_scale_m_per_N, const SceneP
   layer_row("People", nullptr, l.people, p.person);
   layer_row("Obstacles", nullptr, l.obstacles, p.obstacle_fill);
   layer_row("Goal", nullptr, l.goal, p.goal);
+  ImGui::Checkbox("Name every agent (else on hover)", &settings.agent_labels);
 }
 
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running) {

@@ -63,6 +63,10 @@ StudioSettings load_settings(const std::filesystem::path& file) {
     s.vsync = j.value("vsync", s.vsync);
     s.speed = std::clamp(j.value("speed", s.speed), 0.1, 64.0);
     s.force_scale_m_per_N = std::clamp(j.value("force_scale_m_per_N", s.force_scale_m_per_N), 1e-4, 1.0);
+    s.force_log = j.value("force_log", s.force_log);
+    s.drive_as_velocity = j.value("drive_as_velocity", s.drive_as_velocity);
+    s.force_labels = j.value("force_labels", s.force_labels);
+    s.agent_labels = j.value("agent_labels", s.agent_labels);
     if (j.contains("layers")) layers_from_json(j["layers"], s.layers);
     if (j.contains("recent_files") && j["recent_files"].is_array())
       for (const auto& r : j["recent_files"])
@@ -80,7 +84,9 @@ std::string settings_text(const StudioSettings& s) {
                             {"show_left_panel", s.show_left_panel}, {"show_right_panel", s.show_right_panel},
                             {"show_timeline", s.show_timeline}, {"show_legend", s.show_legend},
                             {"vsync", s.vsync}, {"speed", s.speed},
-                            {"force_scale_m_per_N", s.force_scale_m_per_N}, {"layers", layers_to_json(s.layers)},
+                            {"force_scale_m_per_N", s.force_scale_m_per_N}, {"force_log", s.force_log},
+                            {"drive_as_velocity", s.drive_as_velocity}, {"force_labels", s.force_labels},
+                            {"agent_labels", s.agent_labels}, {"layers", layers_to_json(s.layers)},
                             {"recent_files", s.recent_files}};
   return j.dump(2) + "\n";
 }

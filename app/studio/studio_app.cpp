@@ -363,6 +363,10 @@ nlohmann::json Studio::info() const {
       {"reward_into_total", reward.into != nullptr ? nlohmann::json(reward.into->total()) : nlohmann::json()},
       {"reward_from_total", reward.from != nullptr ? nlohmann::json(reward.from->total()) : nlohmann::json()},
       {"preview", s.preview}};
+  nlohmann::json arrows = nlohmann::json::object();
+  for (const ForceArrow& a : force_arrows(f, settings_.layers, scene_view()))
+    arrows[force_term_name(a.term)] = {{"length_m", (a.tip - a.from).norm()}, {"newtons", a.newtons},
+                                       {"velocity_mps", a.velocity_mps}, {"cut", a.cut}};
   nlohmann::json help_json = nlohmann::json::array();
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
   return {
@@ -396,6 +400,9 @@ nlohmann::json Studio::info() const {
       {"speed", steps_.speed()},
       {"episodes", episodes_.size()},
       {"help_rows", help_json},
+      {"hovered", hovered_},
+      {"arrows", arrows},
+      {"outcome", outcome_},
       {"inspector", inspector_json},
       {"title", window_title_}};
 }

@@ -107,6 +107,8 @@ class Studio {
   void archive_live_episode();
   void start_training();
   void export_gif(const std::string& path);
+  SceneView scene_view() const;  // the layers' drawing options from the settings
+  void draw_outcome_banner(const ShownEpisode& s);
   void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history);
   nlohmann::json info() const;  // what is shown, for --info
   void layout_viewport();
@@ -160,7 +162,9 @@ class Studio {
   std::unique_ptr<EditMode> edit_;
   std::optional<InputScript> input_script_;
   std::string window_title_;
-  std::vector<HelpRow> help_rows_shown_;  // what the F1 help lists now (also in --info)
+  std::vector<HelpRow> help_rows_shown_;
+  std::string hovered_;  // the agent under the mouse (also in --info)
+  std::string outcome_;  // the outcome banner shown (also in --info)  // what the F1 help lists now (also in --info)
   bool ask_training_quit_ = false, training_quit_confirmed_ = false;
   std::array<char, 512> quit_policy_path_{};
 };

@@ -482,7 +482,7 @@ void Studio::frame_panels() {
       if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
         draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
       if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_layers_panel(settings_.layers, settings_.force_scale_m_per_N, palette_);
+        draw_layers_panel(settings_.layers, settings_, palette_);
       if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
         draw_episode_list(episodes_, view_, !live_->done());
     }
@@ -545,7 +545,24 @@ void Studio::frame_panels() {
   ImDrawList* overlay = ImGui::GetBackgroundDrawList();
   overlay->PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height), true);
   draw_scale_bar(overlay, camera_);
-  if (settings_.show_legend && !edit_->active()) draw_legend(overlay, camera_, settings_.layers, palette_, settings_.force_scale_m_per_N);
+  if (!edit_->active()) {
+    const SceneView view = scene_view();
+    if (settings_.layers.forces && settings_.force_labels)
+      draw_force_labels(overlay, camera_, force_arrows(*s.frame, settings_.layers, view), palette_);
+    const bool over_viewport = !io.WantCaptureMouse;
+    hovered_ = draw_agent_labels(overlay, camera_, *s.scenario, *s.frame,
+                                 over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f), settings_.agent_labels);
+  }
+  if (settings_.show_legend && !edit_->active()) {
+    char note[96];
+    if (settings_.force_log)
+      std::snprintf(note, sizeof note, "arrows: log length");
+    else
+      std::snprintf(note, sizeof note, "arrows: 1 m = %.0f N", 1.0 / settings_.force_scale_m_per_N);
+    std::string text = note;
+    if (settings_.drive_as_velocity) text += ", F_g F_guide in m/s";
+    draw_legend(overlay, camera_, settings_.layers, palette_, text);
+  }
   char status[160];
   std::snprintf(status, sizeof status, "%s  |  frame %d  t %.1f s  |  %s %.1fx  |  %.0f fps", s.scenario->name.c_str(),
                 s.frame->index, s.frame->time_s, steps_.paused() ? "paused" : "playing", steps_.speed(),
@@ -556,6 +573,43 @@ void Studio::frame_panels() {
   }
   draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : std::string(status));
   overlay->PopClipRect();
+  if (!edit_->active()) draw_outcome_banner(s);
+}
+
+void Studio::draw_outcome_banner(const ShownEpisode& s) {
+  // At the end of a finished episode: what happened, with a jump to the cause.
+  outcome_.clear();
+  if (s.trajectory == nullptr || s.trajectory->status == EpisodeStatus::running || s.frame_count == 0) return;
+  if (view_.cursor + 1 < s.frame_count) return;
+  outcome_ = outcome_text(*s.trajectory, *s.scenario);
+  const render::ScreenRect& vp = camera_.viewport();
+  ImGui::SetNextWindowPos(ImVec2(vp.x + vp.width * 0.5f, vp.y + 44.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  const bool good = s.trajectory->status == EpisodeStatus::success;
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, good ? ImVec4(0.12f, 0.35f, 0.18f, 0.9f) : ImVec4(0.45f, 0.12f, 0.12f, 0.9f));
+  if (ImGui::Begin("##outcome", nullptr,
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav)) {
+    ImGui::TextUnformatted(outcome_.c_str());
+    if (s.trajectory->status == EpisodeStatus::collision) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("jump to it (C)")) actions_.request(Command::jump_collision);
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("replay")) actions_.request(Command::first_frame);
+  }
+  ImGui::End();
+  ImGui::PopStyleColor();
+}
+
+SceneView Studio::scene_view() const {
+  SceneView view;
+  view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
+  view.force_scale_m_per_N = settings_.force_scale_m_per_N;
+  view.force_length = settings_.force_log ? ForceLength::logarithmic : ForceLength::linear;
+  view.drive_as_velocity = settings_.drive_as_velocity;
+  view.relaxation_time_s = RobotConstants{}.relaxation_time_s;
+  return view;
 }
 
 void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history) {
@@ -565,9 +619,7 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   renderer_->begin(camera_);
   render::draw_metric_grid(*renderer_, camera_, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
                            {0.30f, 0.31f, 0.34f, 1.0f});
-  SceneView view;
-  view.metres_per_pixel = 1.0 / camera_.pixels_per_m();
-  view.force_scale_m_per_N = settings_.force_scale_m_per_N;
+  const SceneView view = scene_view();
   draw_scene(*renderer_, scenario, frame, settings_.layers, view, palette_, history);
   scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
 }

@@ -322,30 +322,62 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
 
   if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);
 
+  if (layers.forces && layers.robot && view.local_goal && frame.local_goal.norm() > 0.0) {
+    // Where e0 aims (the look-ahead point on the global path): why the robot heads that way.
+    draw.segment(frame.robot.position, frame.local_goal, with_alpha(palette.goal, 0.7f));
+    draw.circle(frame.local_goal, 4.0 * px, with_alpha(palette.goal, 0.9f), kNone);
+  }
+
   if (layers.forces) {
     const double width = 3.0 * px;
-    for (std::size_t i = 0; i < kForceTermCount; ++i) {
-      if (!layers.force_terms[i]) continue;
-      const Vec2 f = force_term_vector(frame.forces, force_term_at(i));
-      const double length_m = f.norm() * view.force_scale_m_per_N;
-      if (length_m < 2.0 * px) continue;
-      // F_g is 1333 N at rest (m v0 / tau): at a scale that shows the tens of newtons of the
-      // other forces it would leave the screen, so long arrows are cut at kMaxArrow_m and
-      // marked with a double bar across the shaft (the inspector has the numbers).
-      const Vec2 u = f / f.norm();
-      const double drawn_m = std::min(length_m, kMaxArrow_m);
-      draw_arrow(draw, frame.robot.position, frame.robot.position + drawn_m * u, width, palette.forces[i]);
-      if (length_m > kMaxArrow_m) {
-        const Vec2 n(-u.y(), u.x());
-        for (double at : {0.72, 0.76}) {
-          const Vec2 c = frame.robot.position + at * drawn_m * u;
-          const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
-                               c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
-          draw.polygon(bar, 4, palette.forces[i], kNone);
-        }
+    for (const ForceArrow& a : force_arrows(frame, layers, view)) {
+      const Color& color = palette.forces[static_cast<std::size_t>(a.term)];
+      draw_arrow(draw, a.from, a.tip, a.velocity_mps >= 0 ? 1.6 * width : width, color);
+      if (!a.cut) continue;
+      const Vec2 d = a.tip - a.from;
+      const double drawn_m = d.norm();
+      const Vec2 u = d / drawn_m;
+      const Vec2 n(-u.y(), u.x());
+      for (double at : {0.72, 0.76}) {
+        const Vec2 c = a.from + at * drawn_m * u;
+        const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
+                             c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
+        draw.polygon(bar, 4, color, kNone);
       }
     }
   }
+}
+
+std::vector<ForceArrow> force_arrows(const Frame& frame, const SceneLayers& layers, const SceneView& view) {
+  std::vector<ForceArrow> out;
+  const double px = view.metres_per_pixel;
+  for (std::size_t i = 0; i < kForceTermCount; ++i) {
+    if (!layers.force_terms[i]) continue;
+    const ForceTerm term = force_term_at(i);
+    const Vec2 f = force_term_vector(frame.forces, term);
+    const double newtons = f.norm();
+    if (newtons < 1e-9) continue;
+    ForceArrow a;
+    a.term = term;
+    a.from = frame.robot.position;
+    a.newtons = newtons;
+    double length_m = 0.0;
+    if (view.drive_as_velocity && (term == ForceTerm::g || term == ForceTerm::guide)) {
+      a.velocity_mps = newtons * view.relaxation_time_s / view.robot_body.mass_kg;
+      length_m = a.velocity_mps;  // 1 m per m/s
+    } else if (view.force_length == ForceLength::logarithmic) {
+      length_m = view.log_scale_m * std::log10(1.0 + newtons);
+    } else {
+      length_m = newtons * view.force_scale_m_per_N;
+    }
+    if (length_m < 2.0 * px) continue;
+    // At a linear scale that shows the tens of newtons of the social terms, F_g would leave
+    // the screen: long arrows are cut at kMaxArrow_m and marked with a double bar.
+    a.cut = length_m > kMaxArrow_m;
+    a.tip = a.from + std::min(length_m, kMaxArrow_m) * (f / newtons);
+    out.push_back(a);
+  }
+  return out;
 }
 
 }  // namespace sfgm

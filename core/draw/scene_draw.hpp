@@ -83,14 +83,36 @@ struct ScenePalette {
   }};
 };
 
+enum class ForceLength { logarithmic, linear };
+
 struct SceneView {
   double metres_per_pixel = 0.025;     // sizes arrows and markers in screen terms
-  double force_scale_m_per_N = 0.005;  // arrow length per newton
+  double force_scale_m_per_N = 0.005;  // arrow length per newton (linear lengths)
+  // Logarithmic (default): length = log_scale_m * log10(1 + |F| / 1 N), so 1 N, 10 N, 35 N
+  // and 1333 N all read on one screen; linear: force_scale_m_per_N * |F|.
+  ForceLength force_length = ForceLength::logarithmic;
+  double log_scale_m = 0.6;
+  // F_g and F_guide as the velocity they ask for, F tau / m (m/s, drawn 1 m per m/s): at
+  // rest F_g is m v0 / tau = 1333 N, a spike that says only "go towards e0".
+  bool drive_as_velocity = true;
+  double relaxation_time_s = 0.015;    // tau (RobotConstants)
+  bool local_goal = true;              // the line from the robot to e0's aim point
   std::size_t trail_frames = 600;      // how far back the trails reach
   int lrf_ray_stride = 1;              // draw every n-th beam
   RobotSpec robot_body;
   StateGeometry zones;
 };
+
+// One force arrow as drawn at the robot: where its tip is and what it stands for, so the
+// studio can label it (name and newtons, or m/s for the drive terms) in its overlay.
+struct ForceArrow {
+  ForceTerm term = ForceTerm::g;
+  Vec2 from{0, 0}, tip{0, 0};
+  double newtons = 0.0;
+  double velocity_mps = -1.0;  // >= 0: drawn as the velocity F tau / m
+  bool cut = false;            // longer than the screen allows: drawn cut with a double bar
+};
+std::vector<ForceArrow> force_arrows(const Frame& frame, const SceneLayers& layers, const SceneView& view);
 
 // Frames [0, end) of one episode, for the trails; end is one past the frame shown.
 struct SceneHistory {

@@ -95,3 +95,9 @@ sfgm_gui_test(gui_replay_is_whole
 # The inspector's reward on the watched live head: the step into it, not zeros.
 sfgm_gui_test(gui_reward_on_head
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 40 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
+
+# Forces you can read: F_g as the velocity it asks for (1 m/s at rest, not a 1333 N spike cut
+# at 2.5 m), the social terms at log length; a person hovered is named; a finished episode
+# shows its outcome.
+sfgm_gui_test(gui_labels_and_forces
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/hover_person.script --frames 10 --screenshot ${GUI_OUT}/labels.png --info ${GUI_OUT}/labels.json && ${CHECK} info ${GUI_OUT}/labels.json /hovered=\\\"P1\\\" /arrows/F_g/cut=false '/arrows/F_g/velocity_mps>0.9' '/arrows/F_g/length_m<1.2' && ${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/outcome.jsonl 5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/outcome.jsonl --frame 100000 --frames 3 --screenshot ${GUI_OUT}/outcome.png --info ${GUI_OUT}/outcome.json && ${CHECK} info ${GUI_OUT}/outcome.json '/outcome~ at '")

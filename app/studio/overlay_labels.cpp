@@ -1,0 +1,144 @@
+// Labels in the viewport (ImGui draw lists over the batched scene): each force arrow's name
+// and magnitude at its tip, the agents and the goal by name on hover (or always), and the
+// episode's outcome.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/studio/panels.hpp"
+
+namespace sfgm::studio {
+namespace {
+
+ImU32 to_u32(const Color& c, float alpha) {
+  return IM_COL32(static_cast<int>(c.r * 255), static_cast<int>(c.g * 255), static_cast<int>(c.b * 255),
+                  static_cast<int>(alpha * 255));
+}
+
+// A small text box, moved down until it overlaps none already placed.
+struct LabelPlacer {
+  std::vector<ImVec4> placed;  // x0, y0, x1, y1
+  ImVec2 place(ImVec2 at, ImVec2 size) {
+    for (int tries = 0; tries < 12; ++tries) {
+      const ImVec4 r(at.x, at.y, at.x + size.x, at.y + size.y);
+      const bool overlaps = std::any_of(placed.begin(), placed.end(), [&](const ImVec4& o) {
+        return r.x < o.z && o.x < r.z && r.y < o.w && o.y < r.w;
+      });
+      if (!overlaps) break;
+      at.y += size.y + 1.0f;
+    }
+    placed.emplace_back(at.x, at.y, at.x + size.x, at.y + size.y);
+    return at;
+  }
+};
+
+void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, ImU32 color) {
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  const ImVec2 pad(4, 1);
+  const ImVec2 o = placer.place(at, ImVec2(size.x + 2 * pad.x, size.y + 2 * pad.y));
+  list->AddRectFilled(o, ImVec2(o.x + size.x + 2 * pad.x, o.y + size.y + 2 * pad.y), IM_COL32(16, 18, 22, 200), 3.0f);
+  list->AddText(ImVec2(o.x + pad.x, o.y + pad.y), color, text);
+}
+
+ImVec2 screen(const render::Camera& camera, const Vec2& world) {
+  const Vec2 p = camera.world_to_screen(world);
+  return ImVec2(static_cast<float>(p.x()), static_cast<float>(p.y()));
+}
+
+}  // namespace
+
+void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ForceArrow>& arrows,
+                       const ScenePalette& palette) {
+  LabelPlacer placer;
+  for (const ForceArrow& a : arrows) {
+    char text[64];
+    if (a.velocity_mps >= 0)
+      std::snprintf(text, sizeof text, "%s %.2f m/s (%.0f N)", force_term_name(a.term), a.velocity_mps, a.newtons);
+    else
+      std::snprintf(text, sizeof text, "%s %.1f N", force_term_name(a.term), a.newtons);
+    const ImVec2 tip = screen(camera, a.tip);
+    label(list, placer, ImVec2(tip.x + 4, tip.y - 8), text, to_u32(palette.forces[static_cast<std::size_t>(a.term)], 1.0f));
+  }
+}
+
+std::string draw_agent_labels(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
+                              const Frame& frame, ImVec2 mouse, bool always) {
+  LabelPlacer placer;
+  std::string hovered;
+  const double pick_px = 10.0;
+  auto near = [&](const Vec2& p, double radius_m) {
+    const ImVec2 s = screen(camera, p);
+    const double r = radius_m * camera.pixels_per_m() + pick_px;
+    return std::hypot(s.x - mouse.x, s.y - mouse.y) <= r;
+  };
+  auto show = [&](const Vec2& p, double radius_m, const std::string& name, const std::string& detail) {
+    const bool hover = near(p, radius_m);
+    if (!hover && !always) return;
+    const ImVec2 s = screen(camera, p);
+    const float r = static_cast<float>(radius_m * camera.pixels_per_m());
+    const std::string text = hover ? name + "  " + detail : name;
+    label(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), text.c_str(), IM_COL32(235, 238, 245, 255));
+    if (hover && hovered.empty()) hovered = name;
+  };
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f) m  %.0f deg  %.2f m/s", frame.robot.position.x(),
+                frame.robot.position.y(), frame.robot.heading_rad * 180.0 / kPi, frame.robot_forward_mps);
+  show(frame.robot.position, 0.25, "robot", buf);
+  std::snprintf(buf, sizeof buf, "rho %.2f m  alpha %.0f deg  beta %.0f deg", frame.partner_features.rho_m,
+                frame.partner_features.alpha_rad * 180.0 / kPi, frame.partner_features.beta_rad * 180.0 / kPi);
+  show(frame.partner.position, frame.partner.radius_m, "partner", buf);
+  for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    const AgentState& p = frame.people[i];
+    const std::string name = i < scenario.people.size() && !scenario.people[i].name.empty()
+                                 ? scenario.people[i].name
+                                 : "person " + std::to_string(i);
+    std::snprintf(buf, sizeof buf, "%.2f m/s  %.2f m from the robot", p.velocity.norm(),
+                  (p.position - frame.robot.position).norm());
+    show(p.position, p.radius_m, name, buf);
+  }
+  std::snprintf(buf, sizeof buf, "%.2f m away", (scenario.goal.position - frame.robot.position).norm());
+  show(scenario.goal.position, scenario.goal.radius_m, "goal", buf);
+  return hovered;
+}
+
+std::string outcome_text(const Trajectory& t, const Scenario& scenario) {
+  char buf[160];
+  switch (t.status) {
+    case EpisodeStatus::success:
+      std::snprintf(buf, sizeof buf, "SUCCESS: the goal reached at %.1f s", t.end_time_s);
+      return buf;
+    case EpisodeStatus::collision: {
+      std::string with = "something";
+      for (const Frame& f : t.frames)
+        for (const CollisionEvent& c : f.collisions) {
+          if (c.a.kind != BodyKind::robot) continue;
+          switch (c.b.kind) {
+            case BodyKind::obstacle: with = "obstacle " + std::to_string(c.b.index); break;
+            case BodyKind::partner: with = "the partner"; break;
+            case BodyKind::person:
+              with = c.b.index < static_cast<int>(scenario.people.size()) && !scenario.people[static_cast<std::size_t>(c.b.index)].name.empty()
+                         ? scenario.people[static_cast<std::size_t>(c.b.index)].name
+                         : "person " + std::to_string(c.b.index);
+              break;
+            case BodyKind::robot: break;
+          }
+          std::snprintf(buf, sizeof buf, "COLLISION with %s at %.1f s", with.c_str(), c.time_s);
+          return buf;
+        }
+      std::snprintf(buf, sizeof buf, "COLLISION at %.1f s", t.end_time_s);
+      return buf;
+    }
+    case EpisodeStatus::partner_lost:
+      std::snprintf(buf, sizeof buf, "PARTNER LOST at %.1f s (more than 5 m behind)", t.end_time_s);
+      return buf;
+    case EpisodeStatus::timeout:
+      std::snprintf(buf, sizeof buf, "TIMEOUT at %.1f s", t.end_time_s);
+      return buf;
+    case EpisodeStatus::running: break;
+  }
+  return "";
+}
+
+}  // namespace sfgm::studio
