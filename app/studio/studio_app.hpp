@@ -100,7 +100,7 @@ class Studio {
   bool load_policy_file(const std::string& path);  // the one policy loader
   bool save_trained_policy(const std::string& path);
   void branch_here();  // B: the live episode goes on from the frame shown (live or replay)
-  ParameterSource current_source() const;
+  std::shared_ptr<ParameterSource> current_source() const;
   ShownEpisode shown() const;
   static ShownReward shown_reward(const ShownEpisode& s);
   QView q_view();

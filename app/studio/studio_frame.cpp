@@ -36,16 +36,6 @@ std::vector<HelpRow> mouse_help() {
   return {{"Wheel", "zoom about the cursor"}, {"Middle / right drag", "pan"}};
 }
 
-ParameterSource greedy_source(std::shared_ptr<const QLearner> learner) {
-  return [learner](const Observation& o) {
-    const Action a = learner->greedy(o.state.index);
-    Decision d;
-    d.levels = levels_of(a, learner->tables().layout());
-    d.parameters = parameters_from_levels(d.levels);
-    return d;
-  };
-}
-
 }  // namespace
 
 void Studio::notify(const std::string& message) {
@@ -71,15 +61,11 @@ void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::stri
   if (learner) {
     policies_.coverage.resize(kStateCount);
     for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
-    live_->set_source(greedy_source(learner), name);
-  } else {
-    live_->set_source(fixed_mid_levels(), name);
   }
+  live_->set_source(current_source(), name);
 }
 
-ParameterSource Studio::current_source() const {
-  return policies_.in_use.learner ? greedy_source(policies_.in_use.learner) : fixed_mid_levels();
-}
+std::shared_ptr<ParameterSource> Studio::current_source() const { return policies_.in_use.source(); }
 
 bool Studio::TrainingView::active() const {
   const TrainingPhase phase = worker.phase();
@@ -88,7 +74,7 @@ bool Studio::TrainingView::active() const {
 
 void Studio::open_scenario(Scenario scenario, const std::string& path) {
   archive_live_episode();
-  ParameterSource source = current_source();
+  const std::shared_ptr<ParameterSource> source = current_source();
   const std::uint64_t seed = scenario.seed;
   live_ = std::make_unique<LiveSimulation>(std::move(scenario), seed, source);
   live_->set_source(source, policies_.in_use.name);
@@ -364,7 +350,7 @@ void Studio::start_training() {
   const TrainingInputs& in = training_.inputs;
   if (in.training_set) {
     for (const char* name : {"train_indoor", "train_outdoor", "train_narrow"}) {
-      const auto path = sfgm::source_dir() / "scenarios" / (std::string(name) + ".json");
+      const auto path = sfgm::data_dir() / "scenarios" / (std::string(name) + ".json");
       try {
         r.scenarios.push_back(load_scenario(path));
       } catch (const std::exception& e) {

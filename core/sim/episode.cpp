@@ -26,17 +26,23 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
 
 void Episode::sense() {
   Observation& o = observation_;
-  if (config_.lrf_method == LrfMethod::box2d)
-    reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
-  else
-    scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  {
+    const StageTimer timer(profile_, Stage::scan);
+    if (config_.lrf_method == LrfMethod::box2d)
+      reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+    else
+      scanner_.scan(*world_, scenario_.lrf.noise_stddev_m, &rng_, o.scan);
+  }
   const AgentState robot = world_->robot();
-
   ForceInputs& in = o.force_inputs;
+  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
+  {
+    const StageTimer timer(profile_, Stage::planner);
+    in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
+  }
+  StageTimer state_timer(profile_, Stage::state);
   in.robot = {robot.position, robot.heading_rad};
   in.robot_velocity = robot.velocity;
-  // e0 of eq. (1) aims at the local goal on the global path (docs/MODEL.md).
-  in.goal = follower_.empty() ? scenario_.goal.position : follower_.local_goal(robot.position);
 
   // h: the closest static obstacle is the nearest obstacle hit of the scan.
   // Only beams within twice the sensor's offset of the shortest reading can hold the point
@@ -71,8 +77,13 @@ void Episode::sense() {
     }
   }
 
-  o.partner = partner_->features(*world_);
-  in.partner = partner_->observation(*world_);
+  state_timer.stop();
+  {
+    const StageTimer timer(profile_, Stage::partner);
+    o.partner = partner_->features(*world_);
+    in.partner = partner_->observation(*world_);
+  }
+  const StageTimer classify_timer(profile_, Stage::state);
 
   StateInputs state_in;
   state_in.robot = in.robot;
@@ -84,8 +95,6 @@ void Episode::sense() {
   o.features = classify_state(state_in, config_.robot);
   o.state = encode_state(o.features);
 }
-
-const Frame& Episode::step(const SfgmParameters& parameters) { return step(parameters, ParameterLevels{}); }
 
 SfgmParameters Episode::blended(const SfgmParameters& chosen) const {
   if (!has_applied_ || config_.parameter_blend_time_s <= 0.0) return chosen;
@@ -105,14 +114,19 @@ const SfgmParameters& Episode::blend_towards(const SfgmParameters& chosen) {
   return applied_;
 }
 
-const Frame& Episode::step(const SfgmParameters& chosen, const ParameterLevels& levels) {
+const Frame& Episode::step(const Decision& decision) {
   if (done()) return last_frame_;
   const double T = config_.decision_period_s;
-  const SfgmParameters parameters = blend_towards(chosen);
+  const ParameterLevels& levels = decision.levels;
+  const SfgmParameters parameters = blend_towards(decision.parameters);
   const Observation before = observation_;
+  StageTimer forces_timer(profile_, Stage::forces);
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, config_.robot);  // eq. 1-15
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, config_.robot);
+  forces_timer.stop();
+  StageTimer guard_timer(profile_, Stage::guard);  // the drive: PID and motion guard
   const RobotCommand command = drive_.command(before.force_inputs, before.scan, v_desired, parameters, T);
+  guard_timer.stop();
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;
   frame.robot_turn_rps = command.turn_rps;
@@ -136,8 +150,13 @@ void Episode::advance(const RobotCommand& command) {
   const AgentState robot = world_->robot();
   double forward = robot.velocity.dot(unit_from_angle(robot.heading_rad));
   for (int s = 0; s < substeps; ++s) {
+    StageTimer partner_timer(profile_, Stage::partner);
     world_->command_partner(partner_->update(*world_, dt, rng_));
+    partner_timer.stop();
+    StageTimer crowd_timer(profile_, Stage::pedestrians);
     const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    crowd_timer.stop();
+    const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) world_->command_person(static_cast<int>(i), velocities[i]);
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);
@@ -172,14 +191,20 @@ void Episode::record(const Frame& frame, const SfgmParameters& parameters, const
   last_frame_ = frame;
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
-    const RobotConstants& c = config_.robot;
-    const ForceBreakdown final_forces = evaluate_forces(observation_.force_inputs, parameters, c);
-    trajectory_.frames.push_back(snapshot(observation_, final_forces,
-                                          desired_velocity(observation_.force_inputs, final_forces, c), parameters,
-                                          levels));
+    trajectory_.frames.push_back(snapshot_with(observation_, parameters, levels));
   }
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
+}
+
+Frame Episode::preview(const Decision& decision) const {
+  return snapshot_with(observation_, blended(decision.parameters), decision.levels);
+}
+
+Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& parameters,
+                             const ParameterLevels& levels) const {
+  const ForceBreakdown forces = evaluate_forces(o.force_inputs, parameters, config_.robot);
+  return snapshot(o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
 }
 
 Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
@@ -224,7 +249,8 @@ void Episode::check_end() {
 Trajectory run_fixed_episode(const Scenario& scenario, std::uint64_t seed, const SfgmParameters& parameters,
                              EpisodeConfig config) {
   Episode episode(scenario, seed, config);
-  while (!episode.done()) episode.step(parameters);
+  const Decision decision = Decision::of_parameters(parameters);
+  while (!episode.done()) episode.step(decision);
   return episode.trajectory();
 }
 
