@@ -56,8 +56,8 @@ include(GNUInstallDirs)
 install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/sfgm)
 install(FILES assets/ql-sfgm.policy assets/ql-sfgm.policy.curve.csv assets/ql-sfgm.policy.curve.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/sfgm/assets)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sfgm)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sfgm)
 
 if(SFGM_BUILD_TESTS)
   enable_testing()

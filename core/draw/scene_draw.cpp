@@ -311,8 +311,6 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
     draw.polygon(e.data(), static_cast<int>(e.size()), with_alpha(palette.ellipse, 0.06f), palette.ellipse);
   }
 
-  if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);
-
   if (layers.forces && layers.robot && view.local_goal && frame.local_goal.norm() > 0.0) {
     // Where e0 aims (the look-ahead point on the global path): why the robot heads that way.
     draw.segment(frame.robot.position, frame.local_goal, with_alpha(palette.goal, 0.7f));
@@ -337,6 +335,9 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
       }
     }
   }
+
+  // The body last: the arrows start at its centre and must not hide it (what the user looks for first).
+  if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);
 }
 
 std::vector<ForceArrow> force_arrows(const Frame& frame, const SceneLayers& layers, const SceneView& view) {

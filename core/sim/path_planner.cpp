@@ -135,8 +135,9 @@ double Path::length_m() const {
 
 std::optional<Path> plan_path(const Scenario& scenario, const Vec2& from, const Vec2& to, const PlannerConfig& c) {
   const Grid g = build_grid(scenario, c.cell_m);
-  const auto [sx, sy] = g.cell_of(from);
-  const auto [gx, gy] = g.cell_of(to);
+  // Plain ints, not structured bindings: lambdas below capture them (C++17 forbids capturing bindings).
+  const std::pair<int, int> start_cell = g.cell_of(from), goal_cell = g.cell_of(to);
+  const int sx = start_cell.first, sy = start_cell.second, gx = goal_cell.first, gy = goal_cell.second;
   if (!g.inside(sx, sy) || !g.inside(gx, gy)) return std::nullopt;
   auto blocked = [&](int x, int y) { return g.clearance[static_cast<std::size_t>(g.index(x, y))] < c.clearance_m; };
   // The start and goal cells are allowed even when close to a wall; their neighbours are not.

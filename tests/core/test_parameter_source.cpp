@@ -74,7 +74,7 @@ TEST(Evaluation, RandomMethodRepeatsPerTrialSeed) {
   const Method random = random_levels_method();
   const TrialResult a = run_trial(s, random, 0, 5), b = run_trial(s, random, 0, 5);
   EXPECT_EQ(a.robot_path, b.robot_path);
-  EXPECT_EQ(a.method, "random");
+  EXPECT_EQ(a.method, "random-levels");
 }
 
 }  // namespace

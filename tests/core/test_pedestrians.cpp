@@ -151,10 +151,10 @@ TEST(Crowd, FirstStepIsTheGoalTermIntegratedOnce) {
   World world(s);
   Crowd crowd(s);
   std::mt19937_64 rng(1);
-  // At rest, nothing near: v = dt * (v0 e - 0) / tau = 0.025 * 1.2 / 0.5 = 0.06 m/s along +x.
+  // At rest, nothing near: v = dt * (v0 e - 0) / tau = 0.05 * 1.2 / 0.5 = 0.12 m/s along +x.
   const std::vector<Vec2> v = crowd.update(world, kDt, rng);
   ASSERT_EQ(v.size(), 1u);
-  EXPECT_NEAR(v[0].x(), 0.06, 1e-9);
+  EXPECT_NEAR(v[0].x(), 0.12, 1e-9);
   EXPECT_NEAR(v[0].y(), 0.0, 1e-9);
 }
 

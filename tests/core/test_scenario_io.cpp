@@ -545,8 +545,10 @@ TEST(AtomicSave, WhenTheTemporaryCannotBeCreatedTheOldFileIsKept) {
   TempDir dir;
   const fs::path file = dir.path() / "room.json";
   write_text(file, "old contents");
-  // write_file_atomically writes <file>.tmp.<pid> first; a directory of that name blocks it.
-  fs::create_directory(file.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  // write_file_atomically creates <file>.tmp.<pid>.<n> with O_EXCL, n counting this process's saves;
+  // entries already at those names (as an attacker might place them) must block it, not be written through.
+  const std::string prefix = file.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) + ".";
+  for (int n = 0; n < 2000; ++n) fs::create_directory(prefix + std::to_string(n));
   EXPECT_THROW(save_scenario(small_room(), file), std::runtime_error);
   EXPECT_EQ(read_file(file), "old contents");
 }

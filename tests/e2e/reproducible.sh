@@ -9,7 +9,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 train=("$src/scenarios/train_narrow.json" "$src/scenarios/train_indoor.json")
 for run in a b; do
-  "$sfgm" train "${train[@]}" --episodes 12 --seed 3 --tune-candidates 1 --tune-rounds 1 --quiet \
+  "$sfgm" train "${train[@]}" --episodes 12 --seed 3 --tune-budget 16 --tune-episodes 1 --quiet \
       --out "$tmp/$run.policy" >/dev/null
 done
 cmp "$tmp/a.policy" "$tmp/b.policy"
