@@ -5,8 +5,10 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/lrf_option.hpp"
 #include "app/cli/scenario_arg.hpp"
-#include "core/learn/parameter_source.hpp"
+#include "core/io/output_path.hpp"
 #include "core/io/policy_io.hpp"
+#include "core/learn/parameter_source.hpp"
+#include "core/sim/episode.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/io/parameters_io.hpp"
 #include "core/io/trajectory_io.hpp"
@@ -27,6 +29,7 @@ struct RunOptions {
 };
 
 void run(const RunOptions& o) {
+  if (!o.record.empty()) check_output_path(o.record, {o.scenario, o.params, o.policy});
   const Scenario scenario = load_scenario_or_exit(o.scenario);
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.seed;
   std::unique_ptr<ParameterSource> source;
