@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x3ceedecebc262a73ull, 0x73efe9c06c554e18ull}},
-    {"test_narrow", {0x1d150b6e088d8776ull, 0xbe277ceaa98c9623ull}},
-    {"test_outdoor", {0x6118190c1765460cull, 0x61758832e7e70eedull}},
-    {"train_indoor", {0x38f8a188d0f4ab9full, 0x261aeb88adfb57f2ull}},
-    {"train_narrow", {0xc57ae157003996d7ull, 0x0e8bcbd975120a37ull}},
-    {"train_outdoor", {0xf60f16a97177dc7aull, 0x26442a5cf95fb10aull}},
+    {"test_indoor", {0x3ceedecebc262a73ull, 0x947ea6d099f23502ull}},
+    {"test_narrow", {0x1d150b6e088d8776ull, 0x907e828d6d4d7c04ull}},
+    {"test_outdoor", {0x6118190c1765460cull, 0x41fe40914fef0bf9ull}},
+    {"train_indoor", {0x38f8a188d0f4ab9full, 0xe709b0e888098a9full}},
+    {"train_narrow", {0xc57ae157003996d7ull, 0x10292f9f7b490bd0ull}},
+    {"train_outdoor", {0xf60f16a97177dc7aull, 0x17fb454a3c1589deull}},
     // END GOLDEN
 };
 

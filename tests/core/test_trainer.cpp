@@ -113,8 +113,11 @@ double greedy_success(const QLearner& learner, const Scenario& s, int trials) {
 }
 
 // The room with a slow partner (at most 0.2 m/s), the goal further off and time enough for
-// any partner: the untrained policy (the mid levels everywhere) walks away from him in about a
-// quarter of the runs; it has to learn to wait.
+// any partner. Before the robot stopped for a partner left behind (docs/MODEL.md, "waiting"),
+// the untrained policy (mid levels everywhere) lost him in about a quarter of the runs and 300
+// episodes taught it to wait (0.725 -> 1.0). The waiting rule now does that at every level, so
+// the untrained start already succeeds; the training must keep it so (exploration's 300
+// episodes of random levels must not teach the greedy policy to walk away).
 Scenario slow_partner_room() {
   Scenario s = small_room();
   s.name = "slow-partner-room";
@@ -124,7 +127,7 @@ Scenario slow_partner_room() {
   return s;
 }
 
-TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
+TEST(Trainer, AShortTrainingKeepsTheSlowPartner) {
   const Scenario room = slow_partner_room();
   TrainingConfig config;  // as the shipped policy was trained: held actions, guide reward
   config.guide_reward = true;
@@ -132,9 +135,8 @@ TEST(Trainer, AShortTrainingRaisesTheSuccessRateOverTheUntrainedStart) {
   const double before = greedy_success(trainer.learner(), room, 40);
   for (int e = 0; e < 300; ++e) trainer.run_episode();
   const double after = greedy_success(trainer.learner(), room, 40);
-  // Measured: 0.725 untrained (11 of 40 partners lost), 1.0 after 300 episodes. With the
-  // paper's reward alone the same run ends at 0.3 (docs/LEARNING.md).
-  EXPECT_GE(after, before + 0.15) << "untrained " << before << ", trained " << after;
+  EXPECT_GE(before, 0.95) << "the waiting rule should bring a slow partner untrained";
+  EXPECT_GE(after, before - 0.05) << "untrained " << before << ", trained " << after;
 }
 
 }  // namespace

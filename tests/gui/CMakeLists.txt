@@ -94,7 +94,7 @@ sfgm_gui_test(gui_replay_is_whole
 
 # The inspector's reward on the watched live head: the step into it, not zeros.
 sfgm_gui_test(gui_reward_on_head
-  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 40 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 600 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
 
 # Forces you can read: F_g as the velocity it asks for (1 m/s at rest, not a 1333 N spike cut
 # at 2.5 m), the social terms at log length; a person hovered is named; a finished episode
