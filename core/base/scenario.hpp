@@ -53,7 +53,7 @@ struct PersonSpec {
   // Format version 2 (docs/SCENARIO.md); the defaults are what version 1 files mean.
   double start_delay_s = 0.0;   // stands at the start until then
   bool leave_at_end = false;    // route: leaves the scene at the last waypoint (not with loop)
-  std::optional<Bounds> region; // free: draws its goals inside this box, not the whole bounds
+  std::optional<Bounds> region{};  // free: draws its goals inside this box, not the whole bounds
 };
 
 struct PartnerSpec {
