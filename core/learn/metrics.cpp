@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/base/text_format.hpp"
+
 namespace sfgm {
 namespace {
 
@@ -117,12 +119,6 @@ void add_collisions(const Trajectory& t, EpisodeMetrics& m) {
   }
 }
 
-std::string format_number(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 }  // namespace
 
 std::vector<double> unwrapped_headings_rad(const Trajectory& t) {
@@ -188,22 +184,22 @@ std::string metrics_table(const EpisodeMetrics& m) {
   std::vector<std::pair<std::string, std::string>> rows = {
       {"status", m.status},
       {"success", m.success ? "yes" : "no"},
-      {m.success ? "time to goal [s]" : "episode length [s]", format_number(m.time_s, 2)},
+      {m.success ? "time to goal [s]" : "episode length [s]", fixed_decimals(m.time_s, 2)},
       {"smoothness [turns > 30 deg]", std::to_string(m.smoothness)},
-      {"path length [m]", format_number(m.path_length_m, 2)},
+      {"path length [m]", fixed_decimals(m.path_length_m, 2)},
       {"min person distance [m]", std::isfinite(m.min_person_distance_m)
-                                      ? format_number(m.min_person_distance_m, 3)
+                                      ? fixed_decimals(m.min_person_distance_m, 3)
                                       : std::string("- (no people)")},
-      {"intimate space time [s]", format_number(m.intimate_time_s, 2)},
-      {"personal space time [s]", format_number(m.personal_time_s, 2)},
-      {"partner distance mean [m]", format_number(m.partner_distance_mean_m, 3)},
-      {"partner within 2.2+-0.5 m [%]", format_number(100.0 * m.partner_comfort_share, 1)},
+      {"intimate space time [s]", fixed_decimals(m.intimate_time_s, 2)},
+      {"personal space time [s]", fixed_decimals(m.personal_time_s, 2)},
+      {"partner distance mean [m]", fixed_decimals(m.partner_distance_mean_m, 3)},
+      {"partner within 2.2+-0.5 m [%]", fixed_decimals(100.0 * m.partner_comfort_share, 1)},
       {"partner lost events", std::to_string(m.partner_lost_events)},
   };
   for (const auto& [kind, count] : m.collisions_by_kind) {
     rows.emplace_back("collisions with " + kind, std::to_string(count));
   }
-  rows.emplace_back("mean jerk [m/s^3]", format_number(m.mean_jerk_mps3, 3));
+  rows.emplace_back("mean jerk [m/s^3]", fixed_decimals(m.mean_jerk_mps3, 3));
   rows.emplace_back("frames", std::to_string(m.frames));
   std::size_t width = 0;
   for (const auto& row : rows) width = std::max(width, row.first.size());

@@ -6,14 +6,10 @@
 #include <map>
 #include <sstream>
 
+#include "core/base/text_format.hpp"
+
 namespace sfgm {
 namespace {
-
-std::string num(double v, int decimals = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 std::string full(double v) {
   char buf[64];
@@ -28,7 +24,7 @@ std::string polyline(const std::vector<std::pair<double, double>>& pts, const st
   std::ostringstream o;
   o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << width << "\" stroke-opacity=\""
     << opacity << "\" points=\"";
-  for (const auto& [x, y] : pts) o << num(x, 2) << ',' << num(y, 2) << ' ';
+  for (const auto& [x, y] : pts) o << fixed_decimals(x, 2) << ',' << fixed_decimals(y, 2) << ' ';
   o << "\"/>\n";
   return o.str();
 }
@@ -81,8 +77,8 @@ std::string learning_curve_svg(const std::vector<EpisodeSummary>& history) {
     << top + ph / 2 << ")\" text-anchor=\"middle\">success over last 100 / epsilon</text>\n";
   for (int k = 0; k <= 4; ++k) {
     const double y = top + ph * k / 4.0;
-    o << "<text x=\"" << left - 4 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\" fill=\"#1f77b4\">" << num(hi - span * k / 4.0, 0) << "</text>\n";
-    o << "<text x=\"" << left + pw + 4 << "\" y=\"" << y + 4 << "\" fill=\"#2ca02c\">" << num(1.0 - k / 4.0, 2) << "</text>\n";
+    o << "<text x=\"" << left - 4 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\" fill=\"#1f77b4\">" << fixed_decimals(hi - span * k / 4.0, 0) << "</text>\n";
+    o << "<text x=\"" << left + pw + 4 << "\" y=\"" << y + 4 << "\" fill=\"#2ca02c\">" << fixed_decimals(1.0 - k / 4.0, 2) << "</text>\n";
     o << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << y << "\" y2=\"" << y << "\" stroke=\"#eee\"/>\n";
   }
   o << "<text x=\"" << left << "\" y=\"" << top + ph + 16 << "\" text-anchor=\"middle\">0</text>\n";
@@ -106,10 +102,10 @@ std::string trials_csv(const std::vector<TrialResult>& trials) {
     int collisions = 0;
     for (const auto& [kind, k] : m.collisions_by_kind) collisions += k;
     o << t.scenario << ',' << t.method << ',' << t.trial << ',' << t.seed << ',' << (m.success ? 1 : 0) << ','
-      << m.smoothness << ',' << num(m.time_s, 3) << ',' << m.status << ',' << num(m.path_length_m, 3) << ','
-      << num(m.min_person_distance_m, 3) << ',' << num(m.intimate_time_s, 3) << ',' << num(m.personal_time_s, 3)
-      << ',' << num(m.partner_distance_mean_m, 3) << ',' << num(m.partner_comfort_share, 3) << ','
-      << m.partner_lost_events << ',' << collisions << ',' << num(m.mean_jerk_mps3, 3) << '\n';
+      << m.smoothness << ',' << fixed_decimals(m.time_s, 3) << ',' << m.status << ',' << fixed_decimals(m.path_length_m, 3) << ','
+      << fixed_decimals(m.min_person_distance_m, 3) << ',' << fixed_decimals(m.intimate_time_s, 3) << ',' << fixed_decimals(m.personal_time_s, 3)
+      << ',' << fixed_decimals(m.partner_distance_mean_m, 3) << ',' << fixed_decimals(m.partner_comfort_share, 3) << ','
+      << m.partner_lost_events << ',' << collisions << ',' << fixed_decimals(m.mean_jerk_mps3, 3) << '\n';
   }
   return o.str();
 }
@@ -138,7 +134,7 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
        "offline by black-box search on the training scenarios (the GA-tuned prior work the paper argues against)";
   if (c.tuned) {
     o << ": " << c.tuned->method << ", " << c.tuned->candidates_scored << " candidates, training-scenario score "
-      << num(c.tuned->score, 2) << " (success " << num(c.tuned->success_percent, 1) << " %), levels";
+      << fixed_decimals(c.tuned->score, 2) << " (success " << fixed_decimals(c.tuned->success_percent, 1) << " %), levels";
     for (std::size_t i = 0; i < kParameterCount; ++i)
       o << (i ? ", " : " ") << parameter_name(parameter_at(i)) << "=" << c.tuned->levels[i];
   }
@@ -154,12 +150,12 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
   for (const std::string& s : order) {
     for (const MethodSummary& m : summaries) {
       if (m.scenario != s) continue;
-      o << "| " << s << " | " << m.method << " | " << num(m.smoothness_mean) << " +- " << num(m.smoothness_std)
-        << " | " << num(m.success_percent) << " | " << (m.successes ? num(m.time_mean_s) : std::string("-")) << " |\n";
+      o << "| " << s << " | " << m.method << " | " << fixed_decimals(m.smoothness_mean) << " +- " << fixed_decimals(m.smoothness_std)
+        << " | " << fixed_decimals(m.success_percent) << " | " << (m.successes ? fixed_decimals(m.time_mean_s) : std::string("-")) << " |\n";
     }
     if (const auto p = paper_row_for(s))
-      o << "| " << s << " | paper " << p->label << " | " << num(p->smoothness_mean) << " +- " << num(p->smoothness_std)
-        << " | " << num(p->success_percent) << " | " << num(p->time_s) << " |\n";
+      o << "| " << s << " | paper " << p->label << " | " << fixed_decimals(p->smoothness_mean) << " +- " << fixed_decimals(p->smoothness_std)
+        << " | " << fixed_decimals(p->success_percent) << " | " << fixed_decimals(p->time_s) << " |\n";
   }
 
   o << "\n## Targets\n\n";
@@ -174,18 +170,18 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
     }
     if (!q) continue;
     const auto p = paper_row_for(s);
-    o << "| " << s << " | " << (q->success_percent >= 90.0 ? "met" : "**missed**") << " (" << num(q->success_percent, 1)
+    o << "| " << s << " | " << (q->success_percent >= 90.0 ? "met" : "**missed**") << " (" << fixed_decimals(q->success_percent, 1)
       << " %) | ";
     if (p)
-      o << (q->smoothness_mean <= p->smoothness_mean ? "met" : "**missed**") << " (" << num(q->smoothness_mean) << " vs "
-        << num(p->smoothness_mean) << ")";
+      o << (q->smoothness_mean <= p->smoothness_mean ? "met" : "**missed**") << " (" << fixed_decimals(q->smoothness_mean) << " vs "
+        << fixed_decimals(p->smoothness_mean) << ")";
     else
       o << "n/a";
     o << " | ";
     if (f)
       o << ((q->smoothness_mean < f->smoothness_mean && q->success_percent >= f->success_percent) ? "met" : "**missed**")
-        << " (" << num(q->smoothness_mean) << " at " << num(q->success_percent, 1) << " % vs " << num(f->smoothness_mean)
-        << " at " << num(f->success_percent, 1) << " %)";
+        << " (" << fixed_decimals(q->smoothness_mean) << " at " << fixed_decimals(q->success_percent, 1) << " % vs " << fixed_decimals(f->smoothness_mean)
+        << " at " << fixed_decimals(f->success_percent, 1) << " %)";
     else
       o << "n/a";
     o << " |\n";
@@ -201,8 +197,8 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
     for (const PairedComparison& p : c.paired) {
       const double lo = p.smoothness_difference_mean - p.smoothness_difference_ci95;
       const double hi = p.smoothness_difference_mean + p.smoothness_difference_ci95;
-      o << "| " << p.scenario << " | " << p.method << " vs " << p.baseline << " | " << num(p.smoothness_difference_mean)
-        << " | [" << num(lo) << ", " << num(hi) << "]" << (hi < 0.0 ? " smoother" : lo > 0.0 ? " rougher" : "") << " | "
+      o << "| " << p.scenario << " | " << p.method << " vs " << p.baseline << " | " << fixed_decimals(p.smoothness_difference_mean)
+        << " | [" << fixed_decimals(lo) << ", " << fixed_decimals(hi) << "]" << (hi < 0.0 ? " smoother" : lo > 0.0 ? " rougher" : "") << " | "
         << p.smoother << " / " << p.equal << " / " << p.rougher << " | " << p.both_succeed << " / " << p.only_method
         << " / " << p.only_baseline << " / " << p.neither << " |\n";
     }
@@ -213,10 +209,10 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
        "| partner comfort share | jerk (m/s^3) | collisions | partner lost | timeouts |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodSummary& m : summaries)
-    o << "| " << m.scenario << " | " << m.method << " | " << num(m.path_length_mean_m) << " | "
-      << num(m.min_person_distance_mean_m) << " | " << num(m.intimate_time_mean_s) << " | "
-      << num(m.personal_time_mean_s) << " | " << num(m.partner_distance_mean_m) << " | "
-      << num(m.partner_comfort_share_mean) << " | " << num(m.mean_jerk_mps3) << " | " << m.collisions << " | "
+    o << "| " << m.scenario << " | " << m.method << " | " << fixed_decimals(m.path_length_mean_m) << " | "
+      << fixed_decimals(m.min_person_distance_mean_m) << " | " << fixed_decimals(m.intimate_time_mean_s) << " | "
+      << fixed_decimals(m.personal_time_mean_s) << " | " << fixed_decimals(m.partner_distance_mean_m) << " | "
+      << fixed_decimals(m.partner_comfort_share_mean) << " | " << fixed_decimals(m.mean_jerk_mps3) << " | " << m.collisions << " | "
       << m.partner_lost << " | " << m.timeouts << " |\n";
   o << "\n(min person distance is -1 where a scenario has no other people.)\n";
 
@@ -235,14 +231,14 @@ std::string scenario_svg(const Scenario& s, const std::vector<TrialResult>& tria
   auto X = [&](double x) { return margin + (x - s.bounds.min.x()) * scale; };
   auto Y = [&](double y) { return margin + legend + (s.bounds.max.y() - y) * scale; };
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w, 0) << "\" height=\"" << num(h, 0)
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed_decimals(w, 0) << "\" height=\"" << fixed_decimals(h, 0)
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   o << "<rect x=\"" << X(s.bounds.min.x()) << "\" y=\"" << Y(s.bounds.max.y()) << "\" width=\""
     << (s.bounds.max.x() - s.bounds.min.x()) * scale << "\" height=\"" << (s.bounds.max.y() - s.bounds.min.y()) * scale
     << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
   auto points_attr = [&](const std::vector<Vec2>& ps) {
     std::string a;
-    for (const Vec2& p : ps) a += num(X(p.x()), 1) + "," + num(Y(p.y()), 1) + " ";
+    for (const Vec2& p : ps) a += fixed_decimals(X(p.x()), 1) + "," + fixed_decimals(Y(p.y()), 1) + " ";
     return a;
   };
   for (const Obstacle& ob : s.obstacles) {

@@ -7,18 +7,14 @@
 
 #include "core/learn/statistics.hpp"
 
+#include "core/base/text_format.hpp"
+
 namespace sfgm {
 namespace {
 
-std::string num(double v, int decimals = 2) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
-
 std::string p_text(double p) {
   if (p < 1e-4) return "<0.0001";
-  return num(p, 4);
+  return fixed_decimals(p, 4);
 }
 
 std::string verdict_text(int direction) { return direction > 0 ? "**better**" : direction < 0 ? "**worse**" : "-"; }
@@ -60,7 +56,7 @@ std::string baseline_label(const std::string& baseline, const PolicyUnderTest& p
 }
 
 std::string interval_text(const MeanInterval& m, int decimals = 2) {
-  return num(m.mean, decimals) + " [" + num(m.low(), decimals) + ", " + num(m.high(), decimals) + "]";
+  return fixed_decimals(m.mean, decimals) + " [" + fixed_decimals(m.low(), decimals) + ", " + fixed_decimals(m.high(), decimals) + "]";
 }
 
 void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& trials, const SignificanceConfig& config,
@@ -72,15 +68,15 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
   const std::vector<Verdict> v = judge(c, config.alpha);
   o << "\n### " << policy.method << "\n\n"
     << "Holm-Bonferroni over m = " << 2 * c.size() << " tests (" << c.size()
-    << " comparisons x success and smoothness), family-wise alpha = " << num(config.alpha) << ".\n\n"
+    << " comparisons x success and smoothness), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | smoothness difference "
        "[95 % CI] | t p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < c.size(); ++i) {
     const PairedComparison& p = c[i];
     o << "| " << p.scenario << " | " << baseline_label(p.baseline, policy) << " | " << p.only_method << " / "
       << p.only_baseline << " | " << p_text(p.success_mcnemar_p) << " | " << p_text(v[i].success_p_adjusted) << " | "
-      << num(p.smoothness_difference_mean) << " [" << num(p.smoothness_difference_mean - p.smoothness_difference_ci95)
-      << ", " << num(p.smoothness_difference_mean + p.smoothness_difference_ci95) << "] | "
+      << fixed_decimals(p.smoothness_difference_mean) << " [" << fixed_decimals(p.smoothness_difference_mean - p.smoothness_difference_ci95)
+      << ", " << fixed_decimals(p.smoothness_difference_mean + p.smoothness_difference_ci95) << "] | "
       << p_text(p.smoothness_difference_p) << " | " << p_text(v[i].smoothness_p_adjusted) << " | "
       << verdict_text(v[i].direction) << " |\n";
   }
@@ -108,8 +104,8 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
   for (const std::string& s : scenarios)
     for (const PolicyUnderTest& p : config.policies) {
       const Rates q = rates_of(trials, s, p.method), t = rates_of(trials, s, p.tuned_method);
-      o << "| " << s << " | " << p.seed << " | " << num(q.success_percent, 1) << " | " << num(q.smoothness_mean) << " | "
-        << (t.present ? num(t.success_percent, 1) : "-") << " | " << (t.present ? num(t.smoothness_mean) : "-") << " |\n";
+      o << "| " << s << " | " << p.seed << " | " << fixed_decimals(q.success_percent, 1) << " | " << fixed_decimals(q.smoothness_mean) << " | "
+        << (t.present ? fixed_decimals(t.success_percent, 1) : "-") << " | " << (t.present ? fixed_decimals(t.smoothness_mean) : "-") << " |\n";
     }
 
   o << "\nMean over seeds with its 95 % Student-t interval (n = " << config.policies.size()
@@ -131,7 +127,7 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
     for (const std::string& b : config.shared_baselines) {
       const Rates r = rates_of(trials, s, b);
       if (r.present)
-        o << "| " << s << " | " << b << " | " << num(r.success_percent, 1) << " | " << num(r.smoothness_mean) << " |\n";
+        o << "| " << s << " | " << b << " | " << fixed_decimals(r.success_percent, 1) << " | " << fixed_decimals(r.smoothness_mean) << " |\n";
     }
   }
 
@@ -166,7 +162,7 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
   o << "\nDifference policy minus baseline per seed, mean over seeds [95 % t interval], one-sample t test of 0; "
        "Holm-Bonferroni over m = "
     << p.size() << " tests (" << rows.size() << " comparisons x success and smoothness), family-wise alpha = "
-    << num(config.alpha) << ".\n\n"
+    << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success difference (points) | p | adjusted | smoothness difference | p | adjusted | "
        "verdict |\n|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
