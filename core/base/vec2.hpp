@@ -12,7 +12,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 inline double wrap_angle(double angle_rad) {
   // Maps to (-pi, pi]; used for every heading difference so PID errors never jump by 2 pi.
-  double wrapped = std::remainder(angle_rad, 2.0 * kPi);
+  // remainder() returns its argument unchanged up to half the divisor, 2 kPi / 2 = kPi
+  // exactly: the common case skips the library call (several times the cost), same bits.
+  double wrapped = std::abs(angle_rad) <= kPi ? angle_rad : std::remainder(angle_rad, 2.0 * kPi);
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;
 }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/model/static_zones.hpp"
+
 namespace sfgm {
 namespace {
 
@@ -124,20 +126,9 @@ StateFeatures classify_state(const StateInputs& in, const RobotConstants& c, con
   // x5: static zones from the LRF beams that hit obstacles (Fig. 3e).
   std::array<double, 5> static_hits{kInf, kInf, kInf, kInf, kInf};
   if (in.scan) {
-    const int beams = static_cast<int>(std::min(in.scan->ranges_m.size(), in.scan->hit_kinds.size()));
-    // A hit farther than the longest zone reach plus the sensor's offset cannot be in a zone:
-    // skip it before the trigonometry (most beams of a scan).
-    const double reach_m = std::max({g.static_front_m, g.static_front_side_m, g.static_side_m}) +
-                           (in.scan->sensor.position - robot).norm();
-    for (int i = 0; i < beams; ++i) {
-      if (in.scan->hit_kinds[static_cast<std::size_t>(i)] != HitKind::obstacle) continue;
-      if (in.scan->ranges_m[static_cast<std::size_t>(i)] > reach_m) continue;
-      const Vec2 rel = in.scan->hit_point(i) - robot;
-      const double r = rel.norm();
-      const int z =
-          obstacle_zone(angle_of(rel) - heading, r, g, g.static_front_m, g.static_front_side_m, g.static_side_m);
-      if (z >= 0) static_hits[static_cast<std::size_t>(z)] = std::min(static_hits[static_cast<std::size_t>(z)], r);
-    }
+    ScanHits own;
+    if (!in.hits) own.assign(*in.scan);
+    static_hits = static_zone_hits(*in.scan, in.hits ? *in.hits : own, in.robot, g);
   }
   f.static_zones = map_zone_combination(static_hits);
 

@@ -9,6 +9,7 @@
 #include "core/model/constants.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/lrf.hpp"
+#include "core/sim/scan_hits.hpp"
 
 namespace sfgm {
 
@@ -35,6 +36,7 @@ struct StateInputs {
   std::optional<PartnerObservation> partner;  // absent: partner not observed
   double partner_speed_mps = 0.0;
   const LrfScan* scan = nullptr;        // static obstacles come from the scan
+  const ScanHits* hits = nullptr;       // the scan's obstacle hits, if prepared (else made here)
   std::vector<DynamicObstacle> people;  // dynamic obstacles, from the simulator
 };
 

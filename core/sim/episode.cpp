@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/sim/obstacle_geometry.hpp"
+#include "core/sim/static_obstacle.hpp"
 
 namespace sfgm {
 namespace {
@@ -68,34 +69,17 @@ void Episode::sense() {
   in.robot = {robot.position, robot.heading_rad};
   in.robot_velocity = robot.velocity;
 
-  // h and kappa: the obstacle that reaches furthest into the interaction ellipse, the largest
-  // r_R(phi) - d (docs/MODEL.md, "which obstacle"); the nearest one when none reaches in.
+  // h: the obstacle that reaches furthest into the interaction ellipse, the largest
+  // r_R(phi) - d (docs/MODEL.md, "which obstacle"); the nearest one when none reaches in. Only
+  // hits within the ellipse's major axis (plus the sensor offset) can reach into it.
   const RobotConstants& c = config_.robot;
+  o.hits.assign(o.scan);
+  in.closest_static_point =
+      closest_static_point(o.scan, o.hits, in.robot, c, c.ellipse_major_m + 2.0 * lrf_.mount_offset_m);
   auto reach_of = [&](const Vec2& p, double radius_m) {
     const Vec2 d = p - robot.position;
     return interaction_radius(c, wrap_angle(angle_of(d) - robot.heading_rad)) + radius_m - d.norm();
   };
-  in.closest_static_point.reset();
-  // Only hits within the ellipse's major axis (plus the sensor offset) can reach into it.
-  const double ellipse_reach_m = c.ellipse_major_m + 2.0 * lrf_.mount_offset_m;
-  double best_reach = 0.0, best_distance = std::numeric_limits<double>::infinity();
-  std::optional<Vec2> nearest;
-  for (std::size_t k = 0; k < o.scan.ranges_m.size(); ++k) {
-    if (o.scan.hit_kinds[k] != HitKind::obstacle) continue;
-    const Vec2 p = o.scan.hit_point(static_cast<int>(k));
-    const double d = (p - robot.position).squaredNorm();
-    if (d < best_distance) {
-      best_distance = d;
-      nearest = p;
-    }
-    if (o.scan.ranges_m[k] > ellipse_reach_m) continue;
-    const double reach = reach_of(p, 0.0);
-    if (reach > best_reach) {
-      best_reach = reach;
-      in.closest_static_point = p;
-    }
-  }
-  if (!in.closest_static_point) in.closest_static_point = nearest;
 
   // kappa: dynamic obstacle positions come from the simulator, as in the paper (Sec. IV-A).
   in.closest_person.reset();
@@ -133,6 +117,7 @@ void Episode::sense() {
   if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
   state_in.partner_speed_mps = o.partner.speed_mps;
   state_in.scan = &o.scan;
+  state_in.hits = &o.hits;
   state_in.people = std::move(people);
   o.features = classify_state(state_in, config_.robot);
   o.state = encode_state(o.features);

@@ -15,6 +15,7 @@
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/plan_cache.hpp"
 #include "core/sim/robot.hpp"
+#include "core/sim/scan_hits.hpp"
 #include "core/sim/stage_profile.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -55,6 +56,7 @@ struct EpisodeConfig {
 // What the robot senses at the start of a decision.
 struct Observation {
   LrfScan scan;
+  ScanHits hits;  // the scan's obstacle hits, shared by the choice of h and the state
   ForceInputs force_inputs;
   PartnerFeatures partner;
   StateFeatures features;
