@@ -126,9 +126,11 @@ StateFeatures classify_state(const StateInputs& in, const RobotConstants& c, con
   // x5: static zones from the LRF beams that hit obstacles (Fig. 3e).
   std::array<double, 5> static_hits{kInf, kInf, kInf, kInf, kInf};
   if (in.scan) {
+    const bool prepared = in.hits && in.hits->robot().position == in.robot.position &&
+                          in.hits->robot().heading_rad == in.robot.heading_rad;
     ScanHits own;
-    if (!in.hits) own.assign(*in.scan);
-    static_hits = static_zone_hits(*in.scan, in.hits ? *in.hits : own, in.robot, g);
+    if (!prepared) own.assign(*in.scan, in.robot);
+    static_hits = static_zone_hits(*in.scan, prepared ? *in.hits : own, g);
   }
   f.static_zones = map_zone_combination(static_hits);
 

@@ -36,7 +36,7 @@ struct StateInputs {
   std::optional<PartnerObservation> partner;  // absent: partner not observed
   double partner_speed_mps = 0.0;
   const LrfScan* scan = nullptr;        // static obstacles come from the scan
-  const ScanHits* hits = nullptr;       // the scan's obstacle hits, if prepared (else made here)
+  const ScanHits* hits = nullptr;       // the scan's obstacle hits seen from `robot`, if prepared
   std::vector<DynamicObstacle> people;  // dynamic obstacles, from the simulator
 };
 

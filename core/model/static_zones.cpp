@@ -11,103 +11,118 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Far above the rounding differences between the exact zone test (atan2 and wrap of the
-// bearing, up to an ulp of the heading) and the bounds' (cosine and sine from products).
+// bearing, up to an ulp of the heading) and the bounds' (products in the robot's frame).
 constexpr double kSlack = 1e-8;
 
-// The zone of a hit from its approximate point, or "open" when the point's error could put it
-// in another zone (near a sector border, a reach, or the heading line between left and right).
+// The zone of a hit from its approximate position, or "open" when the position's error could
+// put it in another zone (near a sector border, a zone's reach, or the heading line).
 struct ZoneGuess {
   int zone = -1;
   bool open = false;
-  double distance_m = kInf;  // approximate distance from the robot's centre
 };
 
 class ZoneBounder {
  public:
-  ZoneBounder(const Pose& robot, const StateGeometry& g, double tolerance_m)
-      : robot_(robot.position),
-        heading_(unit_from_angle(robot.heading_rad)),
-        g_(g),
-        tolerance_m_(tolerance_m),
-        cos_front_(std::cos(g.front_half_rad)),
-        cos_front_side_(std::cos(g.front_side_rad)),
-        cos_side_(std::cos(g.side_rad)) {}
-
-  double distance_error_m() const { return tolerance_m_ + kSlack; }
-
-  ZoneGuess guess(const Vec2& approx_point) const {
-    ZoneGuess z;
-    const Vec2 d = approx_point - robot_;
-    const double n = d.norm();
-    z.distance_m = n;
-    if (!(n > 1e-3 + 2.0 * tolerance_m_)) return open(z);
-    // The bearing is off by at most asin(tolerance / exact distance); so is its cosine.
-    const double bearing_error = tolerance_m_ / (n - tolerance_m_) + kSlack;
-    const double cs = heading_.dot(d) / n, sn = (heading_.x() * d.y() - heading_.y() * d.x()) / n;
-    auto near = [](double v, double border, double error) { return std::abs(v - border) <= error; };
-    if (near(cs, cos_front_, bearing_error) || near(cs, cos_front_side_, bearing_error) ||
-        near(cs, cos_side_, bearing_error))
-      return open(z);
-    auto within = [&](double reach_m) {
-      if (near(n, reach_m, distance_error_m())) z.open = true;
-      return n < reach_m;
-    };
-    if (cs > cos_front_) {
-      z.zone = within(g_.static_front_m) ? 4 : -1;
-    } else if (cs > cos_front_side_ || cs > cos_side_) {
-      const bool front_side = cs > cos_front_side_;
-      if (within(front_side ? g_.static_front_side_m : g_.static_side_m)) {
-        if (near(sn, 0.0, bearing_error)) return open(z);
-        z.zone = front_side ? (sn > 0 ? 1 : 2) : (sn > 0 ? 0 : 3);
-      }
+  ZoneBounder(const StateGeometry& g, double tolerance_m, double farthest_m)
+      : distance_error_m_(tolerance_m + kSlack),
+        // A sector border at angle T: the hit is inside (|bearing| < T) when
+        // forward sin T - |left| cos T > 0, a distance to the border's line: off by at most the
+        // position's error and the exact test's angle rounding over the distance.
+        border_error_m_(tolerance_m + kSlack * (1.0 + farthest_m)),
+        squared_error_m2_((2.0 * farthest_m + distance_error_m_) * distance_error_m_) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double t = std::array<double, 3>{g.front_half_rad, g.front_side_rad, g.side_rad}[i];
+      sin_[i] = std::sin(t), cos_[i] = std::cos(t);
     }
-    return z;
+    const std::array<double, 3> reach{g.static_front_m, g.static_front_side_m, g.static_side_m};
+    for (std::size_t i = 0; i < 3; ++i) {
+      // Squared reach less and plus the distance error: certainly within below, beyond above.
+      low_[i] = std::max(0.0, reach[i] - distance_error_m_) * std::max(0.0, reach[i] - distance_error_m_);
+      high_[i] = (reach[i] + distance_error_m_) * (reach[i] + distance_error_m_);
+    }
+  }
+
+  // Bound of |exact r^2 - approximate r^2| for hits within `farthest_m`.
+  double squared_error_m2() const { return squared_error_m2_; }
+
+  ZoneGuess guess(double f, double l, double d2) const {
+    ZoneGuess z;
+    const double side = std::abs(l);
+    // Sectors from the front outwards: the first border the hit is certainly inside decides,
+    // one it is near leaves the zone open.
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double inside = f * sin_[i] - side * cos_[i];
+      if (inside < -border_error_m_) continue;
+      if (inside <= border_error_m_) {
+        z.open = true;
+        return z;
+      }
+      const double low = low_[i], high = high_[i];
+      if (d2 >= high) return z;  // beyond the sector's reach
+      if (d2 > low || (i > 0 && side <= border_error_m_)) {
+        z.open = true;  // at the reach, or on the heading line (left or right)
+        return z;
+      }
+      z.zone = i == 0 ? 4 : i == 1 ? (l > 0 ? 1 : 2) : (l > 0 ? 0 : 3);
+      return z;
+    }
+    return z;  // behind the side sectors
   }
 
  private:
-  static ZoneGuess open(ZoneGuess z) {
-    z.open = true;
-    return z;
-  }
-  Vec2 robot_, heading_;
-  const StateGeometry& g_;
-  double tolerance_m_, cos_front_, cos_front_side_, cos_side_;
+  double distance_error_m_, border_error_m_, squared_error_m2_;
+  std::array<double, 3> sin_{}, cos_{}, low_{}, high_{};
 };
 
 }  // namespace
 
-std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits, const Pose& robot,
-                                       const StateGeometry& g) {
+std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits, const StateGeometry& g) {
   std::array<double, 5> closest{kInf, kInf, kInf, kInf, kInf};
+  const Pose& robot = hits.robot();
   const Vec2& centre = robot.position;
   // A hit farther than the longest zone reach plus the sensor's offset cannot be in a zone.
   const double reach_m =
       std::max({g.static_front_m, g.static_front_side_m, g.static_side_m}) + (scan.sensor.position - centre).norm();
-  auto in_reach = [&](std::size_t j) { return !(scan.ranges_m[static_cast<std::size_t>(hits.beam(j))] > reach_m); };
-  const ZoneBounder bounder(robot, g, hits.tolerance_m());
+  auto tried = [&](std::size_t k) { return !(scan.ranges_m[k] > reach_m); };
+  const ZoneBounder bounder(g, hits.tolerance_m(), reach_m + hits.tolerance_m());
+  const double error2 = bounder.squared_error_m2();
 
-  // Pass 1: an upper bound of each zone's least distance from the hits whose zone is certain.
+  // Only hits nearer than the longest zone reach (and the error) can be in a zone.
+  const double longest =
+      std::max({g.static_front_m, g.static_front_side_m, g.static_side_m}) + hits.tolerance_m() + kSlack;
+  const double longest2 = longest * longest;
+
+  // Pass 1: an upper bound of each zone's least squared distance, from the hits whose zone is
+  // certain.
   std::array<double, 5> upper{kInf, kInf, kInf, kInf, kInf};
-  for (std::size_t j = 0; j < hits.size(); ++j) {
-    if (!in_reach(j)) continue;
-    const ZoneGuess z = bounder.guess(hits.approx_point(j));
+  bool any_open = false;
+  hits.for_each_near(longest, [&](std::size_t k) {
+    const double d2 = hits.distance2_m2(k);
+    if (!tried(k) || !(d2 < longest2)) return;
+    const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
+    any_open = any_open || z.open;
     if (!z.open && z.zone >= 0) {
       double& u = upper[static_cast<std::size_t>(z.zone)];
-      u = std::min(u, z.distance_m + bounder.distance_error_m());
+      u = std::min(u, d2 + error2);
     }
-  }
+  });
+  double farthest_upper = -kInf;
+  for (double u : upper)
+    if (u < kInf) farthest_upper = std::max(farthest_upper, u);
+  if (!any_open && farthest_upper == -kInf) return closest;
   // Pass 2: the exact zone test for the open hits and for those that may be their zone's closest.
-  for (std::size_t j = 0; j < hits.size(); ++j) {
-    if (!in_reach(j)) continue;
-    const ZoneGuess z = bounder.guess(hits.approx_point(j));
-    if (!z.open && (z.zone < 0 || z.distance_m - bounder.distance_error_m() > upper[static_cast<std::size_t>(z.zone)]))
-      continue;
-    const Vec2 rel = scan.hit_point(hits.beam(j)) - centre;
+  const double pass2_limit2 = any_open ? longest2 : std::min(longest2, farthest_upper + error2);
+  hits.for_each_near(std::sqrt(pass2_limit2) * (1.0 + 1e-9), [&](std::size_t k) {
+    const double d2 = hits.distance2_m2(k);
+    if (!tried(k) || d2 > pass2_limit2) return;
+    const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
+    if (!z.open && (z.zone < 0 || d2 - error2 > upper[static_cast<std::size_t>(z.zone)])) return;
+    const Vec2 rel = scan.hit_point(static_cast<int>(k)) - centre;
     const double r = rel.norm();
     const int zone = obstacle_zone(angle_of(rel) - robot.heading_rad, r, g, g.static_front_m, g.static_front_side_m,
                                    g.static_side_m);
     if (zone >= 0) closest[static_cast<std::size_t>(zone)] = std::min(closest[static_cast<std::size_t>(zone)], r);
-  }
+  });
   return closest;
 }
 

@@ -73,9 +73,8 @@ void Episode::sense() {
   // r_R(phi) - d (docs/MODEL.md, "which obstacle"); the nearest one when none reaches in. Only
   // hits within the ellipse's major axis (plus the sensor offset) can reach into it.
   const RobotConstants& c = config_.robot;
-  o.hits.assign(o.scan);
-  in.closest_static_point =
-      closest_static_point(o.scan, o.hits, in.robot, c, c.ellipse_major_m + 2.0 * lrf_.mount_offset_m);
+  scan_hits_.assign(o.scan, in.robot);
+  in.closest_static_point = closest_static_point(o.scan, scan_hits_, c, c.ellipse_major_m + 2.0 * lrf_.mount_offset_m);
   auto reach_of = [&](const Vec2& p, double radius_m) {
     const Vec2 d = p - robot.position;
     return interaction_radius(c, wrap_angle(angle_of(d) - robot.heading_rad)) + radius_m - d.norm();
@@ -117,7 +116,7 @@ void Episode::sense() {
   if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
   state_in.partner_speed_mps = o.partner.speed_mps;
   state_in.scan = &o.scan;
-  state_in.hits = &o.hits;
+  state_in.hits = &scan_hits_;
   state_in.people = std::move(people);
   o.features = classify_state(state_in, config_.robot);
   o.state = encode_state(o.features);
@@ -158,7 +157,9 @@ const Frame& Episode::step(const Decision& decision) {
   guide.stop_m = config_.partner_stop_m;
   forces_timer.stop();
   StageTimer guard_timer(profile_, Stage::guard);  // the drive: PID and motion guard
-  const RobotCommand command = drive_.command(before.force_inputs, before.scan, v_desired, parameters, T, guide);
+  // scan_hits_ still holds before.scan's hits: the next sense() comes after the drive.
+  const RobotCommand command =
+      drive_.command(before.force_inputs, before.scan, v_desired, parameters, T, guide, &scan_hits_);
   guard_timer.stop();
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;

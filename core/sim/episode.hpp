@@ -56,7 +56,6 @@ struct EpisodeConfig {
 // What the robot senses at the start of a decision.
 struct Observation {
   LrfScan scan;
-  ScanHits hits;  // the scan's obstacle hits, shared by the choice of h and the state
   ForceInputs force_inputs;
   PartnerFeatures partner;
   StateFeatures features;
@@ -120,6 +119,9 @@ class Episode {
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
   LrfScanner scanner_;
+  // The obstacle hits of observation_.scan seen from the robot: shared by the choice of h, the
+  // state and the motion guard (rebuilt by every sense()).
+  ScanHits scan_hits_;
   PathFollower follower_;
   RobotDrive drive_;
   Observation observation_;

@@ -48,6 +48,18 @@ std::vector<Vec2> nearby_obstacle_points(const LrfScan& scan, const Vec2& robot_
   return points;
 }
 
+std::vector<Vec2> nearby_obstacle_points(const LrfScan& scan, const ScanHits& hits, double reach_m) {
+  std::vector<Vec2> points;
+  const Vec2& robot_position = hits.robot().position;
+  const double reach2 = reach_m * reach_m;
+  const double bound_m = reach_m + hits.tolerance_m() + 1e-8;  // far above the rounding
+  hits.for_each_near(bound_m, [&](std::size_t k) {
+    const Vec2 p = scan.hit_point(static_cast<int>(k));
+    if ((p - robot_position).squaredNorm() <= reach2) points.push_back(p);
+  });
+  return points;
+}
+
 double footprint_clearance(const Pose& pose, const Footprint& f, const std::vector<Vec2>& points) {
   const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
   double least = std::numeric_limits<double>::infinity();

@@ -9,6 +9,7 @@
 #include "core/base/vec2.hpp"
 #include "core/sim/lrf.hpp"
 #include "core/sim/robot_spec.hpp"
+#include "core/sim/scan_hits.hpp"
 
 namespace sfgm {
 
@@ -26,6 +27,9 @@ struct SafeCommand {
 
 // Points (world frame) of obstacle hits within `reach_m` of the robot's centre.
 std::vector<Vec2> nearby_obstacle_points(const LrfScan& scan, const Vec2& robot_position, double reach_m);
+// The same points, in the same order, from the scan's obstacle hits seen from the robot: only
+// the hits whose bound leaves them within the reach get their exact point.
+std::vector<Vec2> nearby_obstacle_points(const LrfScan& scan, const ScanHits& hits, double reach_m);
 
 // Distance from the footprint's box (no margin) at `pose` to the nearest of `points`:
 // negative inside the box; +infinity without points.

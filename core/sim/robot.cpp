@@ -56,7 +56,8 @@ double HeadingPid::turn_rps(double error_rad, const SfgmParameters& gains, doubl
 }
 
 RobotCommand RobotDrive::command(const ForceInputs& in, const LrfScan& scan, const Vec2& v_desired,
-                                 const SfgmParameters& gains, double period_s, const GuideContext& guide) {
+                                 const SfgmParameters& gains, double period_s, const GuideContext& guide,
+                                 const ScanHits* hits) {
   const MotionTarget target = motion_target(in, v_desired, guide);
   const double error = wrap_angle(target.heading_rad - in.robot.heading_rad);
   RobotCommand c;
@@ -65,7 +66,9 @@ RobotCommand RobotDrive::command(const ForceInputs& in, const LrfScan& scan, con
   c.forward_mps = std::clamp(target.speed_mps * std::max(0.0, std::cos(error)), 0.0, spec_.max_forward_mps);
   if (config_.guard_motion) {
     const Footprint footprint{spec_.length_m, spec_.width_m, config_.guard_margin_m};
-    const std::vector<Vec2> points = nearby_obstacle_points(scan, in.robot.position, kGuardReach_m);
+    const bool prepared = hits && hits->robot().position == in.robot.position;
+    const std::vector<Vec2> points = prepared ? nearby_obstacle_points(scan, *hits, kGuardReach_m)
+                                              : nearby_obstacle_points(scan, in.robot.position, kGuardReach_m);
     const SafeCommand safe = guard_motion(in.robot, c.forward_mps, c.turn_rps, period_s, footprint, points);
     c.forward_mps = safe.forward_mps;
     c.turn_rps = safe.turn_rps;

@@ -9,6 +9,7 @@
 #include "core/model/parameters.hpp"
 #include "core/sim/lrf.hpp"
 #include "core/sim/robot_spec.hpp"
+#include "core/sim/scan_hits.hpp"
 
 namespace sfgm {
 
@@ -64,9 +65,11 @@ class RobotDrive {
  public:
   explicit RobotDrive(RobotSpec spec = {}, DriveConfig config = {}) : spec_(spec), config_(config) {}
 
-  // The command for one decision of `period_s`: target -> PID -> limits -> guard.
+  // The command for one decision of `period_s`: target -> PID -> limits -> guard. `hits`, when
+  // given, holds the scan's obstacle hits seen from in.robot (the guard then finds the points
+  // near the footprint without the trigonometry of the far ones; the same points).
   RobotCommand command(const ForceInputs& in, const LrfScan& scan, const Vec2& v_desired, const SfgmParameters& gains,
-                       double period_s, const GuideContext& guide = {});
+                       double period_s, const GuideContext& guide = {}, const ScanHits* hits = nullptr);
 
   const RobotSpec& spec() const { return spec_; }
 

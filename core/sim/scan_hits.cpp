@@ -2,32 +2,65 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sfgm {
 namespace {
 // Beyond this |heading| the rounding of heading + beam angle alone (ulp 1.2e-10 rad at 1e6)
-// would eat a visible part of the tolerance: the points are then computed exactly.
+// would eat a visible part of the tolerance: the hits are then computed exactly.
 constexpr double kLargestRotatedHeading_rad = 1e6;
 }  // namespace
 
-void ScanHits::assign(const LrfScan& scan) {
-  beams_.clear();
-  points_.clear();
-  const int n = static_cast<int>(std::min(scan.ranges_m.size(), scan.hit_kinds.size()));
-  const bool exact = n <= 1 || !(std::abs(scan.sensor.heading_rad) < kLargestRotatedHeading_rad);
+void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
+  robot_ = robot;
+  near_m_ = near_m;
+  const std::size_t n = std::min(scan.ranges_m.size(), scan.hit_kinds.size());
+  kinds_.assign(scan.hit_kinds.begin(), scan.hit_kinds.begin() + static_cast<std::ptrdiff_t>(n));
+  forward_.resize(n);
+  left_.resize(n);
+  const Vec2 heading = unit_from_angle(robot.heading_rad);
+  auto to_robot_frame = [&](const Vec2& d, std::size_t k) {
+    forward_[k] = heading.x() * d.x() + heading.y() * d.y();
+    left_[k] = heading.x() * d.y() - heading.y() * d.x();
+  };
+  const bool exact =
+      !(std::abs(scan.sensor.heading_rad) < kLargestRotatedHeading_rad) || scan.sensor.heading_rad != robot.heading_rad;
   tolerance_m_ = exact ? 0.0 : kTolerance_m;
-  const double step = n > 1 ? scan.field_of_view_rad / (n - 1) : 0.0;
-  const Vec2 turn = unit_from_angle(step);
-  Vec2 u(1.0, 0.0);
-  for (int k = 0; k < n; ++k) {
-    // The same angle expression as LrfScan::hit_point, so a reseeded beam is exact.
-    if (k % kReseedBeams == 0) u = unit_from_angle(scan.sensor.heading_rad + scan.beam_angle_rad(k));
-    if (scan.hit_kinds[static_cast<std::size_t>(k)] == HitKind::obstacle) {
-      beams_.push_back(k);
-      points_.push_back(exact ? scan.hit_point(k)
-                              : Vec2(scan.sensor.position + double(scan.ranges_m[static_cast<std::size_t>(k)]) * u));
+  if (exact) {
+    for (std::size_t k = 0; k < n; ++k) to_robot_frame(scan.hit_point(static_cast<int>(k)) - robot.position, k);
+    list_near();
+    return;
+  }
+  if (beam_cos_.size() != n || table_fov_rad_ != scan.field_of_view_rad) {
+    beam_cos_.resize(n);
+    beam_sin_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = scan.beam_angle_rad(static_cast<int>(k));
+      beam_cos_[k] = std::cos(a), beam_sin_[k] = std::sin(a);
     }
-    u = Vec2(turn.x() * u.x() - turn.y() * u.y(), turn.y() * u.x() + turn.x() * u.y());
+    table_fov_rad_ = scan.field_of_view_rad;
+  }
+  to_robot_frame(scan.sensor.position - robot.position, 0);
+  const double base_forward = forward_[0], base_left = left_[0];
+  const float* ranges = scan.ranges_m.data();
+  const double *c = beam_cos_.data(), *s = beam_sin_.data();
+  double *f = forward_.data(), *l = left_.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    f[k] = base_forward + double(ranges[k]) * c[k];
+    l[k] = base_left + double(ranges[k]) * s[k];
+  }
+  list_near();
+}
+
+void ScanHits::list_near() {
+  near_.clear();
+  least_distance2_m2_ = std::numeric_limits<double>::infinity();
+  const double near2 = near_m_ * near_m_;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!obstacle(k)) continue;
+    const double d2 = distance2_m2(k);
+    least_distance2_m2_ = std::min(least_distance2_m2_, d2);
+    if (d2 <= near2) near_.push_back(static_cast<int>(k));
   }
 }
 

@@ -18,102 +18,108 @@ double exact_reach(const Vec2& p, const Pose& robot, const RobotConstants& c) {
   return interaction_radius(c, wrap_angle(angle_of(d) - robot.heading_rad)) + 0.0 - d.norm();
 }
 
-// Bounds of a hit's reach from its approximate point (within `tolerance_m` of the exact one).
+// Bounds of a hit's reach from its approximate position (within `tolerance_m` of the exact one).
 struct ReachBounds {
   double lower = -kInf, upper = kInf;
 };
 
 class ReachBounder {
  public:
-  ReachBounder(const Pose& robot, const RobotConstants& c, double tolerance_m)
-      : robot_(robot.position),
-        heading_(unit_from_angle(robot.heading_rad)),
-        a_(c.ellipse_major_m),
-        b_(c.ellipse_minor_m),
-        tolerance_m_(tolerance_m) {
+  ReachBounder(const RobotConstants& c, double tolerance_m)
+      : a_(c.ellipse_major_m), b_(c.ellipse_minor_m), tolerance_m_(tolerance_m) {
     const double m = std::min(a_, b_);
     // |d r_R / d phi| <= a b |a^2 - b^2| / (2 min(a, b)^3): how far a bearing error moves r_R.
     slope_m_per_rad_ = m > 0.0 ? a_ * b_ * std::abs(a_ * a_ - b_ * b_) / (2.0 * m * m * m) : kInf;
-    largest_radius_m_ = std::max(a_, b_);
   }
-  // Cheap: r_R is at most the larger semi-axis and d at least range - |sensor - robot|.
-  double coarse_upper(double range_m, double sensor_offset_m) const {
-    return largest_radius_m_ - (range_m - sensor_offset_m) + tolerance_m_ + kSlack;
-  }
-  ReachBounds bounds(const Vec2& approx_point) const {
-    const Vec2 d = approx_point - robot_;
-    const double n = d.norm();
-    if (!(n > 4.0 * tolerance_m_ + 1e-6) || !std::isfinite(slope_m_per_rad_)) return {};
-    const double cs = heading_.dot(d) / n, sn = (heading_.x() * d.y() - heading_.y() * d.x()) / n;
-    const double r = a_ * b_ / std::sqrt(b_ * b_ * cs * cs + a_ * a_ * sn * sn);
+  ReachBounds bounds(const ScanHits& hits, std::size_t k) const {
+    const double f = hits.forward_m(k), l = hits.left_m(k);
+    const double n = std::sqrt(f * f + l * l);
+    if (!(n > 1e-3 + 2.0 * tolerance_m_) || !std::isfinite(slope_m_per_rad_)) return {};
+    // r_R = a b / sqrt(b^2 cos^2 + a^2 sin^2) with cos = f / n, sin = l / n.
+    const double r = a_ * b_ * n / std::sqrt(b_ * b_ * f * f + a_ * a_ * l * l);
+    // The bearing is off by at most asin(tolerance / exact distance).
     const double error = slope_m_per_rad_ * (tolerance_m_ / (n - tolerance_m_)) + tolerance_m_ + kSlack;
     return {r - n - error, r - n + error};
   }
 
  private:
-  Vec2 robot_, heading_;
-  double a_, b_, tolerance_m_, slope_m_per_rad_ = kInf, largest_radius_m_ = kInf;
+  double a_, b_, tolerance_m_, slope_m_per_rad_ = kInf;
 };
+
+// The hit reaching furthest in (first beam of the greatest exact reach above 0), if any.
+std::optional<Vec2> reaching_point(const LrfScan& scan, const ScanHits& hits, const RobotConstants& c,
+                                   double reach_range_m) {
+  const Pose& robot = hits.robot();
+  const ReachBounder bounder(c, hits.tolerance_m());
+  // A reach above 0 means a hit inside the ellipse. A hit outside the ellipse with both semi-axes
+  // longer by `margin` is at least margin min/max(a, b) (far more than the tolerance) outside
+  // the ellipse itself: its exact reach is below 0 by as much, whatever the rounding.
+  const double a = c.ellipse_major_m, b = c.ellipse_minor_m;
+  const bool prefilter = std::min(a, b) > 0.0;
+  const double margin = prefilter ? 1e3 * (hits.tolerance_m() + kSlack) * std::max(a, b) / std::min(a, b) : 0.0;
+  const double inverse_a = prefilter ? 1.0 / (a + margin) : 0.0, inverse_b = prefilter ? 1.0 / (b + margin) : 0.0;
+  auto tried = [&](std::size_t k) {
+    if (scan.ranges_m[k] > reach_range_m) return false;
+    const double u = hits.forward_m(k) * inverse_a, v = hits.left_m(k) * inverse_b;
+    return !prefilter || u * u + v * v <= 1.0;
+  };
+  // Every hit inside the larger ellipse is within its major semi-axis of the centre.
+  const double radius = prefilter ? (std::max(a, b) + margin) * (1.0 + 1e-9) : kInf;
+  // Pass 1: a lower bound of the greatest reach.
+  double greatest = -kInf;
+  bool any = false;
+  hits.for_each_near(radius, [&](std::size_t k) {
+    if (!tried(k)) return;
+    any = true;
+    greatest = std::max(greatest, bounder.bounds(hits, k).lower);
+  });
+  if (!any) return std::nullopt;
+  // Pass 2: the exact loop over the hits whose reach may be the greatest.
+  double best = 0.0;
+  std::optional<Vec2> reaching;
+  hits.for_each_near(radius, [&](std::size_t k) {
+    if (!tried(k)) return;
+    const double upper = bounder.bounds(hits, k).upper;
+    if (!(upper > 0.0 && upper >= greatest)) return;
+    const Vec2 p = scan.hit_point(static_cast<int>(k));
+    const double reach = exact_reach(p, robot, c);
+    if (reach > best) {
+      best = reach;
+      reaching = p;
+    }
+  });
+  return reaching;
+}
+
+// The nearest obstacle hit (first beam of the least exact squared distance), if any.
+std::optional<Vec2> nearest_point(const LrfScan& scan, const ScanHits& hits) {
+  const Pose& robot = hits.robot();
+  // One error bound of the squared distance for every hit (none is farther than `far_m`).
+  const double tolerance = hits.tolerance_m();
+  const double far_m = scan.max_range_m + (scan.sensor.position - robot.position).norm() + tolerance;
+  const double error = 2.0 * far_m * tolerance + tolerance * tolerance + kSlack * (1.0 + far_m * far_m);
+  const double least = hits.least_distance2_m2() + error;
+  if (!(least < kInf)) return std::nullopt;
+  double best = kInf;
+  std::optional<Vec2> nearest;
+  hits.for_each_near(std::sqrt(least + error) * (1.0 + 1e-9), [&](std::size_t k) {
+    if (hits.distance2_m2(k) - error > least) return;
+    const Vec2 p = scan.hit_point(static_cast<int>(k));
+    const double d2 = (p - robot.position).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      nearest = p;
+    }
+  });
+  return nearest;
+}
 
 }  // namespace
 
-std::optional<Vec2> closest_static_point(const LrfScan& scan, const ScanHits& hits, const Pose& robot,
-                                         const RobotConstants& c, double reach_range_m) {
-  const double tolerance = hits.tolerance_m();
-  const ReachBounder bounder(robot, c, tolerance);
-  const double sensor_offset = (scan.sensor.position - robot.position).norm();
-  // Squared distances: one error bound for every hit (distances stay below range + offset).
-  const double far_m = scan.max_range_m + sensor_offset + tolerance;
-  const double distance2_error = 2.0 * far_m * tolerance + tolerance * tolerance + kSlack * (1.0 + far_m * far_m);
-  auto in_reach_range = [&](std::size_t j) {
-    return !(scan.ranges_m[static_cast<std::size_t>(hits.beam(j))] > reach_range_m);
-  };
-
-  // Pass 1: an upper bound of the least distance, a lower bound of the greatest reach.
-  double least_distance2 = kInf, greatest_reach = -kInf;
-  for (std::size_t j = 0; j < hits.size(); ++j) {
-    least_distance2 = std::min(least_distance2, (hits.approx_point(j) - robot.position).squaredNorm());
-    if (!in_reach_range(j)) continue;
-    const double range = scan.ranges_m[static_cast<std::size_t>(hits.beam(j))];
-    if (bounder.coarse_upper(range, sensor_offset) < greatest_reach) continue;
-    greatest_reach = std::max(greatest_reach, bounder.bounds(hits.approx_point(j)).lower);
-  }
-  least_distance2 += distance2_error;
-
-  // Pass 2: the exact loop over the hits that can still be the nearest or reach furthest.
-  // Only a reach above 0 counts, and the first beam of the greatest exact reach wins.
-  double best_reach = 0.0, best_distance2 = kInf;
-  std::optional<Vec2> nearest, reaching;
-  for (std::size_t j = 0; j < hits.size(); ++j) {
-    const bool may_be_nearest =
-        (hits.approx_point(j) - robot.position).squaredNorm() - distance2_error <= least_distance2;
-    bool may_reach = false;
-    if (in_reach_range(j)) {
-      const double range = scan.ranges_m[static_cast<std::size_t>(hits.beam(j))];
-      const double coarse = bounder.coarse_upper(range, sensor_offset);
-      if (coarse > 0.0 && coarse >= greatest_reach) {
-        const double upper = bounder.bounds(hits.approx_point(j)).upper;
-        may_reach = upper > 0.0 && upper >= greatest_reach;
-      }
-    }
-    if (!may_be_nearest && !may_reach) continue;
-    const Vec2 p = scan.hit_point(hits.beam(j));
-    if (may_be_nearest) {
-      const double d2 = (p - robot.position).squaredNorm();
-      if (d2 < best_distance2) {
-        best_distance2 = d2;
-        nearest = p;
-      }
-    }
-    if (may_reach) {
-      const double reach = exact_reach(p, robot, c);
-      if (reach > best_reach) {
-        best_reach = reach;
-        reaching = p;
-      }
-    }
-  }
-  return reaching ? reaching : nearest;
+std::optional<Vec2> closest_static_point(const LrfScan& scan, const ScanHits& hits, const RobotConstants& c,
+                                         double reach_range_m) {
+  std::optional<Vec2> h = reaching_point(scan, hits, c, reach_range_m);
+  return h ? h : nearest_point(scan, hits);
 }
 
 }  // namespace sfgm

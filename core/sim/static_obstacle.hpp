@@ -12,9 +12,9 @@ namespace sfgm {
 // The obstacle hit that reaches furthest into the interaction ellipse (the largest
 // r_R(phi) - d, docs/MODEL.md "which obstacle"; only hits within `reach_range_m` of the sensor
 // are tried), or the nearest hit when none reaches in; none without obstacle hits. Ties go to
-// the lower beam. `hits` holds `scan`'s obstacle hits: the exact point is computed only for
+// the lower beam. `hits` holds `scan`'s obstacle hits seen from the robot: the exact point is computed only for
 // the beams its bounds cannot rule out, and the answer is the exact loop's, bit for bit.
-std::optional<Vec2> closest_static_point(const LrfScan& scan, const ScanHits& hits, const Pose& robot,
-                                         const RobotConstants& c, double reach_range_m);
+std::optional<Vec2> closest_static_point(const LrfScan& scan, const ScanHits& hits, const RobotConstants& c,
+                                         double reach_range_m);
 
 }  // namespace sfgm

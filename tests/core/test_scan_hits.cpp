@@ -15,6 +15,7 @@
 #include "core/model/state.hpp"
 #include "core/model/static_zones.hpp"
 #include "core/sim/lrf_scan.hpp"
+#include "core/sim/motion_safety.hpp"
 #include "core/sim/scan_hits.hpp"
 #include "core/sim/static_obstacle.hpp"
 #include "core/sim/world.hpp"
@@ -65,22 +66,27 @@ std::array<double, 5> plain_static_zone_hits(const LrfScan& scan, const Pose& ro
 }
 
 struct Tally {
-  long scans = 0, with_h = 0, zones_seen = 0;
+  long scans = 0, with_h = 0, zones_seen = 0, near_points = 0;
   double worst_point_error_m = 0.0;
 };
 
 // Both searches on `scan` from `robot`, bit for bit; the approximate points within bounds.
-void expect_same(const LrfScan& scan, const Pose& robot, Tally& tally, const std::string& where) {
+// `near_m` below the searches' radii sends them through the full loop over the beams.
+void expect_same_with(const LrfScan& scan, const Pose& robot, double near_m, Tally& tally, const std::string& where) {
   ScanHits hits;
-  hits.assign(scan);
-  for (std::size_t j = 0; j < hits.size(); ++j) {
-    const double error = (hits.approx_point(j) - scan.hit_point(hits.beam(j))).norm();
+  hits.assign(scan, robot, near_m);
+  ASSERT_EQ(hits.size(), scan.ranges_m.size());
+  const Vec2 heading = unit_from_angle(robot.heading_rad);
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    const Vec2 d = scan.hit_point(static_cast<int>(k)) - robot.position;
+    const Vec2 exact(heading.dot(d), heading.x() * d.y() - heading.y() * d.x());  // forward, left
+    const double error = (Vec2(hits.forward_m(k), hits.left_m(k)) - exact).norm();
     tally.worst_point_error_m = std::max(tally.worst_point_error_m, error);
-    ASSERT_LE(error, hits.tolerance_m()) << where << " beam " << hits.beam(j);
+    ASSERT_LE(error, hits.tolerance_m() + 1e-12) << where << " beam " << k;
   }
   const RobotConstants c;
   const double reach_range = c.ellipse_major_m + 2.0 * 0.17;
-  const std::optional<Vec2> fast = closest_static_point(scan, hits, robot, c, reach_range);
+  const std::optional<Vec2> fast = closest_static_point(scan, hits, c, reach_range);
   const std::optional<Vec2> plain = plain_closest_static_point(scan, robot, c, reach_range);
   ASSERT_EQ(fast.has_value(), plain.has_value()) << where;
   if (plain) {
@@ -88,14 +94,27 @@ void expect_same(const LrfScan& scan, const Pose& robot, Tally& tally, const std
     ASSERT_EQ(fast->y(), plain->y()) << where;
   }
   const StateGeometry g;
-  const std::array<double, 5> zones = static_zone_hits(scan, hits, robot, g);
+  const std::array<double, 5> zones = static_zone_hits(scan, hits, g);
   const std::array<double, 5> plain_zones = plain_static_zone_hits(scan, robot, g);
   for (std::size_t z = 0; z < 5; ++z) {
     ASSERT_EQ(zones[z], plain_zones[z]) << where << " zone " << z;
     tally.zones_seen += plain_zones[z] < kInf;
   }
+  // The motion guard's points near the footprint: the same points in the same order.
+  for (double reach : {0.3, 0.6, 1.0}) {
+    const std::vector<Vec2> near = nearby_obstacle_points(scan, hits, reach);
+    const std::vector<Vec2> plain_near = nearby_obstacle_points(scan, robot.position, reach);
+    ASSERT_EQ(near.size(), plain_near.size()) << where;
+    for (std::size_t i = 0; i < near.size(); ++i) ASSERT_EQ(near[i], plain_near[i]) << where;
+    tally.near_points += static_cast<long>(near.size());
+  }
   ++tally.scans;
   tally.with_h += plain.has_value();
+}
+
+void expect_same(const LrfScan& scan, const Pose& robot, Tally& tally, const std::string& where) {
+  expect_same_with(scan, robot, ScanHits::kNear_m, tally, where);
+  if (!::testing::Test::HasFatalFailure()) expect_same_with(scan, robot, 0.2, tally, where + " (no near list)");
 }
 
 Vec2 uniform_in(const Bounds& b, std::mt19937_64& rng) {
@@ -123,6 +142,7 @@ TEST(ScanHits, SameChoicesAsThePlainLoopsOnRandomPosesInEachShippedScenario) {
     }
     EXPECT_GT(tally.with_h, tally.scans / 2) << entry.path();
     EXPECT_GT(tally.zones_seen, tally.scans / 4) << entry.path();
+    EXPECT_GT(tally.near_points, 0) << entry.path();
     EXPECT_LT(tally.worst_point_error_m, 1e-11) << entry.path();  // far inside the 1e-7 m bound
   }
   EXPECT_GE(files, 6);
@@ -234,7 +254,7 @@ TEST(ScanHits, ClassifyStateGivesTheSameStateWithAndWithoutPreparedHits) {
   in.scan = &scan;
   const StateFeatures own = classify_state(in);
   ScanHits hits;
-  hits.assign(scan);
+  hits.assign(scan, in.robot);
   in.hits = &hits;
   const StateFeatures prepared = classify_state(in);
   EXPECT_EQ(own.static_zones, prepared.static_zones);
