@@ -9,6 +9,7 @@
 #include <map>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/io/json_reader.hpp"
@@ -83,6 +84,14 @@ void evaluate_command(const EvaluateOptions& o) {
   // Checked before any simulation. An input file given as --out is no directory and is
   // refused; inputs inside DIR are carried over into the new DIR.
   OutputDirectory out(o.out, "report.md");
+  const InterruptScope interrupt;
+  const auto stop_if_cancelled = [&](const auto& work) {
+    try {
+      return work();
+    } catch (const Cancelled&) {
+      interrupt.stop("interrupted: " + o.out + " was left as it was");
+    }
+  };
   std::vector<Method> methods, tuned_methods;  // the policies, then fixed-mid, the tuned levels, random levels
   std::vector<std::optional<TunedLevels>> tuned(policies.size());
   SignificanceConfig significance;
@@ -98,7 +107,8 @@ void evaluate_command(const EvaluateOptions& o) {
         tc.seed = mix_seed(policies[i].seed, 0x62617365ULL);
         std::cerr << "tuning the fixed-parameter baseline of " << files[i] << " on " << training.size()
                   << " scenarios ...\n";
-        tuned[i] = tune_fixed_levels(training, tc);
+        tc.cancel = interrupt.flag();
+        tuned[i] = stop_if_cancelled([&] { return tune_fixed_levels(training, tc); });
       }
       if (tuned[i]) {
         tuned_methods.push_back(fixed_levels_method(tuned[i]->levels, "tuned-fixed" + suffix));
@@ -127,7 +137,8 @@ void evaluate_command(const EvaluateOptions& o) {
   config.threads = o.threads;
   config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<TrialResult> trials = evaluate(scenarios, methods, config);
+  config.cancel = interrupt.flag();
+  const std::vector<TrialResult> trials = stop_if_cancelled([&] { return evaluate(scenarios, methods, config); });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<MethodSummary> summaries = summarise(trials);
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/io/atomic_file.hpp"
@@ -136,6 +137,7 @@ void train(const TrainOptions& o) {
   inputs.insert(inputs.end(), o.validate_on.begin(), o.validate_on.end());
   for (const std::filesystem::path& out : output_files(o.out)) check_output_path(out.string(), inputs);
   recover_output_files(o.out);  // a set a killed run had committed but not yet published
+  const InterruptScope interrupt;
   std::vector<Scenario> scenarios;
   for (const std::string& f : scenario_files(o.scenarios)) scenarios.push_back(load_scenario_or_exit(f));
   std::string order = o.order;
@@ -209,12 +211,17 @@ void train(const TrainOptions& o) {
     tc.local_rounds = o.tune_rounds;
     tc.seed = mix_seed(trainer->seed(), 0x62617365ULL);
     tc.threads = o.threads;
+    tc.cancel = interrupt.flag();
     if (!o.quiet)
       std::cerr << "tuning the fixed-parameter baseline (" << o.tune_method << ", "
                 << (tc.method == TuningMethod::random_local ? 1 + tc.random_candidates + tc.local_rounds : tc.budget)
                 << " candidates x " << tc.episodes_per_scenario << " episodes per scenario, at most "
                 << tc.max_episodes_per_candidate << " per candidate) ...\n";
-    tuned = tune_fixed_levels(trainer->scenarios(), tc);
+    try {
+      tuned = tune_fixed_levels(trainer->scenarios(), tc);
+    } catch (const Cancelled&) {
+      interrupt.stop("interrupted while tuning the baseline, before any training: " + o.out + " was left as it was");
+    }
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!o.quiet)
       std::cerr << "tuned baseline: score " << tuned->score << ", success " << tuned->success_percent
@@ -249,6 +256,11 @@ void train(const TrainOptions& o) {
       } else {
         std::cerr << text << "\n";
       }
+    }
+    if (interrupt.requested() && done < o.episodes) {
+      write_outputs(*trainer, tuned, o.out);
+      interrupt.stop("interrupted after " + std::to_string(done) + " of " + std::to_string(o.episodes) + " episodes; " +
+                     o.out + " holds them: continue with the same command and --resume");
     }
     if (o.checkpoint_every > 0 && done % o.checkpoint_every == 0 && done < o.episodes)
       write_outputs(*trainer, tuned, o.out);

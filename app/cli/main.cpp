@@ -1,7 +1,10 @@
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,6 +21,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const sfgm::cli::Interrupted& e) {
+    std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "sfgm: " << e.what() << "\n";  // after a progress bar
+    return e.exit_code;
   } catch (const std::exception& e) {
     std::cerr << "sfgm: " << e.what() << "\n";
     return 1;

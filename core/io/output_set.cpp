@@ -80,12 +80,23 @@ fs::path resolved(const fs::path& file) {
   return ec ? file : real;
 }
 
-// Moves every file the manifest of `stage` lists into the stage's folder, then removes it.
+// The manifest's lines: "put NAME" (a staged file to move into place) and "drop NAME" (a
+// file of the set that this run did not write, such as the validation curve of an earlier
+// training with validation: left beside the new policy it would describe another run).
+constexpr std::string_view kPut = "put ", kDrop = "drop ";
+
+// Moves every file the manifest of `stage` puts into the stage's folder, removes the ones it
+// drops, then removes the stage.
 void publish_staged_files(const fs::path& stage) {
-  std::istringstream names(read_file(stage / kManifest));
-  for (std::string name; std::getline(names, name);) {
-    const fs::path from = stage / name, to = resolved(stage.parent_path() / name);
+  std::istringstream lines(read_file(stage / kManifest));
+  for (std::string line; std::getline(lines, line);) {
     std::error_code ec;
+    if (line.compare(0, kDrop.size(), kDrop) == 0) {
+      fs::remove(resolved(stage.parent_path() / line.substr(kDrop.size())), ec);
+      continue;
+    }
+    const std::string name = line.compare(0, kPut.size(), kPut) == 0 ? line.substr(kPut.size()) : line;
+    const fs::path from = stage / name, to = resolved(stage.parent_path() / name);
     if (!fs::exists(from, ec)) continue;  // moved before a kill
     if (::rename(from.c_str(), to.c_str()) == 0) continue;
     if (errno != EXDEV) fail(to, "cannot replace file", errno);
@@ -201,7 +212,12 @@ void OutputFiles::write(const fs::path& file, std::string_view content) {
 
 void OutputFiles::commit() {
   std::string manifest;
-  for (const std::string& name : written_) manifest += name + "\n";
+  for (const std::string& name : written_) manifest += std::string(kPut) + name + "\n";
+  for (const fs::path& f : files_) {
+    const std::string name = f.filename().string();
+    if (std::find(written_.begin(), written_.end(), name) == written_.end())
+      manifest += std::string(kDrop) + name + "\n";
+  }
   write_file_atomically(stage_ / kManifest, manifest);
   sync_directory(stage_);
   committed_ = true;  // from here the staged set is the new one: a failure leaves it to recover

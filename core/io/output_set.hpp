@@ -53,7 +53,9 @@ class OutputFiles {
   ~OutputFiles();
 
   void write(const std::filesystem::path& file, std::string_view content);  // one of `files`
-  void commit();  // manifest, then every file renamed into place
+  // Manifest, then every written file renamed into place and every target not written this
+  // time removed, so no file of an earlier set is left beside the new one.
+  void commit();
 
  private:
   std::vector<std::filesystem::path> files_;

@@ -31,13 +31,13 @@ std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, i
   return mix_seed(seed, h, static_cast<std::uint64_t>(trial));
 }
 
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn, const CancelFlag* cancel) {
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(n)));
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
+    for (std::size_t i = next++; i < n && !cancel_requested(cancel); i = next++) {
       try {
         fn(i);
       } catch (...) {
@@ -51,6 +51,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   work();
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  if (cancel_requested(cancel)) throw Cancelled();
 }
 
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
@@ -77,15 +78,18 @@ std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const 
   const auto plans = std::make_shared<PlanCache>();  // one global path per scenario, not per trial
   const std::size_t per_scenario = methods.size() * static_cast<std::size_t>(config.trials);
   std::vector<TrialResult> results(scenarios.size() * per_scenario);
-  parallel_for(results.size(), config.threads, [&](std::size_t i) {
-    const Scenario& s = scenarios[i / per_scenario];
-    const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
-    const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
-    EpisodeConfig settings;
-    settings.parameter_blend_time_s = config.parameter_blend_time_s;
-    settings.plan_cache = plans;
-    results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
-  });
+  parallel_for(
+      results.size(), config.threads,
+      [&](std::size_t i) {
+        const Scenario& s = scenarios[i / per_scenario];
+        const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
+        const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
+        EpisodeConfig settings;
+        settings.parameter_blend_time_s = config.parameter_blend_time_s;
+        settings.plan_cache = plans;
+        results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
+      },
+      config.cancel);
   return results;
 }
 
@@ -155,15 +159,18 @@ double score_fixed_levels(const std::vector<Scenario>& scenarios, const Paramete
   const Method m = fixed_levels_method(levels, "candidate");
   const std::vector<std::pair<std::size_t, int>> episodes = tuning_episodes(scenarios.size(), config);
   std::vector<EpisodeMetrics> metrics(episodes.size());
-  parallel_for(metrics.size(), config.threads, [&](std::size_t i) {
-    const Scenario& s = scenarios[episodes[i].first];
-    const int k = episodes[i].second;
-    // Tuning seeds are a stream of their own: never the evaluation trials' seeds. Every
-    // candidate meets the very same episodes (common random numbers).
-    EpisodeConfig settings;
-    settings.plan_cache = config.plan_cache;
-    metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k), settings).metrics;
-  });
+  parallel_for(
+      metrics.size(), config.threads,
+      [&](std::size_t i) {
+        const Scenario& s = scenarios[episodes[i].first];
+        const int k = episodes[i].second;
+        // Tuning seeds are a stream of their own: never the evaluation trials' seeds. Every
+        // candidate meets the very same episodes (common random numbers).
+        EpisodeConfig settings;
+        settings.plan_cache = config.plan_cache;
+        metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k), settings).metrics;
+      },
+      config.cancel);
   double successes = 0, smooth = 0, time = 0;
   for (const EpisodeMetrics& e : metrics) {
     successes += e.success ? 1 : 0;

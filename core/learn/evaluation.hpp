@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/cancel.hpp"
 #include "core/base/scenario.hpp"
 #include "core/learn/guide_outcome.hpp"
 #include "core/learn/metrics.hpp"
@@ -49,6 +50,7 @@ struct EvaluationConfig {
   std::uint64_t seed = 1;
   int threads = 2;
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;  // the policy's (0: no blending)
+  const CancelFlag* cancel = nullptr;  // checked between trials (core/base/cancel.hpp)
 };
 
 // Every (scenario, method, trial); ordered by scenario, then method, then trial.
@@ -95,6 +97,7 @@ struct TuningConfig {
   std::uint64_t seed = 7;
   int threads = 2;
   std::shared_ptr<PlanCache> plan_cache;  // shared by all candidates (tune_fixed_levels makes one)
+  const CancelFlag* cancel = nullptr;     // checked between episodes of a candidate
 };
 struct TunedLevels {
   ParameterLevels levels{};
@@ -109,7 +112,9 @@ double score_fixed_levels(const std::vector<Scenario>& scenarios, const Paramete
 TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config);  // tuning.cpp
 
 // Runs fn(i) for i in [0, n) on `threads` threads (the caller's included); fn writes its
-// result to slot i, so the outcome is independent of the thread count.
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
+// result to slot i, so the outcome is independent of the thread count. Once `cancel` is
+// set no new i is started, and Cancelled is thrown after the running ones end.
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
+                  const CancelFlag* cancel = nullptr);
 
 }  // namespace sfgm

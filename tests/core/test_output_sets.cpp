@@ -1,6 +1,7 @@
 // Output sets written as one unit: `evaluate --out DIR` and `train --out P` leave the old
 // complete set or the new complete set after a failure part-way or a kill, and no
 // temporary behind (core/io/output_set.hpp).
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,6 +14,7 @@
 #include <map>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/atomic_file.hpp"
@@ -60,6 +62,38 @@ int temporaries(const fs::path& dir) {
 
 std::size_t lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+int staging_dirs(const fs::path& dir) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    n += e.path().filename().string().find(kStagingSuffix) != std::string::npos ? 1 : 0;
+  return n;
+}
+
+struct Stopped {
+  int exit_code = -1;  // -1: ended by a signal (it came before the handler was installed)
+  std::string stderr_text;
+};
+
+// Runs `args` with stderr to a file and sends `signal_number` after `delay`.
+Stopped run_and_signal(std::vector<std::string> args, int signal_number, std::chrono::milliseconds delay,
+                       const fs::path& stderr_file) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int fd = ::open(stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(sfgm.c_str(), argv.data());
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  ::kill(child, signal_number);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(stderr_file)};
 }
 
 TEST(OutputSets, AnEvaluationThatFailsPartWayLeavesTheOldSetAndNoTemporary) {
@@ -218,6 +252,69 @@ TEST(OutputSets, AnOutputDirectoryNotCommittedLeavesNothing) {
   out.commit();
   EXPECT_EQ(read_file(s.dir / "eval" / "report.md"), "one");
   EXPECT_EQ(temporaries(s.dir), 0);
+}
+
+// Ctrl-C stops a training after the episode it is in, with a checkpoint that resumes to the
+// very policy an uninterrupted run makes, and no staging directory left behind.
+TEST(OutputSets, ATrainingStoppedByCtrlCLeavesACheckpointThatResumesBitForBit) {
+  const Scratch s;
+  const std::string p = (s.dir / "p.policy").string(), q = (s.dir / "q.policy").string();
+  Stopped stopped;
+  for (int wait_ms = 1500; wait_ms <= 12000 && stopped.exit_code != 130; wait_ms *= 2)
+    stopped = run_and_signal(
+        {"sfgm", "train", scenario("test_narrow"), "--no-tune-baseline", "--quiet", "--episodes", "100000", "--out", p},
+        SIGINT, std::chrono::milliseconds(wait_ms), s.dir / "stderr.txt");
+  ASSERT_EQ(stopped.exit_code, 130) << stopped.stderr_text;
+  EXPECT_NE(stopped.stderr_text.find("--resume"), std::string::npos) << stopped.stderr_text;
+  EXPECT_EQ(staging_dirs(s.dir), 0);
+  const std::size_t done = load_policy(p).history.size();
+  ASSERT_GT(done, 0u);
+  EXPECT_NE(stopped.stderr_text.find("interrupted after " + std::to_string(done) + " of 100000"), std::string::npos)
+      << stopped.stderr_text;
+  const std::string more = std::to_string(done + 2);
+  const std::string train =
+      sfgm + " train " + scenario("test_narrow") + " --no-tune-baseline --quiet --episodes " + more;
+  ASSERT_EQ(shell(train + " --resume --out " + p), 0);
+  ASSERT_EQ(shell(train + " --out " + q), 0);
+  EXPECT_EQ(read_file(p), read_file(q));
+  EXPECT_EQ(read_file(p + ".curve.csv"), read_file(q + ".curve.csv"));
+}
+
+// SIGTERM during an evaluation: the old report stays whole and nothing staged is left.
+TEST(OutputSets, AnEvaluationStoppedBySigtermLeavesTheOldSet) {
+  const Scratch s;
+  const std::string out = (s.dir / "eval").string();
+  const std::string eval = sfgm + " evaluate " + scenario("test_narrow") + " --policy " + shipped_policy();
+  ASSERT_EQ(shell(eval + " --trials 1 --no-baselines --out " + out), 0);
+  const auto before = snapshot(out);
+  Stopped stopped;
+  for (int wait_ms = 1500; wait_ms <= 12000 && stopped.exit_code != 143; wait_ms *= 2)
+    stopped = run_and_signal({"sfgm", "evaluate", scenario("test_narrow"), scenario("test_indoor"), "--policy",
+                              shipped_policy(), "--trials", "1000", "--threads", "1", "--out", out},
+                             SIGTERM, std::chrono::milliseconds(wait_ms), s.dir / "stderr.txt");
+  ASSERT_EQ(stopped.exit_code, 143) << stopped.stderr_text;
+  EXPECT_NE(stopped.stderr_text.find("left as it was"), std::string::npos) << stopped.stderr_text;
+  EXPECT_EQ(snapshot(out), before);
+  EXPECT_EQ(staging_dirs(s.dir), 0);
+}
+
+// A training without validation after one with it: the old validation curve would sit
+// beside a policy it does not describe, so the set removes it.
+TEST(OutputSets, AFileOfTheSetNotWrittenThisTimeIsRemoved) {
+  const Scratch s;
+  const fs::path p = s.dir / "p.policy", curve = s.dir / "p.policy.curve.csv",
+                 validation = s.dir / "p.policy.validation.csv";
+  write_file_atomically(p, "old policy");
+  write_file_atomically(curve, "old curve");
+  write_file_atomically(validation, "old validation");
+  OutputFiles set({p, curve, validation});
+  set.write(curve, "new curve");
+  set.write(p, "new policy");
+  set.commit();
+  EXPECT_EQ(read_file(p), "new policy");
+  EXPECT_EQ(read_file(curve), "new curve");
+  EXPECT_FALSE(fs::exists(validation));
+  EXPECT_EQ(staging_dirs(s.dir), 0);
 }
 
 }  // namespace
