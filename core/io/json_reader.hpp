@@ -44,7 +44,8 @@ class FileError : public std::runtime_error {
   std::vector<FileIssue> issues_;
 };
 
-// Shows control characters (and DEL) as \n, \t, \xNN so that text taken from a file cannot
+// Shows control characters (and DEL) as \n, \t, \xNN, bytes that are not UTF-8 as \xNN, and
+// C1 controls and bidirectional overrides as \uNNNN, so that text taken from a file cannot
 // forge lines or terminal output in a message.
 std::string escape_control(std::string_view text);
 

@@ -4,12 +4,28 @@
 #include <string>
 #include <variant>
 
+#include "core/io/json_reader.hpp"
 #include "core/io/scenario_issue_log.hpp"
 #include "core/io/scenario_limits.hpp"
 #include "core/io/segment_geometry.hpp"
 
 namespace sfgm::scenario_detail {
 namespace {
+
+// Names end up in terminals, CSV cells, SVG text and window titles: a control character,
+// a byte that is not UTF-8 or a bidirectional override there could forge or hide output.
+void check_printable(IssueLog& log, const std::string& at, const std::string& text, bool line_breaks_allowed) {
+  if (!log.usable(at)) return;
+  std::string checked = text;
+  if (line_breaks_allowed)
+    for (char& c : checked)
+      if (c == '\n' || c == '\t') c = ' ';
+  if (escape_control(checked) != checked)
+    log.error(at,
+              "holds characters that cannot be shown as they are (control characters, bytes that are not "
+              "UTF-8 or text-direction overrides): \"" +
+                  escape_control(text) + "\"");
+}
 
 // The caps of scenario_limits.hpp, checked first: a list over its cap is reported once
 // and its items are not checked one by one.
@@ -24,6 +40,8 @@ void check_limits(const Scenario& s, IssueLog& log) {
   if (log.usable("/name") && s.name.size() > kMaxNameBytes)
     log.error("/name", "is " + std::to_string(s.name.size()) + " bytes long, more than the limit of " +
                            std::to_string(kMaxNameBytes));
+  check_printable(log, "/name", s.name, false);
+  check_printable(log, "/description", s.description, true);
   if (log.usable("/bounds") && std::isfinite(s.bounds.min.x()) && std::isfinite(s.bounds.max.x()) &&
       std::isfinite(s.bounds.min.y()) && std::isfinite(s.bounds.max.y())) {
     const Vec2 size = s.bounds.max - s.bounds.min;
@@ -44,6 +62,7 @@ void check_limits(const Scenario& s, IssueLog& log) {
     cap(s.people[i].waypoints.size(), kMaxWaypoints, at + "/waypoints", "waypoints");
     if (s.people[i].name.size() > kMaxNameBytes && log.usable(at + "/name"))
       log.error(at + "/name", "is longer than the limit of " + std::to_string(kMaxNameBytes) + " bytes");
+    check_printable(log, at + "/name", s.people[i].name, false);
   }
 }
 

@@ -53,11 +53,42 @@ TEST(HostileScenario, ContentAfterANulByteIsRefused) {
   EXPECT_NE(scenario_refusal(text).find("NUL byte"), std::string::npos);
 }
 
-TEST(HostileScenario, ANameOfDelCharactersIsAStringNotAnOverflowMarker) {
+// Once read as "expected a string, got number null" (DEL is nlohmann's overflow marker).
+TEST(HostileScenario, ANameOfDelCharactersIsRefusedAsTheStringItIs) {
   json j = shipped_json("test_indoor");
   j["name"] = "\x7f\x7f\x7f";
-  const Scenario s = parse_scenario(j.dump(), "s.json");
-  EXPECT_EQ(s.name, "\x7f\x7f\x7f");
+  EXPECT_NE(scenario_refusal(j.dump()).find("/name: holds characters that cannot be shown as they are"
+                                            " (control characters, bytes that are not UTF-8 or text-direction "
+                                            "overrides): \"\\x7f\\x7f\\x7f\""),
+            std::string::npos);
+}
+
+TEST(HostileScenario, ANameThatCannotBeShownAsItIsIsRefusedAndShownEscaped) {
+  for (const std::string& name : {std::string("a\a"
+                                              "b"),
+                                  std::string("x\x1b[2Jy"), std::string("evil\u202etxt.json")}) {
+    json j = shipped_json("test_indoor");
+    j["name"] = name;
+    const std::string why = scenario_refusal(j.dump());
+    EXPECT_NE(why.find("/name: holds characters that cannot be shown as they are"), std::string::npos) << why;
+    EXPECT_EQ(why.find(name), std::string::npos) << why;  // shown escaped
+  }
+  json j = shipped_json("test_indoor");
+  j["people"][0]["name"] = "\x7f";
+  EXPECT_NE(scenario_refusal(j.dump()).find("/people/0/name: holds characters"), std::string::npos);
+  j = shipped_json("test_indoor");
+  j["description"] = "two lines:\n\tthe second indented, \u00e9 and \u4e2d kept";
+  EXPECT_EQ(scenario_refusal(j.dump()), "accepted");
+}
+
+TEST(EscapeControl, ShowsBytesThatAreNotUtf8AndDirectionOverridesEscapedAndKeepsTheRest) {
+  EXPECT_EQ(escape_control("seed\xff\xfe"), "seed\\xff\\xfe");
+  EXPECT_EQ(escape_control("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
+  EXPECT_EQ(escape_control("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
+  EXPECT_EQ(escape_control("a\u202eb\u2066c"), "a\\u202eb\\u2066c");
+  EXPECT_EQ(escape_control("\u0085"), "\\u0085");  // C1 next line
+  EXPECT_EQ(escape_control("caf\u00e9 \u4e2d \U0001f600"), "caf\u00e9 \u4e2d \U0001f600");
+  EXPECT_EQ(escape_control("tab\there"), "tab\\there");
 }
 
 TEST(HostileScenario, ControlCharactersInKeysAreEscapedInMessages) {
