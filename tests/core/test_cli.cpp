@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,25 +12,12 @@
 
 #include "core/base/source_dir.hpp"
 #include "core/io/atomic_file.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(SFGM_BIN_DIR) + "/sfgm " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = sfgm::test::CliResult;
+Result run(const std::string& args) { return sfgm::test::run_sfgm(args); }
 
 std::string scenario(const std::string& name) { return (sfgm::source_dir() / "scenarios" / (name + ".json")).string(); }
 

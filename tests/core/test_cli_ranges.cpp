@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,27 +11,14 @@
 #include <vector>
 
 #include "core/base/source_dir.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string command = "timeout 20 " + std::string(SFGM_BIN_DIR) + "/sfgm " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = sfgm::test::CliResult;
+Result run(const std::string& args) { return sfgm::test::run_sfgm(args, 20); }
 
 std::string scenario() { return (sfgm::source_dir() / "scenarios" / "test_narrow.json").string(); }
 std::string policy() { return (sfgm::source_dir() / "assets" / "ql-sfgm.policy").string(); }

@@ -12,16 +12,12 @@
 #include "core/sim/partner.hpp"
 #include "core/sim/robot.hpp"
 #include "core/sim/world.hpp"
+#include "tests/support/force_inputs.hpp"
 
 namespace sfgm {
 namespace {
 
-ForceInputs facing_east_goal_east() {
-  ForceInputs in;
-  in.robot = {{0.0, 0.0}, 0.0};
-  in.goal = {5.0, 0.0};
-  return in;
-}
+using test::facing_east_goal_east;
 
 TEST(GuideWaits, ForwardSpeedFallsToZeroAsThePartnerFallsBehind) {
   GuideContext g;  // slow from 3 m, stop at 4 m

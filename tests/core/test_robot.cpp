@@ -6,16 +6,12 @@
 
 #include "core/model/reward.hpp"
 #include "core/sim/robot.hpp"
+#include "tests/support/force_inputs.hpp"
 
 namespace sfgm {
 namespace {
 
-ForceInputs facing_east_goal_east() {
-  ForceInputs in;
-  in.robot = {{0.0, 0.0}, 0.0};
-  in.goal = {5.0, 0.0};
-  return in;
-}
+using test::facing_east_goal_east;
 
 TEST(MotionTarget, FastCommandSetsHeadingAndSpeed) {
   // v_d = (0.6, 0.6): well above the turn band, so the heading is the command's, 45 deg.
