@@ -4,10 +4,14 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/option_range.hpp"
 #include "core/gen/scenario_generator.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/io/scenario_io.hpp"
 
 namespace sfgm::cli {
@@ -18,6 +22,7 @@ void add_generate_command(CLI::App& app) {
     int count = 10;
     std::uint64_t seed = 1;
     std::string out;
+    bool overwrite = false;
   };
   auto o = std::make_shared<Options>();
   std::string families;
@@ -28,6 +33,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--count", o->count, "Scenarios per family")->check(whole_in(1, 10000));
   cmd->add_option("--seed", o->seed, "Generator seed (the same seed gives the same files)")->check(seed_value());
   cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_flag("--overwrite", o->overwrite, "Replace files of the same name that hold other scenarios");
   cmd->callback([o] {
     std::vector<ScenarioFamily> chosen;
     if (o->family == "all") {
@@ -42,13 +48,25 @@ void add_generate_command(CLI::App& app) {
     std::filesystem::create_directories(o->out, ec);
     if (!std::filesystem::is_directory(o->out))
       throw FileError(o->out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
-    for (ScenarioFamily f : chosen) {
-      for (const Scenario& s : generate_family(f, o->count, o->seed)) {
-        const std::filesystem::path file = std::filesystem::path(o->out) / (s.name + ".json");
-        save_scenario(s, file);
-        load_scenario(file);  // throws on anything the loader would refuse
-        std::cout << file.string() << "\n";
-      }
+    // Everything is made and compared before anything is written: a file of the same name
+    // that holds something else (a scenario edited since, another seed's) is never replaced
+    // without --overwrite.
+    std::vector<std::pair<std::filesystem::path, std::string>> files;
+    for (ScenarioFamily f : chosen)
+      for (const Scenario& s : generate_family(f, o->count, o->seed))
+        files.emplace_back(std::filesystem::path(o->out) / (s.name + ".json"), scenario_text(s));
+    std::vector<std::string> differing;
+    for (const auto& [file, text] : files)
+      if (std::filesystem::exists(file, ec) && read_file(file) != text) differing.push_back(file.string());
+    if (!differing.empty() && !o->overwrite)
+      throw FileError(differing.front(), "exists and holds another scenario than this command makes (" +
+                                             std::to_string(differing.size()) +
+                                             " such files in all); nothing was written: give --overwrite to "
+                                             "replace them, or another --out");
+    for (const auto& [file, text] : files) {
+      write_file_atomically(file, text);
+      load_scenario(file);  // throws on anything the loader would refuse
+      std::cout << file.string() << "\n";
     }
   });
 }

@@ -31,6 +31,7 @@ Scenario load_scenario_for_editing(const std::filesystem::path& file, std::vecto
 std::vector<ScenarioIssue> check_scenario(const Scenario& scenario, const std::string& source_name);
 
 nlohmann::json scenario_to_json(const Scenario& scenario);
+std::string scenario_text(const Scenario& scenario);  // exactly what save_scenario writes
 void save_scenario(const Scenario& scenario, const std::filesystem::path& file);
 
 }  // namespace sfgm

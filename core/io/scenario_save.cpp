@@ -202,11 +202,15 @@ void print(const Ordered& v, int indent, std::string& out) {
 
 nlohmann::json scenario_to_json(const Scenario& scenario) { return to_json<nlohmann::json>(scenario); }
 
-void save_scenario(const Scenario& scenario, const std::filesystem::path& file) {
+std::string scenario_text(const Scenario& scenario) {
   std::string text;
   print(to_json<Ordered>(scenario), 0, text);
   text += "\n";
-  write_file_atomically(file, text);
+  return text;
+}
+
+void save_scenario(const Scenario& scenario, const std::filesystem::path& file) {
+  write_file_atomically(file, scenario_text(scenario));
 }
 
 }  // namespace sfgm

@@ -116,6 +116,30 @@ TEST(Cli, BenchProfileSharesCoverTheDecision) {
   EXPECT_GT(profile.at("physics").get<double>(), 0.0);
 }
 
+// Re-running the same command is harmless; another seed into the same folder would replace
+// scenarios a user may have edited, so it is refused before anything is written.
+TEST(Cli, GenerateNeverReplacesAnotherScenarioWithoutOverwrite) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sfgm-cli-generate-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string out = " --count 2 --out " + dir.string();
+  ASSERT_EQ(run("generate corridor --seed 1" + out).exit_code, 0);
+  const std::string first = sfgm::read_file(dir / "corridor_000.json");
+  sfgm::write_file_atomically(dir / "corridor_001.json", "{\"edited\": true}\n");
+  EXPECT_EQ(run("generate corridor --seed 1 --count 1 --out " + dir.string()).exit_code, 0);  // same content
+  const Result refused = run("generate corridor --seed 2" + out);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.out.find("corridor_000.json: exists and holds another scenario than this command makes (2 such "
+                             "files in all); nothing was written: give --overwrite"),
+            std::string::npos)
+      << refused.out;
+  EXPECT_EQ(sfgm::read_file(dir / "corridor_000.json"), first);
+  EXPECT_EQ(sfgm::read_file(dir / "corridor_001.json"), "{\"edited\": true}\n");
+  ASSERT_EQ(run("generate corridor --seed 2 --overwrite" + out).exit_code, 0);
+  EXPECT_NE(sfgm::read_file(dir / "corridor_000.json"), first);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-learn-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
