@@ -17,6 +17,8 @@ if(SFGM_BUILD_GUI)
 endif()
 # The editor's model: no GL, so headless builds test it too.
 add_subdirectory(editor)
+# Headless units of the studio (the file browser's listing).
+add_subdirectory(studio)
 
 if(SFGM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -187,9 +187,15 @@ void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presse
 }
 
 void EditMode::request_save_as() {
-  save_as_path_ = session_.path().empty() ? "scenario.json" : session_.path();
-  open_save_as_ = true;
+  open_save_as(session_.path());
   after_save_as_ = Pending::none;
+}
+
+void EditMode::open_save_as(const std::string& path) {
+  // In the scenario's directory, its name typed in (an untitled one: scenario.json here).
+  const std::filesystem::path p = path.empty() ? std::filesystem::path("scenario.json") : std::filesystem::path(path);
+  save_as_ = make_file_dialog(FileKind::scenario, FileBrowser::Purpose::save, "Save scenario as", p.parent_path(),
+                              p.filename().string());
 }
 
 void EditMode::ask_unsaved(Pending then) {
@@ -261,8 +267,7 @@ std::optional<EditMode::Rebuild> EditMode::actions(Actions& actions, double now_
     const std::string path = actions.save_path->empty() ? session_.path() : *actions.save_path;
     actions.save_path.reset();
     if (path.empty()) {
-      save_as_path_ = "scenario.json";
-      open_save_as_ = true;
+      open_save_as("");
     } else if (save_to(path)) {
       rebuild_ = Rebuild{session_.scenario(), path, false};
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
+#include "app/studio/file_dialog.hpp"
 #include "app/studio/key_queue.hpp"
 #include "app/studio/studio_state.hpp"
 #include "core/draw/debug_draw.hpp"
@@ -100,9 +101,10 @@ class EditMode {
   std::string pending_open_;
   editor::Template pending_template_ = editor::Template::blank;
   bool quit_confirmed_ = false, quit_now_ = false;
-  bool open_unsaved_ = false, open_recovery_ = false, open_templates_ = false, open_save_as_ = false;
+  bool open_unsaved_ = false, open_recovery_ = false, open_templates_ = false;
   std::optional<editor::Recovered> recovered_;
-  std::string save_as_path_;
+  std::optional<FileDialog> save_as_;  // the file browser of Save as, while open
+  void open_save_as(const std::string& path);
   Pending after_save_as_ = Pending::none;
   int frames_drawn_ = 0;
   int snap_choice_ = 1;  // 0.1 m

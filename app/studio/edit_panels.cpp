@@ -100,8 +100,7 @@ void EditMode::draw_toolbar() {
   if (ImGui::Button("New...")) ask_unsaved(Pending::new_scenario);
   ImGui::SameLine();
   if (ImGui::Button("Save as...")) {
-    save_as_path_ = s.path().empty() ? "scenario.json" : s.path();
-    open_save_as_ = true;
+    open_save_as(s.path());
   }
 }
 
@@ -173,7 +172,6 @@ void EditMode::draw_modals() {
   if (++frames_drawn_ > 2) open(open_recovery_, "Recover unsaved work?");
   open(open_unsaved_, "Unsaved changes");
   open(open_templates_, "New scenario");
-  open(open_save_as_, "Save scenario as");
 
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -259,26 +257,13 @@ void EditMode::draw_modals() {
     ImGui::EndPopup();
   }
 
-  ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal("Save scenario as", nullptr)) {
-    std::array<char, 512> buffer{};
-    std::snprintf(buffer.data(), buffer.size(), "%s", save_as_path_.c_str());
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    const bool enter = ImGui::InputText("##path", buffer.data(), buffer.size(),
-                                        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-    save_as_path_ = buffer.data();
-    if (!session_.validation().ok())
-      ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "It has %zu problem(s); it is saved anyway.",
-                         session_.validation().issues.size());
-    if ((ImGui::Button("Save", ImVec2(110, 0)) || enter) && !save_as_path_.empty()) {
-      if (save_to(save_as_path_)) rebuild_ = Rebuild{session_.scenario(), save_as_path_, false};
-      ImGui::CloseCurrentPopup();
+  if (save_as_) {
+    bool closed = false;
+    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(*save_as_, {}, closed)) {
+      const std::string path = chosen->string();
+      if (save_to(path)) rebuild_ = Rebuild{session_.scenario(), path, false};
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0))) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
+    if (closed) save_as_.reset();
   }
 }
 

@@ -162,6 +162,12 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       add(point(T::move_px));
       add(step_of(T::down));
       add(step_of(T::up));
+    } else if (op == "dblclick_px") {
+      add(point(T::move_px));
+      for (int i = 0; i < 2; ++i) {
+        add(step_of(T::down));
+        add(step_of(T::up));
+      }
     } else if (op == "close")
       add(step_of(T::close));
     else if (op == "quit")

@@ -14,7 +14,7 @@
 //   info PATH                         what is shown, as --info writes it, at this frame
 //   export PATH                       the replay export of File (GIF, or MP4 for .mp4)
 //   close                             the window manager's close button (glfwSetWindowShouldClose)
-//   click_px X Y                      move to screen pixels and click
+//   click_px X Y | dblclick_px X Y    move to screen pixels and click (twice)
 #include <filesystem>
 #include <optional>
 #include <string>

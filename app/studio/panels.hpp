@@ -2,10 +2,13 @@
 // The studio's panels, as free functions: what a panel may change is what it takes by
 // non-const reference; everything else it only reads.
 #include <array>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/studio/action_table.hpp"
+#include "app/studio/file_dialog.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/replay.hpp"
 #include "app/studio/settings.hpp"
@@ -33,19 +36,19 @@ struct QView {
   const std::vector<std::uint32_t>* coverage = nullptr;  // visits of every state
 };
 
-// The File / Training menus' path prompt (Open, Save as, exports, policies): the path being
-// typed, owned by the studio and kept from frame to frame.
+// The File / Training menus' file browser (Open, Save as, exports, policies), owned by the
+// studio and kept from frame to frame; it reopens in the directory browsed last.
 struct PathPrompt {
   enum class Kind { none, open, save_as, export_png, export_gif, export_csv, load_policy, save_policy };
   Kind prompt = Kind::none;
-  std::array<char, 512> path{};
-  bool just_opened = false;
+  std::optional<FileDialog> dialog;
+  std::filesystem::path directory;  // browsed last (empty: the working directory)
 };
 
-// Opens the path prompt of `kind` with `initial` typed in; draw_path_prompt shows it and, on
-// OK, sets the matching request in `actions`.
+// Opens the file browser for `kind` with `initial` typed in; draw_path_prompt shows it and, on
+// OK, sets the matching request in `actions` (an absolute path).
 void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* initial);
-void draw_path_prompt(PathPrompt& prompt, Actions& actions);
+void draw_path_prompt(PathPrompt& prompt, Actions& actions, const std::vector<std::string>& recent);
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
                            Actions& actions);
 void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);

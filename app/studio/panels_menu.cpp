@@ -7,17 +7,31 @@
 #include <filesystem>
 
 #include "app/studio/panels.hpp"
-#include "core/base/source_dir.hpp"
 
 namespace sfgm::studio {
 namespace {
 
 using Prompt = PathPrompt::Kind;
 
-void open_prompt(PathPrompt& s, Prompt p, const char* initial) {
-  s.prompt = p;
-  std::snprintf(s.path.data(), s.path.size(), "%s", initial);
-  s.just_opened = true;
+FileKind file_kind(Prompt p) {
+  switch (p) {
+    case Prompt::open:
+      return FileKind::scenario_or_recording;
+    case Prompt::save_as:
+      return FileKind::scenario;
+    case Prompt::export_png:
+      return FileKind::png;
+    case Prompt::export_gif:
+      return FileKind::replay_video;
+    case Prompt::export_csv:
+      return FileKind::csv;
+    case Prompt::load_policy:
+    case Prompt::save_policy:
+      return FileKind::policy;
+    case Prompt::none:
+      break;
+  }
+  return FileKind::scenario_or_recording;
 }
 
 const char* prompt_title(Prompt p) {
@@ -29,7 +43,7 @@ const char* prompt_title(Prompt p) {
     case Prompt::export_png:
       return "Export screenshot (PNG)";
     case Prompt::export_gif:
-      return "Export replay (GIF, or MP4 for a .mp4 path)";
+      return "Export replay (GIF, or MP4 for a .mp4 name)";
     case Prompt::export_csv:
       return "Export trajectory (CSV)";
     case Prompt::load_policy:
@@ -42,78 +56,66 @@ const char* prompt_title(Prompt p) {
   return "";
 }
 
-void draw_prompt(PathPrompt& s, Actions& actions) {
-  if (s.prompt == Prompt::none) return;
-  const char* title = prompt_title(s.prompt);
-  if (s.just_opened) {
-    ImGui::OpenPopup(title);
-    s.just_opened = false;
+void deliver(Prompt p, const std::string& path, Actions& actions) {
+  switch (p) {
+    case Prompt::open:
+      actions.open_path = path;
+      break;
+    case Prompt::save_as:
+      actions.save_path = path;
+      break;
+    case Prompt::export_png:
+      actions.export_png = path;
+      break;
+    case Prompt::export_gif:
+      actions.export_gif = path;
+      break;
+    case Prompt::export_csv:
+      actions.export_csv = path;
+      break;
+    case Prompt::load_policy:
+      actions.load_policy = path;
+      break;
+    case Prompt::save_policy:
+      actions.save_policy = path;
+      break;
+    case Prompt::none:
+      break;
   }
-  ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
-  bool open = true;
-  if (!ImGui::BeginPopupModal(title, &open)) {
-    if (!open) s.prompt = Prompt::none;
-    return;
-  }
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  const bool enter = ImGui::InputText("path", s.path.data(), s.path.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-  if (s.prompt == Prompt::open) {
-    // The project's scenarios, one click away.
-    const std::filesystem::path dir = sfgm::data_dir() / "scenarios";
-    std::error_code ec;
-    ImGui::BeginChild("files", ImVec2(0, 180), true);
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-      if (entry.path().extension() != ".json") continue;
-      const std::string name = entry.path().filename().string();
-      if (ImGui::Selectable(name.c_str())) std::snprintf(s.path.data(), s.path.size(), "%s", entry.path().c_str());
-    }
-    ImGui::EndChild();
-  }
-  const bool ok = ImGui::Button("OK") || enter;
-  ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel");
-  if (ok && s.path[0] != '\0') {
-    const std::string path = s.path.data();
-    switch (s.prompt) {
-      case Prompt::open:
-        actions.open_path = path;
-        break;
-      case Prompt::save_as:
-        actions.save_path = path;
-        break;
-      case Prompt::export_png:
-        actions.export_png = path;
-        break;
-      case Prompt::export_gif:
-        actions.export_gif = path;
-        break;
-      case Prompt::export_csv:
-        actions.export_csv = path;
-        break;
-      case Prompt::load_policy:
-        actions.load_policy = path;
-        break;
-      case Prompt::save_policy:
-        actions.save_policy = path;
-        break;
-      case Prompt::none:
-        break;
-    }
-  }
-  if (ok || cancel) {
-    s.prompt = Prompt::none;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
 }
 
 }  // namespace
 
 void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* initial) {
-  open_prompt(prompt, kind, initial);
+  const bool reading = kind == Prompt::open || kind == Prompt::load_policy;
+  std::filesystem::path dir = prompt.directory;
+  std::string name = initial;
+  // An initial path with a directory (a policy under assets/) opens that directory.
+  if (const std::filesystem::path p(initial); p.has_parent_path()) {
+    std::error_code ec;
+    const std::filesystem::path parent =
+        resolve_typed_path(std::filesystem::current_path(ec), p.parent_path().string());
+    if (std::filesystem::is_directory(parent, ec)) {
+      dir = parent;
+      name = p.filename().string();
+    }
+  }
+  prompt.prompt = kind;
+  prompt.dialog = make_file_dialog(file_kind(kind), reading ? FileBrowser::Purpose::open : FileBrowser::Purpose::save,
+                                   prompt_title(kind), dir, name);
 }
 
-void draw_path_prompt(PathPrompt& prompt, Actions& actions) { draw_prompt(prompt, actions); }
+void draw_path_prompt(PathPrompt& prompt, Actions& actions, const std::vector<std::string>& recent) {
+  if (prompt.prompt == Prompt::none || !prompt.dialog) return;
+  bool closed = false;
+  const std::optional<std::filesystem::path> chosen = draw_file_dialog(*prompt.dialog, recent, closed);
+  if (chosen) deliver(prompt.prompt, chosen->string(), actions);
+  if (closed) {
+    prompt.directory = chosen ? chosen->parent_path() : prompt.dialog->browser.directory();
+    prompt.prompt = Prompt::none;
+    prompt.dialog.reset();
+  }
+}
 
 void draw_help_windows(Actions& actions, const std::vector<HelpRow>& rows, bool edit_mode) {
   if (actions.show_help) {

@@ -120,6 +120,7 @@ nlohmann::json Studio::info() const {
           {"arrows", arrows},
           {"outcome", outcome_},
           {"inspector", inspector_json},
+          {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"title", window_title_}};
 }
 

@@ -35,7 +35,7 @@ void Studio::frame_panels() {
   // navigation on the menu bar, so the next hover reopens a menu and the click meant to open
   // it closes it again. Dropping the focus ends that state; the next click opens a menu.
   if (!was_open.empty() && open_menu_.empty()) ImGui::SetWindowFocus(nullptr);
-  draw_path_prompt(prompt_, actions_);
+  draw_path_prompt(prompt_, actions_, settings_.recent_files);
   help_rows_shown_ = actions_.show_help
                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
                          : std::vector<HelpRow>{};

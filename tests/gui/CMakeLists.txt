@@ -155,3 +155,10 @@ sfgm_gui_test(gui_force_panel
 
 # Out-of-range numbers on the studio's command line are refused before any window opens.
 add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_option_ranges.sh ${STUDIO})
+
+# The file browser of Open and Save as: it lists the working directory through the filter,
+# a click enters a directory, a double-click opens a file, Save as reopens where the last
+# dialog ended, a typed directory is entered with Enter and a typed name is saved there.
+add_test(NAME gui_file_browser COMMAND ${ED}/file_browser.sh ${X} ${STUDIO} ${CHECK} ${SCENARIOS} ${GUI_OUT} ${ED})
+set_tests_properties(gui_file_browser PROPERTIES TIMEOUT 240 LABELS gui
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
