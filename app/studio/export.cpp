@@ -149,7 +149,7 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& file, int width, int height, d
   if (width_ < 2 || height_ < 2) throw std::runtime_error("the viewport is too small to record");
   char command[1024];
   std::snprintf(command, sizeof command,
-                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s %dx%d -r %.3f -i - -an -c:v libx264 "
+                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s %dx%d -r %.3f -i - -an -c:v libx264 -f mp4 "
                 "-preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart '%s'",
                 width_, height_, frames_per_s, file.string().c_str());
   if (file.string().find('\'') != std::string::npos) throw std::runtime_error("the path may not contain a quote");

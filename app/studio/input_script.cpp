@@ -150,6 +150,8 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       Step s = step_of(T::export_replay);
       if (!(words >> s.text)) fail();
       add(s);
+    } else if (op == "wait_export") {
+      add(step_of(T::wait_export));
     } else if (op == "info") {
       Step s = step_of(T::info);
       if (!(words >> s.text)) fail();
@@ -180,13 +182,15 @@ InputScript InputScript::load(const std::filesystem::path& file) {
   return script;
 }
 
-void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions) {
+void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, bool exporting) {
   ImGuiIO& io = ImGui::GetIO();
   const double now_s = glfwGetTime();
   if (waiting_ > 0) {
     --waiting_;
   } else if (now_s < sleep_until_s_) {
     // sleeping: frames go on, the script waits
+  } else if (next_ < steps_.size() && steps_[next_].type == Step::Type::wait_export && exporting) {
+    // the export goes on; the script waits
   } else if (next_ < steps_.size()) {
     const Step& s = steps_[next_++];
     using T = Step::Type;
@@ -237,6 +241,8 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
         break;
       case T::export_replay:
         actions.export_gif = s.text;
+        break;
+      case T::wait_export:
         break;
       case T::info:
         actions.write_info = s.text;

@@ -13,6 +13,7 @@
 //   wait N | sleep SECONDS | screenshot PATH | quit | crash (exit at once, no clean-up)
 //   info PATH                         what is shown, as --info writes it, at this frame
 //   export PATH                       the replay export of File (GIF, or MP4 for .mp4)
+//   wait_export                       until no export is running
 //   close                             the window manager's close button (glfwSetWindowShouldClose)
 //   click_px X Y | dblclick_px X Y    move to screen pixels and click (twice)
 #include <filesystem>
@@ -31,7 +32,8 @@ class InputScript {
  public:
   static InputScript load(const std::filesystem::path& file);  // throws std::runtime_error
   // Before ImGui::NewFrame, after the backend's NewFrame.
-  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions);
+  // `exporting`: a replay export is running (wait_export holds the script until it ends).
+  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, bool exporting);
   bool finished() const { return next_ >= steps_.size(); }
 
  private:
@@ -50,6 +52,7 @@ class InputScript {
       screenshot,
       info,
       export_replay,
+      wait_export,
       quit,
       close,
       crash

@@ -281,13 +281,15 @@ double Studio::begin_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   if (frame_ == 0) use_nearest_font_filtering();
   ImGui_ImplGlfw_NewFrame();
-  if (input_script_) input_script_->apply(glfw_, camera_, actions_);
+  if (input_script_)
+    input_script_->apply(glfw_, camera_, actions_, export_.has_value() || actions_.export_gif.has_value());
   ImGui::NewFrame();
   layout_viewport();
   return dt;
 }
 
 void Studio::render_frame() {
+  export_render_frames();  // offscreen, before the window's own frame
   int fb_w = 0, fb_h = 0;
   glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
   glViewport(0, 0, fb_w, fb_h);
@@ -316,7 +318,8 @@ bool Studio::frame_automation() {
       automation_.wants_training() &&
       (training_.worker.phase() == TrainingPhase::running ||
        training_.plots.summaries.size() < static_cast<std::size_t>(automation_.train_episodes()));
-  const bool last = automation_.is_last_frame(frame_, training_busy);
+  // So does a replay export (the screenshot shows it done).
+  const bool last = automation_.is_last_frame(frame_, training_busy || export_.has_value());
   // Read from the back buffer before the swap.
   if (last && automation_.screenshot()) automation_.write_outputs(render::capture_back_buffer(fb_w, fb_h), info());
   if (actions_.write_info) {

@@ -15,6 +15,7 @@
 #include "app/studio/action_table.hpp"
 #include "app/studio/automation.hpp"
 #include "app/studio/edit_mode.hpp"
+#include "app/studio/export_job.hpp"
 #include "app/studio/global_path_cache.hpp"
 #include "app/studio/input_script.hpp"
 #include "app/studio/key_queue.hpp"
@@ -30,6 +31,7 @@
 #include "editor/autosave_slot.hpp"
 #include "render/batch_renderer.hpp"
 #include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
 
 struct GLFWwindow;
 
@@ -112,7 +114,14 @@ class Studio {
   QView q_view();
   void archive_live_episode();
   void start_training();
+  // Replay export (studio_export.cpp): started from the shown episode, its frames rendered a
+  // few per UI frame into an offscreen target and encoded on the export's worker thread.
   void export_gif(const std::string& path);
+  void export_render_frames();
+  void draw_export_progress();
+  render::RenderStats draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
+                                      const Scenario& scenario, const Frame& frame, SceneHistory history,
+                                      const SceneLayers& layers, const SceneView& view);
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
   void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history,
@@ -149,6 +158,23 @@ class Studio {
   MetricsCache metrics_;
   Actions actions_;
   PathPrompt prompt_;
+  // What a replay export draws, frozen when it starts (the episode, the camera, the layers),
+  // so the video is the same whatever the user does meanwhile.
+  struct ReplayExport {
+    std::unique_ptr<ExportJob> job;
+    std::unique_ptr<render::OffscreenTarget> target;
+    Scenario scenario;
+    Trajectory trajectory;
+    std::vector<Vec2> global_path;
+    bool has_global_path = false;
+    render::Camera camera;
+    SceneLayers layers;
+    SceneView view;
+    std::size_t stride = 1;
+    float fb_scale = 1.0f;
+  };
+  std::optional<ReplayExport> export_;
+  std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;
   // Frame timing and notices.

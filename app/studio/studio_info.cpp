@@ -63,6 +63,15 @@ nlohmann::json Studio::info() const {
   for (const SessionEpisode& e : episodes_) episode_labels.push_back(e.label);
   nlohmann::json help_json = nlohmann::json::array();
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
+  nlohmann::json export_info = nullptr;
+  if (export_) {
+    const ExportProgress p = export_->job->progress();
+    export_info = {{"output", export_->job->plan().output.string()},
+                   {"submitted", p.submitted},
+                   {"encoded", p.encoded},
+                   {"total", p.total},
+                   {"cancel_px", export_cancel_px_}};
+  }
   return {{"source", view_.source == ViewSource::live      ? "live"
                      : view_.source == ViewSource::episode ? "episode"
                                                            : "training"},
@@ -121,6 +130,8 @@ nlohmann::json Studio::info() const {
           {"outcome", outcome_},
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
+          {"export", export_info},
+          {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
           {"title", window_title_}};
 }
 

@@ -168,6 +168,7 @@ void Studio::frame_panels() {
   draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : status_line_);
   overlay->PopClipRect();
   if (!edit_->active()) draw_outcome_banner(s);
+  draw_export_progress();
 }
 
 void Studio::draw_outcome_banner(const ShownEpisode& s) {

@@ -1,4 +1,4 @@
-// The viewport: its layout, the camera's fit, the batched scene and the GIF export that reuses it.
+// The viewport: its layout, the camera's fit and the batched scene.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -73,65 +73,20 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
   glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
   glfwGetWindowSize(glfw_, &win_w, &win_h);
-  renderer_->begin(camera_);
-  render::draw_metric_grid(*renderer_, camera_, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
-                           {0.30f, 0.31f, 0.34f, 1.0f});
   SceneView view = scene_view();
   view.global_path = global_path;
-  draw_scene(*renderer_, scenario, frame, settings_.layers, view, palette_, history);
-  scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
+  scene_stats_ = draw_scene_into(camera_, fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)),
+                                 scenario, frame, history, settings_.layers, view);
 }
 
-void Studio::export_gif(const std::string& path) {
-  // GIF (at most 300 frames) or, for a path ending in .mp4, every frame through ffmpeg. Both
-  // draw each frame with the viewport's own scene drawing and read it back.
-  const ShownEpisode s = shown();
-  if (s.trajectory == nullptr || s.trajectory->frames.empty()) {
-    notify("nothing to export: no recorded frames");
-    return;
-  }
-  const bool mp4 = path.size() >= 4 && path.compare(path.size() - 4, 4, ".mp4") == 0;
-  int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
-  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
-  glfwGetWindowSize(glfw_, &win_w, &win_h);
-  const float scale = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
-  const render::ScreenRect vp = camera_.viewport();
-  const int x0 = static_cast<int>(vp.x * scale), y0 = static_cast<int>(vp.y * scale);
-  const int w = static_cast<int>(vp.width * scale), h = static_cast<int>(vp.height * scale);
-  const std::size_t n = s.trajectory->frames.size();
-  const std::size_t stride = mp4 ? 1 : std::max<std::size_t>(1, (n + 299) / 300);
-  const double period_s = s.trajectory->decision_period_s * static_cast<double>(stride);
-  try {
-    std::unique_ptr<GifWriter> gif;
-    std::unique_ptr<Mp4Writer> video;
-    if (mp4)
-      video = std::make_unique<Mp4Writer>(path, w, h, 1.0 / std::max(period_s, 1e-3));
-    else
-      gif = std::make_unique<GifWriter>(path, w, h);
-    render::RgbaImage crop;
-    crop.width = w;
-    crop.height = h;
-    crop.pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    for (std::size_t i = 0; i < n; i += stride) {
-      const Color& bg = palette_.background;
-      glClearColor(bg.r, bg.g, bg.b, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      draw_viewport_scene(*s.scenario, s.trajectory->frames[i], {&s.trajectory->frames, i + 1}, s.global_path);
-      const render::RgbaImage full = render::capture_back_buffer(fb_w, fb_h);
-      for (int y = 0; y < h; ++y)
-        std::copy_n(&full.pixels[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(fb_w) +
-                                  static_cast<std::size_t>(x0)) *
-                                 4],
-                    static_cast<std::size_t>(w) * 4,
-                    &crop.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 4]);
-      if (gif) gif->add_frame(crop, static_cast<int>(std::lround(100.0 * period_s)));
-      if (video) video->add_frame(crop);
-    }
-    const bool ok = gif ? gif->close() : video->close();
-    notify(ok ? "saved " + path : "cannot write " + path);
-  } catch (const std::exception& e) {
-    notify(e.what());
-  }
+render::RenderStats Studio::draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
+                                            const Scenario& scenario, const Frame& frame, SceneHistory history,
+                                            const SceneLayers& layers, const SceneView& view) {
+  renderer_->begin(camera);
+  render::draw_metric_grid(*renderer_, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+                           {0.30f, 0.31f, 0.34f, 1.0f});
+  draw_scene(*renderer_, scenario, frame, layers, view, palette_, history);
+  return renderer_->flush(fb_w, fb_h, fb_scale);
 }
 
 }  // namespace sfgm::studio

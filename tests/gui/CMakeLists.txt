@@ -146,7 +146,7 @@ file(READ ${ED}/export_video.script EXPORT_VIDEO_SCRIPT)
 string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_VIDEO_SCRIPT "${EXPORT_VIDEO_SCRIPT}")
 file(WRITE ${GUI_OUT}/export_video.script "${EXPORT_VIDEO_SCRIPT}")
 sfgm_gui_test(gui_export_gif_mp4
-  "rm -f ${GUI_OUT}/export.gif ${GUI_OUT}/export.mp4 && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/export.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/export.jsonl --input-script ${GUI_OUT}/export_video.script --frames 14 --screenshot ${GUI_OUT}/export.png --info ${GUI_OUT}/export.json && ${CHECK} gif ${GUI_OUT}/export.gif ${GUI_OUT}/export.json && if command -v ffprobe >/dev/null; then test \"$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 ${GUI_OUT}/export.mp4)\" = \"$(($(wc -l < ${GUI_OUT}/export.jsonl) - 2))\"; else test -s ${GUI_OUT}/export.mp4; fi")
+  "rm -f ${GUI_OUT}/export.gif ${GUI_OUT}/export.mp4 && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/export.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/export.jsonl --input-script ${GUI_OUT}/export_video.script && ${CHECK} gif ${GUI_OUT}/export.gif ${GUI_OUT}/export.json && if command -v ffprobe >/dev/null; then test \"$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 ${GUI_OUT}/export.mp4)\" = \"$(($(wc -l < ${GUI_OUT}/export.jsonl) - 2))\"; else test -s ${GUI_OUT}/export.mp4; fi")
 
 # The force panel plots every term over the whole recorded episode (75 frames of this one),
 # the frame shown marked.
@@ -162,3 +162,11 @@ add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_op
 add_test(NAME gui_file_browser COMMAND ${ED}/file_browser.sh ${X} ${STUDIO} ${CHECK} ${SCENARIOS} ${GUI_OUT} ${ED})
 set_tests_properties(gui_file_browser PROPERTIES TIMEOUT 240 LABELS gui
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
+
+# An export in progress: the UI keeps drawing frames (the frame counter moves on), the
+# progress is shown, the Cancel button stops it and leaves no partial file behind.
+file(READ ${ED}/export_cancel.script EXPORT_CANCEL_SCRIPT)
+string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_CANCEL_SCRIPT "${EXPORT_CANCEL_SCRIPT}")
+file(WRITE ${GUI_OUT}/export_cancel.script "${EXPORT_CANCEL_SCRIPT}")
+sfgm_gui_test(gui_export_cancel
+  "rm -f ${GUI_OUT}/cancel.mp4 ${GUI_OUT}/cancel.mp4.partial ${GUI_OUT}/cancel_mid.json ${GUI_OUT}/cancel_end.json && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/cancel.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/cancel.jsonl --input-script ${GUI_OUT}/export_cancel.script && ${CHECK} info ${GUI_OUT}/cancel_mid.json /export/total=@/frame_count '/export/submitted>0' '/export/cancel_px/0<860' '/export/cancel_px/2>860' '/export/cancel_px/1<96' '/export/cancel_px/3>96' && ${CHECK} info ${GUI_OUT}/cancel_end.json /export=null '/notice~export cancelled' && test ! -e ${GUI_OUT}/cancel.mp4 && test ! -e ${GUI_OUT}/cancel.mp4.partial")
