@@ -16,6 +16,7 @@ LiveSimulation::LiveSimulation(Scenario scenario, std::uint64_t seed, std::share
 void LiveSimulation::reset(std::uint64_t seed) {
   seed_ = seed;
   episode_ = std::make_unique<Episode>(scenario_, seed_);
+  hands_.clear();
   update_preview();
 }
 
@@ -28,36 +29,61 @@ void LiveSimulation::set_source(std::shared_ptr<ParameterSource> source, std::st
 bool LiveSimulation::step() {
   if (episode_->done()) return false;
   // The decision the preview showed is the one applied.
+  hands_.resize(static_cast<std::size_t>(episode_->decisions()));
+  hands_.push_back(episode_->hand());
   episode_->step(pending_);
   update_preview();
   return true;
 }
 
+namespace {
+
+// The choices made in frames [0, k): their levels, or (raw parameters, no levels) the
+// parameters in force.
+std::vector<Decision> decisions_of(const std::vector<Frame>& frames, std::size_t k) {
+  std::vector<Decision> out;
+  k = std::min(k, frames.size());
+  out.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Frame& f = frames[i];
+    const bool has_levels = f.levels[0] >= 1;
+    out.push_back(has_levels ? Decision::of_levels(f.levels) : Decision::of_parameters(f.parameters));
+  }
+  return out;
+}
+
+}  // namespace
+
 bool LiveSimulation::branch_at(std::size_t k) {
   const std::size_t decisions = static_cast<std::size_t>(episode_->decisions());
   if (k >= decisions) return false;  // nothing recorded after k: already the head
-  const std::vector<Frame> frames(episode_->trajectory().frames.begin(),
-                                  episode_->trajectory().frames.begin() + static_cast<std::ptrdiff_t>(k));
-  replay_decisions(frames, k);
+  std::vector<std::optional<Hand>> hands(hands_.begin(),
+                                         hands_.begin() + static_cast<std::ptrdiff_t>(std::min(k, hands_.size())));
+  resimulate(decisions_of(episode_->trajectory().frames, k), std::move(hands));
   return true;
 }
 
 void LiveSimulation::replay_decisions(const std::vector<Frame>& frames, std::size_t k) {
-  std::vector<Decision> replay;
-  k = std::min(k, frames.size());
-  replay.reserve(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    const Frame& f = frames[i];
-    // The choice made then: its levels, or (raw parameters, no levels) the parameters in force.
-    const bool has_levels = f.levels[0] >= 1;
-    replay.push_back(has_levels ? Decision::of_levels(f.levels) : Decision::of_parameters(f.parameters));
-  }
+  resimulate(decisions_of(frames, k), {});  // a recording's frames: no hands known
+}
+
+void LiveSimulation::resimulate(const std::vector<Decision>& decisions, std::vector<std::optional<Hand>> hands) {
   episode_ = std::make_unique<Episode>(scenario_, seed_);
-  for (const Decision& d : replay) {
+  hands_.clear();
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
     if (episode_->done()) break;
-    episode_->step(d);  // same seed, same choices
+    const std::optional<Hand> hand = i < hands.size() ? hands[i] : std::nullopt;
+    episode_->set_hand(hand);
+    hands_.push_back(hand);
+    episode_->step(decisions[i]);  // same seed, same choices, same hands
   }
+  episode_->set_hand(std::nullopt);
   update_preview();
+}
+
+std::size_t LiveSimulation::perturbed_steps() const {
+  return static_cast<std::size_t>(
+      std::count_if(hands_.begin(), hands_.end(), [](const std::optional<Hand>& h) { return h.has_value(); }));
 }
 
 void LiveSimulation::update_preview() {

@@ -5,6 +5,7 @@
 // senses now, the forces it would apply with the parameters in force).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ class LiveSimulation {
   // Restarts the episode and steps it with the decisions recorded in frames [0, k) (a
   // recording of the same scenario and seed gives the very same frames).
   void replay_decisions(const std::vector<Frame>& frames, std::size_t k);
+  // Drag to perturb: the hand applies to the following steps until cleared; each step
+  // remembers the hand it ran with, so branching re-simulates the drag as it happened.
+  void set_hand(const std::optional<Hand>& hand) { episode_->set_hand(hand); }
+  const std::optional<Hand>& hand() const { return episode_->hand(); }
+  std::size_t perturbed_steps() const;  // steps of this episode that ran with a hand
   bool done() const { return episode_->done(); }
   EpisodeStatus status() const { return episode_->status(); }
   std::uint64_t seed() const { return seed_; }
@@ -47,6 +53,7 @@ class LiveSimulation {
 
  private:
   void update_preview();
+  void resimulate(const std::vector<Decision>& decisions, std::vector<std::optional<Hand>> hands);
   Scenario scenario_;
   std::uint64_t seed_;
   std::shared_ptr<ParameterSource> source_;
@@ -54,6 +61,7 @@ class LiveSimulation {
   std::unique_ptr<Episode> episode_;
   Decision pending_;
   Frame preview_;
+  std::vector<std::optional<Hand>> hands_;  // per step taken: the hand it ran with
 };
 
 }  // namespace sfgm::studio

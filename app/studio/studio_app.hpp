@@ -34,6 +34,7 @@
 #include "render/offscreen_target.hpp"
 
 struct GLFWwindow;
+struct ImDrawList;
 
 namespace sfgm {
 struct Policy;
@@ -95,6 +96,10 @@ class Studio {
   bool frame_automation();  // screenshot / exports before the swap; true: stop
   void end_frame();         // swap, settings
   void frame_edit_mode();   // title, notices and the live simulation rebuilt from edits
+  // Drag to perturb (studio_drag.cpp): a left drag on a person or the partner of the live
+  // episode holds it with a hand while the episode runs.
+  void frame_drag(bool mouse_in_viewport);
+  void draw_drag_overlay(ImDrawList* list, const Frame& frame) const;
 
   // The action table (studio_actions.cpp).
   void build_actions();
@@ -174,6 +179,13 @@ class Studio {
     float fb_scale = 1.0f;
   };
   std::optional<ReplayExport> export_;
+  struct Drag {
+    Hand::Agent agent = Hand::Agent::person;
+    int person = 0;
+    std::string name;
+    bool resume_paused = false;  // the episode was paused: pause it again on release
+  };
+  std::optional<Drag> drag_;
   std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;

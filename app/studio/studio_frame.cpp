@@ -56,6 +56,7 @@ void Studio::frame_input() {
   if (!io.WantCaptureMouse &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)))
     camera_.pan_pixels(io.MouseDelta.x, io.MouseDelta.y);
+  frame_drag(!io.WantCaptureMouse && inside);
 }
 
 void Studio::frame_actions() {

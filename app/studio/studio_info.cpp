@@ -72,6 +72,8 @@ nlohmann::json Studio::info() const {
                    {"total", p.total},
                    {"cancel_px", export_cancel_px_}};
   }
+  nlohmann::json people_m = nlohmann::json::array();
+  for (const AgentState& p : f.people) people_m.push_back({p.position.x(), p.position.y()});
   return {{"source", view_.source == ViewSource::live      ? "live"
                      : view_.source == ViewSource::episode ? "episode"
                                                            : "training"},
@@ -82,6 +84,8 @@ nlohmann::json Studio::info() const {
           {"frame_count", s.frame_count},
           {"robot", {{"x", f.robot.position.x()}, {"y", f.robot.position.y()}, {"heading_rad", f.robot.heading_rad}}},
           {"robot_px", {px.x(), px.y()}},
+          {"partner_m", {f.partner.position.x(), f.partner.position.y()}},
+          {"people_m", people_m},
           {"camera",
            {{"center", {camera_.center().x(), camera_.center().y()}},
             {"pixels_per_m", camera_.pixels_per_m()},
@@ -131,6 +135,8 @@ nlohmann::json Studio::info() const {
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},
+          {"drag", drag_ ? drag_->name : std::string()},
+          {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
           {"title", window_title_}};
 }

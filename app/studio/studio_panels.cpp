@@ -136,6 +136,7 @@ void Studio::frame_panels() {
     const bool over_viewport = !io.WantCaptureMouse;
     const ImVec2 mouse = over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f);
     hovered_ = draw_agent_labels(overlay, camera_, *s.scenario, *s.frame, mouse, settings_.agent_labels);
+    draw_drag_overlay(overlay, *s.frame);
     zone_labels_.clear();
     if (settings_.layers.state_zones) {
       const std::string zone = draw_zone_labels(overlay, camera_, state_zone_marks(*s.frame, view.zones), mouse,

@@ -199,11 +199,23 @@ void Episode::advance(const RobotCommand& command) {
   double forward = robot.velocity.dot(unit_from_angle(robot.heading_rad));
   for (int s = 0; s < substeps; ++s) {
     StageTimer partner_timer(profile_, Stage::partner);
-    world_->command_partner(partner_->update(*world_, dt, rng_));
+    // A hand (the studio's drag) overrides the agent's velocity; its model still runs (same
+    // random draws), so letting go resumes it in step.
+    const auto held = [this](const Vec2& from) {
+      Vec2 v = (hand_->target_m - from) / std::max(hand_->time_constant_s, 1e-3);
+      if (v.norm() > hand_->max_speed_mps) v *= hand_->max_speed_mps / v.norm();
+      return v;
+    };
+    const Vec2 partner_velocity = partner_->update(*world_, dt, rng_);
+    const bool hold_partner = hand_ && hand_->agent == Hand::Agent::partner;
+    world_->command_partner(hold_partner ? held(world_->partner().position) : partner_velocity);
     partner_timer.stop();
     StageTimer crowd_timer(profile_, Stage::pedestrians);
-    const std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
     crowd_timer.stop();
+    if (hand_ && hand_->agent == Hand::Agent::person && hand_->person >= 0 &&
+        static_cast<std::size_t>(hand_->person) < velocities.size())
+      velocities[static_cast<std::size_t>(hand_->person)] = held(world_->person(hand_->person).position);
     const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) {
       if (crowd_.has_left(static_cast<int>(i)))

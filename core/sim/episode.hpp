@@ -4,6 +4,7 @@
 // same loop serves fixed-parameter runs, Q-learning and the studio.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "core/model/decision.hpp"
@@ -61,6 +62,19 @@ struct Observation {
   StateCode state;
 };
 
+// An outside hand on one person or the partner (the studio's drag to perturb, as the Box2D
+// testbed's mouse joint): while set, every physics sub-step commands that agent towards
+// `target_m` with velocity (target - position) / time_constant_s, at most max_speed_mps,
+// instead of its own model. Box2D still resolves its contacts, so it can push and be hit.
+struct Hand {
+  enum class Agent { person, partner };
+  Agent agent = Agent::person;
+  int person = 0;  // index into the scenario's people (agent == person)
+  Vec2 target_m{0, 0};
+  double time_constant_s = 0.15;
+  double max_speed_mps = 3.0;
+};
+
 class Episode {
  public:
   Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config = {});
@@ -89,6 +103,9 @@ class Episode {
   SfgmParameters blended(const SfgmParameters& chosen) const;
   // The global path e0 follows (empty when the goal is unreachable: e0 then aims straight).
   const Path& planned_path() const { return follower_.path(); }
+  // The hand applies to the following steps until cleared (std::nullopt).
+  void set_hand(const std::optional<Hand>& hand) { hand_ = hand; }
+  const std::optional<Hand>& hand() const { return hand_; }
   // Adds each stage's time of the following steps to `profile` (null: no clock is read).
   void set_profile(StageProfile* profile) { profile_ = profile; }
 
@@ -121,6 +138,7 @@ class Episode {
   PathFollower follower_;
   RobotDrive drive_;
   Observation observation_;
+  std::optional<Hand> hand_;
   Trajectory trajectory_;
   Frame last_frame_;
   EpisodeStatus status_ = EpisodeStatus::running;

@@ -170,3 +170,11 @@ string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_CANCEL_SCRIPT "${EXPORT_CANCEL_SCRIP
 file(WRITE ${GUI_OUT}/export_cancel.script "${EXPORT_CANCEL_SCRIPT}")
 sfgm_gui_test(gui_export_cancel
   "rm -f ${GUI_OUT}/cancel.mp4 ${GUI_OUT}/cancel.mp4.partial ${GUI_OUT}/cancel_mid.json ${GUI_OUT}/cancel_end.json && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/cancel.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/cancel.jsonl --input-script ${GUI_OUT}/export_cancel.script && ${CHECK} info ${GUI_OUT}/cancel_mid.json /export/total=@/frame_count '/export/submitted>0' '/export/cancel_px/0<860' '/export/cancel_px/2>860' '/export/cancel_px/1<96' '/export/cancel_px/3>96' && ${CHECK} info ${GUI_OUT}/cancel_end.json /export=null '/notice~export cancelled' && test ! -e ${GUI_OUT}/cancel.mp4 && test ! -e ${GUI_OUT}/cancel.mp4.partial")
+
+# Drag to perturb through synthetic mouse input: a person held follows the mouse while the
+# episode plays, the steps taken meanwhile are recorded with it, and release pauses again.
+file(READ ${ED}/drag_person.script DRAG_SCRIPT)
+string(REPLACE DRAG_OUT ${GUI_OUT} DRAG_SCRIPT "${DRAG_SCRIPT}")
+file(WRITE ${GUI_OUT}/drag_person.script "${DRAG_SCRIPT}")
+sfgm_gui_test(gui_drag_person
+  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
