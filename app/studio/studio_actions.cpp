@@ -154,6 +154,10 @@ void Studio::build_actions() {
   t.add(act("Jump to the largest heading change", "H", {K{GLFW_KEY_H}}, Menu::simulation, Modes::simulate, false, false,
             in_live, nullptr, cmd(Command::jump_heading)));
 
+  t.add(act(
+      "Side by side: the other parameter sources as ghosts", "G", {K{GLFW_KEY_G}}, Menu::simulation, Modes::simulate,
+      false, true, nullptr, [this] { return ghosts_.active(); }, [this] { toggle_ghosts(); }));
+
   // Training
   t.add(act("Start", "", {}, Menu::training, Modes::simulate, false, false, training_off, nullptr,
             cmd(Command::start_training)));

@@ -161,6 +161,7 @@ Studio::Studio(StudioOptions options)
     settings_.layers.set_all(true);  // --layers can then take some away, to measure them
     auto_restart_ = true;
   }
+  if (options_.ghosts || automation_.bench()) toggle_ghosts();  // the bench measures them too
   if (!options_.layers.empty()) apply_layer_spec(options_.layers);
   if (options_.play || automation_.bench()) steps_.play();
   if (automation_.wants_training()) {

@@ -16,6 +16,7 @@
 #include "app/studio/automation.hpp"
 #include "app/studio/edit_mode.hpp"
 #include "app/studio/export_job.hpp"
+#include "app/studio/ghost_runs.hpp"
 #include "app/studio/global_path_cache.hpp"
 #include "app/studio/input_script.hpp"
 #include "app/studio/key_queue.hpp"
@@ -99,6 +100,10 @@ class Studio {
   // Drag to perturb (studio_drag.cpp): a left drag on a person or the partner of the live
   // episode holds it with a hand while the episode runs.
   void frame_drag(bool mouse_in_viewport);
+  // Side by side (studio_ghosts.cpp).
+  void toggle_ghosts();
+  void draw_compare_panel();
+  nlohmann::json ghosts_info() const;
   void draw_drag_overlay(ImDrawList* list, const Frame& frame) const;
 
   // The action table (studio_actions.cpp).
@@ -126,7 +131,8 @@ class Studio {
   void draw_export_progress();
   render::RenderStats draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
                                       const Scenario& scenario, const Frame& frame, SceneHistory history,
-                                      const SceneLayers& layers, const SceneView& view);
+                                      const SceneLayers& layers, const SceneView& view,
+                                      const GhostRuns* ghosts = nullptr);
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
   void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history,
@@ -186,6 +192,7 @@ class Studio {
     bool resume_paused = false;  // the episode was paused: pause it again on release
   };
   std::optional<Drag> drag_;
+  GhostRuns ghosts_;
   std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;

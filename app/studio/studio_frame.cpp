@@ -146,6 +146,7 @@ void Studio::frame_advance(double wall_dt_s) {
   }
   if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
     view_.cursor = live_->frame_count() - 1;
+  ghosts_.follow(*live_);  // side by side: the ghosts keep up with the live episode
 }
 
 }  // namespace sfgm::studio

@@ -135,6 +135,7 @@ nlohmann::json Studio::info() const {
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},
+          {"ghosts", ghosts_info()},
           {"drag", drag_ ? drag_->name : std::string()},
           {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},

@@ -27,11 +27,12 @@ std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   app.add_option("--frame", o.replay_frame, "Frame of the replay to show")->check(cli::whole_in(0, 100000000));
   app.add_option("--layers", o.layers, "Layers: all, none, or a list like +lrf,-forces,+zones");
   app.add_flag("--play", o.play, "Start playing");
+  app.add_flag("--ghosts", o.ghosts, "Run the other parameter sources on the same trial, drawn as ghosts (G)");
   app.add_option("--info", o.info_path, "With --screenshot: write what was shown (frame, camera) as JSON");
   app.add_option("--train-episodes", o.train_episodes, "Start a live training of N episodes from the UI")
       ->check(cli::whole_in(0, 10000000));
   app.add_option("--tab", o.tab, "Right panel tab to show: inspector, q-values, forces, training")
-      ->check(CLI::IsMember({"inspector", "q-values", "forces", "training"}));
+      ->check(CLI::IsMember({"inspector", "q-values", "forces", "compare", "training"}));
   app.add_flag("--no-settings", o.no_settings, "Do not read or write the settings file");
   app.add_flag("--edit", o.edit, "Start in edit mode (the scenario editor)");
   app.add_option("--input-script", o.input_script_path, "Replay mouse and key events from FILE (docs/EDITOR.md)");

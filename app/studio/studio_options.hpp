@@ -19,6 +19,7 @@ struct StudioOptions {
   std::optional<int> replay_frame;  // --frame K
   std::string layers;               // --layers "all", "none", "+lrf,-forces", ...
   bool play = false;                // --play: start playing
+  bool ghosts = false;              // --ghosts: side by side with the other parameter sources
   std::string info_path;            // --info OUT.json: what was shown (frame, camera, colours)
   int train_episodes = 0;           // --train-episodes N: start training from the UI first
   bool no_settings = false;         // --no-settings: neither read nor write the settings file

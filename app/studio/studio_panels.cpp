@@ -103,6 +103,10 @@ void Studio::frame_panels() {
                                                 view_.cursor, palette_);
           ImGui::EndTabItem();
         }
+        if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
+          draw_compare_panel();
+          ImGui::EndTabItem();
+        }
         if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
           draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
                               training_.worker.finished_trainer() != nullptr, actions_);

@@ -75,17 +75,20 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   glfwGetWindowSize(glfw_, &win_w, &win_h);
   SceneView view = scene_view();
   view.global_path = global_path;
+  const bool ghosts = ghosts_.active() && view_.source == ViewSource::live;
   scene_stats_ = draw_scene_into(camera_, fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)),
-                                 scenario, frame, history, settings_.layers, view);
+                                 scenario, frame, history, settings_.layers, view, ghosts ? &ghosts_ : nullptr);
 }
 
 render::RenderStats Studio::draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
                                             const Scenario& scenario, const Frame& frame, SceneHistory history,
-                                            const SceneLayers& layers, const SceneView& view) {
+                                            const SceneLayers& layers, const SceneView& view, const GhostRuns* ghosts) {
   renderer_->begin(camera);
   render::draw_metric_grid(*renderer_, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
                            {0.30f, 0.31f, 0.34f, 1.0f});
   draw_scene(*renderer_, scenario, frame, layers, view, palette_, history);
+  if (ghosts != nullptr)
+    draw_ghosts(*renderer_, *ghosts, static_cast<std::size_t>(frame.index), view.robot_body, view.metres_per_pixel);
   return renderer_->flush(fb_w, fb_h, fb_scale);
 }
 

@@ -178,3 +178,15 @@ string(REPLACE DRAG_OUT ${GUI_OUT} DRAG_SCRIPT "${DRAG_SCRIPT}")
 file(WRITE ${GUI_OUT}/drag_person.script "${DRAG_SCRIPT}")
 sfgm_gui_test(gui_drag_person
   "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
+
+# Side by side: with the policy driving, G adds the fixed mid levels and the tuned levels as
+# ghosts, stepped with the live episode; the mid-level ghost is exactly the live episode of a
+# run driven by the mid levels (same trial), which in turn shows the policy and tuned ghosts.
+set(POLICY ${PROJECT_SOURCE_DIR}/assets/ql-sfgm.policy)
+foreach(run policy mid)
+  file(READ ${ED}/ghosts.script GHOSTS_SCRIPT)
+  string(REPLACE GHOSTS_INFO ${GUI_OUT}/ghosts_${run}.json GHOSTS_SCRIPT "${GHOSTS_SCRIPT}")
+  file(WRITE ${GUI_OUT}/ghosts_${run}.script "${GHOSTS_SCRIPT}")
+endforeach()
+sfgm_gui_test(gui_ghosts
+  "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")

@@ -16,6 +16,7 @@
 //                                                    colour (most pixels within 3 of it)
 //   gui_check timeline INFO.json                     the timeline is sane: the frame shown is the
 //                                                    cursor's, and the last of frame_count
+//   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
 //       /pointer~TEXT     the string there contains TEXT
@@ -349,6 +350,26 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
   return failures == 0 ? 0 : 1;
 }
 
+// Ghost `g` of `a` shows the very frame that `b` (the same trial, driven live by the ghost's
+// source) shows: same index, same robot pose.
+int check_ghost_is_live(const std::string& a_path, std::size_t g, const std::string& b_path) {
+  const nlohmann::json a = load_json(a_path), b = load_json(b_path);
+  if (!a.contains("ghosts") || a["ghosts"].size() <= g) {
+    std::cerr << a_path << " has no ghost " << g << "\n";
+    return 1;
+  }
+  const auto& ghost = a["ghosts"][g];
+  expect(ghost["frame_index"] == b["frame_index"],
+         "the ghost shows frame " + b["frame_index"].dump() + " (is " + ghost["frame_index"].dump() + ")");
+  const double dx = ghost["robot"][0].get<double>() - b["robot"]["x"].get<double>();
+  const double dy = ghost["robot"][1].get<double>() - b["robot"]["y"].get<double>();
+  const double dh = ghost["robot"][2].get<double>() - b["robot"]["heading_rad"].get<double>();
+  expect(std::abs(dx) + std::abs(dy) + std::abs(dh) < 1e-9,
+         "the ghost's robot is where the live run of its source puts it (off by " + std::to_string(dx) + ", " +
+             std::to_string(dy) + ", " + std::to_string(dh) + ")");
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -359,6 +380,7 @@ int main(int argc, char** argv) {
     if (a.size() == 4 && a[0] == "record") return make_recording(a[1], a[2], std::stoull(a[3]));
     if (a.size() == 5 && a[0] == "replay") return check_replay(a[1], a[2], a[3], std::stoul(a[4]));
     if (a.size() == 3 && a[0] == "training") return check_training(a[1], std::stoul(a[2]));
+    if (a.size() == 4 && a[0] == "ghost_is_live") return check_ghost_is_live(a[1], std::stoul(a[2]), a[3]);
     if (a.size() == 4 && a[0] == "same_frame") return check_same_frame(a[1], a[2], std::stoul(a[3]));
     if ((a.size() == 6 || a.size() == 7) && a[0] == "probe")
       return check_probe(a[1], a[2], a[3], std::stoi(a[4]), std::stoi(a[5]), a.size() == 7 && a[6] == "absent");

@@ -1,0 +1,68 @@
+#include "app/studio/ghost_runs.hpp"
+
+#include <algorithm>
+
+#include "core/draw/scene_draw.hpp"
+
+namespace sfgm::studio {
+
+void GhostRuns::set_sources(std::vector<GhostSource> sources) {
+  sources_ = std::move(sources);
+  runs_.clear();
+  stale_ = true;
+}
+
+void GhostRuns::clear() { set_sources({}); }
+
+void GhostRuns::restart(const LiveSimulation& live) {
+  runs_.clear();
+  for (const GhostSource& s : sources_) {
+    GhostRun run{s, std::make_unique<LiveSimulation>(live.scenario(), live.seed(), s.source)};
+    run.sim->set_source(s.source, s.name);
+    runs_.push_back(std::move(run));
+  }
+  live_ = &live;
+  seed_ = live.seed();
+  scenario_name_ = live.scenario().name;
+  live_frames_ = 0;
+  stale_ = false;
+}
+
+void GhostRuns::follow(const LiveSimulation& live) {
+  if (sources_.empty()) return;
+  const std::size_t frames = live.trajectory().frames.size();
+  if (stale_ || &live != live_ || live.seed() != seed_ || live.scenario().name != scenario_name_ ||
+      frames < live_frames_)
+    restart(live);
+  live_frames_ = frames;
+  for (GhostRun& g : runs_) {
+    g.sim->set_hand(live.hand());
+    // Each ghost as many decisions in as the live episode (all of its own when that ended).
+    while (!g.sim->done() && (live.done() || g.sim->trajectory().frames.size() < frames)) g.sim->step();
+    g.sim->set_hand(std::nullopt);
+  }
+}
+
+void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
+                 double metres_per_pixel) {
+  for (const GhostRun& g : ghosts.runs()) {
+    const std::size_t n = g.sim->frame_count();
+    if (n == 0) continue;
+    const std::size_t shown = std::min(frame, n - 1);
+    const Color c = g.source.colour;
+    const Color trail{c.r, c.g, c.b, 0.55f};
+    // The robot's trail up to the frame shown, thinned to a vertex every few pixels.
+    Vec2 last = g.sim->frame(0).robot.position;
+    for (std::size_t i = 1; i <= shown; ++i) {
+      const Vec2 p = g.sim->frame(i).robot.position;
+      if ((p - last).norm() < 3.0 * metres_per_pixel && i != shown) continue;
+      draw.segment(last, p, trail);
+      last = p;
+    }
+    const Frame& f = g.sim->frame(shown);
+    draw.circle(f.partner.position, f.partner.radius_m, Color{c.r, c.g, c.b, 0.18f}, Color{c.r, c.g, c.b, 0.6f});
+    draw_p3dx(draw, f.robot, body, Color{c.r, c.g, c.b, 0.35f}, Color{c.r, c.g, c.b, 0.85f});
+  }
+}
+
+}  // namespace sfgm::studio

@@ -1,0 +1,58 @@
+#pragma once
+// Side by side: the live episode's very trial (scenario and seed) run at once by other
+// parameter sources (the fixed mid levels, the policy, the tuned fixed levels the policy file
+// keeps), stepped in lockstep with the live episode and drawn as translucent ghosts in its
+// view. A hand on the live episode (drag to perturb) is applied to every ghost too, so the
+// trial stays the same one. No GL here.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/studio/live_simulation.hpp"
+#include "core/draw/debug_draw.hpp"
+#include "core/sim/robot_spec.hpp"
+
+namespace sfgm::studio {
+
+struct GhostSource {
+  std::string name;
+  std::shared_ptr<ParameterSource> source;
+  Color colour;
+};
+
+class GhostRuns;
+
+struct GhostRun {
+  GhostSource source;
+  std::unique_ptr<LiveSimulation> sim;
+};
+
+// The ghosts' robots (footprint, trail) and partners at frame `frame` of each (its last when
+// shorter), translucent in each ghost's colour.
+void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
+                 double metres_per_pixel);
+
+class GhostRuns {
+ public:
+  void set_sources(std::vector<GhostSource> sources);  // restarts on the next follow()
+  void clear();
+  bool active() const { return !sources_.empty(); }
+  // Keeps every ghost on the live episode's trial and as many decisions in: a new seed,
+  // scenario, reset or branch restarts them; once the live episode has ended they run on
+  // to their own end, so their metrics are whole.
+  void follow(const LiveSimulation& live);
+  const std::vector<GhostRun>& runs() const { return runs_; }
+
+ private:
+  void restart(const LiveSimulation& live);
+  std::vector<GhostSource> sources_;
+  std::vector<GhostRun> runs_;
+  const LiveSimulation* live_ = nullptr;
+  std::uint64_t seed_ = 0;
+  std::string scenario_name_;
+  std::size_t live_frames_ = 0;
+  bool stale_ = true;
+};
+
+}  // namespace sfgm::studio
