@@ -56,6 +56,7 @@ void Studio::frame_input() {
   if (!io.WantCaptureMouse &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)))
     camera_.pan_pixels(io.MouseDelta.x, io.MouseDelta.y);
+  frame_drag(!io.WantCaptureMouse && inside);
 }
 
 void Studio::frame_actions() {
@@ -145,6 +146,7 @@ void Studio::frame_advance(double wall_dt_s) {
   }
   if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
     view_.cursor = live_->frame_count() - 1;
+  ghosts_.follow(*live_);  // side by side: the ghosts keep up with the live episode
 }
 
 }  // namespace sfgm::studio
