@@ -15,6 +15,8 @@
 #include "app/studio/action_table.hpp"
 #include "app/studio/automation.hpp"
 #include "app/studio/edit_mode.hpp"
+#include "app/studio/export_job.hpp"
+#include "app/studio/ghost_runs.hpp"
 #include "app/studio/global_path_cache.hpp"
 #include "app/studio/input_script.hpp"
 #include "app/studio/key_queue.hpp"
@@ -30,8 +32,10 @@
 #include "editor/autosave_slot.hpp"
 #include "render/batch_renderer.hpp"
 #include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
 
 struct GLFWwindow;
+struct ImDrawList;
 
 namespace sfgm {
 struct Policy;
@@ -93,6 +97,14 @@ class Studio {
   bool frame_automation();  // screenshot / exports before the swap; true: stop
   void end_frame();         // swap, settings
   void frame_edit_mode();   // title, notices and the live simulation rebuilt from edits
+  // Drag to perturb (studio_drag.cpp): a left drag on a person or the partner of the live
+  // episode holds it with a hand while the episode runs.
+  void frame_drag(bool mouse_in_viewport);
+  // Side by side (studio_ghosts.cpp).
+  void toggle_ghosts();
+  void draw_compare_panel();
+  nlohmann::json ghosts_info() const;
+  void draw_drag_overlay(ImDrawList* list, const Frame& frame) const;
 
   // The action table (studio_actions.cpp).
   void build_actions();
@@ -112,7 +124,15 @@ class Studio {
   QView q_view();
   void archive_live_episode();
   void start_training();
+  // Replay export (studio_export.cpp): started from the shown episode, its frames rendered a
+  // few per UI frame into an offscreen target and encoded on the export's worker thread.
   void export_gif(const std::string& path);
+  void export_render_frames();
+  void draw_export_progress();
+  render::RenderStats draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
+                                      const Scenario& scenario, const Frame& frame, SceneHistory history,
+                                      const SceneLayers& layers, const SceneView& view,
+                                      const GhostRuns* ghosts = nullptr);
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
   void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history,
@@ -149,6 +169,31 @@ class Studio {
   MetricsCache metrics_;
   Actions actions_;
   PathPrompt prompt_;
+  // What a replay export draws, frozen when it starts (the episode, the camera, the layers),
+  // so the video is the same whatever the user does meanwhile.
+  struct ReplayExport {
+    std::unique_ptr<ExportJob> job;
+    std::unique_ptr<render::OffscreenTarget> target;
+    Scenario scenario;
+    Trajectory trajectory;
+    std::vector<Vec2> global_path;
+    bool has_global_path = false;
+    render::Camera camera;
+    SceneLayers layers;
+    SceneView view;
+    std::size_t stride = 1;
+    float fb_scale = 1.0f;
+  };
+  std::optional<ReplayExport> export_;
+  struct Drag {
+    Hand::Agent agent = Hand::Agent::person;
+    int person = 0;
+    std::string name;
+    bool resume_paused = false;  // the episode was paused: pause it again on release
+  };
+  std::optional<Drag> drag_;
+  GhostRuns ghosts_;
+  std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;
   // Frame timing and notices.

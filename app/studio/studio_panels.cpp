@@ -35,7 +35,7 @@ void Studio::frame_panels() {
   // navigation on the menu bar, so the next hover reopens a menu and the click meant to open
   // it closes it again. Dropping the focus ends that state; the next click opens a menu.
   if (!was_open.empty() && open_menu_.empty()) ImGui::SetWindowFocus(nullptr);
-  draw_path_prompt(prompt_, actions_);
+  draw_path_prompt(prompt_, actions_, settings_.recent_files);
   help_rows_shown_ = actions_.show_help
                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
                          : std::vector<HelpRow>{};
@@ -103,6 +103,10 @@ void Studio::frame_panels() {
                                                 view_.cursor, palette_);
           ImGui::EndTabItem();
         }
+        if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
+          draw_compare_panel();
+          ImGui::EndTabItem();
+        }
         if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
           draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
                               training_.worker.finished_trainer() != nullptr, actions_);
@@ -136,6 +140,7 @@ void Studio::frame_panels() {
     const bool over_viewport = !io.WantCaptureMouse;
     const ImVec2 mouse = over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f);
     hovered_ = draw_agent_labels(overlay, camera_, *s.scenario, *s.frame, mouse, settings_.agent_labels);
+    draw_drag_overlay(overlay, *s.frame);
     zone_labels_.clear();
     if (settings_.layers.state_zones) {
       const std::string zone = draw_zone_labels(overlay, camera_, state_zone_marks(*s.frame, view.zones), mouse,
@@ -168,6 +173,7 @@ void Studio::frame_panels() {
   draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : status_line_);
   overlay->PopClipRect();
   if (!edit_->active()) draw_outcome_banner(s);
+  draw_export_progress();
 }
 
 void Studio::draw_outcome_banner(const ShownEpisode& s) {
