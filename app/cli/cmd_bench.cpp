@@ -38,6 +38,8 @@ class EpisodeRunner {
   EpisodeRunner(const Scenario& scenario, LrfMethod lrf, StageProfile* profile) : scenario_(scenario) {
     config_.record_frames = false;  // throughput of the simulation, not of recording
     config_.lrf_method = lrf;
+    // Episodes of one scenario share its global path, as in training and evaluation.
+    config_.plan_cache = std::make_shared<PlanCache>();
     profile_ = profile;
   }
   void run_for(double slice_s) {

@@ -4,12 +4,19 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "core/sim/obstacle_geometry.hpp"
 #include "core/sim/static_obstacle.hpp"
 
 namespace sfgm {
 namespace {
+
+bool has_standing_people(const Scenario& scenario) {
+  for (const PersonSpec& p : scenario.people)
+    if (p.kind == PersonKind::static_person) return true;
+  return false;
+}
 
 // The scenario with every static person added as a circular obstacle, for planning only.
 Scenario with_standing_people(const Scenario& scenario) {
@@ -39,8 +46,10 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
     return config_.plan_cache ? config_.plan_cache->plan(map, start, goal, config_.planner)
                               : plan_path(map, start, goal, config_.planner);
   };
-  std::optional<Path> path = plan(with_standing_people(scenario_));
-  if (!path) path = plan(scenario_);
+  // Without standing people both maps are the scenario's own: one plan, no copy of it.
+  const bool standing = has_standing_people(scenario_);
+  std::optional<Path> path = plan(standing ? with_standing_people(scenario_) : scenario_);
+  if (!path && standing) path = plan(scenario_);
   if (path) follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
   trajectory_.scenario_name = scenario_.name;
   trajectory_.seed = seed;
@@ -145,7 +154,10 @@ const Frame& Episode::step(const Decision& decision) {
   const double T = config_.decision_period_s;
   const ParameterLevels& levels = decision.levels;
   const SfgmParameters parameters = blend_towards(decision.parameters);
-  const Observation before = observation_;
+  // The observation this decision acts on moves to previous_; sense() refills observation_
+  // in the buffers of the one before (no copy of the scan per decision).
+  std::swap(previous_, observation_);
+  const Observation& before = previous_;
   StageTimer forces_timer(profile_, Stage::forces);
   const ForceBreakdown forces = evaluate_forces(before.force_inputs, parameters, config_.robot);  // eq. 1-15
   const Vec2 v_desired = desired_velocity(before.force_inputs, forces, config_.robot);

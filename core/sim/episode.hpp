@@ -142,6 +142,7 @@ class Episode {
   PathFollower follower_;
   RobotDrive drive_;
   Observation observation_;
+  Observation previous_;  // during step(): the observation the decision acts on
   std::optional<Hand> hand_;
   Trajectory trajectory_;
   Frame last_frame_;
