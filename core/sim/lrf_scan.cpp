@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/sim/world.hpp"
@@ -71,6 +72,51 @@ void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, do
     double r_m = fraction[k] * model.max_range_m;
     if (out.hit_kinds[k] != HitKind::none) {
       if (noise_stddev_m > 0.0 && rng) r_m += noise(*rng);
+      r_m = std::clamp(r_m, model.min_range_m, model.max_range_m);
+    } else {
+      r_m = model.max_range_m;
+    }
+    out.ranges_m[k] = static_cast<float>(r_m);
+  }
+}
+
+void finish_ranges_batched(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
+                           std::mt19937_64* rng, LrfScan& out, NoisePairs& pairs) {
+  const std::size_t n = fraction.size();
+  const bool noisy = noise_stddev_m > 0.0 && rng;
+  std::size_t hits = 0;
+  for (std::size_t k = 0; k < n; ++k) hits += out.hit_kinds[k] != HitKind::none;
+  // One pair serves two hit beams (the second value is the distribution's saved one); an odd
+  // count leaves the last saved value unused, as the distribution discards it.
+  const std::size_t count = noisy ? (hits + 1) / 2 : 0;
+  pairs.x.resize(count);
+  pairs.y.resize(count);
+  pairs.r2.resize(count);
+  for (std::size_t p = 0; p < count; ++p) {
+    double x, y, r2;
+    do {
+      // libstdc++'s __detail::_Adaptor draws generate_canonical<double, 53>.
+      x = 2.0 * std::generate_canonical<double, std::numeric_limits<double>::digits>(*rng) - 1.0;
+      y = 2.0 * std::generate_canonical<double, std::numeric_limits<double>::digits>(*rng) - 1.0;
+      r2 = x * x + y * y;
+    } while (r2 > 1.0 || r2 == 0.0);
+    pairs.x[p] = x, pairs.y[p] = y, pairs.r2[p] = r2;
+  }
+  for (std::size_t p = 0; p < count; ++p) {
+    const double mult = std::sqrt(-2 * std::log(pairs.r2[p]) / pairs.r2[p]);
+    pairs.y[p] = pairs.y[p] * mult;  // the value returned first
+    pairs.x[p] = pairs.x[p] * mult;  // the saved one, returned next
+  }
+  out.ranges_m.resize(n);
+  std::size_t hit = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    double r_m = fraction[k] * model.max_range_m;
+    if (out.hit_kinds[k] != HitKind::none) {
+      if (noisy) {
+        const double normal = hit % 2 == 0 ? pairs.y[hit / 2] : pairs.x[hit / 2];
+        r_m += normal * noise_stddev_m + 0.0;  // ret * stddev + mean
+      }
+      ++hit;
       r_m = std::clamp(r_m, model.min_range_m, model.max_range_m);
     } else {
       r_m = model.max_range_m;
@@ -176,7 +222,7 @@ void LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64
   std::sort(edge_order_.begin(), edge_order_.end());
   for (const auto& [distance, i] : edge_order_) sweep_edge(edges_[static_cast<std::size_t>(i)]);
   out.hit_kinds = kind_;
-  lrf_detail::finish_ranges(model_, fraction_, noise_stddev_m, rng, out);
+  lrf_detail::finish_ranges_batched(model_, fraction_, noise_stddev_m, rng, out, noise_pairs_);
 }
 
 // Beam index ranges covering [centre + low, centre + high] (relative to the heading), with a

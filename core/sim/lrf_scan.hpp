@@ -25,6 +25,13 @@ class World;
 
 enum class LrfMethod : std::uint8_t { analytic, box2d };
 
+namespace lrf_detail {
+// The accepted uniform pairs of the range noise of one scan (finish_ranges_batched).
+struct NoisePairs {
+  std::vector<double> x, y, r2;
+};
+}  // namespace lrf_detail
+
 class LrfScanner {
  public:
   // Prepares the world's static geometry (it never moves) for this model's beams.
@@ -65,6 +72,7 @@ class LrfScanner {
   std::vector<float> dx_, dy_, dd_, fraction_;
   std::vector<HitKind> kind_;
   std::vector<std::pair<float, int>> edge_order_;  // edges by distance from the sensor
+  lrf_detail::NoisePairs noise_pairs_;
   std::array<std::pair<int, int>, 3> ranges_{};
   int range_count_ = 0;
 };
@@ -80,9 +88,16 @@ namespace lrf_detail {
 // takes it) into p2x/p2y and the start into p1x/p1y.
 void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1x, float& p1y, std::vector<float>& p2x,
               std::vector<float>& p2y);
-// Fraction -> range, with noise on the beams that hit.
+// Fraction -> range, with noise on the beams that hit: one std::normal_distribution draw per hit
+// beam, in beam order (the plain way, as the naive program and the reference scan draw it).
 void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
                    std::mt19937_64* rng, LrfScan& out);
+// The same ranges and the same random stream, drawn faster: std::normal_distribution's polar
+// method (libstdc++) replayed in three passes - the accepted uniform pairs, then their
+// logarithms and roots, then the ranges - so the independent pairs overlap in the pipeline.
+// `pairs` is scratch, kept to avoid allocating.
+void finish_ranges_batched(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
+                           std::mt19937_64* rng, LrfScan& out, NoisePairs& pairs);
 }  // namespace lrf_detail
 
 }  // namespace sfgm

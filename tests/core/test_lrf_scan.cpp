@@ -243,3 +243,37 @@ TEST(LrfScan, ReusedScanDrawsTheSameNoiseAsTheReference) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
+  // finish_ranges_batched replays std::normal_distribution: every range the same float and the
+  // generator in the same state after, for odd and even hit counts, none, and every beam a hit.
+  const LrfModel model = lrf_model(LrfPreset::urg_04lx);
+  std::mt19937_64 pattern(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  lrf_detail::NoisePairs pairs;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double hit_share = trial == 0 ? 0.0 : trial == 1 ? 1.0 : u(pattern);
+    LrfScan plain;
+    plain.hit_kinds.resize(static_cast<std::size_t>(model.beam_count));
+    std::vector<float> fraction(static_cast<std::size_t>(model.beam_count));
+    for (std::size_t k = 0; k < fraction.size(); ++k) {
+      fraction[k] = static_cast<float>(u(pattern));
+      plain.hit_kinds[k] = u(pattern) < hit_share ? HitKind::obstacle : HitKind::none;
+    }
+    LrfScan batched = plain;
+    const double stddev = trial % 3 == 0 ? 0.01 : trial % 3 == 1 ? 0.3 : 0.0;
+    std::mt19937_64 a(100 + trial), b(100 + trial);
+    lrf_detail::finish_ranges(model, fraction, stddev, &a, plain);
+    lrf_detail::finish_ranges_batched(model, fraction, stddev, &b, batched, pairs);
+    ASSERT_EQ(plain.ranges_m.size(), batched.ranges_m.size());
+    for (std::size_t k = 0; k < plain.ranges_m.size(); ++k)
+      ASSERT_EQ(plain.ranges_m[k], batched.ranges_m[k]) << "trial " << trial << " beam " << k;
+    ASSERT_EQ(a(), b()) << "trial " << trial;  // the same number of draws
+  }
+}
+
+}  // namespace
+}  // namespace sfgm
