@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "app/cli/train_seeds.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/output_path.hpp"
 #include "core/io/output_set.hpp"
@@ -33,6 +35,8 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   bool seed_given = false;
   std::string out;
+  std::string seeds;  // --seeds: independent runs, one process per seed
+  int jobs = 0;       // at a time (0: one per core)
   bool resume = false;
   std::int64_t checkpoint_every = 0;
   std::string layout = "per-parameter";
@@ -133,6 +137,13 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
 
 void train(const TrainOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
+  if (!o.seeds.empty()) {
+    if (o.seed_given) throw std::runtime_error("--seed and --seeds: give one of them");
+    const std::vector<unsigned long long> seeds = parse_seed_list(o.seeds);
+    const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+    if (const int status = run_seeds(seeds, o.out, jobs); status != 0) std::exit(status);
+    return;
+  }
   std::vector<std::string> inputs = o.scenarios;
   inputs.insert(inputs.end(), o.validate_on.begin(), o.validate_on.end());
   for (const std::filesystem::path& out : output_files(o.out)) check_output_path(out.string(), inputs);
@@ -298,6 +309,11 @@ void add_train_command(CLI::App& app) {
          "--seed", [o](std::uint64_t s) { o->seed = s, o->seed_given = true; }, "Training seed (default 1)")
       ->check(seed_value());
   cmd->add_option("--out", o->out, "Policy file to write (and to continue with --resume)")->required();
+  cmd->add_option("--seeds", o->seeds,
+                  "Independent trainings, e.g. 1-8 or 1,3,5: one process per seed on all cores, each writing "
+                  "--out with .seedS before .policy (the same files as that seed's own run)");
+  cmd->add_option("--jobs", o->jobs, "With --seeds: trainings at a time (default: one per core)")
+      ->check(whole_in(1, 256));
   cmd->add_flag("--resume", o->resume, "Continue the checkpoint at --out up to --episodes in total");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Save the policy every K episodes (0: only at the end)")
       ->check(whole_in(0, 100000000));
