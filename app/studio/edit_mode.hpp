@@ -64,7 +64,7 @@ class EditMode {
   void draw_mode_switch();  // both modes: Simulate | Edit
   void draw_left_panel(const render::Camera& camera);
   void draw_right_panel();
-  void draw_status_bar(const render::Camera& camera);
+  void draw_status_bar(const render::Camera& camera) const;
   void draw_modals();
   void draw_overlay(ImDrawList* list, const render::Camera& camera) const;
   void draw_scene(DebugDraw& draw, const render::Camera& camera, const ScenePalette& palette) const;
@@ -79,10 +79,6 @@ class EditMode {
   bool save_to(const std::string& path);
   void ask_unsaved(Pending then);
   void after_confirm();
-  void draw_toolbar();
-  void draw_properties();
-  void draw_scenario_fields();
-  void draw_validation();
   void notice(std::string text) { notices_.push_back(std::move(text)); }
 
   EditModeConfig config_;

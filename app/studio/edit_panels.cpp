@@ -1,5 +1,8 @@
-// Edit mode's panels and modals: the mode switch, toolbar, validation list, status bar and
-// the prompts (the property panels: edit_properties.cpp).
+// Edit mode's panels and modals: the toolbar, validation list and status bar as free
+// functions of the session they show (edit_panels.hpp; the property panels are in
+// edit_properties.cpp), and EditMode's mode switch, panel layout and prompts.
+#include "app/studio/edit_panels.hpp"
+
 #include <imgui.h>
 
 #include <array>
@@ -44,8 +47,8 @@ void EditMode::draw_mode_switch() {
   ImGui::Separator();
 }
 
-void EditMode::draw_toolbar() {
-  editor::EditorSession& s = session_;
+ToolbarRequests draw_edit_toolbar(editor::EditorSession& s, int& snap_choice) {
+  ToolbarRequests requests;
   const float avail = ImGui::GetContentRegionAvail().x;
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const float w = (avail - 2 * spacing) / 3.0f;
@@ -83,12 +86,10 @@ void EditMode::draw_toolbar() {
   ImGui::Checkbox("Snap to grid (Ctrl+G)", &s.snap.enabled);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
-  float step = static_cast<float>(s.snap.step_m);
-  if (ImGui::Combo("##step", &snap_choice_, "0.05 m\0000.1 m\0000.25 m\0000.5 m\0001 m\0")) {
+  if (ImGui::Combo("##step", &snap_choice, "0.05 m\0000.1 m\0000.25 m\0000.5 m\0001 m\0")) {
     constexpr double kSteps[] = {0.05, 0.1, 0.25, 0.5, 1.0};
-    s.snap.step_m = kSteps[snap_choice_];
+    s.snap.step_m = kSteps[snap_choice];
   }
-  (void)step;
   ImGui::BeginDisabled(!s.can_undo());
   if (ImGui::Button("Undo")) s.undo();
   ImGui::EndDisabled();
@@ -97,15 +98,14 @@ void EditMode::draw_toolbar() {
   if (ImGui::Button("Redo")) s.redo();
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::Button("New...")) ask_unsaved(Pending::new_scenario);
+  requests.new_scenario = ImGui::Button("New...");
   ImGui::SameLine();
-  if (ImGui::Button("Save as...")) {
-    open_save_as(s.path());
-  }
+  requests.save_as = ImGui::Button("Save as...");
+  return requests;
 }
 
-void EditMode::draw_validation() {
-  const editor::ValidationReport& r = session_.validation();
+void draw_edit_validation(editor::EditorSession& session) {
+  const editor::ValidationReport& r = session.validation();
   if (r.ok()) {
     ImGui::TextColored(ImVec4(0.35f, 0.86f, 0.45f, 1.0f), "No problems: `sfgm validate` accepts it.");
     if (r.path) ImGui::TextDisabled("path start -> goal %.1f m (dashed green)", r.path->length_m());
@@ -118,25 +118,30 @@ void EditMode::draw_validation() {
     ImGui::Bullet();
     ImGui::TextWrapped("%s: %s", issue.location.c_str(), issue.message.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("click to select it");
-    if (ImGui::IsItemClicked() && issue.item && editor::item_exists(session_.scenario(), *issue.item))
-      session_.selection = {*issue.item};
+    if (ImGui::IsItemClicked() && issue.item && editor::item_exists(session.scenario(), *issue.item))
+      session.selection = {*issue.item};
     ImGui::PopID();
   }
 }
 
 void EditMode::draw_left_panel(const render::Camera& /*camera*/) {
   draw_mode_switch();
-  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) draw_toolbar();
-  if (ImGui::CollapsingHeader("Properties", ImGuiTreeNodeFlags_DefaultOpen)) draw_properties();
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const ToolbarRequests requests = draw_edit_toolbar(session_, snap_choice_);
+    if (requests.new_scenario) ask_unsaved(Pending::new_scenario);
+    if (requests.save_as) open_save_as(session_.path());
+  }
+  if (ImGui::CollapsingHeader("Properties", ImGuiTreeNodeFlags_DefaultOpen)) draw_edit_properties(session_);
 }
 
 void EditMode::draw_right_panel() {
-  if (ImGui::CollapsingHeader("Scenario", ImGuiTreeNodeFlags_DefaultOpen)) draw_scenario_fields();
-  if (ImGui::CollapsingHeader("Validation", ImGuiTreeNodeFlags_DefaultOpen)) draw_validation();
+  if (ImGui::CollapsingHeader("Scenario", ImGuiTreeNodeFlags_DefaultOpen)) draw_edit_scenario_fields(session_);
+  if (ImGui::CollapsingHeader("Validation", ImGuiTreeNodeFlags_DefaultOpen)) draw_edit_validation(session_);
 }
 
-void EditMode::draw_status_bar(const render::Camera& /*camera*/) {
-  const editor::EditorSession& s = session_;
+void EditMode::draw_status_bar(const render::Camera& /*camera*/) const { draw_edit_status_bar(session_); }
+
+void draw_edit_status_bar(const editor::EditorSession& s) {
   ImGui::AlignTextToFramePadding();
   ImGui::Text("EDIT  %s  |  cursor %.2f, %.2f m  |  snap %s  |  %s%s  |  undo %s", editor::tool_name(s.tool()),
               s.cursor().x(), s.cursor().y(),

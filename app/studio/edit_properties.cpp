@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <variant>
 
-#include "app/studio/edit_mode.hpp"
+#include "app/studio/edit_panels.hpp"
 #include "core/io/scenario_io.hpp"
 
 namespace sfgm::studio {
@@ -100,8 +100,7 @@ void vertex_list(Fields& f, std::vector<Vec2>& points, std::size_t min_count, ed
 
 }  // namespace
 
-void EditMode::draw_properties() {
-  editor::EditorSession& s = session_;
+void draw_edit_properties(editor::EditorSession& s) {
   Scenario& sc = s.edit();
   Fields f(s);
   if (s.selection.empty()) {
@@ -246,8 +245,7 @@ void EditMode::draw_properties() {
   ImGui::PopID();
 }
 
-void EditMode::draw_scenario_fields() {
-  editor::EditorSession& s = session_;
+void draw_edit_scenario_fields(editor::EditorSession& s) {
   Scenario& sc = s.edit();
   Fields f(s);
   if (!begin_props("scenario")) return;
