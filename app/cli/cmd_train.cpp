@@ -50,6 +50,7 @@ struct TrainOptions {
   double discount = QLearningConfig{}.discount;
   bool sample_average_start = QLearningConfig{}.sample_average_start;
   std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
+  std::string fallback = "mid";  // what untrusted states play: mid levels or the tuned set
   bool tune_baseline = true;
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
@@ -164,6 +165,9 @@ void train(const TrainOptions& o) {
   config.q.discount = o.discount;
   config.q.sample_average_start = o.sample_average_start;
   config.q.trusted_updates = o.trusted_updates;
+  if (o.fallback != "mid" && o.fallback != "tuned") throw std::runtime_error("--fallback must be mid or tuned");
+  if (o.fallback == "tuned" && config.q.layout == ActionLayout::joint)
+    throw std::runtime_error("--fallback tuned needs the per-parameter layout (a joint action sets all 12 alike)");
   if (order != "cycle" && order != "sample") throw std::runtime_error("--order must be cycle or sample");
   config.order = order == "sample" ? ScenarioOrder::sample : ScenarioOrder::cycle;
   config.hold_while_state_unchanged = !o.decide_every_step;
@@ -185,6 +189,35 @@ void train(const TrainOptions& o) {
     trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
     std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
   } else {
+    // A fresh run: the tuned baseline first, so that --fallback tuned can start from it.
+    const auto start = std::chrono::steady_clock::now();
+    if (o.tune_baseline) {
+      TuningConfig tc;
+      const auto method = tuning_method_from_name(o.tune_method);
+      if (!method)
+        throw std::runtime_error("--tune-method must be cmaes, sga or random-local, not '" + o.tune_method + "'");
+      tc.method = *method;
+      tc.budget = o.tune_budget;
+      tc.episodes_per_scenario = o.tune_episodes;
+      tc.random_candidates = o.tune_candidates;
+      tc.local_rounds = o.tune_rounds;
+      tc.seed = mix_seed(o.seed, 0x62617365ULL);
+      tc.threads = o.threads;
+      if (!o.quiet)
+        std::cerr << "tuning the fixed-parameter baseline (" << o.tune_method << ", "
+                  << (tc.method == TuningMethod::random_local ? 1 + tc.random_candidates + tc.local_rounds : tc.budget)
+                  << " candidates x " << tc.episodes_per_scenario << " episodes per scenario, at most "
+                  << tc.max_episodes_per_candidate << " per candidate) ...\n";
+      tuned = tune_fixed_levels(scenarios, tc);
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!o.quiet)
+        std::cerr << "tuned baseline: score " << tuned->score << ", success " << tuned->success_percent
+                  << " % on the training scenarios, " << t << " s\n";
+    }
+    if (o.fallback == "tuned") {
+      if (!tuned) throw std::runtime_error("--fallback tuned needs the tuned baseline: drop --no-tune-baseline");
+      config.q.fallback_levels = tuned->levels;
+    }
     trainer.emplace(std::move(scenarios), config, o.seed);
   }
 
@@ -194,31 +227,6 @@ void train(const TrainOptions& o) {
     v.every_episodes = o.validate_every;
     v.trials_per_scenario = o.validate_trials;
     trainer->set_validation(std::move(v));
-  }
-
-  const auto start = std::chrono::steady_clock::now();
-  if (!tuned && o.tune_baseline) {
-    TuningConfig tc;
-    const auto method = tuning_method_from_name(o.tune_method);
-    if (!method)
-      throw std::runtime_error("--tune-method must be cmaes, sga or random-local, not '" + o.tune_method + "'");
-    tc.method = *method;
-    tc.budget = o.tune_budget;
-    tc.episodes_per_scenario = o.tune_episodes;
-    tc.random_candidates = o.tune_candidates;
-    tc.local_rounds = o.tune_rounds;
-    tc.seed = mix_seed(trainer->seed(), 0x62617365ULL);
-    tc.threads = o.threads;
-    if (!o.quiet)
-      std::cerr << "tuning the fixed-parameter baseline (" << o.tune_method << ", "
-                << (tc.method == TuningMethod::random_local ? 1 + tc.random_candidates + tc.local_rounds : tc.budget)
-                << " candidates x " << tc.episodes_per_scenario << " episodes per scenario, at most "
-                << tc.max_episodes_per_candidate << " per candidate) ...\n";
-    tuned = tune_fixed_levels(trainer->scenarios(), tc);
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!o.quiet)
-      std::cerr << "tuned baseline: score " << tuned->score << ", success " << tuned->success_percent
-                << " % on the training scenarios, " << t << " s\n";
   }
 
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -305,6 +313,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--trusted-updates", o->trusted_updates,
                   "The trained policy plays only actions updated at least N times in a state, else the mid level (8)")
       ->check(whole_in(1, 255));
+  cmd->add_option("--fallback", o->fallback,
+                  "What the policy plays where no action is trusted (and ties lean to): mid (default, level 13) or "
+                  "tuned (the tuned fixed set: the policy is the tuned set plus learned corrections)");
   cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
   cmd->add_option("--tune-method", o->tune_method,
                   "Baseline search: cmaes (pagmo2 CMA-ES, default), sga (pagmo2 genetic algorithm) or random-local");

@@ -26,23 +26,30 @@ namespace {
 constexpr double kMaxAbsInitialQ = 1e6;
 constexpr std::int64_t kMaxTrustedUpdates = 255;  // update counts saturate at 255
 
+Json levels_to_json(const ParameterLevels& levels);
+ParameterLevels levels_from_json(JsonReader& r, const Json& j, const Pointer& at);
+
 Json config_to_json(const TrainingConfig& c) {
-  return {{"layout", std::string(layout_name(c.q.layout))},
-          {"learning_rate", c.q.learning_rate},
-          {"discount", c.q.discount},
-          {"epsilon_start", c.q.epsilon_start},
-          {"epsilon_decay", c.q.epsilon_decay},
-          {"epsilon_min", c.q.epsilon_min},
-          {"initial_q", static_cast<double>(c.q.initial_q)},
-          {"sample_average_start", c.q.sample_average_start},
-          {"trusted_updates", c.q.trusted_updates},
-          {"scenario_order", c.order == ScenarioOrder::sample ? "sample" : "cycle"},
-          {"hold_while_state_unchanged", c.hold_while_state_unchanged},
-          {"reward", c.guide_reward ? "guide" : "paper"},
-          {"parameter_blend_time_s", c.parameter_blend_time_s},
-          {"states", kStateCount},
-          {"actions", kActionCount},
-          {"parameters", kParameterCount}};
+  Json j = {{"layout", std::string(layout_name(c.q.layout))},
+            {"learning_rate", c.q.learning_rate},
+            {"discount", c.q.discount},
+            {"epsilon_start", c.q.epsilon_start},
+            {"epsilon_decay", c.q.epsilon_decay},
+            {"epsilon_min", c.q.epsilon_min},
+            {"initial_q", static_cast<double>(c.q.initial_q)},
+            {"sample_average_start", c.q.sample_average_start},
+            {"trusted_updates", c.q.trusted_updates},
+            {"scenario_order", c.order == ScenarioOrder::sample ? "sample" : "cycle"},
+            {"hold_while_state_unchanged", c.hold_while_state_unchanged},
+            {"reward", c.guide_reward ? "guide" : "paper"},
+            {"parameter_blend_time_s", c.parameter_blend_time_s},
+            {"states", kStateCount},
+            {"actions", kActionCount},
+            {"parameters", kParameterCount}};
+  // Only when not the mid levels, so that a policy trained without --fallback tuned is the
+  // same file as before the option existed.
+  if (c.q.fallback_levels != mid_levels()) j["fallback_levels"] = levels_to_json(c.q.fallback_levels);
+  return j;
 }
 
 TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at) {
@@ -51,7 +58,7 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
                 {"layout", "learning_rate", "discount", "epsilon_start", "epsilon_decay", "epsilon_min", "initial_q",
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
                  "states", "actions", "parameters"},
-                {"parameter_blend_time_s"}))  // optional: absent in files from before it was an option
+                {"parameter_blend_time_s", "fallback_levels"}))  // optional: absent in older files (and for mid)
     return c;
   if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
     c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;
@@ -72,6 +79,10 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
   if (j.contains("parameter_blend_time_s"))
     c.parameter_blend_time_s =
         r.number_in(j, at, "parameter_blend_time_s", 0.0, 1e3).value_or(c.parameter_blend_time_s);
+  if (j.contains("fallback_levels"))
+    c.q.fallback_levels = levels_from_json(r, j.at("fallback_levels"), at / "fallback_levels");
+  if (c.q.layout == ActionLayout::joint && c.q.fallback_levels != mid_levels())
+    r.error(at / "fallback_levels", "the joint layout falls back to the mid levels only");
   const auto space = [&](const char* key, std::int64_t expected) {
     const Json* v = r.member(j, at, key);
     if (v && !(v->is_number_integer() && v->get<std::int64_t>() == expected))
@@ -155,15 +166,21 @@ Json levels_to_json(const ParameterLevels& levels) {
   return j;
 }
 
+ParameterLevels levels_from_json(JsonReader& r, const Json& j, const Pointer& at) {
+  ParameterLevels levels{};
+  levels.fill(1);
+  std::vector<std::string> keys;
+  for (std::size_t i = 0; i < kParameterCount; ++i) keys.emplace_back(parameter_name(parameter_at(i)));
+  if (r.object(j, at, std::vector<std::string_view>(keys.begin(), keys.end())))
+    for (std::size_t i = 0; i < kParameterCount; ++i)
+      levels[i] = static_cast<int>(r.integer(j, at, keys[i].c_str(), 1, kLevelCount).value_or(1));
+  return levels;
+}
+
 TunedLevels tuned_from_json(JsonReader& r, const Json& j, const Pointer& at) {
   TunedLevels t;
   if (!r.object(j, at, {"levels", "score", "success_percent", "candidates_scored", "method"})) return t;
-  std::vector<std::string> keys;
-  for (std::size_t i = 0; i < kParameterCount; ++i) keys.emplace_back(parameter_name(parameter_at(i)));
-  if (const Json* levels = r.member(j, at, "levels");
-      levels && r.object(*levels, at / "levels", std::vector<std::string_view>(keys.begin(), keys.end())))
-    for (std::size_t i = 0; i < kParameterCount; ++i)
-      t.levels[i] = static_cast<int>(r.integer(*levels, at / "levels", keys[i].c_str(), 1, kLevelCount).value_or(1));
+  if (const Json* levels = r.member(j, at, "levels")) t.levels = levels_from_json(r, *levels, at / "levels");
   t.score = r.number(j, at, "score").value_or(0.0);
   t.success_percent = r.number_in(j, at, "success_percent", 0.0, 100.0).value_or(0.0);
   t.candidates_scored = static_cast<int>(r.integer(j, at, "candidates_scored", 0, INT32_MAX).value_or(0));

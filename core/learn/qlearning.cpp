@@ -20,7 +20,7 @@ bool QLearningConfig::operator==(const QLearningConfig& o) const {
   return layout == o.layout && learning_rate == o.learning_rate && discount == o.discount &&
          epsilon_start == o.epsilon_start && epsilon_decay == o.epsilon_decay && epsilon_min == o.epsilon_min &&
          initial_q == o.initial_q && sample_average_start == o.sample_average_start &&
-         trusted_updates == o.trusted_updates;
+         trusted_updates == o.trusted_updates && fallback_levels == o.fallback_levels;
 }
 
 double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
@@ -48,17 +48,21 @@ int greedy_action(const QRow& q) {
 }
 
 int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates) {
-  constexpr int kMiddle = kActionCount / 2;
+  return greedy_trusted_action(q, updates, min_updates, kActionCount / 2);
+}
+
+int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates, int fallback) {
+  if (fallback < 0 || fallback >= kActionCount) throw std::out_of_range("greedy: fallback action out of range");
   const std::uint32_t least = std::max<std::uint32_t>(1, min_updates);
   int best = -1;
   for (int a = 0; a < kActionCount; ++a) {
     const auto i = static_cast<std::size_t>(a);
     if (updates[i] < least) continue;
     if (best < 0 || q[i] > q[static_cast<std::size_t>(best)] ||
-        (q[i] == q[static_cast<std::size_t>(best)] && std::abs(a - kMiddle) < std::abs(best - kMiddle)))
+        (q[i] == q[static_cast<std::size_t>(best)] && std::abs(a - fallback) < std::abs(best - fallback)))
       best = a;
   }
-  return best < 0 ? kMiddle : best;
+  return best < 0 ? fallback : best;
 }
 
 float max_tried_q(const QRow& q, const CountRow& updates, float initial_q) {
@@ -140,13 +144,21 @@ bool QTables::operator==(const QTables& o) const {
          visits_ == o.visits_;
 }
 
-QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.layout, config.initial_q) {}
+QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.layout, config.initial_q) {
+  for (int level : config_.fallback_levels)
+    if (level < 1 || level > kLevelCount) throw std::invalid_argument("fallback level out of 1..25");
+  if (config_.layout == ActionLayout::joint &&
+      std::any_of(config_.fallback_levels.begin(), config_.fallback_levels.end(),
+                  [&](int l) { return l != config_.fallback_levels[0]; }))
+    throw std::invalid_argument("the joint layout's fallback must be one level for all 12 parameters");
+}
 
 Action QLearner::greedy(std::uint32_t state) const {
   Action a;
   for (int t = 0; t < tables_.table_count(); ++t)
     a.index[static_cast<std::size_t>(t)] =
-        greedy_trusted_action(tables_.row(t, state), tables_.update_counts(t, state), config_.trusted_updates);
+        greedy_trusted_action(tables_.row(t, state), tables_.update_counts(t, state), config_.trusted_updates,
+                              config_.fallback_levels[static_cast<std::size_t>(t)] - 1);
   if (tables_.table_count() == 1) a.index.fill(a.index[0]);
   return a;
 }

@@ -37,8 +37,14 @@ struct QLearningConfig {
   // rewards being mostly negative, the least-tried action looks best. false: eta throughout.
   bool sample_average_start = true;
   // The trained policy trusts only actions updated at least this often in a state; where no
-  // action is trusted it plays the middle level (the fixed mid-level parameters).
+  // action is trusted it plays the fallback level (by default the middle level: the fixed
+  // mid-level parameters).
   std::uint32_t trusted_updates = 8;
+  // What a table plays where none of its actions is trusted, and where trusted actions tie
+  // (the nearest wins): level 13 everywhere (mid, the default), or the tuned fixed set
+  // (`--fallback tuned`: the policy is then "the tuned set plus learned corrections"; a
+  // deviation from the paper, docs/LEARNING.md). The joint layout needs all 12 equal.
+  ParameterLevels fallback_levels = mid_levels();
   bool operator==(const QLearningConfig& o) const;
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
 };
@@ -62,6 +68,9 @@ int greedy_action(const QRow& q);
 // action's initial Q says nothing about it, and one tried once or twice is mostly noise.
 // Ties as greedy_action; with nothing trusted, the middle level. What the trained policy runs.
 int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates);
+// The same with another fallback action (0..24) in place of the middle one: played when
+// nothing is trusted, and ties go to the action nearest it.
+int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t min_updates, int fallback);
 // The bootstrap value max_a' Q(x', a') over the actions tried in x' (initial_q if none).
 float max_tried_q(const QRow& q, const CountRow& updates, float initial_q);
 // Exploration: draws an action with eq. (18)'s probabilities normalised to sum 1.

@@ -78,6 +78,20 @@ TEST(PolicyIo, RoundTripKeepsEverything) {
   EXPECT_EQ(serialize_policy(q), serialize_policy(p));
 }
 
+TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
+  Policy p = sample_policy();
+  EXPECT_EQ(serialize_policy(p).find("fallback_levels"), std::string::npos);  // mid: the file as before
+  TrainingConfig config = p.config;
+  config.q.fallback_levels = p.tuned_baseline->levels;
+  Policy tuned{config, p.seed, p.scenarios, p.history, p.tuned_baseline, QLearner(config.q)};
+  const std::string bytes = serialize_policy(tuned);
+  EXPECT_NE(bytes.find("fallback_levels"), std::string::npos);
+  const Policy q = parse_policy(bytes, "mem");
+  EXPECT_EQ(q.config.q.fallback_levels, p.tuned_baseline->levels);
+  EXPECT_EQ(q.learner.config().fallback_levels, p.tuned_baseline->levels);
+  EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
+}
+
 TEST(PolicyIo, OnlyVisitedStatesAreStored) {
   const Policy p = sample_policy();
   const std::string bytes = serialize_policy(p);

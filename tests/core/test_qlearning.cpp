@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/learn/qlearning.hpp"
 
@@ -153,6 +154,41 @@ TEST(QLearning, GreedyPolicyTrustsOnlyActionsTriedOftenEnough) {
   EXPECT_EQ(greedy_trusted_action(q, n, 2), 7);
   n[20] = 7;
   EXPECT_EQ(greedy_trusted_action(q, n, 8), 3);
+}
+
+TEST(QLearning, UntrustedStatesPlayTheFallbackAndTiesLeanToIt) {
+  QRow q;
+  q.fill(0.0f);
+  CountRow n{};
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 4), 4);  // nothing trusted: the fallback, not the middle
+  q[2] = -1.0f, n[2] = 8;
+  q[22] = -1.0f, n[22] = 8;
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 4), 2);    // a tie: the action nearer the fallback (|2-4| < |22-4|)
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 20), 22);  // and from the other side
+  EXPECT_EQ(greedy_trusted_action(q, n, 8), 2);       // middle 12: |2-12| = |22-12|, the lower index
+  EXPECT_THROW(greedy_trusted_action(q, n, 8, 25), std::out_of_range);
+
+  QLearningConfig config;
+  for (std::size_t i = 0; i < kParameterCount; ++i) config.fallback_levels[i] = static_cast<int>(i) + 3;
+  QLearner learner(config);
+  const Action untrained = learner.greedy(1234);
+  for (std::size_t i = 0; i < kParameterCount; ++i) EXPECT_EQ(untrained.index[i], static_cast<int>(i) + 2);
+  EXPECT_EQ(levels_of(untrained, ActionLayout::per_parameter), config.fallback_levels);
+  // Eight updates of action 20 in table 0 make it trusted there; the other tables keep their fallback.
+  Action a = untrained;
+  a.index[0] = 20;
+  for (int k = 0; k < 8; ++k) learner.update(1234, a, 1.0, 1234, true);
+  const Action trained = learner.greedy(1234);
+  EXPECT_EQ(trained.index[0], 20);
+  EXPECT_EQ(trained.index[5], 7);
+
+  QLearningConfig joint;
+  joint.layout = ActionLayout::joint;
+  joint.fallback_levels[3] = 4;  // a joint action cannot play different levels
+  EXPECT_THROW(QLearner{joint}, std::invalid_argument);
+  QLearningConfig bad;
+  bad.fallback_levels[0] = 0;
+  EXPECT_THROW(QLearner{bad}, std::invalid_argument);
 }
 
 TEST(QLearning, BootstrapTakesTheBestTriedAction) {
