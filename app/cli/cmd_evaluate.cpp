@@ -11,6 +11,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/gen/scenario_generator.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/output_set.hpp"
 #include "core/io/policy_io.hpp"
@@ -34,6 +35,7 @@ struct EvaluateOptions {
   int threads = 2;
   std::vector<std::string> tune_on;
   bool baselines = true;
+  bool by_family = false;
   std::string command;
 };
 
@@ -56,6 +58,30 @@ void check_distinct_scenarios(const std::vector<std::string>& files, const std::
       throw FileError(files[i], "scenario \"" + escape_control(scenarios[i].name) + "\" is also given as " +
                                     files[at->second] + "; give each scenario once (names must differ)");
   }
+}
+
+// The trials regrouped by family ("doorway_004" -> doorway; a hand-made scenario is its own
+// family): trial t of the k-th scenario of a family becomes trial k x trials + t of the family,
+// so every method's trials still pair one to one and the significance tests run per family.
+std::vector<TrialResult> trials_by_family(const std::vector<TrialResult>& trials, int trials_per_scenario) {
+  std::map<std::string, std::map<std::string, int>> position;  // family -> scenario -> k
+  std::vector<TrialResult> out;
+  out.reserve(trials.size());
+  for (const TrialResult& t : trials) {
+    const std::optional<ScenarioFamily> f = family_of(t.scenario);
+    const std::string family = f ? std::string(family_name(*f)) : t.scenario;
+    auto& scenarios = position[family];
+    const int k = scenarios.emplace(t.scenario, static_cast<int>(scenarios.size())).first->second;
+    TrialResult r;
+    r.scenario = family;
+    r.method = t.method;
+    r.trial = k * trials_per_scenario + t.trial;
+    r.seed = t.seed;
+    r.metrics = t.metrics;
+    r.outcome = t.outcome;
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 void evaluate_command(const EvaluateOptions& o) {
@@ -154,6 +180,12 @@ void evaluate_command(const EvaluateOptions& o) {
   out.write("report.md", report_markdown(summaries, context) + significance_markdown(trials, significance));
   const std::string families = families_markdown(summarise_families(trials));
   out.write("families.md", "# Per family\n\n" + families);
+  if (o.by_family)
+    out.write("family-significance.md",
+              "# Significance per family\n\nThe trials of each family pooled (a hand-made scenario is its own family): "
+              "in the tables below a 'scenario' is a family, and each family's trials are paired across methods "
+              "trial by trial as in report.md.\n" +
+                  significance_markdown(trials_by_family(trials, o.trials), significance));
   for (std::size_t i = 0; i < scenarios.size(); ++i)
     out.write(context.figure_files[i], scenario_svg(scenarios[i], trials));
   out.commit();
@@ -187,6 +219,8 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--tune-on", o->tune_on, "Training scenarios to tune the fixed baseline on, if the policy has none")
       ->check(CLI::ExistingFile);
   cmd->add_flag("!--no-baselines", o->baselines, "Evaluate the policy only");
+  cmd->add_flag("--by-family", o->by_family,
+                "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
   cmd->callback([o, cmd] {
     o->command = "sfgm evaluate";
     for (const std::string& s : o->scenarios) o->command += " " + s;
@@ -194,6 +228,7 @@ void add_evaluate_command(CLI::App& app) {
     if (!o->policies.empty()) o->command += " --policies";
     for (const std::string& p : o->policies) o->command += " " + p;
     o->command += " --trials " + std::to_string(o->trials) + " --seed " + std::to_string(o->seed) + " --out " + o->out;
+    if (o->by_family) o->command += " --by-family";
     (void)cmd;
     evaluate_command(*o);
   });

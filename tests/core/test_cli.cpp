@@ -192,6 +192,37 @@ TEST(Cli, EvaluateSeveralPoliciesGivesPerSeedRowsAndTheMeanAcrossSeeds) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, FallbackTunedStartsFromTheTunedSetAndByFamilyPoolsAFamilysTrials) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-fallback-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string policy = (dir / "t.policy").string();
+  const Result t = run("train " + scenario("train_outdoor") + " --episodes 2 --seed 3 --out " + policy +
+                       " --tune-budget 4 --tune-episodes 1 --fallback tuned --quiet");
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  const std::string bytes = sfgm::read_file(policy);
+  const std::size_t start = bytes.find('\n') + 1, end = bytes.find("\n}", start) + 2;  // the JSON header
+  const nlohmann::json header = nlohmann::json::parse(bytes.substr(start, end - start));
+  EXPECT_EQ(header["config"]["fallback_levels"], header["tuned_baseline"]["levels"]) << header.dump();
+  const Result refused = run("train " + scenario("train_outdoor") + " --episodes 2 --out " +
+                             (dir / "x.policy").string() + " --no-tune-baseline --fallback tuned --quiet");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.out.find("--fallback tuned needs the tuned baseline"), std::string::npos) << refused.out;
+
+  const std::string corridors = (sfgm::source_dir() / "scenarios/validation/corridor_000.json").string() + " " +
+                                (sfgm::source_dir() / "scenarios/validation/corridor_001.json").string();
+  const Result e = run("evaluate " + corridors + " " + scenario("test_outdoor") + " --policy " + policy +
+                       " --trials 2 --seed 4 --by-family --out " + (dir / "report").string());
+  ASSERT_EQ(e.exit_code, 0) << e.out;
+  const std::string md = sfgm::read_file(dir / "report" / "family-significance.md");
+  // Two families (corridor with 2 x 2 pooled trials, test_outdoor alone) x 3 baselines x 2 measures.
+  for (const char* text :
+       {"# Significance per family", "Holm-Bonferroni over m = 12 tests (6 comparisons", "| corridor | fixed-mid |",
+        "| corridor | tuned-fixed (own seed) |", "| test_outdoor (Fig. 6b) | random-levels |"})
+    EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
+  EXPECT_EQ(md.find("corridor_000"), std::string::npos) << md;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub : {"validate", "run", "forces", "bench", "train", "evaluate"}) {
     const Result r = run(std::string(sub) + " --help");
