@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/base/text_format.hpp"
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/output_set.hpp"
@@ -36,6 +38,8 @@ struct EvaluateOptions {
   std::vector<std::string> tune_on;
   bool baselines = true;
   bool by_family = false;
+  std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
+  std::optional<double> correction_margin;
   std::string command;
 };
 
@@ -102,6 +106,12 @@ void evaluate_command(const EvaluateOptions& o) {
   for (const std::string& f : files) {
     recover_output_files(f);  // a training killed while publishing its set: finish it first
     policies.push_back(load_policy(f));
+    Policy& p = policies.back();
+    if (o.trusted_updates || o.correction_margin) {
+      p.config.q.trusted_updates = o.trusted_updates.value_or(p.config.q.trusted_updates);
+      p.config.q.correction_margin = o.correction_margin.value_or(p.config.q.correction_margin);
+      p.learner.set_selection_rule(p.config.q.trusted_updates, p.config.q.correction_margin);
+    }
   }
 
   std::vector<Scenario> training;
@@ -219,6 +229,14 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--tune-on", o->tune_on, "Training scenarios to tune the fixed baseline on, if the policy has none")
       ->check(CLI::ExistingFile);
   cmd->add_flag("!--no-baselines", o->baselines, "Evaluate the policy only");
+  cmd->add_option_function<std::uint32_t>(
+         "--trusted-updates", [o](std::uint32_t n) { o->trusted_updates = n; },
+         "Play the policies' tables with this trust threshold instead of the trained one")
+      ->check(whole_in(1, 255));
+  cmd->add_option_function<double>(
+         "--correction-margin", [o](double m) { o->correction_margin = m; },
+         "Play the policies' tables with this correction margin (docs/LEARNING.md) instead of the trained rule")
+      ->check(number_in(0.0, 1e6));
   cmd->add_flag("--by-family", o->by_family,
                 "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
   cmd->callback([o, cmd] {
@@ -229,6 +247,8 @@ void add_evaluate_command(CLI::App& app) {
     for (const std::string& p : o->policies) o->command += " " + p;
     o->command += " --trials " + std::to_string(o->trials) + " --seed " + std::to_string(o->seed) + " --out " + o->out;
     if (o->by_family) o->command += " --by-family";
+    if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
+    if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);
     (void)cmd;
     evaluate_command(*o);
   });

@@ -51,6 +51,7 @@ struct TrainOptions {
   bool sample_average_start = QLearningConfig{}.sample_average_start;
   std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
   std::string fallback = "mid";  // what untrusted states play: mid levels or the tuned set
+  double correction_margin = QLearningConfig{}.correction_margin;
   bool tune_baseline = true;
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
@@ -165,6 +166,7 @@ void train(const TrainOptions& o) {
   config.q.discount = o.discount;
   config.q.sample_average_start = o.sample_average_start;
   config.q.trusted_updates = o.trusted_updates;
+  config.q.correction_margin = o.correction_margin;
   if (o.fallback != "mid" && o.fallback != "tuned") throw std::runtime_error("--fallback must be mid or tuned");
   if (o.fallback == "tuned" && config.q.layout == ActionLayout::joint)
     throw std::runtime_error("--fallback tuned needs the per-parameter layout (a joint action sets all 12 alike)");
@@ -316,6 +318,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--fallback", o->fallback,
                   "What the policy plays where no action is trusted (and ties lean to): mid (default, level 13) or "
                   "tuned (the tuned fixed set: the policy is the tuned set plus learned corrections)");
+  cmd->add_option("--correction-margin", o->correction_margin,
+                  "Leave the fallback level only where it is trusted and another trusted action's Q beats it by more "
+                  "than M (default: off, plain trusted argmax)")
+      ->check(number_in(0.0, 1e6));
   cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
   cmd->add_option("--tune-method", o->tune_method,
                   "Baseline search: cmaes (pagmo2 CMA-ES, default), sga (pagmo2 genetic algorithm) or random-local");

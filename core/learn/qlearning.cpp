@@ -20,7 +20,8 @@ bool QLearningConfig::operator==(const QLearningConfig& o) const {
   return layout == o.layout && learning_rate == o.learning_rate && discount == o.discount &&
          epsilon_start == o.epsilon_start && epsilon_decay == o.epsilon_decay && epsilon_min == o.epsilon_min &&
          initial_q == o.initial_q && sample_average_start == o.sample_average_start &&
-         trusted_updates == o.trusted_updates && fallback_levels == o.fallback_levels;
+         trusted_updates == o.trusted_updates && fallback_levels == o.fallback_levels &&
+         correction_margin == o.correction_margin;
 }
 
 double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
@@ -153,12 +154,26 @@ QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.lay
     throw std::invalid_argument("the joint layout's fallback must be one level for all 12 parameters");
 }
 
+void QLearner::set_selection_rule(std::uint32_t trusted_updates, double correction_margin) {
+  config_.trusted_updates = trusted_updates;
+  config_.correction_margin = correction_margin;
+}
+
 Action QLearner::greedy(std::uint32_t state) const {
   Action a;
-  for (int t = 0; t < tables_.table_count(); ++t)
-    a.index[static_cast<std::size_t>(t)] =
-        greedy_trusted_action(tables_.row(t, state), tables_.update_counts(t, state), config_.trusted_updates,
-                              config_.fallback_levels[static_cast<std::size_t>(t)] - 1);
+  for (int t = 0; t < tables_.table_count(); ++t) {
+    const QRow q = tables_.row(t, state);
+    const CountRow n = tables_.update_counts(t, state);
+    const int fallback = config_.fallback_levels[static_cast<std::size_t>(t)] - 1;
+    int best = greedy_trusted_action(q, n, config_.trusted_updates, fallback);
+    if (config_.correction_margin >= 0.0 && best != fallback) {
+      const auto f = static_cast<std::size_t>(fallback), b = static_cast<std::size_t>(best);
+      const bool fallback_known = n[f] >= std::max<std::uint32_t>(1, config_.trusted_updates);
+      if (!fallback_known || static_cast<double>(q[b]) <= static_cast<double>(q[f]) + config_.correction_margin)
+        best = fallback;
+    }
+    a.index[static_cast<std::size_t>(t)] = best;
+  }
   if (tables_.table_count() == 1) a.index.fill(a.index[0]);
   return a;
 }

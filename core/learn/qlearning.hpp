@@ -45,6 +45,12 @@ struct QLearningConfig {
   // (`--fallback tuned`: the policy is then "the tuned set plus learned corrections"; a
   // deviation from the paper, docs/LEARNING.md). The joint layout needs all 12 equal.
   ParameterLevels fallback_levels = mid_levels();
+  // Conservative corrections (`--correction-margin M`, off by default; a deviation from the
+  // paper): a table plays a trusted action other than its fallback only where the fallback
+  // action is trusted too and the other's Q exceeds it by more than M; else the fallback. The
+  // argmax over 25 values averaged from a few noisy returns each picks lucky ones; a margin
+  // over the fallback's own estimate asks for evidence before leaving it. Negative: off.
+  double correction_margin = -1.0;
   bool operator==(const QLearningConfig& o) const;
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
 };
@@ -134,6 +140,10 @@ class QLearner {
   const QLearningConfig& config() const { return config_; }
   const QTables& tables() const { return tables_; }
   QTables& tables() { return tables_; }
+
+  // The greedy rule's settings only (trust threshold, correction margin): what `sfgm evaluate
+  // --trusted-updates/--correction-margin` changes to play the same tables under another rule.
+  void set_selection_rule(std::uint32_t trusted_updates, double correction_margin);
 
   Action greedy(std::uint32_t state) const;
   // Epsilon-greedy: one draw decides exploration for the whole decision; when exploring

@@ -81,14 +81,17 @@ TEST(PolicyIo, RoundTripKeepsEverything) {
 TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   Policy p = sample_policy();
   EXPECT_EQ(serialize_policy(p).find("fallback_levels"), std::string::npos);  // mid: the file as before
+  EXPECT_EQ(serialize_policy(p).find("correction_margin"), std::string::npos);
   TrainingConfig config = p.config;
   config.q.fallback_levels = p.tuned_baseline->levels;
+  config.q.correction_margin = 1.5;
   Policy tuned{config, p.seed, p.scenarios, p.history, p.tuned_baseline, QLearner(config.q)};
   const std::string bytes = serialize_policy(tuned);
   EXPECT_NE(bytes.find("fallback_levels"), std::string::npos);
   const Policy q = parse_policy(bytes, "mem");
   EXPECT_EQ(q.config.q.fallback_levels, p.tuned_baseline->levels);
   EXPECT_EQ(q.learner.config().fallback_levels, p.tuned_baseline->levels);
+  EXPECT_EQ(q.learner.config().correction_margin, 1.5);
   EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
 }
 

@@ -191,6 +191,28 @@ TEST(QLearning, UntrustedStatesPlayTheFallbackAndTiesLeanToIt) {
   EXPECT_THROW(QLearner{bad}, std::invalid_argument);
 }
 
+TEST(QLearning, ACorrectionMarginLeavesTheFallbackOnlyOnEvidence) {
+  QLearningConfig config;
+  config.correction_margin = 2.0;
+  QLearner learner(config);  // fallback: the middle action 12 in every table
+  Action other;
+  other.index.fill(20);
+  Action middle;
+  middle.index.fill(12);
+  // Action 20 trusted (8 updates, Q = -1), the fallback untried: no evidence against it, so it stays.
+  for (int k = 0; k < 8; ++k) learner.update(77, other, -1.0, 77, true);
+  EXPECT_EQ(learner.greedy(77).index[0], 12);
+  // The fallback trusted at -4: 20 beats it by 3 > 2, so it is played.
+  for (int k = 0; k < 8; ++k) learner.update(77, middle, -4.0, 77, true);
+  EXPECT_EQ(learner.greedy(77).index[0], 20);
+  // At -2.5 the gain is 1.5 <= 2: the fallback.
+  QLearner close(config);
+  for (int k = 0; k < 8; ++k) close.update(78, other, -1.0, 78, true), close.update(78, middle, -2.5, 78, true);
+  EXPECT_EQ(close.greedy(78).index[0], 12);
+  close.set_selection_rule(8, -1.0);  // off: the plain trusted argmax
+  EXPECT_EQ(close.greedy(78).index[0], 20);
+}
+
 TEST(QLearning, BootstrapTakesTheBestTriedAction) {
   QRow q;
   q.fill(0.0f);
