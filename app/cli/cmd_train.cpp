@@ -53,6 +53,7 @@ struct TrainOptions {
   std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
   std::string fallback = "mid";  // what untrusted states play: mid levels or the tuned set
   double correction_margin = QLearningConfig{}.correction_margin;
+  double turn_weight = TrainingConfig{}.turn_weight;
   bool tune_baseline = true;
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
@@ -177,6 +178,7 @@ void train(const TrainOptions& o) {
   config.hold_while_state_unchanged = !o.decide_every_step;
   if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
   config.guide_reward = o.reward == "guide";
+  config.turn_weight = o.turn_weight;
   config.parameter_blend_time_s = o.blend_time_s;
 
   std::optional<Trainer> trainer;
@@ -360,6 +362,9 @@ void add_train_command(CLI::App& app) {
       ->check(whole_in(1, 1000));
   cmd->add_option("--reward", o->reward,
                   "guide (default: eq. 20 plus the turn and partner-lag terms) or paper (eq. 20 alone)");
+  cmd->add_option("--turn-weight", o->turn_weight,
+                  "Weight of the guide reward's sudden-turn term r_turn (1: as it is; 0 drops it)")
+      ->check(number_in(0.0, 1000.0));
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");
   cmd->callback([o] { train(*o); });

@@ -135,7 +135,8 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   double held_discount = 1.0;  // gamma^k after k decisions under it
   while (!episode.done()) {
     const Frame& frame = episode.step(decision);
-    const double r = config_.guide_reward ? frame.reward.total() : frame.reward.paper_total();
+    const double r = config_.guide_reward ? frame.reward.total() + (config_.turn_weight - 1.0) * frame.reward.r_turn
+                                          : frame.reward.paper_total();
     const std::uint32_t next = episode.observation().state.index;
     held_reward += held_discount * r;
     held_discount *= gamma;

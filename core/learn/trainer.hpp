@@ -36,12 +36,18 @@ struct TrainingConfig {
   bool hold_while_state_unchanged = true;
   // guide (default): eq. (20) plus r_turn and r_lag; paper: eq. (20) alone (docs/LEARNING.md).
   bool guide_reward = true;
+  // Weight of the guide reward's r_turn (1: the guide reward as it is; `--turn-weight`, a
+  // deviation): the step reward becomes total() + (w - 1) r_turn, so sudden turns, which the
+  // evaluation counts, can weigh as much in the learning as the tuned baseline's score gives
+  // them. Ignored with the paper's reward.
+  double turn_weight = 1.0;
   // Parameter blending time constant of the training episodes (EpisodeConfig; 0: off), an
   // ablation switch; the evaluation uses the policy's.
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;
   bool operator==(const TrainingConfig& o) const {
     return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
-           guide_reward == o.guide_reward && parameter_blend_time_s == o.parameter_blend_time_s;
+           guide_reward == o.guide_reward && turn_weight == o.turn_weight &&
+           parameter_blend_time_s == o.parameter_blend_time_s;
   }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
 };

@@ -82,9 +82,11 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   Policy p = sample_policy();
   EXPECT_EQ(serialize_policy(p).find("fallback_levels"), std::string::npos);  // mid: the file as before
   EXPECT_EQ(serialize_policy(p).find("correction_margin"), std::string::npos);
+  EXPECT_EQ(serialize_policy(p).find("turn_weight"), std::string::npos);
   TrainingConfig config = p.config;
   config.q.fallback_levels = p.tuned_baseline->levels;
   config.q.correction_margin = 1.5;
+  config.turn_weight = 3.0;
   Policy tuned{config, p.seed, p.scenarios, p.history, p.tuned_baseline, QLearner(config.q)};
   const std::string bytes = serialize_policy(tuned);
   EXPECT_NE(bytes.find("fallback_levels"), std::string::npos);
@@ -92,6 +94,7 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   EXPECT_EQ(q.config.q.fallback_levels, p.tuned_baseline->levels);
   EXPECT_EQ(q.learner.config().fallback_levels, p.tuned_baseline->levels);
   EXPECT_EQ(q.learner.config().correction_margin, 1.5);
+  EXPECT_EQ(q.config.turn_weight, 3.0);
   EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
 }
 

@@ -77,6 +77,25 @@ TEST(Trainer, DecidingEveryStepUpdatesEveryDecision) {
   EXPECT_EQ(visits, static_cast<std::uint64_t>(first.steps));
 }
 
+TEST(Trainer, TheTurnWeightScalesOnlyTheSuddenTurnTerm) {
+  // The same episode (same seed, same first decisions) with r_turn weighted 1, 0 and 4: the
+  // summary's reward sum is the frames' total() + (w - 1) r_turn, summed.
+  for (double w : {1.0, 0.0, 4.0}) {
+    TrainingConfig config;
+    config.turn_weight = w;
+    Trainer trainer({small_room()}, config, 5);
+    double expected = 0.0, turn = 0.0;
+    const EpisodeSummary s = trainer.run_episode([&](const Episode&, const Frame& f) {
+      expected += f.reward.total() + (w - 1.0) * f.reward.r_turn;
+      turn += f.reward.r_turn;
+    });
+    EXPECT_NEAR(s.reward_sum, expected, 1e-9) << w;
+    if (w == 1.0) {
+      EXPECT_LT(turn, 0.0);  // the room's box makes the robot turn hard at least once
+    }
+  }
+}
+
 TEST(Trainer, ResumeThroughThePolicyFileEqualsAnUninterruptedRun) {
   const std::vector<Scenario> scenarios = {small_room(), open_hall()};
   Trainer straight(scenarios, TrainingConfig{}, 11);
