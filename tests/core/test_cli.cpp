@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,25 +12,12 @@
 
 #include "core/base/source_dir.hpp"
 #include "core/io/atomic_file.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string command = std::string(SFGM_BIN_DIR) + "/sfgm " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = sfgm::test::CliResult;
+Result run(const std::string& args) { return sfgm::test::run_sfgm(args); }
 
 std::string scenario(const std::string& name) { return (sfgm::source_dir() / "scenarios" / (name + ".json")).string(); }
 
@@ -128,6 +114,30 @@ TEST(Cli, BenchProfileSharesCoverTheDecision) {
   EXPECT_LT(profile.at("other").get<double>(), 0.5);
   EXPECT_GT(profile.at("scan").get<double>(), 0.0);
   EXPECT_GT(profile.at("physics").get<double>(), 0.0);
+}
+
+// Re-running the same command is harmless; another seed into the same folder would replace
+// scenarios a user may have edited, so it is refused before anything is written.
+TEST(Cli, GenerateNeverReplacesAnotherScenarioWithoutOverwrite) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sfgm-cli-generate-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string out = " --count 2 --out " + dir.string();
+  ASSERT_EQ(run("generate corridor --seed 1" + out).exit_code, 0);
+  const std::string first = sfgm::read_file(dir / "corridor_000.json");
+  sfgm::write_file_atomically(dir / "corridor_001.json", "{\"edited\": true}\n");
+  EXPECT_EQ(run("generate corridor --seed 1 --count 1 --out " + dir.string()).exit_code, 0);  // same content
+  const Result refused = run("generate corridor --seed 2" + out);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.out.find("corridor_000.json: exists and holds another scenario than this command makes (2 such "
+                             "files in all); nothing was written: give --overwrite"),
+            std::string::npos)
+      << refused.out;
+  EXPECT_EQ(sfgm::read_file(dir / "corridor_000.json"), first);
+  EXPECT_EQ(sfgm::read_file(dir / "corridor_001.json"), "{\"edited\": true}\n");
+  ASSERT_EQ(run("generate corridor --seed 2 --overwrite" + out).exit_code, 0);
+  EXPECT_NE(sfgm::read_file(dir / "corridor_000.json"), first);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {

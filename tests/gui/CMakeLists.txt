@@ -146,7 +146,7 @@ file(READ ${ED}/export_video.script EXPORT_VIDEO_SCRIPT)
 string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_VIDEO_SCRIPT "${EXPORT_VIDEO_SCRIPT}")
 file(WRITE ${GUI_OUT}/export_video.script "${EXPORT_VIDEO_SCRIPT}")
 sfgm_gui_test(gui_export_gif_mp4
-  "rm -f ${GUI_OUT}/export.gif ${GUI_OUT}/export.mp4 && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/export.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/export.jsonl --input-script ${GUI_OUT}/export_video.script --frames 14 --screenshot ${GUI_OUT}/export.png --info ${GUI_OUT}/export.json && ${CHECK} gif ${GUI_OUT}/export.gif ${GUI_OUT}/export.json && if command -v ffprobe >/dev/null; then test \"$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 ${GUI_OUT}/export.mp4)\" = \"$(($(wc -l < ${GUI_OUT}/export.jsonl) - 2))\"; else test -s ${GUI_OUT}/export.mp4; fi")
+  "rm -f ${GUI_OUT}/export.gif ${GUI_OUT}/export.mp4 && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/export.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/export.jsonl --input-script ${GUI_OUT}/export_video.script && ${CHECK} gif ${GUI_OUT}/export.gif ${GUI_OUT}/export.json && if command -v ffprobe >/dev/null; then test \"$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 ${GUI_OUT}/export.mp4)\" = \"$(($(wc -l < ${GUI_OUT}/export.jsonl) - 2))\"; else test -s ${GUI_OUT}/export.mp4; fi")
 
 # The force panel plots every term over the whole recorded episode (75 frames of this one),
 # the frame shown marked.
@@ -155,3 +155,38 @@ sfgm_gui_test(gui_force_panel
 
 # Out-of-range numbers on the studio's command line are refused before any window opens.
 add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_option_ranges.sh ${STUDIO})
+
+# The file browser of Open and Save as: it lists the working directory through the filter,
+# a click enters a directory, a double-click opens a file, Save as reopens where the last
+# dialog ended, a typed directory is entered with Enter and a typed name is saved there.
+add_test(NAME gui_file_browser COMMAND ${ED}/file_browser.sh ${X} ${STUDIO} ${CHECK} ${SCENARIOS} ${GUI_OUT} ${ED})
+set_tests_properties(gui_file_browser PROPERTIES TIMEOUT 240 LABELS gui
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config")
+
+# An export in progress: the UI keeps drawing frames (the frame counter moves on), the
+# progress is shown, the Cancel button stops it and leaves no partial file behind.
+file(READ ${ED}/export_cancel.script EXPORT_CANCEL_SCRIPT)
+string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_CANCEL_SCRIPT "${EXPORT_CANCEL_SCRIPT}")
+file(WRITE ${GUI_OUT}/export_cancel.script "${EXPORT_CANCEL_SCRIPT}")
+sfgm_gui_test(gui_export_cancel
+  "rm -f ${GUI_OUT}/cancel.mp4 ${GUI_OUT}/cancel.mp4.partial ${GUI_OUT}/cancel_mid.json ${GUI_OUT}/cancel_end.json && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/cancel.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/cancel.jsonl --input-script ${GUI_OUT}/export_cancel.script && ${CHECK} info ${GUI_OUT}/cancel_mid.json /export/total=@/frame_count '/export/submitted>0' '/export/cancel_px/0<860' '/export/cancel_px/2>860' '/export/cancel_px/1<96' '/export/cancel_px/3>96' && ${CHECK} info ${GUI_OUT}/cancel_end.json /export=null '/notice~export cancelled' && test ! -e ${GUI_OUT}/cancel.mp4 && test ! -e ${GUI_OUT}/cancel.mp4.partial")
+
+# Drag to perturb through synthetic mouse input: a person held follows the mouse while the
+# episode plays, the steps taken meanwhile are recorded with it, and release pauses again.
+file(READ ${ED}/drag_person.script DRAG_SCRIPT)
+string(REPLACE DRAG_OUT ${GUI_OUT} DRAG_SCRIPT "${DRAG_SCRIPT}")
+file(WRITE ${GUI_OUT}/drag_person.script "${DRAG_SCRIPT}")
+sfgm_gui_test(gui_drag_person
+  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
+
+# Side by side: with the policy driving, G adds the fixed mid levels and the tuned levels as
+# ghosts, stepped with the live episode; the mid-level ghost is exactly the live episode of a
+# run driven by the mid levels (same trial), which in turn shows the policy and tuned ghosts.
+set(POLICY ${PROJECT_SOURCE_DIR}/assets/ql-sfgm.policy)
+foreach(run policy mid)
+  file(READ ${ED}/ghosts.script GHOSTS_SCRIPT)
+  string(REPLACE GHOSTS_INFO ${GUI_OUT}/ghosts_${run}.json GHOSTS_SCRIPT "${GHOSTS_SCRIPT}")
+  file(WRITE ${GUI_OUT}/ghosts_${run}.script "${GHOSTS_SCRIPT}")
+endforeach()
+sfgm_gui_test(gui_ghosts
+  "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")
