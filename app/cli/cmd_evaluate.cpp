@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/base/text_format.hpp"
+#include "core/gen/scenario_generator.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/output_set.hpp"
 #include "core/io/policy_io.hpp"
@@ -35,6 +38,9 @@ struct EvaluateOptions {
   int threads = 2;
   std::vector<std::string> tune_on;
   bool baselines = true;
+  bool by_family = false;
+  std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
+  std::optional<double> correction_margin;
   std::string command;
 };
 
@@ -59,6 +65,30 @@ void check_distinct_scenarios(const std::vector<std::string>& files, const std::
   }
 }
 
+// The trials regrouped by family ("doorway_004" -> doorway; a hand-made scenario is its own
+// family): trial t of the k-th scenario of a family becomes trial k x trials + t of the family,
+// so every method's trials still pair one to one and the significance tests run per family.
+std::vector<TrialResult> trials_by_family(const std::vector<TrialResult>& trials, int trials_per_scenario) {
+  std::map<std::string, std::map<std::string, int>> position;  // family -> scenario -> k
+  std::vector<TrialResult> out;
+  out.reserve(trials.size());
+  for (const TrialResult& t : trials) {
+    const std::optional<ScenarioFamily> f = family_of(t.scenario);
+    const std::string family = f ? std::string(family_name(*f)) : t.scenario;
+    auto& scenarios = position[family];
+    const int k = scenarios.emplace(t.scenario, static_cast<int>(scenarios.size())).first->second;
+    TrialResult r;
+    r.scenario = family;
+    r.method = t.method;
+    r.trial = k * trials_per_scenario + t.trial;
+    r.seed = t.seed;
+    r.metrics = t.metrics;
+    r.outcome = t.outcome;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 void evaluate_command(const EvaluateOptions& o) {
   std::vector<Scenario> scenarios;
   for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
@@ -77,6 +107,12 @@ void evaluate_command(const EvaluateOptions& o) {
   for (const std::string& f : files) {
     recover_output_files(f);  // a training killed while publishing its set: finish it first
     policies.push_back(load_policy(f));
+    Policy& p = policies.back();
+    if (o.trusted_updates || o.correction_margin) {
+      p.config.q.trusted_updates = o.trusted_updates.value_or(p.config.q.trusted_updates);
+      p.config.q.correction_margin = o.correction_margin.value_or(p.config.q.correction_margin);
+      p.learner.set_selection_rule(p.config.q.trusted_updates, p.config.q.correction_margin);
+    }
   }
 
   std::vector<Scenario> training;
@@ -165,6 +201,12 @@ void evaluate_command(const EvaluateOptions& o) {
   out.write("report.md", report_markdown(summaries, context) + significance_markdown(trials, significance));
   const std::string families = families_markdown(summarise_families(trials));
   out.write("families.md", "# Per family\n\n" + families);
+  if (o.by_family)
+    out.write("family-significance.md",
+              "# Significance per family\n\nThe trials of each family pooled (a hand-made scenario is its own family): "
+              "in the tables below a 'scenario' is a family, and each family's trials are paired across methods "
+              "trial by trial as in report.md.\n" +
+                  significance_markdown(trials_by_family(trials, o.trials), significance));
   for (std::size_t i = 0; i < scenarios.size(); ++i)
     out.write(context.figure_files[i], scenario_svg(scenarios[i], trials));
   out.commit();
@@ -198,6 +240,16 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--tune-on", o->tune_on, "Training scenarios to tune the fixed baseline on, if the policy has none")
       ->check(CLI::ExistingFile);
   cmd->add_flag("!--no-baselines", o->baselines, "Evaluate the policy only");
+  cmd->add_option_function<std::uint32_t>(
+         "--trusted-updates", [o](std::uint32_t n) { o->trusted_updates = n; },
+         "Play the policies' tables with this trust threshold instead of the trained one")
+      ->check(whole_in(1, 255));
+  cmd->add_option_function<double>(
+         "--correction-margin", [o](double m) { o->correction_margin = m; },
+         "Play the policies' tables with this correction margin (docs/LEARNING.md) instead of the trained rule")
+      ->check(number_in(0.0, 1e6));
+  cmd->add_flag("--by-family", o->by_family,
+                "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
   cmd->callback([o, cmd] {
     o->command = "sfgm evaluate";
     for (const std::string& s : o->scenarios) o->command += " " + s;
@@ -205,6 +257,9 @@ void add_evaluate_command(CLI::App& app) {
     if (!o->policies.empty()) o->command += " --policies";
     for (const std::string& p : o->policies) o->command += " " + p;
     o->command += " --trials " + std::to_string(o->trials) + " --seed " + std::to_string(o->seed) + " --out " + o->out;
+    if (o->by_family) o->command += " --by-family";
+    if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
+    if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);
     (void)cmd;
     evaluate_command(*o);
   });

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/learn/qlearning.hpp"
 
@@ -153,6 +154,63 @@ TEST(QLearning, GreedyPolicyTrustsOnlyActionsTriedOftenEnough) {
   EXPECT_EQ(greedy_trusted_action(q, n, 2), 7);
   n[20] = 7;
   EXPECT_EQ(greedy_trusted_action(q, n, 8), 3);
+}
+
+TEST(QLearning, UntrustedStatesPlayTheFallbackAndTiesLeanToIt) {
+  QRow q;
+  q.fill(0.0f);
+  CountRow n{};
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 4), 4);  // nothing trusted: the fallback, not the middle
+  q[2] = -1.0f, n[2] = 8;
+  q[22] = -1.0f, n[22] = 8;
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 4), 2);    // a tie: the action nearer the fallback (|2-4| < |22-4|)
+  EXPECT_EQ(greedy_trusted_action(q, n, 8, 20), 22);  // and from the other side
+  EXPECT_EQ(greedy_trusted_action(q, n, 8), 2);       // middle 12: |2-12| = |22-12|, the lower index
+  EXPECT_THROW(greedy_trusted_action(q, n, 8, 25), std::out_of_range);
+
+  QLearningConfig config;
+  for (std::size_t i = 0; i < kParameterCount; ++i) config.fallback_levels[i] = static_cast<int>(i) + 3;
+  QLearner learner(config);
+  const Action untrained = learner.greedy(1234);
+  for (std::size_t i = 0; i < kParameterCount; ++i) EXPECT_EQ(untrained.index[i], static_cast<int>(i) + 2);
+  EXPECT_EQ(levels_of(untrained, ActionLayout::per_parameter), config.fallback_levels);
+  // Eight updates of action 20 in table 0 make it trusted there; the other tables keep their fallback.
+  Action a = untrained;
+  a.index[0] = 20;
+  for (int k = 0; k < 8; ++k) learner.update(1234, a, 1.0, 1234, true);
+  const Action trained = learner.greedy(1234);
+  EXPECT_EQ(trained.index[0], 20);
+  EXPECT_EQ(trained.index[5], 7);
+
+  QLearningConfig joint;
+  joint.layout = ActionLayout::joint;
+  joint.fallback_levels[3] = 4;  // a joint action cannot play different levels
+  EXPECT_THROW(QLearner{joint}, std::invalid_argument);
+  QLearningConfig bad;
+  bad.fallback_levels[0] = 0;
+  EXPECT_THROW(QLearner{bad}, std::invalid_argument);
+}
+
+TEST(QLearning, ACorrectionMarginLeavesTheFallbackOnlyOnEvidence) {
+  QLearningConfig config;
+  config.correction_margin = 2.0;
+  QLearner learner(config);  // fallback: the middle action 12 in every table
+  Action other;
+  other.index.fill(20);
+  Action middle;
+  middle.index.fill(12);
+  // Action 20 trusted (8 updates, Q = -1), the fallback untried: no evidence against it, so it stays.
+  for (int k = 0; k < 8; ++k) learner.update(77, other, -1.0, 77, true);
+  EXPECT_EQ(learner.greedy(77).index[0], 12);
+  // The fallback trusted at -4: 20 beats it by 3 > 2, so it is played.
+  for (int k = 0; k < 8; ++k) learner.update(77, middle, -4.0, 77, true);
+  EXPECT_EQ(learner.greedy(77).index[0], 20);
+  // At -2.5 the gain is 1.5 <= 2: the fallback.
+  QLearner close(config);
+  for (int k = 0; k < 8; ++k) close.update(78, other, -1.0, 78, true), close.update(78, middle, -2.5, 78, true);
+  EXPECT_EQ(close.greedy(78).index[0], 12);
+  close.set_selection_rule(8, -1.0);  // off: the plain trusted argmax
+  EXPECT_EQ(close.greedy(78).index[0], 20);
 }
 
 TEST(QLearning, BootstrapTakesTheBestTriedAction) {
