@@ -3,6 +3,7 @@
 // non-const reference; everything else it only reads.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "app/studio/action_table.hpp"
 #include "app/studio/file_dialog.hpp"
 #include "app/studio/live_simulation.hpp"
+#include "app/studio/plot_widget.hpp"
 #include "app/studio/replay.hpp"
 #include "app/studio/settings.hpp"
 #include "app/studio/step_controller.hpp"
@@ -61,8 +63,10 @@ struct ShownReward {
 void draw_inspector(const Frame& frame, const ShownReward& reward, const MetricsCache& metrics,
                     const std::string& source_label);
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
+// What each plot drew (its labels), by title, for --info.
+using PlotsDrawn = std::map<std::string, PlotDrawn>;
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
-                         std::int64_t target_episodes, bool has_trained, Actions& actions);
+                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn);
 // Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
                    StepController& steps, Actions& actions, const std::string& label);
@@ -71,7 +75,8 @@ void draw_help_windows(Actions& actions, const std::vector<HelpRow>& rows, bool 
 
 // Every force term's magnitude over frames [0, end) with frame `cursor` marked; returns the
 // frames plotted.
-int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t cursor, const ScenePalette& palette);
+int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t cursor, const ScenePalette& palette,
+                     PlotsDrawn& drawn);
 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);

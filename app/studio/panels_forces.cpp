@@ -10,7 +10,8 @@
 
 namespace sfgm::studio {
 
-int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t cursor, const ScenePalette& palette) {
+int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t cursor, const ScenePalette& palette,
+                     PlotsDrawn& drawn) {
   if (trajectory == nullptr || trajectory->frames.empty()) {
     ImGui::TextDisabled("no recorded frames (the training's live view has none)");
     return 0;
@@ -20,33 +21,23 @@ int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t 
     ImGui::TextDisabled("step once to plot the forces over the episode");
     return static_cast<int>(n);
   }
-  ImGui::TextDisabled("|F| in newtons per frame, 0..%zu; the line marks frame %zu", n - 1, std::min(cursor, n - 1));
+  ImGui::TextDisabled("|F| in newtons per frame; the white line marks frame %zu", std::min(cursor, n - 1));
   std::vector<float> values(n);
-  const float height = 46.0f * ImGui::GetFontSize() / 14.0f;
   for (std::size_t t = 0; t < kForceTermCount; ++t) {
-    float top = 0.0f;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
       values[i] = static_cast<float>(force_term_vector(trajectory->frames[i].forces, force_term_at(t)).norm());
-      top = std::max(top, values[i]);
-    }
-    const Color& c = palette.forces[t];
-    const ImU32 color =
-        IM_COL32(static_cast<int>(c.r * 255), static_cast<int>(c.g * 255), static_cast<int>(c.b * 255), 255);
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%s  %.1f N", force_term_name(force_term_at(t)),
-                  static_cast<double>(values[std::min(cursor, n - 1)]));
-    ImGui::PushStyleColor(ImGuiCol_PlotLines, color);
+    PlotStyle style;
+    style.title = std::string(force_term_name(force_term_at(t))) + " (N)";
+    style.x_unit = "frame";
+    style.value_format = "%.1f";
+    style.height_px = 58.0f * ImGui::GetFontSize() / 14.0f;
+    style.x_first = 0.0;
+    style.y_from_zero = true;
+    style.marker = static_cast<long>(std::min(cursor, n - 1));
+    style.colour = palette.forces[t];
     ImGui::PushID(static_cast<int>(t));
-    // The axis: 0 at the foot, the episode's maximum (printed) at the top.
-    char axis[96];
-    std::snprintf(axis, sizeof axis, "%s   (axis 0 .. %.0f N)", overlay, static_cast<double>(top));
-    ImGui::PlotLines("##f", values.data(), static_cast<int>(n), 0, axis, 0.0f, std::max(top * 1.05f, 1e-3f),
-                     ImVec2(ImGui::GetContentRegionAvail().x, height));
-    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-    const float x = lo.x + (hi.x - lo.x) * static_cast<float>(std::min(cursor, n - 1)) / static_cast<float>(n - 1);
-    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 255, 255, 200), 1.5f);
+    drawn[force_term_name(force_term_at(t))] = draw_plot("##f", values, style);
     ImGui::PopID();
-    ImGui::PopStyleColor();
   }
   return static_cast<int>(n);
 }

@@ -5,33 +5,29 @@
 #include <cstdio>
 
 #include "app/studio/panels.hpp"
+#include "app/studio/plot_widget.hpp"
 
 namespace sfgm::studio {
 namespace {
 
-// PlotLines with its range, last value and a hover readout (ImGui's own tooltip).
-void plot(const char* label, const std::vector<float>& values, float height, const char* fmt) {
-  if (values.empty()) {
-    ImGui::TextDisabled("%s: no episodes yet", label);
-    return;
-  }
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  char overlay[96];
-  char last[32];
-  std::snprintf(last, sizeof last, fmt, static_cast<double>(values.back()));
-  std::snprintf(overlay, sizeof overlay, "%s  last %s", label, last);
-  const float pad = (*hi - *lo) * 0.05f + 1e-6f;
-  ImGui::PlotLines(label, values.data(), static_cast<int>(values.size()), 0, overlay, *lo - pad, *hi + pad,
-                   ImVec2(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("success").x - 8, height));
-  char range[64];
-  std::snprintf(range, sizeof range, "%.3g .. %.3g", static_cast<double>(*lo), static_cast<double>(*hi));
-  ImGui::TextDisabled("   episodes 1..%zu, range %s", values.size(), range);
+// One learning-curve plot with axes and values; `average` > 1 adds a moving average.
+void plot(const char* label, const std::vector<float>& values, float height, const char* fmt, int average,
+          bool unit_interval, const Color& colour, PlotsDrawn& drawn) {
+  PlotStyle style;
+  style.title = label;
+  style.x_unit = "episode";
+  style.value_format = fmt;
+  style.height_px = height * ImGui::GetFontSize() / 14.0f;
+  style.moving_average = average;
+  style.y_unit_interval = unit_interval;
+  style.colour = colour;
+  drawn[label] = draw_plot(label, values, style);
 }
 
 }  // namespace
 
 void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, TrainingPhase phase,
-                         std::int64_t target_episodes, bool has_trained, Actions& actions) {
+                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn) {
   const bool active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
   ImGui::BeginDisabled(active);
   ImGui::SetNextItemWidth(120);
@@ -88,10 +84,24 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
     for (const EpisodeSummary& s : plots.summaries) wall += s.wall_time_s;
     ImGui::TextDisabled("%.1f episodes/s of core time", done / std::max(wall, 1e-9));
   }
-  plot("return", plots.returns, 60, "%.1f");
-  plot("success", plots.success_rate, 50, "%.2f");
-  plot("epsilon", plots.epsilon, 40, "%.3f");
-  plot("steps", plots.steps, 50, "%.0f");
+  // Return per episode with its mean over the last 50; the training success rate over the
+  // same window; the greedy policy's validation success when measured; epsilon; steps.
+  plot("return", plots.returns, 90, "%.1f", 50, false, {0.55f, 0.75f, 1.0f, 1.0f}, drawn);
+  plot("success (last 50)", plots.success_rate, 70, "%.2f", 0, true, {0.40f, 0.90f, 0.50f, 1.0f}, drawn);
+  if (!plots.validation_success.empty()) {
+    PlotStyle style;
+    style.title = "validation success";
+    style.x_unit = "episode";
+    style.height_px = 70.0f * ImGui::GetFontSize() / 14.0f;
+    style.y_unit_interval = true;
+    style.colour = {1.0f, 0.80f, 0.30f, 1.0f};
+    style.x_first = plots.validation_every;  // measured after every validation_every-th episode
+    style.x_step = plots.validation_every;
+    drawn["validation success"] = draw_plot("validation", plots.validation_success, style);
+    ImGui::TextDisabled("   the greedy policy on the training scenarios every %d episodes", plots.validation_every);
+  }
+  plot("epsilon", plots.epsilon, 60, "%.3f", 0, false, {0.85f, 0.85f, 0.85f, 1.0f}, drawn);
+  plot("steps", plots.steps, 70, "%.0f", 50, false, {0.95f, 0.65f, 0.35f, 1.0f}, drawn);
 }
 
 }  // namespace sfgm::studio

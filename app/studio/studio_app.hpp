@@ -193,6 +193,7 @@ class Studio {
   };
   std::optional<Drag> drag_;
   GhostRuns ghosts_;
+  PlotsDrawn plots_drawn_;                   // the plots drawn this frame, by title (also in --info)
   std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;

@@ -63,6 +63,9 @@ nlohmann::json Studio::info() const {
   for (const SessionEpisode& e : episodes_) episode_labels.push_back(e.label);
   nlohmann::json help_json = nlohmann::json::array();
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
+  nlohmann::json plots_json = nlohmann::json::object();
+  for (const auto& [title, p] : plots_drawn_)
+    plots_json[title] = {{"points", p.points}, {"y_labels", p.y_labels}, {"x_labels", p.x_labels}};
   nlohmann::json export_info = nullptr;
   if (export_) {
     const ExportProgress p = export_->job->progress();
@@ -136,6 +139,7 @@ nlohmann::json Studio::info() const {
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},
           {"ghosts", ghosts_info()},
+          {"plots", plots_json},
           {"drag", drag_ ? drag_->name : std::string()},
           {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},

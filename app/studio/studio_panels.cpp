@@ -27,6 +27,7 @@ std::vector<HelpRow> mouse_help() { return {{"Wheel", "zoom about the cursor"}, 
 }  // namespace
 
 void Studio::frame_panels() {
+  plots_drawn_.clear();
   const TrainingPhase phase = training_.worker.phase();
   const std::string was_open = open_menu_;
   open_menu_ = table_.draw_menu_bar(edit_->active(), escape_closes_menu_);
@@ -100,7 +101,7 @@ void Studio::frame_panels() {
         force_plot_frames_ = -1;
         if (ImGui::BeginTabItem("Forces", nullptr, tab_flags("forces"))) {
           force_plot_frames_ = draw_force_panel(s.trajectory, s.trajectory != nullptr ? s.trajectory->frames.size() : 0,
-                                                view_.cursor, palette_);
+                                                view_.cursor, palette_, plots_drawn_);
           ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
@@ -109,7 +110,7 @@ void Studio::frame_panels() {
         }
         if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
           draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
-                              training_.worker.finished_trainer() != nullptr, actions_);
+                              training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_);
           ImGui::EndTabItem();
         }
         ImGui::EndTabBar();

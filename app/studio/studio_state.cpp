@@ -23,6 +23,7 @@ void TrainingPlots::clear() {
   success_rate.clear();
   epsilon.clear();
   steps.clear();
+  validation_success.clear();
 }
 
 }  // namespace sfgm::studio

@@ -27,6 +27,8 @@ struct ViewState {
 
 struct TrainingPlots {
   std::vector<float> returns, success_rate, epsilon, steps;
+  std::vector<float> validation_success;  // the greedy policy's, every validation_every episodes
+  int validation_every = 25;
   std::vector<EpisodeSummary> summaries;
   int success_window = 50;
   void append(const EpisodeSummary& s);

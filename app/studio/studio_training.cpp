@@ -42,6 +42,7 @@ void Studio::start_training() {
   r.config.q.epsilon_decay = in.epsilon_decay;
   r.config.q.epsilon_min = in.epsilon_min;
   r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
+  r.validation_every = training_.plots.validation_every;
   training_.plots.clear();
   if (!policies_.in_use.learner) policies_.coverage.clear();
   training_.has_frame = false;
@@ -57,6 +58,11 @@ void Studio::frame_training() {
   std::vector<EpisodeSummary> fresh;
   training_.worker.summaries_since(training_.plots.summaries.size(), fresh);
   for (const EpisodeSummary& s : fresh) training_.plots.append(s);
+  if (!fresh.empty()) {
+    training_.plots.validation_success.clear();
+    for (const ValidationPoint& p : training_.worker.validation())
+      training_.plots.validation_success.push_back(static_cast<float>(p.success_rate));
+  }
   if (auto latest = training_.worker.latest_frame()) {
     if (!training_.has_frame || latest->serial != training_.frame.serial) {
       if (training_.has_frame && latest->episode != training_.frame.episode) training_.trail.clear();

@@ -11,6 +11,7 @@ void TrainingWorker::start(TrainingRequest request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     summaries_.clear();
+    validation_.clear();
     has_latest_ = false;
     finished_.reset();
     paused_ = false;
@@ -55,6 +56,11 @@ TrainingPhase TrainingWorker::phase() const {
 void TrainingWorker::summaries_since(std::size_t first, std::vector<EpisodeSummary>& out) const {
   std::lock_guard<std::mutex> lock(mutex_);
   for (std::size_t i = first; i < summaries_.size(); ++i) out.push_back(summaries_[i]);
+}
+
+std::vector<ValidationPoint> TrainingWorker::validation() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return validation_;
 }
 
 std::size_t TrainingWorker::summary_count() const {
@@ -120,6 +126,7 @@ void TrainingWorker::run(TrainingRequest request) {
   recording.keep_every = 25;
   recording.max_milestones = 40;
   trainer->set_recording(recording);
+  if (request.validation_every > 0) trainer->set_validation({request.scenarios, request.validation_every, 1, 7});
   std::uint64_t serial = 0;
   while (!stop_ && trainer->episodes_done() < request.episodes) {
     {
@@ -149,6 +156,7 @@ void TrainingWorker::run(TrainingRequest request) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       summaries_.push_back(summary);
+      validation_ = trainer->validation_history();
       recordings_.assign(trainer->milestone_episodes().begin(), trainer->milestone_episodes().end());
       for (const auto& r : trainer->recent_episodes())
         if (std::none_of(recordings_.begin(), recordings_.end(),

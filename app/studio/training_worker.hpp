@@ -23,6 +23,9 @@ struct TrainingRequest {
   std::uint64_t seed = 1;
   TrainingConfig config;
   int show_every = 1;  // publish the frames of every n-th episode (0: none)
+  // The greedy policy's success on the training scenarios (one trial each) every n episodes
+  // (Trainer::set_validation); 0: none.
+  std::int64_t validation_every = 0;
 };
 
 struct LiveTrainingFrame {
@@ -62,6 +65,7 @@ class TrainingWorker {
   // Summaries published so far (the UI keeps its own copy and asks only for new ones).
   void summaries_since(std::size_t first, std::vector<EpisodeSummary>& out) const;
   std::size_t summary_count() const;
+  std::vector<ValidationPoint> validation() const;  // the validations measured so far
   std::optional<LiveTrainingFrame> latest_frame() const;
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
 
@@ -89,6 +93,7 @@ class TrainingWorker {
   std::int64_t target_episodes_ = 0;
   std::vector<Scenario> scenarios_;
   std::vector<EpisodeSummary> summaries_;
+  std::vector<ValidationPoint> validation_;
   LiveTrainingFrame latest_;
   bool has_latest_ = false;
   std::uint32_t q_state_ = 0;

@@ -151,7 +151,7 @@ sfgm_gui_test(gui_export_gif_mp4
 # The force panel plots every term over the whole recorded episode (75 frames of this one),
 # the frame shown marked.
 sfgm_gui_test(gui_force_panel
-  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30")
+  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30 /plots/F_g/points=@/frame_count /plots/F_kappa/y_labels/0=\\\"0\\\"")
 
 # Out-of-range numbers on the studio's command line are refused before any window opens.
 add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_option_ranges.sh ${STUDIO})
@@ -190,3 +190,9 @@ foreach(run policy mid)
 endforeach()
 sfgm_gui_test(gui_ghosts
   "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")
+
+# Plots with axes: a 60-episode training draws the return (with its moving average), the
+# success rate and the greedy policy's validation success (after episodes 25 and 50), with
+# tick values on both axes.
+sfgm_gui_test(gui_plots
+  "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]'")

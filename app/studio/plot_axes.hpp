@@ -1,0 +1,18 @@
+#pragma once
+// The arithmetic of the studio's plots, without ImGui (unit-tested in tests/studio): tick
+// positions at 1-2-5 steps, their labels and a trailing moving average.
+#include <string>
+#include <vector>
+
+namespace sfgm::studio {
+
+// Ticks at a 1, 2 or 5 x 10^k step covering [lo, hi] with at most `max_ticks` inside it; the
+// first at or above lo, the last at or below hi. lo == hi gives that single value.
+std::vector<double> nice_ticks(double lo, double hi, int max_ticks);
+double nice_step(double lo, double hi, int max_ticks);
+// A tick's label with no more digits than the step needs ("0.25", "1500", "2k" not used).
+std::string tick_label(double value, double step);
+// Element i is the mean of values[max(0, i - window + 1) .. i].
+std::vector<float> moving_average(const std::vector<float>& values, int window);
+
+}  // namespace sfgm::studio

@@ -1,0 +1,37 @@
+#pragma once
+// A line plot with axes: y ticks and values at 1-2-5 steps with a faint grid, x ticks in the
+// caller's units (episodes, frames), the series, an optional moving average drawn over it,
+// an optional marker (the frame shown) and a hover readout. ImGui 1.86 has only PlotLines,
+// which has neither axes nor values.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/draw/debug_draw.hpp"
+
+namespace sfgm::studio {
+
+struct PlotStyle {
+  std::string title;   // drawn top left inside the plot
+  std::string x_unit;  // "episode", "frame"
+  std::string value_format = "%.2f";
+  float height_px = 80.0f;
+  double x_first = 1.0;          // x of element 0 (episodes count from 1)
+  double x_step = 1.0;           // x per element
+  bool y_from_zero = false;      // the y axis starts at 0 (magnitudes)
+  bool y_unit_interval = false;  // the y axis is 0..1 (rates)
+  int moving_average = 0;        // window; 0: none
+  long marker = -1;              // element marked by a vertical line; -1: none
+  Color colour{0.55f, 0.75f, 1.0f, 1.0f};
+};
+
+// What was drawn, for --info and tests.
+struct PlotDrawn {
+  std::size_t points = 0;
+  std::vector<std::string> y_labels;
+  std::vector<std::string> x_labels;
+};
+
+PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const PlotStyle& style);
+
+}  // namespace sfgm::studio
