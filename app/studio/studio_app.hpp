@@ -135,6 +135,11 @@ class Studio {
                                       const GhostRuns* ghosts = nullptr);
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
+  void draw_right_tabs(const ShownEpisode& s, TrainingPhase phase);
+  // Under 1000 px wide (simulate mode) the side panels fold into strips of icons.
+  bool compact_panels() const;
+  float compact_strip_width() const;
+  void draw_compact_strips(const ShownEpisode& s, TrainingPhase phase);
   void draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history,
                            const std::vector<Vec2>* global_path);
   nlohmann::json info() const;  // what is shown, for --info
@@ -193,7 +198,10 @@ class Studio {
   };
   std::optional<Drag> drag_;
   GhostRuns ghosts_;
-  PlotsDrawn plots_drawn_;                   // the plots drawn this frame, by title (also in --info)
+  PlotsDrawn plots_drawn_;
+  int compact_left_ = -1, compact_right_ = -1;  // the section opened from an icon strip (-1: none)
+  std::string compact_open_;  // "left:Layers", "right:forces" (also in --info)                   // the plots drawn
+                              // this frame, by title (also in --info)
   std::array<float, 4> export_cancel_px_{};  // the Cancel button's rectangle (for --info)
   Policies policies_;
   TrainingView training_;

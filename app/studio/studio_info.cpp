@@ -140,6 +140,8 @@ nlohmann::json Studio::info() const {
           {"export", export_info},
           {"ghosts", ghosts_info()},
           {"plots", plots_json},
+          {"compact_panels", compact_panels()},
+          {"compact_open", compact_open_},
           {"drag", drag_ ? drag_->name : std::string()},
           {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},

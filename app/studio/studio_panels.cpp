@@ -47,7 +47,9 @@ void Studio::frame_panels() {
   const render::ScreenRect& vp = camera_.viewport();
   const ShownEpisode s = shown();
 
-  if (settings_.show_left_panel) {
+  const bool compact = compact_panels();
+  if (compact) draw_compact_strips(s, phase);
+  if (settings_.show_left_panel && !compact) {
     ImGui::SetNextWindowPos(ImVec2(0, vp.y));
     ImGui::SetNextWindowSize(ImVec2(vp.x, vp.height));
     if (ImGui::Begin("##left", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
@@ -64,57 +66,15 @@ void Studio::frame_panels() {
     }
     ImGui::End();
   }
-  if (settings_.show_right_panel) {
+  if (settings_.show_right_panel && !compact) {
     const float x = vp.x + vp.width;
     ImGui::SetNextWindowPos(ImVec2(x, vp.y));
     ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - x, vp.height));
     if (ImGui::Begin("##right", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
       if (edit_->active()) {
         edit_->draw_right_panel();
-      } else if (ImGui::BeginTabBar("tabs")) {
-        auto tab_flags = [this](const char* name) {
-          return select_tab_ == name ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
-        };
-        if (ImGui::BeginTabItem("Inspector", nullptr, tab_flags("inspector"))) {
-          if (s.trajectory != nullptr && ImGui::IsWindowAppearing()) metrics_.valid = false;
-          const std::size_t end = s.history.end;
-          const bool stale = !metrics_.valid || metrics_.source != view_.source || metrics_.episode != view_.episode ||
-                             metrics_.end != end;
-          // Metrics need a path: at least two recorded frames.
-          if (stale && end < 2) metrics_.valid = false;
-          if (s.trajectory != nullptr && end >= 2 && stale &&
-              (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
-            metrics_.metrics = compute_metrics(trajectory_prefix(*s.trajectory, end));
-            metrics_.source = view_.source;
-            metrics_.episode = view_.episode;
-            metrics_.end = end;
-            metrics_.computed_at_s = now_s_;
-            metrics_.valid = true;
-          }
-          draw_inspector(*s.frame, shown_reward(s), metrics_, s.label);
-          ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("Q-values", nullptr, tab_flags("q-values"))) {
-          draw_qvalues(q_view(), *s.frame, training_.want_coverage);
-          ImGui::EndTabItem();
-        }
-        force_plot_frames_ = -1;
-        if (ImGui::BeginTabItem("Forces", nullptr, tab_flags("forces"))) {
-          force_plot_frames_ = draw_force_panel(s.trajectory, s.trajectory != nullptr ? s.trajectory->frames.size() : 0,
-                                                view_.cursor, palette_, plots_drawn_);
-          ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
-          draw_compare_panel();
-          ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
-          draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
-                              training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_);
-          ImGui::EndTabItem();
-        }
-        ImGui::EndTabBar();
-        select_tab_.clear();
+      } else {
+        draw_right_tabs(s, phase);
       }
     }
     ImGui::End();
@@ -175,6 +135,114 @@ void Studio::frame_panels() {
   overlay->PopClipRect();
   if (!edit_->active()) draw_outcome_banner(s);
   draw_export_progress();
+}
+
+void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
+  if (ImGui::BeginTabBar("tabs")) {
+    auto tab_flags = [this](const char* name) {
+      return select_tab_ == name ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    };
+    if (ImGui::BeginTabItem("Inspector", nullptr, tab_flags("inspector"))) {
+      if (s.trajectory != nullptr && ImGui::IsWindowAppearing()) metrics_.valid = false;
+      const std::size_t end = s.history.end;
+      const bool stale = !metrics_.valid || metrics_.source != view_.source || metrics_.episode != view_.episode ||
+                         metrics_.end != end;
+      // Metrics need a path: at least two recorded frames.
+      if (stale && end < 2) metrics_.valid = false;
+      if (s.trajectory != nullptr && end >= 2 && stale && (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
+        metrics_.metrics = compute_metrics(trajectory_prefix(*s.trajectory, end));
+        metrics_.source = view_.source;
+        metrics_.episode = view_.episode;
+        metrics_.end = end;
+        metrics_.computed_at_s = now_s_;
+        metrics_.valid = true;
+      }
+      draw_inspector(*s.frame, shown_reward(s), metrics_, s.label);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Q-values", nullptr, tab_flags("q-values"))) {
+      draw_qvalues(q_view(), *s.frame, training_.want_coverage);
+      ImGui::EndTabItem();
+    }
+    force_plot_frames_ = -1;
+    if (ImGui::BeginTabItem("Forces", nullptr, tab_flags("forces"))) {
+      force_plot_frames_ = draw_force_panel(s.trajectory, s.trajectory != nullptr ? s.trajectory->frames.size() : 0,
+                                            view_.cursor, palette_, plots_drawn_);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
+      draw_compare_panel();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
+      draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
+                          training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+    select_tab_.clear();
+  }
+}
+
+bool Studio::compact_panels() const { return !edit_->active() && ImGui::GetIO().DisplaySize.x < 1000.0f * ui_scale_; }
+
+float Studio::compact_strip_width() const { return ImGui::GetFrameHeight() * 1.5f + 8.0f; }
+
+void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
+  // Under 1000 px the side panels fold into strips of icons (letters: ImGui's default font
+  // has no symbols); a click opens that section over the viewport, another closes it.
+  const render::ScreenRect& vp = camera_.viewport();
+  const float strip = compact_strip_width();
+  const ImVec2 button(strip - 8.0f, ImGui::GetFrameHeight() * 1.5f);
+  constexpr ImGuiWindowFlags kStrip = kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar;
+  static constexpr const char* kLeft[][2] = {{"S", "Simulation"}, {"L", "Layers"}, {"E", "Episodes"}};
+  static constexpr const char* kRight[][2] = {
+      {"I", "inspector"}, {"Q", "q-values"}, {"F", "forces"}, {"C", "compare"}, {"T", "training"}};
+  auto icons = [&](const char* id, float x, const auto& items, int& open, bool right) {
+    ImGui::SetNextWindowPos(ImVec2(x, vp.y));
+    ImGui::SetNextWindowSize(ImVec2(strip, vp.height));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4.0f, 6.0f));
+    if (ImGui::Begin(id, nullptr, kStrip)) {
+      for (int i = 0; i < static_cast<int>(std::size(items)); ++i) {
+        const bool on = open == i;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::Button(items[i][0], button)) {
+          open = on ? -1 : i;
+          if (right && !on) select_tab_ = items[i][1];
+        }
+        if (on) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", items[i][1]);
+      }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+  };
+  if (settings_.show_left_panel) icons("##left_icons", 0.0f, kLeft, compact_left_, false);
+  if (settings_.show_right_panel) icons("##right_icons", vp.x + vp.width, kRight, compact_right_, true);
+  constexpr ImGuiWindowFlags kPop = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar;
+  compact_open_.clear();
+  if (settings_.show_left_panel && compact_left_ >= 0) {
+    ImGui::SetNextWindowPos(ImVec2(vp.x, vp.y));
+    ImGui::SetNextWindowSize(ImVec2(std::min(300.0f * ui_scale_, vp.width * 0.85f), vp.height));
+    if (ImGui::Begin("##left_open", nullptr, kPop)) {
+      ImGui::TextDisabled("%s", kLeft[compact_left_][1]);
+      ImGui::Separator();
+      if (compact_left_ == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+      if (compact_left_ == 1) draw_layers_panel(settings_.layers, settings_, palette_);
+      if (compact_left_ == 2) draw_episode_list(episodes_, view_, !live_->done());
+    }
+    ImGui::End();
+    compact_open_ = std::string("left:") + kLeft[compact_left_][1];
+  }
+  if (settings_.show_right_panel && compact_right_ >= 0) {
+    const float w = std::min(370.0f * ui_scale_, vp.width * 0.85f);
+    ImGui::SetNextWindowPos(ImVec2(vp.x + vp.width - w, vp.y));
+    ImGui::SetNextWindowSize(ImVec2(w, vp.height));
+    if (ImGui::Begin("##right_open", nullptr, kPop)) draw_right_tabs(s, phase);
+    ImGui::End();
+    compact_open_ = std::string("right:") + kRight[compact_right_][1];
+  }
 }
 
 void Studio::draw_outcome_banner(const ShownEpisode& s) {

@@ -37,8 +37,9 @@ void Studio::layout_viewport() {
   const ImGuiIO& io = ImGui::GetIO();
   const float menu = ImGui::GetFrameHeight();
   const float w = std::max(io.DisplaySize.x, 1.0f), h = std::max(io.DisplaySize.y, 1.0f);
-  const float left = settings_.show_left_panel ? left_width(ui_scale_, w) : 0.0f;
-  const float right = settings_.show_right_panel ? right_width(ui_scale_, w) : 0.0f;
+  const bool compact = compact_panels();
+  const float left = !settings_.show_left_panel ? 0.0f : compact ? compact_strip_width() : left_width(ui_scale_, w);
+  const float right = !settings_.show_right_panel ? 0.0f : compact ? compact_strip_width() : right_width(ui_scale_, w);
   const float bottom = settings_.show_timeline ? timeline_height() : 0.0f;
   camera_.set_viewport({left, menu, std::max(w - left - right, 16.0f), std::max(h - menu - bottom, 16.0f)});
 }

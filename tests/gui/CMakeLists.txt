@@ -196,3 +196,11 @@ sfgm_gui_test(gui_ghosts
 # tick values on both axes.
 sfgm_gui_test(gui_plots
   "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]'")
+
+# Under 1000 px wide the side panels fold into icon strips: the viewport keeps nearly the
+# whole width, and each icon opens its section over it.
+file(READ ${ED}/compact_panels.script COMPACT_SCRIPT)
+string(REPLACE COMPACT_OUT ${GUI_OUT} COMPACT_SCRIPT "${COMPACT_SCRIPT}")
+file(WRITE ${GUI_OUT}/compact_panels.script "${COMPACT_SCRIPT}")
+sfgm_gui_test(gui_compact_panels
+  "rm -f ${GUI_OUT}/compact_layers.json ${GUI_OUT}/compact_compare.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 800 --height 600 --input-script ${GUI_OUT}/compact_panels.script && ${CHECK} info ${GUI_OUT}/compact_layers.json /compact_panels=true '/camera/viewport/2>700' /compact_open=\\\"left:Layers\\\" && ${CHECK} info ${GUI_OUT}/compact_compare.json /compact_open=\\\"right:compare\\\" && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 1280 --height 720 --frames 2 --screenshot ${GUI_OUT}/wide.png --info ${GUI_OUT}/wide.json && ${CHECK} info ${GUI_OUT}/wide.json /compact_panels=false")
