@@ -148,7 +148,10 @@ std::optional<fs::path> draw_file_dialog(FileDialog& dialog, const std::vector<s
   ImGui::SetNextWindowSize(size, ImGuiCond_Appearing);
   bool open = true;
   if (!ImGui::BeginPopupModal(id, &open)) {
-    if (!open) closed = true;
+    if (!open)
+      closed = true;
+    else
+      dialog.just_opened = true;  // a menu closing on this frame took the popup away: open it again next frame
     return std::nullopt;
   }
   places(b);

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "app/studio/studio_app.hpp"
+#include "core/base/source_dir.hpp"
 #include "core/io/policy_io.hpp"
 
 namespace sfgm::studio {
@@ -169,8 +170,11 @@ void Studio::build_actions() {
       [this] { return training_.worker.phase() == TrainingPhase::paused; }, nullptr, cmd(Command::resume_training)));
   t.add(act("Stop", "", {}, Menu::training, Modes::simulate, false, false, training_on, nullptr,
             cmd(Command::stop_training)));
-  t.add(act("Load policy...", "", {}, Menu::training, Modes::simulate, false, true, nullptr, nullptr,
-            [this] { open_path_prompt(prompt_, P::load_policy, "assets/ql-sfgm.policy"); }));
+  t.add(act("Load policy...", "", {}, Menu::training, Modes::simulate, false, true, nullptr, nullptr, [this] {
+    // The shipped policy's directory, wherever the studio was started from.
+    const std::string shipped = (sfgm::data_dir() / "assets" / "ql-sfgm.policy").string();
+    open_path_prompt(prompt_, P::load_policy, shipped.c_str());
+  }));
   t.add(act("Save policy...", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
             [this] { open_path_prompt(prompt_, P::save_policy, "studio.policy"); }));
   t.add(act("Drive with the trained policy", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,

@@ -35,7 +35,9 @@ void Studio::frame_panels() {
   // A menu just closed (Esc, an item, a click elsewhere): ImGui 1.86 keeps keyboard
   // navigation on the menu bar, so the next hover reopens a menu and the click meant to open
   // it closes it again. Dropping the focus ends that state; the next click opens a menu.
-  if (!was_open.empty() && open_menu_.empty()) ImGui::SetWindowFocus(nullptr);
+  // (Not when the item just opened a file browser: its path field has the keyboard.)
+  const bool dialog_opening = prompt_.dialog && prompt_.dialog->just_opened;
+  if (!was_open.empty() && open_menu_.empty() && !dialog_opening) ImGui::SetWindowFocus(nullptr);
   draw_path_prompt(prompt_, actions_, settings_.recent_files);
   help_rows_shown_ = actions_.show_help
                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
