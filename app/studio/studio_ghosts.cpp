@@ -101,7 +101,7 @@ void Studio::draw_compare_panel() {
   row("time (s)", [&](std::size_t i) { ImGui::Text("%.1f", m[i].time_s); });
   row("path (m)", [&](std::size_t i) { ImGui::Text("%.2f", m[i].path_length_m); });
   row("smoothness", [&](std::size_t i) { ImGui::Text("%d", m[i].smoothness); });
-  row("closest person (m)", [&](std::size_t i) {
+  row("nearest (m)", [&](std::size_t i) {
     if (std::isfinite(m[i].min_person_distance_m))
       ImGui::Text("%.2f", m[i].min_person_distance_m);
     else
@@ -119,7 +119,11 @@ void Studio::draw_compare_panel() {
   row("return", [&](std::size_t i) { ImGui::Text("%.1f", episode_return(*columns[i].t)); });
   row("frames", [&](std::size_t i) { ImGui::Text("%zu", columns[i].t->frames.size()); });
   ImGui::EndTable();
-  ImGui::TextDisabled("Same scenario and seed; a drag on the live episode holds the ghosts' person too.");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped(
+      "Same scenario and seed; nearest: the closest person, centre to centre; a drag on the live "
+      "episode holds the ghosts' person too.");
+  ImGui::PopStyleColor();
   if (ImGui::Button("Stop side by side (G)")) toggle_ghosts();
 }
 
