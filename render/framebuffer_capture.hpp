@@ -11,6 +11,8 @@ struct RgbaImage {
   std::vector<std::uint8_t> pixels;  // width * height * 4, top row first
 };
 
-RgbaImage capture_back_buffer(int fb_width, int fb_height);
+// The bound read framebuffer's current read buffer, top row first, alpha forced opaque.
+RgbaImage read_bound_pixels(int width, int height);
+RgbaImage capture_back_buffer(int fb_width, int fb_height);  // the window's back buffer
 
 }  // namespace sfgm::render

@@ -3,7 +3,6 @@
 #include <GL/gl.h>
 #include <GL/glcorearb.h>
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace sfgm::render {
@@ -43,20 +42,8 @@ RgbaImage OffscreenTarget::read() const {
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-  RgbaImage image;
-  image.width = width_;
-  image.height = height_;
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  image.pixels.resize(row * static_cast<std::size_t>(height_));
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  RgbaImage image = read_bound_pixels(width_, height_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
-  for (int y = 0; y < height_ / 2; ++y) {  // GL's first row is the bottom one
-    auto* top = image.pixels.data() + row * static_cast<std::size_t>(y);
-    auto* bottom = image.pixels.data() + row * static_cast<std::size_t>(height_ - 1 - y);
-    std::swap_ranges(top, top + row, bottom);
-  }
-  for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
   return image;
 }
 
