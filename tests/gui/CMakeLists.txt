@@ -119,32 +119,32 @@ sfgm_gui_test(gui_small_window
 sfgm_gui_test(gui_menu_after_escape
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/menu_escape.script --frames 24 --screenshot ${GUI_OUT}/menu_esc.png --info ${GUI_OUT}/menu_esc.json && ${CHECK} info ${GUI_OUT}/menu_esc.json /menu_open=\\\"\\\" && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/menu_after_escape.script --frames 30 --screenshot ${GUI_OUT}/menu_again.png --info ${GUI_OUT}/menu_again.json && ${CHECK} info ${GUI_OUT}/menu_again.json /menu_open=\\\"File\\\"")
 
+# A script of tests/gui with its placeholder word replaced (output paths of this build),
+# written to `output` for the studio's --input-script.
+function(sfgm_gui_script source output placeholder value)
+  file(READ ${ED}/${source} text)
+  string(REPLACE ${placeholder} ${value} text "${text}")
+  file(WRITE ${output} "${text}")
+endfunction()
+
 # New offers a blank template whose file has no template text, the shipped LRF noise and the
 # partner behind the robot; a robot dragged due east with snap on has heading exactly 0 (no
 # "-0" anywhere in the file); the camera refits when the bounds change.
-file(READ ${ED}/editor_new_blank.script EDITOR_NEW_SCRIPT)
-string(REPLACE EDITOR_NEW_OUT ${GUI_OUT}/editor_new.json EDITOR_NEW_SCRIPT "${EDITOR_NEW_SCRIPT}")
-file(WRITE ${GUI_OUT}/editor_new_blank.script "${EDITOR_NEW_SCRIPT}")
+sfgm_gui_script(editor_new_blank.script ${GUI_OUT}/editor_new_blank.script EDITOR_NEW_OUT ${GUI_OUT}/editor_new.json)
 sfgm_gui_test(gui_editor_new_and_heading
   "rm -f ${GUI_OUT}/editor_new.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/editor_new_blank.script --frames 60 --screenshot ${GUI_OUT}/editor_new.png --info ${GUI_OUT}/editor_new_info.json && ${CHECK} info ${GUI_OUT}/editor_new.json /name=\\\"untitled\\\" /description=\\\"\\\" /robot/heading_deg=0 /lrf/noise_stddev_m=0.01 /partner/start/0=1.2 /partner/start/1=4 /robot/start/0=3 && ! grep -Eq -- '-0(\\\\.0*)?[],]' ${GUI_OUT}/editor_new.json && ${CHECK} info ${GUI_OUT}/editor_new_info.json '/camera/center/0>2.9' '/camera/center/0<3.1' '/camera/center/1>2.3' '/camera/center/1<2.7'")
 
 # Watching a training: while it runs the status line says "training" and the timeline reads
 # frame k of k + 1 (before: "paused" and "frame 108 / 0"); once it ends, the trainer's ring of
 # recorded episodes is in the episode list, and one of them replays at a chosen frame.
-file(READ ${ED}/training_watch.script TRAINING_WATCH_SCRIPT)
-string(REPLACE TRAINING_INFO ${GUI_OUT}/training_mid.json TRAINING_WATCH_SCRIPT "${TRAINING_WATCH_SCRIPT}")
-file(WRITE ${GUI_OUT}/training_watch.script "${TRAINING_WATCH_SCRIPT}")
-file(READ ${ED}/training_replay.script TRAINING_REPLAY_SCRIPT)
-string(REPLACE TRAINING_REPLAY_INFO ${GUI_OUT}/training_replay.json TRAINING_REPLAY_SCRIPT "${TRAINING_REPLAY_SCRIPT}")
-file(WRITE ${GUI_OUT}/training_replay.script "${TRAINING_REPLAY_SCRIPT}")
+sfgm_gui_script(training_watch.script ${GUI_OUT}/training_watch.script TRAINING_INFO ${GUI_OUT}/training_mid.json)
+sfgm_gui_script(training_replay.script ${GUI_OUT}/training_replay.script TRAINING_REPLAY_INFO ${GUI_OUT}/training_replay.json)
 sfgm_gui_test(gui_training_watch_and_replay
   "rm -f ${GUI_OUT}/training_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 40 --input-script ${GUI_OUT}/training_watch.script --frames 30 --screenshot ${GUI_OUT}/training_end.png --info ${GUI_OUT}/training_end.json && ${CHECK} info ${GUI_OUT}/training_mid.json '/status_line~  training ' /source=\\\"training\\\" && ${CHECK} timeline ${GUI_OUT}/training_mid.json && ${CHECK} timeline ${GUI_OUT}/training_end.json && ${CHECK} info ${GUI_OUT}/training_end.json '/episodes>9' '/episode_labels/0~training ep 1 ' && rm -f ${GUI_OUT}/training_replay.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 5 --input-script ${GUI_OUT}/training_replay.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/training_replay.json /source=\\\"episode\\\" /episode=0 '/cursor>10' /scenario~narrow")
 
 # Export a replay as GIF (each frame with its own palette: the background keeps its colour,
 # before it turned purple) and as MP4 through ffmpeg (every recorded frame in the file).
-file(READ ${ED}/export_video.script EXPORT_VIDEO_SCRIPT)
-string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_VIDEO_SCRIPT "${EXPORT_VIDEO_SCRIPT}")
-file(WRITE ${GUI_OUT}/export_video.script "${EXPORT_VIDEO_SCRIPT}")
+sfgm_gui_script(export_video.script ${GUI_OUT}/export_video.script EXPORT_DIR ${GUI_OUT})
 sfgm_gui_test(gui_export_gif_mp4
   "rm -f ${GUI_OUT}/export.gif ${GUI_OUT}/export.mp4 && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/export.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/export.jsonl --input-script ${GUI_OUT}/export_video.script && ${CHECK} gif ${GUI_OUT}/export.gif ${GUI_OUT}/export.json && if command -v ffprobe >/dev/null; then test \"$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 ${GUI_OUT}/export.mp4)\" = \"$(($(wc -l < ${GUI_OUT}/export.jsonl) - 2))\"; else test -s ${GUI_OUT}/export.mp4; fi")
 
@@ -165,17 +165,13 @@ set_tests_properties(gui_file_browser PROPERTIES TIMEOUT 240 LABELS gui
 
 # An export in progress: the UI keeps drawing frames (the frame counter moves on), the
 # progress is shown, the Cancel button stops it and leaves no partial file behind.
-file(READ ${ED}/export_cancel.script EXPORT_CANCEL_SCRIPT)
-string(REPLACE EXPORT_DIR ${GUI_OUT} EXPORT_CANCEL_SCRIPT "${EXPORT_CANCEL_SCRIPT}")
-file(WRITE ${GUI_OUT}/export_cancel.script "${EXPORT_CANCEL_SCRIPT}")
+sfgm_gui_script(export_cancel.script ${GUI_OUT}/export_cancel.script EXPORT_DIR ${GUI_OUT})
 sfgm_gui_test(gui_export_cancel
   "rm -f ${GUI_OUT}/cancel.mp4 ${GUI_OUT}/cancel.mp4.partial ${GUI_OUT}/cancel_mid.json ${GUI_OUT}/cancel_end.json && ${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/cancel.jsonl 3 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/cancel.jsonl --input-script ${GUI_OUT}/export_cancel.script && ${CHECK} info ${GUI_OUT}/cancel_mid.json /export/total=@/frame_count '/export/submitted>0' '/export/cancel_px/0<860' '/export/cancel_px/2>860' '/export/cancel_px/1<96' '/export/cancel_px/3>96' && ${CHECK} info ${GUI_OUT}/cancel_end.json /export=null '/notice~export cancelled' && test ! -e ${GUI_OUT}/cancel.mp4 && test ! -e ${GUI_OUT}/cancel.mp4.partial")
 
 # Drag to perturb through synthetic mouse input: a person held follows the mouse while the
 # episode plays, the steps taken meanwhile are recorded with it, and release pauses again.
-file(READ ${ED}/drag_person.script DRAG_SCRIPT)
-string(REPLACE DRAG_OUT ${GUI_OUT} DRAG_SCRIPT "${DRAG_SCRIPT}")
-file(WRITE ${GUI_OUT}/drag_person.script "${DRAG_SCRIPT}")
+sfgm_gui_script(drag_person.script ${GUI_OUT}/drag_person.script DRAG_OUT ${GUI_OUT})
 sfgm_gui_test(gui_drag_person
   "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
 
@@ -184,9 +180,7 @@ sfgm_gui_test(gui_drag_person
 # run driven by the mid levels (same trial), which in turn shows the policy and tuned ghosts.
 set(POLICY ${PROJECT_SOURCE_DIR}/assets/ql-sfgm.policy)
 foreach(run policy mid)
-  file(READ ${ED}/ghosts.script GHOSTS_SCRIPT)
-  string(REPLACE GHOSTS_INFO ${GUI_OUT}/ghosts_${run}.json GHOSTS_SCRIPT "${GHOSTS_SCRIPT}")
-  file(WRITE ${GUI_OUT}/ghosts_${run}.script "${GHOSTS_SCRIPT}")
+  sfgm_gui_script(ghosts.script ${GUI_OUT}/ghosts_${run}.script GHOSTS_INFO ${GUI_OUT}/ghosts_${run}.json)
 endforeach()
 sfgm_gui_test(gui_ghosts
   "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")
@@ -199,8 +193,6 @@ sfgm_gui_test(gui_plots
 
 # Under 1000 px wide the side panels fold into icon strips: the viewport keeps nearly the
 # whole width, and each icon opens its section over it.
-file(READ ${ED}/compact_panels.script COMPACT_SCRIPT)
-string(REPLACE COMPACT_OUT ${GUI_OUT} COMPACT_SCRIPT "${COMPACT_SCRIPT}")
-file(WRITE ${GUI_OUT}/compact_panels.script "${COMPACT_SCRIPT}")
+sfgm_gui_script(compact_panels.script ${GUI_OUT}/compact_panels.script COMPACT_OUT ${GUI_OUT})
 sfgm_gui_test(gui_compact_panels
   "rm -f ${GUI_OUT}/compact_layers.json ${GUI_OUT}/compact_compare.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 800 --height 600 --input-script ${GUI_OUT}/compact_panels.script && ${CHECK} info ${GUI_OUT}/compact_layers.json /compact_panels=true '/camera/viewport/2>700' /compact_open=\\\"left:Layers\\\" && ${CHECK} info ${GUI_OUT}/compact_compare.json /compact_open=\\\"right:compare\\\" && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 1280 --height 720 --frames 2 --screenshot ${GUI_OUT}/wide.png --info ${GUI_OUT}/wide.json && ${CHECK} info ${GUI_OUT}/wide.json /compact_panels=false")
