@@ -9,6 +9,7 @@ option(SFGM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(SFGM_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang; implies SFGM_SANITIZE)" OFF)
 option(SFGM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(SFGM_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(SFGM_UNITY "Compile the json-heavy core directories and the CLI in unity batches (quicker clean builds)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

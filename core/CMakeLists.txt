@@ -8,3 +8,14 @@ target_link_libraries(sfgm_core PRIVATE Pagmo::pagmo)
 # Only source_dir.cpp sees the path, so the other objects do not depend on where the tree is.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/base/source_dir.cpp PROPERTIES
                             COMPILE_DEFINITIONS SFGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Quicker clean builds (.ci/run builds the core twice, gcc and clang): most of a json-reading
+# file's compile time is emitting nlohmann-json's templates, once per file. Compiled in unity
+# batches per directory, the reading and writing files of io/, report/ and learn/ emit them
+# once per batch instead. SFGM_UNITY=OFF compiles every file alone.
+if(SFGM_UNITY)
+  foreach(dir io report learn)
+    file(GLOB batch CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    set_source_files_properties(${batch} PROPERTIES UNITY_GROUP ${dir})
+  endforeach()
+  set_target_properties(sfgm_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endif()

@@ -6,10 +6,11 @@
 #include "core/io/scenario_io_detail.hpp"
 
 namespace sfgm {
-namespace {
 
 using Json = nlohmann::json;
 using Pointer = Json::json_pointer;
+
+namespace {
 
 // ---- the scenario's parts ----------------------------------------------------------------
 
