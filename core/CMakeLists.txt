@@ -4,7 +4,9 @@ add_library(sfgm_core STATIC ${SFGM_CORE_SOURCES})
 target_include_directories(sfgm_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_core PUBLIC box2d::box2d Eigen3::Eigen nlohmann_json::nlohmann_json
                       Threads::Threads)
-target_link_libraries(sfgm_core PRIVATE Pagmo::pagmo)
+# pagmo is not linked: its searches are a module loaded only when a tuning runs.
+target_link_libraries(sfgm_core PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(sfgm_core sfgm_pagmo_tuning)
 # Only source_dir.cpp sees the path, so the other objects do not depend on where the tree is.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/base/source_dir.cpp PROPERTIES
                             COMPILE_DEFINITIONS SFGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/learn/evaluation.hpp"
+#include "core/learn/tuning_module.hpp"
 
 namespace sfgm {
 namespace {
@@ -84,6 +87,27 @@ TEST(Tuning, ALargeCurriculumIsCappedPerCandidate) {
   const std::vector<Scenario> first_five(many.begin(), many.begin() + 5);
   EXPECT_DOUBLE_EQ(capped, score_fixed_levels(first_five, mid_levels(), one_each, &first_five_success));
   EXPECT_DOUBLE_EQ(success, first_five_success);
+}
+
+// pagmo lives in a module loaded only for a CMA-ES or GA tuning; without it those say where
+// they looked, and the random search, which needs no pagmo, still runs.
+TEST(Tuning, AMissingPagmoModuleIsAClearErrorAndRandomLocalNeedsNone) {
+  EXPECT_EQ(tuning_module_path().filename(), "libsfgm_pagmo_tuning.so");
+  EXPECT_TRUE(std::filesystem::exists(tuning_module_path())) << tuning_module_path();
+  const std::vector<Scenario> s = training();
+  ASSERT_EQ(setenv("SFGM_TUNING_MODULE", "/nonexistent/libsfgm_pagmo_tuning.so", 1), 0);
+  EXPECT_EQ(tuning_module_path(), "/nonexistent/libsfgm_pagmo_tuning.so");
+  try {
+    tune_fixed_levels(s, small(TuningMethod::cmaes));
+    ADD_FAILURE() << "a tuning without its module ran";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/libsfgm_pagmo_tuning.so"), std::string::npos) << e.what();
+  }
+  TuningConfig r = small(TuningMethod::random_local);
+  r.random_candidates = 1;
+  r.local_rounds = 1;
+  EXPECT_EQ(tune_fixed_levels(s, r).evaluations, 3);
+  unsetenv("SFGM_TUNING_MODULE");
 }
 
 }  // namespace

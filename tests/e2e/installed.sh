@@ -14,6 +14,11 @@ test -f "$tmp/prefix/share/sfgm/assets/ql-sfgm.policy"
 test -f "$tmp/prefix/share/doc/sfgm/README.md"
 "$tmp/prefix/bin/sfgm" bench --seconds 0.2 >/dev/null
 "$tmp/prefix/bin/sfgm" validate | grep -q 'test_outdoor.json: OK'
+# The CMA-ES tuning loads the pagmo module from PREFIX/lib/sfgm, found relative to the binary.
+test -f "$tmp/prefix/lib/sfgm/libsfgm_pagmo_tuning.so"
+"$tmp/prefix/bin/sfgm" train "$tmp/prefix/share/sfgm/scenarios/train_outdoor.json" --episodes 1 --tune-budget 4 \
+    --tune-episodes 1 --quiet --out "$tmp/tuned.policy"
+grep -aq "CMA-ES (pagmo2)" "$tmp/tuned.policy"
 if [[ -n $under_x && -x $tmp/prefix/bin/sfgm-studio ]] && { [[ -n ${DISPLAY:-} ]] || command -v xvfb-run >/dev/null; }; then
   # The default scenario comes from the install prefix; the screenshot shows it loaded (the
   # robot drawn where --info puts it, not merely a file: a blank frame fails gui_check).
