@@ -14,6 +14,7 @@
 // reference_scan() is the plain reference: one b2World::RayCast closest-hit query per beam.
 // Tests check the two agree on every beam; `--lrf-reference box2d` runs episodes with it.
 #include <array>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -26,9 +27,10 @@ class World;
 enum class LrfMethod : std::uint8_t { analytic, box2d };
 
 namespace lrf_detail {
-// The accepted uniform pairs of the range noise of one scan (finish_ranges_batched).
+// The accepted uniform pairs of the range noise of one scan and the normals made of them
+// (finish_ranges_batched).
 struct NoisePairs {
-  std::vector<double> x, y, r2;
+  std::vector<double> x, y, r2, normals;
 };
 }  // namespace lrf_detail
 
@@ -98,6 +100,9 @@ void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, do
 // `pairs` is scratch, kept to avoid allocating.
 void finish_ranges_batched(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
                            std::mt19937_64* rng, LrfScan& out, NoisePairs& pairs);
+// std::generate_canonical<double, 53> of one std::mt19937_64 output `bits`, bit for bit (libstdc++:
+// (double)bits / 2^64, and the largest double below 1 where that rounds to 1), branch-free.
+double canonical_from_bits(std::uint64_t bits);
 }  // namespace lrf_detail
 
 }  // namespace sfgm

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
@@ -273,6 +276,39 @@ TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
       ASSERT_EQ(plain.ranges_m[k], batched.ranges_m[k]) << "trial " << trial << " beam " << k;
     ASSERT_EQ(a(), b()) << "trial " << trial;  // the same number of draws
   }
+}
+
+// One fixed output, so generate_canonical can be asked about the values that matter.
+struct FixedBits {
+  using result_type = std::uint64_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type bits = 0;
+  result_type operator()() const { return bits; }
+};
+
+TEST(LrfScan, CanonicalFromBitsIsGenerateCanonicalOfTheSameOutput) {
+  // The top bit (the unsigned conversion's two paths), ties of the rounding to 53 bits, and the
+  // outputs that round to 2^64 (generate_canonical returns the largest double below 1).
+  std::vector<std::uint64_t> bits = {0,
+                                     1,
+                                     (1ULL << 53) + 1,
+                                     (1ULL << 63) - 1,
+                                     1ULL << 63,
+                                     (1ULL << 63) + 1024,
+                                     (1ULL << 63) + 1025,
+                                     (1ULL << 63) + 3072,
+                                     ~0ULL - 1024,
+                                     ~0ULL - 1023,
+                                     ~0ULL};
+  std::mt19937_64 random(11);
+  for (int i = 0; i < 100000; ++i) bits.push_back(random());
+  for (std::uint64_t b : bits) {
+    FixedBits engine{b};
+    const double expected = std::generate_canonical<double, std::numeric_limits<double>::digits>(engine);
+    ASSERT_EQ(lrf_detail::canonical_from_bits(b), expected) << b;
+  }
+  EXPECT_LT(lrf_detail::canonical_from_bits(~0ULL), 1.0);
 }
 
 }  // namespace
