@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 
+#include "core/base/mt19937_64.hpp"
 #include "core/model/decision.hpp"
 #include "core/model/forces.hpp"
 #include "core/model/state.hpp"
@@ -130,7 +131,7 @@ class Episode {
   Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
-  std::mt19937_64 rng_;
+  Mt19937_64 rng_;
   std::unique_ptr<World> world_;
   Crowd crowd_;
   std::unique_ptr<Partner> partner_;

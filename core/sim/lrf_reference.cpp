@@ -5,8 +5,8 @@
 
 namespace sfgm {
 
-void reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng,
-                    LrfScan& out) {
+template <class Engine>
+void reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, Engine* rng, LrfScan& out) {
   float p1x = 0, p1y = 0;
   std::vector<float> p2x, p2y;
   lrf_detail::beam_fan(world, model, out, p1x, p1y, p2x, p2y);
@@ -31,10 +31,16 @@ void reference_scan(const World& world, const LrfModel& model, double noise_stdd
   lrf_detail::finish_ranges(model, fraction, noise_stddev_m, rng, out);
 }
 
-LrfScan reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng) {
+template <class Engine>
+LrfScan reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, Engine* rng) {
   LrfScan out;
   reference_scan(world, model, noise_stddev_m, rng, out);
   return out;
 }
+
+template void reference_scan(const World&, const LrfModel&, double, Mt19937_64*, LrfScan&);
+template void reference_scan(const World&, const LrfModel&, double, std::mt19937_64*, LrfScan&);
+template LrfScan reference_scan(const World&, const LrfModel&, double, Mt19937_64*);
+template LrfScan reference_scan(const World&, const LrfModel&, double, std::mt19937_64*);
 
 }  // namespace sfgm

@@ -63,8 +63,9 @@ void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1
   }
 }
 
-void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
-                   std::mt19937_64* rng, LrfScan& out) {
+template <class Engine>
+void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m, Engine* rng,
+                   LrfScan& out) {
   std::normal_distribution<double> noise(0.0, noise_stddev_m > 0.0 ? noise_stddev_m : 1.0);
   const std::size_t n = fraction.size();
   out.ranges_m.resize(n);
@@ -80,6 +81,9 @@ void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, do
   }
 }
 
+template void finish_ranges(const LrfModel&, const std::vector<float>&, double, Mt19937_64*, LrfScan&);
+template void finish_ranges(const LrfModel&, const std::vector<float>&, double, std::mt19937_64*, LrfScan&);
+
 double canonical_from_bits(std::uint64_t bits) {
   // (double)bits as the compiler converts it (round to nearest) but without the branch on the
   // top bit that an unsigned conversion costs (taken half the time: mispredicted): both halves
@@ -91,7 +95,7 @@ double canonical_from_bits(std::uint64_t bits) {
 }
 
 void finish_ranges_batched(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
-                           std::mt19937_64* rng, LrfScan& out, NoisePairs& pairs) {
+                           Mt19937_64* rng, LrfScan& out, NoisePairs& pairs) {
   const std::size_t n = fraction.size();
   const bool noisy = noise_stddev_m > 0.0 && rng;
   const HitKind* kinds = out.hit_kinds.data();
@@ -196,7 +200,7 @@ LrfScanner::LrfScanner(const World& world, const LrfModel& model) : model_(model
   }
 }
 
-LrfScan LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64* rng) {
+LrfScan LrfScanner::scan(const World& world, double noise_stddev_m, Mt19937_64* rng) {
   LrfScan out;
   scan(world, noise_stddev_m, rng, out);
   return out;
@@ -217,7 +221,7 @@ void LrfScanner::begin_fan(const World& world, LrfScan& out) {
   kind_.assign(n, HitKind::none);
 }
 
-void LrfScanner::scan(const World& world, double noise_stddev_m, std::mt19937_64* rng, LrfScan& out) {
+void LrfScanner::scan(const World& world, double noise_stddev_m, Mt19937_64* rng, LrfScan& out) {
   begin_fan(world, out);
   // Near things first, so that farther shapes find their beams already short (skipped).
   for (int i = 0; i < world.person_count(); ++i) {

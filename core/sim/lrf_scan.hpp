@@ -18,6 +18,7 @@
 #include <random>
 #include <vector>
 
+#include "core/base/mt19937_64.hpp"
 #include "core/sim/lrf.hpp"
 
 namespace sfgm {
@@ -41,8 +42,8 @@ class LrfScanner {
 
   // Scans into `out`, reusing its buffers: no allocation once `out` has held one scan.
   // Noise is added per hit beam in beam order from `rng` (none when rng is null or stddev 0).
-  void scan(const World& world, double noise_stddev_m, std::mt19937_64* rng, LrfScan& out);
-  LrfScan scan(const World& world, double noise_stddev_m, std::mt19937_64* rng);
+  void scan(const World& world, double noise_stddev_m, Mt19937_64* rng, LrfScan& out);
+  LrfScan scan(const World& world, double noise_stddev_m, Mt19937_64* rng);
 
   struct Polygon {  // convex, as Box2D keeps it (up to 8 vertices with outward normals)
     int count = 0;
@@ -79,10 +80,13 @@ class LrfScanner {
   int range_count_ = 0;
 };
 
-// One b2World::RayCast closest-hit cast per beam (the robot's own body ignored).
-void reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng,
-                    LrfScan& out);
-LrfScan reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, std::mt19937_64* rng);
+// One b2World::RayCast closest-hit cast per beam (the robot's own body ignored). Engine: the
+// episode's Mt19937_64 or, for the naive program of `sfgm bench`, the plain std::mt19937_64
+// (the same numbers; lrf_reference.cpp instantiates both).
+template <class Engine>
+void reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, Engine* rng, LrfScan& out);
+template <class Engine>
+LrfScan reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, Engine* rng);
 
 namespace lrf_detail {
 // Shared by both scans so they cast exactly the same segments and draw the same noise.
@@ -92,14 +96,15 @@ void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1
               std::vector<float>& p2y);
 // Fraction -> range, with noise on the beams that hit: one std::normal_distribution draw per hit
 // beam, in beam order (the plain way, as the naive program and the reference scan draw it).
-void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
-                   std::mt19937_64* rng, LrfScan& out);
+template <class Engine>
+void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m, Engine* rng,
+                   LrfScan& out);
 // The same ranges and the same random stream, drawn faster: std::normal_distribution's polar
 // method (libstdc++) replayed in three passes - the accepted uniform pairs, then their
 // logarithms and roots, then the ranges - so the independent pairs overlap in the pipeline.
 // `pairs` is scratch, kept to avoid allocating.
 void finish_ranges_batched(const LrfModel& model, const std::vector<float>& fraction, double noise_stddev_m,
-                           std::mt19937_64* rng, LrfScan& out, NoisePairs& pairs);
+                           Mt19937_64* rng, LrfScan& out, NoisePairs& pairs);
 // std::generate_canonical<double, 53> of one std::mt19937_64 output `bits`, bit for bit (libstdc++:
 // (double)bits / 2^64, and the largest double below 1 where that rounds to 1), branch-free.
 double canonical_from_bits(std::uint64_t bits);

@@ -8,9 +8,7 @@
 namespace sfgm {
 namespace {
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
+double uniform(Mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
@@ -24,7 +22,7 @@ SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, 
 
 }  // namespace
 
-Partner::Partner(const Scenario& scenario, std::mt19937_64& rng, PartnerModel model)
+Partner::Partner(const Scenario& scenario, Mt19937_64& rng, PartnerModel model)
     : spec_(scenario.partner), model_(model), walls_(wall_geometry(scenario)) {
   // The draws always happen in this order, whatever the model, so one engine state gives
   // one episode (Sec. IV-B: model and timing are random per episode).
@@ -73,7 +71,7 @@ double Partner::head_offset_rad(double time_s) const {
   return 0.0;
 }
 
-Vec2 Partner::update(const World& world, double dt_s, std::mt19937_64& rng) {
+Vec2 Partner::update(const World& world, double dt_s, Mt19937_64& rng) {
   const double t = world.time_s();
   while (t >= next_speed_change_s_) {
     speed_mps_ = uniform(rng, 0.0, spec_.max_speed_mps);

@@ -6,6 +6,7 @@
 #include <deque>
 #include <random>
 
+#include "core/base/mt19937_64.hpp"
 #include "core/base/scenario.hpp"
 #include "core/model/forces.hpp"
 #include "core/sim/pedestrians.hpp"
@@ -63,7 +64,7 @@ struct PartnerModel {
 
 class Partner {
  public:
-  Partner(const Scenario& scenario, std::mt19937_64& rng, PartnerModel model = {});
+  Partner(const Scenario& scenario, Mt19937_64& rng, PartnerModel model = {});
   // Replaces the drawn head model (tests, the studio's "what if").
   void set_behaviour(const PartnerBehaviour& behaviour) { behaviour_ = behaviour; }
   // The head's angle from the line partner -> robot at time t (0 before head_start_s).
@@ -72,7 +73,7 @@ class Partner {
   const std::deque<Vec2>& robot_trail() const { return robot_trail_; }
 
   // The partner's velocity for the next physics step; updates speed draws and head.
-  Vec2 update(const World& world, double dt_s, std::mt19937_64& rng);
+  Vec2 update(const World& world, double dt_s, Mt19937_64& rng);
 
   PartnerFeatures features(const World& world) const;
   PartnerObservation observation(const World& world) const;

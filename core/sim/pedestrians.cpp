@@ -44,8 +44,7 @@ Vec2 Crowd::current_goal(int person) const { return states_.at(static_cast<std::
 
 int Crowd::waypoint_index(int person) const { return states_.at(static_cast<std::size_t>(person)).next_waypoint; }
 
-Vec2 Crowd::draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position,
-                           std::mt19937_64& rng) const {
+Vec2 Crowd::draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position, Mt19937_64& rng) const {
   const Bounds& b = spec.region ? *spec.region : world.scenario().bounds;
   const double margin = model_.free_goal_margin_m + spec.radius_m;
   auto axis = [&](double lo, double hi) {
@@ -71,7 +70,7 @@ Vec2 Crowd::draw_free_goal(const World& world, const PersonSpec& spec, const Vec
   return fallback;
 }
 
-void Crowd::set_free_goal(int index, const World& world, const Vec2& position, std::mt19937_64& rng) {
+void Crowd::set_free_goal(int index, const World& world, const Vec2& position, Mt19937_64& rng) {
   const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
   PersonState& s = states_[static_cast<std::size_t>(index)];
   s.goal = draw_free_goal(world, spec, position, rng);
@@ -81,7 +80,7 @@ void Crowd::set_free_goal(int index, const World& world, const Vec2& position, s
   s.goal_timeout_s = 2.0 * (s.goal - position).norm() / speed + model_.free_goal_slack_s;
 }
 
-void Crowd::advance_goal(int index, const World& world, const Vec2& position, double dt_s, std::mt19937_64& rng) {
+void Crowd::advance_goal(int index, const World& world, const Vec2& position, double dt_s, Mt19937_64& rng) {
   const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
   PersonState& s = states_[static_cast<std::size_t>(index)];
   switch (spec.kind) {
@@ -254,7 +253,7 @@ Vec2 Crowd::social_acceleration(int index) const {
   return a;
 }
 
-std::vector<Vec2> Crowd::update(const World& world, double dt_s, std::mt19937_64& rng) {
+std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
   const int count = static_cast<int>(people_.size());
   if (!initialised_) {
     for (int i = 0; i < count; ++i)

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "core/base/mt19937_64.hpp"
 #include "core/base/scenario.hpp"
 
 namespace sfgm {
@@ -105,7 +106,7 @@ class Crowd {
 
   // Two-phase update: every person's new velocity from the old state, then World applies
   // them; so the order of people never matters.
-  std::vector<Vec2> update(const World& world, double dt_s, std::mt19937_64& rng);
+  std::vector<Vec2> update(const World& world, double dt_s, Mt19937_64& rng);
 
   Vec2 current_goal(int person) const;
   int waypoint_index(int person) const;  // route kind: next waypoint
@@ -138,9 +139,9 @@ class Crowd {
   std::vector<Intent> intents(const World& world) const;
   void resolve_face_offs(const World& world, double dt_s);
   bool walking_to_goal(int index) const;
-  Vec2 draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position, std::mt19937_64& rng) const;
-  void advance_goal(int index, const World& world, const Vec2& position, double dt_s, std::mt19937_64& rng);
-  void set_free_goal(int index, const World& world, const Vec2& position, std::mt19937_64& rng);
+  Vec2 draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position, Mt19937_64& rng) const;
+  void advance_goal(int index, const World& world, const Vec2& position, double dt_s, Mt19937_64& rng);
+  void set_free_goal(int index, const World& world, const Vec2& position, Mt19937_64& rng);
   Vec2 social_acceleration(int index) const;
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;

@@ -19,7 +19,7 @@ void BM_LrfScanUrg04lx(benchmark::State& state) {
   const sfgm::LrfModel model = sfgm::lrf_model(sfgm::LrfPreset::urg_04lx);
   sfgm::LrfScanner scanner(world, model);
   sfgm::LrfScan scan;
-  std::mt19937_64 rng(1);
+  sfgm::Mt19937_64 rng(1);
   for (auto _ : state) {
     scanner.scan(world, 0.01, &rng, scan);
     benchmark::DoNotOptimize(scan.ranges_m.data());
@@ -34,7 +34,7 @@ void BM_LrfReferenceScanUrg04lx(benchmark::State& state) {
   const sfgm::World world(s);
   const sfgm::LrfModel model = sfgm::lrf_model(sfgm::LrfPreset::urg_04lx);
   sfgm::LrfScan scan;
-  std::mt19937_64 rng(1);
+  sfgm::Mt19937_64 rng(1);
   for (auto _ : state) {
     sfgm::reference_scan(world, model, 0.01, &rng, scan);
     benchmark::DoNotOptimize(scan.ranges_m.data());
@@ -70,7 +70,7 @@ void BM_NaiveDecision20x20(benchmark::State& state) {
   const sfgm::LrfModel model = sfgm::lrf_model(s.lrf.preset);
   auto world = std::make_unique<sfgm::World>(s);
   sfgm::LrfScan scan;
-  std::mt19937_64 rng(1);
+  sfgm::Mt19937_64 rng(1);
   int steps = 0;
   for (auto _ : state) {
     if (++steps > 600) world = std::make_unique<sfgm::World>(s), steps = 0;

@@ -122,7 +122,7 @@ TEST(PartnerFollows, IsNotPushedBackAlongTheTrail) {
   s.robot_start = {{9.0, 5.0}, 0.0};
   s.partner.start = {4.0, 5.0};
   World world(s);
-  std::mt19937_64 rng(4);
+  Mt19937_64 rng(4);
   Partner partner(s, rng);
   world.command_partner({-0.7, 0.0});
   world.step(dt);

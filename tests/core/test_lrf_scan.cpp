@@ -29,7 +29,7 @@ struct Agreement {
 void expect_agreement(const World& world, const LrfModel& model, Agreement& tally, const std::string& where) {
   LrfScanner scanner(world, model);
   const LrfScan fast = scanner.scan(world, 0.0, nullptr);
-  const LrfScan reference = reference_scan(world, model, 0.0, nullptr);
+  const LrfScan reference = reference_scan(world, model, 0.0, static_cast<Mt19937_64*>(nullptr));
   ASSERT_EQ(fast.ranges_m.size(), reference.ranges_m.size());
   EXPECT_EQ(fast.sensor.position, reference.sensor.position);
   for (std::size_t k = 0; k < fast.ranges_m.size(); ++k) {
@@ -233,7 +233,8 @@ TEST(LrfScan, ReusedScanDrawsTheSameNoiseAsTheReference) {
   const World world(s);
   const LrfModel urg = lrf_model(LrfPreset::urg_04lx);
   LrfScanner scanner(world, urg);
-  std::mt19937_64 a(5), b(5);
+  Mt19937_64 a(5);       // the episode's engine
+  std::mt19937_64 b(5);  // the naive program's: the same numbers
   LrfScan reused;
   for (int i = 0; i < 3; ++i) {
     scanner.scan(world, 0.01, &a, reused);
@@ -268,7 +269,8 @@ TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
     }
     LrfScan batched = plain;
     const double stddev = trial % 3 == 0 ? 0.01 : trial % 3 == 1 ? 0.3 : 0.0;
-    std::mt19937_64 a(100 + trial), b(100 + trial);
+    std::mt19937_64 a(100 + trial);  // the plain draw on the std engine
+    Mt19937_64 b(100 + trial);
     lrf_detail::finish_ranges(model, fraction, stddev, &a, plain);
     lrf_detail::finish_ranges_batched(model, fraction, stddev, &b, batched, pairs);
     ASSERT_EQ(plain.ranges_m.size(), batched.ranges_m.size());

@@ -64,7 +64,7 @@ struct FollowStats {
 
 FollowStats follow(const Scenario& s, TestGuide guide, std::uint64_t seed, double duration_s) {
   World world(s);
-  std::mt19937_64 rng(seed);
+  Mt19937_64 rng(seed);
   Partner partner(s, rng);
   FollowStats stats;
   while (world.time_s() < duration_s) {
@@ -158,7 +158,7 @@ TEST(Partner, StopsBeforeTheRobotWhenItWaits) {
   Scenario s = open_ground();
   s.robot_start.position = {6.0, 0.0};
   World world(s);
-  std::mt19937_64 rng(8);
+  Mt19937_64 rng(8);
   Partner partner(s, rng);
   double min_rho = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(40.0 / kDt); ++i) {
@@ -176,7 +176,7 @@ TEST(Partner, StopsBeforeTheRobotWhenItWaits) {
 TEST(Partner, SpeedIsRedrawnUniformlyAtRandomMoments) {
   const Scenario s = open_ground();
   World world(s);
-  std::mt19937_64 rng(21);
+  Mt19937_64 rng(21);
   Partner partner(s, rng);
   std::vector<double> draws = {partner.commanded_speed_mps()};
   std::vector<double> change_times;
@@ -210,7 +210,7 @@ TEST(Partner, SpeedIsRedrawnUniformlyAtRandomMoments) {
 std::vector<std::pair<double, double>> head_samples(const PartnerBehaviour& behaviour, double duration_s) {
   const Scenario s = open_ground();
   World world(s);
-  std::mt19937_64 rng(2);
+  Mt19937_64 rng(2);
   Partner partner(s, rng);
   partner.set_behaviour(behaviour);
   std::vector<std::pair<double, double>> samples;
@@ -294,7 +294,7 @@ TEST(PartnerHead, ModelAndTimingAreDrawnPerEpisode) {
   std::set<HeadModel> seen;
   double earliest = 1e9, latest = -1e9;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
-    std::mt19937_64 rng(seed);
+    Mt19937_64 rng(seed);
     const Partner partner(s, rng);
     const PartnerBehaviour& b = partner.behaviour();
     seen.insert(b.head_model);
@@ -324,7 +324,7 @@ TEST(PartnerFeaturesConvention, FacingTheRobotIsZeroAndThePartnerBehindIsPhiPi) 
   // him at world bearing pi.
   const Scenario s = open_ground();
   World world(s);
-  std::mt19937_64 rng(1);
+  Mt19937_64 rng(1);
   Partner partner(s, rng);
   PartnerBehaviour b;
   partner.set_behaviour(b);
@@ -350,7 +350,7 @@ TEST(PartnerFeaturesConvention, WalkingAwayFromTheRobotIsAlphaPi) {
   s.robot_start.position = {4.0, 1.5};
   s.robot_start.heading_rad = kPi;  // driving -x, 1.5 m to his side
   World world(s);
-  std::mt19937_64 rng(3);
+  Mt19937_64 rng(3);
   Partner partner(s, rng);
   double largest_alpha = 0.0;
   for (int i = 0; i < static_cast<int>(14.0 / kDt); ++i) {
@@ -369,7 +369,7 @@ std::vector<Vec2> partner_run(std::uint64_t seed) {
   Scenario s = open_ground();
   s.obstacles.push_back(CircleObstacle{{8.0, 1.0}, 0.5});
   World world(s);
-  std::mt19937_64 rng(seed);
+  Mt19937_64 rng(seed);
   Partner partner(s, rng);
   std::vector<Vec2> out;
   for (int i = 0; i < 1200; ++i) {

@@ -52,7 +52,7 @@ PersonSpec walker(const Vec2& start, std::vector<Vec2> waypoints, double speed_m
   return p;
 }
 
-void step_crowd(World& world, Crowd& crowd, std::mt19937_64& rng) {
+void step_crowd(World& world, Crowd& crowd, Mt19937_64& rng) {
   const std::vector<Vec2> v = crowd.update(world, kDt, rng);
   for (int i = 0; i < world.person_count(); ++i) world.command_person(i, v[static_cast<std::size_t>(i)]);
   world.command_robot(0.0, 0.0);
@@ -82,7 +82,7 @@ TEST(DoorWalls, TheCornersOfA1mDoorNoLongerHoldBackASlowWalker) {
   one.people.push_back(walker({7.0, 6.0}, {{13.0, 6.0}}, 0.5));
   World world(one);
   Crowd crowd(one);
-  std::mt19937_64 rng(1);
+  Mt19937_64 rng(1);
   // 6 m at 0.5 m/s is 12 s; allow a third more for the start and the slow-down in the door.
   while (world.time_s() < 16.0 && crowd.waypoint_index(0) == 0) step_crowd(world, crowd, rng);
   EXPECT_EQ(crowd.waypoint_index(0), 1) << "held at x = " << world.person(0).position.x();
@@ -98,7 +98,7 @@ TEST(GiveWay, TwoWalkersMeetingHeadOnInA1mDoorBothGetThrough) {
   s.people.push_back(walker({14.0, 6.0}, {{6.0, 6.0}}, 1.0));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(2);
+  Mt19937_64 rng(2);
   double face_off_s = 0.0, longest_face_off_s = 0.0;
   while (world.time_s() < 25.0 && (crowd.waypoint_index(0) == 0 || crowd.waypoint_index(1) == 0)) {
     step_crowd(world, crowd, rng);
@@ -126,7 +126,7 @@ TEST(GiveWay, AWalkerHeldByThePartnerInADoorBacksOffToHisRight) {
   s.people.push_back(walker({8.0, 6.0}, {{14.0, 6.0}}, 1.0));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(3);
+  Mt19937_64 rng(3);
   double lowest_y = 6.0, farthest_x = 0.0;
   bool backed_off = false;
   while (world.time_s() < 12.0) {
@@ -152,7 +152,7 @@ TEST(GiveWay, AWalkerStandingAtTheEndOfHisRouteStepsAsideInACorridor) {
   s.people.push_back(walker({4.0, 6.0}, {{16.0, 6.0}}, 1.0));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(4);
+  Mt19937_64 rng(4);
   // 12 m at 1 m/s, plus being held for 1.5 s and the stepping aside.
   while (world.time_s() < 25.0 && crowd.waypoint_index(1) == 0) step_crowd(world, crowd, rng);
   EXPECT_EQ(crowd.waypoint_index(1), 1) << "held at x = " << world.person(1).position.x();

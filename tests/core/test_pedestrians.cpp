@@ -43,7 +43,7 @@ PersonSpec route_person(const Vec2& start, std::vector<Vec2> waypoints, double s
 }
 
 // One physics step of the crowd alone (robot and partner stand still).
-std::vector<Vec2> step_crowd(World& world, Crowd& crowd, std::mt19937_64& rng) {
+std::vector<Vec2> step_crowd(World& world, Crowd& crowd, Mt19937_64& rng) {
   const std::vector<Vec2> v = crowd.update(world, kDt, rng);
   for (int i = 0; i < world.person_count(); ++i) world.command_person(i, v[static_cast<std::size_t>(i)]);
   world.command_robot(0.0, 0.0);
@@ -150,7 +150,7 @@ TEST(Crowd, FirstStepIsTheGoalTermIntegratedOnce) {
   s.people.push_back(route_person({2.0, 5.0}, {{8.0, 5.0}}, 1.2));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(1);
+  Mt19937_64 rng(1);
   // At rest, nothing near: v = dt * (v0 e - 0) / tau = 0.05 * 1.2 / 0.5 = 0.12 m/s along +x.
   const std::vector<Vec2> v = crowd.update(world, kDt, rng);
   ASSERT_EQ(v.size(), 1u);
@@ -166,7 +166,7 @@ TEST(Crowd, RoutePersonReachesEveryWaypointInOrderAndStopsAtTheLast) {
   s.people.push_back(route_person({2.0, 2.0}, route, 1.0));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(7);
+  Mt19937_64 rng(7);
   // 17 m at 1 m/s; allow for the turns and the start-up.
   const double bound_s = 1.3 * path_length({2.0, 2.0}, route) / 1.0 + 3.0;
   std::vector<double> reached_at;
@@ -201,7 +201,7 @@ TEST(Crowd, LoopingRouteStartsAgainFromTheFirstWaypoint) {
   s.people.push_back(route_person({3.0, 3.0}, route, 1.2, true));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(7);
+  Mt19937_64 rng(7);
   // Start -> w0 (5 m), w0 -> w1 (4 m), w1 -> w0 (4 m), w0 -> w1 (4 m): 17 m at 1.2 m/s.
   const double bound_s = 1.3 * 17.0 / 1.2 + 4.0;
   std::vector<int> sequence = {crowd.waypoint_index(0)};
@@ -221,7 +221,7 @@ TEST(Crowd, StaticPersonStandsStillEvenWhenSomeonePassesClose) {
   s.people.push_back(route_person({4.0, 6.9}, {{16.0, 6.9}}, 1.2));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(3);
+  Mt19937_64 rng(3);
   double closest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 600; ++i) {
     const std::vector<Vec2> v = step_crowd(world, crowd, rng);
@@ -247,7 +247,7 @@ TEST(Crowd, FreePersonWandersThroughFreeSpaceAndNeverEntersAnObstacle) {
   s.people.push_back(wanderer);
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(11);
+  Mt19937_64 rng(11);
   const PedestrianModel& m = crowd.model();
   int goals = 0;
   Vec2 goal(-1.0, -1.0);
@@ -285,7 +285,7 @@ TEST(Crowd, TwoPeopleWalkingHeadOnPassEachOtherWithoutTouching) {
   s.people.push_back(route_person({18.0, 6.0}, {{2.0, 6.0}}, 1.2));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(5);
+  Mt19937_64 rng(5);
   double closest = std::numeric_limits<double>::infinity();
   double widest_detour_m = 0.0;
   for (int i = 0; i < static_cast<int>(25.0 / kDt); ++i) {
@@ -306,7 +306,7 @@ TEST(Crowd, AFastWalkerOvertakesASlowOneWithoutBumpingIntoHim) {
   s.people.push_back(route_person({2.0, 6.0}, {{18.0, 6.0}}, 1.3));  // fast, behind
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(5);
+  Mt19937_64 rng(5);
   double closest = std::numeric_limits<double>::infinity();
   bool overtaken = false;
   for (int i = 0; i < static_cast<int>(20.0 / kDt); ++i) {
@@ -325,7 +325,7 @@ TEST(Crowd, PersonWalkingAtAStandingRobotStepsAsideAndKeepsADistance) {
   s.people.push_back(route_person({2.0, 6.0}, {{18.0, 6.0}}, 1.3));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(5);
+  Mt19937_64 rng(5);
   double closest = std::numeric_limits<double>::infinity();
   double detour_at_robot_m = 0.0;
   for (int i = 0; i < static_cast<int>(20.0 / kDt); ++i) {
@@ -348,7 +348,7 @@ TEST(Crowd, PersonCrossingTheRobotsPathLetsItPass) {
   s.people.push_back(route_person({10.0, 1.0}, {{10.0, 11.0}}, 1.0));
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(9);
+  Mt19937_64 rng(9);
   double closest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(16.0 / kDt); ++i) {
     const std::vector<Vec2> v = crowd.update(world, kDt, rng);
@@ -378,7 +378,7 @@ std::vector<Vec2> run_free_crowd(std::uint64_t seed) {
   }
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(seed);
+  Mt19937_64 rng(seed);
   std::vector<Vec2> all;
   for (int k = 0; k < 800; ++k) {
     const std::vector<Vec2> v = crowd.update(world, kDt, rng);

@@ -117,7 +117,7 @@ void expect_same(const LrfScan& scan, const Pose& robot, Tally& tally, const std
   if (!::testing::Test::HasFatalFailure()) expect_same_with(scan, robot, 0.2, tally, where + " (no near list)");
 }
 
-Vec2 uniform_in(const Bounds& b, std::mt19937_64& rng) {
+Vec2 uniform_in(const Bounds& b, Mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   return {b.min.x() + u(rng) * (b.max.x() - b.min.x()), b.min.y() + u(rng) * (b.max.y() - b.min.y())};
 }
@@ -128,7 +128,7 @@ TEST(ScanHits, SameChoicesAsThePlainLoopsOnRandomPosesInEachShippedScenario) {
     if (entry.path().extension() != ".json") continue;
     ++files;
     Scenario scenario = load_scenario(entry.path());
-    std::mt19937_64 rng(5);
+    Mt19937_64 rng(5);
     std::uniform_real_distribution<double> heading(-kPi, kPi);
     Tally tally;
     for (int pose = 0; pose < 300; ++pose) {
@@ -175,7 +175,7 @@ TEST(ScanHits, SameChoicesAsThePlainLoopsOnHitsPlacedOnZoneBordersAndReaches) {
   const LrfModel model = lrf_model(LrfPreset::urg_04lx);
   const StateGeometry g;
   const RobotConstants c;
-  std::mt19937_64 rng(29);
+  Mt19937_64 rng(29);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Tally tally;
   const double offset = 0.17;

@@ -103,7 +103,7 @@ TEST(ScenarioV2, DelayedWalkerStandsThenWalksAndLeavesAtTheEnd) {
   s.people.push_back(p);
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(1);
+  Mt19937_64 rng(1);
   // Until 2 s he stands: exactly at his start.
   while (world.time_s() < 2.0 - 1e-9) {
     const std::vector<Vec2> v = crowd.update(world, kDt, rng);
@@ -137,7 +137,7 @@ TEST(ScenarioV2, FreePersonKeepsToItsRegion) {
   s.people.push_back(p);
   World world(s);
   Crowd crowd(s);
-  std::mt19937_64 rng(3);
+  Mt19937_64 rng(3);
   for (int k = 0; k < 1200; ++k) {  // a minute
     const std::vector<Vec2> v = crowd.update(world, kDt, rng);
     const Vec2 goal = crowd.current_goal(0);

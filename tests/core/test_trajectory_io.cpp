@@ -90,10 +90,10 @@ class Awkward {
     }
     return std::uniform_real_distribution<float>(0.02f, 30.0f)(rng_);
   }
-  std::mt19937_64& rng() { return rng_; }
+  Mt19937_64& rng() { return rng_; }
 
  private:
-  std::mt19937_64 rng_;
+  Mt19937_64 rng_;
   std::uint64_t count_ = 0;
 };
 

@@ -90,7 +90,7 @@ TEST(Lrf, AgreesWithBox2DWorldRayCastOnEveryBeam) {
 TEST(Lrf, NoiseComesFromTheSeededEngine) {
   const World world(wall_ahead(3.0));
   const LrfModel m = lrf_model(LrfPreset::urg_04lx);
-  std::mt19937_64 a(5), b(5), c(6);
+  Mt19937_64 a(5), b(5), c(6);
   const LrfScan s1 = LrfScanner(world, m).scan(world, 0.01, &a), s2 = LrfScanner(world, m).scan(world, 0.01, &b);
   EXPECT_EQ(s1.ranges_m, s2.ranges_m);
   EXPECT_NE(s1.ranges_m, LrfScanner(world, m).scan(world, 0.01, &c).ranges_m);  // and only from it
