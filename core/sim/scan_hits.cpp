@@ -45,11 +45,19 @@ void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
   const float* ranges = scan.ranges_m.data();
   const double *c = beam_cos_.data(), *s = beam_sin_.data();
   double *f = forward_.data(), *l = left_.data();
+  // list_near() folded into the same pass: the hit is still in registers.
+  near_.clear();
+  least_distance2_m2_ = std::numeric_limits<double>::infinity();
+  const double near2 = near_m_ * near_m_;
   for (std::size_t k = 0; k < n; ++k) {
-    f[k] = base_forward + double(ranges[k]) * c[k];
-    l[k] = base_left + double(ranges[k]) * s[k];
+    const double forward = base_forward + double(ranges[k]) * c[k], left = base_left + double(ranges[k]) * s[k];
+    f[k] = forward;
+    l[k] = left;
+    if (kinds_[k] != HitKind::obstacle) continue;
+    const double d2 = forward * forward + left * left;  // distance2_m2(k)
+    least_distance2_m2_ = std::min(least_distance2_m2_, d2);
+    if (d2 <= near2) near_.push_back(static_cast<int>(k));
   }
-  list_near();
 }
 
 void ScanHits::list_near() {
