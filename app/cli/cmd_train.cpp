@@ -109,14 +109,12 @@ std::vector<std::filesystem::path> output_files(const std::string& out) {
 // The policy and its curves as one set (core/io/output_set.hpp): a kill leaves the old
 // policy with its old curves or the new with the new.
 void write_outputs(const Trainer& trainer, const std::optional<TunedLevels>& tuned, const std::string& out) {
-  Policy policy = policy_from_trainer(trainer);
-  policy.tuned_baseline = tuned;
   OutputFiles set(output_files(out));
   set.write(out + ".curve.csv", learning_curve_csv(trainer.history()));
   set.write(out + ".curve.svg", learning_curve_svg(trainer.history()));
   if (!trainer.validation_history().empty())
     set.write(out + ".validation.csv", validation_csv(trainer.validation_history()));
-  set.write(out, serialize_policy(policy));  // the big file last: a full disk fails part-way
+  set.write(out, serialize_trainer_policy(trainer, tuned));  // the big file last: a full disk fails part-way
   set.commit();
 }
 

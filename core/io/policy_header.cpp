@@ -196,7 +196,7 @@ TunedLevels tuned_from_json(JsonReader& r, const Json& j, const Pointer& at) {
 
 }  // namespace
 
-Json header_to_json(const Policy& policy, std::size_t visited_states, int tables) {
+Json header_to_json(const PolicyHeader& policy) {
   Json header;
   header["format"] = "sfgm-policy";
   header["version"] = kPolicyVersion;
@@ -216,8 +216,8 @@ Json header_to_json(const Policy& policy, std::size_t visited_states, int tables
                                 {"candidates_scored", b.candidates_scored},
                                 {"method", b.method}};
   }
-  header["visited_states"] = visited_states;
-  header["tables"] = tables;
+  header["visited_states"] = policy.visited_states;
+  header["tables"] = policy.tables;
   return header;
 }
 

@@ -22,7 +22,7 @@ struct PolicyHeader {
   int tables = 0;
 };
 
-nlohmann::json header_to_json(const Policy& policy, std::size_t visited_states, int tables);
+nlohmann::json header_to_json(const PolicyHeader& header);
 // Throws FileError naming the file, line, column and key of every problem.
 PolicyHeader read_policy_header(const std::string& text, const std::string& source, std::size_t first_line);
 

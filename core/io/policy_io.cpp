@@ -39,12 +39,52 @@ std::size_t record_bytes(int tables) {
          static_cast<std::size_t>(tables) * kActionCount * (sizeof(float) + sizeof(std::uint8_t));
 }
 
+std::vector<ScenarioRef> scenario_refs(const std::vector<Scenario>& scenarios) {
+  std::vector<ScenarioRef> refs;
+  for (const Scenario& s : scenarios) refs.push_back({s.name, scenario_fingerprint(s)});
+  return refs;
+}
+
+// The file: the header line, the JSON header, the visited states' records.
+std::string serialize(policy_detail::PolicyHeader header, const QTables& t) {
+  const std::vector<std::uint32_t> visited = t.visited_states();
+  header.visited_states = visited.size();
+  header.tables = t.table_count();
+  const json header_json = policy_detail::header_to_json(header);
+
+  std::string payload;
+  payload.reserve(visited.size() * record_bytes(t.table_count()));
+  for (std::uint32_t x : visited) {
+    put(payload, x);
+    put(payload, t.visits(x));
+    for (int k = 0; k < t.table_count(); ++k)
+      for (int a = 0; a < kActionCount; ++a) put(payload, t.q(k, x, a));
+    for (int k = 0; k < t.table_count(); ++k)
+      for (int a = 0; a < kActionCount; ++a) put(payload, t.update_count(k, x, a));
+  }
+  const std::string head = header_json.dump(1) + "\n";
+  std::uint64_t sum = fnv1a64(head.data(), head.size());
+  sum = fnv1a64(payload.data(), payload.size(), sum);
+  std::ostringstream first;
+  first << kMagic << ' ' << kPolicyVersion << ' ' << head.size() << ' ' << payload.size() << ' ' << hex64(sum) << '\n';
+  return first.str() + head + payload;
+}
+
 }  // namespace
 
 Policy policy_from_trainer(const Trainer& trainer) {
-  Policy p{trainer.config(), trainer.seed(), {}, trainer.history(), std::nullopt, trainer.learner()};
-  for (const Scenario& s : trainer.scenarios()) p.scenarios.push_back({s.name, scenario_fingerprint(s)});
-  return p;
+  return Policy{trainer.config(),  trainer.seed(), scenario_refs(trainer.scenarios()),
+                trainer.history(), std::nullopt,   trainer.learner()};
+}
+
+std::string serialize_trainer_policy(const Trainer& trainer, const std::optional<TunedLevels>& tuned) {
+  policy_detail::PolicyHeader header;
+  header.config = trainer.config();
+  header.seed = trainer.seed();
+  header.scenarios = scenario_refs(trainer.scenarios());
+  header.history = trainer.history();
+  header.tuned_baseline = tuned;
+  return serialize(std::move(header), trainer.learner().tables());
 }
 
 Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name) {
@@ -64,26 +104,13 @@ Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std
 }
 
 std::string serialize_policy(const Policy& policy) {
-  const QTables& t = policy.learner.tables();
-  const std::vector<std::uint32_t> visited = t.visited_states();
-  const json header = policy_detail::header_to_json(policy, visited.size(), t.table_count());
-
-  std::string payload;
-  payload.reserve(visited.size() * record_bytes(t.table_count()));
-  for (std::uint32_t x : visited) {
-    put(payload, x);
-    put(payload, t.visits(x));
-    for (int k = 0; k < t.table_count(); ++k)
-      for (int a = 0; a < kActionCount; ++a) put(payload, t.q(k, x, a));
-    for (int k = 0; k < t.table_count(); ++k)
-      for (int a = 0; a < kActionCount; ++a) put(payload, t.update_count(k, x, a));
-  }
-  const std::string head = header.dump(1) + "\n";
-  std::uint64_t sum = fnv1a64(head.data(), head.size());
-  sum = fnv1a64(payload.data(), payload.size(), sum);
-  std::ostringstream first;
-  first << kMagic << ' ' << kPolicyVersion << ' ' << head.size() << ' ' << payload.size() << ' ' << hex64(sum) << '\n';
-  return first.str() + head + payload;
+  policy_detail::PolicyHeader header;
+  header.config = policy.config;
+  header.seed = policy.seed;
+  header.scenarios = policy.scenarios;
+  header.history = policy.history;
+  header.tuned_baseline = policy.tuned_baseline;
+  return serialize(std::move(header), policy.learner.tables());
 }
 
 Policy parse_policy(const std::string& bytes, const std::string& source) {

@@ -42,7 +42,11 @@ struct Policy {
 // and key of each problem).
 using PolicyError = FileError;
 
-Policy policy_from_trainer(const Trainer& trainer);
+Policy policy_from_trainer(const Trainer& trainer);  // copies the trainer's tables
+// The file of the trainer's policy with `tuned` as its tuned baseline, written from the
+// trainer's own tables: byte for byte serialize_policy of policy_from_trainer (with `tuned`),
+// without the copy of the tables (65 MB for the default layout) that needs.
+std::string serialize_trainer_policy(const Trainer& trainer, const std::optional<TunedLevels>& tuned);
 // Rebuilds a trainer that continues `policy` exactly; throws PolicyError when the scenarios
 // (names and fingerprints, in order) are not those the policy was trained on.
 Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name);

@@ -114,6 +114,24 @@ TEST(Trainer, ResumeThroughThePolicyFileEqualsAnUninterruptedRun) {
     EXPECT_TRUE(resumed.history()[i].same_run(straight.history()[i])) << "episode " << i;
 }
 
+TEST(Trainer, APolicyWrittenFromTheTrainersTablesIsTheCopysFile) {
+  // sfgm train writes from the trainer's own tables (no 65 MB copy): the same bytes as the
+  // copy's file, with and without a tuned baseline.
+  Trainer t({small_room()}, TrainingConfig{}, 4);
+  for (int e = 0; e < 2; ++e) t.run_episode();
+  Policy copy = policy_from_trainer(t);
+  EXPECT_EQ(serialize_trainer_policy(t, std::nullopt), serialize_policy(copy));
+  TunedLevels tuned;
+  tuned.levels = mid_levels();
+  tuned.levels[3] = 20;
+  tuned.score = 42.5;
+  tuned.method = "test";
+  copy.tuned_baseline = tuned;
+  const std::string bytes = serialize_trainer_policy(t, tuned);
+  EXPECT_EQ(bytes, serialize_policy(copy));
+  EXPECT_EQ(parse_policy(bytes, "t").tuned_baseline->levels, tuned.levels);
+}
+
 TEST(Trainer, ResumeRefusesOtherScenarios) {
   Trainer t({small_room()}, TrainingConfig{}, 1);
   const Policy p = policy_from_trainer(t);
