@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
@@ -26,7 +29,7 @@ struct Agreement {
 void expect_agreement(const World& world, const LrfModel& model, Agreement& tally, const std::string& where) {
   LrfScanner scanner(world, model);
   const LrfScan fast = scanner.scan(world, 0.0, nullptr);
-  const LrfScan reference = reference_scan(world, model, 0.0, nullptr);
+  const LrfScan reference = reference_scan(world, model, 0.0, static_cast<Mt19937_64*>(nullptr));
   ASSERT_EQ(fast.ranges_m.size(), reference.ranges_m.size());
   EXPECT_EQ(fast.sensor.position, reference.sensor.position);
   for (std::size_t k = 0; k < fast.ranges_m.size(); ++k) {
@@ -230,7 +233,8 @@ TEST(LrfScan, ReusedScanDrawsTheSameNoiseAsTheReference) {
   const World world(s);
   const LrfModel urg = lrf_model(LrfPreset::urg_04lx);
   LrfScanner scanner(world, urg);
-  std::mt19937_64 a(5), b(5);
+  Mt19937_64 a(5);       // the episode's engine
+  std::mt19937_64 b(5);  // the naive program's: the same numbers
   LrfScan reused;
   for (int i = 0; i < 3; ++i) {
     scanner.scan(world, 0.01, &a, reused);
@@ -265,7 +269,8 @@ TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
     }
     LrfScan batched = plain;
     const double stddev = trial % 3 == 0 ? 0.01 : trial % 3 == 1 ? 0.3 : 0.0;
-    std::mt19937_64 a(100 + trial), b(100 + trial);
+    std::mt19937_64 a(100 + trial);  // the plain draw on the std engine
+    Mt19937_64 b(100 + trial);
     lrf_detail::finish_ranges(model, fraction, stddev, &a, plain);
     lrf_detail::finish_ranges_batched(model, fraction, stddev, &b, batched, pairs);
     ASSERT_EQ(plain.ranges_m.size(), batched.ranges_m.size());
@@ -273,6 +278,39 @@ TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
       ASSERT_EQ(plain.ranges_m[k], batched.ranges_m[k]) << "trial " << trial << " beam " << k;
     ASSERT_EQ(a(), b()) << "trial " << trial;  // the same number of draws
   }
+}
+
+// One fixed output, so generate_canonical can be asked about the values that matter.
+struct FixedBits {
+  using result_type = std::uint64_t;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type bits = 0;
+  result_type operator()() const { return bits; }
+};
+
+TEST(LrfScan, CanonicalFromBitsIsGenerateCanonicalOfTheSameOutput) {
+  // The top bit (the unsigned conversion's two paths), ties of the rounding to 53 bits, and the
+  // outputs that round to 2^64 (generate_canonical returns the largest double below 1).
+  std::vector<std::uint64_t> bits = {0,
+                                     1,
+                                     (1ULL << 53) + 1,
+                                     (1ULL << 63) - 1,
+                                     1ULL << 63,
+                                     (1ULL << 63) + 1024,
+                                     (1ULL << 63) + 1025,
+                                     (1ULL << 63) + 3072,
+                                     ~0ULL - 1024,
+                                     ~0ULL - 1023,
+                                     ~0ULL};
+  std::mt19937_64 random(11);
+  for (int i = 0; i < 100000; ++i) bits.push_back(random());
+  for (std::uint64_t b : bits) {
+    FixedBits engine{b};
+    const double expected = std::generate_canonical<double, std::numeric_limits<double>::digits>(engine);
+    ASSERT_EQ(lrf_detail::canonical_from_bits(b), expected) << b;
+  }
+  EXPECT_LT(lrf_detail::canonical_from_bits(~0ULL), 1.0);
 }
 
 }  // namespace
