@@ -62,6 +62,7 @@ struct TrainOptions {
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
   int tune_episodes = TuningConfig{}.episodes_per_scenario;
+  int tune_max_episodes = TuningConfig{}.max_episodes_per_candidate;
   int tune_candidates = TuningConfig{}.random_candidates;
   int tune_rounds = TuningConfig{}.local_rounds;
   int threads = 2;
@@ -216,6 +217,7 @@ void train(const TrainOptions& o) {
       tc.method = *method;
       tc.budget = o.tune_budget;
       tc.episodes_per_scenario = o.tune_episodes;
+      tc.max_episodes_per_candidate = o.tune_max_episodes;
       tc.random_candidates = o.tune_candidates;
       tc.local_rounds = o.tune_rounds;
       tc.seed = mix_seed(o.seed, 0x62617365ULL);
@@ -359,6 +361,9 @@ void add_train_command(CLI::App& app) {
       ->check(whole_in(1, 1000000));
   cmd->add_option("--tune-episodes", o->tune_episodes, "Episodes per training scenario per candidate (3)")
       ->check(whole_in(1, 1000));
+  cmd->add_option("--tune-max-episodes", o->tune_max_episodes,
+                  "Cap on the episodes per candidate, spread over the whole curriculum (30; 0: no cap)")
+      ->check(whole_in(0, 1000000));
   cmd->add_option("--tune-candidates", o->tune_candidates, "random-local: random candidates (24)")
       ->check(whole_in(0, 100000));
   cmd->add_option("--tune-rounds", o->tune_rounds, "random-local: local mutation rounds (24)")

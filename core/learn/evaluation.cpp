@@ -150,6 +150,13 @@ std::vector<std::pair<std::size_t, int>> tuning_episodes(std::size_t scenario_co
                             ? std::min(all, static_cast<std::size_t>(config.max_episodes_per_candidate))
                             : all;
   std::vector<std::pair<std::size_t, int>> out;
+  if (n < scenario_count) {
+    // A cap below the curriculum's size: spread the episodes evenly over it (a generated
+    // curriculum lists its families one after another, so its first n would be one or two
+    // families only).
+    for (std::size_t i = 0; i < n; ++i) out.emplace_back(i * scenario_count / n, 0);
+    return out;
+  }
   for (std::size_t i = 0; i < n; ++i) out.emplace_back(i % scenario_count, static_cast<int>(i / scenario_count));
   return out;
 }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/cancel.hpp"
@@ -78,7 +79,8 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials);
 // learner's own training scenarios. Score of a level set on the tuning episodes:
 // 100 x success rate - mean smoothness - 0.1 x mean episode time. Tuning episode i plays
 // scenario i mod n with seed index i / n, for i < min(n x episodes_per_scenario,
-// max_episodes_per_candidate): every candidate meets the same episodes.
+// max_episodes_per_candidate); a cap m below n plays scenarios floor(i x n / m), seed index
+// 0, spread over the whole curriculum. Every candidate meets the same episodes.
 enum class TuningMethod : std::uint8_t {
   cmaes,        // pagmo2 CMA-ES on the unit cube, level = 1 + round(24 x); the mid levels start in its population
   sga,          // pagmo2 simple genetic algorithm on the integer levels
@@ -107,6 +109,8 @@ struct TunedLevels {
   int evaluations = 0;        // candidate evaluations, repeated level sets included
   std::string method = "random search + local mutation";
 };
+// The tuning episodes of a candidate as (scenario index, seed index) pairs, in play order.
+std::vector<std::pair<std::size_t, int>> tuning_episodes(std::size_t scenario_count, const TuningConfig& config);
 double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
                           const TuningConfig& config, double* success_percent = nullptr);
 TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const TuningConfig& config);  // tuning.cpp

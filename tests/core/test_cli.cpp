@@ -233,6 +233,24 @@ TEST(Cli, FallbackTunedStartsFromTheTunedSetAndByFamilyPoolsAFamilysTrials) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, TuneMaxEpisodesCapsTheEpisodesOfEveryCandidate) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-tunecap-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // Two training scenarios x 3 episodes, capped at 1: every candidate plays one episode, so the
+  // tuned set's success on its tuning episodes is 0 or 100 %, never a third.
+  const Result t =
+      run("train " + scenario("train_outdoor") + " " + scenario("train_narrow") + " --episodes 1 --seed 3 --out " +
+          (dir / "t.policy").string() + " --tune-budget 4 --tune-episodes 3 --tune-max-episodes 1");
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  EXPECT_NE(t.out.find("at most 1 per candidate"), std::string::npos) << t.out;
+  const std::size_t at = t.out.find("tuned baseline: score ");
+  ASSERT_NE(at, std::string::npos) << t.out;
+  const std::size_t success_at = t.out.find("success ", at) + 8;
+  const double success = std::stod(t.out.substr(success_at));
+  EXPECT_TRUE(success == 0.0 || success == 100.0) << t.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub : {"validate", "run", "forces", "bench", "train", "evaluate"}) {
     const Result r = run(std::string(sub) + " --help");

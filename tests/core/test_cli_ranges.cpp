@@ -46,6 +46,7 @@ TEST(CliRanges, EveryNumericOptionIsRefusedOutOfRangeWithAShortMessage) {
       {train, "--tune-rounds", "-1", "from 0 to 100000"},
       {train, "--tune-budget", "0", "from 1 to 1000000"},
       {train, "--tune-episodes", "1e6", "from 1 to 1000"},
+      {train, "--tune-max-episodes", "-1", "from 0 to 1000000"},
       {train, "--trusted-updates", "1000", "from 1 to 255"},
       {train, "--learning-rate", "-1", "from 1e-09 to 1"},
       {train, "--discount", "2", "from 0 to 1"},

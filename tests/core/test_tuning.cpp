@@ -65,8 +65,9 @@ TEST(Tuning, GeneticAlgorithmAndTheRandomSearchAreOptions) {
 }
 
 TEST(Tuning, ALargeCurriculumIsCappedPerCandidate) {
-  // 12 scenarios x 3 episodes = 36 > the cap of 5: a candidate plays 5 episodes, one per
-  // scenario for the first 5, so the score is a mean over 5 and a success rate in 20 % steps.
+  // 12 scenarios x 3 episodes = 36 > the cap of 5: a candidate plays 5 episodes, one each on
+  // scenarios 0, 2, 4, 7 and 9 (floor(i x 12 / 5): spread over the whole curriculum, not its
+  // first five), so the score is a mean over 5 and a success rate in 20 % steps.
   std::vector<Scenario> many(12, training().front());
   for (std::size_t i = 0; i < many.size(); ++i) many[i].name = "copy " + std::to_string(i);
   TuningConfig c = small(TuningMethod::cmaes);
@@ -75,15 +76,23 @@ TEST(Tuning, ALargeCurriculumIsCappedPerCandidate) {
   double success = -1.0;
   const double capped = score_fixed_levels(many, mid_levels(), c, &success);
   EXPECT_NEAR(std::fmod(success, 20.0), 0.0, 1e-9) << success;
-  // The same five episodes (first trial of copies 0-4; seeds follow the name and the trial)
-  // played without a cap score the same.
+  // The same five episodes (first trial of those copies; seeds follow the name and the trial)
+  // played without a cap score the same; the first five copies meet other seeds.
   TuningConfig one_each = c;
   one_each.episodes_per_scenario = 1;
   one_each.max_episodes_per_candidate = 0;
-  double first_five_success = -1.0;
-  const std::vector<Scenario> first_five(many.begin(), many.begin() + 5);
-  EXPECT_DOUBLE_EQ(capped, score_fixed_levels(first_five, mid_levels(), one_each, &first_five_success));
-  EXPECT_DOUBLE_EQ(success, first_five_success);
+  double spread_success = -1.0;
+  const std::vector<Scenario> spread{many[0], many[2], many[4], many[7], many[9]};
+  EXPECT_DOUBLE_EQ(capped, score_fixed_levels(spread, mid_levels(), one_each, &spread_success));
+  EXPECT_DOUBLE_EQ(success, spread_success);
+  using Episodes = std::vector<std::pair<std::size_t, int>>;
+  EXPECT_EQ(tuning_episodes(12, c), (Episodes{{0, 0}, {2, 0}, {4, 0}, {7, 0}, {9, 0}}));
+  // A cap at or above the scenario count keeps the round-robin order: every scenario once, then seed 1.
+  c.max_episodes_per_candidate = 14;
+  const Episodes round_robin = tuning_episodes(12, c);
+  ASSERT_EQ(round_robin.size(), 14u);
+  EXPECT_EQ(round_robin[11], (std::pair<std::size_t, int>{11, 0}));
+  EXPECT_EQ(round_robin[13], (std::pair<std::size_t, int>{1, 1}));
 }
 
 }  // namespace
