@@ -80,6 +80,15 @@ inline const std::array<DoubleField<RewardTerms>, 7> kRewardFields = {{
     {"r_lag", &RewardTerms::r_lag},
 }};
 
+// Optional (docs/RECORDING.md): only frames that carry them (Frame::people_forces).
+inline const std::array<VecField<PersonForces>, 5> kPersonForceFields = {{
+    {"goal", &PersonForces::goal},
+    {"people", &PersonForces::people},
+    {"robot", &PersonForces::robot},
+    {"anticipation", &PersonForces::anticipation},
+    {"walls", &PersonForces::walls},
+}};
+
 inline constexpr std::array<EpisodeStatus, 5> kStatuses = {EpisodeStatus::running, EpisodeStatus::success,
                                                            EpisodeStatus::collision, EpisodeStatus::partner_lost,
                                                            EpisodeStatus::timeout};

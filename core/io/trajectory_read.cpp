@@ -148,13 +148,35 @@ CollisionEvent collision_from(JsonReader& r, const Json& v, const Pointer& at) {
   return e;
 }
 
+PersonForces person_forces_from(JsonReader& r, const Json& v, const Pointer& at) {
+  PersonForces p;
+  std::vector<std::string_view> names;
+  add_names(kPersonForceFields, names);
+  if (!r.object(v, at, names)) return p;
+  for (const auto& field : kPersonForceFields) p.*field.member = vec_or_zero(r, v, at, field.name);
+  return p;
+}
+
+Hand hand_from(JsonReader& r, const Json& v, const Pointer& at) {
+  Hand h;
+  if (!r.object(v, at, {"agent", "person", "target_m", "time_constant_s", "max_speed_mps"})) return h;
+  if (const auto agent = r.choice(v, at, "agent", {"person", "partner"}))
+    h.agent = *agent == 1 ? Hand::Agent::partner : Hand::Agent::person;
+  h.person = static_cast<int>(r.integer(v, at, "person", 0, INT_MAX).value_or(0));
+  h.target_m = vec_or_zero(r, v, at, "target_m");
+  h.time_constant_s = r.number_in(v, at, "time_constant_s", 1e-3, 1e3).value_or(0.15);
+  h.max_speed_mps = r.number_in(v, at, "max_speed_mps", 0.0, 1e3).value_or(3.0);
+  return h;
+}
+
 Frame read_frame(JsonReader& r, const Json& j) {
   const Pointer at;
   Frame f;
   if (!r.object(j, at,
                 {"index", "time_s", "robot", "robot_forward_mps", "robot_turn_rps", "partner", "partner_features",
                  "people", "forces", "desired_velocity", "local_goal", "parameters", "levels", "state_index", "reward",
-                 "scan", "collisions"}))
+                 "scan", "collisions"},
+                {"people_forces", "hand"}))
     return f;
   f.index = static_cast<int>(r.integer(j, at, "index", 0, INT_MAX).value_or(0));
   f.time_s = number_or_zero(r, j, at, "time_s");
@@ -177,6 +199,12 @@ Frame read_frame(JsonReader& r, const Json& j) {
   if (const Json* list = r.array(j, at, "collisions"))
     for (std::size_t i = 0; i < list->size(); ++i)
       f.collisions.push_back(collision_from(r, (*list)[i], at / "collisions" / i));
+  if (j.contains("people_forces")) {
+    if (const Json* list = r.array(j, at, "people_forces", f.people.size()))
+      for (std::size_t i = 0; i < list->size(); ++i)
+        f.people_forces.push_back(person_forces_from(r, (*list)[i], at / "people_forces" / i));
+  }
+  if (const auto it = j.find("hand"); it != j.end()) f.hand = hand_from(r, *it, at / "hand");
   return f;
 }
 

@@ -103,23 +103,42 @@ nlohmann::json frame_to_json(const Frame& f) {
     collisions.push_back(
         {{"time_s", number(e.time_s)}, {"a", body_to_json(e.a)}, {"b", body_to_json(e.b)}, {"point", vec(e.point)}});
   }
-  return {{"index", f.index},
-          {"time_s", number(f.time_s)},
-          {"robot", agent_to_json(f.robot)},
-          {"robot_forward_mps", number(f.robot_forward_mps)},
-          {"robot_turn_rps", number(f.robot_turn_rps)},
-          {"partner", agent_to_json(f.partner)},
-          {"partner_features", std::move(features)},
-          {"people", std::move(people)},
-          {"forces", forces_to_json(f.forces)},
-          {"desired_velocity", vec(f.desired_velocity)},
-          {"local_goal", vec(f.local_goal)},
-          {"parameters", std::move(parameters)},
-          {"levels", f.levels},
-          {"state_index", f.state_index},
-          {"reward", std::move(reward)},
-          {"scan", scan_to_json(f.scan)},
-          {"collisions", std::move(collisions)}};
+  json out = {{"index", f.index},
+              {"time_s", number(f.time_s)},
+              {"robot", agent_to_json(f.robot)},
+              {"robot_forward_mps", number(f.robot_forward_mps)},
+              {"robot_turn_rps", number(f.robot_turn_rps)},
+              {"partner", agent_to_json(f.partner)},
+              {"partner_features", std::move(features)},
+              {"people", std::move(people)},
+              {"forces", forces_to_json(f.forces)},
+              {"desired_velocity", vec(f.desired_velocity)},
+              {"local_goal", vec(f.local_goal)},
+              {"parameters", std::move(parameters)},
+              {"levels", f.levels},
+              {"state_index", f.state_index},
+              {"reward", std::move(reward)},
+              {"scan", scan_to_json(f.scan)},
+              {"collisions", std::move(collisions)}};
+  // Optional keys, only where there is something: recordings without them stay as they were.
+  if (!f.people_forces.empty()) {
+    json list = json::array();
+    for (const PersonForces& p : f.people_forces) {
+      json terms = json::object();
+      for (const auto& field : kPersonForceFields) terms[field.name] = vec(p.*field.member);
+      list.push_back(std::move(terms));
+    }
+    out["people_forces"] = std::move(list);
+  }
+  if (f.hand) {
+    const Hand& h = *f.hand;
+    out["hand"] = {{"agent", h.agent == Hand::Agent::partner ? "partner" : "person"},
+                   {"person", h.person},
+                   {"target_m", vec(h.target_m)},
+                   {"time_constant_s", number(h.time_constant_s)},
+                   {"max_speed_mps", number(h.max_speed_mps)}};
+  }
+  return out;
 }
 
 std::string trajectory_to_jsonl(const Trajectory& t, const Scenario& scenario) {

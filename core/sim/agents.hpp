@@ -28,4 +28,28 @@ struct AgentState {
   double radius_m = 0.25;
 };
 
+// One person's social-force terms of the pedestrian model (core/sim/pedestrians.hpp), per
+// unit mass (m/s^2): what the studio's people-forces layer draws. Their sum is the
+// acceleration the person's model applies.
+struct PersonForces {
+  Vec2 goal{0, 0};          // (headway v0 e - v) / tau: towards the current goal
+  Vec2 people{0, 0};        // repulsion from the other people and the partner
+  Vec2 robot{0, 0};         // repulsion from the robot (stronger, longer-ranged)
+  Vec2 anticipation{0, 0};  // collision anticipation: stepping aside for whoever comes
+  Vec2 walls{0, 0};         // repulsion from the walls and obstacles
+};
+
+// An outside hand on one person or the partner (the studio's drag to perturb, as the Box2D
+// testbed's mouse joint): while set, every physics sub-step commands that agent towards
+// `target_m` with velocity (target - position) / time_constant_s, at most max_speed_mps,
+// instead of its own model. Box2D still resolves its contacts, so it can push and be hit.
+struct Hand {
+  enum class Agent { person, partner };
+  Agent agent = Agent::person;
+  int person = 0;  // index into the scenario's people (agent == person)
+  Vec2 target_m{0, 0};
+  double time_constant_s = 0.15;
+  double max_speed_mps = 3.0;
+};
+
 }  // namespace sfgm

@@ -176,6 +176,7 @@ const Frame& Episode::step(const Decision& decision) {
   Frame frame = snapshot(before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;
   frame.robot_turn_rps = command.turn_rps;
+  frame.hand = hand_;
   advance(command);
   take_new_collisions(frame);
   ++decisions_;
@@ -261,7 +262,9 @@ void Episode::record(const Frame& frame, const SfgmParameters& parameters, const
 }
 
 Frame Episode::preview(const Decision& decision) const {
-  return snapshot_with(observation_, blended(decision.parameters), decision.levels);
+  Frame frame = snapshot_with(observation_, blended(decision.parameters), decision.levels);
+  frame.hand = hand_;  // the hand the next step would run with
+  return frame;
 }
 
 Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& parameters,
@@ -286,6 +289,7 @@ Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, cons
   frame.levels = levels;
   frame.state_index = o.state.index;
   if (config_.record_scans) frame.scan = o.scan;
+  if (config_.record_people_forces) frame.people_forces = crowd_.forces_now(*world_);
   return frame;
 }
 

@@ -34,6 +34,9 @@ struct EpisodeConfig {
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;
+  // Each frame also carries every person's social-force terms (Frame::people_forces), for
+  // the studio's people-forces layer; off for the CLI and training (no cost there).
+  bool record_people_forces = false;
   RobotConstants robot;
   PlannerConfig planner;
   double path_lookahead_m = 1.2;
@@ -61,19 +64,6 @@ struct Observation {
   PartnerFeatures partner;
   StateFeatures features;
   StateCode state;
-};
-
-// An outside hand on one person or the partner (the studio's drag to perturb, as the Box2D
-// testbed's mouse joint): while set, every physics sub-step commands that agent towards
-// `target_m` with velocity (target - position) / time_constant_s, at most max_speed_mps,
-// instead of its own model. Box2D still resolves its contacts, so it can push and be hit.
-struct Hand {
-  enum class Agent { person, partner };
-  Agent agent = Agent::person;
-  int person = 0;  // index into the scenario's people (agent == person)
-  Vec2 target_m{0, 0};
-  double time_constant_s = 0.15;
-  double max_speed_mps = 3.0;
 };
 
 class Episode {

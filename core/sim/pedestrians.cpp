@@ -23,7 +23,7 @@ Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
       walls_(wall_geometry(scenario)),
-      people_now_(scenario.people.size()),
+      now_{std::vector<SocialAgent>(scenario.people.size()), {}, {}},
       model_(model),
       states_(scenario.people.size()) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
@@ -135,13 +135,13 @@ std::vector<Crowd::Intent> Crowd::intents(const World& world) const {
   // The robot and its partner have the right of way over the people (a guided pair, as
   // people already give the robot a wider berth); among people the lower index has it.
   const AgentState& robot = world.robot();
-  all.push_back({robot_now_, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0});
-  all.push_back({partner_now_, unit_or_zero(robot_now_.position - partner_now_.position), 1});
+  all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0});
+  all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), 1});
   for (std::size_t j = 0; j < people_.size(); ++j) {
     if (states_[j].left) continue;
     const bool going = walking_to_goal(static_cast<int>(j)) && world.time_s() >= people_[j].start_delay_s;
-    const Vec2 way = going ? unit_or_zero(states_[j].goal - people_now_[j].position) : Vec2(0.0, 0.0);
-    all.push_back({people_now_[j], way, 2 + static_cast<int>(j)});
+    const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
+    all.push_back({now_.people[j], way, 2 + static_cast<int>(j)});
   }
   return all;
 }
@@ -164,7 +164,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
     if (spec.kind == PersonKind::static_person || s.left || world.time_s() < spec.start_delay_s) continue;
-    const SocialAgent& self = people_now_[i];
+    const SocialAgent& self = now_.people[i];
     const int rank = 2 + static_cast<int>(i);
     if (s.yield_left_s > 0.0) {
       s.yield_left_s = std::max(0.0, s.yield_left_s - dt_s);
@@ -210,10 +210,12 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   }
 }
 
-Vec2 Crowd::social_acceleration(int index) const {
+Vec2 Crowd::social_acceleration(int index, const Snapshot& now, PersonForces* terms) const {
   const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
   const PersonState& s = states_[static_cast<std::size_t>(index)];
-  const SocialAgent& self = people_now_[static_cast<std::size_t>(index)];
+  const SocialAgent& self = now.people[static_cast<std::size_t>(index)];
+  PersonForces unused;
+  PersonForces& t = terms != nullptr ? *terms : unused;
 
   // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint; one who
   // gives way backs off along his yield direction instead.
@@ -229,29 +231,60 @@ Vec2 Crowd::social_acceleration(int index) const {
   // The anisotropy looks along the walking direction (the desired one while walking).
   const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
   double headway = 1.0;
-  for (std::size_t j = 0; j < people_now_.size(); ++j)
+  for (std::size_t j = 0; j < now.people.size(); ++j)
     if (static_cast<int>(j) != index)
-      headway = std::min(headway, headway_factor(self, heading, v0, people_now_[j], model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, partner_now_, model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, robot_now_, model_));
+      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
   Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
+  t.goal = a;
 
+  // Summed into `a` in the same order as always (the golden hashes); each term on the side.
+  auto add = [&a](Vec2& term, const Vec2& f) {
+    a += f;
+    term += f;
+  };
   const double lambda = model_.person_anisotropy;
-  for (std::size_t j = 0; j < people_now_.size(); ++j) {
+  for (std::size_t j = 0; j < now.people.size(); ++j) {
     if (static_cast<int>(j) == index) continue;
-    const SocialAgent& other = people_now_[j];
-    a += agent_repulsion(self, heading, other, model_.person_strength_mps2, model_.person_range_m, lambda);
-    a += collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_);
+    const SocialAgent& other = now.people[j];
+    add(t.people, agent_repulsion(self, heading, other, model_.person_strength_mps2, model_.person_range_m, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_));
   }
-  a += agent_repulsion(self, heading, partner_now_, model_.person_strength_mps2, model_.person_range_m, lambda);
-  a += collision_anticipation(self, heading, partner_now_, model_.person_passing_clearance_m, model_);
+  add(t.people,
+      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
+  add(t.anticipation, collision_anticipation(self, heading, now.partner, model_.person_passing_clearance_m, model_));
 
   // The robot: stronger and longer-ranged, and a wider passing clearance.
-  a += agent_repulsion(self, heading, robot_now_, model_.robot_strength_mps2, model_.robot_range_m, lambda);
-  a += collision_anticipation(self, heading, robot_now_, model_.robot_passing_clearance_m, model_);
+  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
+  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
 
-  a += wall_repulsion(walls_, self.position, self.radius_m, model_);
+  add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
   return a;
+}
+
+Crowd::Snapshot Crowd::snapshot_of(const World& world) {
+  Snapshot now;
+  now.people.reserve(static_cast<std::size_t>(world.person_count()));
+  for (int i = 0; i < world.person_count(); ++i) now.people.push_back(social_agent(world.person(i)));
+  now.robot = social_agent(world.robot());
+  now.partner = social_agent(world.partner());
+  return now;
+}
+
+bool Crowd::moves_now(int index, double time_s) const {
+  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
+  // A start delay (format 2): he stands where he is until then.
+  return spec.kind != PersonKind::static_person && !states_[static_cast<std::size_t>(index)].left &&
+         time_s >= spec.start_delay_s;
+}
+
+std::vector<PersonForces> Crowd::forces_now(const World& world) const {
+  const Snapshot now = snapshot_of(world);
+  std::vector<PersonForces> out(people_.size());
+  for (int i = 0; i < static_cast<int>(people_.size()); ++i)
+    if (moves_now(i, world.time_s())) social_acceleration(i, now, &out[static_cast<std::size_t>(i)]);
+  return out;
 }
 
 std::vector<Vec2> Crowd::update(const World& world, double dt_s, std::mt19937_64& rng) {
@@ -266,17 +299,15 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, std::mt19937_64
   for (int i = 0; i < count; ++i) advance_goal(i, world, world.person(i).position, dt_s, rng);
 
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
-  for (int i = 0; i < count; ++i) people_now_[static_cast<std::size_t>(i)] = social_agent(world.person(i));
-  robot_now_ = social_agent(world.robot());
-  partner_now_ = social_agent(world.partner());
+  for (int i = 0; i < count; ++i) now_.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
+  now_.robot = social_agent(world.robot());
+  now_.partner = social_agent(world.partner());
   resolve_face_offs(world, dt_s);
   std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
-    if (spec.kind == PersonKind::static_person || states_[static_cast<std::size_t>(i)].left) continue;
-    // A start delay (format 2): he stands where he is until then.
-    if (world.time_s() < spec.start_delay_s) continue;
-    const Vec2 v = people_now_[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i);
+    if (!moves_now(i, world.time_s())) continue;
+    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_);
     velocities[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i)

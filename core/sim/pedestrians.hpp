@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/base/scenario.hpp"
+#include "core/sim/agents.hpp"
 
 namespace sfgm {
 
@@ -112,6 +113,9 @@ class Crowd {
   // Route persons with leave_at_end who reached their last waypoint: the episode removes them
   // from the world (World::remove_person).
   bool has_left(int person) const { return states_.at(static_cast<std::size_t>(person)).left; }
+  // Every person's social-force terms at the world's present state (with the goals now in
+  // force), as update() would sum them; zero for those who stand, wait or have left.
+  std::vector<PersonForces> forces_now(const World& world) const;
   const PedestrianModel& model() const { return model_; }
 
  private:
@@ -141,12 +145,19 @@ class Crowd {
   Vec2 draw_free_goal(const World& world, const PersonSpec& spec, const Vec2& position, std::mt19937_64& rng) const;
   void advance_goal(int index, const World& world, const Vec2& position, double dt_s, std::mt19937_64& rng);
   void set_free_goal(int index, const World& world, const Vec2& position, std::mt19937_64& rng);
-  Vec2 social_acceleration(int index) const;
+  // Everyone as the social terms see them at one moment.
+  struct Snapshot {
+    std::vector<SocialAgent> people;
+    SocialAgent robot, partner;
+  };
+  static Snapshot snapshot_of(const World& world);
+  bool moves_now(int index, double time_s) const;
+  // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
+  Vec2 social_acceleration(int index, const Snapshot& now, PersonForces* terms = nullptr) const;
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
   // This step's snapshot of everyone, taken before any velocity is computed.
-  std::vector<SocialAgent> people_now_;
-  SocialAgent robot_now_, partner_now_;  // a copy: the crowd never dangles on a moved scenario
+  Snapshot now_;
   PedestrianModel model_;
   std::vector<PersonState> states_;
   bool initialised_ = false;

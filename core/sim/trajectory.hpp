@@ -2,6 +2,7 @@
 // One recorded frame per decision, and the episode's trajectory. These are what the
 // studio replays, the metrics read and `sfgm run --record` writes (trajectory_io.hpp).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,13 @@ struct Frame {
   RewardTerms reward;  // for the transition from this frame to the next
   LrfScan scan;
   std::vector<CollisionEvent> collisions;  // contacts that began since the previous frame
+  // Each person's social-force terms at this frame's state, in `people` order; empty unless
+  // the episode was asked for them (EpisodeConfig::record_people_forces). Not part of
+  // trajectory_hash: it is derived from the state for display.
+  std::vector<PersonForces> people_forces;
+  // The hand (the studio's drag to perturb) the step from this frame ran with; none in an
+  // ordinary episode. Recorded so a replay shows the drag and a branch re-simulates it.
+  std::optional<Hand> hand;
 };
 
 struct Trajectory {

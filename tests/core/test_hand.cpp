@@ -67,5 +67,27 @@ TEST(Hand, HoldingThePartnerMovesItAndTheSameHandRepeats) {
   EXPECT_NE(trajectory_hash(a.trajectory()), trajectory_hash(run(s, 15, std::nullopt).trajectory()));
 }
 
+// Each frame records the hand its step ran with (a recording keeps the drag), and none without.
+TEST(Hand, EachFrameRecordsTheHandItsStepRanWith) {
+  const Scenario s = outdoor();
+  Episode e(s, 7);
+  const Decision d = Decision::of_levels(mid_levels());
+  e.step(d);
+  Hand hand;
+  hand.person = 1;
+  hand.target_m = {5.0, 5.0};
+  e.set_hand(hand);
+  e.step(d);
+  e.set_hand(std::nullopt);
+  e.step(d);
+  const auto& frames = e.trajectory().frames;
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_FALSE(frames[0].hand.has_value());
+  ASSERT_TRUE(frames[1].hand.has_value());
+  EXPECT_EQ(frames[1].hand->person, 1);
+  EXPECT_EQ(frames[1].hand->target_m, hand.target_m);
+  EXPECT_FALSE(frames[2].hand.has_value());
+}
+
 }  // namespace
 }  // namespace sfgm

@@ -405,3 +405,56 @@ TEST(Crowd, SameSeedGivesBitIdenticalVelocities) {
 
 }  // namespace
 }  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+// The terms the studio's people-forces layer draws are the model's: at rest, one step's new
+// velocity is dt times their sum (goal, people, robot, anticipation, walls), for two people
+// walking at each other beside a wall; a standing person has none.
+TEST(PeopleForces, TheTermsSumToTheAccelerationTheModelApplies) {
+  Scenario s = hall();
+  s.obstacles.push_back(WallObstacle{{{2.0, 5.2}, {18.0, 5.2}}});
+  s.people.push_back(route_person({8.0, 5.6}, {{14.0, 5.6}}, 1.0));
+  s.people.push_back(route_person({9.0, 5.7}, {{2.0, 5.7}}, 1.2));
+  PersonSpec standing;
+  standing.name = "standing";
+  standing.kind = PersonKind::static_person;
+  standing.start = {12.0, 8.0};
+  s.people.push_back(standing);
+  World world(s);
+  Crowd crowd(s);
+  const std::vector<PersonForces> terms = crowd.forces_now(world);
+  ASSERT_EQ(terms.size(), 3u);
+  std::mt19937_64 rng(3);
+  const std::vector<Vec2> v = crowd.update(world, kDt, rng);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const PersonForces& t = terms[i];
+    const Vec2 sum = t.goal + t.people + t.robot + t.anticipation + t.walls;
+    EXPECT_NEAR((v[i] - kDt * sum).norm(), 0.0, 1e-12) << i;
+    EXPECT_GT(t.goal.norm(), 1.0) << i;    // v0 / tau from rest
+    EXPECT_GT(t.people.norm(), 0.1) << i;  // 1 m apart
+    EXPECT_GT(t.walls.norm(), 0.01) << i;  // 0.4 m from the wall
+  }
+  EXPECT_GT(terms[0].walls.y(), 0.0);  // the wall below pushes up
+  EXPECT_EQ(terms[2].goal.norm() + terms[2].people.norm() + terms[2].walls.norm(), 0.0);
+}
+
+// Frames carry the terms only when asked (the studio): the CLI's episodes stay as they were.
+TEST(PeopleForces, FramesCarryThemOnlyWhenAsked) {
+  Scenario s = hall();
+  s.people.push_back(route_person({8.0, 5.6}, {{14.0, 5.6}}, 1.0));
+  Episode plain(s, 1);
+  plain.step(Decision::of_levels(mid_levels()));
+  EXPECT_TRUE(plain.trajectory().frames[0].people_forces.empty());
+  EpisodeConfig config;
+  config.record_people_forces = true;
+  Episode asked(s, 1, config);
+  asked.step(Decision::of_levels(mid_levels()));
+  ASSERT_EQ(asked.trajectory().frames[0].people_forces.size(), 1u);
+  EXPECT_GT(asked.trajectory().frames[0].people_forces[0].goal.norm(), 1.0);
+  EXPECT_EQ(trajectory_hash(asked.trajectory()), trajectory_hash(plain.trajectory()));
+}
+
+}  // namespace
+}  // namespace sfgm

@@ -154,6 +154,20 @@ Frame synthetic_frame(int index, Awkward& a) {
     e.b = {BodyKind::partner, 0};
     f.collisions.push_back(e);
   }
+  // The optional keys: people's forces in frames 1 and 3, a hand (on a person, then the
+  // partner) in frames 2 and 3; frame 0 has neither, as older recordings.
+  if (index % 2 == 1)
+    for (std::size_t i = 0; i < f.people.size(); ++i)
+      f.people_forces.push_back({a.vec(), a.vec(), a.vec(), a.vec(), a.vec()});
+  if (index >= 2) {
+    Hand h;
+    h.agent = index == 2 ? Hand::Agent::person : Hand::Agent::partner;
+    h.person = index == 2 ? 1 : 0;
+    h.target_m = a.vec();
+    h.time_constant_s = 0.15;
+    h.max_speed_mps = 3.0;
+    f.hand = h;
+  }
   return f;
 }
 
@@ -268,6 +282,19 @@ void expect_same(const Frame& a, const Frame& b) {
     EXPECT_EQ(ca.b.index, cb.b.index);
     expect_same(ca.point, cb.point, at + " collision point");
   }
+  ASSERT_EQ(a.people_forces.size(), b.people_forces.size()) << at;
+  for (std::size_t i = 0; i < a.people_forces.size(); ++i)
+    for (auto m : {&PersonForces::goal, &PersonForces::people, &PersonForces::robot, &PersonForces::anticipation,
+                   &PersonForces::walls})
+      expect_same(a.people_forces[i].*m, b.people_forces[i].*m, at + " person forces");
+  ASSERT_EQ(a.hand.has_value(), b.hand.has_value()) << at;
+  if (a.hand) {
+    EXPECT_EQ(a.hand->agent, b.hand->agent) << at;
+    EXPECT_EQ(a.hand->person, b.hand->person) << at;
+    expect_same(a.hand->target_m, b.hand->target_m, at + " hand target");
+    EXPECT_TRUE(same_bits(a.hand->time_constant_s, b.hand->time_constant_s)) << at;
+    EXPECT_TRUE(same_bits(a.hand->max_speed_mps, b.hand->max_speed_mps)) << at;
+  }
 }
 
 // A tripwire, not a property: these are the sizes (x86-64, GCC) of the structs the recording
@@ -282,7 +309,9 @@ TEST(TrajectoryIo, RecordedStructsHaveTheFieldsTheWriterKnows) {
   EXPECT_EQ(sizeof(RewardTerms), 56u);
   EXPECT_EQ(sizeof(CollisionEvent), 48u);
   EXPECT_EQ(sizeof(LrfScan), 96u);
-  EXPECT_EQ(sizeof(Frame), 928u);
+  EXPECT_EQ(sizeof(PersonForces), 5 * 16u);
+  EXPECT_EQ(sizeof(Hand), 48u);
+  EXPECT_EQ(sizeof(Frame), 1008u);
 }
 
 TEST(TrajectoryIo, RoundTripIsLosslessFieldByField) {
