@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "render/gl_shader.hpp"
+#include "render/offscreen_target.hpp"
 
 namespace sfgm::render {
 namespace {

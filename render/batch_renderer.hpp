@@ -5,6 +5,7 @@
 // it with one call. Software rasterisers (Mesa llvmpipe) pay per draw call and per state
 // change, so this keeps the viewport cheap.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -18,6 +19,16 @@ class ShaderProgram;
 struct RenderStats {
   std::size_t vertices = 0;
   int draw_calls = 0;
+  bool from_cache = false;  // flush_cached: the same batch as last time, copied, not drawn
+};
+
+class OffscreenTarget;
+
+// What BatchRenderer::flush_cached draws into its copy after the batch: `key` holds the bytes
+// that determine what `draw` draws, compared like the vertices.
+struct CachedExtra {
+  const std::vector<unsigned char>* key = nullptr;
+  std::function<void()> draw;
 };
 
 class BatchRenderer final : public DebugDraw {
@@ -32,6 +43,14 @@ class BatchRenderer final : public DebugDraw {
   // Draws everything submitted since begin() into the current framebuffer
   // (`fb_width` x `fb_height` pixels), clipped to the camera's viewport.
   RenderStats flush(int fb_width, int fb_height, float framebuffer_scale = 1.0f);
+  // As flush() over a framebuffer cleared to `background`, through a cache: the batch is
+  // drawn into an offscreen copy of the framebuffer, and while the next frames submit the
+  // very same vertices for the same camera, the copy's viewport is blitted instead of drawing
+  // them again. A software rasteriser pays per triangle, and the scene changes only when a
+  // decision is taken, the camera moves or a layer changes (render/batch_cache.cpp).
+  // `extra` (optional) is drawn into the copy after the batch (the viewport's labels).
+  RenderStats flush_cached(int fb_width, int fb_height, float framebuffer_scale, const Color& background,
+                           const CachedExtra& extra = {});
 
   void segment(const Vec2& a, const Vec2& b, const Color& color) override;
   void polygon(const Vec2* points, int count, const Color& fill, const Color& outline) override;
@@ -56,6 +75,19 @@ class BatchRenderer final : public DebugDraw {
   Camera camera_;
   double half_line_m_ = 0.0125;
   std::vector<Vertex> vertices_;
+  // flush_cached: the copy and what was drawn into it.
+  struct CacheKey {
+    int fb_width = 0, fb_height = 0;
+    float framebuffer_scale = 0.0f;
+    float viewport[4] = {0, 0, 0, 0};
+    float clip[16] = {};
+    std::uint32_t background = 0;
+    bool operator==(const CacheKey& o) const;
+  };
+  std::unique_ptr<OffscreenTarget> cache_;
+  CacheKey cached_key_;
+  std::vector<Vertex> cached_vertices_;
+  std::vector<unsigned char> cached_extra_;
   std::vector<Vec2> circle_scratch_;
   std::vector<int> ear_scratch_;
 };

@@ -38,6 +38,18 @@ void OffscreenTarget::bind() const {
 
 void OffscreenTarget::bind_window() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 
+void OffscreenTarget::blit_to(unsigned draw_framebuffer, int x, int y, int width, int height) const {
+  GLint read_previous = 0, draw_previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_previous);
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_framebuffer);
+  glDisable(GL_SCISSOR_TEST);  // the scissor would clip a blit too
+  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_previous));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_previous));
+}
+
 RgbaImage OffscreenTarget::read() const {
   GLint previous = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);

@@ -19,6 +19,9 @@ class OffscreenTarget {
   void bind() const;          // draw here (and set the GL viewport to the whole target)
   static void bind_window();  // back to the window's framebuffer
   RgbaImage read() const;     // the target's pixels, top row first (bound or not)
+  // Copies the rectangle (x, y from the bottom left, in pixels) to the same place of the
+  // framebuffer `draw_framebuffer` (0: the window's).
+  void blit_to(unsigned draw_framebuffer, int x, int y, int width, int height) const;
 
  private:
   int width_, height_;

@@ -61,6 +61,16 @@ void Automation::print_bench(const BenchFrameStats& s, int frames) const {
               percentile(frame_ms_, 0.99), percentile(frame_ms_, 1.0));
   std::printf("last frame: scene %zu vertices in %d draw call(s); ui %d vertices in %d draw calls\n", s.scene_vertices,
               s.scene_draw_calls, s.ui_vertices, s.ui_draw_calls);
+  std::printf("scene drawn in %d frames, copied from the cache in %d (unchanged batch)\n", scenes_drawn_,
+              scenes_copied_);
+  if (profiling() && frames > 0) {
+    static const char* const kNames[kBenchPhaseCount] = {"simulate",     "ui_build",  "scene_build",
+                                                         "scene_raster", "ui_raster", "swap"};
+    std::printf("phase_ms (mean per frame, GPU phases end with glFinish):");
+    for (std::size_t i = 0; i < kBenchPhaseCount; ++i)
+      std::printf(" %s %.2f", kNames[i], phase_ms_[i] / static_cast<double>(frames));
+    std::printf("\n");
+  }
   const double median = percentile(frame_ms_, 0.5);
   std::printf("fps %.1f\n", median > 0 ? 1000.0 / median : 0.0);
   std::fflush(stdout);

@@ -3,6 +3,7 @@
 // --info (what was shown), --bench-frames (frame-time percentiles and an fps line), and
 // --train-episodes (a training started from the UI that the screenshot waits for). The main
 // loop asks it, once per frame, whether to capture and whether to stop.
+#include <array>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -20,6 +21,11 @@ struct BenchFrameStats {
   int scene_draw_calls = 0;
   int ui_vertices = 0, ui_draw_calls = 0;
 };
+
+// The phases of a frame that --bench-profile times (the GPU ones end with glFinish, so a
+// software rasteriser's work is counted where it is caused, not at the swap).
+enum class BenchPhase : std::size_t { simulate, ui_build, scene_build, scene_raster, ui_raster, swap };
+constexpr std::size_t kBenchPhaseCount = 6;
 
 class Automation {
  public:
@@ -43,12 +49,17 @@ class Automation {
   bool training_overdue(double now_s) const { return wants_training() && now_s > 300.0; }
 
   void frame_done(int frame, double frame_ms, double since_start_ms);
+  bool profiling() const { return bench() && options_.bench_profile; }
+  void add_phase(BenchPhase phase, double ms) { phase_ms_[static_cast<std::size_t>(phase)] += ms; }
+  void scene_shown(bool from_cache) { ++(from_cache ? scenes_copied_ : scenes_drawn_); }
   void print_bench(const BenchFrameStats& stats, int frames) const;
 
  private:
   StudioOptions options_;
   int frame_limit_ = -1;
   std::vector<double> frame_ms_;
+  std::array<double, kBenchPhaseCount> phase_ms_{};
+  int scenes_drawn_ = 0, scenes_copied_ = 0;
   double first_frame_ms_ = -1.0;
   bool failed_ = false;
 };

@@ -29,7 +29,7 @@ std::vector<FileFilter> filters_of(FileKind kind) {
     case FileKind::replay_video:
       return {{"GIF or MP4 (*.gif, *.mp4)", {".gif", ".mp4"}}, all};
     case FileKind::csv:
-      return {{"CSV (*.csv)", {".csv"}}, all};
+      return {{"CSV (*.csv)", {".csv"}}, {"Recordings (*.jsonl)", {".jsonl"}}, all};
     case FileKind::policy:
       return {{"Policies (*.policy)", {".policy"}}, all};
   }

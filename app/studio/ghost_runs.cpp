@@ -43,26 +43,63 @@ void GhostRuns::follow(const LiveSimulation& live) {
   }
 }
 
+namespace {
+
+// One ghost: its robot's trail up to frame `shown`, its partner and robot there.
+template <class FrameAt>
+void draw_ghost(DebugDraw& draw, FrameAt frame_at, std::size_t count, std::size_t frame, const Color& c,
+                const RobotSpec& body, double metres_per_pixel) {
+  if (count == 0) return;
+  const std::size_t shown = std::min(frame, count - 1);
+  const Color trail{c.r, c.g, c.b, 0.55f};
+  // The robot's trail up to the frame shown, thinned to a vertex every few pixels.
+  Vec2 last = frame_at(0).robot.position;
+  for (std::size_t i = 1; i <= shown; ++i) {
+    const Vec2 p = frame_at(i).robot.position;
+    if ((p - last).norm() < 3.0 * metres_per_pixel && i != shown) continue;
+    draw.segment(last, p, trail);
+    last = p;
+  }
+  const Frame& f = frame_at(shown);
+  draw.circle(f.partner.position, f.partner.radius_m, Color{c.r, c.g, c.b, 0.18f}, Color{c.r, c.g, c.b, 0.6f});
+  draw_p3dx(draw, f.robot, body, Color{c.r, c.g, c.b, 0.35f}, Color{c.r, c.g, c.b, 0.85f});
+}
+
+}  // namespace
+
 void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel) {
   for (const GhostRun& g : ghosts.runs()) {
-    const std::size_t n = g.sim->frame_count();
-    if (n == 0) continue;
-    const std::size_t shown = std::min(frame, n - 1);
-    const Color c = g.source.colour;
-    const Color trail{c.r, c.g, c.b, 0.55f};
-    // The robot's trail up to the frame shown, thinned to a vertex every few pixels.
-    Vec2 last = g.sim->frame(0).robot.position;
-    for (std::size_t i = 1; i <= shown; ++i) {
-      const Vec2 p = g.sim->frame(i).robot.position;
-      if ((p - last).norm() < 3.0 * metres_per_pixel && i != shown) continue;
-      draw.segment(last, p, trail);
-      last = p;
-    }
-    const Frame& f = g.sim->frame(shown);
-    draw.circle(f.partner.position, f.partner.radius_m, Color{c.r, c.g, c.b, 0.18f}, Color{c.r, c.g, c.b, 0.6f});
-    draw_p3dx(draw, f.robot, body, Color{c.r, c.g, c.b, 0.35f}, Color{c.r, c.g, c.b, 0.85f});
+    const LiveSimulation& sim = *g.sim;
+    draw_ghost(
+        draw, [&sim](std::size_t i) -> const Frame& { return sim.frame(i); }, sim.frame_count(), frame, g.source.colour,
+        body, metres_per_pixel);
   }
+}
+
+void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::size_t frame, const RobotSpec& body,
+                 double metres_per_pixel) {
+  for (const GhostCopy& g : ghosts) {
+    const std::vector<Frame>& frames = g.frames;
+    draw_ghost(
+        draw, [&frames](std::size_t i) -> const Frame& { return frames[i]; }, frames.size(), frame, g.colour, body,
+        metres_per_pixel);
+  }
+}
+
+std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts) {
+  std::vector<GhostCopy> out;
+  for (const GhostRun& g : ghosts.runs()) {
+    GhostCopy copy{{}, g.source.colour};
+    copy.frames.reserve(g.sim->frame_count());
+    for (std::size_t i = 0; i < g.sim->frame_count(); ++i) {
+      copy.frames.push_back(g.sim->frame(i));
+      copy.frames.back().scan = {};  // a ghost draws no scan: the copy keeps poses, not 8 KiB a frame
+      copy.frames.back().people_forces.clear();
+    }
+    out.push_back(std::move(copy));
+  }
+  return out;
 }
 
 }  // namespace sfgm::studio

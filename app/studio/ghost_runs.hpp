@@ -33,6 +33,15 @@ struct GhostRun {
 void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel);
 
+// A ghost's frames copied (for an export that outlives the live episode's changes).
+struct GhostCopy {
+  std::vector<Frame> frames;
+  Color colour;
+};
+void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::size_t frame, const RobotSpec& body,
+                 double metres_per_pixel);
+std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts);
+
 class GhostRuns {
  public:
   void set_sources(std::vector<GhostSource> sources);  // restarts on the next follow()

@@ -15,9 +15,14 @@ LiveSimulation::LiveSimulation(Scenario scenario, std::uint64_t seed, std::share
 
 void LiveSimulation::reset(std::uint64_t seed) {
   seed_ = seed;
-  episode_ = std::make_unique<Episode>(scenario_, seed_);
-  hands_.clear();
+  episode_ = std::make_unique<Episode>(scenario_, seed_, episode_config());
   update_preview();
+}
+
+EpisodeConfig LiveSimulation::episode_config() {
+  EpisodeConfig config;
+  config.record_people_forces = true;  // the people-forces layer draws them
+  return config;
 }
 
 void LiveSimulation::set_source(std::shared_ptr<ParameterSource> source, std::string name) {
@@ -28,10 +33,7 @@ void LiveSimulation::set_source(std::shared_ptr<ParameterSource> source, std::st
 
 bool LiveSimulation::step() {
   if (episode_->done()) return false;
-  // The decision the preview showed is the one applied.
-  hands_.resize(static_cast<std::size_t>(episode_->decisions()));
-  hands_.push_back(episode_->hand());
-  episode_->step(pending_);
+  episode_->step(pending_);  // the decision the preview showed is the one applied
   update_preview();
   return true;
 }
@@ -52,29 +54,34 @@ std::vector<Decision> decisions_of(const std::vector<Frame>& frames, std::size_t
   return out;
 }
 
+// The hands the steps from frames [0, k) ran with (each frame records its own).
+std::vector<std::optional<Hand>> hands_of(const std::vector<Frame>& frames, std::size_t k) {
+  std::vector<std::optional<Hand>> out;
+  k = std::min(k, frames.size());
+  for (std::size_t i = 0; i < k; ++i) out.push_back(frames[i].hand);
+  return out;
+}
+
 }  // namespace
 
 bool LiveSimulation::branch_at(std::size_t k) {
   const std::size_t decisions = static_cast<std::size_t>(episode_->decisions());
   if (k >= decisions) return false;  // nothing recorded after k: already the head
-  std::vector<std::optional<Hand>> hands(hands_.begin(),
-                                         hands_.begin() + static_cast<std::ptrdiff_t>(std::min(k, hands_.size())));
-  resimulate(decisions_of(episode_->trajectory().frames, k), std::move(hands));
+  const std::vector<Frame>& frames = episode_->trajectory().frames;
+  resimulate(decisions_of(frames, k), hands_of(frames, k));
   return true;
 }
 
 void LiveSimulation::replay_decisions(const std::vector<Frame>& frames, std::size_t k) {
-  resimulate(decisions_of(frames, k), {});  // a recording's frames: no hands known
+  resimulate(decisions_of(frames, k), hands_of(frames, k));  // a recording keeps its drags
 }
 
-void LiveSimulation::resimulate(const std::vector<Decision>& decisions, std::vector<std::optional<Hand>> hands) {
-  episode_ = std::make_unique<Episode>(scenario_, seed_);
-  hands_.clear();
+void LiveSimulation::resimulate(const std::vector<Decision>& decisions, const std::vector<std::optional<Hand>>& hands) {
+  episode_ = std::make_unique<Episode>(scenario_, seed_, episode_config());
   for (std::size_t i = 0; i < decisions.size(); ++i) {
     if (episode_->done()) break;
     const std::optional<Hand> hand = i < hands.size() ? hands[i] : std::nullopt;
     episode_->set_hand(hand);
-    hands_.push_back(hand);
     episode_->step(decisions[i]);  // same seed, same choices, same hands
   }
   episode_->set_hand(std::nullopt);
@@ -82,8 +89,8 @@ void LiveSimulation::resimulate(const std::vector<Decision>& decisions, std::vec
 }
 
 std::size_t LiveSimulation::perturbed_steps() const {
-  return static_cast<std::size_t>(
-      std::count_if(hands_.begin(), hands_.end(), [](const std::optional<Hand>& h) { return h.has_value(); }));
+  return static_cast<std::size_t>(std::count_if(trajectory().frames.begin(), trajectory().frames.end(),
+                                                [](const Frame& f) { return f.hand.has_value(); }));
 }
 
 void LiveSimulation::update_preview() {

@@ -35,9 +35,13 @@ class LiveSimulation {
   // Restarts the episode and steps it with the decisions recorded in frames [0, k) (a
   // recording of the same scenario and seed gives the very same frames).
   void replay_decisions(const std::vector<Frame>& frames, std::size_t k);
-  // Drag to perturb: the hand applies to the following steps until cleared; each step
-  // remembers the hand it ran with, so branching re-simulates the drag as it happened.
-  void set_hand(const std::optional<Hand>& hand) { episode_->set_hand(hand); }
+  // Drag to perturb: the hand applies to the following steps until cleared; each step's
+  // frame records the hand it ran with (Frame::hand), so branching, and replaying a
+  // recording's decisions, re-simulate the drag as it happened.
+  void set_hand(const std::optional<Hand>& hand) {
+    episode_->set_hand(hand);
+    preview_.hand = hand;  // the head shows where it is pulled before the next step
+  }
   const std::optional<Hand>& hand() const { return episode_->hand(); }
   std::size_t perturbed_steps() const;  // steps of this episode that ran with a hand
   bool done() const { return episode_->done(); }
@@ -53,7 +57,8 @@ class LiveSimulation {
 
  private:
   void update_preview();
-  void resimulate(const std::vector<Decision>& decisions, std::vector<std::optional<Hand>> hands);
+  void resimulate(const std::vector<Decision>& decisions, const std::vector<std::optional<Hand>>& hands);
+  static EpisodeConfig episode_config();
   Scenario scenario_;
   std::uint64_t seed_;
   std::shared_ptr<ParameterSource> source_;
@@ -61,7 +66,6 @@ class LiveSimulation {
   std::unique_ptr<Episode> episode_;
   Decision pending_;
   Frame preview_;
-  std::vector<std::optional<Hand>> hands_;  // per step taken: the hand it ran with
 };
 
 }  // namespace sfgm::studio

@@ -34,11 +34,13 @@ struct LabelPlacer {
   }
 };
 
+// Square boxes: a rounded one is some forty vertices of anti-aliased fan, a square one four, and
+// a software rasteriser pays per triangle (docs/STUDIO.md, "Frame rate").
 void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, ImU32 color) {
   const ImVec2 size = ImGui::CalcTextSize(text);
   const ImVec2 pad(4, 1);
   const ImVec2 o = placer.place(at, ImVec2(size.x + 2 * pad.x, size.y + 2 * pad.y));
-  list->AddRectFilled(o, ImVec2(o.x + size.x + 2 * pad.x, o.y + size.y + 2 * pad.y), IM_COL32(16, 18, 22, 200), 3.0f);
+  list->AddRectFilled(o, ImVec2(o.x + size.x + 2 * pad.x, o.y + size.y + 2 * pad.y), IM_COL32(16, 18, 22, 200));
   list->AddText(ImVec2(o.x + pad.x, o.y + pad.y), color, text);
 }
 
@@ -62,6 +64,19 @@ void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std
     // Clear of the tip, where e0's aim marker sits for F_g.
     label(list, placer, ImVec2(tip.x + 9, tip.y - 8), text,
           to_u32(palette.forces[static_cast<std::size_t>(a.term)], 1.0f));
+  }
+}
+
+void draw_people_force_labels(ImDrawList* list, const render::Camera& camera,
+                              const std::vector<PersonForceArrow>& arrows, const ScenePalette& palette) {
+  LabelPlacer placer;
+  for (const PersonForceArrow& a : arrows) {
+    if (a.mps2 < 0.25) continue;  // a label per short arrow would bury the scene
+    char text[48];
+    std::snprintf(text, sizeof text, "%s %.2f m/s2", person_force_name(a.term), a.mps2);
+    const ImVec2 tip = screen(camera, a.tip);
+    label(list, placer, ImVec2(tip.x + 6, tip.y - 8), text,
+          to_u32(palette.people_forces[static_cast<std::size_t>(a.term)], 1.0f));
   }
 }
 
@@ -126,7 +141,7 @@ std::string draw_zone_labels(ImDrawList* list, const render::Camera& camera, con
     const ImVec2 size = ImGui::CalcTextSize(m.name.c_str());
     const ImVec2 o(s.x - size.x * 0.5f - 3, s.y - size.y * 0.5f - 1);
     const ImU32 back = m.active ? IM_COL32(120, 80, 10, 220) : IM_COL32(16, 18, 22, 190);
-    list->AddRectFilled(o, ImVec2(o.x + size.x + 6, o.y + size.y + 2), back, 3.0f);
+    list->AddRectFilled(o, ImVec2(o.x + size.x + 6, o.y + size.y + 2), back);
     list->AddText(ImVec2(o.x + 3, o.y + 1), m.active ? IM_COL32(255, 230, 150, 255) : IM_COL32(220, 224, 232, 255),
                   m.name.c_str());
     shown.push_back(m.name);

@@ -21,7 +21,7 @@ void draw_scale_bar(ImDrawList* list, const render::Camera& camera) {
   const float length = static_cast<float>(step * camera.pixels_per_m());
   const ImVec2 a(vp.x + 16, vp.y + vp.height - 20), b(a.x + length, a.y);
   const ImU32 white = IM_COL32(230, 232, 238, 230);
-  list->AddRectFilled(ImVec2(a.x - 8, a.y - 22), ImVec2(b.x + 8, a.y + 8), IM_COL32(20, 22, 26, 170), 4.0f);
+  list->AddRectFilled(ImVec2(a.x - 8, a.y - 22), ImVec2(b.x + 8, a.y + 8), IM_COL32(20, 22, 26, 170));
   list->AddLine(a, b, white, 2.0f);
   list->AddLine(ImVec2(a.x, a.y - 5), ImVec2(a.x, a.y + 3), white, 2.0f);
   list->AddLine(ImVec2(b.x, b.y - 5), ImVec2(b.x, b.y + 3), white, 2.0f);
@@ -59,6 +59,11 @@ std::vector<LegendEntry> legend_entries(const SceneLayers& layers, const ScenePa
   if (layers.forces)
     for (std::size_t i = 0; i < kForceTermCount; ++i)
       if (layers.force_terms[i]) entries.push_back({force_term_name(force_term_at(i)), p.forces[i]});
+  if (layers.people_forces) {
+    static const char* const kNames[kPersonForceTermCount] = {"person: goal", "person: people", "person: robot",
+                                                              "person: avoid", "person: walls"};
+    for (std::size_t i = 0; i < kPersonForceTermCount; ++i) entries.push_back({kNames[i], p.people_forces[i]});
+  }
   return entries;
 }
 
@@ -105,7 +110,7 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
   const int rows = legend_rows(entries, width, note);
   const float height = 8.0f + line * static_cast<float>(rows);
   const ImVec2 o(x0, vp.y + vp.height - height - 4.0f);
-  list->AddRectFilled(o, ImVec2(vp.x + vp.width - 6.0f, o.y + height), IM_COL32(20, 22, 26, 200), 5.0f);
+  list->AddRectFilled(o, ImVec2(vp.x + vp.width - 6.0f, o.y + height), IM_COL32(20, 22, 26, 200));
   const float s = ImGui::GetFontSize();
   float x = 0.0f, y = o.y + 4.0f;
   for (const LegendEntry& e : entries) {
@@ -114,7 +119,7 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
       x = 0.0f;
       y += line;
     }
-    list->AddRectFilled(ImVec2(o.x + 8 + x, y + 2), ImVec2(o.x + 8 + x + s, y + s), to_u32(e.color, 1.0f), 2.0f);
+    list->AddRectFilled(ImVec2(o.x + 8 + x, y + 2), ImVec2(o.x + 8 + x + s, y + s), to_u32(e.color, 1.0f));
     list->AddText(ImVec2(o.x + 8 + x + s + 5, y), IM_COL32(225, 228, 235, 255), e.name);
     x += w;
   }
@@ -132,7 +137,7 @@ void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const 
   const render::ScreenRect& vp = camera.viewport();
   const ImVec2 size = ImGui::CalcTextSize(text.c_str());
   const ImVec2 o(vp.x + 10, vp.y + 10);
-  list->AddRectFilled(o, ImVec2(o.x + size.x + 12, o.y + size.y + 8), IM_COL32(20, 22, 26, 190), 4.0f);
+  list->AddRectFilled(o, ImVec2(o.x + size.x + 12, o.y + size.y + 8), IM_COL32(20, 22, 26, 190));
   list->AddText(ImVec2(o.x + 6, o.y + 4), IM_COL32(225, 228, 235, 255), text.c_str());
 }
 

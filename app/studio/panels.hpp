@@ -3,6 +3,7 @@
 // non-const reference; everything else it only reads.
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -65,8 +66,13 @@ void draw_inspector(const Frame& frame, const ShownReward& reward, const Metrics
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
 // What each plot drew (its labels), by title, for --info.
 using PlotsDrawn = std::map<std::string, PlotDrawn>;
+// `kept_episodes` draws the kept episodes' list under the progress, before the plots.
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
-                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn);
+                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn,
+                         const std::function<void()>& kept_episodes);
+// The trainer's kept episodes (newest first, with the memory they hold); the index clicked, or -1.
+int draw_kept_training_episodes(const std::vector<std::shared_ptr<const TrainingRecording>>& kept,
+                                std::size_t kept_bytes, bool training_active);
 // Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
                    StepController& steps, Actions& actions, const std::string& label);
@@ -79,6 +85,17 @@ int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t 
                      PlotsDrawn& drawn);
 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).
+// What the viewport's overlays show besides the layers (from the settings; an export keeps
+// the ones it started with).
+struct OverlayOptions {
+  bool force_labels = true;
+  bool agent_labels = false;  // every agent named, not only the one hovered
+  bool legend = true;
+  bool force_log = true;
+  bool drive_as_velocity = true;
+  double force_scale_m_per_N = 0.005;
+};
+
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);
 void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers, const ScenePalette& palette,
                  const std::string& arrow_note);
@@ -90,6 +107,9 @@ void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std
                        const ScenePalette& palette);
 // The robot, partner, people (by their scenario names) and the goal: named when the mouse is
 // over them, with their numbers; named always when `always`. Returns the name hovered.
+// Each person's own force arrows (people-forces layer): term and m/s^2 at the tip.
+void draw_people_force_labels(ImDrawList* list, const render::Camera& camera,
+                              const std::vector<PersonForceArrow>& arrows, const ScenePalette& palette);
 std::string draw_agent_labels(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
                               const Frame& frame, ImVec2 mouse, bool always);
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or

@@ -45,7 +45,7 @@ const char* prompt_title(Prompt p) {
     case Prompt::export_gif:
       return "Export replay (GIF, or MP4 for a .mp4 name)";
     case Prompt::export_csv:
-      return "Export trajectory (CSV)";
+      return "Export trajectory (CSV, or a .jsonl recording)";
     case Prompt::load_policy:
       return "Load policy";
     case Prompt::save_policy:

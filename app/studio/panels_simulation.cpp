@@ -84,6 +84,7 @@ void draw_layers_panel(SceneLayers& l, StudioSettings& settings, const ScenePale
     ImGui::Checkbox("labels (name, N)", &settings.force_labels);
     ImGui::Unindent();
   }
+  layer_row("People's own forces", "9", l.people_forces, p.people_forces[0]);
   layer_row("LRF rays and hits", "2", l.lrf, p.lrf_hit_obstacle);
   layer_row("Proxemic zones (Hall)", "3", l.proxemics, p.social);
   layer_row("Interaction ellipse", "4", l.interaction_ellipse, p.ellipse);

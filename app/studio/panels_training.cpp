@@ -27,7 +27,8 @@ void plot(const char* label, const std::vector<float>& values, float height, con
 }  // namespace
 
 void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, TrainingPhase phase,
-                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn) {
+                         std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn,
+                         const std::function<void()>& kept_episodes) {
   const bool active = phase == TrainingPhase::running || phase == TrainingPhase::paused;
   ImGui::BeginDisabled(active);
   ImGui::SetNextItemWidth(120);
@@ -53,6 +54,13 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
   ImGui::InputInt("show every n-th", &in.show_every);
   in.show_every = std::clamp(in.show_every, 0, 10000);
   ImGui::Checkbox("show the training live in the viewport", &in.view_live);
+  ImGui::BeginDisabled(active || !in.view_live);
+  int watch = in.play_whole ? 1 : 0;
+  ImGui::RadioButton("latest frame", &watch, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("play each shown episode (training waits)", &watch, 1);
+  in.play_whole = watch == 1;
+  ImGui::EndDisabled();
 
   if (!active) {
     if (ImGui::Button("Start")) actions.request(Command::start_training);
@@ -84,6 +92,7 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
     for (const EpisodeSummary& s : plots.summaries) wall += s.wall_time_s;
     ImGui::TextDisabled("%.1f episodes/s of core time", done / std::max(wall, 1e-9));
   }
+  if (kept_episodes) kept_episodes();
   // Return per episode with its mean over the last 50; the training success rate over the
   // same window; the greedy policy's validation success when measured; epsilon; steps.
   plot("return", plots.returns, 90, "%.1f", 50, false, {0.55f, 0.75f, 1.0f, 1.0f}, drawn);
@@ -102,6 +111,29 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
   }
   plot("epsilon", plots.epsilon, 60, "%.3f", 0, false, {0.85f, 0.85f, 0.85f, 1.0f}, drawn);
   plot("steps", plots.steps, 70, "%.0f", 50, false, {0.95f, 0.65f, 0.35f, 1.0f}, drawn);
+}
+
+int draw_kept_training_episodes(const std::vector<std::shared_ptr<const TrainingRecording>>& kept,
+                                std::size_t kept_bytes, bool training_active) {
+  if (kept.empty()) return -1;
+  char title[96];
+  std::snprintf(title, sizeof title, "Kept episodes: %zu (%.1f MB)###kept", kept.size(),
+                static_cast<double>(kept_bytes) / 1e6);
+  if (!ImGui::CollapsingHeader(title)) return -1;
+  ImGui::TextDisabled(training_active ? "the last 200 and every 100th; a click pauses the training and plays it at 1x"
+                                      : "the last 200 and every 100th, also in the Episodes list");
+  int picked = -1;
+  if (ImGui::BeginChild("##kept_list", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8.0f), true)) {
+    for (std::size_t i = kept.size(); i-- > 0;) {
+      const EpisodeSummary& s = kept[i]->summary;
+      char label[128];
+      std::snprintf(label, sizeof label, "ep %lld  %s  %s  %.1f s##%zu", static_cast<long long>(s.episode + 1),
+                    s.scenario.c_str(), status_name(s.status), kept[i]->trajectory.end_time_s, i);
+      if (ImGui::Selectable(label)) picked = static_cast<int>(i);
+    }
+  }
+  ImGui::EndChild();
+  return picked;
 }
 
 }  // namespace sfgm::studio

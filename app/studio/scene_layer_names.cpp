@@ -17,6 +17,7 @@ const std::array<SceneLayerField, kSceneLayerCount>& scene_layer_fields() {
       {"state_zones", "zones", &SceneLayers::state_zones},
       {"trails", "trails", &SceneLayers::trails},
       {"path", "path", &SceneLayers::path},
+      {"people_forces", "people-forces", &SceneLayers::people_forces},
   }};
   return kFields;
 }

@@ -71,8 +71,8 @@ void Studio::build_actions() {
             nullptr, [this] { actions_.export_png = std::string("sfgm-studio.png"); }));
   t.add(act("Export replay (GIF, MP4)...", "", {}, Menu::file, Modes::simulate, false, false, simulating, nullptr,
             [this] { open_path_prompt(prompt_, P::export_gif, "replay.gif"); }));
-  t.add(act("Export trajectory (CSV)...", "", {}, Menu::file, Modes::simulate, false, false, simulating, nullptr,
-            [this] { open_path_prompt(prompt_, P::export_csv, "trajectory.csv"); }));
+  t.add(act("Export trajectory (CSV, .jsonl)...", "", {}, Menu::file, Modes::simulate, false, false, simulating,
+            nullptr, [this] { open_path_prompt(prompt_, P::export_csv, "trajectory.csv"); }));
   t.add(act("Quit", "Ctrl+Q", {K{GLFW_KEY_Q, true}}, Menu::file, Modes::both, false, true, nullptr, nullptr,
             [this] { actions_.quit = true; }));
 
@@ -94,6 +94,7 @@ void Studio::build_actions() {
                              {"Trails", &l.trails, GLFW_KEY_6},
                              {"Routes", &l.routes, GLFW_KEY_7},
                              {"Global path and e0's aim", &l.path, GLFW_KEY_8},
+                             {"People's own forces", &l.people_forces, GLFW_KEY_9},
                              {"People", &l.people, 0},
                              {"Partner", &l.partner, 0},
                              {"Obstacles", &l.obstacles, 0},

@@ -67,9 +67,11 @@ void apply_style(float scale) {
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0.0f;
-  style.FrameRounding = 3.0f;
-  style.GrabRounding = 3.0f;
-  style.TabRounding = 3.0f;
+  // Square frames, grabs and tabs: a rounded frame is some forty vertices of anti-aliased fan,
+  // a square one four, and a software rasteriser (Mesa llvmpipe) pays per triangle.
+  style.FrameRounding = 0.0f;
+  style.GrabRounding = 0.0f;
+  style.TabRounding = 0.0f;
   style.WindowBorderSize = 0.0f;
   style.FramePadding = ImVec2(6, 4);
   style.ItemSpacing = ImVec2(7, 5);
@@ -159,6 +161,8 @@ Studio::Studio(StudioOptions options)
   }
   if (automation_.bench()) {
     settings_.layers.set_all(true);  // --layers can then take some away, to measure them
+    settings_.agent_labels = true;   // every agent and zone named, as the labels cost too
+    settings_.force_labels = true;
     auto_restart_ = true;
   }
   if (options_.ghosts || automation_.bench()) toggle_ghosts();  // the bench measures them too
@@ -229,9 +233,12 @@ int Studio::run() {
     const double dt = begin_frame();
     frame_input();
     frame_actions();
+    phase_start_ = std::chrono::steady_clock::now();
     frame_advance(frame_ == 0 ? 0.0 : dt);
     frame_training();
+    phase_done(BenchPhase::simulate, false);
     frame_panels();
+    phase_done(BenchPhase::ui_build, false);
     render_frame();
     const bool stop = frame_automation();
     end_frame();
@@ -294,8 +301,11 @@ void Studio::render_frame() {
   int fb_w = 0, fb_h = 0;
   glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
   glViewport(0, 0, fb_w, fb_h);
-  const Color& bg = palette_.background;
-  glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  // The docked panels' background (they draw none: kPanelFlags), in ImGui's own rounding of
+  // the colour to bytes; the viewport is then covered by the scene, cleared to its background.
+  const ImU32 panel = ImGui::GetColorU32(ImGuiCol_WindowBg);
+  glClearColor(static_cast<float>(panel & 0xff) / 255.0f, static_cast<float>((panel >> 8) & 0xff) / 255.0f,
+               static_cast<float>((panel >> 16) & 0xff) / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   const ShownEpisode s = shown();
   if (edit_->active()) {
@@ -303,12 +313,22 @@ void Studio::render_frame() {
     glfwGetWindowSize(glfw_, &win_w, &win_h);
     renderer_->begin(camera_);
     edit_->draw_scene(*renderer_, camera_, palette_);
-    scene_stats_ = renderer_->flush(fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)));
+    scene_stats_ = renderer_->flush_cached(
+        fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)), palette_.background);
   } else {
     draw_viewport_scene(*s.scenario, *s.frame, s.history, s.global_path);
   }
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  phase_done(BenchPhase::ui_raster, true);
+}
+
+void Studio::phase_done(BenchPhase phase, bool gpu) {
+  if (!automation_.profiling()) return;
+  if (gpu) glFinish();
+  const auto now = std::chrono::steady_clock::now();
+  automation_.add_phase(phase, std::chrono::duration<double, std::milli>(now - phase_start_).count());
+  phase_start_ = now;
 }
 
 bool Studio::frame_automation() {
@@ -337,7 +357,9 @@ bool Studio::frame_automation() {
 }
 
 void Studio::end_frame() {
+  phase_start_ = std::chrono::steady_clock::now();
   glfwSwapBuffers(glfw_);
+  phase_done(BenchPhase::swap, true);
   const auto end = std::chrono::steady_clock::now();
   automation_.frame_done(frame_, std::chrono::duration<double, std::milli>(end - frame_start_).count(),
                          std::chrono::duration<double, std::milli>(end - start_time_).count());

@@ -7,6 +7,7 @@
 // read; the automation flags are their own unit (automation.hpp).
 #include <array>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,8 +81,14 @@ class Studio {
     std::vector<Frame> trail;
     QSnapshot q;
     bool want_coverage = false;
-    bool unsaved = false;            // a training ran and its policy has not been saved since
-    bool recordings_listed = false;  // its recorded episodes are in the episode list
+    bool unsaved = false;                        // a training ran and its policy has not been saved since
+    bool recordings_listed = false;              // its recorded episodes are in the episode list
+    std::map<std::int64_t, std::size_t> listed;  // training episode -> its place in episodes_
+    // Watching whole episodes: the one handed over last, where it is listed, and whether
+    // the worker was told it was played.
+    std::uint64_t playing_serial = 0;
+    std::size_t playing_episode = 0;
+    bool playing_acked = true;
     bool active() const;
   };
 
@@ -93,6 +100,10 @@ class Studio {
   void frame_advance(double wall_dt_s);
   void frame_training();  // pull the worker's summaries and live frame
   void frame_panels();
+  // --bench-profile: adds the time since the last phase ended to `phase` (after glFinish for
+  // a GPU phase); nothing otherwise.
+  void phase_done(BenchPhase phase, bool gpu);
+  std::chrono::steady_clock::time_point phase_start_;
   void render_frame();      // clear, batched scene, UI
   bool frame_automation();  // screenshot / exports before the swap; true: stop
   void end_frame();         // swap, settings
@@ -124,15 +135,35 @@ class Studio {
   QView q_view();
   void archive_live_episode();
   void start_training();
+  // A kept training episode in the Episodes list (once: listed again it is the same entry).
+  std::size_t list_training_episode(const TrainingRecording& r, std::size_t scenario_hint);
+  void watch_whole_training_episodes();                         // play_whole: play the handed-over one, then let go
+  void play_kept_training_episode(const TrainingRecording& r);  // training paused, 1x
   // Replay export (studio_export.cpp): started from the shown episode, its frames rendered a
   // few per UI frame into an offscreen target and encoded on the export's worker thread.
   void export_gif(const std::string& path);
   void export_render_frames();
   void draw_export_progress();
-  render::RenderStats draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
-                                      const Scenario& scenario, const Frame& frame, SceneHistory history,
-                                      const SceneLayers& layers, const SceneView& view,
-                                      const GhostRuns* ghosts = nullptr);
+  struct ReplayExport;
+  void draw_export_overlays(const ReplayExport& e, const Frame& frame, const SceneView& view);
+  // The scene into the renderer's batch (flushed by the caller): grid, layers, ghosts.
+  void build_scene(const render::Camera& camera, const Scenario& scenario, const Frame& frame, SceneHistory history,
+                   const SceneLayers& layers, const SceneView& view, const GhostRuns* ghosts = nullptr,
+                   const std::vector<GhostCopy>* ghost_copies = nullptr);
+  // The viewport's ImGui overlays (scale bar, legend, force, people-force, agent and zone
+  // labels) for `frame` as seen by `camera`, into `list` (the window's, or an export's).
+  void draw_scene_overlays(ImDrawList* list, const render::Camera& camera, const Scenario& scenario, const Frame& frame,
+                           const SceneLayers& layers, const SceneView& view, ImVec2 mouse,
+                           const OverlayOptions& options, std::vector<std::string>* zone_labels,
+                           std::string* hovered) const;
+  OverlayOptions overlay_options() const;  // from the settings
+  // The viewport's overlays are drawn into a list of their own, rendered into the scene's
+  // cache with it (so unchanged labels cost nothing either); the status line stays in ImGui's.
+  void begin_viewport_overlay();
+  const std::vector<unsigned char>& viewport_overlay_key();
+  void render_draw_list(ImDrawList& list, ImVec2 display_size, float framebuffer_scale) const;
+  std::unique_ptr<ImDrawList> viewport_overlay_;
+  std::vector<unsigned char> viewport_overlay_key_;
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
   void draw_right_tabs(const ShownEpisode& s, TrainingPhase phase);
@@ -186,6 +217,8 @@ class Studio {
     render::Camera camera;
     SceneLayers layers;
     SceneView view;
+    OverlayOptions overlays;
+    std::vector<GhostCopy> ghosts;  // the side-by-side ghosts shown when it started
     std::size_t stride = 1;
     float fb_scale = 1.0f;
   };

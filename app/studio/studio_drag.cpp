@@ -62,20 +62,13 @@ void Studio::frame_drag(bool mouse_in_viewport) {
 }
 
 void Studio::draw_drag_overlay(ImDrawList* list, const Frame& frame) const {
-  if (!drag_ || !live_->hand()) return;
-  const Vec2 at = drag_->agent == Hand::Agent::partner ? frame.partner.position
-                  : static_cast<std::size_t>(drag_->person) < frame.people.size()
-                      ? frame.people[static_cast<std::size_t>(drag_->person)].position
-                      : live_->hand()->target_m;
-  const Vec2 a = camera_.world_to_screen(at), b = camera_.world_to_screen(live_->hand()->target_m);
-  const ImU32 colour = IM_COL32(255, 235, 120, 230);
-  const ImVec2 pa(static_cast<float>(a.x()), static_cast<float>(a.y())),
-      pb(static_cast<float>(b.x()), static_cast<float>(b.y()));
-  list->AddLine(pa, pb, colour, 2.0f);
-  list->AddCircleFilled(pb, 4.0f, colour);
-  list->AddCircle(pa, 9.0f, colour, 0, 2.0f);
+  // The hand's line is part of the scene (draw_hand: replays and exports show it too); the
+  // live drag adds its name.
+  if (!drag_ || !frame.hand) return;
+  const Vec2 b = camera_.world_to_screen(frame.hand->target_m);
   const std::string text = "dragging " + drag_->name;
-  list->AddText(ImVec2(pb.x + 8.0f, pb.y - 18.0f), colour, text.c_str());
+  list->AddText(ImVec2(static_cast<float>(b.x()) + 8.0f, static_cast<float>(b.y()) - 18.0f),
+                IM_COL32(255, 235, 120, 230), text.c_str());
 }
 
 }  // namespace sfgm::studio

@@ -47,6 +47,9 @@ void Studio::export_gif(const std::string& path) {
   if (e.has_global_path) e.global_path = *s.global_path;
   e.layers = settings_.layers;
   e.view = scene_view();
+  e.overlays = overlay_options();
+  // What the viewport shows goes in: the side-by-side ghosts of the live episode too.
+  if (ghosts_.active() && view_.source == ViewSource::live) e.ghosts = copy_ghosts(ghosts_);
   e.fb_scale = scale;
   // The viewport as it is now, moved to the target's origin.
   e.camera = camera_;
@@ -87,8 +90,11 @@ void Studio::export_render_frames() {
     glClear(GL_COLOR_BUFFER_BIT);
     SceneView view = e.view;
     view.global_path = e.has_global_path ? &e.global_path : nullptr;
-    draw_scene_into(e.camera, e.target->width(), e.target->height(), e.fb_scale, e.scenario, e.trajectory.frames[i],
-                    {&e.trajectory.frames, i + 1}, e.layers, view);
+    const Frame& frame = e.trajectory.frames[i];
+    build_scene(e.camera, e.scenario, frame, {&e.trajectory.frames, i + 1}, e.layers, view, nullptr,
+                e.ghosts.empty() ? nullptr : &e.ghosts);
+    renderer_->flush(e.target->width(), e.target->height(), e.fb_scale);
+    draw_export_overlays(e, frame, view);
     e.job->submit(e.target->read());
     drew = true;
     if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() > kRenderBudgetMs)
@@ -100,6 +106,19 @@ void Studio::export_render_frames() {
     notify(p.message);
     export_.reset();
   }
+}
+
+void Studio::draw_export_overlays(const ReplayExport& e, const Frame& frame, const SceneView& view) {
+  // The viewport's labels, legend and scale bar into a draw list of our own, rendered by the
+  // ImGui backend into the offscreen target (bound) like the window's overlays.
+  ImDrawList list(ImGui::GetDrawListSharedData());
+  list._ResetForNewFrame();
+  list.PushTextureID(ImGui::GetIO().Fonts->TexID);
+  const render::ScreenRect& vp = e.camera.viewport();
+  list.PushClipRect(ImVec2(0, 0), ImVec2(vp.width, vp.height));
+  draw_scene_overlays(&list, e.camera, e.scenario, frame, e.layers, view, ImVec2(-1e6f, -1e6f), e.overlays, nullptr,
+                      nullptr);
+  render_draw_list(list, ImVec2(vp.width, vp.height), e.fb_scale);
 }
 
 void Studio::draw_export_progress() {

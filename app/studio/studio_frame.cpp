@@ -14,6 +14,7 @@
 #include "core/base/source_dir.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/io/trajectory_io.hpp"
 #include "render/framebuffer_capture.hpp"
 #include "render/grid.hpp"
 
@@ -100,7 +101,12 @@ void Studio::frame_actions() {
     const ShownEpisode s = shown();
     try {
       if (s.trajectory == nullptr) throw std::runtime_error("the training's live view has no trajectory");
-      write_trajectory_csv(*s.trajectory, path);
+      // A .jsonl name writes the recording itself (docs/RECORDING.md), which File > Open
+      // replays: drags (the hand), people's forces and all.
+      if (path.size() >= 6 && path.compare(path.size() - 6, 6, ".jsonl") == 0)
+        write_trajectory(*s.trajectory, *s.scenario, path);
+      else
+        write_trajectory_csv(*s.trajectory, path);
       notify("saved " + path);
     } catch (const std::exception& e) {
       notify(e.what());

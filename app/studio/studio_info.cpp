@@ -8,6 +8,23 @@
 #include "app/studio/studio_app.hpp"
 
 namespace sfgm::studio {
+namespace {
+
+const char* training_phase_name(TrainingPhase p) {
+  switch (p) {
+    case TrainingPhase::idle:
+      return "idle";
+    case TrainingPhase::running:
+      return "running";
+    case TrainingPhase::paused:
+      return "paused";
+    case TrainingPhase::finished:
+      return "finished";
+  }
+  return "?";
+}
+
+}  // namespace
 
 nlohmann::json Studio::info() const {
   const ShownEpisode s = shown();
@@ -48,6 +65,29 @@ nlohmann::json Studio::info() const {
     Color marker = palette_.global_path;
     marker.a = 1.0f;  // the aim point's disc is opaque
     probes["local_goal"] = probe(f.local_goal, marker);
+  }
+  // The longest of the people's own force arrows (drawn with the people-forces layer on), at
+  // two thirds of its length, and the hand's line of drag to perturb at its middle.
+  nlohmann::json people_arrows = nlohmann::json::array();
+  const PersonForceArrow* longest_arrow = nullptr;
+  const std::vector<PersonForceArrow> person_arrows = people_force_arrows(f, scene_view());
+  for (const PersonForceArrow& a : person_arrows) {
+    people_arrows.push_back({{"person", a.person}, {"term", person_force_name(a.term)}, {"mps2", a.mps2}});
+    if (longest_arrow == nullptr || (a.tip - a.from).norm() > (longest_arrow->tip - longest_arrow->from).norm())
+      longest_arrow = &a;
+  }
+  if (longest_arrow != nullptr)
+    probes["person_force"] = probe(longest_arrow->from + (2.0 / 3.0) * (longest_arrow->tip - longest_arrow->from),
+                                   palette_.people_forces[static_cast<std::size_t>(longest_arrow->term)]);
+  nlohmann::json hand_json = nullptr;
+  if (f.hand) {
+    const Hand& h = *f.hand;
+    const bool person = h.agent == Hand::Agent::person && static_cast<std::size_t>(h.person) < f.people.size();
+    const Vec2 held = person ? f.people[static_cast<std::size_t>(h.person)].position : f.partner.position;
+    probes["hand"] = probe(0.5 * (held + h.target_m), palette_.hand);
+    hand_json = {{"agent", h.agent == Hand::Agent::partner ? "partner" : "person"},
+                 {"person", h.person},
+                 {"target_m", {h.target_m.x(), h.target_m.y()}}};
   }
   for (const Obstacle& o : s.scenario->obstacles)
     if (const auto* wall = std::get_if<WallObstacle>(&o); wall != nullptr && wall->points.size() > 1) {
@@ -101,7 +141,8 @@ nlohmann::json Studio::info() const {
             {"ellipse", l.interaction_ellipse},
             {"zones", l.state_zones},
             {"trails", l.trails},
-            {"path", l.path}}},
+            {"path", l.path},
+            {"people_forces", l.people_forces}}},
           {"palette",
            {{"background", color(palette_.background)},
             {"robot", color(palette_.robot)},
@@ -134,6 +175,9 @@ nlohmann::json Studio::info() const {
           {"bounds_px", {b0.x(), b1.y(), b1.x(), b0.y()}},
           {"legend_px", legend},
           {"arrows", arrows},
+          {"people_arrows", people_arrows},
+          {"people_forces_frames", f.people_forces.size()},
+          {"hand", hand_json},
           {"outcome", outcome_},
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
@@ -145,7 +189,13 @@ nlohmann::json Studio::info() const {
           {"drag", drag_ ? drag_->name : std::string()},
           {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
-          {"title", window_title_}};
+          {"title", window_title_},
+          {"training_phase", training_phase_name(training_.worker.phase())},
+          {"training_done", plots.summaries.size()},
+          {"training_kept", training_.worker.recordings().size()},
+          {"training_kept_bytes", training_.worker.recordings_bytes()},
+          {"training_playing", training_.playing_acked ? nlohmann::json(nullptr)
+                                                       : nlohmann::json(episodes_[training_.playing_episode].label)}};
 }
 
 }  // namespace sfgm::studio

@@ -23,6 +23,8 @@ std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   app.add_option("--frames", o.frames, "Frames to render before --screenshot")->check(cli::whole_in(1, 100000));
   app.add_option("--bench-frames", o.bench_frames, "Every layer on, play, print frame-time percentiles and fps")
       ->check(cli::whole_in(1, 1000000));
+  app.add_flag("--bench-profile", o.bench_profile,
+               "With --bench-frames: time each phase of a frame (waits for the GPU after each)");
   app.add_option("--replay", o.replay_path, "Replay a recording of `sfgm run --record`");
   app.add_option("--frame", o.replay_frame, "Frame of the replay to show")->check(cli::whole_in(0, 100000000));
   app.add_option("--layers", o.layers, "Layers: all, none, or a list like +lrf,-forces,+zones");

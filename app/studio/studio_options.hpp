@@ -15,6 +15,7 @@ struct StudioOptions {
   std::string screenshot_path;      // --screenshot OUT.png
   int frames = 1;                   // --frames N before the screenshot
   int bench_frames = 0;             // --bench-frames N
+  bool bench_profile = false;       // --bench-profile: where the frame goes (glFinish per phase)
   std::string replay_path;          // --replay FILE.jsonl
   std::optional<int> replay_frame;  // --frame K
   std::string layers;               // --layers "all", "none", "+lrf,-forces", ...

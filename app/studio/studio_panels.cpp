@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -18,9 +19,12 @@
 namespace sfgm::studio {
 namespace {
 
+// The docked panels draw no background of their own: render_frame clears the window to their
+// colour (a clear costs a software rasteriser nothing per pixel; ImGui's textured, blended
+// background quads over half the window cost it several milliseconds a frame).
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
 
 std::vector<HelpRow> mouse_help() { return {{"Wheel", "zoom about the cursor"}, {"Middle / right drag", "pan"}}; }
 
@@ -95,31 +99,16 @@ void Studio::frame_panels() {
 
   ImDrawList* overlay = ImGui::GetBackgroundDrawList();
   overlay->PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height), true);
-  draw_scale_bar(overlay, camera_);
-  if (!edit_->active()) {
-    const SceneView view = scene_view();
-    if (settings_.layers.forces && settings_.force_labels)
-      draw_force_labels(overlay, camera_, force_arrows(*s.frame, settings_.layers, view), palette_);
+  if (edit_->active()) {
+    draw_scale_bar(overlay, camera_);
+  } else {
     const bool over_viewport = !io.WantCaptureMouse;
     const ImVec2 mouse = over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f);
-    hovered_ = draw_agent_labels(overlay, camera_, *s.scenario, *s.frame, mouse, settings_.agent_labels);
-    draw_drag_overlay(overlay, *s.frame);
     zone_labels_.clear();
-    if (settings_.layers.state_zones) {
-      const std::string zone = draw_zone_labels(overlay, camera_, state_zone_marks(*s.frame, view.zones), mouse,
-                                                settings_.agent_labels, zone_labels_);
-      if (hovered_.empty()) hovered_ = zone;
-    }
-  }
-  if (settings_.show_legend && !edit_->active()) {
-    char note[96];
-    if (settings_.force_log)
-      std::snprintf(note, sizeof note, "arrows: log length");
-    else
-      std::snprintf(note, sizeof note, "arrows: 1 m = %.0f N", 1.0 / settings_.force_scale_m_per_N);
-    std::string text = note;
-    if (settings_.drive_as_velocity) text += ", F_g F_guide in m/s";
-    draw_legend(overlay, camera_, settings_.layers, palette_, text);
+    begin_viewport_overlay();
+    draw_scene_overlays(viewport_overlay_.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
+                        overlay_options(), &zone_labels_, &hovered_);
+    draw_drag_overlay(overlay, *s.frame);
   }
   char status[160];
   std::snprintf(status, sizeof status, "%s  |  frame %d  t %.1f s  |  %s %.1fx  |  %.0f fps", s.scenario->name.c_str(),
@@ -177,8 +166,13 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Training", nullptr, tab_flags("training"))) {
-      draw_training_panel(training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
-                          training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_);
+      const auto kept = training_.worker.recordings();
+      int picked = -1;
+      draw_training_panel(
+          training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
+          training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_,
+          [&] { picked = draw_kept_training_episodes(kept, training_.worker.recordings_bytes(), training_.active()); });
+      if (picked >= 0) play_kept_training_episode(*kept[static_cast<std::size_t>(picked)]);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -186,7 +180,7 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
   }
 }
 
-bool Studio::compact_panels() const { return !edit_->active() && ImGui::GetIO().DisplaySize.x < 1000.0f * ui_scale_; }
+bool Studio::compact_panels() const { return ImGui::GetIO().DisplaySize.x < 1000.0f * ui_scale_; }
 
 float Studio::compact_strip_width() const { return ImGui::GetFrameHeight() * 1.5f + 8.0f; }
 
@@ -197,10 +191,20 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
   const float strip = compact_strip_width();
   const ImVec2 button(strip - 8.0f, ImGui::GetFrameHeight() * 1.5f);
   constexpr ImGuiWindowFlags kStrip = kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar;
-  static constexpr const char* kLeft[][2] = {{"S", "Simulation"}, {"L", "Layers"}, {"E", "Episodes"}};
-  static constexpr const char* kRight[][2] = {
+  // Simulate mode: its sections and tabs; edit mode: the editor's two panels.
+  using Items = std::vector<std::array<const char*, 2>>;
+  static const Items kSimulateLeft = {{"S", "Simulation"}, {"L", "Layers"}, {"E", "Episodes"}};
+  static const Items kSimulateRight = {
       {"I", "inspector"}, {"Q", "q-values"}, {"F", "forces"}, {"C", "compare"}, {"T", "training"}};
-  auto icons = [&](const char* id, float x, const auto& items, int& open, bool right) {
+  static const Items kEditLeft = {{"T", "Tools"}};
+  static const Items kEditRight = {{"P", "Properties"}};
+  const bool editing = edit_->active();
+  const Items& kLeft = editing ? kEditLeft : kSimulateLeft;
+  const Items& kRight = editing ? kEditRight : kSimulateRight;
+  // A mode switch keeps what was open only where the other mode has it.
+  if (compact_left_ >= static_cast<int>(kLeft.size())) compact_left_ = -1;
+  if (compact_right_ >= static_cast<int>(kRight.size())) compact_right_ = -1;
+  auto icons = [&](const char* id, float x, const Items& items, int& open, bool right) {
     ImGui::SetNextWindowPos(ImVec2(x, vp.y));
     ImGui::SetNextWindowSize(ImVec2(strip, vp.height));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4.0f, 6.0f));
@@ -210,7 +214,7 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
         if (ImGui::Button(items[i][0], button)) {
           open = on ? -1 : i;
-          if (right && !on) select_tab_ = items[i][1];
+          if (right && !on && !editing) select_tab_ = items[i][1];
         }
         if (on) ImGui::PopStyleColor();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", items[i][1]);
@@ -230,9 +234,10 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
     if (ImGui::Begin("##left_open", nullptr, kPop)) {
       ImGui::TextDisabled("%s", kLeft[compact_left_][1]);
       ImGui::Separator();
-      if (compact_left_ == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
-      if (compact_left_ == 1) draw_layers_panel(settings_.layers, settings_, palette_);
-      if (compact_left_ == 2) draw_episode_list(episodes_, view_, !live_->done());
+      if (editing) edit_->draw_left_panel(camera_);
+      if (!editing && compact_left_ == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+      if (!editing && compact_left_ == 1) draw_layers_panel(settings_.layers, settings_, palette_);
+      if (!editing && compact_left_ == 2) draw_episode_list(episodes_, view_, !live_->done());
     }
     ImGui::End();
     compact_open_ = std::string("left:") + kLeft[compact_left_][1];
@@ -241,7 +246,12 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
     const float w = std::min(370.0f * ui_scale_, vp.width * 0.85f);
     ImGui::SetNextWindowPos(ImVec2(vp.x + vp.width - w, vp.y));
     ImGui::SetNextWindowSize(ImVec2(w, vp.height));
-    if (ImGui::Begin("##right_open", nullptr, kPop)) draw_right_tabs(s, phase);
+    if (ImGui::Begin("##right_open", nullptr, kPop)) {
+      if (editing)
+        edit_->draw_right_panel();
+      else
+        draw_right_tabs(s, phase);
+    }
     ImGui::End();
     compact_open_ = std::string("right:") + kRight[compact_right_][1];
   }

@@ -19,16 +19,10 @@
 namespace sfgm::studio {
 namespace {
 
-// The side panels keep their width on a wide window; under ~1000 px they shrink with it (down
-// to a floor where their controls still fit), so an 800 px window keeps most of its width
-// for the scene instead of 130 px.
-float panel_width(float wide_px, float display_w, float fraction, float floor_px, float scale) {
-  const float wide = wide_px * scale;
-  if (display_w >= 1000.0f * scale) return wide;
-  return std::min(wide, std::max(floor_px * scale, fraction * display_w));
-}
-float left_width(float scale, float display_w) { return panel_width(300.0f, display_w, 0.2f, 150.0f, scale); }
-float right_width(float scale, float display_w) { return panel_width(370.0f, display_w, 0.24f, 170.0f, scale); }
+// The side panels' widths on a window 1000 px wide or more; under that, in both modes, they
+// fold into strips of icons (compact_panels), so an 800 px window keeps its width for the scene.
+float left_width(float scale) { return 300.0f * scale; }
+float right_width(float scale) { return 370.0f * scale; }
 float timeline_height() { return ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetStyle().WindowPadding.y * 2.0f; }
 
 }  // namespace
@@ -38,8 +32,8 @@ void Studio::layout_viewport() {
   const float menu = ImGui::GetFrameHeight();
   const float w = std::max(io.DisplaySize.x, 1.0f), h = std::max(io.DisplaySize.y, 1.0f);
   const bool compact = compact_panels();
-  const float left = !settings_.show_left_panel ? 0.0f : compact ? compact_strip_width() : left_width(ui_scale_, w);
-  const float right = !settings_.show_right_panel ? 0.0f : compact ? compact_strip_width() : right_width(ui_scale_, w);
+  const float left = !settings_.show_left_panel ? 0.0f : compact ? compact_strip_width() : left_width(ui_scale_);
+  const float right = !settings_.show_right_panel ? 0.0f : compact ? compact_strip_width() : right_width(ui_scale_);
   const float bottom = settings_.show_timeline ? timeline_height() : 0.0f;
   camera_.set_viewport({left, menu, std::max(w - left - right, 16.0f), std::max(h - menu - bottom, 16.0f)});
 }
@@ -77,20 +71,34 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   SceneView view = scene_view();
   view.global_path = global_path;
   const bool ghosts = ghosts_.active() && view_.source == ViewSource::live;
-  scene_stats_ = draw_scene_into(camera_, fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)),
-                                 scenario, frame, history, settings_.layers, view, ghosts ? &ghosts_ : nullptr);
+  build_scene(camera_, scenario, frame, history, settings_.layers, view, ghosts ? &ghosts_ : nullptr);
+  phase_done(BenchPhase::scene_build, false);
+  // Drawn only when the batch changed (a decision, the camera, a layer); else the last one is copied.
+  const float scale = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
+  render::CachedExtra labels;
+  if (viewport_overlay_) {
+    labels.key = &viewport_overlay_key();
+    labels.draw = [this, win_w, win_h, scale] {
+      render_draw_list(*viewport_overlay_, ImVec2(static_cast<float>(win_w), static_cast<float>(win_h)), scale);
+    };
+  }
+  scene_stats_ = renderer_->flush_cached(fb_w, fb_h, scale, palette_.background, labels);
+  automation_.scene_shown(scene_stats_.from_cache);
+  phase_done(BenchPhase::scene_raster, true);
 }
 
-render::RenderStats Studio::draw_scene_into(const render::Camera& camera, int fb_w, int fb_h, float fb_scale,
-                                            const Scenario& scenario, const Frame& frame, SceneHistory history,
-                                            const SceneLayers& layers, const SceneView& view, const GhostRuns* ghosts) {
+void Studio::build_scene(const render::Camera& camera, const Scenario& scenario, const Frame& frame,
+                         SceneHistory history, const SceneLayers& layers, const SceneView& view,
+                         const GhostRuns* ghosts, const std::vector<GhostCopy>* ghost_copies) {
   renderer_->begin(camera);
   render::draw_metric_grid(*renderer_, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
                            {0.30f, 0.31f, 0.34f, 1.0f});
   draw_scene(*renderer_, scenario, frame, layers, view, palette_, history);
   if (ghosts != nullptr)
     draw_ghosts(*renderer_, *ghosts, static_cast<std::size_t>(frame.index), view.robot_body, view.metres_per_pixel);
-  return renderer_->flush(fb_w, fb_h, fb_scale);
+  if (ghost_copies != nullptr)
+    draw_ghosts(*renderer_, *ghost_copies, static_cast<std::size_t>(frame.index), view.robot_body,
+                view.metres_per_pixel);
 }
 
 }  // namespace sfgm::studio

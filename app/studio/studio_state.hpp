@@ -43,6 +43,9 @@ struct TrainingInputs {
   bool training_set = false;  // the three training scenarios instead of the open one
   int show_every = 1;
   bool view_live = true;
+  // Watching whole episodes: every n-th is played at the chosen speed once trained, and the
+  // training waits for it (else: the latest frame of the episode running).
+  bool play_whole = false;
 };
 
 struct PolicyInUse {

@@ -42,6 +42,7 @@ void Studio::start_training() {
   r.config.q.epsilon_decay = in.epsilon_decay;
   r.config.q.epsilon_min = in.epsilon_min;
   r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
+  r.play_shown = in.view_live && in.play_whole;
   r.validation_every = training_.plots.validation_every;
   training_.plots.clear();
   if (!policies_.in_use.learner) policies_.coverage.clear();
@@ -49,6 +50,9 @@ void Studio::start_training() {
   training_.trail.clear();
   training_.worker.start(std::move(r));
   training_.recordings_listed = false;
+  training_.listed.clear();
+  training_.playing_serial = 0;
+  training_.playing_acked = true;
   training_.unsaved = true;
   training_quit_confirmed_ = false;
   if (in.view_live) view_.source = ViewSource::training;
@@ -79,22 +83,63 @@ void Studio::frame_training() {
   // (the head is the latest published frame: frame k of k + 1 so far).
   if (view_.source == ViewSource::training && training_.has_frame)
     view_.cursor = static_cast<std::size_t>(std::max(training_.frame.frame.index, 0));
+  watch_whole_training_episodes();
   if (training_.worker.phase() == TrainingPhase::finished && !training_.recordings_listed) {
     // The trainer's ring of recorded episodes joins the episode list: each can be scrubbed,
     // replayed, continued from (B) or exported like any recording.
     training_.recordings_listed = true;
-    for (const auto& r : training_.worker.recordings()) {
-      auto recording = std::make_shared<RecordedEpisode>();
-      for (const Scenario& sc : training_.worker.scenarios())
-        if (sc.name == r->summary.scenario) recording->scenario = sc;
-      recording->trajectory = r->trajectory;
-      SessionEpisode e;
-      e.label = "training ep " + std::to_string(r->summary.episode + 1) + " " + r->summary.scenario + ": " +
-                status_name(r->summary.status);
-      e.recording = recording;
-      episodes_.push_back(std::move(e));
-    }
+    for (const auto& r : training_.worker.recordings()) list_training_episode(*r, 0);
   }
+}
+
+std::size_t Studio::list_training_episode(const TrainingRecording& r, std::size_t scenario_hint) {
+  if (const auto it = training_.listed.find(r.summary.episode); it != training_.listed.end()) return it->second;
+  auto recording = std::make_shared<RecordedEpisode>();
+  const auto& scenarios = training_.worker.scenarios();
+  if (scenario_hint < scenarios.size()) recording->scenario = scenarios[scenario_hint];
+  for (const Scenario& sc : scenarios)
+    if (sc.name == r.summary.scenario) recording->scenario = sc;
+  recording->trajectory = r.trajectory;
+  SessionEpisode e;
+  e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + r.summary.scenario + ": " +
+            status_name(r.summary.status);
+  e.recording = recording;
+  episodes_.push_back(std::move(e));
+  training_.listed[r.summary.episode] = episodes_.size() - 1;
+  return episodes_.size() - 1;
+}
+
+void Studio::watch_whole_training_episodes() {
+  if (auto next = training_.worker.episode_to_play(); next && next->serial != training_.playing_serial) {
+    // Played at the chosen speed from its first frame; the training waits until its end.
+    training_.playing_serial = next->serial;
+    training_.playing_episode = list_training_episode(*next->recording, next->scenario);
+    training_.playing_acked = false;
+    view_.source = ViewSource::episode;
+    view_.episode = training_.playing_episode;
+    view_.cursor = 0;
+    view_.follow_head = false;
+    steps_.play();
+  }
+  if (training_.playing_acked) return;
+  const bool watching = view_.source == ViewSource::episode && view_.episode == training_.playing_episode;
+  const std::size_t frames = episodes_[training_.playing_episode].recording->trajectory.frames.size();
+  // Its last frame reached (or the user looks at something else): the training goes on.
+  if (!watching || view_.cursor + 1 >= frames) {
+    training_.worker.played(training_.playing_serial);
+    training_.playing_acked = true;
+  }
+}
+
+void Studio::play_kept_training_episode(const TrainingRecording& r) {
+  if (training_.worker.phase() == TrainingPhase::running) training_.worker.pause();
+  view_.source = ViewSource::episode;
+  view_.episode = list_training_episode(r, 0);
+  view_.cursor = 0;
+  view_.follow_head = false;
+  steps_.set_speed(1.0);
+  steps_.play();
+  notify("training paused: playing training episode " + std::to_string(r.summary.episode + 1) + " at 1x");
 }
 
 QView Studio::q_view() {

@@ -3,6 +3,19 @@
 #include <algorithm>
 
 namespace sfgm::studio {
+namespace {
+
+// Heap and inline bytes of one kept episode's frames (no scans in training recordings).
+std::size_t recording_bytes(const TrainingRecording& r) {
+  std::size_t bytes = sizeof(TrainingRecording) + r.trajectory.frames.capacity() * sizeof(Frame);
+  for (const Frame& f : r.trajectory.frames)
+    bytes += f.people.capacity() * sizeof(AgentState) + f.collisions.capacity() * sizeof(CollisionEvent) +
+             f.scan.ranges_m.capacity() * sizeof(float) + f.scan.hit_kinds.capacity() * sizeof(HitKind) +
+             f.people_forces.capacity() * sizeof(PersonForces);
+  return bytes;
+}
+
+}  // namespace
 
 TrainingWorker::~TrainingWorker() { stop(); }
 
@@ -13,6 +26,10 @@ void TrainingWorker::start(TrainingRequest request) {
     summaries_.clear();
     validation_.clear();
     has_latest_ = false;
+    to_play_ = {};
+    played_serial_ = 0;
+    recordings_.clear();
+    recordings_bytes_ = 0;
     finished_.reset();
     paused_ = false;
     phase_ = TrainingPhase::running;
@@ -120,12 +137,7 @@ void TrainingWorker::publish_q(const Trainer& trainer) {
 
 void TrainingWorker::run(TrainingRequest request) {
   auto trainer = std::make_shared<Trainer>(request.scenarios, request.config, request.seed);
-  // Watching: the last 10 episodes and every 25th (at most 40) stay recorded for replay.
-  RecordingConfig recording;
-  recording.keep_last = 10;
-  recording.keep_every = 25;
-  recording.max_milestones = 40;
-  trainer->set_recording(recording);
+  trainer->set_recording(recording_config());
   if (request.validation_every > 0) trainer->set_validation({request.scenarios, request.validation_every, 1, 7});
   std::uint64_t serial = 0;
   while (!stop_ && trainer->episodes_done() < request.episodes) {
@@ -138,7 +150,7 @@ void TrainingWorker::run(TrainingRequest request) {
     const bool shown = request.show_every > 0 && e % request.show_every == 0;
     const std::size_t scenario = trainer->scenario_for(e);
     Trainer::FrameCallback on_frame;
-    if (shown) {
+    if (shown && !request.play_shown) {
       on_frame = [&](const Episode& episode, const Frame& frame) {
         LiveTrainingFrame live;
         live.episode = e;
@@ -162,13 +174,49 @@ void TrainingWorker::run(TrainingRequest request) {
         if (std::none_of(recordings_.begin(), recordings_.end(),
                          [&](const auto& m) { return m->summary.episode == r->summary.episode; }))
           recordings_.push_back(r);
+      recordings_bytes_ = 0;
+      for (const auto& r : recordings_) recordings_bytes_ += recording_bytes(*r);
     }
     publish_q(*trainer);
+    if (shown && request.play_shown && !trainer->recent_episodes().empty()) {
+      // Hand the episode over whole and wait until it has been played (or the training stops).
+      std::unique_lock<std::mutex> lock(mutex_);
+      to_play_ = {to_play_.serial + 1, scenario, trainer->recent_episodes().back()};
+      const std::uint64_t handed = to_play_.serial;
+      wake_.wait(lock, [&] { return played_serial_ >= handed || stop_; });
+    }
   }
   publish_q(*trainer);
   std::lock_guard<std::mutex> lock(mutex_);
   finished_ = trainer;
   phase_ = TrainingPhase::finished;
+}
+
+RecordingConfig TrainingWorker::recording_config() {
+  RecordingConfig recording;
+  recording.keep_last = 200;
+  recording.keep_every = 100;
+  recording.max_milestones = 100;
+  return recording;
+}
+
+std::size_t TrainingWorker::recordings_bytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return recordings_bytes_;
+}
+
+std::optional<TrainingWorker::EpisodeToPlay> TrainingWorker::episode_to_play() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (to_play_.serial == 0 || to_play_.serial <= played_serial_) return std::nullopt;
+  return to_play_;
+}
+
+void TrainingWorker::played(std::uint64_t serial) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    played_serial_ = std::max(played_serial_, serial);
+  }
+  wake_.notify_all();
 }
 
 std::vector<std::shared_ptr<const TrainingRecording>> TrainingWorker::recordings() const {

@@ -23,6 +23,10 @@ struct TrainingRequest {
   std::uint64_t seed = 1;
   TrainingConfig config;
   int show_every = 1;  // publish the frames of every n-th episode (0: none)
+  // Watch whole episodes: every n-th episode, once trained, is handed over whole
+  // (episode_to_play) and the training waits until the studio has played it (played()).
+  // Otherwise the latest frame of every n-th episode is published as it runs.
+  bool play_shown = false;
   // The greedy policy's success on the training scenarios (one trial each) every n episodes
   // (Trainer::set_validation); 0: none.
   std::int64_t validation_every = 0;
@@ -76,6 +80,21 @@ class TrainingWorker {
 
   // The trainer's recording ring (the last episodes and milestones), as of the last episode.
   std::vector<std::shared_ptr<const TrainingRecording>> recordings() const;
+  // The ring the studio keeps: the last 200 episodes and every 100th (at most 100 of those,
+  // then thinned to every 200th, ...). Episodes are a few hundred frames of ~1 KiB without
+  // scans, so the ring holds some 50-150 MB at its fullest (measured: README).
+  static RecordingConfig recording_config();
+  std::size_t recordings_bytes() const;  // the ring's frames, as of the last episode
+
+  // play_shown: the episode waiting to be played (serial grows with each), and the studio's
+  // word that it was played (or skipped), which lets the training go on.
+  struct EpisodeToPlay {
+    std::uint64_t serial = 0;
+    std::size_t scenario = 0;
+    std::shared_ptr<const TrainingRecording> recording;
+  };
+  std::optional<EpisodeToPlay> episode_to_play() const;
+  void played(std::uint64_t serial);
 
   // After the worker ended: the learner it trained (for greedy replay and saving).
   std::shared_ptr<const Trainer> finished_trainer() const;
@@ -102,6 +121,9 @@ class TrainingWorker {
   QSnapshot q_;
   std::shared_ptr<const Trainer> finished_;
   std::vector<std::shared_ptr<const TrainingRecording>> recordings_;
+  std::size_t recordings_bytes_ = 0;
+  EpisodeToPlay to_play_;
+  std::uint64_t played_serial_ = 0;
 };
 
 }  // namespace sfgm::studio

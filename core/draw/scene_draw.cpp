@@ -64,8 +64,19 @@ void draw_lrf(DebugDraw& draw, const LrfScan& scan, int stride, double metres_pe
   const int beams = static_cast<int>(std::min(scan.ranges_m.size(), scan.hit_kinds.size()));
   if (beams == 0) return;
   const int step = std::max(1, stride);
-  for (int i = 0; i < beams; i += step) draw.segment(scan.sensor.position, scan.hit_point(i), palette.lrf_ray);
-  (void)metres_per_pixel;
+  // Each beam a thin wedge from the sensor (a point) to a pixel's width at its hit: one
+  // triangle, not the two of a line's quad. Near the sensor, where hundreds of beams overlap
+  // and their glow is solid anyway, it is also half the pixels to blend.
+  const Vec2& from = scan.sensor.position;
+  for (int i = 0; i < beams; i += step) {
+    const Vec2 hit = scan.hit_point(i);
+    const Vec2 d = hit - from;
+    const double length = d.norm();
+    if (length <= 0.0) continue;
+    const Vec2 half_width = Vec2(-d.y(), d.x()) * (0.5 * metres_per_pixel / length);
+    const Vec2 wedge[3] = {from, hit + half_width, hit - half_width};
+    draw.polygon(wedge, 3, palette.lrf_ray, scene_detail::kNone);
+  }
   for (int i = 0; i < beams; i += step) {
     const HitKind kind = scan.hit_kinds[static_cast<std::size_t>(i)];
     if (kind == HitKind::none) continue;
@@ -106,7 +117,7 @@ const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members() {
       &SceneLayers::lrf,         &SceneLayers::forces,
       &SceneLayers::proxemics,   &SceneLayers::interaction_ellipse,
       &SceneLayers::state_zones, &SceneLayers::trails,
-      &SceneLayers::path,
+      &SceneLayers::path,        &SceneLayers::people_forces,
   };
   return kMembers;
 }
@@ -235,12 +246,16 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
     }
   }
 
+  if (layers.people_forces) draw_people_forces(draw, frame, view, palette);
+
   if (layers.path && layers.robot && view.local_goal && frame.local_goal.norm() > 0.0) {
     // Over the arrows (its tip is where F_g points). Where e0 aims (the look-ahead point on the global path): why the
     // robot heads that way.
     draw.segment(frame.robot.position, frame.local_goal, with_alpha(palette.global_path, 0.9f));
     draw.circle(frame.local_goal, 5.0 * px, with_alpha(palette.global_path, 1.0f), {1, 1, 1, 0.9f});
   }
+
+  draw_hand(draw, frame, px, palette);
 
   // The body last: the arrows start at its centre and must not hide it (what the user looks for first).
   if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);

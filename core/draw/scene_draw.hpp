@@ -24,6 +24,12 @@ const char* force_term_name(ForceTerm term);  // "F_g", "F_kappa", ...
 Vec2 force_term_vector(const ForceBreakdown& forces, ForceTerm term);
 inline ForceTerm force_term_at(std::size_t i) { return static_cast<ForceTerm>(i); }
 
+// The people's own terms (PersonForces), in the order of the legend.
+enum class PersonForceTerm : std::size_t { goal, people, robot, anticipation, walls };
+constexpr std::size_t kPersonForceTermCount = 5;
+const char* person_force_name(PersonForceTerm term);  // "goal", "people", "robot", "avoid", "walls"
+Vec2 person_force_vector(const PersonForces& forces, PersonForceTerm term);
+
 struct SceneLayers {
   bool obstacles = true;
   bool goal = true;
@@ -37,7 +43,8 @@ struct SceneLayers {
   bool interaction_ellipse = false;
   bool state_zones = false;  // Fig. 3, active zones lit
   bool trails = true;
-  bool path = true;  // the global path e0 follows and e0's aim point (the local goal)
+  bool path = true;            // the global path e0 follows and e0's aim point (the local goal)
+  bool people_forces = false;  // each person's own social-force terms (Frame::people_forces)
   std::array<bool, kForceTermCount> force_terms{true, true, true, true, true, true, true};
 
   void set_all(bool on);
@@ -45,7 +52,7 @@ struct SceneLayers {
 
 // Every on/off layer of SceneLayers (force_terms aside): set_all walks this list, and the
 // studio names each entry for its settings file and --layers (app/studio/scene_layer_names).
-constexpr std::size_t kSceneLayerCount = 13;
+constexpr std::size_t kSceneLayerCount = 14;
 const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members();
 
 struct ScenePalette {
@@ -71,6 +78,7 @@ struct ScenePalette {
   Color zone_static_active{1.00f, 0.85f, 0.20f, 0.30f};
   Color zone_dynamic_active{1.00f, 0.35f, 0.65f, 0.30f};
   Color zone_partner_active{0.22f, 0.80f, 0.95f, 0.22f};
+  Color hand{1.00f, 0.92f, 0.47f, 0.9f};  // drag to perturb: agent to the mouse
   std::array<Color, kForceTermCount> forces{{
       {0.60f, 0.95f, 0.20f, 1.0f},  // F_g
       {1.00f, 0.40f, 0.72f, 1.0f},  // F_kappa
@@ -79,6 +87,13 @@ struct ScenePalette {
       {0.30f, 0.95f, 0.85f, 1.0f},  // F_alpha
       {0.72f, 0.50f, 1.00f, 1.0f},  // F_beta
       {0.97f, 0.97f, 0.97f, 1.0f},  // F_guide
+  }};
+  std::array<Color, kPersonForceTermCount> people_forces{{
+      {0.60f, 0.95f, 0.20f, 0.95f},  // goal (as F_g)
+      {1.00f, 0.40f, 0.72f, 0.95f},  // people (as F_kappa)
+      {1.00f, 0.60f, 0.12f, 0.95f},  // robot (the robot's orange)
+      {0.30f, 0.95f, 0.85f, 0.95f},  // anticipation
+      {0.78f, 0.80f, 0.86f, 0.95f},  // walls (the walls' grey)
   }};
 };
 
@@ -115,6 +130,20 @@ struct ForceArrow {
   bool cut = false;            // longer than the screen allows: drawn cut with a double bar
 };
 std::vector<ForceArrow> force_arrows(const Frame& frame, const SceneLayers& layers, const SceneView& view);
+
+// One of a person's own force arrows (people-forces layer), m/s^2 per unit mass.
+struct PersonForceArrow {
+  std::size_t person = 0;
+  PersonForceTerm term = PersonForceTerm::goal;
+  Vec2 from{0, 0}, tip{0, 0};
+  double mps2 = 0.0;
+  bool cut = false;
+};
+std::vector<PersonForceArrow> people_force_arrows(const Frame& frame, const SceneView& view);
+void draw_people_forces(DebugDraw& draw, const Frame& frame, const SceneView& view, const ScenePalette& palette);
+// The hand of drag to perturb (Frame::hand): a line from the held agent to where it is
+// pulled, a dot there and a ring round the agent. Nothing without a hand.
+void draw_hand(DebugDraw& draw, const Frame& frame, double metres_per_pixel, const ScenePalette& palette);
 
 // Frames [0, end) of one episode, for the trails; end is one past the frame shown.
 struct SceneHistory {

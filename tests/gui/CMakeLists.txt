@@ -196,3 +196,33 @@ sfgm_gui_test(gui_plots
 sfgm_gui_script(compact_panels.script ${GUI_OUT}/compact_panels.script COMPACT_OUT ${GUI_OUT})
 sfgm_gui_test(gui_compact_panels
   "rm -f ${GUI_OUT}/compact_layers.json ${GUI_OUT}/compact_compare.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 800 --height 600 --input-script ${GUI_OUT}/compact_panels.script && ${CHECK} info ${GUI_OUT}/compact_layers.json /compact_panels=true '/camera/viewport/2>700' /compact_open=\\\"left:Layers\\\" && ${CHECK} info ${GUI_OUT}/compact_compare.json /compact_open=\\\"right:compare\\\" && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --width 1280 --height 720 --frames 2 --screenshot ${GUI_OUT}/wide.png --info ${GUI_OUT}/wide.json && ${CHECK} info ${GUI_OUT}/wide.json /compact_panels=false")
+
+# The people's own social forces on request: key 9 turns the people-forces layer on; each
+# person's terms (from the pedestrian model, carried by the frame) are arrows from the person
+# in the screenshot, and without the key (the layer off by default) they are not drawn.
+sfgm_gui_test(gui_people_forces
+  "${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces.script --frames 10 --screenshot ${GUI_OUT}/people_forces_on.png --info ${GUI_OUT}/people_forces_on.json && ${CHECK} info ${GUI_OUT}/people_forces_on.json /layers/people_forces=true /people_forces_frames=2 /people_arrows/0/term=\\\"goal\\\" '/people_arrows/0/mps2>1.5' && ${CHECK} probe ${GUI_OUT}/people_forces_on.png ${GUI_OUT}/people_forces_on.json person_force 3 4 && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --frames 10 --screenshot ${GUI_OUT}/people_forces_off.png --info ${GUI_OUT}/people_forces_off.json && ${CHECK} info ${GUI_OUT}/people_forces_off.json /layers/people_forces=false && ${CHECK} probe ${GUI_OUT}/people_forces_off.png ${GUI_OUT}/people_forces_off.json person_force 3 4 absent")
+
+# What the viewport shows goes into a video: the side-by-side ghosts (their blue trail and robot
+# outline) and the overlays (the legend's text) are in the exported GIF's last frame.
+sfgm_gui_script(export_ghosts.script ${GUI_OUT}/export_ghosts.script EXPORT_DIR ${GUI_OUT})
+sfgm_gui_test(gui_export_ghosts_and_labels
+  "rm -f ${GUI_OUT}/ghosts.gif && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_ghosts.script && ${CHECK} info ${GUI_OUT}/ghosts_export.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 91 167 222 14 8 && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 225 228 235 8 30")
+
+# A recording keeps the hand of drag to perturb: a drag, exported through File > Export
+# trajectory as .jsonl, replays with the hand in its frames and the yellow hand line drawn.
+sfgm_gui_script(drag_record.script ${GUI_OUT}/drag_record.script DRAG_OUT ${GUI_OUT})
+sfgm_gui_test(gui_drag_recorded
+  "rm -f ${GUI_OUT}/drag.jsonl && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_record.script && test -s ${GUI_OUT}/drag.jsonl && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/drag.jsonl --frame 2 --layers -lrf --frames 3 --screenshot ${GUI_OUT}/drag_replay.png --info ${GUI_OUT}/drag_replay.json && ${CHECK} info ${GUI_OUT}/drag_replay.json /source=\\\"episode\\\" /hand/agent=\\\"person\\\" /hand/person=0 && ${CHECK} probe ${GUI_OUT}/drag_replay.png ${GUI_OUT}/drag_replay.json hand 3 4")
+
+# Edit mode folds its panels under 1000 px like simulate mode: at 800x600 the scene keeps the
+# width, T opens the tools and P the properties over it, and the goal is drawn in the viewport.
+sfgm_gui_script(edit_compact.script ${GUI_OUT}/edit_compact.script COMPACT_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_compact_panels
+  "rm -f ${GUI_OUT}/edit_tools.json ${GUI_OUT}/edit_props.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --edit --width 800 --height 600 --input-script ${GUI_OUT}/edit_compact.script --frames 30 --screenshot ${GUI_OUT}/edit_compact.png --info ${GUI_OUT}/edit_compact.json && ${CHECK} info ${GUI_OUT}/edit_tools.json /edit_mode=true /compact_panels=true '/camera/viewport/2>700' /compact_open=\\\"left:Tools\\\" && ${CHECK} info ${GUI_OUT}/edit_props.json /compact_open=\\\"right:Properties\\\" && ${CHECK} info ${GUI_OUT}/edit_compact.json /compact_open=\\\"\\\" && ${CHECK} probe ${GUI_OUT}/edit_compact.png ${GUI_OUT}/edit_compact.json goal 34 100")
+
+# Watching a training whole: each shown episode plays once trained while the training waits,
+# and a kept episode clicked during the training pauses it and plays at 1x.
+sfgm_gui_script(training_play_whole.script ${GUI_OUT}/training_play_whole.script TRAIN_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_play_whole
+  "rm -f ${GUI_OUT}/play_a.json ${GUI_OUT}/play_b.json ${GUI_OUT}/play_picked.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --tab training --input-script ${GUI_OUT}/training_play_whole.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/play_a.json /training_phase=\\\"running\\\" /training_done=1 '/training_playing~training ep 1 ' /source=\\\"episode\\\" && ${CHECK} info ${GUI_OUT}/play_b.json /training_done=1 '/cursor>20' && ${CHECK} info ${GUI_OUT}/play_picked.json /training_phase=\\\"paused\\\" /source=\\\"episode\\\" /speed=1 '/training_kept>0'")

@@ -14,6 +14,10 @@
 //                                                    and clear of the legend strip
 //   gui_check gif FILE.gif INFO.json                 the GIF's first frame keeps the background
 //                                                    colour (most pixels within 3 of it)
+//   gui_check gif_colour FILE.gif R G B TOL MIN [absent]
+//                                                    the GIF's last frame has at least MIN pixels
+//                                                    within TOL of (R, G, B) (0-255); "absent":
+//                                                    fewer than MIN
 //   gui_check timeline INFO.json                     the timeline is sane: the frame shown is the
 //                                                    cursor's, and the last of frame_count
 //   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
@@ -27,6 +31,8 @@
 //       nohelp:KEY=TEXT   it does not
 #include <stb_image.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -288,6 +294,35 @@ int check_gif(const std::string& gif, const std::string& info_path) {
   return failures == 0 ? 0 : 1;
 }
 
+int check_gif_colour(const std::string& gif, const std::array<int, 3>& colour, int tolerance, int min_pixels,
+                     bool absent) {
+  std::ifstream in(gif, std::ios::binary | std::ios::ate);
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  int* delays = nullptr;
+  int width = 0, height = 0, frames = 0, channels = 0;
+  unsigned char* data =
+      stbi_load_gif_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &delays,
+                                &width, &height, &frames, &channels, 4);
+  if (data == nullptr || frames < 1) {
+    std::cerr << "cannot read the frames of " << gif << "\n";
+    return 2;
+  }
+  const std::size_t frame_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+  const unsigned char* last = data + frame_bytes * static_cast<std::size_t>(frames - 1);
+  int n = 0;
+  for (std::size_t i = 0; i < frame_bytes; i += 4)
+    if (near(last + i, colour, tolerance)) ++n;
+  stbi_image_free(data);
+  stbi_image_free(delays);
+  const std::string what = "pixels of (" + std::to_string(colour[0]) + ", " + std::to_string(colour[1]) + ", " +
+                           std::to_string(colour[2]) + ") in the last of " + std::to_string(frames) +
+                           " frames: " + std::to_string(n);
+  expect(absent ? n < min_pixels : n >= min_pixels, what + (absent ? " < " : " >= ") + std::to_string(min_pixels));
+  return failures == 0 ? 0 : 1;
+}
+
 int check_timeline(const std::string& info_path) {
   const nlohmann::json info = load_json(info_path);
   const auto cursor = info["cursor"].get<std::size_t>(), count = info["frame_count"].get<std::size_t>();
@@ -387,6 +422,9 @@ int main(int argc, char** argv) {
     if (a.size() == 2 && a[0] == "clear") return check_clear(a[1]);
     if (a.size() == 3 && a[0] == "gif") return check_gif(a[1], a[2]);
     if (a.size() == 2 && a[0] == "timeline") return check_timeline(a[1]);
+    if ((a.size() == 7 || a.size() == 8) && a[0] == "gif_colour")
+      return check_gif_colour(a[1], {std::stoi(a[2]), std::stoi(a[3]), std::stoi(a[4])}, std::stoi(a[5]),
+                              std::stoi(a[6]), a.size() == 8 && a[7] == "absent");
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";

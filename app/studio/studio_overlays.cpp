@@ -1,0 +1,100 @@
+// The viewport's overlays drawn with ImGui draw lists over the batched scene: the scale bar,
+// the labels of the force arrows, of the people's own forces, of the agents and the state
+// zones, and the legend strip. One function for the window and the replay export, so a video
+// shows what the viewport shows.
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "app/studio/studio_app.hpp"
+
+namespace sfgm::studio {
+
+OverlayOptions Studio::overlay_options() const {
+  OverlayOptions o;
+  o.force_labels = settings_.force_labels;
+  o.agent_labels = settings_.agent_labels;
+  o.legend = settings_.show_legend;
+  o.force_log = settings_.force_log;
+  o.drive_as_velocity = settings_.drive_as_velocity;
+  o.force_scale_m_per_N = settings_.force_scale_m_per_N;
+  return o;
+}
+
+void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
+                                 const Frame& frame, const SceneLayers& layers, const SceneView& view, ImVec2 mouse,
+                                 const OverlayOptions& options, std::vector<std::string>* zone_labels,
+                                 std::string* hovered) const {
+  draw_scale_bar(list, camera);
+  if (layers.forces && options.force_labels)
+    draw_force_labels(list, camera, force_arrows(frame, layers, view), palette_);
+  if (layers.people_forces && options.force_labels)
+    draw_people_force_labels(list, camera, people_force_arrows(frame, view), palette_);
+  std::string agent = draw_agent_labels(list, camera, scenario, frame, mouse, options.agent_labels);
+  if (layers.state_zones) {
+    std::vector<std::string> shown;
+    const std::string zone = draw_zone_labels(list, camera, state_zone_marks(frame, view.zones), mouse,
+                                              options.agent_labels, zone_labels != nullptr ? *zone_labels : shown);
+    if (agent.empty()) agent = zone;
+  }
+  if (hovered != nullptr) *hovered = agent;
+  if (!options.legend) return;
+  char note[96];
+  if (options.force_log)
+    std::snprintf(note, sizeof note, "arrows: log length");
+  else
+    std::snprintf(note, sizeof note, "arrows: 1 m = %.0f N", 1.0 / options.force_scale_m_per_N);
+  std::string text = note;
+  if (options.drive_as_velocity) text += ", F_g F_guide in m/s";
+  draw_legend(list, camera, layers, palette_, text);
+}
+
+void Studio::begin_viewport_overlay() {
+  if (!viewport_overlay_) viewport_overlay_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
+  ImDrawList& list = *viewport_overlay_;
+  list._ResetForNewFrame();
+  list.PushTextureID(ImGui::GetIO().Fonts->TexID);
+  const render::ScreenRect& vp = camera_.viewport();
+  list.PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height));
+}
+
+const std::vector<unsigned char>& Studio::viewport_overlay_key() {
+  // Everything the list would draw: vertices, indices and each command's clip and range.
+  std::vector<unsigned char>& key = viewport_overlay_key_;
+  key.clear();
+  if (!viewport_overlay_) return key;
+  const ImDrawList& list = *viewport_overlay_;
+  auto append = [&key](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    key.insert(key.end(), p, p + bytes);
+  };
+  append(list.VtxBuffer.Data, static_cast<std::size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+  append(list.IdxBuffer.Data, static_cast<std::size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+  for (const ImDrawCmd& c : list.CmdBuffer) {
+    append(&c.ClipRect, sizeof c.ClipRect);
+    append(&c.ElemCount, sizeof c.ElemCount);
+    append(&c.IdxOffset, sizeof c.IdxOffset);
+    append(&c.VtxOffset, sizeof c.VtxOffset);
+  }
+  return key;
+}
+
+void Studio::render_draw_list(ImDrawList& list, ImVec2 display_size, float framebuffer_scale) const {
+  // The ImGui backend draws one list of ours into whatever framebuffer is bound.
+  if (list.VtxBuffer.Size == 0) return;
+  ImDrawList* lists[] = {&list};
+  ImDrawData data;
+  data.Valid = true;
+  data.CmdLists = lists;
+  data.CmdListsCount = 1;
+  data.TotalVtxCount = list.VtxBuffer.Size;
+  data.TotalIdxCount = list.IdxBuffer.Size;
+  data.DisplayPos = ImVec2(0, 0);
+  data.DisplaySize = display_size;
+  data.FramebufferScale = ImVec2(framebuffer_scale, framebuffer_scale);
+  ImGui_ImplOpenGL3_RenderDrawData(&data);
+}
+
+}  // namespace sfgm::studio
