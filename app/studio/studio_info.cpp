@@ -67,7 +67,7 @@ nlohmann::json Studio::info() const {
     probes["local_goal"] = probe(f.local_goal, marker);
   }
   // The longest of the people's own force arrows (drawn with the people-forces layer on), at
-  // two thirds of its length, and the hand's line of drag to perturb at its middle.
+  // two thirds of its length, and the hand of drag to perturb where it pulls.
   nlohmann::json people_arrows = nlohmann::json::array();
   const PersonForceArrow* longest_arrow = nullptr;
   const std::vector<PersonForceArrow> person_arrows = people_force_arrows(f, scene_view());
@@ -82,9 +82,7 @@ nlohmann::json Studio::info() const {
   nlohmann::json hand_json = nullptr;
   if (f.hand) {
     const Hand& h = *f.hand;
-    const bool person = h.agent == Hand::Agent::person && static_cast<std::size_t>(h.person) < f.people.size();
-    const Vec2 held = person ? f.people[static_cast<std::size_t>(h.person)].position : f.partner.position;
-    probes["hand"] = probe(0.5 * (held + h.target_m), palette_.hand);
+    probes["hand"] = probe(h.target_m, palette_.hand);  // the dot where the agent is pulled
     hand_json = {{"agent", h.agent == Hand::Agent::partner ? "partner" : "person"},
                  {"person", h.person},
                  {"target_m", {h.target_m.x(), h.target_m.y()}}};
