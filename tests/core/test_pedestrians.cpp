@@ -426,7 +426,7 @@ TEST(PeopleForces, TheTermsSumToTheAccelerationTheModelApplies) {
   Crowd crowd(s);
   const std::vector<PersonForces> terms = crowd.forces_now(world);
   ASSERT_EQ(terms.size(), 3u);
-  std::mt19937_64 rng(3);
+  Mt19937_64 rng(3);
   const std::vector<Vec2> v = crowd.update(world, kDt, rng);
   for (std::size_t i = 0; i < 2; ++i) {
     const PersonForces& t = terms[i];
