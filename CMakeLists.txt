@@ -57,7 +57,6 @@ if(SFGM_BUILD_GUI)
   find_package(OpenGL REQUIRED)
 endif()
 
-add_subdirectory(modules/pagmo_tuning)
 add_subdirectory(core)
 add_subdirectory(editor)  # no GL, no ImGui: builds and is tested headless too
 if(SFGM_BUILD_GUI)

@@ -1,5 +1,8 @@
 # The headless simulation library. Never add a GUI dependency here.
 file(GLOB_RECURSE SFGM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# learn/pagmo_module is not part of the library: it is the module the library loads.
+list(FILTER SFGM_CORE_SOURCES EXCLUDE REGEX "/learn/pagmo_module/")
+add_subdirectory(learn/pagmo_module)
 add_library(sfgm_core STATIC ${SFGM_CORE_SOURCES})
 target_include_directories(sfgm_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_core PUBLIC box2d::box2d Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -1,5 +1,5 @@
 #pragma once
-// The boundary between the core and the pagmo2 tuning module (modules/pagmo_tuning). pagmo,
+// The boundary between the core and the pagmo2 tuning module (core/learn/pagmo_module). pagmo,
 // Boost serialization and TBB cost a process ~35 MiB just by being loaded, so only a tuning
 // that uses them loads the module (core/learn/tuning_module.cpp dlopens it): a bench, a
 // training or the studio without tuning never maps them. The module knows nothing of
