@@ -17,29 +17,13 @@ ImU32 to_u32(const Color& c, float alpha) {
                   static_cast<int>(alpha * 255));
 }
 
-// A small text box, moved down until it overlaps none already placed.
-struct LabelPlacer {
-  std::vector<ImVec4> placed;  // x0, y0, x1, y1
-  ImVec2 place(ImVec2 at, ImVec2 size) {
-    for (int tries = 0; tries < 12; ++tries) {
-      const ImVec4 r(at.x, at.y, at.x + size.x, at.y + size.y);
-      const bool overlaps = std::any_of(placed.begin(), placed.end(), [&](const ImVec4& o) {
-        return r.x < o.z && o.x < r.z && r.y < o.w && o.y < r.w;
-      });
-      if (!overlaps) break;
-      at.y += size.y + 1.0f;
-    }
-    placed.emplace_back(at.x, at.y, at.x + size.x, at.y + size.y);
-    return at;
-  }
-};
-
 // Square boxes: a rounded one is some forty vertices of anti-aliased fan, a square one four, and
 // a software rasteriser pays per triangle (docs/STUDIO.md, "Frame rate").
 void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, ImU32 color) {
   const ImVec2 size = ImGui::CalcTextSize(text);
   const ImVec2 pad(4, 1);
-  const ImVec2 o = placer.place(at, ImVec2(size.x + 2 * pad.x, size.y + 2 * pad.y));
+  const LabelBox box = placer.place(at.x, at.y, size.x + 2 * pad.x, size.y + 2 * pad.y);
+  const ImVec2 o(box.x0, box.y0);
   list->AddRectFilled(o, ImVec2(o.x + size.x + 2 * pad.x, o.y + size.y + 2 * pad.y), IM_COL32(16, 18, 22, 200));
   list->AddText(ImVec2(o.x + pad.x, o.y + pad.y), color, text);
 }
@@ -51,9 +35,8 @@ ImVec2 screen(const render::Camera& camera, const Vec2& world) {
 
 }  // namespace
 
-void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ForceArrow>& arrows,
-                       const ScenePalette& palette) {
-  LabelPlacer placer;
+void draw_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                       const std::vector<ForceArrow>& arrows, const ScenePalette& palette) {
   for (const ForceArrow& a : arrows) {
     char text[64];
     if (a.velocity_mps >= 0)
@@ -67,9 +50,8 @@ void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std
   }
 }
 
-void draw_people_force_labels(ImDrawList* list, const render::Camera& camera,
+void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const std::vector<PersonForceArrow>& arrows, const ScenePalette& palette) {
-  LabelPlacer placer;
   for (const PersonForceArrow& a : arrows) {
     if (a.mps2 < 0.25) continue;  // a label per short arrow would bury the scene
     char text[48];
@@ -80,9 +62,8 @@ void draw_people_force_labels(ImDrawList* list, const render::Camera& camera,
   }
 }
 
-std::string draw_agent_labels(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
-                              const Frame& frame, ImVec2 mouse, bool always) {
-  LabelPlacer placer;
+std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                              const Scenario& scenario, const Frame& frame, ImVec2 mouse, bool always) {
   std::string hovered;
   const double pick_px = 10.0;
   auto near = [&](const Vec2& p, double radius_m) {

@@ -11,6 +11,7 @@
 
 #include "app/studio/action_table.hpp"
 #include "app/studio/file_dialog.hpp"
+#include "app/studio/label_placer.hpp"
 #include "app/studio/live_simulation.hpp"
 #include "app/studio/plot_widget.hpp"
 #include "app/studio/replay.hpp"
@@ -103,15 +104,16 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
 float legend_strip_height(const SceneLayers& layers, float viewport_width);
 void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const std::string& text);
 // Each arrow's name and magnitude at its tip (labels pushed apart so they do not overlap).
-void draw_force_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ForceArrow>& arrows,
-                       const ScenePalette& palette);
+// Every label of a frame goes through one `placer`, so labels of different kinds do not overlap.
+void draw_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                       const std::vector<ForceArrow>& arrows, const ScenePalette& palette);
 // The robot, partner, people (by their scenario names) and the goal: named when the mouse is
 // over them, with their numbers; named always when `always`. Returns the name hovered.
 // Each person's own force arrows (people-forces layer): term and m/s^2 at the tip.
-void draw_people_force_labels(ImDrawList* list, const render::Camera& camera,
+void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const std::vector<PersonForceArrow>& arrows, const ScenePalette& palette);
-std::string draw_agent_labels(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
-                              const Frame& frame, ImVec2 mouse, bool always);
+std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                              const Scenario& scenario, const Frame& frame, ImVec2 mouse, bool always);
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or
 // when `always`; `shown` gets every name drawn. Returns the zone hovered ("" if none).
 std::string draw_zone_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ZoneMark>& marks,

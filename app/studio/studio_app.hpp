@@ -154,8 +154,8 @@ class Studio {
   // labels) for `frame` as seen by `camera`, into `list` (the window's, or an export's).
   void draw_scene_overlays(ImDrawList* list, const render::Camera& camera, const Scenario& scenario, const Frame& frame,
                            const SceneLayers& layers, const SceneView& view, ImVec2 mouse,
-                           const OverlayOptions& options, std::vector<std::string>* zone_labels,
-                           std::string* hovered) const;
+                           const OverlayOptions& options, std::vector<std::string>* zone_labels, std::string* hovered,
+                           std::vector<LabelBox>* label_boxes = nullptr) const;
   OverlayOptions overlay_options() const;  // from the settings
   // The viewport's overlays are drawn into a list of their own, rendered into the scene's
   // cache with it (so unchanged labels cost nothing either); the status line stays in ImGui's.
@@ -264,6 +264,7 @@ class Studio {
   bool escape_closes_menu_ = false;
   std::string hovered_;                   // the agent or zone under the mouse (also in --info)
   std::vector<std::string> zone_labels_;  // the state zones named in the viewport (also in --info)
+  std::vector<LabelBox> label_boxes_;     // where the viewport's labels went (--info)
   std::string outcome_;                   // the outcome banner shown (also in --info)
   mutable GlobalPathCache path_cache_;    // recordings' and training's global paths
   bool ask_training_quit_ = false, training_quit_confirmed_ = false;

@@ -26,13 +26,15 @@ OverlayOptions Studio::overlay_options() const {
 void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera, const Scenario& scenario,
                                  const Frame& frame, const SceneLayers& layers, const SceneView& view, ImVec2 mouse,
                                  const OverlayOptions& options, std::vector<std::string>* zone_labels,
-                                 std::string* hovered) const {
+                                 std::string* hovered, std::vector<LabelBox>* label_boxes) const {
   draw_scale_bar(list, camera);
+  // The agents' names first: they keep their place, the force terms make way for them.
+  LabelPlacer placer;
+  std::string agent = draw_agent_labels(list, placer, camera, scenario, frame, mouse, options.agent_labels);
   if (layers.forces && options.force_labels)
-    draw_force_labels(list, camera, force_arrows(frame, layers, view), palette_);
+    draw_force_labels(list, placer, camera, force_arrows(frame, layers, view), palette_);
   if (layers.people_forces && options.force_labels)
-    draw_people_force_labels(list, camera, people_force_arrows(frame, view), palette_);
-  std::string agent = draw_agent_labels(list, camera, scenario, frame, mouse, options.agent_labels);
+    draw_people_force_labels(list, placer, camera, people_force_arrows(frame, view), palette_);
   if (layers.state_zones) {
     std::vector<std::string> shown;
     const std::string zone = draw_zone_labels(list, camera, state_zone_marks(frame, view.zones), mouse,
@@ -40,6 +42,7 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
     if (agent.empty()) agent = zone;
   }
   if (hovered != nullptr) *hovered = agent;
+  if (label_boxes != nullptr) *label_boxes = placer.placed();
   if (!options.legend) return;
   char note[96];
   if (options.force_log)

@@ -107,7 +107,7 @@ void Studio::frame_panels() {
     zone_labels_.clear();
     begin_viewport_overlay();
     draw_scene_overlays(viewport_overlay_.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
-                        overlay_options(), &zone_labels_, &hovered_);
+                        overlay_options(), &zone_labels_, &hovered_, &label_boxes_);
     draw_drag_overlay(overlay, *s.frame);
   }
   char status[160];

@@ -1,0 +1,54 @@
+// The viewport's label placement, on hand-placed boxes: a box that would cover one placed before
+// moves by whole rows (its height and a pixel) to the nearest free row, below before above, and
+// never ends up over another box.
+#include <gtest/gtest.h>
+
+#include "app/studio/label_placer.hpp"
+
+namespace sfgm::studio {
+namespace {
+
+bool overlaps_any_before(const LabelPlacer& placer, std::size_t k) {
+  for (std::size_t i = 0; i < k; ++i)
+    if (placer.placed()[k].overlaps(placer.placed()[i])) return true;
+  return false;
+}
+
+TEST(LabelPlacer, AFreeSpotIsKept) {
+  LabelPlacer placer;
+  const LabelBox a = placer.place(10, 20, 50, 14);
+  EXPECT_FLOAT_EQ(a.x0, 10);
+  EXPECT_FLOAT_EQ(a.y0, 20);
+  EXPECT_FLOAT_EQ(a.x1, 60);
+  EXPECT_FLOAT_EQ(a.y1, 34);
+  // Beside it (touching edges do not overlap): stays.
+  const LabelBox b = placer.place(60, 20, 30, 14);
+  EXPECT_FLOAT_EQ(b.y0, 20);
+}
+
+TEST(LabelPlacer, TheNearestFreeRowBelowBeforeAbove) {
+  LabelPlacer placer;
+  placer.place(0, 100, 100, 14);  // the robot's name
+  // Wanted over it: one row (15 px) down is free.
+  EXPECT_FLOAT_EQ(placer.place(20, 102, 60, 14).y0, 117);
+  // Again: one row down is taken by the second, one row up (87-101) would still cover the
+  // name (100-114), two rows down is free.
+  EXPECT_FLOAT_EQ(placer.place(20, 102, 60, 14).y0, 132);
+  // Again: rows 1 and 2 below taken, row 1 above covers the name, row 2 above is free.
+  EXPECT_FLOAT_EQ(placer.place(20, 102, 60, 14).y0, 72);
+  for (std::size_t k = 1; k < placer.placed().size(); ++k) EXPECT_FALSE(overlaps_any_before(placer, k)) << k;
+}
+
+TEST(LabelPlacer, ACrowdGoesBelowEveryoneAndNeverOverlaps) {
+  LabelPlacer placer;
+  // Forty labels wanted at one spot, one row allowed each way: a column without overlaps.
+  for (int i = 0; i < 40; ++i) placer.place(0, 0, 10, 10, 1);
+  for (std::size_t k = 1; k < placer.placed().size(); ++k) EXPECT_FALSE(overlaps_any_before(placer, k)) << k;
+  EXPECT_FLOAT_EQ(placer.placed()[1].y0, 11);   // one row down
+  EXPECT_FLOAT_EQ(placer.placed()[2].y0, -11);  // one row up
+  EXPECT_FLOAT_EQ(placer.placed()[3].y0, 22);   // then below the rows tried
+  EXPECT_FLOAT_EQ(placer.placed()[4].y0, 33);
+}
+
+}  // namespace
+}  // namespace sfgm::studio
