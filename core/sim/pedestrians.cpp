@@ -262,13 +262,12 @@ Vec2 Crowd::social_acceleration(int index, const Snapshot& now, PersonForces* te
   return a;
 }
 
-Crowd::Snapshot Crowd::snapshot_of(const World& world) {
-  Snapshot now;
-  now.people.reserve(static_cast<std::size_t>(world.person_count()));
-  for (int i = 0; i < world.person_count(); ++i) now.people.push_back(social_agent(world.person(i)));
+void Crowd::take_snapshot(const World& world, Snapshot& now) {
+  now.people.resize(static_cast<std::size_t>(world.person_count()));
+  for (int i = 0; i < world.person_count(); ++i)
+    now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
   now.robot = social_agent(world.robot());
   now.partner = social_agent(world.partner());
-  return now;
 }
 
 bool Crowd::moves_now(int index, double time_s) const {
@@ -279,7 +278,8 @@ bool Crowd::moves_now(int index, double time_s) const {
 }
 
 std::vector<PersonForces> Crowd::forces_now(const World& world) const {
-  const Snapshot now = snapshot_of(world);
+  Snapshot now;
+  take_snapshot(world, now);
   std::vector<PersonForces> out(people_.size());
   for (int i = 0; i < static_cast<int>(people_.size()); ++i)
     if (moves_now(i, world.time_s())) social_acceleration(i, now, &out[static_cast<std::size_t>(i)]);
@@ -298,9 +298,7 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng
   for (int i = 0; i < count; ++i) advance_goal(i, world, world.person(i).position, dt_s, rng);
 
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
-  for (int i = 0; i < count; ++i) now_.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
-  now_.robot = social_agent(world.robot());
-  now_.partner = social_agent(world.partner());
+  take_snapshot(world, now_);  // refilled in place: no allocation per step
   resolve_face_offs(world, dt_s);
   std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {

@@ -151,7 +151,7 @@ class Crowd {
     std::vector<SocialAgent> people;
     SocialAgent robot, partner;
   };
-  static Snapshot snapshot_of(const World& world);
+  static void take_snapshot(const World& world, Snapshot& now);
   bool moves_now(int index, double time_s) const;
   // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
   Vec2 social_acceleration(int index, const Snapshot& now, PersonForces* terms = nullptr) const;
