@@ -39,6 +39,7 @@ struct EvaluateOptions {
   std::vector<std::string> tune_on;
   bool baselines = true;
   bool by_family = false;
+  bool heading_smoothness = false;  // the secondary smoothness measure (docs/LEARNING.md)
   std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
   std::optional<double> correction_margin;
   std::string command;
@@ -131,6 +132,7 @@ void evaluate_command(const EvaluateOptions& o) {
   std::vector<Method> methods, tuned_methods;  // the policies, then fixed-mid, the tuned levels, random levels
   std::vector<std::optional<TunedLevels>> tuned(policies.size());
   SignificanceConfig significance;
+  significance.heading_smoothness = o.heading_smoothness;
   for (std::size_t i = 0; i < policies.size(); ++i) {
     const std::string suffix = policy_suffix(policies, i);
     methods.push_back(greedy_policy_method(policies[i].learner, "ql-sfgm" + suffix));
@@ -197,7 +199,7 @@ void evaluate_command(const EvaluateOptions& o) {
   context.figure_files = figure_file_names(o.scenarios);
   // Small files first: a failure part-way (a full disk) is then a set half written, and
   // the old set must stay (tests/core/test_output_sets.cpp).
-  out.write("trials.csv", trials_csv(trials));
+  out.write("trials.csv", trials_csv(trials, o.heading_smoothness));
   out.write("report.md", report_markdown(summaries, context) + significance_markdown(trials, significance));
   const std::string families = families_markdown(summarise_families(trials));
   out.write("families.md", "# Per family\n\n" + families);
@@ -250,6 +252,9 @@ void add_evaluate_command(CLI::App& app) {
       ->check(number_in(0.0, 1e6));
   cmd->add_flag("--by-family", o->by_family,
                 "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
+  cmd->add_flag("--heading-smoothness", o->heading_smoothness,
+                "Also test the mean filtered heading change per trial (deg; paired t, in the Holm family) and "
+                "write it to trials.csv");
   cmd->callback([o, cmd] {
     o->command = "sfgm evaluate";
     for (const std::string& s : o->scenarios) o->command += " " + s;
@@ -258,6 +263,7 @@ void add_evaluate_command(CLI::App& app) {
     for (const std::string& p : o->policies) o->command += " " + p;
     o->command += " --trials " + std::to_string(o->trials) + " --seed " + std::to_string(o->seed) + " --out " + o->out;
     if (o->by_family) o->command += " --by-family";
+    if (o->heading_smoothness) o->command += " --heading-smoothness";
     if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
     if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);
     (void)cmd;

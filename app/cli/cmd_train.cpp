@@ -58,7 +58,11 @@ struct TrainOptions {
   std::string fallback = "mid";  // what untrusted states play: mid levels or the tuned set
   double correction_margin = QLearningConfig{}.correction_margin;
   double turn_weight = TrainingConfig{}.turn_weight;
+  double turn_credit = TrainingConfig{}.turn_credit.weight;
+  double turn_credit_horizon_s = TrainingConfig{}.turn_credit.horizon_s;
   bool tune_baseline = true;
+  double tune_heading_weight = TuningConfig{}.heading_weight;
+  std::string tuned_baseline_from;  // a policy whose tuned baseline is taken instead of a new search
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
   int tune_episodes = TuningConfig{}.episodes_per_scenario;
@@ -189,6 +193,8 @@ void train(const TrainOptions& o) {
   if (o.reward != "guide" && o.reward != "paper") throw std::runtime_error("--reward must be guide or paper");
   config.guide_reward = o.reward == "guide";
   config.turn_weight = o.turn_weight;
+  config.turn_credit.weight = o.turn_credit;
+  config.turn_credit.horizon_s = o.turn_credit_horizon_s;
   config.parameter_blend_time_s = o.blend_time_s;
 
   std::optional<Trainer> trainer;
@@ -207,7 +213,13 @@ void train(const TrainOptions& o) {
   } else {
     // A fresh run: the tuned baseline first, so that --fallback tuned can start from it.
     const auto start = std::chrono::steady_clock::now();
-    if (o.tune_baseline) {
+    if (!o.tuned_baseline_from.empty()) {
+      tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
+      if (!tuned) throw PolicyError(o.tuned_baseline_from, "holds no tuned baseline");
+      if (!o.quiet)
+        std::cerr << "tuned baseline taken from " << o.tuned_baseline_from << ": score " << tuned->score << " ("
+                  << tuned->method << ")\n";
+    } else if (o.tune_baseline) {
       TuningConfig tc;
       const auto method = tuning_method_from_name(o.tune_method);
       if (!method)
@@ -216,6 +228,7 @@ void train(const TrainOptions& o) {
       tc.budget = o.tune_budget;
       tc.episodes_per_scenario = o.tune_episodes;
       tc.max_episodes_per_candidate = o.tune_max_episodes;
+      tc.heading_weight = o.tune_heading_weight;
       tc.random_candidates = o.tune_candidates;
       tc.local_rounds = o.tune_rounds;
       tc.seed = mix_seed(o.seed, 0x62617365ULL);
@@ -384,6 +397,20 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--turn-weight", o->turn_weight,
                   "Weight of the guide reward's sudden-turn term r_turn (1: as it is; 0 drops it)")
       ->check(number_in(0.0, 1000.0));
+  cmd->add_option("--turn-credit", o->turn_credit,
+                  "Charge each sudden turn W at the episode's end to the corrections (non-fallback actions) "
+                  "that preceded it (0: off, the paper's method; docs/LEARNING.md)")
+      ->check(number_in(0.0, 10000.0));
+  cmd->add_option("--turn-credit-horizon", o->turn_credit_horizon_s,
+                  "Seconds after a decision's last step that its turns still count (2)")
+      ->check(number_in(0.0, 1000.0));
+  cmd->add_option("--tune-heading-weight", o->tune_heading_weight,
+                  "Tuned baseline's score also minus W x the mean filtered heading change in degrees (0: off)")
+      ->check(number_in(0.0, 1000.0));
+  cmd->add_option("--tuned-baseline-from", o->tuned_baseline_from,
+                  "Take the tuned baseline stored in this policy instead of searching one (a paired comparison "
+                  "of two trainings against the same set)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");
   cmd->callback([o] { train(*o); });

@@ -178,15 +178,17 @@ double score_fixed_levels(const std::vector<Scenario>& scenarios, const Paramete
         metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k), settings).metrics;
       },
       config.cancel);
-  double successes = 0, smooth = 0, time = 0;
+  double successes = 0, smooth = 0, time = 0, heading = 0;
   for (const EpisodeMetrics& e : metrics) {
     successes += e.success ? 1 : 0;
     smooth += e.smoothness;
     time += e.time_s;
+    heading += e.heading_change_mean_deg;
   }
   const double n = static_cast<double>(metrics.size());
   if (success_percent) *success_percent = 100.0 * successes / n;
-  return 100.0 * successes / n - smooth / n - 0.1 * time / n;
+  const double score = 100.0 * successes / n - smooth / n - 0.1 * time / n;
+  return config.heading_weight > 0.0 ? score - config.heading_weight * heading / n : score;
 }
 
 }  // namespace sfgm

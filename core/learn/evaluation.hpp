@@ -77,7 +77,8 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials);
 
 // Offline black-box tuning of one fixed level set (the GA-tuned prior work), tuned on the
 // learner's own training scenarios. Score of a level set on the tuning episodes:
-// 100 x success rate - mean smoothness - 0.1 x mean episode time. Tuning episode i plays
+// 100 x success rate - mean smoothness - 0.1 x mean episode time (- heading_weight x mean
+// heading change in degrees, when set). Tuning episode i plays
 // scenario i mod n with seed index i / n, for i < min(n x episodes_per_scenario,
 // max_episodes_per_candidate); a cap m below n plays scenarios floor(i x n / m), seed index
 // 0, spread over the whole curriculum. Every candidate meets the same episodes.
@@ -96,6 +97,9 @@ struct TuningConfig {
   int local_rounds = 24;       // random-local only
   int episodes_per_scenario = 3;
   int max_episodes_per_candidate = 30;  // caps the cost on a large curriculum (0: no cap)
+  // Score also minus this x the mean filtered heading change per episode in degrees (the
+  // secondary smoothness measure, `sfgm train --tune-heading-weight`): 0, the default, keeps the score above.
+  double heading_weight = 0.0;
   std::uint64_t seed = 7;
   int threads = 2;
   std::shared_ptr<PlanCache> plan_cache;  // shared by all candidates (tune_fixed_levels makes one)

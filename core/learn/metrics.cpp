@@ -22,6 +22,19 @@ int count_sudden_turns(const std::vector<double>& changes_rad, double threshold_
   return count;
 }
 
+// Mean and sample standard deviation of |change| in degrees (both 0 without samples).
+void add_heading_changes(const std::vector<double>& changes_rad, EpisodeMetrics& m) {
+  if (changes_rad.empty()) return;
+  double sum = 0.0;
+  for (double change : changes_rad) sum += std::abs(change);
+  const double n = static_cast<double>(changes_rad.size());
+  const double mean = sum / n;
+  double squares = 0.0;
+  for (double change : changes_rad) squares += (std::abs(change) - mean) * (std::abs(change) - mean);
+  m.heading_change_mean_deg = mean * 180.0 / kPi;
+  m.heading_change_std_deg = changes_rad.size() > 1 ? std::sqrt(squares / (n - 1.0)) * 180.0 / kPi : 0.0;
+}
+
 double path_length_m(const std::vector<Frame>& frames) {
   double length = 0.0;
   for (std::size_t i = 1; i < frames.size(); ++i) {
@@ -141,7 +154,9 @@ EpisodeMetrics compute_metrics(const Trajectory& t, const MetricsConfig& c) {
   m.success = t.status == EpisodeStatus::success;
   m.time_s = t.end_time_s;
   m.frames = static_cast<int>(t.frames.size());
-  m.smoothness = count_sudden_turns(heading_changes_rad(t), c.smoothness_threshold_rad);
+  const std::vector<double> changes = heading_changes_rad(t);
+  m.smoothness = count_sudden_turns(changes, c.smoothness_threshold_rad);
+  add_heading_changes(changes, m);
   m.path_length_m = path_length_m(t.frames);
   add_proxemics(t, c, m);
   add_partner(t, c, m);

@@ -26,6 +26,11 @@ struct EpisodeMetrics {
   std::string status;
   double time_s = 0.0;  // time to goal when successful, else episode length
   int smoothness = 0;   // |[-1,0,1] * heading| > 30 deg count
+  // The paper's "mean and standard deviation of the robot altered-headings" read per trial:
+  // mean and sample std of |[-1,0,1] * heading| over the filtered samples, in degrees (0 with
+  // fewer than 3 frames). A secondary smoothness measure (`sfgm evaluate --heading-smoothness`).
+  double heading_change_mean_deg = 0.0;
+  double heading_change_std_deg = 0.0;
   double path_length_m = 0.0;
   double min_person_distance_m = 0.0;  // centre to centre; +inf shown as -1 when no people
   double intimate_time_s = 0.0;        // summed over people

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -133,8 +134,14 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   Action action = source.last_action();
   double held_reward = 0.0;    // discounted reward earned since `action` was chosen
   double held_discount = 1.0;  // gamma^k after k decisions under it
+  std::optional<TurnCreditLedger> ledger;  // only with --turn-credit: the default loop stays as it was
+  if (config_.turn_credit.weight > 0.0) {
+    ledger.emplace(config_.turn_credit, episode.config().decision_period_s, episode.world().robot().heading_rad);
+    ledger->decide(state, action);
+  }
   while (!episode.done()) {
     const Frame& frame = episode.step(decision);
+    if (ledger) ledger->stepped(episode.world().robot().heading_rad);
     const double r = config_.guide_reward ? frame.reward.total() + (config_.turn_weight - 1.0) * frame.reward.r_turn
                                           : frame.reward.paper_total();
     const std::uint32_t next = episode.observation().state.index;
@@ -154,9 +161,11 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
       if (!episode.done()) {
         decision = source.decide(episode.observation());
         action = source.last_action();
+        if (ledger) ledger->decide(state, action);
       }
     }
   }
+  if (ledger) ledger->charge(learner_);
   s.status = episode.status();
   s.success = s.status == EpisodeStatus::success;
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -11,6 +11,7 @@
 
 #include "core/base/scenario.hpp"
 #include "core/learn/qlearning.hpp"
+#include "core/learn/turn_credit.hpp"
 #include "core/sim/episode.hpp"
 
 namespace sfgm {
@@ -41,12 +42,15 @@ struct TrainingConfig {
   // evaluation counts, can weigh as much in the learning as the tuned baseline's score gives
   // them. Ignored with the paper's reward.
   double turn_weight = 1.0;
+  // Episode-end Monte Carlo charge of the sudden turns to the corrections that preceded them
+  // (`--turn-credit W`, a deviation; weight 0, the default, is off): core/learn/turn_credit.hpp.
+  TurnCreditConfig turn_credit;
   // Parameter blending time constant of the training episodes (EpisodeConfig; 0: off), an
   // ablation switch; the evaluation uses the policy's.
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;
   bool operator==(const TrainingConfig& o) const {
     return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
-           guide_reward == o.guide_reward && turn_weight == o.turn_weight &&
+           guide_reward == o.guide_reward && turn_weight == o.turn_weight && turn_credit == o.turn_credit &&
            parameter_blend_time_s == o.parameter_blend_time_s;
   }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }

@@ -38,6 +38,7 @@ TunedLevels pagmo_search(const std::vector<Scenario>& scenarios, const TuningCon
   best.method = std::string(request.cmaes ? "CMA-ES" : "genetic algorithm (SGA)") + " (pagmo2), " +
                 std::to_string(found.evaluations) + " evaluations, " + std::to_string(found.candidates_scored) +
                 " distinct level sets";
+  if (config.heading_weight > 0.0) best.method += ", heading weight " + std::to_string(config.heading_weight);
   return best;
 }
 

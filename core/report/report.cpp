@@ -101,11 +101,12 @@ std::string learning_curve_svg(const std::vector<EpisodeSummary>& history) {
   return o.str();
 }
 
-std::string trials_csv(const std::vector<TrialResult>& trials) {
+std::string trials_csv(const std::vector<TrialResult>& trials, bool heading_smoothness) {
   std::ostringstream o;
   o << "scenario,method,trial,seed,success,smoothness,time_s,status,path_length_m,min_person_distance_m,"
        "intimate_time_s,personal_time_s,partner_distance_mean_m,partner_comfort_share,partner_lost_events,"
-       "collisions,mean_jerk_mps3\n";
+       "collisions,mean_jerk_mps3"
+    << (heading_smoothness ? ",heading_change_mean_deg,heading_change_std_deg\n" : "\n");
   for (const TrialResult& t : trials) {
     const EpisodeMetrics& m = t.metrics;
     int collisions = 0;
@@ -115,7 +116,10 @@ std::string trials_csv(const std::vector<TrialResult>& trials) {
       << ',' << fixed_decimals(m.path_length_m, 3) << ',' << fixed_decimals(m.min_person_distance_m, 3) << ','
       << fixed_decimals(m.intimate_time_s, 3) << ',' << fixed_decimals(m.personal_time_s, 3) << ','
       << fixed_decimals(m.partner_distance_mean_m, 3) << ',' << fixed_decimals(m.partner_comfort_share, 3) << ','
-      << m.partner_lost_events << ',' << collisions << ',' << fixed_decimals(m.mean_jerk_mps3, 3) << '\n';
+      << m.partner_lost_events << ',' << collisions << ',' << fixed_decimals(m.mean_jerk_mps3, 3);
+    if (heading_smoothness)
+      o << ',' << fixed_decimals(m.heading_change_mean_deg, 4) << ',' << fixed_decimals(m.heading_change_std_deg, 4);
+    o << '\n';
   }
   return o.str();
 }

@@ -18,7 +18,8 @@ std::string learning_curve_csv(const std::vector<EpisodeSummary>& history);
 // epsilon against the episode.
 std::string learning_curve_svg(const std::vector<EpisodeSummary>& history);
 
-std::string trials_csv(const std::vector<TrialResult>& trials);
+// With `heading_smoothness`, two more columns: heading_change_mean_deg, heading_change_std_deg.
+std::string trials_csv(const std::vector<TrialResult>& trials, bool heading_smoothness = false);
 
 // The paper's Table III row for a test scenario, matched by name: "narrow" -> (c),
 // "outdoor" -> (b), "indoor" -> (a).

@@ -19,8 +19,10 @@ std::string p_text(double p) {
 
 std::string verdict_text(int direction) { return direction > 0 ? "**better**" : direction < 0 ? "**worse**" : "-"; }
 
-int direction_of(bool success_better, bool success_worse, bool smooth_better, bool smooth_worse) {
-  const bool better = success_better || smooth_better, worse = success_worse || smooth_worse;
+int direction_of(bool success_better, bool success_worse, bool smooth_better, bool smooth_worse,
+                 bool heading_better = false, bool heading_worse = false) {
+  const bool better = success_better || smooth_better || heading_better;
+  const bool worse = success_worse || smooth_worse || heading_worse;
   return better && !worse ? 1 : worse && !better ? -1 : 0;
 }
 
@@ -32,7 +34,7 @@ std::vector<std::string> scenario_order(const std::vector<TrialResult>& trials) 
 }
 
 struct Rates {  // one method on one scenario
-  double success_percent = 0.0, smoothness_mean = 0.0;
+  double success_percent = 0.0, smoothness_mean = 0.0, heading_mean_deg = 0.0;
   bool present = false;
 };
 Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& method) {
@@ -43,11 +45,13 @@ Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenar
       ++n;
       r.success_percent += t.metrics.success ? 1.0 : 0.0;
       r.smoothness_mean += t.metrics.smoothness;
+      r.heading_mean_deg += t.metrics.heading_change_mean_deg;
     }
   if (n == 0) return r;
   r.present = true;
   r.success_percent *= 100.0 / n;
   r.smoothness_mean /= n;
+  r.heading_mean_deg /= n;
   return r;
 }
 
@@ -66,12 +70,17 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
   one.policies = {policy};
   const std::vector<PairedComparison> c = policy_comparisons(trials, one);
   if (c.empty()) return;
-  const std::vector<Verdict> v = judge(c, config.alpha);
+  const bool heading = config.heading_smoothness;
+  const std::vector<Verdict> v = judge(c, config.alpha, heading);
   o << "\n### " << policy.method << "\n\n"
-    << "Holm-Bonferroni over m = " << 2 * c.size() << " tests (" << c.size()
-    << " comparisons x success and smoothness), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
+    << "Holm-Bonferroni over m = " << (heading ? 3 : 2) * c.size() << " tests (" << c.size()
+    << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
+    << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | smoothness difference "
-       "[95 % CI] | t p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|\n";
+       "[95 % CI] | t p | adjusted | "
+    << (heading ? "heading change difference (deg) [95 % CI] | t p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|"
+                  "---|---|---|\n"
+                : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < c.size(); ++i) {
     const PairedComparison& p = c[i];
     o << "| " << markdown_cell(p.scenario) << " | " << baseline_label(p.baseline, policy) << " | " << p.only_method
@@ -79,8 +88,13 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
       << " | " << fixed_decimals(p.smoothness_difference_mean) << " ["
       << fixed_decimals(p.smoothness_difference_mean - p.smoothness_difference_ci95) << ", "
       << fixed_decimals(p.smoothness_difference_mean + p.smoothness_difference_ci95) << "] | "
-      << p_text(p.smoothness_difference_p) << " | " << p_text(v[i].smoothness_p_adjusted) << " | "
-      << verdict_text(v[i].direction) << " |\n";
+      << p_text(p.smoothness_difference_p) << " | " << p_text(v[i].smoothness_p_adjusted) << " | ";
+    if (heading)
+      o << fixed_decimals(p.heading_difference_mean) << " ["
+        << fixed_decimals(p.heading_difference_mean - p.heading_difference_ci95) << ", "
+        << fixed_decimals(p.heading_difference_mean + p.heading_difference_ci95) << "] | "
+        << p_text(p.heading_difference_p) << " | " << p_text(v[i].heading_p_adjusted) << " | ";
+    o << verdict_text(v[i].direction) << " |\n";
   }
   // The target: better than the mid levels AND the tuned levels on a scenario, worse on none.
   std::map<std::string, std::map<std::string, int>> by_scenario;
@@ -139,45 +153,58 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
   // The seed is the unit: per seed, the policy's rate minus the baseline's on the same trials.
   struct Row {
     std::string scenario, baseline;
-    MeanInterval success, smoothness;
+    MeanInterval success, smoothness, heading;
   };
+  const bool heading = config.heading_smoothness;
   std::vector<Row> rows;
   std::vector<std::string> baselines = config.shared_baselines;
   baselines.push_back("tuned-fixed");
   for (const std::string& s : scenarios)
     for (const std::string& b : baselines) {
-      Row r{s, b, {}, {}};
-      std::vector<double> ds, dm;
+      Row r{s, b, {}, {}, {}};
+      std::vector<double> ds, dm, dh;
       for (const PolicyUnderTest& p : config.policies) {
         const std::string against = b == "tuned-fixed" ? p.tuned_method : b;
         const Rates q = rates_of(trials, s, p.method), x = rates_of(trials, s, against);
         if (!q.present || !x.present) continue;
         ds.push_back(q.success_percent - x.success_percent);
         dm.push_back(q.smoothness_mean - x.smoothness_mean);
+        dh.push_back(q.heading_mean_deg - x.heading_mean_deg);
       }
       if (ds.size() < 2) continue;
       r.success = mean_interval(ds);
       r.smoothness = mean_interval(dm);
+      r.heading = mean_interval(dh);
       rows.push_back(r);
     }
   if (rows.empty()) return;
+  const std::size_t k = heading ? 3 : 2;  // tests per comparison
   std::vector<double> p;
-  for (const Row& r : rows) p.push_back(r.success.p_value), p.push_back(r.smoothness.p_value);
+  for (const Row& r : rows) {
+    p.push_back(r.success.p_value), p.push_back(r.smoothness.p_value);
+    if (heading) p.push_back(r.heading.p_value);
+  }
   const std::vector<double> adjusted = holm_adjusted(p);
   o << "\nDifference policy minus baseline per seed, mean over seeds [95 % t interval], one-sample t test of 0; "
        "Holm-Bonferroni over m = "
     << p.size() << " tests (" << rows.size()
-    << " comparisons x success and smoothness), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
+    << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
+    << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success difference (points) | p | adjusted | smoothness difference | p | adjusted | "
-       "verdict |\n|---|---|---|---|---|---|---|---|---|\n";
+    << (heading ? "heading change difference (deg) | p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|"
+                  "---|\n"
+                : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    const double as = adjusted[2 * i], am = adjusted[2 * i + 1];
+    const double as = adjusted[k * i], am = adjusted[k * i + 1], ah = heading ? adjusted[k * i + 2] : 1.0;
     const int d = direction_of(as < config.alpha && r.success.mean > 0, as < config.alpha && r.success.mean < 0,
-                               am < config.alpha && r.smoothness.mean < 0, am < config.alpha && r.smoothness.mean > 0);
+                               am < config.alpha && r.smoothness.mean < 0, am < config.alpha && r.smoothness.mean > 0,
+                               ah < config.alpha && r.heading.mean < 0, ah < config.alpha && r.heading.mean > 0);
     o << "| " << markdown_cell(r.scenario) << " | " << r.baseline << " | " << interval_text(r.success, 1) << " | "
       << p_text(r.success.p_value) << " | " << p_text(as) << " | " << interval_text(r.smoothness) << " | "
-      << p_text(r.smoothness.p_value) << " | " << p_text(am) << " | " << verdict_text(d) << " |\n";
+      << p_text(r.smoothness.p_value) << " | " << p_text(am) << " | ";
+    if (heading) o << interval_text(r.heading) << " | " << p_text(r.heading.p_value) << " | " << p_text(ah) << " | ";
+    o << verdict_text(d) << " |\n";
   }
 }
 
@@ -205,18 +232,25 @@ std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>&
   return out;
 }
 
-std::vector<Verdict> judge(const std::vector<PairedComparison>& c, double alpha) {
+std::vector<Verdict> judge(const std::vector<PairedComparison>& c, double alpha, bool heading_smoothness) {
+  const std::size_t k = heading_smoothness ? 3 : 2;  // tests per comparison
   std::vector<double> p;
-  for (const PairedComparison& x : c) p.push_back(x.success_mcnemar_p), p.push_back(x.smoothness_difference_p);
+  for (const PairedComparison& x : c) {
+    p.push_back(x.success_mcnemar_p), p.push_back(x.smoothness_difference_p);
+    if (heading_smoothness) p.push_back(x.heading_difference_p);
+  }
   const std::vector<double> adjusted = holm_adjusted(p);
   std::vector<Verdict> out(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
     Verdict& v = out[i];
-    v.success_p_adjusted = adjusted[2 * i];
-    v.smoothness_p_adjusted = adjusted[2 * i + 1];
+    v.success_p_adjusted = adjusted[k * i];
+    v.smoothness_p_adjusted = adjusted[k * i + 1];
+    if (heading_smoothness) v.heading_p_adjusted = adjusted[k * i + 2];
     const bool s = v.success_p_adjusted < alpha, m = v.smoothness_p_adjusted < alpha;
+    const bool h = v.heading_p_adjusted < alpha;
     v.direction = direction_of(s && c[i].only_method > c[i].only_baseline, s && c[i].only_method < c[i].only_baseline,
-                               m && c[i].smoothness_difference_mean < 0, m && c[i].smoothness_difference_mean > 0);
+                               m && c[i].smoothness_difference_mean < 0, m && c[i].smoothness_difference_mean > 0,
+                               h && c[i].heading_difference_mean < 0, h && c[i].heading_difference_mean > 0);
   }
   return out;
 }

@@ -23,6 +23,9 @@ struct SignificanceConfig {
   std::vector<PolicyUnderTest> policies;
   std::vector<std::string> shared_baselines;  // e.g. fixed-mid, random-levels
   double alpha = 0.05;                        // family-wise level
+  // Also test the secondary smoothness measure (mean |filtered heading change| per trial, paired
+  // t): 3 tests per comparison in the Holm family instead of 2 (`sfgm evaluate --heading-smoothness`).
+  bool heading_smoothness = false;
 };
 
 // Every policy against the shared baselines and its own tuned baseline, per scenario.
@@ -34,10 +37,13 @@ std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>&
 // (or better in one and worse in the other).
 struct Verdict {
   double success_p_adjusted = 1.0, smoothness_p_adjusted = 1.0;
+  double heading_p_adjusted = 1.0;  // 1 unless the heading measure is tested
   int direction = 0;
 };
-// Holm-Bonferroni over all 2 x comparisons.size() tests (success and smoothness of each).
-std::vector<Verdict> judge(const std::vector<PairedComparison>& comparisons, double alpha);
+// Holm-Bonferroni over all 2 x comparisons.size() tests (success and smoothness of each), or
+// 3 x with the heading measure (then a verdict weighs all three measures alike).
+std::vector<Verdict> judge(const std::vector<PairedComparison>& comparisons, double alpha,
+                           bool heading_smoothness = false);
 
 std::string significance_markdown(const std::vector<TrialResult>& trials, const SignificanceConfig& config);
 

@@ -83,7 +83,10 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   EXPECT_EQ(serialize_policy(p).find("fallback_levels"), std::string::npos);  // mid: the file as before
   EXPECT_EQ(serialize_policy(p).find("correction_margin"), std::string::npos);
   EXPECT_EQ(serialize_policy(p).find("turn_weight"), std::string::npos);
+  EXPECT_EQ(serialize_policy(p).find("turn_credit"), std::string::npos);
   TrainingConfig config = p.config;
+  config.turn_credit.weight = 20.0;
+  config.turn_credit.horizon_s = 1.5;
   config.q.fallback_levels = p.tuned_baseline->levels;
   config.q.correction_margin = 1.5;
   config.turn_weight = 3.0;
@@ -95,6 +98,7 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   EXPECT_EQ(q.learner.config().fallback_levels, p.tuned_baseline->levels);
   EXPECT_EQ(q.learner.config().correction_margin, 1.5);
   EXPECT_EQ(q.config.turn_weight, 3.0);
+  EXPECT_EQ(q.config.turn_credit, config.turn_credit);
   EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
 }
 
