@@ -39,7 +39,7 @@ struct EvaluateOptions {
   std::vector<std::string> tune_on;
   bool baselines = true;
   bool by_family = false;
-  bool heading_smoothness = false;  // the secondary smoothness measure (docs/LEARNING.md)
+  bool heading_smoothness = false;               // the secondary smoothness measure (docs/LEARNING.md)
   std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
   std::optional<double> correction_margin;
   std::string command;

@@ -64,8 +64,8 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
                 {"layout", "learning_rate", "discount", "epsilon_start", "epsilon_decay", "epsilon_min", "initial_q",
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
                  "states", "actions", "parameters"},
-                {"parameter_blend_time_s", "fallback_levels", "correction_margin",
-                 "turn_weight", "turn_credit", "turn_credit_horizon_s"}))  // optional: absent in older files (and for mid)
+                {"parameter_blend_time_s", "fallback_levels", "correction_margin", "turn_weight", "turn_credit",
+                 "turn_credit_horizon_s"}))  // optional: absent in older files (and for mid)
     return c;
   if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
     c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;

@@ -18,7 +18,7 @@ struct PairedComparison {
   // confidence interval (Student t with pairs - 1 degrees of freedom).
   double smoothness_difference_mean = 0.0;
   double smoothness_difference_ci95 = 0.0;
-  double smoothness_difference_p = 1.0;      // two-sided paired t test of a mean difference 0
+  double smoothness_difference_p = 1.0;  // two-sided paired t test of a mean difference 0
   // The secondary smoothness measure: per-trial mean |filtered heading change| in degrees,
   // method minus baseline, its 95 % t half-width and paired t test (EpisodeMetrics).
   double heading_difference_mean = 0.0;

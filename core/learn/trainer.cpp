@@ -132,8 +132,8 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   std::uint32_t state = episode.observation().state.index;
   Decision decision = source.decide(episode.observation());
   Action action = source.last_action();
-  double held_reward = 0.0;    // discounted reward earned since `action` was chosen
-  double held_discount = 1.0;  // gamma^k after k decisions under it
+  double held_reward = 0.0;                // discounted reward earned since `action` was chosen
+  double held_discount = 1.0;              // gamma^k after k decisions under it
   std::optional<TurnCreditLedger> ledger;  // only with --turn-credit: the default loop stays as it was
   if (config_.turn_credit.weight > 0.0) {
     ledger.emplace(config_.turn_credit, episode.config().decision_period_s, episode.world().robot().heading_rad);

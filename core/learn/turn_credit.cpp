@@ -7,10 +7,10 @@
 
 namespace sfgm {
 
-TurnCreditLedger::TurnCreditLedger(const TurnCreditConfig& config, double decision_period_s,
-                                   double initial_heading_rad)
+TurnCreditLedger::TurnCreditLedger(const TurnCreditConfig& config, double decision_period_s, double initial_heading_rad)
     : config_(config),
-      horizon_steps_(decision_period_s > 0.0 ? static_cast<int>(std::lround(config.horizon_s / decision_period_s)) : 0) {
+      horizon_steps_(decision_period_s > 0.0 ? static_cast<int>(std::lround(config.horizon_s / decision_period_s))
+                                             : 0) {
   headings_.push_back(initial_heading_rad);
 }
 

@@ -78,7 +78,8 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
     << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | smoothness difference "
        "[95 % CI] | t p | adjusted | "
-    << (heading ? "heading change difference (deg) [95 % CI] | t p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|"
+    << (heading ? "heading change difference (deg) [95 % CI] | t p | adjusted | verdict "
+                  "|\n|---|---|---|---|---|---|---|---|---|"
                   "---|---|---|\n"
                 : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -191,7 +192,8 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
     << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
     << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success difference (points) | p | adjusted | smoothness difference | p | adjusted | "
-    << (heading ? "heading change difference (deg) | p | adjusted | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|"
+    << (heading ? "heading change difference (deg) | p | adjusted | verdict "
+                  "|\n|---|---|---|---|---|---|---|---|---|---|---|"
                   "---|\n"
                 : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {

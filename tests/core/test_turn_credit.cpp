@@ -113,7 +113,7 @@ TEST(HeadingSmoothness, MeanAndStdOfTheFilteredHeadingChangeInDegrees) {
   const EpisodeMetrics m = compute_metrics(t);
   EXPECT_NEAR(m.heading_change_mean_deg, 70.0 / 3.0, 1e-9);
   EXPECT_NEAR(m.heading_change_std_deg, std::sqrt(100.0 / 3.0), 1e-9);  // sample std of 20, 30, 20
-  EXPECT_EQ(m.smoothness, 0);  // none above 30 deg
+  EXPECT_EQ(m.smoothness, 0);                                           // none above 30 deg
 }
 
 TEST(HeadingSmoothness, TheSecondaryMeasureJoinsTheHolmFamilyAndTheVerdict) {
