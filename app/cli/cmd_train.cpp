@@ -60,6 +60,7 @@ struct TrainOptions {
   double turn_weight = TrainingConfig{}.turn_weight;
   double turn_credit = TrainingConfig{}.turn_credit.weight;
   double turn_credit_horizon_s = TrainingConfig{}.turn_credit.horizon_s;
+  double heading_weight = TrainingConfig{}.heading_step_weight;
   bool tune_baseline = true;
   double tune_heading_weight = TuningConfig{}.heading_weight;
   std::string tuned_baseline_from;  // a policy whose tuned baseline is taken instead of a new search
@@ -195,6 +196,7 @@ void train(const TrainOptions& o) {
   config.turn_weight = o.turn_weight;
   config.turn_credit.weight = o.turn_credit;
   config.turn_credit.horizon_s = o.turn_credit_horizon_s;
+  config.heading_step_weight = o.heading_weight;
   config.parameter_blend_time_s = o.blend_time_s;
 
   std::optional<Trainer> trainer;
@@ -403,6 +405,9 @@ void add_train_command(CLI::App& app) {
       ->check(number_in(0.0, 10000.0));
   cmd->add_option("--turn-credit-horizon", o->turn_credit_horizon_s,
                   "Seconds after a decision's last step that its turns still count (2)")
+      ->check(number_in(0.0, 1000.0));
+  cmd->add_option("--heading-weight", o->heading_weight,
+                  "Step reward also minus W x the step's heading change in degrees (0: off; docs/LEARNING.md)")
       ->check(number_in(0.0, 1000.0));
   cmd->add_option("--tune-heading-weight", o->tune_heading_weight,
                   "Tuned baseline's score also minus W x the mean filtered heading change in degrees (0: off)")

@@ -51,6 +51,7 @@ Json config_to_json(const TrainingConfig& c) {
   if (c.q.fallback_levels != mid_levels()) j["fallback_levels"] = levels_to_json(c.q.fallback_levels);
   if (c.q.correction_margin >= 0.0) j["correction_margin"] = c.q.correction_margin;
   if (c.turn_weight != 1.0) j["turn_weight"] = c.turn_weight;
+  if (c.heading_step_weight > 0.0) j["heading_step_weight"] = c.heading_step_weight;
   if (c.turn_credit.weight > 0.0) {  // only when on: a policy trained without it is the same file as before
     j["turn_credit"] = c.turn_credit.weight;
     j["turn_credit_horizon_s"] = c.turn_credit.horizon_s;
@@ -65,7 +66,7 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
                  "states", "actions", "parameters"},
                 {"parameter_blend_time_s", "fallback_levels", "correction_margin", "turn_weight", "turn_credit",
-                 "turn_credit_horizon_s"}))  // optional: absent in older files (and for mid)
+                 "turn_credit_horizon_s", "heading_step_weight"}))  // optional: absent in older files (and for mid)
     return c;
   if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
     c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;
@@ -90,6 +91,8 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
     c.q.fallback_levels = levels_from_json(r, j.at("fallback_levels"), at / "fallback_levels");
   if (j.contains("turn_weight")) c.turn_weight = r.number_in(j, at, "turn_weight", 0.0, 1e3).value_or(1.0);
   if (j.contains("turn_credit")) c.turn_credit.weight = r.number_in(j, at, "turn_credit", 0.0, 1e4).value_or(0.0);
+  if (j.contains("heading_step_weight"))
+    c.heading_step_weight = r.number_in(j, at, "heading_step_weight", 0.0, 1e3).value_or(0.0);
   if (j.contains("turn_credit_horizon_s"))
     c.turn_credit.horizon_s = r.number_in(j, at, "turn_credit_horizon_s", 0.0, 1e3).value_or(c.turn_credit.horizon_s);
   if (j.contains("correction_margin"))

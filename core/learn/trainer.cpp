@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
@@ -139,11 +140,18 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
     ledger.emplace(config_.turn_credit, episode.config().decision_period_s, episode.world().robot().heading_rad);
     ledger->decide(state, action);
   }
+  const bool heading_term = config_.guide_reward && config_.heading_step_weight > 0.0;
+  double heading_before = episode.world().robot().heading_rad;
   while (!episode.done()) {
     const Frame& frame = episode.step(decision);
     if (ledger) ledger->stepped(episode.world().robot().heading_rad);
-    const double r = config_.guide_reward ? frame.reward.total() + (config_.turn_weight - 1.0) * frame.reward.r_turn
-                                          : frame.reward.paper_total();
+    double r = config_.guide_reward ? frame.reward.total() + (config_.turn_weight - 1.0) * frame.reward.r_turn
+                                    : frame.reward.paper_total();
+    if (heading_term) {
+      const double heading_after = episode.world().robot().heading_rad;
+      r -= config_.heading_step_weight * std::abs(wrap_angle(heading_after - heading_before)) * 180.0 / kPi;
+      heading_before = heading_after;
+    }
     const std::uint32_t next = episode.observation().state.index;
     held_reward += held_discount * r;
     held_discount *= gamma;

@@ -45,13 +45,17 @@ struct TrainingConfig {
   // Episode-end Monte Carlo charge of the sudden turns to the corrections that preceded them
   // (`--turn-credit W`, a deviation; weight 0, the default, is off): core/learn/turn_credit.hpp.
   TurnCreditConfig turn_credit;
+  // A dense step term -w x |heading change of the step| in degrees (`--heading-weight`, a
+  // deviation; 0, the default, is off): the secondary smoothness measure as a reward, seen by
+  // every action alike, fallback included. Ignored with the paper's reward.
+  double heading_step_weight = 0.0;
   // Parameter blending time constant of the training episodes (EpisodeConfig; 0: off), an
   // ablation switch; the evaluation uses the policy's.
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;
   bool operator==(const TrainingConfig& o) const {
     return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
            guide_reward == o.guide_reward && turn_weight == o.turn_weight && turn_credit == o.turn_credit &&
-           parameter_blend_time_s == o.parameter_blend_time_s;
+           heading_step_weight == o.heading_step_weight && parameter_blend_time_s == o.parameter_blend_time_s;
   }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
 };

@@ -87,6 +87,7 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   TrainingConfig config = p.config;
   config.turn_credit.weight = 20.0;
   config.turn_credit.horizon_s = 1.5;
+  config.heading_step_weight = 4.0;
   config.q.fallback_levels = p.tuned_baseline->levels;
   config.q.correction_margin = 1.5;
   config.turn_weight = 3.0;
@@ -99,6 +100,7 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   EXPECT_EQ(q.learner.config().correction_margin, 1.5);
   EXPECT_EQ(q.config.turn_weight, 3.0);
   EXPECT_EQ(q.config.turn_credit, config.turn_credit);
+  EXPECT_EQ(q.config.heading_step_weight, 4.0);
   EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
 }
 

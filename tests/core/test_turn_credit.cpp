@@ -102,6 +102,33 @@ TEST(TurnCredit, OffByDefaultAndTheFirstEpisodeOnlyLowersQ) {
   EXPECT_GT(lowered, 0.0);  // the robot turns round at the start: a sudden turn was charged
 }
 
+TEST(HeadingSmoothness, TheHeadingWeightChargesEveryStepsHeadingChange) {
+  // One episode: the reward sum is the guide reward's plus -w x |heading change| in degrees,
+  // read from the world after every step (the first against the start heading).
+  Scenario s;
+  s.name = "heading-room";
+  s.bounds = {{0, 0}, {10, 8}};
+  s.obstacles.push_back(WallObstacle{{{0, 0}, {10, 0}, {10, 8}, {0, 8}}, true});
+  s.robot_start = {{2.0, 3.0}, kPi / 2};
+  s.goal = {{8.5, 6.0}, 0.5};
+  s.partner.start = {1.0, 3.0};
+  s.time_limit_s = 20;
+  EXPECT_EQ(TrainingConfig{}.heading_step_weight, 0.0);
+  TrainingConfig config;
+  config.heading_step_weight = 2.0;
+  Trainer trainer({s}, config, 4);
+  double expected = 0.0, heading = s.robot_start.heading_rad, turned_deg = 0.0;
+  const EpisodeSummary e = trainer.run_episode([&](const Episode& episode, const Frame& f) {
+    const double after = episode.world().robot().heading_rad;
+    const double change_deg = std::abs(wrap_angle(after - heading)) * 180.0 / kPi;
+    expected += f.reward.total() - 2.0 * change_deg;
+    turned_deg += change_deg;
+    heading = after;
+  });
+  EXPECT_GT(turned_deg, 10.0);                // it had to turn: the term is not zero
+  EXPECT_NEAR(e.reward_sum, expected, 1e-3);  // the world keeps the start heading in float
+}
+
 TEST(HeadingSmoothness, MeanAndStdOfTheFilteredHeadingChangeInDegrees) {
   Trajectory t;
   t.decision_period_s = 0.1;
