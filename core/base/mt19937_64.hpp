@@ -26,7 +26,22 @@ class Mt19937_64 {
 
   result_type operator()() {
     if (index_ >= kN) refresh();
-    result_type z = state_[index_++];  // tempering, as std::mt19937_64
+    return temper(state_[index_++]);
+  }
+  // Block access for a caller that draws many values in a row (the scan's range noise): the
+  // untempered words of the next draws, at least one (the state is refreshed when used up);
+  // temper(word i) is what the i-th next call of operator() returns. skip(n) then consumes
+  // the first n <= count of them, as n calls would.
+  struct Words {
+    const result_type* data;
+    std::size_t count;
+  };
+  Words pending() {
+    if (index_ >= kN) refresh();
+    return {state_.data() + index_, kN - index_};
+  }
+  void skip(std::size_t n) { index_ += n; }
+  static constexpr result_type temper(result_type z) {  // as std::mt19937_64
     z ^= (z >> 29) & 0x5555555555555555ULL;
     z ^= (z << 17) & 0x71d67fffeda60000ULL;
     z ^= (z << 37) & 0xfff7eee000000000ULL;

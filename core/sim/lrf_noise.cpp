@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/sim/lrf_scan.hpp"
 
@@ -31,12 +36,91 @@ void finish_ranges(const LrfModel& model, const std::vector<float>& fraction, do
 template void finish_ranges(const LrfModel&, const std::vector<float>&, double, Mt19937_64*, LrfScan&);
 template void finish_ranges(const LrfModel&, const std::vector<float>&, double, std::mt19937_64*, LrfScan&);
 
+namespace {
+
+// A value below 2^32 as a double, exactly, by placing it in the mantissa of 2^52 (no integer
+// conversion instruction, so the compiler can convert several at once).
+double exact_from_u32(std::uint64_t value) {
+  double d = 0.0;
+  const std::uint64_t bits = 0x4330000000000000ULL | value;
+  std::memcpy(&d, &bits, sizeof d);
+  return d - 0x1p52;
+}
+
+// One candidate pair of the polar method from two uniforms; accepted when r2 is in (0, 1].
+struct Candidate {
+  double x, y, r2;
+};
+Candidate candidate_of(double u, double v) {
+  const double x = 2.0 * u - 1.0;
+  const double y = 2.0 * v - 1.0;
+  return {x, y, x * x + y * y};
+}
+bool accepted(const Candidate& c) { return c.r2 <= 1.0 && c.r2 != 0.0; }
+
+// Draws accepted pairs into pairs.x/y/r2 from slot `p` up to `count` from the words `rng` has
+// pending (up to its next refresh), consuming exactly the words that drawing one value at a
+// time would; returns the next free slot. The uniforms of a block are made in one loop the
+// compiler vectorizes; the rejection does not branch (every candidate is written, the slot
+// advances only when it is accepted).
+std::size_t draw_pending_pairs(Mt19937_64& rng, NoisePairs& pairs, std::size_t p, std::size_t count) {
+  const Mt19937_64::Words words = rng.pending();
+  const std::size_t needed = count - p;
+  // About 4/pi candidates per accepted pair: enough for most blocks, few wasted conversions.
+  const std::size_t candidates = std::min(words.count / 2, needed + needed / 2 + 8);
+  if (candidates == 0) {  // one word left before the refresh: this pair straddles it
+    const double u = canonical_from_bits(rng());
+    const Candidate c = candidate_of(u, canonical_from_bits(rng()));
+    pairs.x[p] = c.x, pairs.y[p] = c.y, pairs.r2[p] = c.r2;
+    return p + static_cast<std::size_t>(accepted(c));
+  }
+  pairs.uniforms.resize(2 * candidates);
+  double* u = pairs.uniforms.data();
+  for (std::size_t i = 0; i < 2 * candidates; ++i) u[i] = canonical_from_bits(Mt19937_64::temper(words.data[i]));
+  std::size_t q = 0;
+  for (; q < candidates && p < count; ++q) {
+    const Candidate c = candidate_of(u[2 * q], u[2 * q + 1]);
+    pairs.x[p] = c.x, pairs.y[p] = c.y, pairs.r2[p] = c.r2;
+    p += static_cast<std::size_t>(accepted(c));
+  }
+  rng.skip(2 * q);
+  return p;
+}
+
+// normals[2p], normals[2p + 1] = y, x times sqrt(-2 log(r2) / r2) of pair p, as the polar
+// method computes them; the logarithms first (calls), then the rest two pairs at a time.
+void normals_of_pairs(NoisePairs& pairs, std::size_t count) {
+  std::vector<double>& logs = pairs.logs;
+  logs.resize(count);
+  for (std::size_t p = 0; p < count; ++p) logs[p] = std::log(pairs.r2[p]);
+  double* normals = pairs.normals.data();
+  const double *x = pairs.x.data(), *y = pairs.y.data(), *r2 = pairs.r2.data(), *lg = logs.data();
+  std::size_t p = 0;
+#if defined(__SSE2__)
+  // The same IEEE operations as the scalar tail, without its errno check on the root.
+  const __m128d minus_two = _mm_set1_pd(-2.0);
+  for (; p + 2 <= count; p += 2) {
+    const __m128d mult = _mm_sqrt_pd(_mm_div_pd(_mm_mul_pd(minus_two, _mm_loadu_pd(lg + p)), _mm_loadu_pd(r2 + p)));
+    const __m128d ny = _mm_mul_pd(_mm_loadu_pd(y + p), mult), nx = _mm_mul_pd(_mm_loadu_pd(x + p), mult);
+    _mm_storeu_pd(normals + 2 * p, _mm_unpacklo_pd(ny, nx));
+    _mm_storeu_pd(normals + 2 * p + 2, _mm_unpackhi_pd(ny, nx));
+  }
+#endif
+  for (; p < count; ++p) {
+    const double mult = std::sqrt(-2 * lg[p] / r2[p]);
+    normals[2 * p] = y[p] * mult;
+    normals[2 * p + 1] = x[p] * mult;
+  }
+}
+
+}  // namespace
+
 double canonical_from_bits(std::uint64_t bits) {
   // (double)bits as the compiler converts it (round to nearest) but without the branch on the
   // top bit that an unsigned conversion costs (taken half the time: mispredicted): both halves
   // convert exactly and their sum, exactly `bits`, is rounded once.
-  const double high = static_cast<double>(static_cast<std::int64_t>(bits >> 32)) * 4294967296.0;
-  const double low = static_cast<double>(static_cast<std::int64_t>(bits & 0xffffffffULL));
+  const double high = exact_from_u32(bits >> 32) * 4294967296.0;
+  const double low = exact_from_u32(bits & 0xffffffffULL);
   // generate_canonical's sum / 2^64 (exact: a power of two), and its "never 1" rule.
   return std::min((high + low) * 0x1p-64, 0x1.fffffffffffffp-1);
 }
@@ -54,24 +138,12 @@ void finish_ranges_batched(const LrfModel& model, const std::vector<float>& frac
   pairs.x.resize(count);
   pairs.y.resize(count);
   pairs.r2.resize(count);
-  // The polar method's rejection without a branch on it: every candidate pair is written, and
-  // the slot advances only when it is accepted (r2 in (0, 1]).
-  for (std::size_t p = 0; p < count;) {
-    const double x = 2.0 * canonical_from_bits((*rng)()) - 1.0;
-    const double y = 2.0 * canonical_from_bits((*rng)()) - 1.0;
-    const double r2 = x * x + y * y;
-    pairs.x[p] = x, pairs.y[p] = y, pairs.r2[p] = r2;
-    p += static_cast<std::size_t>(r2 <= 1.0 && r2 != 0.0);
-  }
+  for (std::size_t p = 0; p < count;) p = draw_pending_pairs(*rng, pairs, p, count);
   // The normals in the order they are handed out: y x (the first returned, then the saved
   // one) per pair, and a zero past the end so the beam loop below may read one slot ahead.
   std::vector<double>& normals = pairs.normals;
   normals.resize(2 * count + 1);
-  for (std::size_t p = 0; p < count; ++p) {
-    const double mult = std::sqrt(-2 * std::log(pairs.r2[p]) / pairs.r2[p]);
-    normals[2 * p] = pairs.y[p] * mult;
-    normals[2 * p + 1] = pairs.x[p] * mult;
-  }
+  normals_of_pairs(pairs, count);
   normals[2 * count] = 0.0;
   out.ranges_m.resize(n);
   float* ranges = out.ranges_m.data();

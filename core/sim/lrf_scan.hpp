@@ -31,7 +31,7 @@ namespace lrf_detail {
 // The accepted uniform pairs of the range noise of one scan and the normals made of them
 // (finish_ranges_batched).
 struct NoisePairs {
-  std::vector<double> x, y, r2, normals;
+  std::vector<double> uniforms, x, y, r2, logs, normals;
 };
 }  // namespace lrf_detail
 

@@ -28,6 +28,22 @@ void BM_LrfScanUrg04lx(benchmark::State& state) {
 }
 BENCHMARK(BM_LrfScanUrg04lx);
 
+// The range noise of a scan whose 683 beams all hit (a corridor): 342 Gaussian pairs.
+void BM_LrfRangeNoise(benchmark::State& state) {
+  const sfgm::LrfModel model = sfgm::lrf_model(sfgm::LrfPreset::urg_04lx);
+  const std::vector<float> fraction(static_cast<std::size_t>(model.beam_count), 0.25f);
+  sfgm::LrfScan scan;
+  scan.hit_kinds.assign(fraction.size(), sfgm::HitKind::obstacle);
+  sfgm::lrf_detail::NoisePairs pairs;
+  sfgm::Mt19937_64 rng(1);
+  for (auto _ : state) {
+    sfgm::lrf_detail::finish_ranges_batched(model, fraction, 0.01, &rng, scan, pairs);
+    benchmark::DoNotOptimize(scan.ranges_m.data());
+  }
+  state.SetItemsProcessed(state.iterations() * model.beam_count);
+}
+BENCHMARK(BM_LrfRangeNoise);
+
 // The reference: one b2World::RayCast closest-hit cast per beam.
 void BM_LrfReferenceScanUrg04lx(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_outdoor");
@@ -85,10 +101,13 @@ void BM_NaiveDecision20x20(benchmark::State& state) {
 }
 BENCHMARK(BM_NaiveDecision20x20);
 
+// A decision of one shipped test scenario (0 test_outdoor, 1 test_narrow, 2 test_indoor).
 void BM_DecisionStep(benchmark::State& state) {
-  const sfgm::Scenario s = shipped("test_outdoor");
+  const char* names[] = {"test_outdoor", "test_narrow", "test_indoor"};
+  const sfgm::Scenario s = shipped(names[state.range(0)]);
   sfgm::EpisodeConfig config;
   config.record_frames = false;
+  config.plan_cache = std::make_shared<sfgm::PlanCache>();  // as `sfgm bench` runs them
   const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
   std::uint64_t seed = 1;
   auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
@@ -98,7 +117,7 @@ void BM_DecisionStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_DecisionStep);
+BENCHMARK(BM_DecisionStep)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_PlanPath(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_narrow");

@@ -253,7 +253,8 @@ namespace {
 
 TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
   // finish_ranges_batched replays std::normal_distribution: every range the same float and the
-  // generator in the same state after, for odd and even hit counts, none, and every beam a hit.
+  // generator in the same state after, for odd and even hit counts, none, and every beam a hit,
+  // and the engine at any point of its block.
   const LrfModel model = lrf_model(LrfPreset::urg_04lx);
   std::mt19937_64 pattern(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -271,6 +272,10 @@ TEST(LrfScan, BatchedNoiseDrawsTheSameRangesAndLeavesTheSameRandomStream) {
     const double stddev = trial % 3 == 0 ? 0.01 : trial % 3 == 1 ? 0.3 : 0.0;
     std::mt19937_64 a(100 + trial);  // the plain draw on the std engine
     Mt19937_64 b(100 + trial);
+    // Earlier draws of any count, so that the noise's pairs start at every offset in the
+    // engine's block of 312 words and some straddle its refresh.
+    a.discard(static_cast<unsigned long long>(trial * 37 % 313));
+    b.discard(static_cast<unsigned long long>(trial * 37 % 313));
     lrf_detail::finish_ranges(model, fraction, stddev, &a, plain);
     lrf_detail::finish_ranges_batched(model, fraction, stddev, &b, batched, pairs);
     ASSERT_EQ(plain.ranges_m.size(), batched.ranges_m.size());
