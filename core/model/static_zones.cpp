@@ -74,6 +74,56 @@ class ZoneBounder {
   std::array<double, 3> sin_{}, cos_{}, low_{}, high_{};
 };
 
+// The beams pass 2 of the exact loop would test, gathered in pass 1: every open hit, and for
+// each zone the certain hits that may still be its closest (within the error of the least so
+// far). A few at most; past kCapacity the caller runs the second pass over the beams instead.
+class ZoneCandidates {
+ public:
+  explicit ZoneCandidates(double error2) : error2_(error2) {}
+  void add_open(std::size_t k) { push(k, -1, 0.0); }
+  // A certain hit in `zone` at approximate squared distance d2: it may be the zone's closest
+  // unless it is farther, by more than the error, than another certain hit of the zone.
+  void add_certain(std::size_t k, int zone, double d2) {
+    double& u = upper_[static_cast<std::size_t>(zone)];
+    if (d2 - error2_ > u) return;
+    if (d2 + error2_ < u) {
+      u = d2 + error2_;
+      // Drop the zone's candidates the new hit rules out (kept in order).
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < count_; ++i)
+        if (entries_[i].zone != zone || !(entries_[i].d2 - error2_ > u)) entries_[kept++] = entries_[i];
+      count_ = kept;
+    }
+    push(k, zone, d2);
+  }
+  bool overflowed() const { return overflowed_; }
+  const std::array<double, 5>& upper() const { return upper_; }
+  template <class Visit>
+  void for_each(Visit&& visit) const {
+    for (std::size_t i = 0; i < count_; ++i) visit(entries_[i].beam);
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 32;
+  struct Entry {
+    std::size_t beam;
+    int zone;
+    double d2;
+  };
+  void push(std::size_t k, int zone, double d2) {
+    if (count_ == kCapacity) {
+      overflowed_ = true;
+      return;
+    }
+    entries_[count_++] = {k, zone, d2};
+  }
+  double error2_;
+  std::array<double, 5> upper_{kInf, kInf, kInf, kInf, kInf};
+  std::array<Entry, kCapacity> entries_{};
+  std::size_t count_ = 0;
+  bool overflowed_ = false;
+};
+
 }  // namespace
 
 std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits, const StateGeometry& g) {
@@ -91,37 +141,49 @@ std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits
   const double longest =
       std::max({g.static_front_m, g.static_front_side_m, g.static_side_m}) + hits.tolerance_m() + kSlack;
   const double longest2 = longest * longest;
+  // The exact zone test of one hit, as the loop over every exact hit point makes it.
+  auto exact = [&](std::size_t k) {
+    const Vec2 rel = scan.hit_point(static_cast<int>(k)) - centre;
+    const double r = rel.norm();
+    const int zone = obstacle_zone(angle_of(rel) - robot.heading_rad, r, g, g.static_front_m, g.static_front_side_m,
+                                   g.static_side_m);
+    if (zone >= 0) closest[static_cast<std::size_t>(zone)] = std::min(closest[static_cast<std::size_t>(zone)], r);
+  };
 
   // Pass 1: an upper bound of each zone's least squared distance, from the hits whose zone is
-  // certain.
-  std::array<double, 5> upper{kInf, kInf, kInf, kInf, kInf};
+  // certain, and the hits pass 2 must test exactly.
+  ZoneCandidates candidates(error2);
   bool any_open = false;
   hits.for_each_near(longest, [&](std::size_t k) {
     const double d2 = hits.distance2_m2(k);
     if (!tried(k) || !(d2 < longest2)) return;
     const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
     any_open = any_open || z.open;
-    if (!z.open && z.zone >= 0) {
-      double& u = upper[static_cast<std::size_t>(z.zone)];
-      u = std::min(u, d2 + error2);
-    }
+    if (z.open)
+      candidates.add_open(k);
+    else if (z.zone >= 0)
+      candidates.add_certain(k, z.zone, d2);
   });
+  const std::array<double, 5>& upper = candidates.upper();
+  if (!candidates.overflowed()) {
+    // The exact test for the open hits and for those that may be their zone's closest (in beam
+    // order; each zone's least is the same in any order).
+    candidates.for_each(exact);
+    return closest;
+  }
   double farthest_upper = -kInf;
   for (double u : upper)
     if (u < kInf) farthest_upper = std::max(farthest_upper, u);
   if (!any_open && farthest_upper == -kInf) return closest;
-  // Pass 2: the exact zone test for the open hits and for those that may be their zone's closest.
+  // Pass 2 (too many candidates to keep): the exact zone test for the open hits and for those
+  // that may be their zone's closest.
   const double pass2_limit2 = any_open ? longest2 : std::min(longest2, farthest_upper + error2);
   hits.for_each_near(std::sqrt(pass2_limit2) * (1.0 + 1e-9), [&](std::size_t k) {
     const double d2 = hits.distance2_m2(k);
     if (!tried(k) || d2 > pass2_limit2) return;
     const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
     if (!z.open && (z.zone < 0 || d2 - error2 > upper[static_cast<std::size_t>(z.zone)])) return;
-    const Vec2 rel = scan.hit_point(static_cast<int>(k)) - centre;
-    const double r = rel.norm();
-    const int zone = obstacle_zone(angle_of(rel) - robot.heading_rad, r, g, g.static_front_m, g.static_front_side_m,
-                                   g.static_side_m);
-    if (zone >= 0) closest[static_cast<std::size_t>(zone)] = std::min(closest[static_cast<std::size_t>(zone)], r);
+    exact(k);
   });
   return closest;
 }

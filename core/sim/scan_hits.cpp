@@ -45,19 +45,28 @@ void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
   const float* ranges = scan.ranges_m.data();
   const double *c = beam_cos_.data(), *s = beam_sin_.data();
   double *f = forward_.data(), *l = left_.data();
-  // list_near() folded into the same pass: the hit is still in registers.
-  near_.clear();
-  least_distance2_m2_ = std::numeric_limits<double>::infinity();
+  // list_near() folded into the same pass, without a branch per beam (hits near and far, of
+  // obstacles and of people, interleave): every beam is written to the list, which only
+  // advances on a near obstacle hit.
+  near_.resize(n);
+  int* near = near_.data();
+  std::size_t near_count = 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  double least = inf;
   const double near2 = near_m_ * near_m_;
+  const HitKind* kinds = kinds_.data();
   for (std::size_t k = 0; k < n; ++k) {
     const double forward = base_forward + double(ranges[k]) * c[k], left = base_left + double(ranges[k]) * s[k];
     f[k] = forward;
     l[k] = left;
-    if (kinds_[k] != HitKind::obstacle) continue;
-    const double d2 = forward * forward + left * left;  // distance2_m2(k)
-    least_distance2_m2_ = std::min(least_distance2_m2_, d2);
-    if (d2 <= near2) near_.push_back(static_cast<int>(k));
+    const bool obstacle = kinds[k] == HitKind::obstacle;
+    const double d2 = obstacle ? forward * forward + left * left : inf;  // distance2_m2(k)
+    least = std::min(least, d2);
+    near[near_count] = static_cast<int>(k);
+    near_count += static_cast<std::size_t>(d2 <= near2);
   }
+  near_.resize(near_count);
+  least_distance2_m2_ = least;
 }
 
 void ScanHits::list_near() {
