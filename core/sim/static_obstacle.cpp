@@ -1,8 +1,10 @@
 #include "core/sim/static_obstacle.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sfgm {
 namespace {
@@ -65,28 +67,52 @@ std::optional<Vec2> reaching_point(const LrfScan& scan, const ScanHits& hits, co
   };
   // Every hit inside the larger ellipse is within its major semi-axis of the centre.
   const double radius = prefilter ? (std::max(a, b) + margin) * (1.0 + 1e-9) : kInf;
-  // Pass 1: a lower bound of the greatest reach.
+  // One pass: a lower bound of the greatest reach, and the hits whose reach may be the greatest
+  // (their upper bound above 0 and not below the lower bound so far; pruned, in beam order,
+  // as it rises). Past kCapacity of them, a second pass over the beams finds them instead.
+  constexpr std::size_t kCapacity = 32;
+  std::array<std::pair<std::size_t, double>, kCapacity> candidates{};
+  std::size_t count = 0;
+  bool overflowed = false;
   double greatest = -kInf;
   bool any = false;
   hits.for_each_near(radius, [&](std::size_t k) {
     if (!tried(k)) return;
     any = true;
-    greatest = std::max(greatest, bounder.bounds(hits, k).lower);
+    const ReachBounds bounds = bounder.bounds(hits, k);
+    if (bounds.lower > greatest) {
+      greatest = bounds.lower;
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < count; ++i)
+        if (candidates[i].second >= greatest) candidates[kept++] = candidates[i];
+      count = kept;
+    }
+    if (!(bounds.upper > 0.0 && bounds.upper >= greatest)) return;
+    if (count == kCapacity)
+      overflowed = true;
+    else
+      candidates[count++] = {k, bounds.upper};
   });
   if (!any) return std::nullopt;
-  // Pass 2: the exact loop over the hits whose reach may be the greatest.
+  // The exact loop over the hits whose reach may be the greatest.
   double best = 0.0;
   std::optional<Vec2> reaching;
-  hits.for_each_near(radius, [&](std::size_t k) {
-    if (!tried(k)) return;
-    const double upper = bounder.bounds(hits, k).upper;
-    if (!(upper > 0.0 && upper >= greatest)) return;
+  auto exact = [&](std::size_t k) {
     const Vec2 p = scan.hit_point(static_cast<int>(k));
     const double reach = exact_reach(p, robot, c);
     if (reach > best) {
       best = reach;
       reaching = p;
     }
+  };
+  if (!overflowed) {
+    for (std::size_t i = 0; i < count; ++i) exact(candidates[i].first);
+    return reaching;
+  }
+  hits.for_each_near(radius, [&](std::size_t k) {
+    if (!tried(k)) return;
+    const double upper = bounder.bounds(hits, k).upper;
+    if (upper > 0.0 && upper >= greatest) exact(k);
   });
   return reaching;
 }
