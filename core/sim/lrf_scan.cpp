@@ -212,38 +212,9 @@ void LrfScanner::sweep_polygon(const Polygon& p) {
     low = std::min(low, a), high = std::max(high, a);
   }
   add_ranges(centre, low, high);
-  for (int r = 0; r < range_count_; ++r) {
-    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
-      const auto b = static_cast<std::size_t>(k);
-      if (fraction_[b] < occluded) continue;
-      const float dx = dx_[b], dy = dy_[b];
-      float lower = 0.0f, upper = fraction_[b];
-      int index = -1;
-      bool miss = false;
-      for (int i = 0; i < p.count; ++i) {
-        const float denominator = p.nx[i] * dx + p.ny[i] * dy;
-        if (denominator == 0.0f) {
-          if (numerator[i] < 0.0f) {
-            miss = true;
-            break;
-          }
-        } else if (denominator < 0.0f && numerator[i] < lower * denominator) {
-          lower = numerator[i] / denominator;
-          index = i;
-        } else if (denominator > 0.0f && numerator[i] < upper * denominator) {
-          upper = numerator[i] / denominator;
-        }
-        if (upper < lower) {
-          miss = true;
-          break;
-        }
-      }
-      if (!miss && index >= 0 && lower < fraction_[b]) {
-        fraction_[b] = lower;
-        kind_[b] = HitKind::obstacle;
-      }
-    }
-  }
+  for (int r = 0; r < range_count_; ++r)
+    polygon_beams(p, numerator, occluded, ranges_[static_cast<std::size_t>(r)].first,
+                  ranges_[static_cast<std::size_t>(r)].second);
 }
 
 void LrfScanner::sweep_edge(const Edge& e) {
@@ -263,24 +234,9 @@ void LrfScanner::sweep_edge(const Edge& e) {
   }
   const float numerator = e.nx * (e.v1x - p1x_) + e.ny * (e.v1y - p1y_);
   const float occluded = occluded_below(distance, model_.max_range_m);
-  for (int r = 0; r < range_count_; ++r) {
-    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
-      const auto b = static_cast<std::size_t>(k);
-      if (fraction_[b] < occluded) continue;
-      const float dx = dx_[b], dy = dy_[b];
-      const float denominator = e.nx * dx + e.ny * dy;
-      if (denominator == 0.0f) continue;
-      const float t = numerator / denominator;
-      if (t < 0.0f || fraction_[b] < t) continue;
-      const float qx = p1x_ + t * dx, qy = p1y_ + t * dy;
-      const float s = ((qx - e.v1x) * e.rx + (qy - e.v1y) * e.ry) / e.rr;
-      if (s < 0.0f || 1.0f < s) continue;
-      if (t < fraction_[b]) {
-        fraction_[b] = t;
-        kind_[b] = HitKind::obstacle;
-      }
-    }
-  }
+  for (int r = 0; r < range_count_; ++r)
+    edge_beams(e, numerator, occluded, ranges_[static_cast<std::size_t>(r)].first,
+               ranges_[static_cast<std::size_t>(r)].second);
 }
 
 void LrfScanner::sweep_circle(const Circle& c) {

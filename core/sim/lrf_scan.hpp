@@ -61,6 +61,11 @@ class LrfScanner {
   void begin_fan(const World& world, LrfScan& out);
   void add_ranges(double centre_rel_rad, double low_rad, double high_rad);
   void sweep_polygon(const Polygon& polygon);
+  // Beams first..last against one polygon or edge (lrf_beams.cpp); numerator[i] is face i's
+  // n . (v - p1), and beams nearer than `occluded` are skipped.
+  void polygon_beams(const Polygon& polygon, const std::array<float, 8>& numerator, float occluded, int first,
+                     int last);
+  void edge_beams(const Edge& edge, float numerator, float occluded, int first, int last);
   void sweep_edge(const Edge& edge);
   void sweep_circle(const Circle& circle);
 
