@@ -45,6 +45,20 @@ class ZoneBounder {
   // Bound of |exact r^2 - approximate r^2| for hits within `farthest_m`.
   double squared_error_m2() const { return squared_error_m2_; }
 
+  // False only where guess() finds no zone and leaves none open, without a branch: most hits
+  // near the robot (walls beside it) are in no zone, and guess()'s branches on them are
+  // unpredictable. Where guess() stops at sector i, the hit is not outside that sector's
+  // border and either near it or within the sector's reach: the test below holds there.
+  bool may_be_in_zone(double f, double l, double d2) const {
+    const double side = std::abs(l);
+    bool maybe = false;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double inside = f * sin_[i] - side * cos_[i];
+      maybe = maybe | ((inside >= -border_error_m_) & ((d2 < high_[i]) | (inside <= border_error_m_)));
+    }
+    return maybe;
+  }
+
   ZoneGuess guess(double f, double l, double d2) const {
     ZoneGuess z;
     const double side = std::abs(l);
@@ -155,9 +169,9 @@ std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits
   ZoneCandidates candidates(error2);
   bool any_open = false;
   hits.for_each_near(longest, [&](std::size_t k) {
-    const double d2 = hits.distance2_m2(k);
-    if (!tried(k) || !(d2 < longest2)) return;
-    const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
+    const double d2 = hits.distance2_m2(k), f = hits.forward_m(k), l = hits.left_m(k);
+    if (!(tried(k) & (d2 < longest2) & bounder.may_be_in_zone(f, l, d2))) return;
+    const ZoneGuess z = bounder.guess(f, l, d2);
     any_open = any_open || z.open;
     if (z.open)
       candidates.add_open(k);

@@ -11,8 +11,10 @@ namespace sfgm {
 namespace {
 
 // Beams added on each side of a shape's angular interval: the interval is computed in double
-// from the shape's float geometry, the beams are rotated in double and rounded to float, so
-// the true interval can differ from it by far less than one beam (0.35 deg for a URG-04LX).
+// from the shape's float geometry with an approximate atan2 (within 1e-5 rad, 0.3 % of a
+// beam), the beams are rotated in double and rounded to float, so the true interval can
+// differ from it by far less than one beam (0.35 deg for a URG-04LX). The interval only
+// chooses the beams a shape is intersected with, so it needs no more precision than that.
 constexpr int kMarginBeams = 2;
 // A shape farther than the range by more than this cannot be hit by a beam of that length.
 constexpr double kRangeSlack_m = 0.01;
@@ -25,11 +27,26 @@ float occluded_below(double nearest_m, double max_range_m) {
 
 bool is_identity(const b2Transform& xf) { return xf.p.x == 0.0f && xf.p.y == 0.0f && xf.q.s == 0.0f && xf.q.c == 1.0f; }
 
+// Distances decide only what is skipped, with slacks far above a root's rounding: a plain
+// root rather than hypot (several times its cost).
 double distance_to_segment(double px, double py, double ax, double ay, double bx, double by) {
   const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
   double t = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(px - (ax + t * ex), py - (ay + t * ey));
+  const double dx = px - (ax + t * ex), dy = py - (ay + t * ey);
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// atan2(y, x) within 1e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], then the octant), for
+// the angular intervals of the shapes: a few multiplications instead of a library call.
+double approximate_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y), big = std::max(ax, ay);
+  if (big == 0.0) return 0.0;
+  const double t = std::min(ax, ay) / big, t2 = t * t;
+  double a = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+  if (ay > ax) a = 0.5 * kPi - a;
+  if (x < 0.0) a = kPi - a;
+  return y < 0.0 ? -a : a;
 }
 
 }  // namespace
@@ -154,11 +171,11 @@ void LrfScanner::scan(const World& world, double noise_stddev_m, Mt19937_64* rng
   edge_order_.clear();
   for (std::size_t i = 0; i < edges_.size(); ++i) {
     const Edge& e = edges_[i];
-    edge_order_.push_back(
-        {static_cast<float>(distance_to_segment(p1x_, p1y_, e.v1x, e.v1y, e.v2x, e.v2y)), static_cast<int>(i)});
+    const double distance = distance_to_segment(p1x_, p1y_, e.v1x, e.v1y, e.v2x, e.v2y);
+    edge_order_.push_back({static_cast<float>(distance), static_cast<int>(i), distance});
   }
   std::sort(edge_order_.begin(), edge_order_.end());
-  for (const auto& [distance, i] : edge_order_) sweep_edge(edges_[static_cast<std::size_t>(i)]);
+  for (const auto& [key, i, distance] : edge_order_) sweep_edge(edges_[static_cast<std::size_t>(i)], distance);
   out.hit_kinds = kind_;
   lrf_detail::finish_ranges_batched(model_, fraction_, noise_stddev_m, rng, out, noise_pairs_);
 }
@@ -181,7 +198,7 @@ void LrfScanner::add_ranges(double centre_rel_rad, double low_rad, double high_r
 
 namespace {
 double relative_angle(double x, double y, double ox, double oy, double reference_rad) {
-  return wrap_angle(std::atan2(y - oy, x - ox) - reference_rad);
+  return wrap_angle(approximate_atan2(y - oy, x - ox) - reference_rad);
 }
 }  // namespace
 
@@ -217,10 +234,9 @@ void LrfScanner::sweep_polygon(const Polygon& p) {
                   ranges_[static_cast<std::size_t>(r)].second);
 }
 
-void LrfScanner::sweep_edge(const Edge& e) {
+void LrfScanner::sweep_edge(const Edge& e, double distance) {
   // b2EdgeShape::RayCast, two-sided.
   const double ox = p1x_, oy = p1y_;
-  const double distance = distance_to_segment(ox, oy, e.v1x, e.v1y, e.v2x, e.v2y);
   if (distance > model_.max_range_m + kRangeSlack_m) return;
   if (distance < 1e-6) {
     range_count_ = 1;  // the ray starts on the edge: every beam may report it
@@ -243,7 +259,7 @@ void LrfScanner::sweep_circle(const Circle& c) {
   // b2CircleShape::RayCast.
   const float sx = p1x_ - c.x, sy = p1y_ - c.y;
   const float b = (sx * sx + sy * sy) - c.radius * c.radius;
-  const double distance = std::hypot(double(sx), double(sy));
+  const double distance = std::sqrt(double(sx) * sx + double(sy) * sy);  // for the skips only
   if (distance - c.radius > model_.max_range_m + kRangeSlack_m) return;
   const float occluded = occluded_below(distance - c.radius, model_.max_range_m);
   if (b <= 0.0f) {

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "core/base/mt19937_64.hpp"
@@ -66,7 +67,7 @@ class LrfScanner {
   void polygon_beams(const Polygon& polygon, const std::array<float, 8>& numerator, float occluded, int first,
                      int last);
   void edge_beams(const Edge& edge, float numerator, float occluded, int first, int last);
-  void sweep_edge(const Edge& edge);
+  void sweep_edge(const Edge& edge, double distance_m);  // distance_m: from the sensor
   void sweep_circle(const Circle& circle);
 
   LrfModel model_;
@@ -79,7 +80,8 @@ class LrfScanner {
   double heading_rad_ = 0;
   std::vector<float> dx_, dy_, dd_, fraction_;
   std::vector<HitKind> kind_;
-  std::vector<std::pair<float, int>> edge_order_;  // edges by distance from the sensor
+  // Edges by distance from the sensor (as a float, then index), with that distance.
+  std::vector<std::tuple<float, int, double>> edge_order_;
   lrf_detail::NoisePairs noise_pairs_;
   std::array<std::pair<int, int>, 3> ranges_{};
   int range_count_ = 0;
