@@ -73,12 +73,16 @@ double footprint_clearance(const Pose& pose, const Footprint& f, const std::vect
   return least;
 }
 
+double guard_sweep_radius_m(const Footprint& f, double forward_mps, double period_s) {
+  return 0.5 * std::hypot(f.length_m, f.width_m) + f.margin_m + std::abs(forward_mps) * period_s;
+}
+
 SafeCommand guard_motion(const Pose& pose, double v, double w, double period_s, const Footprint& f,
                          const std::vector<Vec2>& points) {
   if (points.empty()) return {v, w, false};
   // No point within the circle the footprint can sweep (half diagonal, margin, the arc's
   // length): nothing to check, which is the common case away from walls.
-  const double sweep_radius = 0.5 * std::hypot(f.length_m, f.width_m) + f.margin_m + std::abs(v) * period_s;
+  const double sweep_radius = guard_sweep_radius_m(f, v, period_s);
   double nearest2 = std::numeric_limits<double>::infinity();
   for (const Vec2& p : points) nearest2 = std::min(nearest2, (p - pose.position).squaredNorm());
   if (nearest2 > sweep_radius * sweep_radius) return {v, w, false};

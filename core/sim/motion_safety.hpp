@@ -40,6 +40,11 @@ double footprint_clearance(const Pose& pose, const Footprint& footprint, const s
 // clearance at least the margin, or, when the robot is already closer than that, does not
 // reduce it; (0, 0) when none does. So the guard never traps a robot that is already close:
 // moving away is always allowed.
+// The radius around the robot's centre that the footprint can sweep over `period_s` at
+// `forward_mps` (half diagonal, margin, the arc's length): guard_motion leaves a command alone
+// when no point is within it.
+double guard_sweep_radius_m(const Footprint& footprint, double forward_mps, double period_s);
+
 SafeCommand guard_motion(const Pose& pose, double forward_mps, double turn_rps, double period_s,
                          const Footprint& footprint, const std::vector<Vec2>& points);
 

@@ -67,6 +67,12 @@ RobotCommand RobotDrive::command(const ForceInputs& in, const LrfScan& scan, con
   if (config_.guard_motion) {
     const Footprint footprint{spec_.length_m, spec_.width_m, config_.guard_margin_m};
     const bool prepared = hits && hits->robot().position == in.robot.position;
+    // With every obstacle hit beyond the sweep radius (the prepared hits' least distance, less
+    // their tolerance and a slack far above the rounding) the guard leaves the command alone:
+    // the points need not be made.
+    if (prepared && std::sqrt(hits->least_distance2_m2()) - hits->tolerance_m() - 1e-8 >
+                        guard_sweep_radius_m(footprint, c.forward_mps, period_s))
+      return c;
     const std::vector<Vec2> points = prepared ? nearby_obstacle_points(scan, *hits, kGuardReach_m)
                                               : nearby_obstacle_points(scan, in.robot.position, kGuardReach_m);
     const SafeCommand safe = guard_motion(in.robot, c.forward_mps, c.turn_rps, period_s, footprint, points);

@@ -16,6 +16,7 @@
 #include "core/model/static_zones.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/motion_safety.hpp"
+#include "core/sim/robot.hpp"
 #include "core/sim/scan_hits.hpp"
 #include "core/sim/static_obstacle.hpp"
 #include "core/sim/world.hpp"
@@ -260,6 +261,44 @@ TEST(ScanHits, ClassifyStateGivesTheSameStateWithAndWithoutPreparedHits) {
   EXPECT_EQ(own.static_zones, prepared.static_zones);
   // The wall on the left reaches into the front-left sector and, 20 deg off the heading, into the front.
   EXPECT_EQ(own.static_zones, (std::vector<int>{1, 4}));
+}
+
+TEST(ScanHits, TheMotionGuardCommandsTheSameWithAndWithoutPreparedHits) {
+  // The drive skips the guard's points when the prepared hits show none within the sweep: the
+  // same command as the guard over the plain points, near walls and away from them, at rest and
+  // at full speed, and some commands really limited (the comparison is not vacuous).
+  int limited = 0, skipped = 0, poses = 0;
+  for (const char* name : {"test_narrow", "test_indoor", "test_outdoor"}) {
+    Scenario scenario = load_scenario(source_dir() / "scenarios" / (std::string(name) + ".json"));
+    Mt19937_64 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int pose = 0; pose < 400; ++pose, ++poses) {
+      scenario.robot_start = {uniform_in(scenario.bounds, rng), 2.0 * kPi * u(rng) - kPi};
+      const World world(scenario);
+      LrfScanner scanner(world, lrf_model(scenario.lrf.preset));
+      const LrfScan scan = scanner.scan(world, scenario.lrf.noise_stddev_m, &rng);
+      ForceInputs in;
+      in.robot = {world.robot().position, world.robot().heading_rad};
+      in.goal = in.robot.position + (0.5 + 3.0 * u(rng)) * unit_from_angle(2.0 * kPi * u(rng));
+      ScanHits hits;
+      hits.assign(scan, in.robot);
+      const Vec2 v_desired = 1.2 * u(rng) * unit_from_angle(in.robot.heading_rad + 0.6 * (u(rng) - 0.5));
+      SfgmParameters gains;
+      const RobotSpec spec;
+      RobotDrive plain(spec, DriveConfig{true, 0.03}), prepared(spec, DriveConfig{true, 0.03});
+      const RobotCommand a = plain.command(in, scan, v_desired, gains, 0.1, {}, nullptr);
+      const RobotCommand b = prepared.command(in, scan, v_desired, gains, 0.1, {}, &hits);
+      ASSERT_EQ(a.forward_mps, b.forward_mps) << name << " pose " << pose;
+      ASSERT_EQ(a.turn_rps, b.turn_rps) << name << " pose " << pose;
+      RobotDrive unguarded(spec, DriveConfig{false, 0.03});
+      const RobotCommand free = unguarded.command(in, scan, v_desired, gains, 0.1, {}, nullptr);
+      limited += free.forward_mps != a.forward_mps || free.turn_rps != a.turn_rps;
+      const Footprint footprint{spec.length_m, spec.width_m, 0.03};
+      skipped += std::sqrt(hits.least_distance2_m2()) > guard_sweep_radius_m(footprint, free.forward_mps, 0.1) + 1e-6;
+    }
+  }
+  EXPECT_GT(limited, poses / 50);
+  EXPECT_GT(skipped, poses / 4);
 }
 
 }  // namespace
