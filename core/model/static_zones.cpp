@@ -45,18 +45,15 @@ class ZoneBounder {
   // Bound of |exact r^2 - approximate r^2| for hits within `farthest_m`.
   double squared_error_m2() const { return squared_error_m2_; }
 
-  // False only where guess() finds no zone and leaves none open, without a branch: most hits
-  // near the robot (walls beside it) are in no zone, and guess()'s branches on them are
-  // unpredictable. Where guess() stops at sector i, the hit is not outside that sector's
-  // border and either near it or within the sector's reach: the test below holds there.
+  // False only for hits certainly in no zone, without a branch: most hits near the robot (walls
+  // beside it) are in none, and guess()'s branches on them are unpredictable. A hit can be in
+  // a zone only within the side reach, within the front-side reach and not certainly beyond
+  // the 60 deg border, or within the front reach and not certainly beyond the 20 deg border.
   bool may_be_in_zone(double f, double l, double d2) const {
     const double side = std::abs(l);
-    bool maybe = false;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double inside = f * sin_[i] - side * cos_[i];
-      maybe = maybe | ((inside >= -border_error_m_) & ((d2 < high_[i]) | (inside <= border_error_m_)));
-    }
-    return maybe;
+    const bool front_side = f * sin_[1] - side * cos_[1] >= -border_error_m_;
+    const bool front = f * sin_[0] - side * cos_[0] >= -border_error_m_;
+    return (d2 < high_[2]) | ((d2 < high_[1]) & front_side) | ((d2 < high_[0]) & front);
   }
 
   ZoneGuess guess(double f, double l, double d2) const {
@@ -168,16 +165,38 @@ std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits
   // certain, and the hits pass 2 must test exactly.
   ZoneCandidates candidates(error2);
   bool any_open = false;
-  hits.for_each_near(longest, [&](std::size_t k) {
-    const double d2 = hits.distance2_m2(k), f = hits.forward_m(k), l = hits.left_m(k);
-    if (!(tried(k) & (d2 < longest2) & bounder.may_be_in_zone(f, l, d2))) return;
-    const ZoneGuess z = bounder.guess(f, l, d2);
+  auto add = [&](std::size_t k) {
+    const double d2 = hits.distance2_m2(k);
+    const ZoneGuess z = bounder.guess(hits.forward_m(k), hits.left_m(k), d2);
     any_open = any_open || z.open;
     if (z.open)
       candidates.add_open(k);
     else if (z.zone >= 0)
       candidates.add_certain(k, z.zone, d2);
-  });
+  };
+  auto maybe = [&](std::size_t k) {
+    const double d2 = hits.distance2_m2(k);
+    return tried(k) & (d2 < longest2) & bounder.may_be_in_zone(hits.forward_m(k), hits.left_m(k), d2);
+  };
+  if (longest <= hits.near_m()) {
+    // The near hits in chunks: those that may be in a zone listed without a branch, then guessed.
+    const std::vector<int>& near = hits.near_beams();
+    std::array<std::size_t, 64> chunk{};
+    for (std::size_t start = 0; start < near.size(); start += chunk.size()) {
+      const std::size_t end = std::min(near.size(), start + chunk.size());
+      std::size_t listed = 0;
+      for (std::size_t j = start; j < end; ++j) {
+        const auto k = static_cast<std::size_t>(near[j]);
+        chunk[listed] = k;
+        listed += static_cast<std::size_t>(maybe(k));
+      }
+      for (std::size_t i = 0; i < listed; ++i) add(chunk[i]);
+    }
+  } else {
+    hits.for_each_near(longest, [&](std::size_t k) {
+      if (maybe(k)) add(k);
+    });
+  }
   const std::array<double, 5>& upper = candidates.upper();
   if (!candidates.overflowed()) {
     // The exact test for the open hits and for those that may be their zone's closest (in beam

@@ -46,6 +46,9 @@ class ScanHits {
         if (obstacle(k) && distance2_m2(k) <= r2) visit(k);
     }
   }
+  // The obstacle beams for_each_near() visits for a radius up to near_m(), in beam order.
+  const std::vector<int>& near_beams() const { return near_; }
+  double near_m() const { return near_m_; }
   // The least approximate squared distance of an obstacle hit (+inf without one).
   double least_distance2_m2() const { return least_distance2_m2_; }
 
