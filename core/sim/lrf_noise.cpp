@@ -47,6 +47,22 @@ double exact_from_u32(std::uint64_t value) {
   return d - 0x1p52;
 }
 
+// u[i] = generate_canonical of the engine output that words[i] tempers to, for i < count: a
+// loop of integer operations and exact conversions the compiler vectorizes, built for AVX2 as
+// well where the compiler can clone it (the machine picks the clone when the program loads).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SFGM_NOISE_NO_CLONES  // an ifunc resolver runs before the sanitizer is set up
+#endif
+#endif
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(SFGM_NOISE_NO_CLONES) && \
+    (!defined(__clang__) || __clang_major__ >= 14)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void uniforms_of_words(const std::uint64_t* words, std::size_t count, double* u) {
+  for (std::size_t i = 0; i < count; ++i) u[i] = canonical_from_bits(Mt19937_64::temper(words[i]));
+}
+
 // One candidate pair of the polar method from two uniforms; accepted when r2 is in (0, 1].
 struct Candidate {
   double x, y, r2;
@@ -76,7 +92,7 @@ std::size_t draw_pending_pairs(Mt19937_64& rng, NoisePairs& pairs, std::size_t p
   }
   pairs.uniforms.resize(2 * candidates);
   double* u = pairs.uniforms.data();
-  for (std::size_t i = 0; i < 2 * candidates; ++i) u[i] = canonical_from_bits(Mt19937_64::temper(words.data[i]));
+  uniforms_of_words(words.data, 2 * candidates, u);
   std::size_t q = 0;
   for (; q < candidates && p < count; ++q) {
     const Candidate c = candidate_of(u[2 * q], u[2 * q + 1]);
