@@ -178,25 +178,7 @@ std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits
     const double d2 = hits.distance2_m2(k);
     return tried(k) & (d2 < longest2) & bounder.may_be_in_zone(hits.forward_m(k), hits.left_m(k), d2);
   };
-  if (longest <= hits.near_m()) {
-    // The near hits in chunks: those that may be in a zone listed without a branch, then guessed.
-    const std::vector<int>& near = hits.near_beams();
-    std::array<std::size_t, 64> chunk{};
-    for (std::size_t start = 0; start < near.size(); start += chunk.size()) {
-      const std::size_t end = std::min(near.size(), start + chunk.size());
-      std::size_t listed = 0;
-      for (std::size_t j = start; j < end; ++j) {
-        const auto k = static_cast<std::size_t>(near[j]);
-        chunk[listed] = k;
-        listed += static_cast<std::size_t>(maybe(k));
-      }
-      for (std::size_t i = 0; i < listed; ++i) add(chunk[i]);
-    }
-  } else {
-    hits.for_each_near(longest, [&](std::size_t k) {
-      if (maybe(k)) add(k);
-    });
-  }
+  hits.for_each_near_kept(longest, maybe, add);
   const std::array<double, 5>& upper = candidates.upper();
   if (!candidates.overflowed()) {
     // The exact test for the open hits and for those that may be their zone's closest (in beam

@@ -11,6 +11,8 @@
 // made once per beam layout: no trigonometry per beam. It stays within tolerance_m() of the
 // exact hit point's offset from the robot, turned into the robot's frame; the difference is
 // rounding, about 1e-12 m for a 30 m range at headings of thousands of radians.
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -46,9 +48,26 @@ class ScanHits {
         if (obstacle(k) && distance2_m2(k) <= r2) visit(k);
     }
   }
-  // The obstacle beams for_each_near() visits for a radius up to near_m(), in beam order.
-  const std::vector<int>& near_beams() const { return near_; }
-  double near_m() const { return near_m_; }
+  // for_each_near() for the beams that `keep(k)` also holds for: keep is evaluated on every
+  // beam within the radius and its result is not branched on (callers' filters reject most
+  // near hits, unpredictably); the kept beams are listed in chunks and visited in beam order.
+  template <class Keep, class Visit>
+  void for_each_near_kept(double radius_m, Keep&& keep, Visit&& visit) const {
+    const double r2 = radius_m * radius_m;
+    const bool listed = radius_m <= near_m_;
+    const std::size_t total = listed ? near_.size() : size();
+    std::array<std::size_t, 64> chunk{};
+    for (std::size_t start = 0; start < total; start += chunk.size()) {
+      const std::size_t end = std::min(total, start + chunk.size());
+      std::size_t kept = 0;
+      for (std::size_t j = start; j < end; ++j) {
+        const std::size_t k = listed ? static_cast<std::size_t>(near_[j]) : j;
+        chunk[kept] = k;
+        kept += static_cast<std::size_t>((listed | obstacle(k)) & (distance2_m2(k) <= r2) & keep(k));
+      }
+      for (std::size_t i = 0; i < kept; ++i) visit(chunk[i]);
+    }
+  }
   // The least approximate squared distance of an obstacle hit (+inf without one).
   double least_distance2_m2() const { return least_distance2_m2_; }
 

@@ -60,10 +60,10 @@ std::optional<Vec2> reaching_point(const LrfScan& scan, const ScanHits& hits, co
   const bool prefilter = std::min(a, b) > 0.0;
   const double margin = prefilter ? 1e3 * (hits.tolerance_m() + kSlack) * std::max(a, b) / std::min(a, b) : 0.0;
   const double inverse_a = prefilter ? 1.0 / (a + margin) : 0.0, inverse_b = prefilter ? 1.0 / (b + margin) : 0.0;
-  auto tried = [&](std::size_t k) {
-    if (scan.ranges_m[k] > reach_range_m) return false;
+  auto tried = [&](std::size_t k) {  // without a branch: see ScanHits::for_each_near_kept
     const double u = hits.forward_m(k) * inverse_a, v = hits.left_m(k) * inverse_b;
-    return !prefilter || u * u + v * v <= 1.0;
+    const bool in_range = !(scan.ranges_m[k] > reach_range_m), inside = !prefilter || u * u + v * v <= 1.0;
+    return in_range & inside;
   };
   // Every hit inside the larger ellipse is within its major semi-axis of the centre.
   const double radius = prefilter ? (std::max(a, b) + margin) * (1.0 + 1e-9) : kInf;
@@ -76,8 +76,7 @@ std::optional<Vec2> reaching_point(const LrfScan& scan, const ScanHits& hits, co
   bool overflowed = false;
   double greatest = -kInf;
   bool any = false;
-  hits.for_each_near(radius, [&](std::size_t k) {
-    if (!tried(k)) return;
+  hits.for_each_near_kept(radius, tried, [&](std::size_t k) {
     any = true;
     const ReachBounds bounds = bounder.bounds(hits, k);
     if (bounds.lower > greatest) {
