@@ -113,7 +113,7 @@ class Episode {
   // The decision's reward (core/model/reward.hpp), read after sensing the new state.
   RewardTerms reward_of(const Observation& before, const ForceBreakdown& forces, const RobotCommand& command) const;
   // Appends the frame (and, at the end, a terminal frame) to the trajectory.
-  void record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
+  void record(Frame&& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
