@@ -1,8 +1,11 @@
-// The analytic scan's inner loops: b2PolygonShape::RayCast and b2EdgeShape::RayCast on each
-// beam of an interval (declared in core/sim/lrf_scan.hpp). Four beams at a time in SSE: the
-// same float operations in the same order as the scalar loops (and Box2D), so the same
-// fractions bit for bit; the branches become masks, and a lane that misses keeps computing
-// but is not written.
+// The analytic scan's inner loops: b2PolygonShape::RayCast, b2EdgeShape::RayCast and
+// b2CircleShape::RayCast on each beam of an interval (declared in core/sim/lrf_scan.hpp).
+// Four beams at a time in SSE: the same float operations in the same order as the scalar
+// loops (and Box2D), so the same fractions bit for bit; the branches become masks, and a lane
+// that misses keeps computing but is not written.
+#include <box2d/b2_common.h>
+
+#include <cmath>
 #include <cstddef>
 
 #include "core/sim/lrf_scan.hpp"
@@ -125,6 +128,51 @@ void LrfScanner::edge_beams(const Edge& e, float numerator, float occluded, int 
     if (t < fraction_[b]) {
       fraction_[b] = t;
       kind_[b] = HitKind::obstacle;
+    }
+  }
+}
+
+void LrfScanner::circle_beams(const Circle& c, float sx, float sy, float b, float occluded, int first, int last) {
+  int k = first;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), occluded4 = _mm_set1_ps(occluded), epsilon = _mm_set1_ps(b2_epsilon);
+  const __m128 sx4 = _mm_set1_ps(sx), sy4 = _mm_set1_ps(sy), b4 = _mm_set1_ps(b);
+  for (; k + 3 <= last; k += 4) {
+    const auto i = static_cast<std::size_t>(k);
+    const __m128 fraction = _mm_loadu_ps(fraction_.data() + i);
+    const __m128 cc =
+        _mm_add_ps(_mm_mul_ps(sx4, _mm_loadu_ps(dx_.data() + i)), _mm_mul_ps(sy4, _mm_loadu_ps(dy_.data() + i)));
+    const __m128 rr = _mm_loadu_ps(dd_.data() + i);
+    const __m128 sigma = _mm_sub_ps(_mm_mul_ps(cc, cc), _mm_mul_ps(rr, b4));
+    const __m128 a = _mm_sub_ps(zero, _mm_add_ps(cc, _mm_sqrt_ps(sigma)));  // -(cc + sqrt(sigma))
+    const __m128 t = _mm_div_ps(a, rr);
+    // The scalar loop's skips (occluded, no real root, a degenerate beam, behind the start or
+    // beyond the closest so far) and its update when nearer.
+    __m128 miss = _mm_or_ps(_mm_cmplt_ps(fraction, occluded4), _mm_cmplt_ps(sigma, zero));
+    miss = _mm_or_ps(miss, _mm_or_ps(_mm_cmplt_ps(rr, epsilon), _mm_cmpnle_ps(zero, a)));
+    miss = _mm_or_ps(miss, _mm_cmpnle_ps(a, _mm_mul_ps(fraction, rr)));
+    const __m128 hit = _mm_andnot_ps(miss, _mm_cmplt_ps(t, fraction));
+    const int lanes = _mm_movemask_ps(hit);
+    if (lanes == 0) continue;
+    _mm_storeu_ps(fraction_.data() + i, _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, fraction)));
+    for (std::size_t lane = 0; lane < 4; ++lane)
+      if (lanes & (1 << lane)) kind_[i + lane] = c.kind;
+  }
+#endif
+  for (; k <= last; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (fraction_[i] < occluded) continue;
+    const float cc = sx * dx_[i] + sy * dy_[i];
+    const float rr = dd_[i];
+    const float sigma = cc * cc - rr * b;
+    if (sigma < 0.0f || rr < b2_epsilon) continue;
+    float a = -(cc + std::sqrt(sigma));
+    if (0.0f <= a && a <= fraction_[i] * rr) {
+      a /= rr;
+      if (a < fraction_[i]) {
+        fraction_[i] = a;
+        kind_[i] = c.kind;
+      }
     }
   }
 }

@@ -269,24 +269,9 @@ void LrfScanner::sweep_circle(const Circle& c) {
     const double half = std::asin(std::min(1.0, c.radius / distance));
     add_ranges(relative_angle(c.x, c.y, p1x_, p1y_, heading_rad_), -half, half);
   }
-  for (int r = 0; r < range_count_; ++r) {
-    for (int k = ranges_[static_cast<std::size_t>(r)].first; k <= ranges_[static_cast<std::size_t>(r)].second; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      if (fraction_[i] < occluded) continue;
-      const float cc = sx * dx_[i] + sy * dy_[i];
-      const float rr = dd_[i];
-      const float sigma = cc * cc - rr * b;
-      if (sigma < 0.0f || rr < b2_epsilon) continue;
-      float a = -(cc + std::sqrt(sigma));
-      if (0.0f <= a && a <= fraction_[i] * rr) {
-        a /= rr;
-        if (a < fraction_[i]) {
-          fraction_[i] = a;
-          kind_[i] = c.kind;
-        }
-      }
-    }
-  }
+  for (int r = 0; r < range_count_; ++r)
+    circle_beams(c, sx, sy, b, occluded, ranges_[static_cast<std::size_t>(r)].first,
+                 ranges_[static_cast<std::size_t>(r)].second);
 }
 
 }  // namespace sfgm

@@ -67,6 +67,8 @@ class LrfScanner {
   void polygon_beams(const Polygon& polygon, const std::array<float, 8>& numerator, float occluded, int first,
                      int last);
   void edge_beams(const Edge& edge, float numerator, float occluded, int first, int last);
+  // (sx, sy) = p1 - centre and b = |p1 - centre|^2 - radius^2, as b2CircleShape::RayCast has them.
+  void circle_beams(const Circle& circle, float sx, float sy, float b, float occluded, int first, int last);
   void sweep_edge(const Edge& edge, double distance_m);  // distance_m: from the sensor
   void sweep_circle(const Circle& circle);
 
