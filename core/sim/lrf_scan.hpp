@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "core/base/mt19937_64.hpp"
@@ -31,7 +32,7 @@ namespace lrf_detail {
 // The accepted uniform pairs of the range noise of one scan and the normals made of them
 // (finish_ranges_batched).
 struct NoisePairs {
-  std::vector<double> x, y, r2, normals;
+  std::vector<double> uniforms, x, y, r2, logs, normals;
 };
 }  // namespace lrf_detail
 
@@ -61,7 +62,14 @@ class LrfScanner {
   void begin_fan(const World& world, LrfScan& out);
   void add_ranges(double centre_rel_rad, double low_rad, double high_rad);
   void sweep_polygon(const Polygon& polygon);
-  void sweep_edge(const Edge& edge);
+  // Beams first..last against one polygon or edge (lrf_beams.cpp); numerator[i] is face i's
+  // n . (v - p1), and beams nearer than `occluded` are skipped.
+  void polygon_beams(const Polygon& polygon, const std::array<float, 8>& numerator, float occluded, int first,
+                     int last);
+  void edge_beams(const Edge& edge, float numerator, float occluded, int first, int last);
+  // (sx, sy) = p1 - centre and b = |p1 - centre|^2 - radius^2, as b2CircleShape::RayCast has them.
+  void circle_beams(const Circle& circle, float sx, float sy, float b, float occluded, int first, int last);
+  void sweep_edge(const Edge& edge, double distance_m);  // distance_m: from the sensor
   void sweep_circle(const Circle& circle);
 
   LrfModel model_;
@@ -74,7 +82,8 @@ class LrfScanner {
   double heading_rad_ = 0;
   std::vector<float> dx_, dy_, dd_, fraction_;
   std::vector<HitKind> kind_;
-  std::vector<std::pair<float, int>> edge_order_;  // edges by distance from the sensor
+  // Edges by distance from the sensor (as a float, then index), with that distance.
+  std::vector<std::tuple<float, int, double>> edge_order_;
   lrf_detail::NoisePairs noise_pairs_;
   std::array<std::pair<int, int>, 3> ranges_{};
   int range_count_ = 0;

@@ -1,8 +1,10 @@
 #include "core/sim/static_obstacle.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sfgm {
 namespace {
@@ -58,35 +60,58 @@ std::optional<Vec2> reaching_point(const LrfScan& scan, const ScanHits& hits, co
   const bool prefilter = std::min(a, b) > 0.0;
   const double margin = prefilter ? 1e3 * (hits.tolerance_m() + kSlack) * std::max(a, b) / std::min(a, b) : 0.0;
   const double inverse_a = prefilter ? 1.0 / (a + margin) : 0.0, inverse_b = prefilter ? 1.0 / (b + margin) : 0.0;
-  auto tried = [&](std::size_t k) {
-    if (scan.ranges_m[k] > reach_range_m) return false;
+  auto tried = [&](std::size_t k) {  // without a branch: see ScanHits::for_each_near_kept
     const double u = hits.forward_m(k) * inverse_a, v = hits.left_m(k) * inverse_b;
-    return !prefilter || u * u + v * v <= 1.0;
+    const bool in_range = !(scan.ranges_m[k] > reach_range_m), inside = !prefilter || u * u + v * v <= 1.0;
+    return in_range & inside;
   };
   // Every hit inside the larger ellipse is within its major semi-axis of the centre.
   const double radius = prefilter ? (std::max(a, b) + margin) * (1.0 + 1e-9) : kInf;
-  // Pass 1: a lower bound of the greatest reach.
+  // One pass: a lower bound of the greatest reach, and the hits whose reach may be the greatest
+  // (their upper bound above 0 and not below the lower bound so far; pruned, in beam order,
+  // as it rises). Past kCapacity of them, a second pass over the beams finds them instead.
+  constexpr std::size_t kCapacity = 32;
+  std::array<std::pair<std::size_t, double>, kCapacity> candidates{};
+  std::size_t count = 0;
+  bool overflowed = false;
   double greatest = -kInf;
   bool any = false;
-  hits.for_each_near(radius, [&](std::size_t k) {
-    if (!tried(k)) return;
+  hits.for_each_near_kept(radius, tried, [&](std::size_t k) {
     any = true;
-    greatest = std::max(greatest, bounder.bounds(hits, k).lower);
+    const ReachBounds bounds = bounder.bounds(hits, k);
+    if (bounds.lower > greatest) {
+      greatest = bounds.lower;
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < count; ++i)
+        if (candidates[i].second >= greatest) candidates[kept++] = candidates[i];
+      count = kept;
+    }
+    if (!(bounds.upper > 0.0 && bounds.upper >= greatest)) return;
+    if (count == kCapacity)
+      overflowed = true;
+    else
+      candidates[count++] = {k, bounds.upper};
   });
   if (!any) return std::nullopt;
-  // Pass 2: the exact loop over the hits whose reach may be the greatest.
+  // The exact loop over the hits whose reach may be the greatest.
   double best = 0.0;
   std::optional<Vec2> reaching;
-  hits.for_each_near(radius, [&](std::size_t k) {
-    if (!tried(k)) return;
-    const double upper = bounder.bounds(hits, k).upper;
-    if (!(upper > 0.0 && upper >= greatest)) return;
+  auto exact = [&](std::size_t k) {
     const Vec2 p = scan.hit_point(static_cast<int>(k));
     const double reach = exact_reach(p, robot, c);
     if (reach > best) {
       best = reach;
       reaching = p;
     }
+  };
+  if (!overflowed) {
+    for (std::size_t i = 0; i < count; ++i) exact(candidates[i].first);
+    return reaching;
+  }
+  hits.for_each_near(radius, [&](std::size_t k) {
+    if (!tried(k)) return;
+    const double upper = bounder.bounds(hits, k).upper;
+    if (upper > 0.0 && upper >= greatest) exact(k);
   });
   return reaching;
 }
