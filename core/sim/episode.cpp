@@ -210,17 +210,16 @@ void Episode::advance(const RobotCommand& command) {
     world_->command_partner(hold_partner ? held(world_->partner().position) : partner_velocity);
     partner_timer.stop();
     StageTimer crowd_timer(profile_, Stage::pedestrians);
-    std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    const std::vector<Vec2>& velocities = crowd_.update(*world_, dt, rng_);
     crowd_timer.stop();
-    if (hand_ && hand_->agent == Hand::Agent::person && hand_->person >= 0 &&
-        static_cast<std::size_t>(hand_->person) < velocities.size())
-      velocities[static_cast<std::size_t>(hand_->person)] = held(world_->person(hand_->person).position);
+    const int held_person = hand_ && hand_->agent == Hand::Agent::person ? hand_->person : -1;
     const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) {
-      if (crowd_.has_left(static_cast<int>(i)))
-        world_->remove_person(static_cast<int>(i));
+      const int person = static_cast<int>(i);
+      if (crowd_.has_left(person))
+        world_->remove_person(person);
       else
-        world_->command_person(static_cast<int>(i), velocities[i]);
+        world_->command_person(person, person == held_person ? held(world_->person(person).position) : velocities[i]);
     }
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);

@@ -128,9 +128,8 @@ bool Crowd::walking_to_goal(int index) const {
   return spec.kind == PersonKind::free || (spec.kind == PersonKind::route && !s.route_finished);
 }
 
-std::vector<Crowd::Intent> Crowd::intents(const World& world) const {
-  std::vector<Intent> all;
-  all.reserve(people_.size() + 2);
+void Crowd::fill_intents(const World& world, std::vector<Intent>& all) const {
+  all.clear();
   // The robot and its partner have the right of way over the people (a guided pair, as
   // people already give the robot a wider berth); among people the lower index has it.
   const AgentState& robot = world.robot();
@@ -142,7 +141,6 @@ std::vector<Crowd::Intent> Crowd::intents(const World& world) const {
     const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
     all.push_back({now_.people[j], way, 2 + static_cast<int>(j)});
   }
-  return all;
 }
 
 namespace {
@@ -158,7 +156,8 @@ bool faces(const SocialAgent& self, const Vec2& way, const SocialAgent& other, c
 }  // namespace
 
 void Crowd::resolve_face_offs(const World& world, double dt_s) {
-  const std::vector<Intent> everyone = intents(world);
+  fill_intents(world, intents_);  // refilled in place
+  const std::vector<Intent>& everyone = intents_;
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -286,7 +285,7 @@ std::vector<PersonForces> Crowd::forces_now(const World& world) const {
   return out;
 }
 
-std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
+const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
   const int count = static_cast<int>(people_.size());
   if (!initialised_) {
     for (int i = 0; i < count; ++i)
@@ -300,16 +299,16 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
   resolve_face_offs(world, dt_s);
-  std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
+  velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
     if (!moves_now(i, world.time_s())) continue;
     const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_);
-    velocities[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
+    velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i)
-    states_[static_cast<std::size_t>(i)].velocity = velocities[static_cast<std::size_t>(i)];
-  return velocities;
+    states_[static_cast<std::size_t>(i)].velocity = velocities_[static_cast<std::size_t>(i)];
+  return velocities_;
 }
 
 }  // namespace sfgm
