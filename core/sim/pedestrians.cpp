@@ -10,8 +10,6 @@
 namespace sfgm {
 namespace {
 
-SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
-
 Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
   const double speed = v.norm();
   if (max_speed_mps <= 0.0) return {0.0, 0.0};
@@ -23,9 +21,10 @@ Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
       walls_(wall_geometry(scenario)),
-      now_{std::vector<SocialAgent>(scenario.people.size()), {}, {}},
+      now_{0.0, std::vector<SocialAgent>(scenario.people.size()), {}, {}},
       model_(model),
-      states_(scenario.people.size()) {
+      states_(scenario.people.size()),
+      pairs_(pair_count(scenario.people.size())) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -208,83 +207,6 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   }
 }
 
-Vec2 Crowd::social_acceleration(int index, const Snapshot& now, PersonForces* terms) const {
-  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
-  const PersonState& s = states_[static_cast<std::size_t>(index)];
-  const SocialAgent& self = now.people[static_cast<std::size_t>(index)];
-  PersonForces unused;
-  PersonForces& t = terms != nullptr ? *terms : unused;
-
-  // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint; one who
-  // gives way backs off along his yield direction instead.
-  const Vec2 to_goal = s.goal - self.position;
-  Vec2 e = unit_or_zero(to_goal);
-  double v0 = spec.speed_mps;
-  if (spec.kind == PersonKind::route && s.route_finished)
-    v0 *= std::min(1.0, to_goal.norm() / model_.arrival_distance_m);
-  if (s.yield_left_s > 0.0) {
-    e = s.yield_direction;
-    v0 = model_.yield_speed_share * spec.speed_mps;
-  }
-  // The anisotropy looks along the walking direction (the desired one while walking).
-  const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
-  double headway = 1.0;
-  for (std::size_t j = 0; j < now.people.size(); ++j)
-    if (static_cast<int>(j) != index)
-      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
-  Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
-  t.goal = a;
-
-  // Summed into `a` in the same order as always (the golden hashes); each term on the side.
-  auto add = [&a](Vec2& term, const Vec2& f) {
-    a += f;
-    term += f;
-  };
-  const double lambda = model_.person_anisotropy;
-  for (std::size_t j = 0; j < now.people.size(); ++j) {
-    if (static_cast<int>(j) == index) continue;
-    const SocialAgent& other = now.people[j];
-    add(t.people, agent_repulsion(self, heading, other, model_.person_strength_mps2, model_.person_range_m, lambda));
-    add(t.anticipation, collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_));
-  }
-  add(t.people,
-      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.partner, model_.person_passing_clearance_m, model_));
-
-  // The robot: stronger and longer-ranged, and a wider passing clearance.
-  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
-
-  add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
-  return a;
-}
-
-void Crowd::take_snapshot(const World& world, Snapshot& now) {
-  now.people.resize(static_cast<std::size_t>(world.person_count()));
-  for (int i = 0; i < world.person_count(); ++i)
-    now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
-  now.robot = social_agent(world.robot());
-  now.partner = social_agent(world.partner());
-}
-
-bool Crowd::moves_now(int index, double time_s) const {
-  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
-  // A start delay (format 2): he stands where he is until then.
-  return spec.kind != PersonKind::static_person && !states_[static_cast<std::size_t>(index)].left &&
-         time_s >= spec.start_delay_s;
-}
-
-std::vector<PersonForces> Crowd::forces_now(const World& world) const {
-  Snapshot now;
-  take_snapshot(world, now);
-  std::vector<PersonForces> out(people_.size());
-  for (int i = 0; i < static_cast<int>(people_.size()); ++i)
-    if (moves_now(i, world.time_s())) social_acceleration(i, now, &out[static_cast<std::size_t>(i)]);
-  return out;
-}
-
 const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
   const int count = static_cast<int>(people_.size());
   if (!initialised_) {
@@ -303,7 +225,7 @@ const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
     if (!moves_now(i, world.time_s())) continue;
-    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_);
+    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, pairs_);
     velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i)

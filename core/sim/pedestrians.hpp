@@ -87,13 +87,18 @@ class Crowd {
   void set_free_goal(int index, const World& world, const Vec2& position, Mt19937_64& rng);
   // Everyone as the social terms see them at one moment.
   struct Snapshot {
+    double time_s = 0.0;
     std::vector<SocialAgent> people;
     SocialAgent robot, partner;
   };
   static void take_snapshot(const World& world, Snapshot& now);
   bool moves_now(int index, double time_s) const;
   // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
-  Vec2 social_acceleration(int index, const Snapshot& now, PersonForces* terms = nullptr) const;
+  // `pairs` (pair_count(people) long) carries each pair's shared repulsion from the first of
+  // two moving people to the second; the callers go through the moving people in order.
+  Vec2 social_acceleration(int index, const Snapshot& now, std::vector<RepulsionPair>& pairs,
+                           PersonForces* terms = nullptr) const;
+  static std::size_t pair_count(std::size_t people);
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
   // This step's snapshot of everyone, taken before any velocity is computed.
@@ -102,6 +107,7 @@ class Crowd {
   std::vector<PersonState> states_;
   std::vector<Intent> intents_;  // this step's, kept so no step allocates
   std::vector<Vec2> velocities_;
+  std::vector<RepulsionPair> pairs_;
   bool initialised_ = false;
 };
 

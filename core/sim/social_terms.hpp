@@ -36,24 +36,39 @@ inline double anisotropy_weight(const Vec2& heading, const Vec2& towards_other, 
 
 }  // namespace social_detail
 
+// What both agents of a pair share in their repulsion (below): their distance d_ij and
+// A exp((r_ij - d_ij)/B). A negative distance marks a pair beyond the cut-off (or on top of
+// each other), where the term is zero. `away` is from one to the other, either way round.
+struct RepulsionPair {
+  double distance_m = -1.0;
+  double magnitude_mps2 = 0.0;
+};
+inline RepulsionPair repulsion_pair(const Vec2& away, double r_ij, double strength_mps2, double range_m) {
+  const double d2 = away.squaredNorm();
+  // Beyond 12 ranges the term is below 1e-5 of A: skipped, to keep crowds cheap. Pairs that
+  // far are told by the squared distance, without the root.
+  const double cutoff_m = 12.0 * range_m;
+  const double reach_m = r_ij + cutoff_m;
+  if (d2 > reach_m * reach_m * (1.0 + social_detail::kSquaredMargin)) return {};
+  const double d_ij = std::sqrt(d2);  // away.norm()
+  if (d_ij < 1e-9 || d_ij - r_ij > cutoff_m) return {};
+  // Helbing & Molnar 1995 / Helbing et al. 2000: A exp((r_ij - d_ij)/B).
+  return {d_ij, strength_mps2 * std::exp((r_ij - d_ij) / range_m)};
+}
+// One side of the pair: `away` from the other to self, weighted by self's heading w(phi).
+inline Vec2 repulsion_of(const RepulsionPair& pair, const Vec2& away, const Vec2& heading, double lambda) {
+  if (pair.distance_m < 0.0) return {0.0, 0.0};
+  const Vec2 n_ij = away / pair.distance_m;  // other -> self
+  return pair.magnitude_mps2 * social_detail::anisotropy_weight(heading, -n_ij, lambda) * n_ij;
+}
+
 // Repulsion A exp((r_ij - d_ij)/B) n_ij (lambda + (1 - lambda)(1 + cos phi)/2), with phi the
 // angle between `heading` (unit, or zero for isotropic) and the direction to `other`.
 inline Vec2 agent_repulsion(const SocialAgent& self, const Vec2& heading, const SocialAgent& other,
                             double strength_mps2, double range_m, double lambda) {
   const Vec2 away = self.position - other.position;
-  const double d2 = away.squaredNorm();
-  const double r_ij = self.radius_m + other.radius_m;
-  // Beyond 12 ranges the term is below 1e-5 of A: skipped, to keep crowds cheap. Most pairs
-  // of a crowd are that far: the squared distance tells without the root.
-  const double cutoff_m = 12.0 * range_m;
-  const double reach_m = r_ij + cutoff_m;
-  if (d2 > reach_m * reach_m * (1.0 + social_detail::kSquaredMargin)) return {0.0, 0.0};
-  const double d_ij = std::sqrt(d2);  // away.norm()
-  if (d_ij < 1e-9 || d_ij - r_ij > cutoff_m) return {0.0, 0.0};
-  const Vec2 n_ij = away / d_ij;  // other -> self
-  // Helbing & Molnar 1995 / Helbing et al. 2000: A exp((r_ij - d_ij)/B) n_ij w(phi).
-  return strength_mps2 * std::exp((r_ij - d_ij) / range_m) * social_detail::anisotropy_weight(heading, -n_ij, lambda) *
-         n_ij;
+  return repulsion_of(repulsion_pair(away, self.radius_m + other.radius_m, strength_mps2, range_m), away, heading,
+                      lambda);
 }
 
 // Look-ahead: if self and other keep their velocities and come closer than their radii plus

@@ -1,0 +1,112 @@
+// The crowd's social force sum (pedestrians.hpp): every person's acceleration from one
+// snapshot of everyone, the repulsion of each pair of walkers computed once for both.
+#include <algorithm>
+#include <cmath>
+
+#include "core/sim/pedestrians.hpp"
+#include "core/sim/world.hpp"
+
+namespace sfgm {
+namespace {
+
+SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
+
+// Pair (lo, hi), lo < hi, of a triangular table.
+std::size_t pair_slot(std::size_t lo, std::size_t hi) { return hi * (hi - 1) / 2 + lo; }
+
+}  // namespace
+
+Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<RepulsionPair>& pairs,
+                                PersonForces* terms) const {
+  const std::size_t i = static_cast<std::size_t>(index);
+  const PersonSpec& spec = people_[i];
+  const PersonState& s = states_[i];
+  const SocialAgent& self = now.people[i];
+  PersonForces unused;
+  PersonForces& t = terms != nullptr ? *terms : unused;
+
+  // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint; one who
+  // gives way backs off along his yield direction instead.
+  const Vec2 to_goal = s.goal - self.position;
+  Vec2 e = unit_or_zero(to_goal);
+  double v0 = spec.speed_mps;
+  if (spec.kind == PersonKind::route && s.route_finished)
+    v0 *= std::min(1.0, to_goal.norm() / model_.arrival_distance_m);
+  if (s.yield_left_s > 0.0) {
+    e = s.yield_direction;
+    v0 = model_.yield_speed_share * spec.speed_mps;
+  }
+  // The anisotropy looks along the walking direction (the desired one while walking).
+  const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
+  double headway = 1.0;
+  for (std::size_t j = 0; j < now.people.size(); ++j)
+    if (j != i) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
+  headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+  Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
+  t.goal = a;
+
+  // Summed into `a` in the same order as always (the golden hashes); each term on the side.
+  auto add = [&a](Vec2& term, const Vec2& f) {
+    a += f;
+    term += f;
+  };
+  const double lambda = model_.person_anisotropy;
+  for (std::size_t j = 0; j < now.people.size(); ++j) {
+    if (j == i) continue;
+    const SocialAgent& other = now.people[j];
+    const Vec2 away = self.position - other.position;
+    // The pair's distance and exponential are the same both ways round (the same squares
+    // and sums): whoever of two moving people comes first leaves them for the other.
+    const bool other_moves = moves_now(static_cast<int>(j), now.time_s);
+    RepulsionPair pair;
+    if (j < i && other_moves) {
+      pair = pairs[pair_slot(j, i)];
+    } else {
+      pair = repulsion_pair(away, self.radius_m + other.radius_m, model_.person_strength_mps2, model_.person_range_m);
+      if (other_moves) pairs[pair_slot(i, j)] = pair;
+    }
+    add(t.people, repulsion_of(pair, away, heading, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_));
+  }
+  add(t.people,
+      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
+  add(t.anticipation, collision_anticipation(self, heading, now.partner, model_.person_passing_clearance_m, model_));
+
+  // The robot: stronger and longer-ranged, and a wider passing clearance.
+  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
+  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
+
+  add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
+  return a;
+}
+
+void Crowd::take_snapshot(const World& world, Snapshot& now) {
+  now.time_s = world.time_s();
+  now.people.resize(static_cast<std::size_t>(world.person_count()));
+  for (int i = 0; i < world.person_count(); ++i)
+    now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
+  now.robot = social_agent(world.robot());
+  now.partner = social_agent(world.partner());
+}
+
+bool Crowd::moves_now(int index, double time_s) const {
+  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
+  // A start delay (format 2): he stands where he is until then.
+  return spec.kind != PersonKind::static_person && !states_[static_cast<std::size_t>(index)].left &&
+         time_s >= spec.start_delay_s;
+}
+
+std::size_t Crowd::pair_count(std::size_t people) { return people * (people - std::min<std::size_t>(people, 1)) / 2; }
+
+std::vector<PersonForces> Crowd::forces_now(const World& world) const {
+  Snapshot now;
+  take_snapshot(world, now);
+  std::vector<RepulsionPair> pairs(pair_count(people_.size()));
+  std::vector<PersonForces> out(people_.size());
+  for (int i = 0; i < static_cast<int>(people_.size()); ++i)
+    if (moves_now(i, now.time_s)) social_acceleration(i, now, pairs, &out[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+}  // namespace sfgm
