@@ -83,6 +83,7 @@ class World::ContactRecorder : public b2ContactListener {
 World::World(const Scenario& scenario, RobotSpec robot)
     : scenario_(scenario),
       robot_spec_(robot),
+      robot_radius_m_(0.5 * std::hypot(robot.length_m, robot.width_m)),
       physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       contacts_(std::make_unique<ContactRecorder>(*this)) {
   physics_->SetContactListener(contacts_.get());
@@ -247,7 +248,7 @@ AgentState World::robot() const {
   s.position = from_b2(robot_->GetPosition());
   s.velocity = from_b2(robot_->GetLinearVelocity());
   s.heading_rad = robot_->GetAngle();
-  s.radius_m = 0.5 * std::hypot(robot_spec_.length_m, robot_spec_.width_m);
+  s.radius_m = robot_radius_m_;
   return s;
 }
 
@@ -305,3 +306,13 @@ bool World::point_in_obstacle(const Vec2& point, double clearance_m) const {
 }
 
 }  // namespace sfgm
+
+// Box2D's profiling clock, which only fills b2World::GetProfile() (read nowhere here), made a
+// no-op. The library's b2Timer reads gettimeofday seven times per island and step (each awake
+// body alone is an island): about 170 calls and 10 us of a 45 us decision of test_outdoor.
+// The executable's definitions take the place of libbox2d.so's (ELF symbol interposition:
+// the library calls them through its PLT); the simulation never sees the clock, so every
+// trajectory is the same. Here, beside World, so every program that steps a world links it.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }

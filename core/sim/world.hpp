@@ -66,6 +66,7 @@ class World {
   class ContactRecorder;
   Scenario scenario_;
   RobotSpec robot_spec_;
+  double robot_radius_m_;  // of the disc round its footprint, as robot() reports it
   std::unique_ptr<b2World> physics_;
   std::unique_ptr<ContactRecorder> contacts_;
   std::vector<std::unique_ptr<BodyRef>> tags_;  // fixture user data, owned here

@@ -100,6 +100,22 @@ void BM_DecisionStep(benchmark::State& state) {
 }
 BENCHMARK(BM_DecisionStep);
 
+// One physics step of test_outdoor's ten people (the pedestrian model alone, on the world as
+// 5 s into an episode; Episode::advance calls it twice a decision).
+void BM_CrowdStepOutdoor(benchmark::State& state) {
+  const sfgm::Scenario s = shipped("test_outdoor");
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  sfgm::Episode episode(s, 1, config);
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
+  for (int i = 0; i < 50 && !episode.done(); ++i) episode.step(d);
+  sfgm::Crowd crowd = episode.crowd();
+  sfgm::Mt19937_64 rng(1);
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.update(episode.world(), config.physics_step_s, rng).data());
+  state.SetItemsProcessed(state.iterations() * s.people.size());
+}
+BENCHMARK(BM_CrowdStepOutdoor);
+
 void BM_PlanPath(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_narrow");
   for (auto _ : state) benchmark::DoNotOptimize(sfgm::plan_path(s, s.robot_start.position, s.goal.position));

@@ -140,5 +140,21 @@ TEST(World, ExactDistanceToObstacles) {
   EXPECT_NEAR(closest.y(), 2.0, 1e-12);
 }
 
+// Box2D's profiling clock is World's no-op (world.cpp): the library's own would read the
+// time of day seven times per island and step, for a profile nothing reads.
+TEST(World, StepsWithoutReadingBox2DsProfilingClock) {
+  World world(wall_ahead(50.0));
+  // Each step takes microseconds: the library's clock (1 us resolution) would add up to more
+  // than 0 over these.
+  float clocked_ms = 0.0f;
+  for (int i = 0; i < 50; ++i) {
+    world.command_robot(1.0, 0.5);
+    world.step(EpisodeConfig{}.physics_step_s);
+    const b2Profile& profile = world.physics().GetProfile();
+    clocked_ms += profile.step + profile.solve + profile.solvePosition;
+  }
+  EXPECT_EQ(clocked_ms, 0.0f);
+}
+
 }  // namespace
 }  // namespace sfgm
