@@ -16,14 +16,11 @@ std::size_t pair_slot(std::size_t lo, std::size_t hi) { return hi * (hi - 1) / 2
 
 }  // namespace
 
-Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<RepulsionPair>& pairs,
-                                PersonForces* terms) const {
-  const std::size_t i = static_cast<std::size_t>(index);
+template <bool kTerms>
+Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms>& pairs, PersonForces& t) const {
   const PersonSpec& spec = people_[i];
   const PersonState& s = states_[i];
   const SocialAgent& self = now.people[i];
-  PersonForces unused;
-  PersonForces& t = terms != nullptr ? *terms : unused;
 
   // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint; one who
   // gives way backs off along his yield direction instead.
@@ -39,39 +36,45 @@ Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<Repu
   // The anisotropy looks along the walking direction (the desired one while walking).
   const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
   double headway = 1.0;
-  for (std::size_t j = 0; j < now.people.size(); ++j)
-    if (j != i) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+  if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
+    for (std::size_t j = 0; j < now.people.size(); ++j)
+      if (j != i) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+    headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
+    headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+  }
   Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
-  t.goal = a;
+  if constexpr (kTerms) t.goal = a;
 
   // Summed into `a` in the same order as always (the golden hashes); each term on the side.
   auto add = [&a](Vec2& term, const Vec2& f) {
     a += f;
-    term += f;
+    if constexpr (kTerms) term += f;
   };
   const double lambda = model_.person_anisotropy;
+  const double clearance_m = model_.person_passing_clearance_m;
   for (std::size_t j = 0; j < now.people.size(); ++j) {
     if (j == i) continue;
     const SocialAgent& other = now.people[j];
-    const Vec2 away = self.position - other.position;
-    // The pair's distance and exponential are the same both ways round (the same squares
-    // and sums): whoever of two moving people comes first leaves them for the other.
-    const bool other_moves = moves_now(static_cast<int>(j), now.time_s);
-    RepulsionPair pair;
-    if (j < i && other_moves) {
+    const Vec2 r = self.position - other.position;  // other -> self
+    const Vec2 u = self.velocity - other.velocity;  // self relative to other
+    // A pair's distance, exponential, time of closest approach and missed clearance are the
+    // same bits either way round (the same squares, products and sums): whoever of two moving
+    // people comes first leaves them for the other.
+    PairTerms pair;
+    if (j < i && now.moving[j]) {
       pair = pairs[pair_slot(j, i)];
     } else {
-      pair = repulsion_pair(away, self.radius_m + other.radius_m, model_.person_strength_mps2, model_.person_range_m);
-      if (other_moves) pairs[pair_slot(i, j)] = pair;
+      const double r_ij = self.radius_m + other.radius_m;
+      pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
+      pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
+      if (now.moving[j]) pairs[pair_slot(i, j)] = pair;
     }
-    add(t.people, repulsion_of(pair, away, heading, lambda));
-    add(t.anticipation, collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_));
+    add(t.people, repulsion_of(pair.repulsion, r, heading, lambda));
+    add(t.anticipation, anticipation_of(pair.anticipation, r, u, heading, model_));
   }
   add(t.people,
       agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.partner, model_.person_passing_clearance_m, model_));
+  add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
 
   // The robot: stronger and longer-ranged, and a wider passing clearance.
   add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
@@ -81,8 +84,17 @@ Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<Repu
   return a;
 }
 
-void Crowd::take_snapshot(const World& world, Snapshot& now) {
+Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
+                                PersonForces* terms) const {
+  PersonForces unused;
+  const std::size_t i = static_cast<std::size_t>(index);
+  return terms != nullptr ? sum_forces<true>(i, now, pairs, *terms) : sum_forces<false>(i, now, pairs, unused);
+}
+
+void Crowd::take_snapshot(const World& world, Snapshot& now) const {
   now.time_s = world.time_s();
+  now.moving.resize(people_.size());
+  for (std::size_t i = 0; i < people_.size(); ++i) now.moving[i] = moves_now(static_cast<int>(i), now.time_s);
   now.people.resize(static_cast<std::size_t>(world.person_count()));
   for (int i = 0; i < world.person_count(); ++i)
     now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
@@ -102,10 +114,10 @@ std::size_t Crowd::pair_count(std::size_t people) { return people * (people - st
 std::vector<PersonForces> Crowd::forces_now(const World& world) const {
   Snapshot now;
   take_snapshot(world, now);
-  std::vector<RepulsionPair> pairs(pair_count(people_.size()));
+  std::vector<PairTerms> pairs(pair_count(people_.size()));
   std::vector<PersonForces> out(people_.size());
   for (int i = 0; i < static_cast<int>(people_.size()); ++i)
-    if (moves_now(i, now.time_s)) social_acceleration(i, now, pairs, &out[static_cast<std::size_t>(i)]);
+    if (now.moving[static_cast<std::size_t>(i)]) social_acceleration(i, now, pairs, &out[static_cast<std::size_t>(i)]);
   return out;
 }
 

@@ -21,7 +21,7 @@ Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
       walls_(wall_geometry(scenario)),
-      now_{0.0, std::vector<SocialAgent>(scenario.people.size()), {}, {}},
+      now_{},
       model_(model),
       states_(scenario.people.size()),
       pairs_(pair_count(scenario.people.size())) {
@@ -224,7 +224,7 @@ const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_
   velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
-    if (!moves_now(i, world.time_s())) continue;
+    if (!now_.moving[static_cast<std::size_t>(i)]) continue;
     const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, pairs_);
     velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }

@@ -89,15 +89,23 @@ class Crowd {
   struct Snapshot {
     double time_s = 0.0;
     std::vector<SocialAgent> people;
+    std::vector<char> moving;  // moves_now(i, time_s)
     SocialAgent robot, partner;
   };
-  static void take_snapshot(const World& world, Snapshot& now);
+  void take_snapshot(const World& world, Snapshot& now) const;
   bool moves_now(int index, double time_s) const;
   // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
-  // `pairs` (pair_count(people) long) carries each pair's shared repulsion from the first of
-  // two moving people to the second; the callers go through the moving people in order.
-  Vec2 social_acceleration(int index, const Snapshot& now, std::vector<RepulsionPair>& pairs,
+  // What two people share of their terms (social_terms.hpp).
+  struct PairTerms {
+    RepulsionPair repulsion;
+    AnticipationPair anticipation;
+  };
+  // `pairs` (pair_count(people) long) carries each pair's shared terms from the first of two
+  // moving people to the second; the callers go through the moving people in order.
+  Vec2 social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
                            PersonForces* terms = nullptr) const;
+  template <bool kTerms>
+  Vec2 sum_forces(std::size_t index, const Snapshot& now, std::vector<PairTerms>& pairs, PersonForces& terms) const;
   static std::size_t pair_count(std::size_t people);
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
@@ -107,7 +115,7 @@ class Crowd {
   std::vector<PersonState> states_;
   std::vector<Intent> intents_;  // this step's, kept so no step allocates
   std::vector<Vec2> velocities_;
-  std::vector<RepulsionPair> pairs_;
+  std::vector<PairTerms> pairs_;
   bool initialised_ = false;
 };
 

@@ -71,6 +71,43 @@ inline Vec2 agent_repulsion(const SocialAgent& self, const Vec2& heading, const 
                       lambda);
 }
 
+// What both agents of a pair share in their look-ahead (below), with the same clearance either
+// way round: the time of the closest approach and the clearance then missed (no push unless
+// it is above 0). r = p_self - p_other and u = v_self - v_other, either way round (both flip).
+struct AnticipationPair {
+  double t_closest_s = 0.0;
+  double missing_m = 0.0;
+};
+inline AnticipationPair anticipation_pair(const Vec2& r, const Vec2& u, double wanted_m, const PedestrianModel& m) {
+  const double uu = u.squaredNorm();
+  if (uu < 1e-6) return {};
+  // Moving apart (t_closest <= 0 below): no division needed to tell.
+  const double r_dot_u = r.dot(u);
+  if (r_dot_u >= 0.0) return {};
+  const double t_closest_s = -r_dot_u / uu;
+  if (t_closest_s <= 0.0 || t_closest_s > m.anticipation_horizon_s) return {};
+  const Vec2 q = r + t_closest_s * u;  // predicted offset at the closest approach, q . u = 0
+  const double q2 = q.squaredNorm();
+  if (q2 > wanted_m * wanted_m * (1.0 + social_detail::kSquaredMargin)) return {};  // missing < 0
+  return {t_closest_s, wanted_m - std::sqrt(q2)};
+}
+// Self's side of the pair: sideways away from the other's predicted position; a small bias to
+// the right of the relative motion breaks the symmetry of an exact head-on approach (people
+// keep right), by gain * missing / t^2, capped, weighted by self's heading.
+inline Vec2 anticipation_of(const AnticipationPair& pair, const Vec2& r, const Vec2& u, const Vec2& heading,
+                            const PedestrianModel& m) {
+  if (pair.missing_m <= 0.0) return {0.0, 0.0};
+  const Vec2 q = r + pair.t_closest_s * u;
+  const Vec2 right = Vec2(u.y(), -u.x()) / std::sqrt(u.squaredNorm());
+  const Vec2 side = unit_or_zero(q + 0.05 * right);
+  const double t_s = std::max(pair.t_closest_s, 0.5);
+  const double magnitude = std::min(m.anticipation_max_mps2, m.anticipation_gain * pair.missing_m / (t_s * t_s));
+  const double r_norm = r.norm();
+  const double weight =
+      r_norm > 1e-9 ? social_detail::anisotropy_weight(heading, -r / r_norm, m.person_anisotropy) : 1.0;
+  return magnitude * weight * side;
+}
+
 // Look-ahead: if self and other keep their velocities and come closer than their radii plus
 // `clearance_m` within the horizon, push self sideways (away from other's predicted
 // position, to the right when exactly head-on) by gain * missing / t^2, capped.
@@ -78,29 +115,8 @@ inline Vec2 collision_anticipation(const SocialAgent& self, const Vec2& heading,
                                    double clearance_m, const PedestrianModel& m) {
   const Vec2 r = self.position - other.position;  // other -> self
   const Vec2 u = self.velocity - other.velocity;  // self relative to other
-  const double uu = u.squaredNorm();
-  if (uu < 1e-6) return {0.0, 0.0};
-  // Moving apart (t_closest <= 0 below): no division needed to tell.
-  const double r_dot_u = r.dot(u);
-  if (r_dot_u >= 0.0) return {0.0, 0.0};
-  const double t_closest_s = -r_dot_u / uu;
-  if (t_closest_s <= 0.0 || t_closest_s > m.anticipation_horizon_s) return {0.0, 0.0};
-  const Vec2 q = r + t_closest_s * u;  // predicted offset at the closest approach, q . u = 0
   const double wanted_m = self.radius_m + other.radius_m + clearance_m;
-  const double q2 = q.squaredNorm();
-  if (q2 > wanted_m * wanted_m * (1.0 + social_detail::kSquaredMargin)) return {0.0, 0.0};  // missing < 0
-  const double missing_m = wanted_m - std::sqrt(q2);
-  if (missing_m <= 0.0) return {0.0, 0.0};
-  // Sideways away from the other's predicted position; a small bias to the right of the
-  // relative motion breaks the symmetry of an exact head-on approach (people keep right).
-  const Vec2 right = Vec2(u.y(), -u.x()) / std::sqrt(uu);
-  const Vec2 side = unit_or_zero(q + 0.05 * right);
-  const double t_s = std::max(t_closest_s, 0.5);
-  const double magnitude = std::min(m.anticipation_max_mps2, m.anticipation_gain * missing_m / (t_s * t_s));
-  const double r_norm = r.norm();
-  const double weight =
-      r_norm > 1e-9 ? social_detail::anisotropy_weight(heading, -r / r_norm, m.person_anisotropy) : 1.0;
-  return magnitude * weight * side;
+  return anticipation_of(anticipation_pair(r, u, wanted_m, m), r, u, heading, m);
 }
 
 // The share of the desired speed left by `other` standing on self's walking line (1 if not).
