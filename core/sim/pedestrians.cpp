@@ -155,8 +155,14 @@ bool faces(const SocialAgent& self, const Vec2& way, const SocialAgent& other, c
 }  // namespace
 
 void Crowd::resolve_face_offs(const World& world, double dt_s) {
-  fill_intents(world, intents_);  // refilled in place
-  const std::vector<Intent>& everyone = intents_;
+  // Who faces whom is needed only by someone stalled or standing at his route's end: filled
+  // (in place) at the first need, which comes before any goal below changes.
+  bool filled = false;
+  auto everyone = [&]() -> const std::vector<Intent>& {
+    if (!filled) fill_intents(world, intents_);
+    filled = true;
+    return intents_;
+  };
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -172,7 +178,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
       const Vec2 way = unit_or_zero(s.goal - self.position);
       s.stalled_s = self.velocity.norm() < 0.2 * spec.speed_mps ? s.stalled_s + dt_s : 0.0;
       if (s.stalled_s < model_.face_off_time_s || way.squaredNorm() < 1e-12) continue;
-      for (const Intent& other : everyone) {
+      for (const Intent& other : everyone()) {
         if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos) continue;
         if (!faces(self, way, other.agent, model_)) continue;
         const Vec2 right(way.y(), -way.x());
@@ -187,7 +193,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // Standing at the end of his route in the way of someone slowed in front of him: after a
     // moment he steps aside, to that one's left (it keeps right), or right if a wall is there.
     const Intent* held = nullptr;
-    for (const Intent& other : everyone) {
+    for (const Intent& other : everyone()) {
       if (other.rank == rank || other.direction.squaredNorm() < 1e-12) continue;
       if (other.agent.velocity.norm() >= 0.2) continue;
       if (faces(other.agent, other.direction, self, model_)) {
