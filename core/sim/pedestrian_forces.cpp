@@ -29,10 +29,10 @@ WallGeometry wall_geometry(const Scenario& scenario) {
     }
     const std::vector<Vec2> outline = obstacle_outline(obstacle);
     const std::size_t n = outline.size();
+    const std::size_t first = g.segments.size();
     if (n == 1) g.segments.push_back({outline[0], outline[0], false, false, {0.0, 0.0}, outline[0], outline[0]});
-    if (n < 2) continue;
     const bool closed = obstacle_is_closed(obstacle) && n >= 3;
-    const std::size_t edges = closed ? n : n - 1;
+    const std::size_t edges = n < 2 ? 0 : closed ? n : n - 1;
     double twice_area = 0.0;  // > 0: counter-clockwise
     for (std::size_t i = 0; closed && i < n; ++i) {
       const Vec2& p = outline[i];
@@ -50,6 +50,13 @@ WallGeometry wall_geometry(const Scenario& scenario) {
       }
       g.segments.push_back(seg);
     }
+    if (g.segments.size() == first) continue;
+    WallGeometry::Outline box{g.segments[first].low, g.segments[first].high, first, g.segments.size()};
+    for (std::size_t k = first; k < box.end; ++k) {
+      box.low = box.low.cwiseMin(g.segments[k].low);
+      box.high = box.high.cwiseMax(g.segments[k].high);
+    }
+    g.outlines.push_back(box);
   }
   // The exact distances round by a few units in the last place of the coordinates.
   double largest_m = 0.0;
@@ -66,17 +73,23 @@ Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radi
   // of the exact distance) are skipped unmeasured: they add nothing below either. Adding a
   // zero would not change `total`, which starts at +0 and so is never -0.
   const double far2 = (m.wall_cutoff_m + walls.far_margin_m) * (m.wall_cutoff_m + walls.far_margin_m);
+  auto beyond = [&](const Vec2& low, const Vec2& high) {
+    return (low - position).cwiseMax(position - high).cwiseMax(0.0).squaredNorm() > far2;
+  };
   Vec2 total(0.0, 0.0);
-  for (const WallGeometry::Segment& s : walls.segments) {
-    const Vec2 outside = (s.low - position).cwiseMax(position - s.high).cwiseMax(0.0);
-    if (outside.squaredNorm() > far2) continue;
-    Vec2 closest;
-    const double d = distance_to_segment(s.a, s.b, position, &closest);
-    if (d > m.wall_cutoff_m) continue;
-    if (s.skip_a && closest == s.a) continue;  // the corner pushes once
-    if (s.skip_b && closest == s.b) continue;
-    if ((position - s.a).dot(s.outward) < 0.0) continue;  // behind a solid's face
-    total += repulsion_from_point(position, closest, d, radius_m, m);
+  for (const WallGeometry::Outline& outline : walls.outlines) {
+    if (beyond(outline.low, outline.high)) continue;  // every segment of it is
+    for (std::size_t k = outline.begin; k < outline.end; ++k) {
+      const WallGeometry::Segment& s = walls.segments[k];
+      if (beyond(s.low, s.high)) continue;
+      Vec2 closest;
+      const double d = distance_to_segment(s.a, s.b, position, &closest);
+      if (d > m.wall_cutoff_m) continue;
+      if (s.skip_a && closest == s.a) continue;  // the corner pushes once
+      if (s.skip_b && closest == s.b) continue;
+      if ((position - s.a).dot(s.outward) < 0.0) continue;  // behind a solid's face
+      total += repulsion_from_point(position, closest, d, radius_m, m);
+    }
   }
   for (const CircleObstacle& c : walls.circles) {
     const Vec2 offset = position - c.center;

@@ -28,6 +28,12 @@ struct WallGeometry {
     Vec2 low{0, 0}, high{0, 0};  // the bounding box of a-b: far from it, far from the segment
   };
   std::vector<Segment> segments;
+  // Each obstacle's segments [begin, end), in order, and their bounding box.
+  struct Outline {
+    Vec2 low{0, 0}, high{0, 0};
+    std::size_t begin = 0, end = 0;
+  };
+  std::vector<Outline> outlines;
   std::vector<CircleObstacle> circles;
   // Beyond the cut-off by this much from a bounding box, an obstacle is surely beyond it
   // (far above the rounding of the exact distance).
