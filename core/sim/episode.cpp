@@ -173,7 +173,10 @@ const Frame& Episode::step(const Decision& decision) {
   const RobotCommand command =
       drive_.command(before.force_inputs, before.scan, v_desired, parameters, T, guide, &scan_hits_);
   guard_timer.stop();
-  Frame frame = snapshot(before, forces, v_desired, parameters, levels);
+  // The frame is built in last_frame_'s buffers (nothing reads it until the step ends): no
+  // allocation per decision.
+  Frame& frame = last_frame_;
+  snapshot_into(frame, before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;
   frame.robot_turn_rps = command.turn_rps;
   frame.hand = hand_;
@@ -251,7 +254,7 @@ RewardTerms Episode::reward_of(const Observation& before, const ForceBreakdown& 
 
 void Episode::record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels) {
   if (config_.record_frames) trajectory_.frames.push_back(frame);
-  last_frame_ = frame;
+  if (&frame != &last_frame_) last_frame_ = frame;
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
     trajectory_.frames.push_back(snapshot_with(observation_, parameters, levels));
@@ -275,21 +278,39 @@ Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& paramet
 Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                         const SfgmParameters& parameters, const ParameterLevels& levels) const {
   Frame frame;
+  snapshot_into(frame, o, forces, v_desired, parameters, levels);
+  return frame;
+}
+
+void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                            const SfgmParameters& parameters, const ParameterLevels& levels) const {
   frame.index = decisions_;
   frame.time_s = world_->time_s();
   frame.robot = world_->robot();
+  frame.robot_forward_mps = 0.0;
+  frame.robot_turn_rps = 0.0;
   frame.partner = world_->partner();
   frame.partner_features = o.partner;
-  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
+  frame.people.resize(static_cast<std::size_t>(world_->person_count()));
+  for (int i = 0; i < world_->person_count(); ++i) frame.people[static_cast<std::size_t>(i)] = world_->person(i);
   frame.forces = forces;
   frame.desired_velocity = v_desired;
   frame.local_goal = o.force_inputs.goal;
   frame.parameters = parameters;
   frame.levels = levels;
   frame.state_index = o.state.index;
-  if (config_.record_scans) frame.scan = o.scan;
-  if (config_.record_people_forces) frame.people_forces = crowd_.forces_now(*world_);
-  return frame;
+  frame.reward = RewardTerms{};
+  if (config_.record_scans) {
+    frame.scan = o.scan;  // into the frame's own buffers
+  } else {
+    frame.scan = LrfScan{};
+  }
+  frame.collisions.clear();
+  if (config_.record_people_forces)
+    frame.people_forces = crowd_.forces_now(*world_);
+  else
+    frame.people_forces.clear();
+  frame.hand.reset();
 }
 
 void Episode::check_end() {

@@ -117,6 +117,9 @@ class Episode {
   // The world as it is now, with the observation it was sensed as and what was decided on it.
   Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                  const SfgmParameters& parameters, const ParameterLevels& levels) const;
+  // The same into `frame`, every field set, in the buffers it already has.
+  void snapshot_into(Frame& frame, const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                     const SfgmParameters& parameters, const ParameterLevels& levels) const;
   // snapshot() with the forces the parameters give in observation `o`.
   Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
