@@ -272,13 +272,8 @@ Frame Episode::preview(const Decision& decision) const {
 Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& parameters,
                              const ParameterLevels& levels) const {
   const ForceBreakdown forces = evaluate_forces(o.force_inputs, parameters, config_.robot);
-  return snapshot(o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
-}
-
-Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
-                        const SfgmParameters& parameters, const ParameterLevels& levels) const {
   Frame frame;
-  snapshot_into(frame, o, forces, v_desired, parameters, levels);
+  snapshot_into(frame, o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
   return frame;
 }
 
@@ -300,16 +295,10 @@ void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreak
   frame.levels = levels;
   frame.state_index = o.state.index;
   frame.reward = RewardTerms{};
-  if (config_.record_scans) {
-    frame.scan = o.scan;  // into the frame's own buffers
-  } else {
-    frame.scan = LrfScan{};
-  }
+  if (config_.record_scans) frame.scan = o.scan;  // copy-assigned: into the frame's own buffers
+  if (!config_.record_scans) frame.scan = LrfScan{};
   frame.collisions.clear();
-  if (config_.record_people_forces)
-    frame.people_forces = crowd_.forces_now(*world_);
-  else
-    frame.people_forces.clear();
+  frame.people_forces = config_.record_people_forces ? crowd_.forces_now(*world_) : std::vector<PersonForces>{};
   frame.hand.reset();
 }
 

@@ -114,13 +114,11 @@ class Episode {
   RewardTerms reward_of(const Observation& before, const ForceBreakdown& forces, const RobotCommand& command) const;
   // Appends the frame (and, at the end, a terminal frame) to the trajectory.
   void record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
-  // The world as it is now, with the observation it was sensed as and what was decided on it.
-  Frame snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
-                 const SfgmParameters& parameters, const ParameterLevels& levels) const;
-  // The same into `frame`, every field set, in the buffers it already has.
+  // The world as it is now, with the observation it was sensed as and what was decided on it,
+  // into `frame`: every field set, in the buffers it already has.
   void snapshot_into(Frame& frame, const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
                      const SfgmParameters& parameters, const ParameterLevels& levels) const;
-  // snapshot() with the forces the parameters give in observation `o`.
+  // A snapshot with the forces the parameters give in observation `o`.
   Frame snapshot_with(const Observation& o, const SfgmParameters& parameters, const ParameterLevels& levels) const;
   Scenario scenario_;
   EpisodeConfig config_;
