@@ -173,7 +173,10 @@ const Frame& Episode::step(const Decision& decision) {
   const RobotCommand command =
       drive_.command(before.force_inputs, before.scan, v_desired, parameters, T, guide, &scan_hits_);
   guard_timer.stop();
-  Frame frame = snapshot(before, forces, v_desired, parameters, levels);
+  // The frame is built in last_frame_'s buffers (nothing reads it until the step ends): no
+  // allocation per decision.
+  Frame& frame = last_frame_;
+  snapshot_into(frame, before, forces, v_desired, parameters, levels);
   frame.robot_forward_mps = command.forward_mps;
   frame.robot_turn_rps = command.turn_rps;
   frame.hand = hand_;
@@ -183,7 +186,7 @@ const Frame& Episode::step(const Decision& decision) {
   sense();  // the next decision's observation, eq. (16)-(17)
   check_end();
   frame.reward = reward_of(before, forces, command);  // eq. (19)-(21)
-  record(std::move(frame), parameters, levels);
+  record(frame, parameters, levels);
   return last_frame_;
 }
 
@@ -210,17 +213,16 @@ void Episode::advance(const RobotCommand& command) {
     world_->command_partner(hold_partner ? held(world_->partner().position) : partner_velocity);
     partner_timer.stop();
     StageTimer crowd_timer(profile_, Stage::pedestrians);
-    std::vector<Vec2> velocities = crowd_.update(*world_, dt, rng_);
+    const std::vector<Vec2>& velocities = crowd_.update(*world_, dt, rng_);
     crowd_timer.stop();
-    if (hand_ && hand_->agent == Hand::Agent::person && hand_->person >= 0 &&
-        static_cast<std::size_t>(hand_->person) < velocities.size())
-      velocities[static_cast<std::size_t>(hand_->person)] = held(world_->person(hand_->person).position);
+    const int held_person = hand_ && hand_->agent == Hand::Agent::person ? hand_->person : -1;
     const StageTimer physics_timer(profile_, Stage::physics);
     for (std::size_t i = 0; i < velocities.size(); ++i) {
-      if (crowd_.has_left(static_cast<int>(i)))
-        world_->remove_person(static_cast<int>(i));
+      const int person = static_cast<int>(i);
+      if (crowd_.has_left(person))
+        world_->remove_person(person);
       else
-        world_->command_person(static_cast<int>(i), velocities[i]);
+        world_->command_person(person, person == held_person ? held(world_->person(person).position) : velocities[i]);
     }
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);
@@ -250,9 +252,9 @@ RewardTerms Episode::reward_of(const Observation& before, const ForceBreakdown& 
   return decision_reward(before.features, forces, after, config_.robot);
 }
 
-void Episode::record(Frame&& frame, const SfgmParameters& parameters, const ParameterLevels& levels) {
+void Episode::record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels) {
   if (config_.record_frames) trajectory_.frames.push_back(frame);
-  last_frame_ = std::move(frame);  // its scan is not copied a second time
+  if (&frame != &last_frame_) last_frame_ = frame;
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
     trajectory_.frames.push_back(snapshot_with(observation_, parameters, levels));
@@ -270,27 +272,34 @@ Frame Episode::preview(const Decision& decision) const {
 Frame Episode::snapshot_with(const Observation& o, const SfgmParameters& parameters,
                              const ParameterLevels& levels) const {
   const ForceBreakdown forces = evaluate_forces(o.force_inputs, parameters, config_.robot);
-  return snapshot(o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
+  Frame frame;
+  snapshot_into(frame, o, forces, desired_velocity(o.force_inputs, forces, config_.robot), parameters, levels);
+  return frame;
 }
 
-Frame Episode::snapshot(const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
-                        const SfgmParameters& parameters, const ParameterLevels& levels) const {
-  Frame frame;
+void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
+                            const SfgmParameters& parameters, const ParameterLevels& levels) const {
   frame.index = decisions_;
   frame.time_s = world_->time_s();
   frame.robot = world_->robot();
+  frame.robot_forward_mps = 0.0;
+  frame.robot_turn_rps = 0.0;
   frame.partner = world_->partner();
   frame.partner_features = o.partner;
-  for (int i = 0; i < world_->person_count(); ++i) frame.people.push_back(world_->person(i));
+  frame.people.resize(static_cast<std::size_t>(world_->person_count()));
+  for (int i = 0; i < world_->person_count(); ++i) frame.people[static_cast<std::size_t>(i)] = world_->person(i);
   frame.forces = forces;
   frame.desired_velocity = v_desired;
   frame.local_goal = o.force_inputs.goal;
   frame.parameters = parameters;
   frame.levels = levels;
   frame.state_index = o.state.index;
-  if (config_.record_scans) frame.scan = o.scan;
-  if (config_.record_people_forces) frame.people_forces = crowd_.forces_now(*world_);
-  return frame;
+  frame.reward = RewardTerms{};
+  if (config_.record_scans) frame.scan = o.scan;  // copy-assigned: into the frame's own buffers
+  if (!config_.record_scans) frame.scan = LrfScan{};
+  frame.collisions.clear();
+  frame.people_forces = config_.record_people_forces ? crowd_.forces_now(*world_) : std::vector<PersonForces>{};
+  frame.hand.reset();
 }
 
 void Episode::check_end() {

@@ -10,8 +10,6 @@
 namespace sfgm {
 namespace {
 
-SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
-
 Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
   const double speed = v.norm();
   if (max_speed_mps <= 0.0) return {0.0, 0.0};
@@ -23,9 +21,10 @@ Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
       walls_(wall_geometry(scenario)),
-      now_{std::vector<SocialAgent>(scenario.people.size()), {}, {}},
+      now_{},
       model_(model),
-      states_(scenario.people.size()) {
+      states_(scenario.people.size()),
+      pairs_(pair_count(scenario.people.size())) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -128,9 +127,8 @@ bool Crowd::walking_to_goal(int index) const {
   return spec.kind == PersonKind::free || (spec.kind == PersonKind::route && !s.route_finished);
 }
 
-std::vector<Crowd::Intent> Crowd::intents(const World& world) const {
-  std::vector<Intent> all;
-  all.reserve(people_.size() + 2);
+void Crowd::fill_intents(const World& world, std::vector<Intent>& all) const {
+  all.clear();
   // The robot and its partner have the right of way over the people (a guided pair, as
   // people already give the robot a wider berth); among people the lower index has it.
   const AgentState& robot = world.robot();
@@ -142,7 +140,6 @@ std::vector<Crowd::Intent> Crowd::intents(const World& world) const {
     const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
     all.push_back({now_.people[j], way, 2 + static_cast<int>(j)});
   }
-  return all;
 }
 
 namespace {
@@ -158,7 +155,14 @@ bool faces(const SocialAgent& self, const Vec2& way, const SocialAgent& other, c
 }  // namespace
 
 void Crowd::resolve_face_offs(const World& world, double dt_s) {
-  const std::vector<Intent> everyone = intents(world);
+  // Who faces whom is needed only by someone stalled or standing at his route's end: filled
+  // (in place) at the first need, which comes before any goal below changes.
+  bool filled = false;
+  auto everyone = [&]() -> const std::vector<Intent>& {
+    if (!filled) fill_intents(world, intents_);
+    filled = true;
+    return intents_;
+  };
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
@@ -174,7 +178,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
       const Vec2 way = unit_or_zero(s.goal - self.position);
       s.stalled_s = self.velocity.norm() < 0.2 * spec.speed_mps ? s.stalled_s + dt_s : 0.0;
       if (s.stalled_s < model_.face_off_time_s || way.squaredNorm() < 1e-12) continue;
-      for (const Intent& other : everyone) {
+      for (const Intent& other : everyone()) {
         if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos) continue;
         if (!faces(self, way, other.agent, model_)) continue;
         const Vec2 right(way.y(), -way.x());
@@ -189,7 +193,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // Standing at the end of his route in the way of someone slowed in front of him: after a
     // moment he steps aside, to that one's left (it keeps right), or right if a wall is there.
     const Intent* held = nullptr;
-    for (const Intent& other : everyone) {
+    for (const Intent& other : everyone()) {
       if (other.rank == rank || other.direction.squaredNorm() < 1e-12) continue;
       if (other.agent.velocity.norm() >= 0.2) continue;
       if (faces(other.agent, other.direction, self, model_)) {
@@ -209,84 +213,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   }
 }
 
-Vec2 Crowd::social_acceleration(int index, const Snapshot& now, PersonForces* terms) const {
-  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
-  const PersonState& s = states_[static_cast<std::size_t>(index)];
-  const SocialAgent& self = now.people[static_cast<std::size_t>(index)];
-  PersonForces unused;
-  PersonForces& t = terms != nullptr ? *terms : unused;
-
-  // Goal term (v0 e - v) / tau_p; a finished route slows down on its last waypoint; one who
-  // gives way backs off along his yield direction instead.
-  const Vec2 to_goal = s.goal - self.position;
-  Vec2 e = unit_or_zero(to_goal);
-  double v0 = spec.speed_mps;
-  if (spec.kind == PersonKind::route && s.route_finished)
-    v0 *= std::min(1.0, to_goal.norm() / model_.arrival_distance_m);
-  if (s.yield_left_s > 0.0) {
-    e = s.yield_direction;
-    v0 = model_.yield_speed_share * spec.speed_mps;
-  }
-  // The anisotropy looks along the walking direction (the desired one while walking).
-  const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
-  double headway = 1.0;
-  for (std::size_t j = 0; j < now.people.size(); ++j)
-    if (static_cast<int>(j) != index)
-      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
-  headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
-  Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
-  t.goal = a;
-
-  // Summed into `a` in the same order as always (the golden hashes); each term on the side.
-  auto add = [&a](Vec2& term, const Vec2& f) {
-    a += f;
-    term += f;
-  };
-  const double lambda = model_.person_anisotropy;
-  for (std::size_t j = 0; j < now.people.size(); ++j) {
-    if (static_cast<int>(j) == index) continue;
-    const SocialAgent& other = now.people[j];
-    add(t.people, agent_repulsion(self, heading, other, model_.person_strength_mps2, model_.person_range_m, lambda));
-    add(t.anticipation, collision_anticipation(self, heading, other, model_.person_passing_clearance_m, model_));
-  }
-  add(t.people,
-      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.partner, model_.person_passing_clearance_m, model_));
-
-  // The robot: stronger and longer-ranged, and a wider passing clearance.
-  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
-
-  add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
-  return a;
-}
-
-void Crowd::take_snapshot(const World& world, Snapshot& now) {
-  now.people.resize(static_cast<std::size_t>(world.person_count()));
-  for (int i = 0; i < world.person_count(); ++i)
-    now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
-  now.robot = social_agent(world.robot());
-  now.partner = social_agent(world.partner());
-}
-
-bool Crowd::moves_now(int index, double time_s) const {
-  const PersonSpec& spec = people_[static_cast<std::size_t>(index)];
-  // A start delay (format 2): he stands where he is until then.
-  return spec.kind != PersonKind::static_person && !states_[static_cast<std::size_t>(index)].left &&
-         time_s >= spec.start_delay_s;
-}
-
-std::vector<PersonForces> Crowd::forces_now(const World& world) const {
-  Snapshot now;
-  take_snapshot(world, now);
-  std::vector<PersonForces> out(people_.size());
-  for (int i = 0; i < static_cast<int>(people_.size()); ++i)
-    if (moves_now(i, world.time_s())) social_acceleration(i, now, &out[static_cast<std::size_t>(i)]);
-  return out;
-}
-
-std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
+const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
   const int count = static_cast<int>(people_.size());
   if (!initialised_) {
     for (int i = 0; i < count; ++i)
@@ -300,16 +227,16 @@ std::vector<Vec2> Crowd::update(const World& world, double dt_s, Mt19937_64& rng
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
   resolve_face_offs(world, dt_s);
-  std::vector<Vec2> velocities(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
+  velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
-    if (!moves_now(i, world.time_s())) continue;
-    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_);
-    velocities[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
+    if (!now_.moving[static_cast<std::size_t>(i)]) continue;
+    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, pairs_);
+    velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i)
-    states_[static_cast<std::size_t>(i)].velocity = velocities[static_cast<std::size_t>(i)];
-  return velocities;
+    states_[static_cast<std::size_t>(i)].velocity = velocities_[static_cast<std::size_t>(i)];
+  return velocities_;
 }
 
 }  // namespace sfgm
