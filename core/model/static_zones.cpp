@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/base/branchless.hpp"
 #include "core/model/state.hpp"
 
 namespace sfgm {
@@ -53,7 +54,8 @@ class ZoneBounder {
     const double side = std::abs(l);
     const bool front_side = f * sin_[1] - side * cos_[1] >= -border_error_m_;
     const bool front = f * sin_[0] - side * cos_[0] >= -border_error_m_;
-    return (d2 < high_[2]) | ((d2 < high_[1]) & front_side) | ((d2 < high_[0]) & front);
+    return (as_bit(d2 < high_[2]) | (as_bit(d2 < high_[1]) & as_bit(front_side)) |
+            (as_bit(d2 < high_[0]) & as_bit(front))) != 0;
   }
 
   ZoneGuess guess(double f, double l, double d2) const {
@@ -176,7 +178,8 @@ std::array<double, 5> static_zone_hits(const LrfScan& scan, const ScanHits& hits
   };
   auto maybe = [&](std::size_t k) {
     const double d2 = hits.distance2_m2(k);
-    return tried(k) & (d2 < longest2) & bounder.may_be_in_zone(hits.forward_m(k), hits.left_m(k), d2);
+    return (as_bit(tried(k)) & as_bit(d2 < longest2) &
+            as_bit(bounder.may_be_in_zone(hits.forward_m(k), hits.left_m(k), d2))) != 0;
   };
   hits.for_each_near_kept(longest, maybe, add);
   const std::array<double, 5>& upper = candidates.upper();

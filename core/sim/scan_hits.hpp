@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/base/branchless.hpp"
 #include "core/base/vec2.hpp"
 #include "core/sim/lrf.hpp"
 
@@ -63,7 +64,7 @@ class ScanHits {
       for (std::size_t j = start; j < end; ++j) {
         const std::size_t k = listed ? static_cast<std::size_t>(near_[j]) : j;
         chunk[kept] = k;
-        kept += static_cast<std::size_t>((listed | obstacle(k)) & (distance2_m2(k) <= r2) & keep(k));
+        kept += (as_bit(listed) | as_bit(obstacle(k))) & as_bit(distance2_m2(k) <= r2) & as_bit(keep(k));
       }
       for (std::size_t i = 0; i < kept; ++i) visit(chunk[i]);
     }
