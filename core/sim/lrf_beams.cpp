@@ -16,6 +16,21 @@
 
 namespace sfgm {
 
+#if defined(__SSE2__)
+namespace {
+// Writes the nearer fractions of the four beams from `b` on: where `hit`, `value` and `kind`
+// replace what `fraction` (their old values) and the kinds held.
+inline void keep_nearer(float* fractions, HitKind* kinds, std::size_t b, __m128 hit, __m128 value, __m128 fraction,
+                        HitKind kind) {
+  const int lanes = _mm_movemask_ps(hit);
+  if (lanes == 0) return;
+  _mm_storeu_ps(fractions + b, _mm_or_ps(_mm_and_ps(hit, value), _mm_andnot_ps(hit, fraction)));
+  for (std::size_t lane = 0; lane < 4; ++lane)
+    if (lanes & (1 << lane)) kinds[b + lane] = kind;
+}
+}  // namespace
+#endif
+
 void LrfScanner::polygon_beams(const Polygon& p, const std::array<float, 8>& numerator, float occluded, int first,
                                int last) {
   int k = first;
@@ -45,11 +60,7 @@ void LrfScanner::polygon_beams(const Polygon& p, const std::array<float, 8>& num
       miss = _mm_or_ps(miss, _mm_cmplt_ps(upper, lower));
     }
     const __m128 hit = _mm_and_ps(_mm_andnot_ps(miss, entered), _mm_cmplt_ps(lower, fraction));
-    const int lanes = _mm_movemask_ps(hit);
-    if (lanes == 0) continue;
-    _mm_storeu_ps(fraction_.data() + b, _mm_or_ps(_mm_and_ps(hit, lower), _mm_andnot_ps(hit, fraction)));
-    for (std::size_t lane = 0; lane < 4; ++lane)
-      if (lanes & (1 << lane)) kind_[b + lane] = HitKind::obstacle;
+    keep_nearer(fraction_.data(), kind_.data(), b, hit, lower, fraction, HitKind::obstacle);
   }
 #endif
   for (; k <= last; ++k) {
@@ -107,11 +118,7 @@ void LrfScanner::edge_beams(const Edge& e, float numerator, float occluded, int 
     miss = _mm_or_ps(miss, _mm_or_ps(_mm_cmplt_ps(t, zero), _mm_cmplt_ps(fraction, t)));
     miss = _mm_or_ps(miss, _mm_or_ps(_mm_cmplt_ps(s, zero), _mm_cmplt_ps(one, s)));
     const __m128 hit = _mm_andnot_ps(miss, _mm_cmplt_ps(t, fraction));
-    const int lanes = _mm_movemask_ps(hit);
-    if (lanes == 0) continue;
-    _mm_storeu_ps(fraction_.data() + b, _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, fraction)));
-    for (std::size_t lane = 0; lane < 4; ++lane)
-      if (lanes & (1 << lane)) kind_[b + lane] = HitKind::obstacle;
+    keep_nearer(fraction_.data(), kind_.data(), b, hit, t, fraction, HitKind::obstacle);
   }
 #endif
   for (; k <= last; ++k) {
@@ -152,11 +159,7 @@ void LrfScanner::circle_beams(const Circle& c, float sx, float sy, float b, floa
     miss = _mm_or_ps(miss, _mm_or_ps(_mm_cmplt_ps(rr, epsilon), _mm_cmpnle_ps(zero, a)));
     miss = _mm_or_ps(miss, _mm_cmpnle_ps(a, _mm_mul_ps(fraction, rr)));
     const __m128 hit = _mm_andnot_ps(miss, _mm_cmplt_ps(t, fraction));
-    const int lanes = _mm_movemask_ps(hit);
-    if (lanes == 0) continue;
-    _mm_storeu_ps(fraction_.data() + i, _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, fraction)));
-    for (std::size_t lane = 0; lane < 4; ++lane)
-      if (lanes & (1 << lane)) kind_[i + lane] = c.kind;
+    keep_nearer(fraction_.data(), kind_.data(), i, hit, t, fraction, c.kind);
   }
 #endif
   for (; k <= last; ++k) {
