@@ -186,7 +186,7 @@ const Frame& Episode::step(const Decision& decision) {
   sense();  // the next decision's observation, eq. (16)-(17)
   check_end();
   frame.reward = reward_of(before, forces, command);  // eq. (19)-(21)
-  record(frame, parameters, levels);
+  record(parameters, levels);
   return last_frame_;
 }
 
@@ -252,9 +252,8 @@ RewardTerms Episode::reward_of(const Observation& before, const ForceBreakdown& 
   return decision_reward(before.features, forces, after, config_.robot);
 }
 
-void Episode::record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels) {
-  if (config_.record_frames) trajectory_.frames.push_back(frame);
-  if (&frame != &last_frame_) last_frame_ = frame;
+void Episode::record(const SfgmParameters& parameters, const ParameterLevels& levels) {
+  if (config_.record_frames) trajectory_.frames.push_back(last_frame_);
   if (done() && config_.record_frames) {
     // A terminal frame with the final state, so replays and metrics see where it ended.
     trajectory_.frames.push_back(snapshot_with(observation_, parameters, levels));

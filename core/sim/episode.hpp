@@ -112,8 +112,8 @@ class Episode {
   void take_new_collisions(Frame& frame);
   // The decision's reward (core/model/reward.hpp), read after sensing the new state.
   RewardTerms reward_of(const Observation& before, const ForceBreakdown& forces, const RobotCommand& command) const;
-  // Appends the frame (and, at the end, a terminal frame) to the trajectory.
-  void record(const Frame& frame, const SfgmParameters& parameters, const ParameterLevels& levels);
+  // Appends the decision's frame, last_frame_ (and, at the end, a terminal frame), to the trajectory.
+  void record(const SfgmParameters& parameters, const ParameterLevels& levels);
   // The world as it is now, with the observation it was sensed as and what was decided on it,
   // into `frame`: every field set, in the buffers it already has.
   void snapshot_into(Frame& frame, const Observation& o, const ForceBreakdown& forces, const Vec2& v_desired,
