@@ -2,122 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
-#include <variant>
 
 #include "core/io/scenario_io.hpp"
+#include "editor/tidy_lengths.hpp"
 
 namespace sfgm::editor {
 namespace {
 
-constexpr double kMinSize_m = 0.05;     // smaller drags are clicks, not shapes
-constexpr double kSameVertex_m = 1e-6;  // a repeated click (the second of a double click)
-constexpr double kCloseOnFirst_m = 0.15;
-constexpr double kPartnerBehind_m =
-    1.8;  // as the templates place it (templates.cpp)  // clicking the first vertex again closes the shape
+constexpr double kMinSize_m = 0.05;       // smaller drags are clicks, not shapes
+constexpr double kSameVertex_m = 1e-6;    // a repeated click (the second of a double click)
+constexpr double kCloseOnFirst_m = 0.15;  // clicking the first vertex again closes the shape
+constexpr double kPartnerBehind_m = 1.8;  // as the templates place it (templates.cpp)
 
 bool contains(const Selection& s, const ItemRef& item) { return std::find(s.begin(), s.end(), item) != s.end(); }
 
-// Lengths to the nanometre, so sums of snapped values save as 7.45, not 7.449999999999999.
-// + 0.0: a value that rounds to zero from below is 0, not -0 (shown and saved as "-0.0").
-double tidy(double v) { return std::round(v * 1e9) / 1e9 + 0.0; }
-void tidy(Vec2& p) { p = Vec2(tidy(p.x()), tidy(p.y())); }
-void tidy(Scenario& s) {
-  tidy(s.bounds.min);
-  tidy(s.bounds.max);
-  for (Obstacle& o : s.obstacles)
-    std::visit(
-        [](auto& x) {
-          using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, WallObstacle>) {
-            for (Vec2& p : x.points) tidy(p);
-          } else if constexpr (std::is_same_v<T, PolygonObstacle>) {
-            for (Vec2& p : x.vertices) tidy(p);
-          } else if constexpr (std::is_same_v<T, BoxObstacle>) {
-            tidy(x.center);
-            tidy(x.half_extents_m);
-          } else {
-            tidy(x.center);
-            x.radius_m = tidy(x.radius_m);
-          }
-        },
-        o);
-  tidy(s.robot_start.position);
-  s.robot_start.heading_rad += 0.0;
-  tidy(s.goal.position);
-  tidy(s.partner.start);
-  for (PersonSpec& p : s.people) {
-    tidy(p.start);
-    for (Vec2& w : p.waypoints) tidy(w);
-  }
-}
-
 }  // namespace
-
-const char* tool_name(Tool tool) {
-  switch (tool) {
-    case Tool::select:
-      return "Select";
-    case Tool::rectangle:
-      return "Rectangle";
-    case Tool::polygon:
-      return "Polygon";
-    case Tool::wall:
-      return "Wall";
-    case Tool::circle:
-      return "Circle";
-    case Tool::eraser:
-      return "Eraser";
-    case Tool::robot:
-      return "Robot start";
-    case Tool::goal:
-      return "Goal";
-    case Tool::partner:
-      return "Partner";
-    case Tool::person:
-      return "Person";
-    case Tool::bounds:
-      return "Bounds";
-  }
-  return "";
-}
-
-const char* tool_hint(Tool tool) {
-  switch (tool) {
-    case Tool::select:
-      return "click / Shift+click to select, drag to move, Ctrl+drag to rotate, drag on empty space to box-select; "
-             "arrows nudge, [ ] rotate, Del erases";
-    case Tool::rectangle:
-      return "drag from corner to corner";
-    case Tool::polygon:
-      return "click the vertices; double-click, Enter or the first vertex closes; Esc drops";
-    case Tool::wall:
-      return "click the points of a segment or polyline; double-click or Enter ends; Esc drops";
-    case Tool::circle:
-      return "press at the centre, drag out the radius";
-    case Tool::eraser:
-      return "click or drag over obstacles, people and waypoints";
-    case Tool::robot:
-      return "press at the start, drag towards the heading";
-    case Tool::goal:
-      return "press at the goal, drag out its radius";
-    case Tool::partner:
-      return "click where the partner starts";
-    case Tool::person:
-      return "click to place; route: then click the waypoints, Enter or double-click ends";
-    case Tool::bounds:
-      return "drag the world bounds from corner to corner";
-  }
-  return "";
-}
-
-Vec2 Snap::apply(const Vec2& p) const { return {apply(p.x()), apply(p.y())}; }
-
-double Snap::apply(double v) const {
-  if (!enabled || step_m <= 0.0) return v;
-  const double snapped = std::round(v / step_m) * step_m;
-  return std::round(snapped * 1e9) / 1e9;  // 0.30000000000000004 -> 0.3 in the file
-}
 
 EditorSession::EditorSession() { open(Scenario{}, ""); }
 
@@ -139,7 +38,7 @@ void EditorSession::mark_saved(const std::string& path) {
 }
 
 bool EditorSession::commit() {
-  tidy(working_);
+  tidy_lengths(working_);
   if (!undo_.commit(working_)) return false;
   after_change();
   return true;

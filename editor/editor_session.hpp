@@ -12,22 +12,11 @@
 
 #include "core/base/scenario.hpp"
 #include "editor/scene_items.hpp"
+#include "editor/tools.hpp"
 #include "editor/undo_stack.hpp"
 #include "editor/validation.hpp"
 
 namespace sfgm::editor {
-
-enum class Tool { select, rectangle, polygon, wall, circle, eraser, robot, goal, partner, person, bounds };
-constexpr int kToolCount = 11;
-const char* tool_name(Tool tool);
-const char* tool_hint(Tool tool);  // one line on how to use it
-
-struct Snap {
-  bool enabled = true;
-  double step_m = 0.1;
-  Vec2 apply(const Vec2& p) const;
-  double apply(double v) const;
-};
 
 struct Modifiers {
   bool shift = false;  // select: add to / remove from the selection
