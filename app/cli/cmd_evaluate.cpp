@@ -37,6 +37,7 @@ struct EvaluateOptions {
   std::string out;
   int threads = 2;
   std::vector<std::string> tune_on;
+  std::string tuned_baseline_from;  // a policy whose tuned set is every policy's tuned-fixed baseline
   bool baselines = true;
   bool by_family = false;
   bool heading_smoothness = false;               // the secondary smoothness measure (docs/LEARNING.md)
@@ -116,6 +117,13 @@ void evaluate_command(const EvaluateOptions& o) {
     }
   }
 
+  // One tuned set for every policy: each policy is then compared with the very same fixed set
+  // (e.g. a policy that plays another tuned set against the global one, docs/LEARNING.md).
+  std::optional<TunedLevels> shared_tuned;
+  if (!o.tuned_baseline_from.empty()) {
+    shared_tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
+    if (!shared_tuned) throw PolicyError(o.tuned_baseline_from, "holds no tuned baseline");
+  }
   std::vector<Scenario> training;
   for (const std::string& f : o.tune_on) training.push_back(load_scenario_or_exit(f));
   // Checked before any simulation. An input file given as --out is no directory and is
@@ -138,7 +146,7 @@ void evaluate_command(const EvaluateOptions& o) {
     methods.push_back(greedy_policy_method(policies[i].learner, "ql-sfgm" + suffix));
     PolicyUnderTest put{"ql-sfgm" + suffix, "", policies[i].seed};
     if (o.baselines) {
-      tuned[i] = policies[i].tuned_baseline;
+      tuned[i] = shared_tuned ? shared_tuned : policies[i].tuned_baseline;
       if (!tuned[i] && !training.empty()) {
         TuningConfig tc;
         tc.threads = o.threads;
@@ -241,6 +249,9 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Worker threads (results do not depend on it)")->check(whole_in(1, 256));
   cmd->add_option("--tune-on", o->tune_on, "Training scenarios to tune the fixed baseline on, if the policy has none")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--tuned-baseline-from", o->tuned_baseline_from,
+                  "Compare every policy with the tuned set stored in this policy instead of its own")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("!--no-baselines", o->baselines, "Evaluate the policy only");
   cmd->add_option_function<std::uint32_t>(
          "--trusted-updates", [o](std::uint32_t n) { o->trusted_updates = n; },
@@ -266,6 +277,7 @@ void add_evaluate_command(CLI::App& app) {
     if (o->heading_smoothness) o->command += " --heading-smoothness";
     if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
     if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);
+    if (!o->tuned_baseline_from.empty()) o->command += " --tuned-baseline-from " + o->tuned_baseline_from;
     (void)cmd;
     evaluate_command(*o);
   });
