@@ -63,8 +63,7 @@ struct TrainOptions {
   double heading_weight = TrainingConfig{}.heading_step_weight;
   bool tune_baseline = true;
   double tune_heading_weight = TuningConfig{}.heading_weight;
-  std::string tuned_baseline_from;            // a policy whose tuned baseline is taken instead of a new search
-  std::vector<std::string> action_sets_from;  // --layout sets: policies whose tuned sets are actions 1..K-1
+  std::string tuned_baseline_from;  // a policy whose tuned baseline is taken instead of a new search
   std::string tune_method = "cmaes";
   int tune_budget = TuningConfig{}.budget;
   int tune_episodes = TuningConfig{}.episodes_per_scenario;
@@ -177,19 +176,7 @@ void train(const TrainOptions& o) {
 
   TrainingConfig config;
   const auto layout = layout_from_name(o.layout);
-  if (!layout) throw std::runtime_error("--layout must be per-parameter, joint or sets, not '" + o.layout + "'");
-  if (*layout == ActionLayout::sets) {
-    if (o.action_sets_from.empty())
-      throw std::runtime_error("--layout sets needs --action-sets-from POLICY... (the sets beside the tuned baseline)");
-    if (o.fallback != "mid" || o.turn_credit > 0.0)
-      throw std::runtime_error(
-          "--layout sets falls back to its first set (the tuned baseline): no --fallback tuned, "
-          "no --turn-credit");
-    if (!o.tune_baseline && o.tuned_baseline_from.empty())
-      throw std::runtime_error("--layout sets plays the tuned baseline as its first set: drop --no-tune-baseline");
-  } else if (!o.action_sets_from.empty()) {
-    throw std::runtime_error("--action-sets-from is for --layout sets");
-  }
+  if (!layout) throw std::runtime_error("--layout must be per-parameter or joint, not '" + o.layout + "'");
   config.q.layout = *layout;
   config.q.epsilon_decay = o.epsilon_decay;
   config.q.epsilon_min = o.epsilon_min;
@@ -267,16 +254,6 @@ void train(const TrainOptions& o) {
     if (o.fallback == "tuned") {
       if (!tuned) throw std::runtime_error("--fallback tuned needs the tuned baseline: drop --no-tune-baseline");
       config.q.fallback_levels = tuned->levels;
-    }
-    if (config.q.layout == ActionLayout::sets) {  // set 0: this run's tuned baseline, then the given ones
-      config.q.action_sets.push_back(tuned->levels);
-      for (const std::string& f : o.action_sets_from) {
-        const std::optional<TunedLevels> set = load_policy(f).tuned_baseline;
-        if (!set) throw PolicyError(f, "holds no tuned baseline to play as a set");
-        config.q.action_sets.push_back(set->levels);
-      }
-      if (config.q.action_sets.size() > static_cast<std::size_t>(kActionCount))
-        throw std::runtime_error("--layout sets: at most 24 --action-sets-from policies");
     }
     trainer.emplace(std::move(scenarios), config, o.seed);
   }
@@ -369,12 +346,7 @@ void add_train_command(CLI::App& app) {
       ->check(whole_in(0, 100000000));
   cmd->add_option_function<std::string>(
       "--layout", [o](const std::string& s) { o->layout = s, o->layout_given = true; },
-      "per-parameter (12 tables, default), joint (one table, 25 actions scale all 12) or sets (one table whose "
-      "actions are the tuned baseline and the sets of --action-sets-from)");
-  cmd->add_option("--action-sets-from", o->action_sets_from,
-                  "--layout sets: policies whose tuned baselines are the actions after this run's own tuned set "
-                  "(e.g. sets tuned per family; docs/LEARNING.md)")
-      ->check(CLI::ExistingFile);
+      "per-parameter (12 tables, default) or joint (one table, 25 actions scale all 12)");
   cmd->add_option_function<std::string>(
       "--order", [o](const std::string& s) { o->order = s, o->order_given = true; },
       "Scenario order: cycle (default) or sample (default with --generate)");

@@ -175,7 +175,7 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
   }
   ImGui::TextDisabled("%s", q.source.c_str());
   ImGui::Text("state %u, visited %u times", q.state, q.visits);
-  const int tables = q.layout == ActionLayout::per_parameter ? q.table_count : 1;
+  const int tables = q.layout == ActionLayout::joint ? 1 : q.table_count;
   int learned = 0;
   for (int t = 0; t < tables; ++t) {
     const CountRow& n = q.counts[static_cast<std::size_t>(t)];
@@ -205,8 +205,8 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
       hi = any ? std::max(hi, v) : v;
       any = true;
     }
-    const std::string name = q.layout != ActionLayout::per_parameter
-                                 ? std::string(layout_name(q.layout))
+    const std::string name = q.layout == ActionLayout::joint
+                                 ? std::string("joint")
                                  : std::string(parameter_name(parameter_at(static_cast<std::size_t>(t))));
     ImGui::TextUnformatted(name.c_str());
     ImGui::SameLine(label_w);

@@ -50,11 +50,6 @@ Json config_to_json(const TrainingConfig& c) {
   // same file as before the option existed.
   if (c.q.fallback_levels != mid_levels()) j["fallback_levels"] = levels_to_json(c.q.fallback_levels);
   if (c.q.correction_margin >= 0.0) j["correction_margin"] = c.q.correction_margin;
-  if (!c.q.action_sets.empty()) {  // the sets layout only (version 3)
-    Json sets = Json::array();
-    for (const ParameterLevels& set : c.q.action_sets) sets.push_back(levels_to_json(set));
-    j["action_sets"] = sets;
-  }
   if (c.turn_weight != 1.0) j["turn_weight"] = c.turn_weight;
   if (c.heading_step_weight > 0.0) j["heading_step_weight"] = c.heading_step_weight;
   if (c.turn_credit.weight > 0.0) {  // only when on: a policy trained without it is the same file as before
@@ -71,11 +66,10 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
                  "states", "actions", "parameters"},
                 {"parameter_blend_time_s", "fallback_levels", "correction_margin", "turn_weight", "turn_credit",
-                 "turn_credit_horizon_s", "heading_step_weight",
-                 "action_sets"}))  // optional: absent in older files (and for mid)
+                 "turn_credit_horizon_s", "heading_step_weight"}))  // optional: absent in older files (and for mid)
     return c;
-  if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint", "sets"}))
-    c.q.layout = *layout == 0 ? ActionLayout::per_parameter : *layout == 1 ? ActionLayout::joint : ActionLayout::sets;
+  if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
+    c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;
   c.q.learning_rate = r.number_in(j, at, "learning_rate", 1e-9, 1.0).value_or(c.q.learning_rate);
   c.q.discount = r.number_in(j, at, "discount", 0.0, 1.0).value_or(c.q.discount);
   c.q.epsilon_start = r.number_in(j, at, "epsilon_start", 0.0, 1.0).value_or(c.q.epsilon_start);
@@ -105,18 +99,6 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
     c.q.correction_margin = r.number_in(j, at, "correction_margin", 0.0, kMaxAbsInitialQ).value_or(-1.0);
   if (c.q.layout == ActionLayout::joint && c.q.fallback_levels != mid_levels())
     r.error(at / "fallback_levels", "the joint layout falls back to the mid levels only");
-  if (c.q.layout == ActionLayout::sets && c.q.fallback_levels != mid_levels())
-    r.error(at / "fallback_levels", "the sets layout falls back to its first set, not to fallback levels");
-  if (const Json* sets = j.contains("action_sets") ? r.array(j, at, "action_sets") : nullptr) {
-    if (c.q.layout != ActionLayout::sets) r.error(at / "action_sets", "level sets are for the sets layout only");
-    if (sets->size() < 2 || sets->size() > static_cast<std::size_t>(kActionCount))
-      r.error(at / "action_sets", "expected 2 to 25 level sets, got " + std::to_string(sets->size()));
-    else
-      for (std::size_t i = 0; i < sets->size(); ++i)
-        c.q.action_sets.push_back(levels_from_json(r, (*sets)[i], at / "action_sets" / i));
-  } else if (c.q.layout == ActionLayout::sets && !j.contains("action_sets")) {
-    r.error(at / "action_sets", "the sets layout needs its level sets");
-  }
   const auto space = [&](const char* key, std::int64_t expected) {
     const Json* v = r.member(j, at, key);
     if (v && !(v->is_number_integer() && v->get<std::int64_t>() == expected))
@@ -227,7 +209,7 @@ TunedLevels tuned_from_json(JsonReader& r, const Json& j, const Pointer& at) {
 Json header_to_json(const PolicyHeader& policy) {
   Json header;
   header["format"] = "sfgm-policy";
-  header["version"] = policy_version_for(policy.config.q.layout);
+  header["version"] = kPolicyVersion;
   header["config"] = config_to_json(policy.config);
   header["seed"] = std::to_string(policy.seed);  // as text: JSON numbers lose 64-bit seeds elsewhere
   Json scenarios = Json::array();
@@ -263,12 +245,8 @@ PolicyHeader read_policy_header(const std::string& text, const std::string& sour
   }
   if (const auto format = r.string(j, at, "format"); format && *format != "sfgm-policy")
     r.error(at / "format", "not sfgm-policy: " + describe_json(j.at("format")));
-  const std::optional<std::int64_t> version = r.integer(j, at, "version", kPolicyVersion, kSetsPolicyVersion);
+  r.integer(j, at, "version", kPolicyVersion, kPolicyVersion);
   if (const Json* config = r.member(j, at, "config")) h.config = config_from_json(r, *config, at / "config");
-  if (version && *version != policy_version_for(h.config.q.layout))
-    r.error(at / "version", "layout " + std::string(layout_name(h.config.q.layout)) + " is written as version " +
-                                std::to_string(policy_version_for(h.config.q.layout)) + ", got " +
-                                std::to_string(*version));
   h.seed = number_text(r, j, at, "seed", 10).value_or(0);
   if (const Json* list = r.array(j, at, "scenarios"))
     for (std::size_t i = 0; i < list->size(); ++i) {

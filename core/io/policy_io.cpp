@@ -66,8 +66,7 @@ std::string serialize(policy_detail::PolicyHeader header, const QTables& t) {
   std::uint64_t sum = fnv1a64(head.data(), head.size());
   sum = fnv1a64(payload.data(), payload.size(), sum);
   std::ostringstream first;
-  first << kMagic << ' ' << policy_version_for(t.layout()) << ' ' << head.size() << ' ' << payload.size() << ' '
-        << hex64(sum) << '\n';
+  first << kMagic << ' ' << kPolicyVersion << ' ' << head.size() << ' ' << payload.size() << ' ' << hex64(sum) << '\n';
   return first.str() + head + payload;
 }
 
@@ -123,10 +122,9 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
   first >> magic >> version >> head_size >> payload_size >> sum_hex;
   if (magic != kMagic)
     fail(source, "not an SFGM policy file (starts with '" + bytes.substr(0, std::min<std::size_t>(eol, 20)) + "')");
-  if (version != kPolicyVersion && version != kSetsPolicyVersion)
-    fail(source, "policy format version " + std::to_string(version) + ", this build reads versions " +
-                     std::to_string(kPolicyVersion) + " and " + std::to_string(kSetsPolicyVersion) +
-                     " (the sets layout)");
+  if (version != kPolicyVersion)
+    fail(source, "policy format version " + std::to_string(version) + ", this build reads version " +
+                     std::to_string(kPolicyVersion));
   if (!first || head_size < 0 || payload_size < 0 || sum_hex.size() != 16) fail(source, "malformed header line");
   // Each size alone must fit the file, so their sum below cannot wrap.
   if (static_cast<unsigned long long>(head_size) > bytes.size() ||
@@ -155,10 +153,6 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
 
   policy_detail::PolicyHeader header =
       policy_detail::read_policy_header(std::string(head_begin, payload_begin), source, 2);
-  if (version != policy_version_for(header.config.q.layout))
-    fail(source, "header line says version " + std::to_string(version) + ", but layout " +
-                     std::string(layout_name(header.config.q.layout)) + " is written as version " +
-                     std::to_string(policy_version_for(header.config.q.layout)));
   Policy p{header.config,
            header.seed,
            std::move(header.scenarios),

@@ -21,14 +21,7 @@
 namespace sfgm {
 
 // 2: update counts per entry and the averaging/trust settings (version 1 policies must be retrained).
-// 3: the sets layout (its level sets in the header); every other layout is still written as 2, so
-// a policy trained without it is the same file as before, and a build that knows only 2 refuses a
-// sets policy by its version instead of misreading it.
 constexpr int kPolicyVersion = 2;
-constexpr int kSetsPolicyVersion = 3;
-constexpr int policy_version_for(ActionLayout layout) {
-  return layout == ActionLayout::sets ? kSetsPolicyVersion : kPolicyVersion;
-}
 
 struct ScenarioRef {
   std::string name;

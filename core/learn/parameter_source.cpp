@@ -8,12 +8,12 @@ GreedyPolicySource::GreedyPolicySource(std::shared_ptr<const QLearner> learner)
     : owned_(std::move(learner)), learner_(owned_.get()) {}
 
 Decision GreedyPolicySource::decide(const Observation& observation) {
-  return Decision::of_levels(learner_->levels_of(learner_->greedy(observation.state.index)));
+  return Decision::of_levels(levels_of(learner_->greedy(observation.state.index), learner_->config().layout));
 }
 
 Decision ExploringSource::decide(const Observation& observation) {
   last_action_ = learner_->select(observation.state.index, epsilon_, rng_);
-  return Decision::of_levels(learner_->levels_of(last_action_));
+  return Decision::of_levels(levels_of(last_action_, learner_->config().layout));
 }
 
 ParameterLevels random_levels_for_state(std::uint64_t trial_seed, std::uint32_t state) {

@@ -8,22 +8,11 @@
 
 namespace sfgm {
 
-std::string_view layout_name(ActionLayout layout) {
-  switch (layout) {
-    case ActionLayout::joint:
-      return "joint";
-    case ActionLayout::sets:
-      return "sets";
-    case ActionLayout::per_parameter:
-      break;
-  }
-  return "per-parameter";
-}
+std::string_view layout_name(ActionLayout layout) { return layout == ActionLayout::joint ? "joint" : "per-parameter"; }
 
 std::optional<ActionLayout> layout_from_name(std::string_view name) {
   if (name == "per-parameter") return ActionLayout::per_parameter;
   if (name == "joint") return ActionLayout::joint;
-  if (name == "sets") return ActionLayout::sets;
   return std::nullopt;
 }
 
@@ -32,7 +21,7 @@ bool QLearningConfig::operator==(const QLearningConfig& o) const {
          epsilon_start == o.epsilon_start && epsilon_decay == o.epsilon_decay && epsilon_min == o.epsilon_min &&
          initial_q == o.initial_q && sample_average_start == o.sample_average_start &&
          trusted_updates == o.trusted_updates && fallback_levels == o.fallback_levels &&
-         correction_margin == o.correction_margin && action_sets == o.action_sets;
+         correction_margin == o.correction_margin;
 }
 
 double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
@@ -40,15 +29,11 @@ double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
   return std::max(config.epsilon_min, e);
 }
 
-Probabilities selection_probabilities(const QRow& q) { return selection_probabilities(q, kActionCount); }
-
-Probabilities selection_probabilities(const QRow& q, int count) {
-  if (count < 1 || count > kActionCount) throw std::out_of_range("selection: action count out of 1..25");
-  const auto end = q.begin() + count;
-  const auto [lo, hi] = std::minmax_element(q.begin(), end);
+Probabilities selection_probabilities(const QRow& q) {
+  const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
   const double q_min = *lo, q_max = *hi;
   Probabilities p{};
-  for (std::size_t a = 0; a < static_cast<std::size_t>(count); ++a) {
+  for (std::size_t a = 0; a < q.size(); ++a) {
     if (q[a] == q_max)
       p[a] = 1.0;  // eq. (18), first case
     else
@@ -92,10 +77,8 @@ float max_tried_q(const QRow& q, const CountRow& updates, float initial_q) {
   return best;
 }
 
-int sample_action(const QRow& q, std::mt19937_64& rng) { return sample_action(q, rng, kActionCount); }
-
-int sample_action(const QRow& q, std::mt19937_64& rng, int count) {
-  const Probabilities p = selection_probabilities(q, count);
+int sample_action(const QRow& q, std::mt19937_64& rng) {
+  const Probabilities p = selection_probabilities(q);
   double sum = 0.0;
   for (double v : p) sum += v;
   // A uniform draw in [0, sum) walked along the cumulative weights; std::discrete_distribution
@@ -114,7 +97,6 @@ int sample_action(const QRow& q, std::mt19937_64& rng, int count) {
 }
 
 ParameterLevels levels_of(const Action& action, ActionLayout layout) {
-  if (layout == ActionLayout::sets) throw std::invalid_argument("levels_of: the sets layout needs its sets");
   ParameterLevels levels{};
   for (std::size_t i = 0; i < kParameterCount; ++i)
     levels[i] = (layout == ActionLayout::joint ? action.index[0] : action.index[i]) + 1;
@@ -123,7 +105,7 @@ ParameterLevels levels_of(const Action& action, ActionLayout layout) {
 
 QTables::QTables(ActionLayout layout, float initial_q)
     : layout_(layout),
-      table_count_(layout == ActionLayout::per_parameter ? static_cast<int>(kParameterCount) : 1),
+      table_count_(layout == ActionLayout::joint ? 1 : static_cast<int>(kParameterCount)),
       initial_q_(initial_q),
       values_(static_cast<std::size_t>(table_count_) * kStateCount * kActionCount, initial_q),
       counts_(values_.size(), std::uint8_t{0}),
@@ -170,26 +152,6 @@ QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.lay
       std::any_of(config_.fallback_levels.begin(), config_.fallback_levels.end(),
                   [&](int l) { return l != config_.fallback_levels[0]; }))
     throw std::invalid_argument("the joint layout's fallback must be one level for all 12 parameters");
-  if (config_.layout == ActionLayout::sets) {
-    if (config_.action_sets.size() < 2 || config_.action_sets.size() > static_cast<std::size_t>(kActionCount))
-      throw std::invalid_argument("the sets layout needs 2 to 25 level sets");
-    if (config_.fallback_levels != mid_levels())
-      throw std::invalid_argument("the sets layout falls back to its first set, not to fallback levels");
-    for (const ParameterLevels& set : config_.action_sets)
-      for (int level : set)
-        if (level < 1 || level > kLevelCount) throw std::invalid_argument("set level out of 1..25");
-  } else if (!config_.action_sets.empty()) {
-    throw std::invalid_argument("level sets are for the sets layout only");
-  }
-}
-
-int QLearner::action_count() const {
-  return config_.layout == ActionLayout::sets ? static_cast<int>(config_.action_sets.size()) : kActionCount;
-}
-
-ParameterLevels QLearner::levels_of(const Action& action) const {
-  if (config_.layout == ActionLayout::sets) return config_.action_sets.at(static_cast<std::size_t>(action.index[0]));
-  return sfgm::levels_of(action, config_.layout);
 }
 
 void QLearner::set_selection_rule(std::uint32_t trusted_updates, double correction_margin) {
@@ -202,8 +164,7 @@ Action QLearner::greedy(std::uint32_t state) const {
   for (int t = 0; t < tables_.table_count(); ++t) {
     const QRow q = tables_.row(t, state);
     const CountRow n = tables_.update_counts(t, state);
-    const int fallback =
-        config_.layout == ActionLayout::sets ? 0 : config_.fallback_levels[static_cast<std::size_t>(t)] - 1;
+    const int fallback = config_.fallback_levels[static_cast<std::size_t>(t)] - 1;
     int best = greedy_trusted_action(q, n, config_.trusted_updates, fallback);
     if (config_.correction_margin >= 0.0 && best != fallback) {
       const auto f = static_cast<std::size_t>(fallback), b = static_cast<std::size_t>(best);
@@ -223,7 +184,7 @@ Action QLearner::select(std::uint32_t state, double epsilon, std::mt19937_64& rn
   Action a;
   a.explored = true;
   for (int t = 0; t < tables_.table_count(); ++t)
-    a.index[static_cast<std::size_t>(t)] = sample_action(tables_.row(t, state), rng, action_count());
+    a.index[static_cast<std::size_t>(t)] = sample_action(tables_.row(t, state), rng);
   if (tables_.table_count() == 1) a.index.fill(a.index[0]);
   return a;
 }

@@ -18,10 +18,8 @@ constexpr int kActionCount = kLevelCount;  // 25 actions per table (Table II)
 
 // per_parameter: one table per parameter (12 x 43200 x 25), all sharing state and reward,
 // each picking its own parameter's level. joint: one table whose 25 actions set every
-// parameter to the same level. sets (a deviation from the paper, docs/LEARNING.md): one table
-// whose first K actions each play a whole level set (QLearningConfig::action_sets), e.g. sets
-// tuned per scenario family; the learner chooses which set to play from the state.
-enum class ActionLayout : std::uint8_t { per_parameter, joint, sets };
+// parameter to the same level.
+enum class ActionLayout : std::uint8_t { per_parameter, joint };
 std::string_view layout_name(ActionLayout layout);
 std::optional<ActionLayout> layout_from_name(std::string_view name);
 
@@ -53,9 +51,6 @@ struct QLearningConfig {
   // argmax over 25 values averaged from a few noisy returns each picks lucky ones; a margin
   // over the fallback's own estimate asks for evidence before leaving it. Negative: off.
   double correction_margin = -1.0;
-  // The sets layout's actions: action k plays action_sets[k] (2..25 sets); set 0 is the
-  // fallback (untrusted states and ties lean to it). Empty for the other layouts.
-  std::vector<ParameterLevels> action_sets;
   bool operator==(const QLearningConfig& o) const;
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
 };
@@ -71,8 +66,6 @@ using Probabilities = std::array<double, kActionCount>;
 // Eq. (18): p = 1 for the maximal Q value(s), else (Q - min)/(max - min). When all
 // values are equal every action is maximal.
 Probabilities selection_probabilities(const QRow& q);
-// The same over the first `count` actions only (the sets layout's K); the others get p = 0.
-Probabilities selection_probabilities(const QRow& q, int count);
 // The action eq. (18) ranks first: the maximum; ties go to the action nearest the middle
 // level (index 12, level 13), then to the lower index, so an untrained state acts like the
 // mid-level fixed parameters.
@@ -88,17 +81,14 @@ int greedy_trusted_action(const QRow& q, const CountRow& updates, std::uint32_t 
 float max_tried_q(const QRow& q, const CountRow& updates, float initial_q);
 // Exploration: draws an action with eq. (18)'s probabilities normalised to sum 1.
 int sample_action(const QRow& q, std::mt19937_64& rng);
-// The same over the first `count` actions only.
-int sample_action(const QRow& q, std::mt19937_64& rng, int count);
 
-// One decision: an action index (0..24) per table; the joint and sets layouts use entry 0
-// only and repeat it. Level = index + 1 (per-parameter, joint); set index (sets).
+// One decision: an action index (0..24) per table; joint layout uses entry 0 only and
+// repeats it. Level = index + 1.
 struct Action {
   std::array<int, kParameterCount> index{};
   bool explored = false;
   bool operator==(const Action& o) const { return index == o.index; }
 };
-// Per-parameter and joint layouts; the sets layout needs its sets: QLearner::levels_of.
 ParameterLevels levels_of(const Action& action, ActionLayout layout);
 
 // Dense storage: 12 x 43200 x 25 x (4 B value + 1 B update count) = 65 MB for the default layout.
@@ -150,10 +140,6 @@ class QLearner {
   const QLearningConfig& config() const { return config_; }
   const QTables& tables() const { return tables_; }
   QTables& tables() { return tables_; }
-  // Actions a table may take: 25, or the number of sets (sets layout).
-  int action_count() const;
-  // The levels an action plays, for every layout.
-  ParameterLevels levels_of(const Action& action) const;
 
   // The greedy rule's settings only (trust threshold, correction margin): what `sfgm evaluate
   // --trusted-updates/--correction-margin` changes to play the same tables under another rule.

@@ -179,32 +179,5 @@ TEST(PolicyIo, ForeignAndNewerFilesAreRefused) {
   EXPECT_NE(message_of(bytes).find("version 9"), std::string::npos) << message_of(bytes);
 }
 
-TEST(PolicyIo, TheSetsLayoutRoundTripsAsVersionThree) {
-  const Policy base = sample_policy();
-  TrainingConfig config = base.config;
-  config.q.layout = ActionLayout::sets;
-  ParameterLevels other = mid_levels();
-  other[7] = 2;
-  config.q.action_sets = {base.tuned_baseline->levels, other, mid_levels()};
-  Policy p{config, base.seed, base.scenarios, base.history, base.tuned_baseline, QLearner(config.q)};
-  Action a;
-  a.index.fill(2);
-  p.learner.update(600, a, -2.5, 27, false);
-  const std::string bytes = serialize_policy(p);
-  EXPECT_EQ(bytes.rfind("SFGM-POLICY 3 ", 0), 0u);
-  const Policy q = parse_policy(bytes, "mem");
-  EXPECT_TRUE(q.config == p.config);
-  EXPECT_EQ(q.learner.config().action_sets, config.q.action_sets);
-  EXPECT_TRUE(q.learner.tables() == p.learner.tables());
-  EXPECT_EQ(q.learner.levels_of(q.learner.greedy(5)), base.tuned_baseline->levels);  // unvisited: set 0
-  EXPECT_EQ(serialize_policy(q), bytes);
-  // The other layouts are still written as version 2 (the file as before).
-  EXPECT_EQ(serialize_policy(base).rfind("SFGM-POLICY 2 ", 0), 0u);
-  // A sets file relabelled as version 2 is refused, naming the versions.
-  std::string relabelled = bytes;
-  relabelled.replace(0, 13, "SFGM-POLICY 2");
-  EXPECT_NE(message_of(relabelled).find("version 3"), std::string::npos) << message_of(relabelled);
-}
-
 }  // namespace
 }  // namespace sfgm

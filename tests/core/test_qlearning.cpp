@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
 #include "core/learn/qlearning.hpp"
@@ -257,71 +256,6 @@ TEST(QLearning, SemiMdpUpdateBootstrapsWithGammaToTheK) {
   // The entry's first update takes the target: -2 + 0.343 * 10 = 1.43
   EXPECT_NEAR(t.q(0, 5, 0), 1.43f, 1e-6);
   EXPECT_NEAR(t.q(11, 5, 0), 1.43f, 1e-6);
-}
-
-// The sets layout: K whole level sets as the actions of one table (docs/LEARNING.md, "Session 8").
-QLearningConfig two_sets() {
-  QLearningConfig c;
-  c.layout = ActionLayout::sets;
-  ParameterLevels low = mid_levels(), high = mid_levels();
-  low.fill(4);
-  high.fill(21);
-  c.action_sets = {low, high};
-  return c;
-}
-
-TEST(QLearning, TheSetsLayoutExploresOnlyItsSetsAndFallsBackToTheFirst) {
-  const QLearner learner(two_sets());
-  EXPECT_EQ(learner.tables().table_count(), 1);
-  EXPECT_EQ(learner.action_count(), 2);
-  EXPECT_EQ(learner.levels_of(learner.greedy(77)), two_sets().action_sets[0]);  // untrained: set 0
-  // Untried actions all sit at the row's maximum 0; an unmasked draw would pick one of 25.
-  std::mt19937_64 rng(5);
-  int picked[2] = {0, 0};
-  for (int k = 0; k < 400; ++k) {
-    const Action a = learner.select(77, 1.0, rng);
-    ASSERT_TRUE(a.explored);
-    ASSERT_GE(a.index[0], 0);
-    ASSERT_LT(a.index[0], 2) << "explored an action beyond the sets";
-    ++picked[a.index[0]];
-  }
-  EXPECT_GT(picked[0], 100);
-  EXPECT_GT(picked[1], 100);
-  const Probabilities p = selection_probabilities(filled(0.0f), 2);
-  EXPECT_DOUBLE_EQ(p[1], 1.0);
-  EXPECT_DOUBLE_EQ(p[2], 0.0);
-  EXPECT_THROW(levels_of(Action{}, ActionLayout::sets), std::invalid_argument);
-}
-
-TEST(QLearning, TheSetsLayoutLearnsWhichSetIsBetterInAState) {
-  // A two-state toy: in state 10 set 1 earns 0 and set 0 earns -1 per decision; in state 20 the
-  // other way round. Epsilon-greedy learning must end playing set 1 in 10 and set 0 in 20.
-  QLearner learner(two_sets());
-  std::mt19937_64 rng(3);
-  for (int step = 0; step < 400; ++step) {
-    const std::uint32_t state = step % 2 ? 10u : 20u;
-    const Action a = learner.select(state, 0.5, rng);
-    const bool better = (state == 10u) == (a.index[0] == 1);
-    learner.update(state, a, better ? 0.0 : -1.0, state, true);
-  }
-  EXPECT_EQ(learner.greedy(10).index[0], 1);
-  EXPECT_EQ(learner.greedy(20).index[0], 0);
-  EXPECT_EQ(learner.levels_of(learner.greedy(10)), two_sets().action_sets[1]);
-  EXPECT_EQ(learner.tables().update_count(0, 10, 2), 0u);  // nothing beyond the two sets was ever played
-}
-
-TEST(QLearning, TheSetsLayoutRefusesBadSets) {
-  QLearningConfig one = two_sets();
-  one.action_sets.pop_back();
-  EXPECT_THROW(QLearner{one}, std::invalid_argument);  // a single set is no choice
-  QLearningConfig bad = two_sets();
-  bad.action_sets[1][4] = 26;
-  EXPECT_THROW(QLearner{bad}, std::invalid_argument);
-  QLearningConfig stray;
-  stray.action_sets = two_sets().action_sets;  // sets without the sets layout
-  EXPECT_THROW(QLearner{stray}, std::invalid_argument);
-  EXPECT_EQ(layout_from_name("sets"), ActionLayout::sets);
-  EXPECT_EQ(layout_name(ActionLayout::sets), "sets");
 }
 
 }  // namespace
