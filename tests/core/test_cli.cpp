@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "core/base/source_dir.hpp"
@@ -230,6 +231,47 @@ TEST(Cli, FallbackTunedStartsFromTheTunedSetAndByFamilyPoolsAFamilysTrials) {
         "| corridor | tuned-fixed (own seed) |", "| test_outdoor (Fig. 6b) | random-levels |"})
     EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
   EXPECT_EQ(md.find("corridor_000"), std::string::npos) << md;
+  std::filesystem::remove_all(dir);
+}
+
+// Only the trials.csv rows of one method (the trial columns: scenario, method, trial, seed, metrics).
+std::string rows_of(const std::string& csv, const std::string& method) {
+  std::string out, line;
+  std::istringstream in(csv);
+  while (std::getline(in, line))
+    if (line.find("," + method + ",") != std::string::npos) out += line + "\n";
+  return out;
+}
+
+TEST(Cli, TunedBaselineFromComparesEveryPolicyWithOneStoredSet) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-shared-tuned-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string tuned = (dir / "tuned.policy").string(), bare = (dir / "bare.policy").string();
+  ASSERT_EQ(run("train " + scenario("train_outdoor") + " --episodes 1 --seed 3 --out " + tuned +
+                " --tune-budget 4 --tune-episodes 1 --quiet")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run("train " + scenario("train_outdoor") + " --episodes 1 --seed 4 --out " + bare + " --no-tune-baseline --quiet")
+          .exit_code,
+      0);
+  const std::string common = " " + scenario("test_outdoor") + " --trials 2 --seed 4 --no-random-levels --out ";
+  const Result own = run("evaluate" + common + (dir / "own").string() + " --policy " + tuned);
+  const Result alone = run("evaluate" + common + (dir / "alone").string() + " --policy " + bare);
+  const Result shared =
+      run("evaluate" + common + (dir / "shared").string() + " --policy " + bare + " --tuned-baseline-from " + tuned);
+  ASSERT_EQ(own.exit_code, 0) << own.out;
+  ASSERT_EQ(alone.exit_code, 0) << alone.out;
+  ASSERT_EQ(shared.exit_code, 0) << shared.out;
+  // Without it the untuned policy has no tuned-fixed baseline; with it, the other policy's set on the same trials.
+  EXPECT_EQ(rows_of(sfgm::read_file(dir / "alone" / "trials.csv"), "tuned-fixed"), "");
+  const std::string reference = rows_of(sfgm::read_file(dir / "own" / "trials.csv"), "tuned-fixed");
+  EXPECT_NE(reference, "");
+  EXPECT_EQ(rows_of(sfgm::read_file(dir / "shared" / "trials.csv"), "tuned-fixed"), reference);
+  const Result refused =
+      run("evaluate" + common + (dir / "bad").string() + " --policy " + tuned + " --tuned-baseline-from " + bare);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.out.find("holds no tuned baseline"), std::string::npos) << refused.out;
   std::filesystem::remove_all(dir);
 }
 
