@@ -159,6 +159,9 @@ void evaluate_command(const EvaluateOptions& o) {
       if (tuned[i]) {
         tuned_methods.push_back(fixed_levels_method(tuned[i]->levels, "tuned-fixed" + suffix));
         put.tuned_method = tuned_methods.back().name;
+        if (shared_tuned)
+          put.tuned_label =
+              "tuned-fixed (shared, from " + std::filesystem::path(o.tuned_baseline_from).filename().string() + ")";
       } else {
         std::cerr << "note: " << files[i] << " holds no tuned baseline and no --tune-on was given: tuned-fixed"
                   << suffix << " skipped\n";

@@ -56,7 +56,7 @@ Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenar
 }
 
 std::string baseline_label(const std::string& baseline, const PolicyUnderTest& p) {
-  return baseline == p.tuned_method ? "tuned-fixed (own seed)" : baseline;
+  return baseline == p.tuned_method ? p.tuned_label : baseline;
 }
 
 std::string interval_text(const MeanInterval& m, int decimals = 2) {

@@ -17,6 +17,9 @@ struct PolicyUnderTest {
   std::string method;        // its method name in the trials, e.g. "ql-sfgm/s3"
   std::string tuned_method;  // its own tuned baseline's method name, empty if none
   std::uint64_t seed = 0;    // training seed
+  // How the tables name the tuned baseline: its own seed's set, or one set every policy
+  // shares (`sfgm evaluate --tuned-baseline-from`).
+  std::string tuned_label = "tuned-fixed (own seed)";
 };
 
 struct SignificanceConfig {

@@ -268,6 +268,9 @@ TEST(Cli, TunedBaselineFromComparesEveryPolicyWithOneStoredSet) {
   const std::string reference = rows_of(sfgm::read_file(dir / "own" / "trials.csv"), "tuned-fixed");
   EXPECT_NE(reference, "");
   EXPECT_EQ(rows_of(sfgm::read_file(dir / "shared" / "trials.csv"), "tuned-fixed"), reference);
+  const std::string md = sfgm::read_file(dir / "shared" / "report.md");
+  EXPECT_NE(md.find("| tuned-fixed (shared, from tuned.policy) |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("(own seed)"), std::string::npos) << md;
   const Result refused =
       run("evaluate" + common + (dir / "bad").string() + " --policy " + tuned + " --tuned-baseline-from " + bare);
   EXPECT_NE(refused.exit_code, 0);
