@@ -22,6 +22,11 @@ double interaction_radius(const RobotConstants& c, double relative_bearing_rad) 
   return a * b / std::sqrt(b * b * cs * cs + a * a * sn * sn);
 }
 
+double interaction_radius_bound(const RobotConstants& c) {
+  // |a b| / sqrt(b^2 cos^2 + a^2 sin^2) <= max(|a|, |b|) / sqrt(cos^2 + sin^2), which is 1.
+  return std::max(std::abs(c.ellipse_major_m), std::abs(c.ellipse_minor_m)) * (1.0 + 1e-9);
+}
+
 ForceBreakdown evaluate_forces(const ForceInputs& in, const SfgmParameters& p, const RobotConstants& c) {
   ForceBreakdown f;
   const Vec2 robot = in.robot.position;

@@ -53,6 +53,9 @@ double anisotropy(double lambda, double phi_rad);
 // Radius of the robot's interaction ellipse (major axis along the heading) towards a
 // point at bearing `relative_bearing_rad` from the heading: the r_R of eq. (3)-(7).
 double interaction_radius(const RobotConstants& c, double relative_bearing_rad);
+// No interaction_radius() exceeds this, whatever the bearing: the larger semi-axis, with a
+// relative margin far above the rounding of the cos, sin and root (a few 1e-16).
+double interaction_radius_bound(const RobotConstants& c);
 
 ForceBreakdown evaluate_forces(const ForceInputs& in, const SfgmParameters& p, const RobotConstants& c = {});
 

@@ -46,10 +46,15 @@ const std::vector<int>& zone_set_of_code(int code) {
 }
 
 int code_of_zone_set(const std::vector<int>& zones) {
-  std::vector<int> sorted = zones;
-  std::sort(sorted.begin(), sorted.end());
+  // map_zone_combination's sets come sorted: only others are copied to be sorted (no
+  // allocation per state).
+  if (!std::is_sorted(zones.begin(), zones.end())) {
+    std::vector<int> sorted = zones;
+    std::sort(sorted.begin(), sorted.end());
+    return code_of_zone_set(sorted);
+  }
   for (int code = 0; code < kZoneCodeCount; ++code)
-    if (zone_set_of_code(code) == sorted) return code;
+    if (zone_set_of_code(code) == zones) return code;
   return -1;
 }
 
@@ -136,9 +141,13 @@ StateFeatures classify_state(const StateInputs& in, const RobotConstants& c, con
 
   // x6: dynamic zones from the people (simulator-given, Fig. 3f), surface distance.
   std::array<double, 5> dynamic_hits{kInf, kInf, kInf, kInf, kInf};
+  // At or beyond every zone's reach a person is in none, whatever his bearing: its atan2 is
+  // skipped (most of a crowd is that far).
+  const double dynamic_reach_m = std::max({g.dynamic_front_m, g.dynamic_front_side_m, g.dynamic_side_m});
   for (const DynamicObstacle& person : in.people) {
     const Vec2 rel = person.position - robot;
     const double r = std::max(0.0, rel.norm() - person.radius_m);
+    if (r >= dynamic_reach_m) continue;
     const int z =
         obstacle_zone(angle_of(rel) - heading, r, g, g.dynamic_front_m, g.dynamic_front_side_m, g.dynamic_side_m);
     if (z >= 0) dynamic_hits[static_cast<std::size_t>(z)] = std::min(dynamic_hits[static_cast<std::size_t>(z)], r);

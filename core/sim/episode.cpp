@@ -88,21 +88,26 @@ void Episode::sense() {
     const Vec2 d = p - robot.position;
     return interaction_radius(c, wrap_angle(angle_of(d) - robot.heading_rad)) + radius_m - d.norm();
   };
+  // Farther than this beyond his radius, a person's reach is below 0, never chosen: his
+  // bearing's atan2 and sincos are skipped (most people of a crowd are that far).
+  const double reach_bound_m = interaction_radius_bound(c);
 
   // kappa: dynamic obstacle positions come from the simulator, as in the paper (Sec. IV-A).
   in.closest_person.reset();
-  std::vector<DynamicObstacle> people;
+  std::vector<DynamicObstacle>& people = state_inputs_.people;  // its buffer kept: no allocation
+  people.clear();
   double best_person = std::numeric_limits<double>::infinity(), best_person_reach = 0.0;
   std::optional<DynamicObstacle> nearest_person;
   for (int i = 0; i < world_->person_count(); ++i) {
     if (!world_->person_present(i)) continue;
-    const AgentState p = world_->person(i);
+    const AgentState& p = world_->person(i);
     people.push_back({p.position, p.radius_m});
     const double d = (p.position - robot.position).norm() - p.radius_m;
     if (d < best_person) {
       best_person = d;
       nearest_person = DynamicObstacle{p.position, p.radius_m};
     }
+    if (!(d <= reach_bound_m)) continue;
     const double reach = reach_of(p.position, p.radius_m);
     if (reach > best_person_reach) {
       best_person_reach = reach;
@@ -119,14 +124,14 @@ void Episode::sense() {
   }
   const StageTimer classify_timer(profile_, Stage::state);
 
-  StateInputs state_in;
+  StateInputs& state_in = state_inputs_;
   state_in.robot = in.robot;
   state_in.goal = in.goal;
+  state_in.partner.reset();
   if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
   state_in.partner_speed_mps = o.partner.speed_mps;
   state_in.scan = &o.scan;
   state_in.hits = &scan_hits_;
-  state_in.people = std::move(people);
   o.features = classify_state(state_in, config_.robot);
   o.state = encode_state(o.features);
 }

@@ -131,6 +131,7 @@ class Episode {
   // The obstacle hits of observation_.scan seen from the robot: shared by the choice of h, the
   // state and the motion guard (rebuilt by every sense()).
   ScanHits scan_hits_;
+  StateInputs state_inputs_;  // sense()'s, refilled in place: its people keep their buffer
   PathFollower follower_;
   RobotDrive drive_;
   Observation observation_;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "core/model/forces.hpp"
 
@@ -48,6 +49,21 @@ TEST(InteractionEllipse, MajorAheadMinorAside) {
   EXPECT_NEAR(interaction_radius(c, kPi / 2), 0.7, kTol);
   // At 45 deg: ab / sqrt((b^2 + a^2)/2) = 1.26 / sqrt(1.865) = 0.922637...
   EXPECT_NEAR(interaction_radius(c, kPi / 4), 1.26 / std::sqrt(1.865), kTol);
+}
+
+// Episode::sense skips the reach of people farther than the bound: no bearing may exceed it,
+// with the axes either way round, and it is tight (the ellipse reaches it ahead).
+TEST(InteractionEllipse, BoundHoldsAtEveryBearing) {
+  RobotConstants c, swapped;
+  std::swap(swapped.ellipse_major_m, swapped.ellipse_minor_m);
+  for (const RobotConstants& k : {c, swapped}) {
+    const double bound = interaction_radius_bound(k);
+    for (int i = -200000; i <= 200000; ++i) {
+      const double bearing = i * 1e-4 + 1e-7 * (i % 7);
+      ASSERT_LE(interaction_radius(k, bearing), bound) << bearing;
+    }
+    EXPECT_NEAR(bound, 1.8, 1e-8);
+  }
 }
 
 TEST(Forces, GoalTermIsEquationOne) {

@@ -1,8 +1,11 @@
 // State of eq. (16)-(17) / Table I: hand-placed situations and the full round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/model/state.hpp"
 
@@ -177,6 +180,37 @@ TEST(State, PersonAheadIsD4AndPersonFrontRightIsD2) {
   EXPECT_TRUE(dynamic_region_ahead(f));
   in.people = {{{-2.0, 0.0}, 0.25}};  // behind: no zone
   EXPECT_TRUE(classify_state(in).dynamic_zones.empty());
+}
+
+// classify_state skips the bearing of people beyond every dynamic zone's reach: the zones
+// are those of obstacle_zone() applied to every person, on random crowds.
+TEST(State, DynamicZonesAreThoseOfEveryPerson) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-4.0, 4.0), radius(0.0, 0.4), heading(-kPi, kPi);
+  const StateGeometry g;
+  int zoned = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    StateInputs in = empty_inputs();
+    in.robot = {{coordinate(rng), coordinate(rng)}, heading(rng)};
+    std::array<double, 5> hits{kInf, kInf, kInf, kInf, kInf};
+    for (int k = trial % 6; k > 0; --k) {
+      const DynamicObstacle person{{coordinate(rng), coordinate(rng)}, radius(rng)};
+      in.people.push_back(person);
+      const Vec2 rel = person.position - in.robot.position;
+      const double r = std::max(0.0, rel.norm() - person.radius_m);
+      const int z = obstacle_zone(angle_of(rel) - in.robot.heading_rad, r, g, g.dynamic_front_m,
+                                  g.dynamic_front_side_m, g.dynamic_side_m);
+      if (z >= 0) hits[static_cast<std::size_t>(z)] = std::min(hits[static_cast<std::size_t>(z)], r), ++zoned;
+    }
+    ASSERT_EQ(classify_state(in).dynamic_zones, map_zone_combination(hits)) << trial;
+  }
+  EXPECT_GT(zoned, 1000);  // the crowds do reach into the zones
+}
+
+TEST(State, ZoneSetsNeedNotBeSorted) {
+  EXPECT_EQ(code_of_zone_set({4, 1}), code_of_zone_set({1, 4}));
+  EXPECT_EQ(code_of_zone_set({4, 2}), 11);
+  EXPECT_EQ(code_of_zone_set({2, 1}), -1);
 }
 
 TEST(State, ZoneCombinationsMapOntoTableOne) {
