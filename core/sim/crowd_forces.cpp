@@ -81,7 +81,9 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
 
   add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
-  return a;
+  // A copy, not `a` itself: a returned `a` would be built in the caller's memory, which the
+  // stores into `pairs` might alias, so every addition above went through memory.
+  return Vec2(a.x(), a.y());
 }
 
 Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
