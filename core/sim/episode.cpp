@@ -231,10 +231,13 @@ void Episode::advance(const RobotCommand& command) {
     }
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);
-    world_->step(dt);
+    // Nothing reads the people's headings before the last sub-step: only it refreshes them.
+    const bool last = s + 1 == substeps;
+    world_->step(dt, last ? World::Headings::refresh : World::Headings::keep);
     bool robot_hit = false;
     for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)
       robot_hit = robot_hit || world_->collisions()[k].a.kind == BodyKind::robot;
+    if (robot_hit && !last) world_->refresh_headings();
     if (robot_hit) break;
   }
 }

@@ -223,24 +223,22 @@ void World::command_person(int index, const Vec2& velocity) {
 }
 
 namespace {
-AgentState person_state(const b2Body* body, double radius_m) {
-  AgentState s;
+void update_person_state(AgentState& s, const b2Body* body, double radius_m, World::Headings headings) {
   s.position = from_b2(body->GetPosition());
   s.velocity = from_b2(body->GetLinearVelocity());
-  s.heading_rad = s.velocity.norm() > 1e-6 ? angle_of(s.velocity) : 0.0;
+  if (headings == World::Headings::refresh) s.heading_rad = s.velocity.norm() > 1e-6 ? angle_of(s.velocity) : 0.0;
   s.radius_m = radius_m;
-  return s;
 }
 }  // namespace
 
-void World::step(double dt_s) {
+void World::step(double dt_s, Headings headings) {
   // Differential drive: the wheels give velocity along the heading only (no side slip).
   const double heading = robot_->GetAngle();
   robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
   robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
   physics_->Step(static_cast<float>(dt_s), 8, 3);
   time_s_ += dt_s;
-  refresh_agent_states();
+  refresh_agent_states(headings);
 }
 
 AgentState World::robot() const {
@@ -252,12 +250,14 @@ AgentState World::robot() const {
   return s;
 }
 
-void World::refresh_agent_states() {
-  partner_state_ = person_state(partner_, scenario_.partner.radius_m);
+void World::refresh_agent_states(Headings headings) {
+  update_person_state(partner_state_, partner_, scenario_.partner.radius_m, headings);
   people_states_.resize(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i)
-    people_states_[i] = person_state(people_[i], scenario_.people[i].radius_m);
+    update_person_state(people_states_[i], people_[i], scenario_.people[i].radius_m, headings);
 }
+
+void World::refresh_headings() { refresh_agent_states(Headings::refresh); }
 
 RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) const {
   struct Closest : b2RayCastCallback {

@@ -5,6 +5,7 @@
 // it (lrf_scan.hpp).
 #include <box2d/box2d.h>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <random>
@@ -41,7 +42,12 @@ class World {
   // distance-based term of the others falls to nothing. There is no way back.
   void remove_person(int index);
   bool person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
-  void step(double dt_s);
+  // What a step refreshes of the people's and partner's states: everything, or all but their
+  // headings (an atan2 each), for a caller that steps again before anyone reads them
+  // (Episode::advance's sub-steps); refresh_headings() catches them up.
+  enum class Headings : std::uint8_t { refresh, keep };
+  void step(double dt_s, Headings headings = Headings::refresh);
+  void refresh_headings();
 
   double time_s() const { return time_s_; }
   AgentState robot() const;
@@ -78,7 +84,7 @@ class World {
   std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances
   std::vector<std::pair<Vec2, double>> circles_;
   double time_s_ = 0.0;
-  void refresh_agent_states();  // once per step: callers read people many times a step
+  void refresh_agent_states(Headings headings = Headings::refresh);  // once per step: read many times
   AgentState partner_state_;
   std::vector<AgentState> people_states_;
   double robot_forward_mps_ = 0.0;

@@ -140,6 +140,30 @@ TEST(World, ExactDistanceToObstacles) {
   EXPECT_NEAR(closest.y(), 2.0, 1e-12);
 }
 
+// Sub-steps that keep the headings: the same bodies, the headings stale until refreshed, then
+// those of the world that refreshed them on every step.
+TEST(World, StepsThatKeepTheHeadingsCatchUpOnRefresh) {
+  Scenario s = wall_ahead(50.0);
+  s.people.push_back(PersonSpec{});
+  s.people.back().start = {2.0, 1.0};
+  World every(s), kept(s);
+  for (int i = 0; i < 6; ++i) {
+    for (World* w : {&every, &kept}) {
+      w->command_robot(1.0, 0.5);
+      w->command_partner(Vec2(0.3 * std::cos(i), 0.3 * std::sin(i)));
+      w->command_person(0, Vec2(-0.5 * std::sin(i), 0.5 * std::cos(i)));
+    }
+    every.step(0.05);
+    kept.step(0.05, World::Headings::keep);
+    EXPECT_EQ(kept.person(0).position, every.person(0).position);
+    EXPECT_EQ(kept.partner().velocity, every.partner().velocity);
+    EXPECT_NE(kept.person(0).heading_rad, every.person(0).heading_rad);  // stale
+    kept.refresh_headings();
+    EXPECT_EQ(kept.person(0).heading_rad, every.person(0).heading_rad);
+    EXPECT_EQ(kept.partner().heading_rad, every.partner().heading_rad);
+  }
+}
+
 // Box2D's profiling clock is World's no-op (world.cpp): the library's own would read the
 // time of day seven times per island and step, for a profile nothing reads.
 TEST(World, StepsWithoutReadingBox2DsProfilingClock) {
