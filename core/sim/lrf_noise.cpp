@@ -146,8 +146,14 @@ void finish_ranges_batched(const LrfModel& model, const std::vector<float>& frac
   const std::size_t n = fraction.size();
   const bool noisy = noise_stddev_m > 0.0 && rng;
   const HitKind* kinds = out.hit_kinds.data();
+  // The hit beams, listed without a branch (every beam is written, the list advances on a hit).
+  std::vector<int>& hit_beams = pairs.hit_beams;
+  hit_beams.resize(n);
   std::size_t hits = 0;
-  for (std::size_t k = 0; k < n; ++k) hits += kinds[k] != HitKind::none;
+  for (std::size_t k = 0; k < n; ++k) {
+    hit_beams[hits] = static_cast<int>(k);
+    hits += kinds[k] != HitKind::none;
+  }
   // One pair serves two hit beams (the second value is the distribution's saved one); an odd
   // count leaves the last saved value unused, as the distribution discards it.
   const std::size_t count = noisy ? (hits + 1) / 2 : 0;
@@ -156,24 +162,24 @@ void finish_ranges_batched(const LrfModel& model, const std::vector<float>& frac
   pairs.r2.resize(count);
   for (std::size_t p = 0; p < count;) p = draw_pending_pairs(*rng, pairs, p, count);
   // The normals in the order they are handed out: y x (the first returned, then the saved
-  // one) per pair, and a zero past the end so the beam loop below may read one slot ahead.
+  // one) per pair.
   std::vector<double>& normals = pairs.normals;
-  normals.resize(2 * count + 1);
+  normals.resize(2 * count);
   normals_of_pairs(pairs, count);
-  normals[2 * count] = 0.0;
   out.ranges_m.resize(n);
   float* ranges = out.ranges_m.data();
   const double max_m = model.max_range_m, min_m = model.min_range_m;
-  // Each beam's range by selection rather than branches (hits and misses interleave).
   if (noisy) {
-    std::size_t hit = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool is_hit = kinds[k] != HitKind::none;
-      const double noisy_m = fraction[k] * max_m + (normals[hit] * noise_stddev_m + 0.0);  // ret * stddev + mean
-      ranges[k] = static_cast<float>(is_hit ? std::min(std::max(noisy_m, min_m), max_m) : max_m);
-      hit += static_cast<std::size_t>(is_hit);
+    // Misses read the maximum range; only the hits are computed, the h-th with the h-th normal.
+    std::fill(ranges, ranges + n, static_cast<float>(max_m));
+    const double* normal = normals.data();
+    for (std::size_t h = 0; h < hits; ++h) {
+      const std::size_t k = static_cast<std::size_t>(hit_beams[h]);
+      const double noisy_m = fraction[k] * max_m + (normal[h] * noise_stddev_m + 0.0);  // ret * stddev + mean
+      ranges[k] = static_cast<float>(std::min(std::max(noisy_m, min_m), max_m));
     }
   } else {
+    // Each beam's range by selection rather than branches (hits and misses interleave).
     for (std::size_t k = 0; k < n; ++k) {
       const double r_m = fraction[k] * max_m;
       ranges[k] = static_cast<float>(kinds[k] != HitKind::none ? std::min(std::max(r_m, min_m), max_m) : max_m);

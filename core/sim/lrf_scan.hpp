@@ -33,6 +33,7 @@ namespace lrf_detail {
 // (finish_ranges_batched).
 struct NoisePairs {
   std::vector<double> uniforms, x, y, r2, logs, normals;
+  std::vector<int> hit_beams;  // the beams that hit, in order
 };
 }  // namespace lrf_detail
 

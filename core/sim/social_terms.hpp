@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/branchless.hpp"
 #include "core/base/vec2.hpp"
 #include "core/sim/pedestrian_model.hpp"
 
@@ -83,12 +84,15 @@ inline AnticipationPair anticipation_pair(const Vec2& r, const Vec2& u, double w
   if (uu < 1e-6) return {};
   // Moving apart (t_closest <= 0 below): no division needed to tell.
   const double r_dot_u = r.dot(u);
-  if (r_dot_u >= 0.0) return {};
   const double t_closest_s = -r_dot_u / uu;
-  if (t_closest_s <= 0.0 || t_closest_s > m.anticipation_horizon_s) return {};
   const Vec2 q = r + t_closest_s * u;  // predicted offset at the closest approach, q . u = 0
   const double q2 = q.squaredNorm();
-  if (q2 > wanted_m * wanted_m * (1.0 + social_detail::kSquaredMargin)) return {};  // missing < 0
+  // One branch on every way to miss (moving apart, r . u >= 0; out of the horizon; a clearance
+  // missed by nothing): in a crowd which one holds is unpredictable, that one does is not. The
+  // same tests as one after the other; their work is done either way.
+  if ((as_bit(r_dot_u >= 0.0) | as_bit(t_closest_s <= 0.0) | as_bit(t_closest_s > m.anticipation_horizon_s) |
+       as_bit(q2 > wanted_m * wanted_m * (1.0 + social_detail::kSquaredMargin))) != 0)
+    return {};
   return {t_closest_s, wanted_m - std::sqrt(q2)};
 }
 // Self's side of the pair: sideways away from the other's predicted position; a small bias to
@@ -125,10 +129,10 @@ inline double headway_factor(const SocialAgent& self, const Vec2& heading, doubl
   if (v0_mps <= 1e-9 || heading.squaredNorm() < 1e-12) return 1.0;
   const Vec2 offset = other.position - self.position;
   const double along = offset.dot(heading);
-  if (along <= 0.0) return 1.0;  // behind
   const double r_ij = self.radius_m + other.radius_m;
   const double lateral = std::abs(heading.x() * offset.y() - heading.y() * offset.x());
-  if (lateral >= r_ij + m.headway_lane_margin_m) return 1.0;  // not on the line
+  // Behind, or not on the line: one branch on both (which of them holds is unpredictable).
+  if ((as_bit(along <= 0.0) | as_bit(lateral >= r_ij + m.headway_lane_margin_m)) != 0) return 1.0;
   const double gap_m = offset.norm() - r_ij;
   return std::clamp(gap_m / (v0_mps * m.headway_time_s), m.headway_floor, 1.0);
 }
