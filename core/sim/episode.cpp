@@ -120,7 +120,7 @@ void Episode::sense() {
   {
     const StageTimer timer(profile_, Stage::partner);
     o.partner = partner_->features(*world_);
-    in.partner = partner_->observation(*world_);
+    in.partner = partner_->observation(*world_, o.partner);
   }
   const StageTimer classify_timer(profile_, Stage::state);
 

@@ -47,8 +47,7 @@ Partner::Partner(const Scenario& scenario, Mt19937_64& rng, PartnerModel model)
 
   // Initially he faces the robot.
   const Vec2 to_robot = scenario.robot_start.position - spec_.start;
-  movement_direction_rad_ = to_robot.squaredNorm() > 1e-12 ? angle_of(to_robot) : 0.0;
-  head_direction_rad_ = movement_direction_rad_;
+  last_walk_ = to_robot.squaredNorm() > 1e-12 ? to_robot : Vec2(1.0, 0.0);  // angle 0 without one
 }
 
 double Partner::head_offset_rad(double time_s) const {
@@ -146,9 +145,7 @@ Vec2 Partner::update(const World& world, double dt_s, Mt19937_64& rng) {
     if (closing > 0.0) v -= closing * towards;
   }
 
-  if (v.norm() > model_.moving_threshold_mps) movement_direction_rad_ = angle_of(v);
-  const double bearing_to_robot = rho > 1e-9 ? angle_of(to_robot) : movement_direction_rad_;
-  head_direction_rad_ = wrap_angle(bearing_to_robot + head_offset_rad(t));
+  if (v.norm() > model_.moving_threshold_mps) last_walk_ = v;
   velocity_ = v;
   return v;
 }
@@ -159,8 +156,8 @@ PartnerFeatures Partner::features(const World& world) const {
   const Vec2 to_robot = robot.position - me.position;
   PartnerFeatures f;
   f.rho_m = to_robot.norm();
-  const double bearing_to_robot = f.rho_m > 1e-9 ? angle_of(to_robot) : movement_direction_rad_;
-  f.movement_direction_rad = movement_direction_rad_;
+  f.movement_direction_rad = movement_direction_rad();
+  const double bearing_to_robot = f.rho_m > 1e-9 ? angle_of(to_robot) : f.movement_direction_rad;
   f.head_direction_rad = wrap_angle(bearing_to_robot + head_offset_rad(world.time_s()));
   f.alpha_rad = wrap_angle(f.movement_direction_rad - bearing_to_robot);
   f.beta_rad = wrap_angle(f.head_direction_rad - bearing_to_robot);
@@ -169,8 +166,9 @@ PartnerFeatures Partner::features(const World& world) const {
   return f;
 }
 
-PartnerObservation Partner::observation(const World& world) const {
-  const PartnerFeatures f = features(world);
+PartnerObservation Partner::observation(const World& world) const { return observation(world, features(world)); }
+
+PartnerObservation Partner::observation(const World& world, const PartnerFeatures& f) const {
   PartnerObservation o;
   o.position = world.partner().position;
   o.movement_direction_rad = f.movement_direction_rad;

@@ -77,9 +77,10 @@ class Partner {
 
   PartnerFeatures features(const World& world) const;
   PartnerObservation observation(const World& world) const;
+  // The same from features(world) already taken (Episode::sense has them: no second pass).
+  PartnerObservation observation(const World& world, const PartnerFeatures& features) const;
   const PartnerBehaviour& behaviour() const { return behaviour_; }
   double commanded_speed_mps() const { return speed_mps_; }
-  double head_direction_rad() const { return head_direction_rad_; }
 
  private:
   PartnerSpec spec_;  // a copy: the partner never dangles on a moved scenario
@@ -88,8 +89,11 @@ class Partner {
   PartnerBehaviour behaviour_;
   double speed_mps_ = 0.0;
   double next_speed_change_s_ = 0.0;
-  double head_direction_rad_ = 0.0;
-  double movement_direction_rad_ = 0.0;
+  // The way he last walked: his last commanded velocity above the moving threshold (at first,
+  // towards the robot). Its angle, the movement direction, is taken when features() reads it,
+  // not on every physics step (an atan2 a step saved; the same atan2 of the same vector).
+  Vec2 last_walk_{1.0, 0.0};
+  double movement_direction_rad() const { return angle_of(last_walk_); }
   Vec2 velocity_{0, 0};
   std::deque<Vec2> robot_trail_;  // breadcrumbs: the partner walks the robot's path
 };
