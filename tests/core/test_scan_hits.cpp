@@ -4,11 +4,13 @@
 // built to put hits on the zone borders, the zone reaches and in exact ties.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <random>
+#include <vector>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
@@ -121,6 +123,50 @@ void expect_same(const LrfScan& scan, const Pose& robot, Tally& tally, const std
 Vec2 uniform_in(const Bounds& b, Mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   return {b.min.x() + u(rng) * (b.max.x() - b.min.x()), b.min.y() + u(rng) * (b.max.y() - b.min.y())};
+}
+
+// assign()'s two-beams-at-a-time pass against the one-beam formulas: every hit in the robot's
+// frame, the least squared distance of an obstacle hit and the near list, bit for bit, on random
+// scans of odd and even length with obstacles, people and misses mixed.
+TEST(ScanHits, AssignGivesTheOneBeamFormulasOnRandomScans) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ScanHits hits;
+  for (int trial = 0; trial < 300; ++trial) {
+    LrfScan scan;
+    const std::size_t n = trial % 2 == 0 ? 683 : 682 + static_cast<std::size_t>(trial % 7);
+    scan.max_range_m = 5.6;
+    scan.field_of_view_rad = 240.0 * kPi / 180.0;
+    const Pose robot{{10.0 * u(rng) - 5.0, 10.0 * u(rng) - 5.0}, 6.0 * u(rng) - 3.0};
+    scan.sensor.heading_rad = robot.heading_rad;
+    scan.sensor.position = robot.position + 0.17 * unit_from_angle(robot.heading_rad);
+    const double obstacle_share = u(rng);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double kind = u(rng);
+      scan.hit_kinds.push_back(kind < obstacle_share   ? HitKind::obstacle
+                               : kind < 0.5 + 0.5 * obstacle_share ? HitKind::person
+                                                                   : HitKind::none);
+      scan.ranges_m.push_back(trial % 5 == 0 && k % 9 == 0 ? 0.0f : static_cast<float>(5.6 * u(rng)));
+    }
+    hits.assign(scan, robot);
+    ASSERT_EQ(hits.size(), n);
+    const Vec2 base = scan.sensor.position - robot.position, heading = unit_from_angle(robot.heading_rad);
+    const double base_forward = heading.x() * base.x() + heading.y() * base.y();
+    const double base_left = heading.x() * base.y() - heading.y() * base.x();
+    double least = kInf;
+    std::vector<std::size_t> near, visited;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = scan.beam_angle_rad(static_cast<int>(k));
+      ASSERT_EQ(hits.forward_m(k), base_forward + double(scan.ranges_m[k]) * std::cos(a)) << k;
+      ASSERT_EQ(hits.left_m(k), base_left + double(scan.ranges_m[k]) * std::sin(a)) << k;
+      if (scan.hit_kinds[k] != HitKind::obstacle) continue;
+      least = std::min(least, hits.distance2_m2(k));
+      if (hits.distance2_m2(k) <= ScanHits::kNear_m * ScanHits::kNear_m) near.push_back(k);
+    }
+    ASSERT_EQ(hits.least_distance2_m2(), least) << trial;
+    hits.for_each_near(ScanHits::kNear_m, [&](std::size_t k) { visited.push_back(k); });
+    ASSERT_EQ(visited, near) << trial;
+  }
 }
 
 TEST(ScanHits, SameChoicesAsThePlainLoopsOnRandomPosesInEachShippedScenario) {
