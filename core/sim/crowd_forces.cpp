@@ -37,8 +37,10 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
   double headway = 1.0;
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
-    for (std::size_t j = 0; j < now.people.size(); ++j)
-      if (j != i) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+    // The others before and after i in two loops: no branch on j == i.
+    for (std::size_t j = 0; j < i; ++j) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+    for (std::size_t j = i + 1; j < now.people.size(); ++j)
+      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
     headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
     headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
   }
@@ -52,26 +54,28 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   };
   const double lambda = model_.person_anisotropy;
   const double clearance_m = model_.person_passing_clearance_m;
-  for (std::size_t j = 0; j < now.people.size(); ++j) {
-    if (j == i) continue;
+  // The others in index order, those before i and those after in two loops (no branch on
+  // which side j is). A pair's distance, exponential, time of closest approach and missed
+  // clearance are the same bits either way round (the same squares, products and sums):
+  // whoever of two moving people comes first leaves them for the other.
+  auto pair_with = [&](std::size_t j, bool earlier) {
     const SocialAgent& other = now.people[j];
     const Vec2 r = self.position - other.position;  // other -> self
     const Vec2 u = self.velocity - other.velocity;  // self relative to other
-    // A pair's distance, exponential, time of closest approach and missed clearance are the
-    // same bits either way round (the same squares, products and sums): whoever of two moving
-    // people comes first leaves them for the other.
     PairTerms pair;
-    if (j < i && now.moving[j]) {
+    if (earlier && now.moving[j]) {
       pair = pairs[pair_slot(j, i)];
     } else {
       const double r_ij = self.radius_m + other.radius_m;
       pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
       pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
-      if (now.moving[j]) pairs[pair_slot(i, j)] = pair;
+      if (!earlier && now.moving[j]) pairs[pair_slot(i, j)] = pair;
     }
     add(t.people, repulsion_of(pair.repulsion, r, heading, lambda));
     add(t.anticipation, anticipation_of(pair.anticipation, r, u, heading, model_));
-  }
+  };
+  for (std::size_t j = 0; j < i; ++j) pair_with(j, true);
+  for (std::size_t j = i + 1; j < now.people.size(); ++j) pair_with(j, false);
   add(t.people,
       agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
   add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
