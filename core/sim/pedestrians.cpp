@@ -175,9 +175,11 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     }
     if (walking_to_goal(static_cast<int>(i))) {
       // Held on his way by someone coming the other way with the right of way: he gives way.
-      const Vec2 way = unit_or_zero(s.goal - self.position);
+      // (His way, a root and a division, is only needed once he has stalled long enough.)
       s.stalled_s = self.velocity.norm() < 0.2 * spec.speed_mps ? s.stalled_s + dt_s : 0.0;
-      if (s.stalled_s < model_.face_off_time_s || way.squaredNorm() < 1e-12) continue;
+      if (s.stalled_s < model_.face_off_time_s) continue;
+      const Vec2 way = unit_or_zero(s.goal - self.position);
+      if (way.squaredNorm() < 1e-12) continue;
       for (const Intent& other : everyone()) {
         if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos) continue;
         if (!faces(self, way, other.agent, model_)) continue;

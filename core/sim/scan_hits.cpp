@@ -48,7 +48,7 @@ void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
   // list_near() folded into the same pass, without a branch per beam (hits near and far, of
   // obstacles and of people, interleave): every beam is written to the list, which only
   // advances on a near obstacle hit.
-  near_.resize(n);
+  if (near_.size() < n) near_.resize(n);
   int* near = near_.data();
   std::size_t near_count = 0;
   const double inf = std::numeric_limits<double>::infinity();
@@ -65,7 +65,7 @@ void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
     near[near_count] = static_cast<int>(k);
     near_count += static_cast<std::size_t>(d2 <= near2);
   }
-  near_.resize(near_count);
+  near_count_ = near_count;
   least_distance2_m2_ = least;
 }
 
@@ -79,6 +79,7 @@ void ScanHits::list_near() {
     least_distance2_m2_ = std::min(least_distance2_m2_, d2);
     if (d2 <= near2) near_.push_back(static_cast<int>(k));
   }
+  near_count_ = near_.size();
 }
 
 }  // namespace sfgm

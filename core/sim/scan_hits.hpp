@@ -42,8 +42,10 @@ class ScanHits {
   void for_each_near(double radius_m, Visit&& visit) const {
     const double r2 = radius_m * radius_m;
     if (radius_m <= near_m_) {
-      for (int k : near_)
-        if (distance2_m2(static_cast<std::size_t>(k)) <= r2) visit(static_cast<std::size_t>(k));
+      for (std::size_t j = 0; j < near_count_; ++j) {
+        const std::size_t k = static_cast<std::size_t>(near_[j]);
+        if (distance2_m2(k) <= r2) visit(k);
+      }
     } else {
       for (std::size_t k = 0; k < size(); ++k)
         if (obstacle(k) && distance2_m2(k) <= r2) visit(k);
@@ -56,7 +58,7 @@ class ScanHits {
   void for_each_near_kept(double radius_m, Keep&& keep, Visit&& visit) const {
     const double r2 = radius_m * radius_m;
     const bool listed = radius_m <= near_m_;
-    const std::size_t total = listed ? near_.size() : size();
+    const std::size_t total = listed ? near_count_ : size();
     std::array<std::size_t, 64> chunk{};
     for (std::size_t start = 0; start < total; start += chunk.size()) {
       const std::size_t end = std::min(total, start + chunk.size());
@@ -85,7 +87,10 @@ class ScanHits {
   Pose robot_;
   std::vector<HitKind> kinds_;
   std::vector<double> forward_, left_;
+  // The near beams are near_[0, near_count_): the buffer keeps its size, so no assign()
+  // value-initialises it again.
   std::vector<int> near_;
+  std::size_t near_count_ = 0;
   double near_m_ = kNear_m, least_distance2_m2_ = 0.0;
   double tolerance_m_ = kTolerance_m;
   // Beam directions relative to the heading, for the layout they were made for.
