@@ -38,7 +38,8 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   double headway = 1.0;
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
     // The others before and after i in two loops: no branch on j == i.
-    for (std::size_t j = 0; j < i; ++j) headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+    for (std::size_t j = 0; j < i; ++j)
+      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
     for (std::size_t j = i + 1; j < now.people.size(); ++j)
       headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
     headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));

@@ -143,7 +143,7 @@ TEST(ScanHits, AssignGivesTheOneBeamFormulasOnRandomScans) {
     const double obstacle_share = u(rng);
     for (std::size_t k = 0; k < n; ++k) {
       const double kind = u(rng);
-      scan.hit_kinds.push_back(kind < obstacle_share   ? HitKind::obstacle
+      scan.hit_kinds.push_back(kind < obstacle_share               ? HitKind::obstacle
                                : kind < 0.5 + 0.5 * obstacle_share ? HitKind::person
                                                                    : HitKind::none);
       scan.ranges_m.push_back(trial % 5 == 0 && k % 9 == 0 ? 0.0f : static_cast<float>(5.6 * u(rng)));

@@ -198,8 +198,8 @@ TEST(State, DynamicZonesAreThoseOfEveryPerson) {
       in.people.push_back(person);
       const Vec2 rel = person.position - in.robot.position;
       const double r = std::max(0.0, rel.norm() - person.radius_m);
-      const int z = obstacle_zone(angle_of(rel) - in.robot.heading_rad, r, g, g.dynamic_front_m,
-                                  g.dynamic_front_side_m, g.dynamic_side_m);
+      const int z = obstacle_zone(angle_of(rel) - in.robot.heading_rad, r, g, g.dynamic_front_m, g.dynamic_front_side_m,
+                                  g.dynamic_side_m);
       if (z >= 0) hits[static_cast<std::size_t>(z)] = std::min(hits[static_cast<std::size_t>(z)], r), ++zoned;
     }
     ASSERT_EQ(classify_state(in).dynamic_zones, map_zone_combination(hits)) << trial;
