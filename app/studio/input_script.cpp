@@ -152,6 +152,18 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       add(s);
     } else if (op == "wait_export") {
       add(step_of(T::wait_export));
+    } else if (op == "wait_training_frame") {
+      add(step_of(T::wait_training_frame));
+    } else if (op == "wait_training_end") {
+      add(step_of(T::wait_training_end));
+    } else if (op == "menu") {
+      Step s = step_of(T::menu_item);
+      std::string menu;
+      if (!(words >> menu)) fail();
+      std::getline(words >> std::ws, s.text);
+      if (s.text.empty()) fail();
+      s.text = menu + "/" + s.text;
+      add(s);
     } else if (op == "info") {
       Step s = step_of(T::info);
       if (!(words >> s.text)) fail();
@@ -182,15 +194,30 @@ InputScript InputScript::load(const std::filesystem::path& file) {
   return script;
 }
 
-void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, bool exporting) {
+bool InputScript::holds(const ScriptConditions& now) const {
+  if (next_ >= steps_.size()) return false;
+  switch (steps_[next_].type) {
+    case Step::Type::wait_export:
+      return now.exporting;
+    case Step::Type::wait_training_frame:
+      return !now.training_frame_shown;
+    case Step::Type::wait_training_end:
+      return !now.training_ended;
+    default:
+      return false;
+  }
+}
+
+void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions,
+                        const ScriptConditions& now) {
   ImGuiIO& io = ImGui::GetIO();
   const double now_s = glfwGetTime();
   if (waiting_ > 0) {
     --waiting_;
   } else if (now_s < sleep_until_s_) {
     // sleeping: frames go on, the script waits
-  } else if (next_ < steps_.size() && steps_[next_].type == Step::Type::wait_export && exporting) {
-    // the export goes on; the script waits
+  } else if (holds(now)) {
+    // what the step waits for has not happened yet; frames go on
   } else if (next_ < steps_.size()) {
     const Step& s = steps_[next_++];
     using T = Step::Type;
@@ -243,6 +270,11 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
         actions.export_gif = s.text;
         break;
       case T::wait_export:
+      case T::wait_training_frame:
+      case T::wait_training_end:
+        break;
+      case T::menu_item:
+        actions.menu_item = s.text;
         break;
       case T::info:
         actions.write_info = s.text;

@@ -14,6 +14,11 @@
 //   info PATH                         what is shown, as --info writes it, at this frame
 //   export PATH                       the replay export of File (GIF, or MP4 for .mp4)
 //   wait_export                       until no export is running
+//   wait_training_frame               until the viewport shows a frame of the training in progress
+//   wait_training_end                 until the training has ended and its kept episodes are listed
+//   menu MENU ITEM                    the menu item, as a click on it does (when it is enabled)
+// The wait_* steps wait for what they name, not for a time: a training or an export takes
+// longer on a busy machine, and a count of frames or seconds that assumes its speed fails there.
 //   close                             the window manager's close button (glfwSetWindowShouldClose)
 //   click_px X Y | dblclick_px X Y    move to screen pixels and click (twice)
 #include <filesystem>
@@ -28,12 +33,18 @@ struct GLFWwindow;
 
 namespace sfgm::studio {
 
+// What the wait_* steps wait for, as the studio stands at the start of the frame.
+struct ScriptConditions {
+  bool exporting = false;             // a replay export is running
+  bool training_frame_shown = false;  // the viewport shows a frame of a training that runs (or is paused)
+  bool training_ended = false;        // a training ran, ended, and its kept episodes are in the list
+};
+
 class InputScript {
  public:
   static InputScript load(const std::filesystem::path& file);  // throws std::runtime_error
   // Before ImGui::NewFrame, after the backend's NewFrame.
-  // `exporting`: a replay export is running (wait_export holds the script until it ends).
-  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, bool exporting);
+  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, const ScriptConditions& now);
   bool finished() const { return next_ >= steps_.size(); }
 
  private:
@@ -53,6 +64,9 @@ class InputScript {
       info,
       export_replay,
       wait_export,
+      wait_training_frame,
+      wait_training_end,
+      menu_item,
       quit,
       close,
       crash
@@ -64,6 +78,8 @@ class InputScript {
     int frames = 0;
     std::string text;
   };
+  bool holds(const ScriptConditions& now) const;  // the next step waits for something not there yet
+
   std::vector<Step> steps_;
   std::size_t next_ = 0;
   int waiting_ = 0;

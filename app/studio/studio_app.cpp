@@ -289,8 +289,15 @@ double Studio::begin_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   if (frame_ == 0) use_nearest_font_filtering();
   ImGui_ImplGlfw_NewFrame();
-  if (input_script_)
-    input_script_->apply(glfw_, camera_, actions_, export_.has_value() || actions_.export_gif.has_value());
+  if (input_script_) {
+    ScriptConditions now;
+    now.exporting = export_.has_value() || actions_.export_gif.has_value();
+    now.training_frame_shown =
+        view_.source == ViewSource::training && training_.has_frame &&
+        (training_.phase_seen == TrainingPhase::running || training_.phase_seen == TrainingPhase::paused);
+    now.training_ended = training_.phase_seen == TrainingPhase::finished && training_.recordings_listed;
+    input_script_->apply(glfw_, camera_, actions_, now);
+  }
   ImGui::NewFrame();
   layout_viewport();
   return dt;
@@ -334,10 +341,11 @@ void Studio::phase_done(BenchPhase phase, bool gpu) {
 bool Studio::frame_automation() {
   int fb_w = 0, fb_h = 0;
   glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
-  // A training started by --train-episodes holds the screenshot until it is done.
+  // A training started by --train-episodes holds the screenshot until it is done: as this
+  // frame saw it (finished, so its kept episodes are listed), not as the worker is by now.
   const bool training_busy =
       automation_.wants_training() &&
-      (training_.worker.phase() == TrainingPhase::running ||
+      (training_.phase_seen != TrainingPhase::finished ||
        training_.plots.summaries.size() < static_cast<std::size_t>(automation_.train_episodes()));
   // So does a replay export (the screenshot shows it done).
   const bool last = automation_.is_last_frame(frame_, training_busy || export_.has_value());

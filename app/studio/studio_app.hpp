@@ -89,6 +89,9 @@ class Studio {
     std::uint64_t playing_serial = 0;
     std::size_t playing_episode = 0;
     bool playing_acked = true;
+    // The worker's phase as this frame saw it, read once at the top of frame_training: the
+    // listing, the status line, --info and --screenshot's wait all go by this one reading.
+    TrainingPhase phase_seen = TrainingPhase::idle;
     bool active() const;
   };
 

@@ -191,7 +191,7 @@ nlohmann::json Studio::info() const {
           {"perturbed_steps", live_->perturbed_steps()},
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
           {"title", window_title_},
-          {"training_phase", training_phase_name(training_.worker.phase())},
+          {"training_phase", training_phase_name(training_.phase_seen)},
           {"training_done", plots.summaries.size()},
           {"training_kept", training_.worker.recordings().size()},
           {"training_kept_bytes", training_.worker.recordings_bytes()},

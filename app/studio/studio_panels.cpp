@@ -110,12 +110,15 @@ void Studio::frame_panels() {
                         overlay_options(), &zone_labels_, &hovered_, &label_boxes_);
     draw_drag_overlay(overlay, *s.frame);
   }
+  const bool watching_training =
+      view_.source == ViewSource::training &&
+      (training_.phase_seen == TrainingPhase::running || training_.phase_seen == TrainingPhase::paused);
   char status[160];
   std::snprintf(status, sizeof status, "%s  |  frame %d  t %.1f s  |  %s %.1fx  |  %.0f fps", s.scenario->name.c_str(),
                 s.frame->index, s.frame->time_s,
-                view_.source == ViewSource::training && training_.active() ? "training"
-                : steps_.paused()                                          ? "paused"
-                                                                           : "playing",
+                watching_training ? "training"
+                : steps_.paused() ? "paused"
+                                  : "playing",
                 steps_.speed(), static_cast<double>(fps_));
   if (edit_->active()) {
     edit_->draw_overlay(overlay, camera_);

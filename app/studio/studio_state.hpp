@@ -87,6 +87,7 @@ struct Actions {
   std::optional<std::string> save_path;  // scenario save / save as
   std::optional<std::string> export_png, export_gif, export_csv;
   std::optional<std::string> write_info;  // --info's JSON now (input scripts: `info PATH`)
+  std::optional<std::string> menu_item;   // "Menu/Item": run as a click on it (input scripts: `menu`)
   std::optional<std::string> load_policy, save_policy;
   bool fit = false, quit = false;
   bool show_help = false, show_about = false;

@@ -59,6 +59,11 @@ void Studio::start_training() {
 }
 
 void Studio::frame_training() {
+  // The phase first, then the summaries: the worker publishes every summary and recording
+  // before it says "finished", so a frame that sees "finished" has all of them. Read twice in
+  // a frame (here and again at the screenshot), the training could end in between: the
+  // screenshot then went by "finished" with the kept episodes not yet listed.
+  training_.phase_seen = training_.worker.phase();
   std::vector<EpisodeSummary> fresh;
   training_.worker.summaries_since(training_.plots.summaries.size(), fresh);
   for (const EpisodeSummary& s : fresh) training_.plots.append(s);
@@ -77,14 +82,14 @@ void Studio::frame_training() {
       training_.trail.push_back(std::move(trail));
     }
   }
-  if (view_.source == ViewSource::training && !training_.has_frame && training_.worker.phase() == TrainingPhase::idle)
+  if (view_.source == ViewSource::training && !training_.has_frame && training_.phase_seen == TrainingPhase::idle)
     view_.source = ViewSource::live;
   // The live view's timeline counts the frames of the episode being watched.
   // (the head is the latest published frame: frame k of k + 1 so far).
   if (view_.source == ViewSource::training && training_.has_frame)
     view_.cursor = static_cast<std::size_t>(std::max(training_.frame.frame.index, 0));
   watch_whole_training_episodes();
-  if (training_.worker.phase() == TrainingPhase::finished && !training_.recordings_listed) {
+  if (training_.phase_seen == TrainingPhase::finished && !training_.recordings_listed) {
     // The trainer's ring of recorded episodes joins the episode list: each can be scrubbed,
     // replayed, continued from (B) or exported like any recording.
     training_.recordings_listed = true;

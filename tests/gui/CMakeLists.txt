@@ -122,6 +122,7 @@ sfgm_gui_test(gui_menu_after_escape
 # A script of tests/gui with its placeholder word replaced (output paths of this build),
 # written to `output` for the studio's --input-script.
 function(sfgm_gui_script source output placeholder value)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ED}/${source})  # an edit re-writes it
   file(READ ${ED}/${source} text)
   string(REPLACE ${placeholder} ${value} text "${text}")
   file(WRITE ${output} "${text}")
