@@ -18,8 +18,22 @@ LabelBox shifted(LabelBox box, float dy) {
 
 }  // namespace
 
-LabelBox LabelPlacer::place(float x, float y, float width, float height, int near_moves) {
-  const LabelBox wanted{x, y, x + width, y + height};
+const char* label_kind_name(LabelKind kind) {
+  switch (kind) {
+    case LabelKind::agent:
+      return "agent";
+    case LabelKind::zone:
+      return "zone";
+    case LabelKind::force:
+      return "force";
+    case LabelKind::people_force:
+      return "people_force";
+  }
+  return "?";
+}
+
+LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKind kind, int near_moves) {
+  const LabelBox wanted{x, y, x + width, y + height, kind};
   const float step = height + 1.0f;  // one pixel of gap, so two boxes never share an edge
   // The nearest free row, below first, then above: a label stays by what it names.
   LabelBox box = wanted;

@@ -17,15 +17,33 @@ ImU32 to_u32(const Color& c, float alpha) {
                   static_cast<int>(alpha * 255));
 }
 
+// How a label's box looks: its text colour, its background and the padding around the text.
+struct LabelLook {
+  ImU32 text = IM_COL32(235, 238, 245, 255);
+  ImU32 back = IM_COL32(16, 18, 22, 200);
+  ImVec2 pad{4, 1};
+};
+
+// The one way a viewport label is placed and drawn: its box goes through the frame's placer
+// (so it covers no label placed before it), then the box and the text are drawn where it went.
+// `at` is where its top-left corner is wanted, or its centre when `centred`.
 // Square boxes: a rounded one is some forty vertices of anti-aliased fan, a square one four, and
 // a software rasteriser pays per triangle (docs/STUDIO.md, "Frame rate").
-void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, ImU32 color) {
+void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, LabelKind kind,
+           const LabelLook& look = {}, bool centred = false) {
   const ImVec2 size = ImGui::CalcTextSize(text);
-  const ImVec2 pad(4, 1);
-  const LabelBox box = placer.place(at.x, at.y, size.x + 2 * pad.x, size.y + 2 * pad.y);
+  const ImVec2 box_size(size.x + 2 * look.pad.x, size.y + 2 * look.pad.y);
+  if (centred) at = ImVec2(at.x - box_size.x * 0.5f, at.y - box_size.y * 0.5f);
+  const LabelBox box = placer.place(at.x, at.y, box_size.x, box_size.y, kind);
   const ImVec2 o(box.x0, box.y0);
-  list->AddRectFilled(o, ImVec2(o.x + size.x + 2 * pad.x, o.y + size.y + 2 * pad.y), IM_COL32(16, 18, 22, 200));
-  list->AddText(ImVec2(o.x + pad.x, o.y + pad.y), color, text);
+  list->AddRectFilled(o, ImVec2(o.x + box_size.x, o.y + box_size.y), look.back);
+  list->AddText(ImVec2(o.x + look.pad.x, o.y + look.pad.y), look.text, text);
+}
+
+LabelLook coloured(ImU32 text) {
+  LabelLook look;
+  look.text = text;
+  return look;
 }
 
 ImVec2 screen(const render::Camera& camera, const Vec2& world) {
@@ -45,8 +63,8 @@ void draw_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Came
       std::snprintf(text, sizeof text, "%s %.1f N", force_term_name(a.term), a.newtons);
     const ImVec2 tip = screen(camera, a.tip);
     // Clear of the tip, where e0's aim marker sits for F_g.
-    label(list, placer, ImVec2(tip.x + 9, tip.y - 8), text,
-          to_u32(palette.forces[static_cast<std::size_t>(a.term)], 1.0f));
+    label(list, placer, ImVec2(tip.x + 9, tip.y - 8), text, LabelKind::force,
+          coloured(to_u32(palette.forces[static_cast<std::size_t>(a.term)], 1.0f)));
   }
 }
 
@@ -57,8 +75,8 @@ void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const rende
     char text[48];
     std::snprintf(text, sizeof text, "%s %.2f m/s2", person_force_name(a.term), a.mps2);
     const ImVec2 tip = screen(camera, a.tip);
-    label(list, placer, ImVec2(tip.x + 6, tip.y - 8), text,
-          to_u32(palette.people_forces[static_cast<std::size_t>(a.term)], 1.0f));
+    label(list, placer, ImVec2(tip.x + 6, tip.y - 8), text, LabelKind::people_force,
+          coloured(to_u32(palette.people_forces[static_cast<std::size_t>(a.term)], 1.0f)));
   }
 }
 
@@ -77,7 +95,7 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
     const ImVec2 s = screen(camera, p);
     const float r = static_cast<float>(radius_m * camera.pixels_per_m());
     const std::string text = hover ? name + "  " + detail : name;
-    label(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), text.c_str(), IM_COL32(235, 238, 245, 255));
+    label(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), text.c_str(), LabelKind::agent);
     if (hover && hovered.empty()) hovered = name;
   };
   char buf[128];
@@ -101,8 +119,9 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   return hovered;
 }
 
-std::string draw_zone_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ZoneMark>& marks,
-                             ImVec2 mouse, bool always, std::vector<std::string>& shown) {
+std::string draw_zone_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                             const std::vector<ZoneMark>& marks, ImVec2 mouse, bool always,
+                             std::vector<std::string>& shown) {
   // The nearest mark within a few pixels is the one hovered.
   const float pick_px = 14.0f;
   std::size_t nearest = marks.size();
@@ -118,13 +137,12 @@ std::string draw_zone_labels(ImDrawList* list, const render::Camera& camera, con
   for (std::size_t i = 0; i < marks.size(); ++i) {
     const ZoneMark& m = marks[i];
     if (!m.active && !always && i != nearest) continue;
-    const ImVec2 s = screen(camera, m.at);
-    const ImVec2 size = ImGui::CalcTextSize(m.name.c_str());
-    const ImVec2 o(s.x - size.x * 0.5f - 3, s.y - size.y * 0.5f - 1);
-    const ImU32 back = m.active ? IM_COL32(120, 80, 10, 220) : IM_COL32(16, 18, 22, 190);
-    list->AddRectFilled(o, ImVec2(o.x + size.x + 6, o.y + size.y + 2), back);
-    list->AddText(ImVec2(o.x + 3, o.y + 1), m.active ? IM_COL32(255, 230, 150, 255) : IM_COL32(220, 224, 232, 255),
-                  m.name.c_str());
+    // Centred on its zone (lit: amber box), moved by whole rows only where a name is there.
+    LabelLook look;
+    look.text = m.active ? IM_COL32(255, 230, 150, 255) : IM_COL32(220, 224, 232, 255);
+    look.back = m.active ? IM_COL32(120, 80, 10, 220) : IM_COL32(16, 18, 22, 190);
+    look.pad = ImVec2(3, 1);
+    label(list, placer, screen(camera, m.at), m.name.c_str(), LabelKind::zone, look, true);
     shown.push_back(m.name);
   }
   return nearest < marks.size() ? marks[nearest].name : "";

@@ -115,9 +115,11 @@ void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const rende
 std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const Scenario& scenario, const Frame& frame, ImVec2 mouse, bool always);
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or
-// when `always`; `shown` gets every name drawn. Returns the zone hovered ("" if none).
-std::string draw_zone_labels(ImDrawList* list, const render::Camera& camera, const std::vector<ZoneMark>& marks,
-                             ImVec2 mouse, bool always, std::vector<std::string>& shown);
+// when `always`, each centred on its zone through the frame's `placer` like every other label;
+// `shown` gets every name drawn. Returns the zone hovered ("" if none).
+std::string draw_zone_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                             const std::vector<ZoneMark>& marks, ImVec2 mouse, bool always,
+                             std::vector<std::string>& shown);
 // "SUCCESS: ...", "COLLISION with Anna at 12.3 s", ... ("" while running).
 std::string outcome_text(const Trajectory& t, const Scenario& scenario);
 

@@ -69,7 +69,11 @@ nlohmann::json Studio::info() const {
   // The longest of the people's own force arrows (drawn with the people-forces layer on), at
   // two thirds of its length, and the hand of drag to perturb where it pulls.
   nlohmann::json label_boxes = nlohmann::json::array();  // each label's box, pixels: x0, y0, x1, y1
-  for (const LabelBox& b : label_boxes_) label_boxes.push_back({b.x0, b.y0, b.x1, b.y1});
+  nlohmann::json label_kinds = nlohmann::json::array();  // what each one names: agent, zone, force, ...
+  for (const LabelBox& b : label_boxes_) {
+    label_boxes.push_back({b.x0, b.y0, b.x1, b.y1});
+    label_kinds.push_back(label_kind_name(b.kind));
+  }
   nlohmann::json people_arrows = nlohmann::json::array();
   const PersonForceArrow* longest_arrow = nullptr;
   const std::vector<PersonForceArrow> person_arrows = people_force_arrows(f, scene_view());
@@ -171,6 +175,7 @@ nlohmann::json Studio::info() const {
           {"episode_labels", episode_labels},
           {"zone_labels", zone_labels_},
           {"label_boxes", label_boxes},
+          {"label_kinds", label_kinds},
           {"global_path_points", s.global_path != nullptr ? s.global_path->size() : 0},
           {"probes", probes},
           {"bounds_px", {b0.x(), b1.y(), b1.x(), b0.y()}},

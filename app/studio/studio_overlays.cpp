@@ -28,19 +28,21 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
                                  const OverlayOptions& options, std::vector<std::string>* zone_labels,
                                  std::string* hovered, std::vector<LabelBox>* label_boxes) const {
   draw_scale_bar(list, camera);
-  // The agents' names first: they keep their place, the force terms make way for them.
+  // One placer for every label of the frame. The agents' names first: they keep their place;
+  // then the zones' names, centred on their zones unless a name is there; the force terms make
+  // way for both.
   LabelPlacer placer;
   std::string agent = draw_agent_labels(list, placer, camera, scenario, frame, mouse, options.agent_labels);
+  if (layers.state_zones) {
+    std::vector<std::string> shown;
+    const std::string zone = draw_zone_labels(list, placer, camera, state_zone_marks(frame, view.zones), mouse,
+                                              options.agent_labels, zone_labels != nullptr ? *zone_labels : shown);
+    if (agent.empty()) agent = zone;
+  }
   if (layers.forces && options.force_labels)
     draw_force_labels(list, placer, camera, force_arrows(frame, layers, view), palette_);
   if (layers.people_forces && options.force_labels)
     draw_people_force_labels(list, placer, camera, people_force_arrows(frame, view), palette_);
-  if (layers.state_zones) {
-    std::vector<std::string> shown;
-    const std::string zone = draw_zone_labels(list, camera, state_zone_marks(frame, view.zones), mouse,
-                                              options.agent_labels, zone_labels != nullptr ? *zone_labels : shown);
-    if (agent.empty()) agent = zone;
-  }
   if (hovered != nullptr) *hovered = agent;
   if (label_boxes != nullptr) *label_boxes = placer.placed();
   if (!options.legend) return;

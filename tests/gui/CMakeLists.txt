@@ -229,7 +229,9 @@ sfgm_gui_test(gui_training_play_whole
   "rm -f ${GUI_OUT}/play_a.json ${GUI_OUT}/play_b.json ${GUI_OUT}/play_picked.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --tab training --input-script ${GUI_OUT}/training_play_whole.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/play_a.json /training_phase=\\\"running\\\" /training_done=1 '/training_playing~training ep 1 ' /source=\\\"episode\\\" && ${CHECK} info ${GUI_OUT}/play_b.json /training_done=1 '/cursor>20' && ${CHECK} info ${GUI_OUT}/play_picked.json /training_phase=\\\"paused\\\" /source=\\\"episode\\\" /speed=1 '/training_kept>0'")
 
 # Every label of a frame goes through one placer: with every layer on in the crowded outdoor
-# test (the robot's force terms, the people's own forces and the zones around the robot), no
-# label covers another (issue #13: robot and people force labels overlapped near the robot).
+# test (the robot's force terms, the people's own forces and the state zones' names around the
+# robot), no label covers another, zone names included (issue #13: robot and people force
+# labels overlapped near the robot; the zone names, drawn apart from the placer, were covered
+# by force labels: 3 overlapping pairs in this frame).
 sfgm_gui_test(gui_labels_apart
-  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12")
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")

@@ -21,7 +21,8 @@
 //   gui_check timeline INFO.json                     the timeline is sane: the frame shown is the
 //                                                    cursor's, and the last of frame_count
 //   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
-//   gui_check labels_apart INFO.json MIN             at least MIN viewport labels, no two overlapping
+//   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
+//                                                    among them one of each KIND (zone, force, ...)
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
 //       /pointer~TEXT     the string there contains TEXT
@@ -406,12 +407,18 @@ int check_ghost_is_live(const std::string& a_path, std::size_t g, const std::str
   return failures == 0 ? 0 : 1;
 }
 
-// The viewport's labels (/label_boxes of --info): at least `min_count` of them, no two overlapping.
-int check_labels_apart(const std::string& info_path, std::size_t min_count) {
+// The viewport's labels (/label_boxes of --info): at least `min_count` of them, no two overlapping,
+// and a label of each of `kinds` (/label_kinds) among them.
+int check_labels_apart(const std::string& info_path, std::size_t min_count, const std::vector<std::string>& kinds) {
   const nlohmann::json info = load_json(info_path);
   const nlohmann::json& boxes = info.at("label_boxes");
   expect(boxes.size() >= min_count,
          std::to_string(boxes.size()) + " labels drawn, at least " + std::to_string(min_count) + " expected");
+  const nlohmann::json& drawn_kinds = info.at("label_kinds");
+  for (const std::string& kind : kinds) {
+    const auto n = std::count(drawn_kinds.begin(), drawn_kinds.end(), kind);
+    expect(n > 0, std::to_string(n) + " " + kind + " label(s) among them");
+  }
   auto overlap = [](const nlohmann::json& a, const nlohmann::json& b) {
     return a[0].get<double>() < b[2].get<double>() && b[0].get<double>() < a[2].get<double>() &&
            a[1].get<double>() < b[3].get<double>() && b[1].get<double>() < a[3].get<double>();
@@ -444,7 +451,8 @@ int main(int argc, char** argv) {
     if ((a.size() == 7 || a.size() == 8) && a[0] == "gif_colour")
       return check_gif_colour(a[1], {std::stoi(a[2]), std::stoi(a[3]), std::stoi(a[4])}, std::stoi(a[5]),
                               std::stoi(a[6]), a.size() == 8 && a[7] == "absent");
-    if (a.size() == 3 && a[0] == "labels_apart") return check_labels_apart(a[1], std::stoul(a[2]));
+    if (a.size() >= 3 && a[0] == "labels_apart")
+      return check_labels_apart(a[1], std::stoul(a[2]), {a.begin() + 3, a.end()});
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";

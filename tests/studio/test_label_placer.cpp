@@ -22,8 +22,9 @@ TEST(LabelPlacer, AFreeSpotIsKept) {
   EXPECT_FLOAT_EQ(a.x1, 60);
   EXPECT_FLOAT_EQ(a.y1, 34);
   // Beside it (touching edges do not overlap): stays.
-  const LabelBox b = placer.place(60, 20, 30, 14);
+  const LabelBox b = placer.place(60, 20, 30, 14, LabelKind::zone);
   EXPECT_FLOAT_EQ(b.y0, 20);
+  EXPECT_EQ(b.kind, LabelKind::zone);  // what it names is kept, for --info
 }
 
 TEST(LabelPlacer, TheNearestFreeRowBelowBeforeAbove) {
@@ -42,7 +43,7 @@ TEST(LabelPlacer, TheNearestFreeRowBelowBeforeAbove) {
 TEST(LabelPlacer, ACrowdGoesBelowEveryoneAndNeverOverlaps) {
   LabelPlacer placer;
   // Forty labels wanted at one spot, one row allowed each way: a column without overlaps.
-  for (int i = 0; i < 40; ++i) placer.place(0, 0, 10, 10, 1);
+  for (int i = 0; i < 40; ++i) placer.place(0, 0, 10, 10, LabelKind::force, 1);
   for (std::size_t k = 1; k < placer.placed().size(); ++k) EXPECT_FALSE(overlaps_any_before(placer, k)) << k;
   EXPECT_FLOAT_EQ(placer.placed()[1].y0, 11);   // one row down
   EXPECT_FLOAT_EQ(placer.placed()[2].y0, -11);  // one row up
