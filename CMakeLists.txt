@@ -10,6 +10,7 @@ option(SFGM_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang; implies
 option(SFGM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(SFGM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(SFGM_UNITY "Compile the json-heavy core directories and the CLI in unity batches (quicker clean builds)" ON)
+option(SFGM_PCH "Precompile the heavy third-party headers (Eigen, nlohmann-json, GoogleTest, ImGui) per target" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,6 +40,26 @@ if(SFGM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Precompiled headers (quicker clean builds, as .ci/run's are): Eigen's Core (every core type
+# holds a Vec2), nlohmann-json and GoogleTest cost 2-4 s of parsing in each file that includes
+# them, before any of our code; precompiled, each target parses them once. A ccache build gains
+# little from them and ccache caches an object built with one only with
+# sloppiness=pch_defines,time_macros, so a build through ccache (the worktrees' build.sh) goes
+# without. SFGM_PCH=OFF compiles every file with its own includes only.
+if(SFGM_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  message(STATUS "SFGM_PCH off under ccache")
+  set(SFGM_PCH OFF)
+endif()
+# sfgm_precompile(target header...): those headers precompiled for the target's own files.
+function(sfgm_precompile target)
+  if(SFGM_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+# The standard headers nearly every file of ours includes.
+set(SFGM_PCH_STD <algorithm> <array> <cmath> <cstdint> <filesystem> <functional> <map> <memory> <optional>
+                 <string> <vector>)
 
 find_package(box2d 2.4.1 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

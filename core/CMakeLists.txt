@@ -9,6 +9,7 @@ target_link_libraries(sfgm_core PUBLIC box2d::box2d Eigen3::Eigen nlohmann_json:
                       Threads::Threads)
 # pagmo is not linked: its searches are a module loaded only when a tuning runs.
 target_link_libraries(sfgm_core PRIVATE ${CMAKE_DL_LIBS})
+sfgm_precompile(sfgm_core ${SFGM_PCH_STD} <Eigen/Core> <nlohmann/json.hpp>)
 add_dependencies(sfgm_core sfgm_pagmo_tuning)
 # Only source_dir.cpp sees the path, so the other objects do not depend on where the tree is.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/base/source_dir.cpp PROPERTIES

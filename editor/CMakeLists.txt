@@ -7,3 +7,4 @@ add_library(sfgm_editor STATIC undo_stack.cpp scene_items.cpp editor_session.cpp
                                templates.cpp edit_draw.cpp)
 target_include_directories(sfgm_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_editor PUBLIC sfgm_core)
+sfgm_precompile(sfgm_editor ${SFGM_PCH_STD} <Eigen/Core> <nlohmann/json.hpp>)

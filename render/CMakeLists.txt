@@ -5,3 +5,4 @@ add_library(sfgm_render STATIC camera.cpp batch_renderer.cpp gl_shader.cpp frame
 target_include_directories(sfgm_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_render PUBLIC sfgm_core OpenGL::GL)
 target_compile_definitions(sfgm_render PUBLIC GL_GLEXT_PROTOTYPES)
+sfgm_precompile(sfgm_render ${SFGM_PCH_STD} <Eigen/Core>)

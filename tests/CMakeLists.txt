@@ -1,12 +1,21 @@
 include(GoogleTest)
 # One executable per test file, so a module's tests build and run on their own.
 file(GLOB SFGM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+# The tests share one precompiled header (GoogleTest, Eigen, json), built with the first of them:
+# they all have the same flags and definitions, as REUSE_FROM needs.
+set(SFGM_TEST_PCH_OWNER "")
 foreach(source ${SFGM_CORE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE sfgm_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SFGM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              SFGM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  if(SFGM_PCH AND SFGM_TEST_PCH_OWNER)
+    target_precompile_headers(${name} REUSE_FROM ${SFGM_TEST_PCH_OWNER})
+  elseif(SFGM_PCH)
+    target_precompile_headers(${name} PRIVATE ${SFGM_PCH_STD} <gtest/gtest.h> <Eigen/Core> <nlohmann/json.hpp>)
+    set(SFGM_TEST_PCH_OWNER ${name})
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   add_dependencies(${name} sfgm)  # end-to-end tests run the CLI

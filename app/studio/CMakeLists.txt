@@ -7,4 +7,5 @@ target_link_libraries(sfgm-studio PRIVATE sfgm_core sfgm_render sfgm_editor PkgC
 # ImGui's headers are third-party: keep their warnings out of ours.
 get_target_property(SFGM_IMGUI_INCLUDES PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(sfgm-studio SYSTEM PRIVATE ${SFGM_IMGUI_INCLUDES})
+sfgm_precompile(sfgm-studio ${SFGM_PCH_STD} <imgui.h> <Eigen/Core> <nlohmann/json.hpp>)
 install(TARGETS sfgm-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
