@@ -36,6 +36,13 @@ const StudioAction* ActionTable::find(const std::string& name) const {
   return it == actions_.end() ? nullptr : &*it;
 }
 
+const StudioAction* ActionTable::find_menu_item(const std::string& path) const {
+  const auto it = std::find_if(actions_.begin(), actions_.end(), [&](const StudioAction& a) {
+    return a.menu != Menu::none && path == std::string(menu_name(a.menu)) + "/" + a.name;
+  });
+  return it == actions_.end() ? nullptr : &*it;
+}
+
 void ActionTable::dispatch(const std::vector<KeyPress>& presses, bool edit_mode) const {
   for (const KeyPress& p : presses) {
     if (p.alt) continue;
@@ -53,7 +60,7 @@ void ActionTable::dispatch(const std::vector<KeyPress>& presses, bool edit_mode)
         }
       }
     }
-    if (best != nullptr && (!best->enabled || best->enabled())) best->run();
+    if (best != nullptr && best->available()) best->run();
   }
 }
 
@@ -73,7 +80,7 @@ std::string ActionTable::draw_menu_bar(bool edit_mode, bool close_open_menu) con
       if (a.menu != m) continue;
       if (a.separator_before && !first) ImGui::Separator();
       first = false;
-      const bool enabled = !a.enabled || a.enabled();
+      const bool enabled = a.available();
       if (a.submenu) {
         if (ImGui::BeginMenu(a.name.c_str(), enabled)) {
           a.submenu();

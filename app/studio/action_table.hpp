@@ -34,6 +34,7 @@ struct StudioAction {
   std::function<bool()> checked;  // null: not a toggle
   std::function<void()> run;
   std::function<void()> submenu;  // set: drawn as a submenu instead of an item
+  bool available() const { return !enabled || enabled(); }
 };
 
 // A line of the help that is not an action (mouse gestures, the editor's keys).
@@ -55,6 +56,8 @@ class ActionTable {
   // The help rows of the mode: the actions whose key works there, then `extra`.
   std::vector<HelpRow> help_rows(bool edit_mode, const std::vector<HelpRow>& extra) const;
   const StudioAction* find(const std::string& name) const;
+  // The item `path` ("Menu/Item", as menu_name and the item's name) of the menu bar.
+  const StudioAction* find_menu_item(const std::string& path) const;
 
  private:
   std::vector<StudioAction> actions_;

@@ -17,10 +17,10 @@
 //   wait_training_frame               until the viewport shows a frame of the training in progress
 //   wait_training_end                 until the training has ended and its kept episodes are listed
 //   menu MENU ITEM                    the menu item, as a click on it does (when it is enabled)
-// The wait_* steps wait for what they name, not for a time: a training or an export takes
-// longer on a busy machine, and a count of frames or seconds that assumes its speed fails there.
 //   close                             the window manager's close button (glfwSetWindowShouldClose)
 //   click_px X Y | dblclick_px X Y    move to screen pixels and click (twice)
+// The wait_* steps wait for what they name, not for a time: a training or an export takes
+// longer on a busy machine, and a count of frames or seconds that assumes its speed fails there.
 #include <filesystem>
 #include <optional>
 #include <string>

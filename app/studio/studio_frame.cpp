@@ -68,16 +68,12 @@ void Studio::frame_actions() {
   for (Command c : commands) run_command(c);
   if (a.menu_item) {
     // An input script's `menu MENU ITEM`: what a click on that item does, when it is enabled.
-    const std::string wanted = *a.menu_item;
+    if (const StudioAction* action = table_.find_menu_item(*a.menu_item)) {
+      if (action->available()) action->run();
+    } else {
+      std::cerr << "sfgm-studio: input script: no menu item '" << *a.menu_item << "'\n";
+    }
     a.menu_item.reset();
-    bool found = false;
-    for (const StudioAction& action : table_.actions())
-      if (action.menu != Menu::none && wanted == std::string(menu_name(action.menu)) + "/" + action.name) {
-        found = true;
-        if (!action.enabled || action.enabled()) action.run();
-        break;
-      }
-    if (!found) std::cerr << "sfgm-studio: input script: no menu item '" << wanted << "'\n";
   }
   if (a.quit) {
     if (quit_allowed()) glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
