@@ -302,8 +302,10 @@ void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreak
   frame.levels = levels;
   frame.state_index = o.state.index;
   frame.reward = RewardTerms{};
-  if (config_.record_scans) frame.scan = o.scan;  // copy-assigned: into the frame's own buffers
-  if (!config_.record_scans) frame.scan = LrfScan{};
+  if (config_.record_scans)
+    frame.scan = o.scan;  // copy-assigned: into the frame's own buffers
+  else
+    frame.scan = LrfScan{};
   frame.collisions.clear();
   frame.people_forces = config_.record_people_forces ? crowd_.forces_now(*world_) : std::vector<PersonForces>{};
   frame.hand.reset();

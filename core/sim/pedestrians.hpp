@@ -100,12 +100,12 @@ class Crowd {
   };
   void take_snapshot(const World& world, Snapshot& now) const;
   bool moves_now(int index, double time_s) const;
-  // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
   // What two people share of their terms (social_terms.hpp).
   struct PairTerms {
     RepulsionPair repulsion;
     AnticipationPair anticipation;
   };
+  // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
   // `pairs` (pair_count(people) long) carries each pair's shared terms from the first of two
   // moving people to the second; the callers go through the moving people in order.
   Vec2 social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,

@@ -70,16 +70,19 @@ void ScanHits::assign(const LrfScan& scan, const Pose& robot, double near_m) {
 }
 
 void ScanHits::list_near() {
-  near_.clear();
-  least_distance2_m2_ = std::numeric_limits<double>::infinity();
+  // The near list as assign() keeps it: near_[0, near_count_) in a buffer that keeps its size.
+  if (near_.size() < size()) near_.resize(size());
+  std::size_t near_count = 0;
+  double least = std::numeric_limits<double>::infinity();
   const double near2 = near_m_ * near_m_;
   for (std::size_t k = 0; k < size(); ++k) {
     if (!obstacle(k)) continue;
     const double d2 = distance2_m2(k);
-    least_distance2_m2_ = std::min(least_distance2_m2_, d2);
-    if (d2 <= near2) near_.push_back(static_cast<int>(k));
+    least = std::min(least, d2);
+    if (d2 <= near2) near_[near_count++] = static_cast<int>(k);
   }
-  near_count_ = near_.size();
+  near_count_ = near_count;
+  least_distance2_m2_ = least;
 }
 
 }  // namespace sfgm
