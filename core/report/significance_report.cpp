@@ -7,6 +7,7 @@
 
 #include "core/base/text_format.hpp"
 #include "core/learn/statistics.hpp"
+#include "core/report/headroom.hpp"
 #include "core/report/text_escape.hpp"
 
 namespace sfgm {
@@ -109,6 +110,8 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
   }
   o << "\nBetter than both fixed-mid and its tuned-fixed on " << both << " of " << by_scenario.size()
     << " scenarios; significantly worse in " << worse << " comparisons.\n";
+  if (!policy.tuned_method.empty())
+    o << headroom_markdown(policy_headroom(trials, config, policy), policy, config.alpha);
 }
 
 void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>& trials,

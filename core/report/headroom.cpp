@@ -1,0 +1,102 @@
+#include "core/report/headroom.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/base/text_format.hpp"
+#include "core/learn/statistics.hpp"
+#include "core/report/text_escape.hpp"
+
+namespace sfgm {
+namespace {
+
+double best_smoothness_p(int n, int k) {
+  if (k == 0 || n < 2) return 1.0;
+  if (k == n) return 0.0;
+  const double t = std::sqrt(static_cast<double>(k) * (n - 1) / (n - k));
+  return 2.0 * (1.0 - student_t_cdf(t, n - 1));
+}
+
+BestCase best_case(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& baseline) {
+  BestCase b{scenario, baseline};
+  for (const TrialResult& t : trials) {
+    if (t.scenario != scenario || t.method != baseline) continue;
+    ++b.trials;
+    b.baseline_failures += t.metrics.success ? 0 : 1;
+    b.trials_with_sudden_turns += t.metrics.smoothness > 0 ? 1 : 0;
+  }
+  b.success_p = mcnemar_exact_p(b.baseline_failures, 0);
+  b.smoothness_p = best_smoothness_p(b.trials, b.trials_with_sudden_turns);
+  return b;
+}
+
+bool has_trials(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& method) {
+  return std::any_of(trials.begin(), trials.end(),
+                     [&](const TrialResult& t) { return t.scenario == scenario && t.method == method; });
+}
+
+std::string p_cell(double p) { return p < 1e-4 ? "<0.0001" : fixed_decimals(p, 4); }
+
+}  // namespace
+
+Headroom policy_headroom(const std::vector<TrialResult>& trials, const SignificanceConfig& config,
+                         const PolicyUnderTest& policy) {
+  std::vector<std::string> baselines = config.shared_baselines;
+  if (!policy.tuned_method.empty())
+    baselines.insert(baselines.begin() + std::min<std::size_t>(1, baselines.size()), policy.tuned_method);
+  std::vector<std::string> scenarios;
+  for (const TrialResult& t : trials)
+    if (t.method == policy.method && std::find(scenarios.begin(), scenarios.end(), t.scenario) == scenarios.end())
+      scenarios.push_back(t.scenario);
+
+  Headroom h;
+  h.scenarios = static_cast<int>(scenarios.size());
+  for (const std::string& s : scenarios)
+    for (const std::string& b : baselines)
+      if (has_trials(trials, s, b)) h.cases.push_back(best_case(trials, s, b));
+
+  std::vector<double> p;
+  for (const BestCase& c : h.cases) p.push_back(c.success_p), p.push_back(c.smoothness_p);
+  const std::vector<double> adjusted = holm_adjusted(p);
+  for (std::size_t i = 0; i < h.cases.size(); ++i) {
+    h.cases[i].success_p_adjusted = adjusted[2 * i];
+    h.cases[i].smoothness_p_adjusted = adjusted[2 * i + 1];
+  }
+  for (const std::string& s : scenarios) {
+    auto beats = [&](const std::string& baseline) {
+      return std::any_of(h.cases.begin(), h.cases.end(), [&](const BestCase& c) {
+        return c.scenario == s && c.baseline == baseline && c.better(config.alpha);
+      });
+    };
+    if (!policy.tuned_method.empty() && beats("fixed-mid") && beats(policy.tuned_method)) h.winnable.push_back(s);
+  }
+  return h;
+}
+
+std::string headroom_markdown(const Headroom& h, const PolicyUnderTest& policy, double alpha) {
+  std::ostringstream o;
+  o << "\n#### Headroom: the best any policy could show on these trials\n\n"
+       "A policy that completed every trial, and had one sudden turn fewer than the baseline on every trial where "
+       "the baseline has any (the most extreme paired t case), tested as above with Holm-Bonferroni over m = "
+    << 2 * h.cases.size()
+    << " tests (success and smoothness). It could be better than both fixed-mid and its tuned-fixed on **"
+    << h.winnable.size() << " of " << h.scenarios << "** scenarios";
+  if (!h.winnable.empty()) {
+    o << " (";
+    for (std::size_t i = 0; i < h.winnable.size(); ++i) o << (i ? ", " : "") << markdown_cell(h.winnable[i]);
+    o << ")";
+  }
+  o << "; no policy can do better on these trials in success and sudden turns.\n\n"
+       "| scenario | against | trials | baseline failures | trials with sudden turns | best success p | adjusted | "
+       "best smoothness p | adjusted |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const BestCase& c : h.cases)
+    o << "| " << markdown_cell(c.scenario) << " | "
+      << (c.baseline == policy.tuned_method ? policy.tuned_label : c.baseline) << " | " << c.trials << " | "
+      << c.baseline_failures << " | " << c.trials_with_sudden_turns << " | " << p_cell(c.success_p) << " | "
+      << p_cell(c.success_p_adjusted) << " | " << p_cell(c.smoothness_p) << " | " << p_cell(c.smoothness_p_adjusted)
+      << (c.better(alpha) ? " (room)" : "") << " |\n";
+  return o.str();
+}
+
+}  // namespace sfgm
