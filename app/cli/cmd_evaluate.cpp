@@ -157,7 +157,10 @@ void evaluate_command(const EvaluateOptions& o) {
         tuned[i] = stop_if_cancelled([&] { return tune_fixed_levels(training, tc); });
       }
       if (tuned[i]) {
-        tuned_methods.push_back(fixed_levels_method(tuned[i]->levels, "tuned-fixed" + suffix));
+        // A shared set is one method, played once, whatever the number of policies.
+        if (!shared_tuned || tuned_methods.empty())
+          tuned_methods.push_back(
+              fixed_levels_method(tuned[i]->levels, shared_tuned ? "tuned-fixed" : "tuned-fixed" + suffix));
         put.tuned_method = tuned_methods.back().name;
         if (shared_tuned)
           put.tuned_label =

@@ -64,30 +64,35 @@ Headroom policy_headroom(const std::vector<TrialResult>& trials, const Significa
     h.cases[i].smoothness_p_adjusted = adjusted[2 * i + 1];
   }
   for (const std::string& s : scenarios) {
-    auto beats = [&](const std::string& baseline) {
+    auto beats = [&](const std::string& baseline, bool corrected) {
       return std::any_of(h.cases.begin(), h.cases.end(), [&](const BestCase& c) {
-        return c.scenario == s && c.baseline == baseline && c.better(config.alpha);
+        return c.scenario == s && c.baseline == baseline &&
+               (corrected ? c.better(config.alpha) : c.better_uncorrected(config.alpha));
       });
     };
-    if (!policy.tuned_method.empty() && beats("fixed-mid") && beats(policy.tuned_method)) h.winnable.push_back(s);
+    if (policy.tuned_method.empty()) continue;
+    if (beats("fixed-mid", true) && beats(policy.tuned_method, true)) h.winnable.push_back(s);
+    if (beats("fixed-mid", false) && beats(policy.tuned_method, false)) h.winnable_uncorrected.push_back(s);
   }
   return h;
 }
 
 std::string headroom_markdown(const Headroom& h, const PolicyUnderTest& policy, double alpha) {
   std::ostringstream o;
+  auto names = [](const std::vector<std::string>& scenarios) {
+    std::string text;
+    for (const std::string& s : scenarios) text += (text.empty() ? " (" : ", ") + markdown_cell(s);
+    return text.empty() ? text : text + ")";
+  };
   o << "\n#### Headroom: the best any policy could show on these trials\n\n"
        "A policy that completed every trial, and had one sudden turn fewer than the baseline on every trial where "
        "the baseline has any (the most extreme paired t case), tested as above with Holm-Bonferroni over m = "
     << 2 * h.cases.size()
-    << " tests (success and smoothness). It could be better than both fixed-mid and its tuned-fixed on **"
-    << h.winnable.size() << " of " << h.scenarios << "** scenarios";
-  if (!h.winnable.empty()) {
-    o << " (";
-    for (std::size_t i = 0; i < h.winnable.size(); ++i) o << (i ? ", " : "") << markdown_cell(h.winnable[i]);
-    o << ")";
-  }
-  o << "; no policy can do better on these trials in success and sudden turns.\n\n"
+    << " tests (success and smoothness), could be better than both fixed-mid and its tuned-fixed on **"
+    << h.winnable.size() << " of " << h.scenarios << "** scenarios" << names(h.winnable)
+    << "; with every test at alpha "
+    << "alone, uncorrected, on " << h.winnable_uncorrected.size() << names(h.winnable_uncorrected)
+    << ". No policy can do better on these trials in success and sudden turns.\n\n"
        "| scenario | against | trials | baseline failures | trials with sudden turns | best success p | adjusted | "
        "best smoothness p | adjusted |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const BestCase& c : h.cases)

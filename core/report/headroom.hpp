@@ -23,11 +23,14 @@ struct BestCase {
   double success_p = 1.0, smoothness_p = 1.0;
   double success_p_adjusted = 1.0, smoothness_p_adjusted = 1.0;  // Holm over all best cases
   bool better(double alpha) const { return success_p_adjusted < alpha || smoothness_p_adjusted < alpha; }
+  bool better_uncorrected(double alpha) const { return success_p < alpha || smoothness_p < alpha; }
 };
 
 struct Headroom {
   std::vector<BestCase> cases;        // scenario by scenario, the baselines in the report's order
   std::vector<std::string> winnable;  // scenarios where the bound beats fixed-mid and the tuned set
+  // The same without the Holm correction (each test at alpha alone): a looser reading of a target.
+  std::vector<std::string> winnable_uncorrected;
   int scenarios = 0;
 };
 

@@ -271,6 +271,14 @@ TEST(Cli, TunedBaselineFromComparesEveryPolicyWithOneStoredSet) {
   const std::string md = sfgm::read_file(dir / "shared" / "report.md");
   EXPECT_NE(md.find("| tuned-fixed (shared, from tuned.policy) |"), std::string::npos) << md;
   EXPECT_EQ(md.find("(own seed)"), std::string::npos) << md;
+  // Two policies share the set as one method, played once: its rows are the reference's, no per-seed copies.
+  const Result two = run("evaluate" + common + (dir / "two").string() + " --policies " + bare + " " + tuned +
+                         " --tuned-baseline-from " + tuned);
+  ASSERT_EQ(two.exit_code, 0) << two.out;
+  const std::string two_csv = sfgm::read_file(dir / "two" / "trials.csv");
+  EXPECT_EQ(rows_of(two_csv, "tuned-fixed"), reference);
+  EXPECT_EQ(two_csv.find("tuned-fixed/"), std::string::npos);
+  EXPECT_NE(sfgm::read_file(dir / "two" / "report.md").find("### ql-sfgm/s4"), std::string::npos);
   const Result refused =
       run("evaluate" + common + (dir / "bad").string() + " --policy " + tuned + " --tuned-baseline-from " + bare);
   EXPECT_NE(refused.exit_code, 0);

@@ -51,6 +51,7 @@ TEST(Headroom, BestCasePValuesAgainstHandComputedFigures) {
   // Holm over m = 4: 0.014956 x 4 = 0.0598, not below 0.05; and nothing to beat the tuned set on.
   EXPECT_NEAR(mid.smoothness_p_adjusted, 4 * 0.014956, 1e-5);
   EXPECT_TRUE(h.winnable.empty());
+  EXPECT_TRUE(h.winnable_uncorrected.empty());  // the tuned set leaves no room even uncorrected
   EXPECT_EQ(h.scenarios, 1);
 }
 
@@ -69,8 +70,9 @@ TEST(Headroom, AScenarioIsWinnableOnlyWhenBothBaselinesLeaveRoom) {
   EXPECT_NEAR(h.cases[0].smoothness_p, 2.03e-4, 1e-6);  // t = 6, 9 degrees of freedom
   EXPECT_EQ(h.cases[1].smoothness_p, 0.0);
   EXPECT_EQ(h.winnable, std::vector<std::string>{"a"});
+  EXPECT_EQ(h.winnable_uncorrected, std::vector<std::string>{"a"});
   EXPECT_EQ(h.scenarios, 2);
-  EXPECT_NE(headroom_markdown(h, kPolicy, 0.05).find("on **1 of 2** scenarios (a)"), std::string::npos);
+  EXPECT_NE(headroom_markdown(h, kPolicy, 0.05).find("on **1 of 2** scenarios (a); with every test at alpha alone, uncorrected, on 1 (a)."), std::string::npos);
 }
 
 // Whatever a policy does, the scenarios on which the report finds it better than both baselines
