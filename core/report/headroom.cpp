@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "core/base/text_format.hpp"
 #include "core/learn/statistics.hpp"
@@ -18,22 +21,19 @@ double best_smoothness_p(int n, int k) {
   return 2.0 * (1.0 - student_t_cdf(t, n - 1));
 }
 
-BestCase best_case(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& baseline) {
-  BestCase b{scenario, baseline};
+// One pass over the trials: each (scenario, method)'s trials, failures and trials with a sudden turn.
+struct Tally {
+  int trials = 0, failures = 0, with_turns = 0;
+};
+std::map<std::pair<std::string, std::string>, Tally> tally(const std::vector<TrialResult>& trials) {
+  std::map<std::pair<std::string, std::string>, Tally> out;
   for (const TrialResult& t : trials) {
-    if (t.scenario != scenario || t.method != baseline) continue;
-    ++b.trials;
-    b.baseline_failures += t.metrics.success ? 0 : 1;
-    b.trials_with_sudden_turns += t.metrics.smoothness > 0 ? 1 : 0;
+    Tally& x = out[{t.scenario, t.method}];
+    ++x.trials;
+    x.failures += t.metrics.success ? 0 : 1;
+    x.with_turns += t.metrics.smoothness > 0 ? 1 : 0;
   }
-  b.success_p = mcnemar_exact_p(b.baseline_failures, 0);
-  b.smoothness_p = best_smoothness_p(b.trials, b.trials_with_sudden_turns);
-  return b;
-}
-
-bool has_trials(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& method) {
-  return std::any_of(trials.begin(), trials.end(),
-                     [&](const TrialResult& t) { return t.scenario == scenario && t.method == method; });
+  return out;
 }
 
 std::string p_cell(double p) { return p < 1e-4 ? "<0.0001" : fixed_decimals(p, 4); }
@@ -42,19 +42,24 @@ std::string p_cell(double p) { return p < 1e-4 ? "<0.0001" : fixed_decimals(p, 4
 
 Headroom policy_headroom(const std::vector<TrialResult>& trials, const SignificanceConfig& config,
                          const PolicyUnderTest& policy) {
-  std::vector<std::string> baselines = config.shared_baselines;
-  if (!policy.tuned_method.empty())
-    baselines.insert(baselines.begin() + std::min<std::size_t>(1, baselines.size()), policy.tuned_method);
-  std::vector<std::string> scenarios;
+  const std::vector<std::string> baselines = baselines_of(config, policy);
+  std::vector<std::string> scenarios;  // the policy's, in first-seen order
+  std::set<std::string> seen;
   for (const TrialResult& t : trials)
-    if (t.method == policy.method && std::find(scenarios.begin(), scenarios.end(), t.scenario) == scenarios.end())
-      scenarios.push_back(t.scenario);
+    if (t.method == policy.method && seen.insert(t.scenario).second) scenarios.push_back(t.scenario);
 
   Headroom h;
   h.scenarios = static_cast<int>(scenarios.size());
+  const auto counts = tally(trials);
   for (const std::string& s : scenarios)
-    for (const std::string& b : baselines)
-      if (has_trials(trials, s, b)) h.cases.push_back(best_case(trials, s, b));
+    for (const std::string& b : baselines) {
+      const auto at = counts.find({s, b});
+      if (at == counts.end()) continue;
+      BestCase c{s, b, at->second.trials, at->second.failures, at->second.with_turns};
+      c.success_p = mcnemar_exact_p(c.baseline_failures, 0);
+      c.smoothness_p = best_smoothness_p(c.trials, c.trials_with_sudden_turns);
+      h.cases.push_back(c);
+    }
 
   std::vector<double> p;
   for (const BestCase& c : h.cases) p.push_back(c.success_p), p.push_back(c.smoothness_p);

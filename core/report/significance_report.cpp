@@ -215,15 +215,19 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
 
 }  // namespace
 
+std::vector<std::string> baselines_of(const SignificanceConfig& config, const PolicyUnderTest& policy) {
+  std::vector<std::string> baselines = config.shared_baselines;
+  if (!policy.tuned_method.empty())
+    baselines.insert(baselines.begin() + std::min<std::size_t>(1, baselines.size()), policy.tuned_method);
+  return baselines;
+}
+
 std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>& trials,
                                                  const SignificanceConfig& config) {
   std::vector<PairedComparison> out;
   for (const PolicyUnderTest& p : config.policies) {
-    std::vector<std::string> baselines = config.shared_baselines;
-    if (!p.tuned_method.empty())
-      baselines.insert(baselines.begin() + std::min<std::size_t>(1, baselines.size()), p.tuned_method);
     std::vector<PairedComparison> mine;
-    for (const std::string& b : baselines) {
+    for (const std::string& b : baselines_of(config, p)) {
       const std::vector<PairedComparison> c = compare_paired(trials, p.method, b);
       mine.insert(mine.end(), c.begin(), c.end());
     }

@@ -31,6 +31,10 @@ struct SignificanceConfig {
   bool heading_smoothness = false;
 };
 
+// The baselines `policy` is compared with, in the report's order: the first shared baseline
+// (fixed-mid), its own tuned baseline, then the other shared ones.
+std::vector<std::string> baselines_of(const SignificanceConfig& config, const PolicyUnderTest& policy);
+
 // Every policy against the shared baselines and its own tuned baseline, per scenario.
 std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>& trials,
                                                  const SignificanceConfig& config);
