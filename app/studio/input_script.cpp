@@ -154,6 +154,8 @@ InputScript InputScript::load(const std::filesystem::path& file) {
       add(step_of(T::wait_export));
     } else if (op == "wait_training_frame") {
       add(step_of(T::wait_training_frame));
+    } else if (op == "wait_training_playing") {
+      add(step_of(T::wait_training_playing));
     } else if (op == "wait_training_end") {
       add(step_of(T::wait_training_end));
     } else if (op == "menu") {
@@ -201,6 +203,8 @@ bool InputScript::holds(const ScriptConditions& now) const {
       return now.exporting;
     case Step::Type::wait_training_frame:
       return !now.training_frame_shown;
+    case Step::Type::wait_training_playing:
+      return !now.training_playing;
     case Step::Type::wait_training_end:
       return !now.training_ended;
     default:
@@ -211,7 +215,7 @@ bool InputScript::holds(const ScriptConditions& now) const {
 void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions,
                         const ScriptConditions& now) {
   ImGuiIO& io = ImGui::GetIO();
-  const double now_s = glfwGetTime();
+  const double now_s = now.clock_s;
   if (waiting_ > 0) {
     --waiting_;
   } else if (now_s < sleep_until_s_) {
@@ -271,6 +275,7 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
         break;
       case T::wait_export:
       case T::wait_training_frame:
+      case T::wait_training_playing:
       case T::wait_training_end:
         break;
       case T::menu_item:

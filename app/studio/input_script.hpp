@@ -15,12 +15,17 @@
 //   export PATH                       the replay export of File (GIF, or MP4 for .mp4)
 //   wait_export                       until no export is running
 //   wait_training_frame               until the viewport shows a frame of the training in progress
+//   wait_training_playing             until the viewport plays a trained episode the training waits for
 //   wait_training_end                 until the training has ended and its kept episodes are listed
 //   menu MENU ITEM                    the menu item, as a click on it does (when it is enabled)
 //   close                             the window manager's close button (glfwSetWindowShouldClose)
 //   click_px X Y | dblclick_px X Y    move to screen pixels and click (twice)
-// The wait_* steps wait for what they name, not for a time: a training or an export takes
-// longer on a busy machine, and a count of frames or seconds that assumes its speed fails there.
+// `sleep` counts the studio's clock (frame_clock.hpp), which a scripted run advances by a fixed
+// step per frame (1/60 s unless --frame-dt says otherwise): `sleep 2` is 120 frames, and what
+// plays at 1x meanwhile is 2 s of simulation on any machine.
+// The wait_* steps wait for what they name, not for a time: a training or an export runs on
+// threads of its own and takes longer on a busy machine, and a count of frames or seconds that
+// assumes its speed fails there.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,9 +39,12 @@ struct GLFWwindow;
 namespace sfgm::studio {
 
 // What the wait_* steps wait for, as the studio stands at the start of the frame.
+// `clock_s` is what `sleep` counts.
 struct ScriptConditions {
+  double clock_s = 0.0;               // the studio's clock (FrameClock::now_s)
   bool exporting = false;             // a replay export is running
   bool training_frame_shown = false;  // the viewport shows a frame of a training that runs (or is paused)
+  bool training_playing = false;      // the viewport plays a trained episode that the training waits for
   bool training_ended = false;        // a training ran, ended, and its kept episodes are in the list
 };
 
@@ -65,6 +73,7 @@ class InputScript {
       export_replay,
       wait_export,
       wait_training_frame,
+      wait_training_playing,
       wait_training_end,
       menu_item,
       quit,

@@ -63,7 +63,10 @@ struct Studio::Window {
 };
 
 Studio::Studio(StudioOptions options)
-    : options_(std::move(options)), automation_(options_), start_time_(std::chrono::steady_clock::now()) {
+    : options_(std::move(options)),
+      automation_(options_),
+      clock_(frame_step_s(options_)),
+      start_time_(std::chrono::steady_clock::now()) {
   if (!options_.no_settings) settings_ = load_settings(settings_file());
   int width = settings_.window_width, height = settings_.window_height;
   if (automation_.automated()) width = 1280, height = 720;
@@ -179,7 +182,8 @@ int Studio::run() {
     const bool stop = frame_automation();
     end_frame();
     if (stop) break;
-    if (automation_.training_overdue(now_s_)) {
+    // Wall time: a training runs at the machine's speed, whatever the studio's clock says.
+    if (automation_.training_overdue(std::chrono::duration<double>(frame_start_ - start_time_).count())) {
       std::cerr << "sfgm-studio: training did not finish in 300 s\n";
       exit_code = 1;
       break;
@@ -218,19 +222,26 @@ double Studio::begin_frame() {
   }
   glfwPollEvents();
   frame_start_ = std::chrono::steady_clock::now();
-  const double dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
+  const double wall_dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
   last_frame_start_ = frame_start_;
-  now_s_ = std::chrono::duration<double>(frame_start_ - start_time_).count();
-  if (dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(dt, 1e-4));
+  if (wall_dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(wall_dt, 1e-4));
+  const double dt = clock_.advance(wall_dt);  // the fps shown stays the machine's
+  now_s_ = clock_.now_s();
   ImGui_ImplOpenGL3_NewFrame();
   if (frame_ == 0) use_nearest_font_filtering();
   ImGui_ImplGlfw_NewFrame();
+  // ImGui's time (double-click interval, key repeat) by the same clock: the backend set it from
+  // glfwGetTime.
+  if (clock_.fixed()) ImGui::GetIO().DeltaTime = static_cast<float>(clock_.step_s());
   if (input_script_) {
     ScriptConditions now;
+    now.clock_s = now_s_;
     now.exporting = export_.has_value() || actions_.export_gif.has_value();
     now.training_frame_shown =
         view_.source == ViewSource::training && training_.has_frame &&
         (training_.phase_seen == TrainingPhase::running || training_.phase_seen == TrainingPhase::paused);
+    now.training_playing =
+        !training_.playing_acked && view_.source == ViewSource::episode && view_.episode == training_.playing_episode;
     now.training_ended = training_.phase_seen == TrainingPhase::finished && training_.recordings_listed;
     input_script_->apply(glfw_, camera_, actions_, now);
   }

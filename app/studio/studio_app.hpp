@@ -17,6 +17,7 @@
 #include "app/studio/automation.hpp"
 #include "app/studio/edit_mode.hpp"
 #include "app/studio/export_job.hpp"
+#include "app/studio/frame_clock.hpp"
 #include "app/studio/ghost_runs.hpp"
 #include "app/studio/global_path_cache.hpp"
 #include "app/studio/input_script.hpp"
@@ -188,6 +189,7 @@ class Studio {
 
   StudioOptions options_;
   Automation automation_;
+  FrameClock clock_;  // the studio's time: wall time, or a fixed step per frame for scripted runs
   StudioSettings settings_;
   KeyQueue keys_;  // before window_: the window's key callback points at it
   std::unique_ptr<Window> window_;
@@ -244,7 +246,7 @@ class Studio {
   // Frame timing and notices.
   std::string notice_;
   double notice_until_s_ = 0.0;
-  double now_s_ = 0.0;
+  double now_s_ = 0.0;  // clock_'s time at this frame's start
   float ui_scale_ = 1.0f;
   float fps_ = 0.0f;
   int frame_ = 0;

@@ -10,6 +10,12 @@ namespace sfgm::studio {
 
 std::string default_scenario_path() { return (sfgm::data_dir() / "scenarios" / "test_outdoor.json").string(); }
 
+double frame_step_s(const StudioOptions& o) {
+  if (o.frame_dt_s) return *o.frame_dt_s;
+  const bool scripted = !o.input_script_path.empty() || !o.screenshot_path.empty();
+  return scripted && o.bench_frames == 0 ? kScriptedFrameStepS : 0.0;
+}
+
 std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   CLI::App app{"SFGM Studio: real-time visualiser, live learning and replay for QL-SFGM"};
   app.add_option("scenario", o.scenario_path, "Scenario file (default scenarios/test_outdoor.json)");
@@ -41,6 +47,10 @@ std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   app.add_option("--autosave-period", o.autosave_period_s, "Seconds between autosaves of the edited scenario")
       ->check(cli::number_in(0.1, 86400.0))
       ->each([&o](const std::string&) { o.autosave_given = true; });
+  app.add_option("--frame-dt", o.frame_dt_s,
+                 "Seconds of studio time per frame (0: wall time; default 1/60 with --input-script or "
+                 "--screenshot, so a scripted run plays the same on a slow machine)")
+      ->check(cli::number_in(0.0, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

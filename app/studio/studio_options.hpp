@@ -30,7 +30,18 @@ struct StudioOptions {
   double autosave_period_s = 60.0;  // --autosave-period S
   bool autosave_given = false;      // with --no-settings, autosave only when asked for
   std::string tab;                  // --tab inspector|q-values|training: the right panel's tab
+  // --frame-dt S: the studio clock's step per frame (0: wall time; frame_clock.hpp).
+  std::optional<double> frame_dt_s;
 };
+
+// Scripted and screenshot runs advance the studio's clock by this much per frame unless
+// --frame-dt says otherwise: a frame at 60 Hz.
+constexpr double kScriptedFrameStepS = 1.0 / 60.0;
+
+// The studio clock's step per frame for these options: --frame-dt if given, else the fixed
+// kScriptedFrameStepS for an --input-script or --screenshot run (not a benchmark, which measures
+// play at wall time), else 0 (the wall clock, interactively).
+double frame_step_s(const StudioOptions& options);
 
 // Parses argv; returns the exit code when the program should stop (help, bad arguments).
 std::optional<int> parse_options(int argc, char** argv, StudioOptions& options);

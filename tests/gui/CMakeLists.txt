@@ -94,7 +94,7 @@ sfgm_gui_test(gui_replay_is_whole
 
 # The inspector's reward on the watched live head: the step into it, not zeros.
 sfgm_gui_test(gui_reward_on_head
-  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 600 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/reward_head.script --frames 90 --screenshot ${GUI_OUT}/reward_head.png --info ${GUI_OUT}/reward_head.json && ${CHECK} info ${GUI_OUT}/reward_head.json /inspector/preview=true '/inspector/reward_into_total<-0.001' /paused=true")
 
 # Forces you can read: F_g as the velocity it asks for (1 m/s at rest, not a 1333 N spike cut
 # at 2.5 m), the social terms at log length; a person hovered is named; a finished episode
@@ -232,6 +232,8 @@ sfgm_gui_test(gui_training_play_whole
 # test (the robot's force terms, the people's own forces and the state zones' names around the
 # robot), no label covers another, zone names included (issue #13: robot and people force
 # labels overlapped near the robot; the zone names, drawn apart from the placer, were covered
-# by force labels: 3 overlapping pairs in this frame).
+# by force labels: 3 overlapping pairs in this frame). --frame-dt 0.05: the 150 frames play 7.5 s
+# (frame 75, where the people crowd the robot) by the studio's clock, on any machine; at the
+# default 1/60 s that would take 450 frames.
 sfgm_gui_test(gui_labels_apart
-  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")
