@@ -9,7 +9,7 @@ void StepController::set_speed(double speed) { speed_ = std::clamp(speed, kMinSp
 void StepController::faster() { set_speed(speed_ * 2.0); }
 void StepController::slower() { set_speed(speed_ * 0.5); }
 
-int StepController::decisions_due(double wall_dt_s, double decision_period_s, StepStatus* status) {
+int StepController::decisions_due(double dt_s, double decision_period_s, StepStatus* status) {
   if (single_steps_ > 0) {
     // Every step asked for is taken (five quick taps, five steps), at most a frame's worth now.
     const int due = std::min(single_steps_, kMaxDecisionsPerFrame);
@@ -25,7 +25,7 @@ int StepController::decisions_due(double wall_dt_s, double decision_period_s, St
   }
   if (status) *status = StepStatus::playing;
   // A long stall (window dragged, breakpoint) must not trigger a burst of catching up.
-  accumulator_s_ += std::min(wall_dt_s, 0.25) * speed_;
+  accumulator_s_ += std::min(dt_s, 0.25) * speed_;
   const int due = static_cast<int>(std::floor(accumulator_s_ / decision_period_s));
   accumulator_s_ -= due * decision_period_s;
   if (due > kMaxDecisionsPerFrame) {

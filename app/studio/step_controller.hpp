@@ -1,5 +1,6 @@
 #pragma once
-// Play, pause, single step and speed as a multiple of real time; no UI here. The caller
+// Play, pause, single step and speed as a multiple of the studio's clock (real time
+// interactively, a fixed step per frame in scripted runs: frame_clock.hpp); no UI here. The caller
 // asks each frame how many decisions are due and carries them out (stepping the live
 // episode or moving the replay cursor), so live and replay play through one code path.
 namespace sfgm::studio {
@@ -26,9 +27,9 @@ class StepController {
   void faster();  // x2, up to kMaxSpeed
   void slower();  // /2, down to kMinSpeed
 
-  // Decisions due after `wall_dt_s` of wall time with one decision per `decision_period_s`
+  // Decisions due after `dt_s` of the studio's clock with one decision per `decision_period_s`
   // of simulated time.
-  int decisions_due(double wall_dt_s, double decision_period_s, StepStatus* status = nullptr);
+  int decisions_due(double dt_s, double decision_period_s, StepStatus* status = nullptr);
 
  private:
   bool paused_ = true;

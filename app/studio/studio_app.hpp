@@ -98,10 +98,10 @@ class Studio {
 
   // Frame recipe (studio_app.cpp, studio_frame.cpp).
   bool should_close();   // the window's close button or Quit, once nothing is left unsaved
-  double begin_frame();  // events, timing, UI new frame; returns the wall time since the last
+  double begin_frame();  // events, timing, UI new frame; returns clock_'s time since the last
   void frame_input();    // keys (through the action table) and viewport mouse
   void frame_actions();  // queued actions, at a safe point
-  void frame_advance(double wall_dt_s);
+  void frame_advance(double dt_s);
   void frame_training();  // pull the worker's summaries and live frame
   void frame_panels();
   // --bench-profile: adds the time since the last phase ended to `phase` (after glFinish for

@@ -128,11 +128,11 @@ void Studio::frame_actions() {
   take(a.save_policy, [this](const std::string& path) { save_trained_policy(path); });
 }
 
-void Studio::frame_advance(double wall_dt_s) {
+void Studio::frame_advance(double dt_s) {
   const double period = view_.source == ViewSource::episode && view_.episode < episodes_.size()
                             ? episodes_[view_.episode].recording->trajectory.decision_period_s
                             : live_->episode().config().decision_period_s;
-  const int due = steps_.decisions_due(wall_dt_s, period > 0 ? period : 0.1);
+  const int due = steps_.decisions_due(dt_s, period > 0 ? period : 0.1);
   if (view_.source == ViewSource::training) return;
   for (int k = 0; k < due; ++k) {
     const std::size_t head = shown().frame_count - 1;
