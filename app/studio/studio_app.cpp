@@ -225,7 +225,8 @@ double Studio::begin_frame() {
   const double wall_dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
   last_frame_start_ = frame_start_;
   if (wall_dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(wall_dt, 1e-4));
-  const double dt = clock_.advance(wall_dt);  // the fps shown stays the machine's
+  // What plays, sleeps and autosaves goes by the studio's clock; the fps above is the machine's.
+  const double dt = clock_.advance(wall_dt);
   now_s_ = clock_.now_s();
   ImGui_ImplOpenGL3_NewFrame();
   if (frame_ == 0) use_nearest_font_filtering();
