@@ -72,7 +72,9 @@ TEST(Headroom, AScenarioIsWinnableOnlyWhenBothBaselinesLeaveRoom) {
   EXPECT_EQ(h.winnable, std::vector<std::string>{"a"});
   EXPECT_EQ(h.winnable_uncorrected, std::vector<std::string>{"a"});
   EXPECT_EQ(h.scenarios, 2);
-  EXPECT_NE(headroom_markdown(h, kPolicy, 0.05).find("on **1 of 2** scenarios (a); with every test at alpha alone, uncorrected, on 1 (a)."), std::string::npos);
+  EXPECT_NE(headroom_markdown(h, kPolicy, 0.05)
+                .find("on **1 of 2** scenarios (a); with every test at alpha alone, uncorrected, on 1 (a)."),
+            std::string::npos);
 }
 
 // Whatever a policy does, the scenarios on which the report finds it better than both baselines
