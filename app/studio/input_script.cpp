@@ -54,7 +54,7 @@ void char_event(GLFWwindow* window, unsigned codepoint) {
 
 }  // namespace
 
-InputScript InputScript::load(const std::filesystem::path& file) {
+InputScript InputScript::load(const std::filesystem::path& file, double wait_limit_s) {
   using T = Step::Type;
   const auto step_of = [](T type) {
     Step s;
@@ -64,9 +64,14 @@ InputScript InputScript::load(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read the input script " + file.string());
   InputScript script;
-  auto add = [&script](Step s) { script.steps_.push_back(std::move(s)); };
+  script.file_ = file.string();
+  script.wait_limit_s_ = wait_limit_s;
   std::string line;
   int number = 0;
+  auto add = [&script, &number](Step s) {
+    s.line = number;
+    script.steps_.push_back(std::move(s));
+  };
   while (std::getline(in, line)) {
     ++number;
     std::istringstream words(line);
@@ -212,6 +217,22 @@ bool InputScript::holds(const ScriptConditions& now) const {
   }
 }
 
+void InputScript::check_wait_limit() {
+  const auto now = std::chrono::steady_clock::now();
+  if (!waiting_since_) waiting_since_ = now;
+  const double waited_s = std::chrono::duration<double>(now - *waiting_since_).count();
+  if (waited_s <= wait_limit_s_) return;
+  const Step& s = steps_[next_];
+  const char* name = s.type == Step::Type::wait_export             ? "wait_export"
+                     : s.type == Step::Type::wait_training_frame   ? "wait_training_frame"
+                     : s.type == Step::Type::wait_training_playing ? "wait_training_playing"
+                                                                   : "wait_training_end";
+  std::ostringstream message;
+  message << file_ << ":" << s.line << ": " << name << " still waiting after " << wait_limit_s_
+          << " s of wall time (--script-wait-limit): what it waits for has not come";
+  throw std::runtime_error(message.str());
+}
+
 void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Actions& actions,
                         const ScriptConditions& now) {
   ImGuiIO& io = ImGui::GetIO();
@@ -222,7 +243,9 @@ void InputScript::apply(GLFWwindow* window, const render::Camera& camera, Action
     // sleeping: frames go on, the script waits
   } else if (holds(now)) {
     // what the step waits for has not happened yet; frames go on
+    check_wait_limit();
   } else if (next_ < steps_.size()) {
+    waiting_since_.reset();
     const Step& s = steps_[next_++];
     using T = Step::Type;
     switch (s.type) {

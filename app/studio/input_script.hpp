@@ -25,7 +25,10 @@
 // plays at 1x meanwhile is 2 s of simulation on any machine.
 // The wait_* steps wait for what they name, not for a time: a training or an export runs on
 // threads of its own and takes longer on a busy machine, and a count of frames or seconds that
-// assumes its speed fails there.
+// assumes its speed fails there. One that waits longer than its wall-time limit
+// (--script-wait-limit) throws, naming the script's line: what it waits for is not coming, and
+// saying so beats a test killed by its timeout with nothing to read.
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -50,7 +53,8 @@ struct ScriptConditions {
 
 class InputScript {
  public:
-  static InputScript load(const std::filesystem::path& file);  // throws std::runtime_error
+  // Throws std::runtime_error. `wait_limit_s`: wall seconds a wait_* step may wait.
+  static InputScript load(const std::filesystem::path& file, double wait_limit_s = 200.0);
   // Before ImGui::NewFrame, after the backend's NewFrame.
   void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, const ScriptConditions& now);
   bool finished() const { return next_ >= steps_.size(); }
@@ -86,10 +90,15 @@ class InputScript {
     bool ctrl = false, shift = false;
     int frames = 0;
     std::string text;
+    int line = 0;  // in the script file, for messages
   };
   bool holds(const ScriptConditions& now) const;  // the next step waits for something not there yet
+  void check_wait_limit();                        // throws once the waiting step has waited too long
 
   std::vector<Step> steps_;
+  std::string file_;
+  double wait_limit_s_ = 200.0;
+  std::optional<std::chrono::steady_clock::time_point> waiting_since_;  // of the wait_* step that holds
   std::size_t next_ = 0;
   int waiting_ = 0;
   double sleep_until_s_ = 0.0;

@@ -121,7 +121,8 @@ Studio::Studio(StudioOptions options)
   edit_config.autosave_file = autosave_slot_ ? autosave_slot_->file() : settings_directory() / "autosave.json";
   edit_ = std::make_unique<EditMode>(edit_config);
   edit_->start(live_->scenario(), scenario_path_, options_.edit);
-  if (!options_.input_script_path.empty()) input_script_ = InputScript::load(options_.input_script_path);
+  if (!options_.input_script_path.empty())
+    input_script_ = InputScript::load(options_.input_script_path, options_.script_wait_limit_s);
   build_actions();
   layout_viewport();
   actions_.fit = true;

@@ -51,6 +51,10 @@ std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
                  "Seconds of studio time per frame (0: wall time; default 1/60 with --input-script or "
                  "--screenshot, so a scripted run plays the same on a slow machine)")
       ->check(cli::number_in(0.0, 1.0));
+  app.add_option("--script-wait-limit", o.script_wait_limit_s,
+                 "Wall seconds an input script's wait_* step may wait before the studio stops with an error "
+                 "naming the step (default 200, under ctest's 240 s)")
+      ->check(cli::number_in(0.1, 86400.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

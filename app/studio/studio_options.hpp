@@ -32,6 +32,7 @@ struct StudioOptions {
   std::string tab;                  // --tab inspector|q-values|training: the right panel's tab
   // --frame-dt S: the studio clock's step per frame (0: wall time; frame_clock.hpp).
   std::optional<double> frame_dt_s;
+  double script_wait_limit_s = 200.0;  // wall seconds an input script's wait_* step may wait
 };
 
 // Scripted and screenshot runs advance the studio's clock by this much per frame unless

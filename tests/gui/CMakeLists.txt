@@ -237,3 +237,8 @@ sfgm_gui_test(gui_training_play_whole
 # default 1/60 s that would take 450 frames.
 sfgm_gui_test(gui_labels_apart
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")
+
+# A wait_* step whose condition never comes stops the studio with an error naming the script's
+# line once its wall-time limit is spent, instead of running into the test's timeout.
+sfgm_gui_test(gui_script_wait_limit
+  "if ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --script-wait-limit 1 --input-script ${CMAKE_CURRENT_SOURCE_DIR}/wait_limit.script >${GUI_OUT}/wait_limit.log 2>&1; then echo 'the studio ended its script normally'; exit 1; fi && grep 'wait_limit.script:2: wait_training_end still waiting after 1 s' ${GUI_OUT}/wait_limit.log")

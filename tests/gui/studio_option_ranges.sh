@@ -19,4 +19,5 @@ refuse --train-episodes 99999999999 "from 0 to 10000000"
 refuse --seed 5abc "from 0 to 18446744073709551615"
 refuse --autosave-period inf "from 0.1 to 86400"
 refuse --frame-dt 2 "from 0 to 1"
+refuse --script-wait-limit 0 "from 0.1 to 86400"
 exit $status
