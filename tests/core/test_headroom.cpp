@@ -7,19 +7,12 @@
 #include <random>
 
 #include "core/report/headroom.hpp"
+#include "tests/support/trial_results.hpp"
 
 namespace sfgm {
 namespace {
 
-TrialResult trial(const std::string& scenario, const std::string& method, int index, bool success, int turns) {
-  TrialResult t;
-  t.scenario = scenario;
-  t.method = method;
-  t.trial = index;
-  t.metrics.success = success;
-  t.metrics.smoothness = turns;
-  return t;
-}
+using test::trial;
 
 SignificanceConfig config_for(const PolicyUnderTest& policy) {
   SignificanceConfig c;
@@ -33,9 +26,9 @@ const PolicyUnderTest kPolicy{"ql", "tuned", 1};
 TEST(Headroom, BestCasePValuesAgainstHandComputedFigures) {
   std::vector<TrialResult> trials;
   for (int i = 0; i < 10; ++i) {
-    trials.push_back(trial("a", "ql", i, true, 0));
-    trials.push_back(trial("a", "fixed-mid", i, i >= 3, i < 5 ? 2 : 0));  // 3 failures, 5 trials with turns
-    trials.push_back(trial("a", "tuned", i, true, 0));                    // nothing to improve on
+    trials.push_back(trial("a", "ql", i, 0, true));
+    trials.push_back(trial("a", "fixed-mid", i, i < 5 ? 2 : 0, i >= 3));  // 3 failures, 5 trials with turns
+    trials.push_back(trial("a", "tuned", i, 0, true));                    // nothing to improve on
   }
   const Headroom h = policy_headroom(trials, config_for(kPolicy), kPolicy);
   ASSERT_EQ(h.cases.size(), 2u);
@@ -58,12 +51,12 @@ TEST(Headroom, BestCasePValuesAgainstHandComputedFigures) {
 TEST(Headroom, AScenarioIsWinnableOnlyWhenBothBaselinesLeaveRoom) {
   std::vector<TrialResult> trials;
   for (int i = 0; i < 10; ++i) {
-    trials.push_back(trial("a", "ql", i, true, 0));
-    trials.push_back(trial("a", "fixed-mid", i, true, i < 8 ? 1 : 0));  // t = sqrt(8 x 9 / 2) = 6
-    trials.push_back(trial("a", "tuned", i, true, 1));                  // every trial: p = 0
-    trials.push_back(trial("b", "ql", i, true, 0));
-    trials.push_back(trial("b", "fixed-mid", i, true, 1));
-    trials.push_back(trial("b", "tuned", i, true, 0));
+    trials.push_back(trial("a", "ql", i, 0, true));
+    trials.push_back(trial("a", "fixed-mid", i, i < 8 ? 1 : 0, true));  // t = sqrt(8 x 9 / 2) = 6
+    trials.push_back(trial("a", "tuned", i, 1, true));                  // every trial: p = 0
+    trials.push_back(trial("b", "ql", i, 0, true));
+    trials.push_back(trial("b", "fixed-mid", i, 1, true));
+    trials.push_back(trial("b", "tuned", i, 0, true));
   }
   const Headroom h = policy_headroom(trials, config_for(kPolicy), kPolicy);
   ASSERT_EQ(h.cases.size(), 4u);
@@ -92,7 +85,9 @@ TEST(Headroom, BoundsTheVerdictsOfRandomPolicies) {
       for (int i = 0; i < 40; ++i)
         for (const auto& [method, f] : failure) {
           std::poisson_distribution<int> count(turns[method]);
-          trials.push_back(trial(scenario, method, i, u(rng) >= f, count(rng)));
+          const int turns_here = count(rng);  // drawn in a fixed order, whatever the compiler
+          const bool success = u(rng) >= f;
+          trials.push_back(trial(scenario, method, i, turns_here, success));
         }
     const SignificanceConfig config = config_for(kPolicy);
     const std::vector<PairedComparison> c = policy_comparisons(trials, config);

@@ -7,19 +7,12 @@
 #include "core/learn/paired_comparison.hpp"
 #include "core/report/report.hpp"
 #include "tests/support/scenarios.hpp"
+#include "tests/support/trial_results.hpp"
 
 namespace sfgm {
 namespace {
 
-TrialResult trial(const std::string& scenario, const std::string& method, int index, int smoothness, bool success) {
-  TrialResult t;
-  t.scenario = scenario;
-  t.method = method;
-  t.trial = index;
-  t.metrics.smoothness = smoothness;
-  t.metrics.success = success;
-  return t;
-}
+using test::trial;
 
 TEST(PairedComparison, DifferencesAgainstHandComputedFigures) {
   // Four trials: method 1 3 0 2, baseline 2 3 4 1 -> differences -1 0 -4 +1.
