@@ -80,6 +80,11 @@ InputScript InputScript::load(const std::filesystem::path& file, double wait_lim
     auto fail = [&]() {
       throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": cannot read '" + line + "'");
     };
+    auto wait_step = [&](T type) {  // keeps its name for the wait limit's message
+      Step s = step_of(type);
+      s.text = op;
+      return s;
+    };
     auto point = [&](T type) {
       Step s = step_of(type);
       if (!(words >> s.x >> s.y)) fail();
@@ -156,13 +161,13 @@ InputScript InputScript::load(const std::filesystem::path& file, double wait_lim
       if (!(words >> s.text)) fail();
       add(s);
     } else if (op == "wait_export") {
-      add(step_of(T::wait_export));
+      add(wait_step(T::wait_export));
     } else if (op == "wait_training_frame") {
-      add(step_of(T::wait_training_frame));
+      add(wait_step(T::wait_training_frame));
     } else if (op == "wait_training_playing") {
-      add(step_of(T::wait_training_playing));
+      add(wait_step(T::wait_training_playing));
     } else if (op == "wait_training_end") {
-      add(step_of(T::wait_training_end));
+      add(wait_step(T::wait_training_end));
     } else if (op == "menu") {
       Step s = step_of(T::menu_item);
       std::string menu;
@@ -223,12 +228,8 @@ void InputScript::check_wait_limit() {
   const double waited_s = std::chrono::duration<double>(now - *waiting_since_).count();
   if (waited_s <= wait_limit_s_) return;
   const Step& s = steps_[next_];
-  const char* name = s.type == Step::Type::wait_export             ? "wait_export"
-                     : s.type == Step::Type::wait_training_frame   ? "wait_training_frame"
-                     : s.type == Step::Type::wait_training_playing ? "wait_training_playing"
-                                                                   : "wait_training_end";
   std::ostringstream message;
-  message << file_ << ":" << s.line << ": " << name << " still waiting after " << wait_limit_s_
+  message << file_ << ":" << s.line << ": " << s.text << " still waiting after " << wait_limit_s_
           << " s of wall time (--script-wait-limit): what it waits for has not come";
   throw std::runtime_error(message.str());
 }

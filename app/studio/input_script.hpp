@@ -89,8 +89,8 @@ class InputScript {
     int key = 0;
     bool ctrl = false, shift = false;
     int frames = 0;
-    std::string text;
-    int line = 0;  // in the script file, for messages
+    std::string text;  // typed text, a path, a menu item; a wait_* step's own name
+    int line = 0;      // in the script file, for messages
   };
   bool holds(const ScriptConditions& now) const;  // the next step waits for something not there yet
   void check_wait_limit();                        // throws once the waiting step has waited too long

@@ -68,6 +68,7 @@ Headroom policy_headroom(const std::vector<TrialResult>& trials, const Significa
     h.cases[i].success_p_adjusted = adjusted[2 * i];
     h.cases[i].smoothness_p_adjusted = adjusted[2 * i + 1];
   }
+  if (policy.tuned_method.empty()) return h;  // the target needs the tuned set
   for (const std::string& s : scenarios) {
     auto beats = [&](const std::string& baseline, bool corrected) {
       return std::any_of(h.cases.begin(), h.cases.end(), [&](const BestCase& c) {
@@ -75,7 +76,6 @@ Headroom policy_headroom(const std::vector<TrialResult>& trials, const Significa
                (corrected ? c.better(config.alpha) : c.better_uncorrected(config.alpha));
       });
     };
-    if (policy.tuned_method.empty()) continue;
     if (beats("fixed-mid", true) && beats(policy.tuned_method, true)) h.winnable.push_back(s);
     if (beats("fixed-mid", false) && beats(policy.tuned_method, false)) h.winnable_uncorrected.push_back(s);
   }
@@ -95,8 +95,8 @@ std::string headroom_markdown(const Headroom& h, const PolicyUnderTest& policy, 
     << 2 * h.cases.size()
     << " tests (success and smoothness), could be better than both fixed-mid and its tuned-fixed on **"
     << h.winnable.size() << " of " << h.scenarios << "** scenarios" << names(h.winnable)
-    << "; with every test at alpha "
-    << "alone, uncorrected, on " << h.winnable_uncorrected.size() << names(h.winnable_uncorrected)
+    << "; with every test at alpha alone, uncorrected, on " << h.winnable_uncorrected.size()
+    << names(h.winnable_uncorrected)
     << ". No policy can do better on these trials in success and sudden turns.\n\n"
        "| scenario | against | trials | baseline failures | trials with sudden turns | best success p | adjusted | "
        "best smoothness p | adjusted |\n|---|---|---|---|---|---|---|---|---|\n";
