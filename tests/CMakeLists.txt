@@ -59,3 +59,6 @@ get_target_property(SFGM_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTOR
 list(GET SFGM_EIGEN_INCLUDES 0 SFGM_EIGEN_INCLUDE)
 add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_free_headers.sh ${CMAKE_CXX_COMPILER}
                                          ${PROJECT_SOURCE_DIR} ${SFGM_EIGEN_INCLUDE})
+
+# The layers of core: no folder of core includes one above it (docs/ARCHITECTURE.md).
+add_test(NAME core_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/core_layers.sh ${PROJECT_SOURCE_DIR})

@@ -19,7 +19,7 @@
 #include "core/io/output_set.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/learn/evaluation.hpp"
-#include "core/learn/family_summary.hpp"
+#include "core/report/family_summary.hpp"
 #include "core/report/figure_names.hpp"
 #include "core/report/report.hpp"
 #include "core/report/significance_report.hpp"

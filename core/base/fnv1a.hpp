@@ -3,6 +3,8 @@
 // the policy file's checksum. Bit patterns are hashed, so equal hashes mean equal bits.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +26,13 @@ inline std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h
     hash *= kFnv1aPrime;
   }
   return hash;
+}
+
+// A hash as 16 lower-case hex digits, as policy files and messages show it.
+inline std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
 }
 
 class Fnv1a {

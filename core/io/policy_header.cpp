@@ -14,12 +14,6 @@ namespace sfgm::policy_detail {
 using Json = nlohmann::json;
 using Pointer = Json::json_pointer;
 
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 namespace {
 
 // Ranges a training configuration can meaningfully take (the CLI's options have the same).

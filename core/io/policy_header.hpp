@@ -26,6 +26,4 @@ nlohmann::json header_to_json(const PolicyHeader& header);
 // Throws FileError naming the file, line, column and key of every problem.
 PolicyHeader read_policy_header(const std::string& text, const std::string& source, std::size_t first_line);
 
-std::string hex64(std::uint64_t v);
-
 }  // namespace sfgm::policy_detail

@@ -17,8 +17,6 @@ constexpr const char* kMagic = "SFGM-POLICY";
 
 [[noreturn]] void fail(const std::string& source, const std::string& what) { throw PolicyError(source, what); }
 
-using policy_detail::hex64;
-
 template <typename T>
 void put(std::string& out, const T& v) {
   char buf[sizeof(T)];
@@ -37,12 +35,6 @@ T take(const char*& p) {
 std::size_t record_bytes(int tables) {
   return 2 * sizeof(std::uint32_t) +
          static_cast<std::size_t>(tables) * kActionCount * (sizeof(float) + sizeof(std::uint8_t));
-}
-
-std::vector<ScenarioRef> scenario_refs(const std::vector<Scenario>& scenarios) {
-  std::vector<ScenarioRef> refs;
-  for (const Scenario& s : scenarios) refs.push_back({s.name, scenario_fingerprint(s)});
-  return refs;
 }
 
 // The file: the header line, the JSON header, the visited states' records.
@@ -72,11 +64,6 @@ std::string serialize(policy_detail::PolicyHeader header, const QTables& t) {
 
 }  // namespace
 
-Policy policy_from_trainer(const Trainer& trainer) {
-  return Policy{trainer.config(),  trainer.seed(), scenario_refs(trainer.scenarios()),
-                trainer.history(), std::nullopt,   trainer.learner()};
-}
-
 std::string serialize_trainer_policy(const Trainer& trainer, const std::optional<TunedLevels>& tuned) {
   policy_detail::PolicyHeader header;
   header.config = trainer.config();
@@ -85,22 +72,6 @@ std::string serialize_trainer_policy(const Trainer& trainer, const std::optional
   header.history = trainer.history();
   header.tuned_baseline = tuned;
   return serialize(std::move(header), trainer.learner().tables());
-}
-
-Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name) {
-  std::vector<ScenarioRef> given;
-  for (const Scenario& s : scenarios) given.push_back({s.name, scenario_fingerprint(s)});
-  if (given != policy.scenarios) {
-    std::string what = "trained on scenarios [";
-    for (std::size_t i = 0; i < policy.scenarios.size(); ++i)
-      what += (i ? ", " : "") + policy.scenarios[i].name + " #" + hex64(policy.scenarios[i].fingerprint).substr(0, 8);
-    what += "] but given [";
-    for (std::size_t i = 0; i < given.size(); ++i)
-      what += (i ? ", " : "") + given[i].name + " #" + hex64(given[i].fingerprint).substr(0, 8);
-    fail(source_name, what + "]: resume needs the same scenario files in the same order");
-  }
-  return Trainer(std::move(scenarios), policy.config, policy.seed, std::move(policy.learner),
-                 std::move(policy.history));
 }
 
 std::string serialize_policy(const Policy& policy) {

@@ -15,41 +15,21 @@
 
 #include "core/base/fnv1a.hpp"
 #include "core/io/json_reader.hpp"
-#include "core/learn/evaluation.hpp"
-#include "core/learn/trainer.hpp"
+#include "core/learn/policy.hpp"
 
 namespace sfgm {
 
 // 2: update counts per entry and the averaging/trust settings (version 1 policies must be retrained).
 constexpr int kPolicyVersion = 2;
 
-struct ScenarioRef {
-  std::string name;
-  std::uint64_t fingerprint = 0;  // scenario_fingerprint
-  bool operator==(const ScenarioRef& o) const { return name == o.name && fingerprint == o.fingerprint; }
-};
-
-struct Policy {
-  TrainingConfig config;
-  std::uint64_t seed = 0;
-  std::vector<ScenarioRef> scenarios;
-  std::vector<EpisodeSummary> history;  // training progress: history.size() episodes done
-  std::optional<TunedLevels> tuned_baseline;
-  QLearner learner;
-};
-
 // A refused policy file: the reader's FileError (file, and for the JSON header line, column
 // and key of each problem).
 using PolicyError = FileError;
 
-Policy policy_from_trainer(const Trainer& trainer);  // copies the trainer's tables
 // The file of the trainer's policy with `tuned` as its tuned baseline, written from the
 // trainer's own tables: byte for byte serialize_policy of policy_from_trainer (with `tuned`),
 // without the copy of the tables (65 MB for the default layout) that needs.
 std::string serialize_trainer_policy(const Trainer& trainer, const std::optional<TunedLevels>& tuned);
-// Rebuilds a trainer that continues `policy` exactly; throws PolicyError when the scenarios
-// (names and fingerprints, in order) are not those the policy was trained on.
-Trainer resume_trainer(Policy policy, std::vector<Scenario> scenarios, const std::string& source_name);
 
 std::string serialize_policy(const Policy& policy);
 Policy parse_policy(const std::string& bytes, const std::string& source_name);

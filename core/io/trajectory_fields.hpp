@@ -107,19 +107,6 @@ inline const char* head_model_label(HeadModel m) {
 inline constexpr std::array<HeadModel, 3> kHeadModels = {HeadModel::look_at_robot, HeadModel::sinusoidal,
                                                          HeadModel::sigmoid_turn};
 
-inline const char* body_kind_label(BodyKind k) {
-  switch (k) {
-    case BodyKind::robot:
-      return "robot";
-    case BodyKind::partner:
-      return "partner";
-    case BodyKind::person:
-      return "person";
-    case BodyKind::obstacle:
-      return "obstacle";
-  }
-  return "obstacle";
-}
 inline constexpr std::array<BodyKind, 4> kBodyKinds = {BodyKind::robot, BodyKind::partner, BodyKind::person,
                                                        BodyKind::obstacle};
 

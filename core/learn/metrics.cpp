@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "core/base/text_format.hpp"
-#include "core/io/trajectory_fields.hpp"
 
 namespace sfgm {
 namespace {
@@ -113,9 +112,9 @@ void add_collisions(const Trajectory& t, EpisodeMetrics& m) {
   for (const Frame& f : t.frames) {
     for (const CollisionEvent& e : f.collisions) {
       if (e.a.kind == BodyKind::robot && e.b.kind != BodyKind::robot) {
-        ++m.collisions_by_kind[trajectory_fields::body_kind_label(e.b.kind)];
+        ++m.collisions_by_kind[body_kind_label(e.b.kind)];
       } else if (e.b.kind == BodyKind::robot && e.a.kind != BodyKind::robot) {
-        ++m.collisions_by_kind[trajectory_fields::body_kind_label(e.a.kind)];
+        ++m.collisions_by_kind[body_kind_label(e.a.kind)];
       } else {
         ++m.non_robot_contacts;
       }

@@ -8,8 +8,8 @@
 
 #include "core/model/constants.hpp"
 #include "core/model/forces.hpp"
-#include "core/sim/lrf.hpp"
-#include "core/sim/scan_hits.hpp"
+#include "core/model/lrf.hpp"
+#include "core/model/scan_hits.hpp"
 
 namespace sfgm {
 

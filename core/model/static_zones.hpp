@@ -3,8 +3,8 @@
 #include <array>
 
 #include "core/base/vec2.hpp"
-#include "core/sim/lrf.hpp"
-#include "core/sim/scan_hits.hpp"
+#include "core/model/lrf.hpp"
+#include "core/model/scan_hits.hpp"
 
 namespace sfgm {
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/base/mt19937_64.hpp"
-#include "core/sim/lrf.hpp"
+#include "core/model/lrf.hpp"
 
 namespace sfgm {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/base/vec2.hpp"
-#include "core/sim/lrf.hpp"
+#include "core/model/lrf.hpp"
+#include "core/model/scan_hits.hpp"
 #include "core/sim/robot_spec.hpp"
-#include "core/sim/scan_hits.hpp"
 
 namespace sfgm {
 

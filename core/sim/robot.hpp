@@ -6,10 +6,10 @@
 //   2. the PID of Sec. III on the heading error (gains kp, ki, kd are learned parameters);
 //   3. the motion guard (motion_safety.hpp) against driving onto what the LRF sees.
 #include "core/model/forces.hpp"
+#include "core/model/lrf.hpp"
 #include "core/model/parameters.hpp"
-#include "core/sim/lrf.hpp"
+#include "core/model/scan_hits.hpp"
 #include "core/sim/robot_spec.hpp"
-#include "core/sim/scan_hits.hpp"
 
 namespace sfgm {
 

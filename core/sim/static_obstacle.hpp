@@ -4,8 +4,8 @@
 
 #include "core/base/vec2.hpp"
 #include "core/model/forces.hpp"
-#include "core/sim/lrf.hpp"
-#include "core/sim/scan_hits.hpp"
+#include "core/model/lrf.hpp"
+#include "core/model/scan_hits.hpp"
 
 namespace sfgm {
 

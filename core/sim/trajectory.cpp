@@ -37,6 +37,20 @@ const char* status_name(EpisodeStatus s) {
   return "unknown";
 }
 
+const char* body_kind_label(BodyKind k) {
+  switch (k) {
+    case BodyKind::robot:
+      return "robot";
+    case BodyKind::partner:
+      return "partner";
+    case BodyKind::person:
+      return "person";
+    case BodyKind::obstacle:
+      return "obstacle";
+  }
+  return "obstacle";
+}
+
 std::uint64_t trajectory_hash(const Trajectory& t) {
   Fnv1aHash h;
   h.number(t.seed);

@@ -7,16 +7,17 @@
 #include <vector>
 
 #include "core/model/forces.hpp"
+#include "core/model/lrf.hpp"
 #include "core/model/parameters.hpp"
 #include "core/model/reward.hpp"
 #include "core/sim/agents.hpp"
-#include "core/sim/lrf.hpp"
 #include "core/sim/partner.hpp"
 
 namespace sfgm {
 
 enum class EpisodeStatus { running, success, collision, partner_lost, timeout };
 const char* status_name(EpisodeStatus s);
+const char* body_kind_label(BodyKind k);  // "robot", "partner", "person", "obstacle"
 
 struct Frame {
   int index = 0;

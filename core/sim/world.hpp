@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/base/scenario.hpp"
+#include "core/model/lrf.hpp"
 #include "core/sim/agents.hpp"
-#include "core/sim/lrf.hpp"
 #include "core/sim/robot_spec.hpp"
 
 namespace sfgm {

@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "core/learn/curriculum.hpp"
+#include "core/gen/curriculum.hpp"
 #include "core/learn/trainer.hpp"
 
 namespace sfgm {

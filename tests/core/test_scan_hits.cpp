@@ -1,4 +1,4 @@
-// The bounded search over a scan's obstacle hits (core/sim/scan_hits.hpp) against the plain loops
+// The bounded search over a scan's obstacle hits (core/model/scan_hits.hpp) against the plain loops
 // over every exact hit point it replaces: the choice of h (eq. 5-7) and the static zones of the
 // state (x5, Fig. 3e) must be the same bits on real scans of random poses and on synthetic scans
 // built to put hits on the zone borders, the zone reaches and in exact ties.
@@ -14,12 +14,12 @@
 
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/model/scan_hits.hpp"
 #include "core/model/state.hpp"
 #include "core/model/static_zones.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/motion_safety.hpp"
 #include "core/sim/robot.hpp"
-#include "core/sim/scan_hits.hpp"
 #include "core/sim/static_obstacle.hpp"
 #include "core/sim/world.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/learn/curriculum.hpp"
+#include "core/gen/curriculum.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -18,7 +18,7 @@
 
 #include "core/base/branchless.hpp"
 #include "core/base/vec2.hpp"
-#include "core/sim/lrf.hpp"
+#include "core/model/lrf.hpp"
 
 namespace sfgm {
 

@@ -1,4 +1,4 @@
-#include "core/learn/family_summary.hpp"
+#include "core/report/family_summary.hpp"
 
 #include <cstdio>
 

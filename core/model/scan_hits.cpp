@@ -1,4 +1,4 @@
-#include "core/sim/scan_hits.hpp"
+#include "core/model/scan_hits.hpp"
 
 #include <algorithm>
 #include <cmath>

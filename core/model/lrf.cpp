@@ -1,4 +1,4 @@
-#include "core/sim/lrf.hpp"
+#include "core/model/lrf.hpp"
 
 #include <stdexcept>
 
