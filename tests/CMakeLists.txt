@@ -54,11 +54,9 @@ endif()
 add_test(NAME installed_copy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/installed.sh ${CMAKE_BINARY_DIR} ${SFGM_RUN_UNDER_X})
 set_tests_properties(installed_copy PROPERTIES TIMEOUT 300)
 
-# The draw and editor headers do not reach Box2D.
-get_target_property(SFGM_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-list(GET SFGM_EIGEN_INCLUDES 0 SFGM_EIGEN_INCLUDE)
+# No header outside core/sim reaches Box2D.
 add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_free_headers.sh ${CMAKE_CXX_COMPILER}
-                                         ${PROJECT_SOURCE_DIR} ${SFGM_EIGEN_INCLUDE})
+                                         ${PROJECT_SOURCE_DIR})
 
 # The layers of core: no folder of core includes one above it (docs/ARCHITECTURE.md).
 add_test(NAME core_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/core_layers.sh ${PROJECT_SOURCE_DIR})

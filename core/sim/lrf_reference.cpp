@@ -1,5 +1,7 @@
 // The reference LRF scan: one b2World::RayCast closest-hit query per beam, the way a plain
 // Box2D program casts a laser. LrfScanner must read the same on every beam (tests/core/test_lrf_scan.cpp).
+#include <box2d/box2d.h>
+
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/world.hpp"
 

@@ -1,5 +1,7 @@
 #include "core/sim/lrf_scan.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

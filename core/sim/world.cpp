@@ -1,5 +1,7 @@
 #include "core/sim/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -206,6 +208,8 @@ void World::command_robot(double forward_mps, double turn_rps) {
 }
 
 void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(to_b2(velocity)); }
+
+bool World::person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
 
 void World::remove_person(int index) {
   b2Body* body = people_.at(static_cast<std::size_t>(index));

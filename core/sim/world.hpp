@@ -2,9 +2,8 @@
 // The physical world: Box2D bodies for the robot, the partner, the people and the static
 // obstacles, built from a Scenario. World moves bodies by the velocities it is given and
 // records contacts; it decides nothing (see episode.hpp for the step loop). The LRF scans
-// it (lrf_scan.hpp).
-#include <box2d/box2d.h>
-
+// it (lrf_scan.hpp). Box2D's types are only declared here: its header is included by the
+// sources of core/sim alone, so no header outside core/sim reaches it.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,6 +14,10 @@
 #include "core/model/lrf.hpp"
 #include "core/sim/agents.hpp"
 #include "core/sim/robot_spec.hpp"
+
+class b2Body;
+class b2Fixture;
+class b2World;
 
 namespace sfgm {
 
@@ -41,7 +44,7 @@ class World {
   // the physics (no contacts, no LRF hits) and parked far outside the bounds, so every
   // distance-based term of the others falls to nothing. There is no way back.
   void remove_person(int index);
-  bool person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
+  bool person_present(int index) const;
   // What a step refreshes of the people's and partner's states: everything, or all but their
   // headings (an atan2 each), for a caller that steps again before anyone reads them
   // (Episode::advance's sub-steps); refresh_headings() catches them up.

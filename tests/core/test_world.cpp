@@ -1,4 +1,5 @@
 // World: Box2D bodies, differential drive, contacts, and the Hokuyo LRF against known geometry.
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
