@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/gen/scenario_generator.hpp"
+#include "core/io/text_escape.hpp"
 
 namespace sfgm {
 
@@ -43,13 +44,12 @@ std::string families_markdown(const std::vector<FamilySummary>& rows) {
       "| family | method | trials | success % | no collision % | robot arrived | partner arrived | collision | "
       "partner lost | left behind | timeout | deadlock | personal space s |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  char line[512];
+  char numbers[256];  // the names go around snprintf, so no name is ever cut short
   for (const FamilySummary& r : rows) {
-    std::snprintf(line, sizeof line, "| %s | %s | %d | %.1f | %.1f | %d | %d | %d | %d | %d | %d | %d | %.2f |\n",
-                  r.family.c_str(), r.method.c_str(), r.trials, r.success_percent(), r.collision_free_percent(),
-                  r.robot_arrived, r.partner_arrived, r.collisions, r.partner_lost, r.left_behind, r.timeouts,
-                  r.deadlocks, r.personal_edge_time_mean_s);
-    md += line;
+    std::snprintf(numbers, sizeof numbers, " | %d | %.1f | %.1f | %d | %d | %d | %d | %d | %d | %d | %.2f |\n",
+                  r.trials, r.success_percent(), r.collision_free_percent(), r.robot_arrived, r.partner_arrived,
+                  r.collisions, r.partner_lost, r.left_behind, r.timeouts, r.deadlocks, r.personal_edge_time_mean_s);
+    md += "| " + markdown_cell(r.family) + " | " + markdown_cell(r.method) + numbers;
   }
   return md;
 }

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "core/base/text_format.hpp"
+#include "core/io/text_escape.hpp"
 #include "core/learn/statistics.hpp"
-#include "core/report/text_escape.hpp"
 
 namespace sfgm {
 namespace {
@@ -102,8 +102,8 @@ std::string headroom_markdown(const Headroom& h, const PolicyUnderTest& policy, 
        "best smoothness p | adjusted |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const BestCase& c : h.cases)
     o << "| " << markdown_cell(c.scenario) << " | "
-      << (c.baseline == policy.tuned_method ? policy.tuned_label : c.baseline) << " | " << c.trials << " | "
-      << c.baseline_failures << " | " << c.trials_with_sudden_turns << " | " << p_cell(c.success_p) << " | "
+      << markdown_cell(c.baseline == policy.tuned_method ? policy.tuned_label : c.baseline) << " | " << c.trials
+      << " | " << c.baseline_failures << " | " << c.trials_with_sudden_turns << " | " << p_cell(c.success_p) << " | "
       << p_cell(c.success_p_adjusted) << " | " << p_cell(c.smoothness_p) << " | " << p_cell(c.smoothness_p_adjusted)
       << (c.better(alpha) ? " (room)" : "") << " |\n";
   return o.str();

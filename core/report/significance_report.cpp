@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "core/base/text_format.hpp"
+#include "core/io/text_escape.hpp"
 #include "core/learn/statistics.hpp"
 #include "core/report/headroom.hpp"
-#include "core/report/text_escape.hpp"
 
 namespace sfgm {
 namespace {
@@ -57,7 +57,7 @@ Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenar
 }
 
 std::string baseline_label(const std::string& baseline, const PolicyUnderTest& p) {
-  return baseline == p.tuned_method ? p.tuned_label : baseline;
+  return markdown_cell(baseline == p.tuned_method ? p.tuned_label : baseline);
 }
 
 std::string interval_text(const MeanInterval& m, int decimals = 2) {
@@ -73,7 +73,7 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
   if (c.empty()) return;
   const bool heading = config.heading_smoothness;
   const std::vector<Verdict> v = judge(c, config.alpha, heading);
-  o << "\n### " << policy.method << "\n\n"
+  o << "\n### " << markdown_cell(policy.method) << "\n\n"
     << "Holm-Bonferroni over m = " << (heading ? 3 : 2) * c.size() << " tests (" << c.size()
     << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
     << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
@@ -149,8 +149,8 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
     for (const std::string& b : config.shared_baselines) {
       const Rates r = rates_of(trials, s, b);
       if (r.present)
-        o << "| " << markdown_cell(s) << " | " << b << " | " << fixed_decimals(r.success_percent, 1) << " | "
-          << fixed_decimals(r.smoothness_mean) << " |\n";
+        o << "| " << markdown_cell(s) << " | " << markdown_cell(b) << " | " << fixed_decimals(r.success_percent, 1)
+          << " | " << fixed_decimals(r.smoothness_mean) << " |\n";
     }
   }
 
@@ -205,8 +205,8 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
     const int d = direction_of(as < config.alpha && r.success.mean > 0, as < config.alpha && r.success.mean < 0,
                                am < config.alpha && r.smoothness.mean < 0, am < config.alpha && r.smoothness.mean > 0,
                                ah < config.alpha && r.heading.mean < 0, ah < config.alpha && r.heading.mean > 0);
-    o << "| " << markdown_cell(r.scenario) << " | " << r.baseline << " | " << interval_text(r.success, 1) << " | "
-      << p_text(r.success.p_value) << " | " << p_text(as) << " | " << interval_text(r.smoothness) << " | "
+    o << "| " << markdown_cell(r.scenario) << " | " << markdown_cell(r.baseline) << " | " << interval_text(r.success, 1)
+      << " | " << p_text(r.success.p_value) << " | " << p_text(as) << " | " << interval_text(r.smoothness) << " | "
       << p_text(r.smoothness.p_value) << " | " << p_text(am) << " | ";
     if (heading) o << interval_text(r.heading) << " | " << p_text(r.heading.p_value) << " | " << p_text(ah) << " | ";
     o << verdict_text(d) << " |\n";
