@@ -54,6 +54,27 @@ struct PersonSpec {
   double start_delay_s = 0.0;      // stands at the start until then
   bool leave_at_end = false;       // route: leaves the scene at the last waypoint (not with loop)
   std::optional<Bounds> region{};  // free: draws its goals inside this box, not the whole bounds
+  // Version 3: false = impassive, he ignores the robot and the partner entirely (no
+  // repulsion, anticipation, headway or face-off with them); false = the give-way and
+  // back-off rules are off for him (docs/MODEL.md, "People give way").
+  bool reacts_to_robot = true;
+  bool gives_way = true;
+};
+
+// Version 3: how the partner walks beyond the paper's U[0, max] speeds (docs/SCENARIO.md,
+// "partner behaviour"). The defaults are the paper's partner; every draw is from the
+// episode's engine.
+struct PartnerBehaviourSpec {
+  double min_speed_mps = 0.0;  // speeds are drawn in [min, max_speed_mps]
+  // Stop-and-look pauses: after U[every_min, every_max] s of walking he stops for
+  // U[duration_min, duration_max] s and looks aside. every_max == 0: no pauses.
+  double pause_every_min_s = 0.0;
+  double pause_every_max_s = 0.0;
+  double pause_duration_min_s = 0.0;
+  double pause_duration_max_s = 0.0;
+  // false: the people do not give way to him in face-offs (the guided pair's right of way).
+  bool right_of_way = true;
+  bool pauses() const { return pause_every_max_s > 0.0; }
 };
 
 struct PartnerSpec {
@@ -63,6 +84,7 @@ struct PartnerSpec {
   // Version 2: the partner has arrived when within this of the robot with a clear line of
   // sight (success needs the robot at the goal and the partner arrived).
   double arrival_m = 3.0;
+  PartnerBehaviourSpec behaviour{};  // version 3
 };
 
 struct GoalSpec {
@@ -89,6 +111,9 @@ struct Scenario {
   LrfSpec lrf;
   double time_limit_s = 60.0;
   std::uint64_t seed = 1;
+  // Version 3: the difficulty tier of a generated scenario ("medium", "hard", "stress";
+  // empty = none, as in every version 1 and 2 file). Only reports read it.
+  std::string tier;
 };
 
 }  // namespace sfgm

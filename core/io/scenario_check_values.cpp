@@ -172,6 +172,28 @@ void check_person_values(const Scenario& s, IssueLog& log, std::size_t i) {
   }
 }
 
+// Version 3: the partner's behaviour object.
+void check_partner_behaviour(const PartnerSpec& partner, IssueLog& log) {
+  const PartnerBehaviourSpec& b = partner.behaviour;
+  const std::string at = "/partner/behaviour";
+  log.in_range(b.min_speed_mps, at + "/min_speed_mps", 0.0, true, kMaxPartnerSpeed_mps);
+  if (log.usable(at + "/min_speed_mps") && log.usable("/partner/max_speed_mps") &&
+      b.min_speed_mps > partner.max_speed_mps)
+    log.error(at + "/min_speed_mps", "the least speed " + format_number(b.min_speed_mps) +
+                                         " m/s is above max_speed_mps " + format_number(partner.max_speed_mps));
+  if (b.pause_every_min_s == 0.0 && b.pause_every_max_s == 0.0 && b.pause_duration_min_s == 0.0 &&
+      b.pause_duration_max_s == 0.0)
+    return;  // no pauses
+  auto span = [&](double lo, double hi, const std::string& key, bool lo_inclusive) {
+    log.in_range(lo, at + "/" + key + "/0", 0.0, lo_inclusive, kMaxTimeLimit_s);
+    log.in_range(hi, at + "/" + key + "/1", 0.0, lo_inclusive, kMaxTimeLimit_s);
+    if (std::isfinite(lo) && std::isfinite(hi) && lo > hi && log.usable(at + "/" + key))
+      log.error(at + "/" + key, "[min, max] with min " + format_number(lo) + " above max " + format_number(hi));
+  };
+  span(b.pause_every_min_s, b.pause_every_max_s, "pause_every_s", false);
+  span(b.pause_duration_min_s, b.pause_duration_max_s, "pause_duration_s", true);
+}
+
 }  // namespace
 
 void check_values(const Scenario& s, IssueLog& log) {
@@ -192,6 +214,7 @@ void check_values(const Scenario& s, IssueLog& log) {
   log.positive(s.partner.radius_m, "/partner/radius_m", kMaxPersonRadius_m);
   log.positive(s.partner.max_speed_mps, "/partner/max_speed_mps", kMaxPartnerSpeed_mps);
   log.positive(s.partner.arrival_m, "/partner/arrival_m", kMaxArrival_m);
+  check_partner_behaviour(s.partner, log);
 
   for (std::size_t i = 0; i < s.people.size(); ++i) check_person_values(s, log, i);
 

@@ -61,10 +61,11 @@ Obstacle read_obstacle(JsonReader& r, const Json& v, const Pointer& at) {
 
 PersonSpec read_person(JsonReader& r, const Json& v, const Pointer& at, std::uint64_t version) {
   PersonSpec person;
-  const bool read = version >= 2
-                        ? r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"},
-                                   {"start_delay_s", "leave_at_end", "region"})
-                        : r.object(v, at, {"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"});
+  const std::vector<std::string_view> required{"name", "kind", "start", "waypoints", "speed_mps", "loop", "radius_m"};
+  const bool read = version >= 3   ? r.object(v, at, required,
+                                              {"start_delay_s", "leave_at_end", "region", "reacts_to_robot", "gives_way"})
+                    : version >= 2 ? r.object(v, at, required, {"start_delay_s", "leave_at_end", "region"})
+                                   : r.object(v, at, required);
   if (!read) return person;
   if (auto s = r.string(v, at, "name")) person.name = *s;
   if (auto k = r.choice(v, at, "kind", {"static", "route", "free"}))
@@ -86,14 +87,41 @@ PersonSpec read_person(JsonReader& r, const Json& v, const Pointer& at, std::uin
     if (auto hi = r.vec2(*region, at / "region", "max")) b.max = *hi;
     person.region = b;
   }
+  // Version 3 (older files have none of these: object() above reports them as unknown).
+  if (v.contains("reacts_to_robot"))
+    if (auto b = r.boolean(v, at, "reacts_to_robot")) person.reacts_to_robot = *b;
+  if (v.contains("gives_way"))
+    if (auto b = r.boolean(v, at, "gives_way")) person.gives_way = *b;
   return person;
+}
+
+// The partner's "behaviour" object (version 3): every key optional, defaults the paper's partner.
+void read_partner_behaviour(JsonReader& r, const Json& v, const Pointer& at, PartnerBehaviourSpec& b) {
+  if (!r.object(v, at, {}, {"min_speed_mps", "pause_every_s", "pause_duration_s", "right_of_way"})) return;
+  if (v.contains("min_speed_mps"))
+    if (auto x = r.number(v, at, "min_speed_mps")) b.min_speed_mps = *x;
+  if (v.contains("pause_every_s") != v.contains("pause_duration_s"))
+    r.error(at / (v.contains("pause_every_s") ? "pause_duration_s" : "pause_every_s"),
+            "pauses need both \"pause_every_s\" and \"pause_duration_s\" ([min, max] seconds each)");
+  if (v.contains("pause_every_s"))
+    if (auto x = r.vec2(v, at, "pause_every_s")) {
+      b.pause_every_min_s = x->x();
+      b.pause_every_max_s = x->y();
+    }
+  if (v.contains("pause_duration_s"))
+    if (auto x = r.vec2(v, at, "pause_duration_s")) {
+      b.pause_duration_min_s = x->x();
+      b.pause_duration_max_s = x->y();
+    }
+  if (v.contains("right_of_way"))
+    if (auto x = r.boolean(v, at, "right_of_way")) b.right_of_way = *x;
 }
 
 }  // namespace
 
 namespace scenario_detail {
 
-// Reads every part it can; returns false when the file is no sfgm-scenario version 1 or 2 at all.
+// Reads every part it can; returns false when the file is no sfgm-scenario version 1, 2 or 3 at all.
 bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Scenario& s) {
   if (!root.is_object()) {
     r.error(at, "expected the scenario object {\"format\": \"sfgm-scenario\", ...}, got " + describe_json(root));
@@ -116,7 +144,7 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
     r.error(at / "version",
             "unsupported version " +
                 (root.at("version").is_primitive() ? root.at("version").dump() : describe_json(root.at("version"))) +
-                " (this build reads versions 1 and 2)");
+                " (this build reads versions 1, 2 and 3)");
     recognised = false;
   }
   if (!recognised) return false;
@@ -124,8 +152,13 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
 
   r.object(root, at,
            {"format", "version", "name", "description", "bounds", "obstacles", "robot", "goal", "partner", "people",
-            "lrf", "time_limit_s", "seed"});
+            "lrf", "time_limit_s", "seed"},
+           version >= 3 ? std::vector<std::string_view>{"tier"} : std::vector<std::string_view>{});
   if (auto v = r.string(root, at, "name")) s.name = *v;
+  if (root.contains("tier") && version >= 3) {
+    static constexpr const char* kTiers[] = {"easy", "medium", "hard", "stress"};
+    if (auto v = r.choice(root, at, "tier", {kTiers[0], kTiers[1], kTiers[2], kTiers[3]})) s.tier = kTiers[*v];
+  }
   if (auto v = r.string(root, at, "description")) s.description = *v;
 
   if (const Json* b = r.member(root, at, "bounds"); b && r.object(*b, at / "bounds", {"min", "max"})) {
@@ -161,13 +194,18 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
   }
   if (const Json* partner = r.member(root, at, "partner");
       partner &&
-      (version >= 2 ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m"})
-                    : r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}))) {
+      (version >= 3
+           ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m", "behaviour"})
+       : version >= 2 ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m"})
+                      : r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}))) {
     if (auto v = r.vec2(*partner, at / "partner", "start")) s.partner.start = *v;
     if (auto v = r.number(*partner, at / "partner", "radius_m")) s.partner.radius_m = *v;
     if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
     if (partner->contains("arrival_m"))
       if (auto v = r.number(*partner, at / "partner", "arrival_m")) s.partner.arrival_m = *v;
+    if (partner->contains("behaviour") && version >= 3)
+      if (const Json* b = r.member(*partner, at / "partner", "behaviour"))
+        read_partner_behaviour(r, *b, at / "partner" / "behaviour", s.partner.behaviour);
   }
 
   read_list(

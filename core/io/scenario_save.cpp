@@ -100,13 +100,43 @@ bool needs_version_2(const Scenario& s) {
   return false;
 }
 
+bool default_behaviour(const PartnerBehaviourSpec& b) {
+  const PartnerBehaviourSpec d{};
+  return b.min_speed_mps == d.min_speed_mps && b.pause_every_min_s == d.pause_every_min_s &&
+         b.pause_every_max_s == d.pause_every_max_s && b.pause_duration_min_s == d.pause_duration_min_s &&
+         b.pause_duration_max_s == d.pause_duration_max_s && b.right_of_way == d.right_of_way;
+}
+
+// Version 3 likewise only when a version-3 field is not its default.
+bool needs_version_3(const Scenario& s) {
+  if (!s.tier.empty() || !default_behaviour(s.partner.behaviour)) return true;
+  for (const PersonSpec& p : s.people)
+    if (!p.reacts_to_robot || !p.gives_way) return true;
+  return false;
+}
+
+template <class J>
+J behaviour_json(const PartnerBehaviourSpec& b) {
+  J o;
+  if (b.min_speed_mps != 0.0) o["min_speed_mps"] = b.min_speed_mps;
+  if (b.pause_every_min_s != 0.0 || b.pause_every_max_s != 0.0 || b.pause_duration_min_s != 0.0 ||
+      b.pause_duration_max_s != 0.0) {
+    o["pause_every_s"] = J::array({b.pause_every_min_s, b.pause_every_max_s});
+    o["pause_duration_s"] = J::array({b.pause_duration_min_s, b.pause_duration_max_s});
+  }
+  o["right_of_way"] = b.right_of_way;
+  return o;
+}
+
 template <class J>
 J to_json(const Scenario& s) {
   J root;
-  const bool v2 = needs_version_2(s);
+  const bool v3 = needs_version_3(s);
+  const bool v2 = v3 || needs_version_2(s);
   root["format"] = "sfgm-scenario";
-  root["version"] = std::uint64_t{v2 ? 2u : 1u};
+  root["version"] = std::uint64_t{v3 ? 3u : v2 ? 2u : 1u};
   root["name"] = s.name;
+  if (!s.tier.empty()) root["tier"] = s.tier;
   root["description"] = s.description;
   root["bounds"]["min"] = point<J>(s.bounds.min);
   root["bounds"]["max"] = point<J>(s.bounds.max);
@@ -120,6 +150,7 @@ J to_json(const Scenario& s) {
   root["partner"]["radius_m"] = s.partner.radius_m;
   root["partner"]["max_speed_mps"] = s.partner.max_speed_mps;
   if (v2) root["partner"]["arrival_m"] = s.partner.arrival_m;
+  if (!default_behaviour(s.partner.behaviour)) root["partner"]["behaviour"] = behaviour_json<J>(s.partner.behaviour);
   root["people"] = J::array();
   for (const PersonSpec& p : s.people) {
     J person;
@@ -136,6 +167,8 @@ J to_json(const Scenario& s) {
       person["region"]["min"] = point<J>(p.region->min);
       person["region"]["max"] = point<J>(p.region->max);
     }
+    if (!p.reacts_to_robot) person["reacts_to_robot"] = false;
+    if (!p.gives_way) person["gives_way"] = false;
     root["people"].push_back(std::move(person));
   }
   root["lrf"]["preset"] = s.lrf.preset == LrfPreset::urg_04lx ? "URG-04LX" : "UTM-30LX";

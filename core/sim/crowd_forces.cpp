@@ -42,8 +42,10 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
       headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
     for (std::size_t j = i + 1; j < now.people.size(); ++j)
       headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
-    headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
-    headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+    if (spec.reacts_to_robot) {  // an impassive walker (format 3) does not slow for them
+      headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
+      headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+    }
   }
   Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
   if constexpr (kTerms) t.goal = a;
@@ -77,13 +79,15 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   };
   for (std::size_t j = 0; j < i; ++j) pair_with(j, true);
   for (std::size_t j = i + 1; j < now.people.size(); ++j) pair_with(j, false);
-  add(t.people,
-      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
+  if (spec.reacts_to_robot) {  // an impassive walker (format 3) ignores the guided pair
+    add(t.people,
+        agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
 
-  // The robot: stronger and longer-ranged, and a wider passing clearance.
-  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
+    // The robot: stronger and longer-ranged, and a wider passing clearance.
+    add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
+  }
 
   add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
   // A copy, not `a` itself: a returned `a` would be built in the caller's memory, which the

@@ -42,15 +42,27 @@ Partner::Partner(const Scenario& scenario, Mt19937_64& rng, PartnerModel model)
     behaviour_.head_steepness = sigmoid_steepness;
   }
 
-  speed_mps_ = uniform(rng, 0.0, spec_.max_speed_mps);
+  // U[min, max]; the paper's partner (min 0, format 1 and 2) draws the very same bits.
+  speed_mps_ = uniform(rng, spec_.behaviour.min_speed_mps, spec_.max_speed_mps);
   next_speed_change_s_ = uniform(rng, model_.speed_interval_min_s, model_.speed_interval_max_s);
+  // Pauses draw after everything above, so files without them keep the engine's sequence.
+  if (spec_.behaviour.pauses()) draw_next_pause(0.0, rng);
 
   // Initially he faces the robot.
   const Vec2 to_robot = scenario.robot_start.position - spec_.start;
   last_walk_ = to_robot.squaredNorm() > 1e-12 ? to_robot : Vec2(1.0, 0.0);  // angle 0 without one
 }
 
+void Partner::draw_next_pause(double after_s, Mt19937_64& rng) {
+  const PartnerBehaviourSpec& b = spec_.behaviour;
+  pause_start_s_ = after_s + uniform(rng, b.pause_every_min_s, b.pause_every_max_s);
+  pause_end_s_ = pause_start_s_ + uniform(rng, b.pause_duration_min_s, b.pause_duration_max_s);
+  const double aside = uniform(rng, model_.look_aside_min_rad, model_.look_aside_max_rad);
+  look_aside_rad_ = std::uniform_int_distribution<int>(0, 1)(rng) == 1 ? aside : -aside;
+}
+
 double Partner::head_offset_rad(double time_s) const {
+  if (pausing(time_s)) return look_aside_rad_;  // stop and look: the head turns aside
   const double t = time_s - behaviour_.head_start_s;
   if (t < 0.0) return 0.0;
   switch (behaviour_.head_model) {
@@ -73,9 +85,10 @@ double Partner::head_offset_rad(double time_s) const {
 Vec2 Partner::update(const World& world, double dt_s, Mt19937_64& rng) {
   const double t = world.time_s();
   while (t >= next_speed_change_s_) {
-    speed_mps_ = uniform(rng, 0.0, spec_.max_speed_mps);
+    speed_mps_ = uniform(rng, spec_.behaviour.min_speed_mps, spec_.max_speed_mps);
     next_speed_change_s_ += uniform(rng, model_.speed_interval_min_s, model_.speed_interval_max_s);
   }
+  while (t >= pause_end_s_) draw_next_pause(pause_end_s_, rng);  // never true without pauses
 
   const AgentState robot = world.robot();
   const AgentState me = world.partner();
@@ -101,7 +114,8 @@ Vec2 Partner::update(const World& world, double dt_s, Mt19937_64& rng) {
   const Vec2 to_robot = robot.position - me.position;
   const double rho = to_robot.norm();
   const Vec2 e = unit_or_zero(target - me.position);
-  double v_desired = speed_mps_ * smoothstep((rho - model_.stop_distance_m) / model_.slow_down_range_m);
+  double v_desired =
+      pausing(t) ? 0.0 : speed_mps_ * smoothstep((rho - model_.stop_distance_m) / model_.slow_down_range_m);
   const PedestrianModel& social = model_.social;
   const SocialAgent self = social_agent(me);
   // Nor into the back of someone on his line (the crowd's headway rule).

@@ -2,6 +2,7 @@
 // The guided partner (Sec. IV-B): follows the robot from behind at a random speed in
 // [0, max] re-drawn at random moments, steering round obstacles; the head turns by one
 // of three models drawn per episode. Exposes the features rho, alpha, beta.
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <random>
@@ -59,6 +60,9 @@ struct PartnerModel {
   double sigmoid_offset_max_rad = 120.0 * kPi / 180.0;
   double sigmoid_steepness_min = 1.5;  // 1/s
   double sigmoid_steepness_max = 3.0;
+  // Stop-and-look pauses (format 3, PartnerBehaviourSpec): he looks this far aside, either side.
+  double look_aside_min_rad = 45.0 * kPi / 180.0;
+  double look_aside_max_rad = 90.0 * kPi / 180.0;
   PedestrianModel social;  // wall and people repulsion, as for the other people
 };
 
@@ -81,6 +85,8 @@ class Partner {
   PartnerObservation observation(const World& world, const PartnerFeatures& features) const;
   const PartnerBehaviour& behaviour() const { return behaviour_; }
   double commanded_speed_mps() const { return speed_mps_; }
+  // In a stop-and-look pause at this time (format 3): he stands and looks aside.
+  bool pausing(double time_s) const { return time_s >= pause_start_s_ && time_s < pause_end_s_; }
 
  private:
   PartnerSpec spec_;  // a copy: the partner never dangles on a moved scenario
@@ -89,6 +95,11 @@ class Partner {
   PartnerBehaviour behaviour_;
   double speed_mps_ = 0.0;
   double next_speed_change_s_ = 0.0;
+  // Stop-and-look pauses (only when the scenario asks for them): the present or next one.
+  void draw_next_pause(double after_s, Mt19937_64& rng);
+  double pause_start_s_ = INFINITY;
+  double pause_end_s_ = INFINITY;
+  double look_aside_rad_ = 0.0;
   // The way he last walked: his last commanded velocity above the moving threshold (at first,
   // towards the robot). Its angle, the movement direction, is taken when features() reads it,
   // not on every physics step (an atan2 a step saved; the same atan2 of the same vector).

@@ -132,13 +132,15 @@ void Crowd::fill_intents(const World& world, std::vector<Intent>& all) const {
   // The robot and its partner have the right of way over the people (a guided pair, as
   // people already give the robot a wider berth); among people the lower index has it.
   const AgentState& robot = world.robot();
-  all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0});
-  all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), 1});
+  all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0, true});
+  // A partner without right of way (format 3) ranks after every person: nobody yields to him.
+  const int partner_rank = world.scenario().partner.behaviour.right_of_way ? 1 : 2 + static_cast<int>(people_.size());
+  all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), partner_rank, true});
   for (std::size_t j = 0; j < people_.size(); ++j) {
     if (states_[j].left) continue;
     const bool going = walking_to_goal(static_cast<int>(j)) && world.time_s() >= people_[j].start_delay_s;
     const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
-    all.push_back({now_.people[j], way, 2 + static_cast<int>(j)});
+    all.push_back({now_.people[j], way, 2 + static_cast<int>(j), false});
   }
 }
 
@@ -166,8 +168,12 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
-    if (spec.kind == PersonKind::static_person || s.left || world.time_s() < spec.start_delay_s) continue;
+    // gives_way false (format 3): neither rule below is his.
+    if (spec.kind == PersonKind::static_person || s.left || world.time_s() < spec.start_delay_s || !spec.gives_way)
+      continue;
     const SocialAgent& self = now_.people[i];
+    // An impassive walker (format 3) sees neither the robot nor the partner.
+    auto ignored = [&spec](const Intent& other) { return other.guided && !spec.reacts_to_robot; };
     const int rank = 2 + static_cast<int>(i);
     if (s.yield_left_s > 0.0) {
       s.yield_left_s = std::max(0.0, s.yield_left_s - dt_s);
@@ -181,7 +187,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
       const Vec2 way = unit_or_zero(s.goal - self.position);
       if (way.squaredNorm() < 1e-12) continue;
       for (const Intent& other : everyone()) {
-        if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos) continue;
+        if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos || ignored(other)) continue;
         if (!faces(self, way, other.agent, model_)) continue;
         const Vec2 right(way.y(), -way.x());
         s.yield_direction = unit_or_zero(right - way);  // back off, and to his right
@@ -196,7 +202,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // moment he steps aside, to that one's left (it keeps right), or right if a wall is there.
     const Intent* held = nullptr;
     for (const Intent& other : everyone()) {
-      if (other.rank == rank || other.direction.squaredNorm() < 1e-12) continue;
+      if (other.rank == rank || other.direction.squaredNorm() < 1e-12 || ignored(other)) continue;
       if (other.agent.velocity.norm() >= 0.2) continue;
       if (faces(other.agent, other.direction, self, model_)) {
         held = &other;

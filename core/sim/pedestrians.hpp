@@ -84,6 +84,7 @@ class Crowd {
     SocialAgent agent;
     Vec2 direction{0, 0};  // unit, zero if it wants to go nowhere
     int rank = 0;          // the lower rank has the right of way
+    bool guided = false;   // the robot or its partner (impassive walkers ignore them)
   };
   void fill_intents(const World& world, std::vector<Intent>& all) const;
   void resolve_face_offs(const World& world, double dt_s);
