@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/io/json_text.hpp"
+#include "core/io/scenario_limits.hpp"
 
 namespace sfgm {
 
@@ -345,14 +346,23 @@ std::optional<double> JsonReader::angle(const Json& obj, const Pointer& at, cons
     return std::nullopt;
   }
   // The checker reports angles under <stem>_rad; keep both spellings out of its way.
+  // Bounded, so that the float Box2D rotates by is finite and still an angle (docs/SCENARIO.md,
+  // "Limits"): 1e300 degrees is finite in double but no angle in float.
+  const auto bounded = [&](std::optional<double> v, const std::string& key, double limit, const char* unit) {
+    if (v && !(std::abs(*v) <= limit)) {
+      const auto text = [](double x) { return nlohmann::json(x).dump(); };
+      error(at / key, "must be within +-" + text(limit) + " " + unit + " (ten turns), got " + text(*v) +
+                          "; give it reduced modulo one turn");
+      v.reset();
+    }
+    if (!v) mark_unreadable(at / (key == deg_key ? rad_key : deg_key));
+    return v;
+  };
   if (has_deg) {
-    const std::optional<double> deg = number(obj, at, deg_key.c_str());
-    if (!deg) mark_unreadable(at / rad_key);
+    const std::optional<double> deg = bounded(number(obj, at, deg_key.c_str()), deg_key, kMaxAngle_deg, "degrees");
     return deg ? std::optional<double>(*deg * (kPi / 180.0)) : std::nullopt;
   }
-  const std::optional<double> rad = number(obj, at, rad_key.c_str());
-  if (!rad) mark_unreadable(at / deg_key);
-  return rad;
+  return bounded(number(obj, at, rad_key.c_str()), rad_key, kMaxAngle_deg * (kPi / 180.0), "radians");
 }
 
 }  // namespace sfgm

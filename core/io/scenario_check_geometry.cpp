@@ -112,12 +112,34 @@ void check_route(const Scenario& s, IssueLog& log, std::size_t i) {
     }
 }
 
+// A closed wall is thin, not solid (things may stand inside it, a room's outline), but nothing
+// passes through it: the robot, its goal and the partner must be on the same side of each.
+void check_closed_walls(const Scenario& s, IssueLog& log) {
+  if (!log.usable("/robot/start")) return;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto* wall = std::get_if<WallObstacle>(&s.obstacles[i]);
+    const std::string at = index_pointer("/obstacles", i);
+    if (!wall || !wall->closed || wall->points.size() < 3 || !log.usable(at)) continue;
+    const bool robot_in = point_in_polygon(wall->points, s.robot_start.position);
+    const auto apart = [&](const char* what, const Vec2& p) {
+      return std::string("the ") + what + " " + point_text(p) + " is " + (robot_in ? "outside" : "inside") +
+             " closed wall " + at + " and the robot starts " + (robot_in ? "inside" : "outside") +
+             " it: nothing passes through a closed wall";
+    };
+    if (log.usable("/goal/position") && point_in_polygon(wall->points, s.goal.position) != robot_in)
+      log.error("/goal/position", apart("goal", s.goal.position));
+    if (log.usable("/partner/start") && point_in_polygon(wall->points, s.partner.start) != robot_in)
+      log.error("/partner/start", apart("partner", s.partner.start));
+  }
+}
+
 }  // namespace
 
 void check_geometry(const Scenario& s, IssueLog& log) {
   const RobotSpec robot;
   const double robot_radius_m = 0.5 * std::hypot(robot.length_m, robot.width_m);
   check_obstacles_inside_bounds(s, log);
+  check_closed_walls(s, log);
   const double robot_r = robot_radius_m;
   const bool robot_ok = log.usable("/robot/start");
   if (robot_ok)

@@ -8,6 +8,7 @@
 #include "core/io/scenario_issue_log.hpp"
 #include "core/io/scenario_limits.hpp"
 #include "core/io/segment_geometry.hpp"
+#include "core/sim/box2d_exact.hpp"
 
 namespace sfgm::scenario_detail {
 namespace {
@@ -66,15 +67,19 @@ void check_limits(const Scenario& s, IssueLog& log) {
   }
 }
 
+// Box2D asserts on chain vertices that are not farther apart than its slop in float
+// (box2d_exact.hpp), so the check is made on the float values.
 void check_edges(IssueLog& log, const std::vector<Vec2>& points, bool closed, const std::string& at) {
   for (std::size_t k = 1; k < points.size(); ++k)
-    if ((points[k] - points[k - 1]).norm() < kMinEdge_m)
-      log.error(at + "/" + std::to_string(k), "point " + std::to_string(k) + " coincides with point " +
-                                                  std::to_string(k - 1) + " (edges must be at least " +
-                                                  format_number(kMinEdge_m) + " m long)");
-  if (closed && points.size() >= 3 && (points.front() - points.back()).norm() < kMinEdge_m)
+    if (!box2d_points_apart(points[k], points[k - 1]))
+      log.error(at + "/" + std::to_string(k), "point " + std::to_string(k) + " " + point_text(points[k]) +
+                                                  " is not farther than " + format_number(kMinEdge_m) +
+                                                  " m (Box2D's linear slop, in single precision) from point " +
+                                                  std::to_string(k - 1) + " " + point_text(points[k - 1]));
+  if (closed && points.size() >= 3 && !box2d_points_apart(points.front(), points.back()))
     log.error(at + "/" + std::to_string(points.size() - 1),
-              "the last point coincides with the first (the shape closes itself; do not repeat the first point)");
+              "the last point is not farther than " + format_number(kMinEdge_m) +
+                  " m from the first (the shape closes itself; do not repeat the first point)");
 }
 
 void check_polygon(IssueLog& log, const std::vector<Vec2>& v, const std::string& at) {
@@ -99,6 +104,12 @@ void check_polygon(IssueLog& log, const std::vector<Vec2>& v, const std::string&
   if (std::abs(signed_area(v)) < 1e-6) log.error(at, "the polygon has no area");
 }
 
+// The reader bounds the angles of a file (JsonReader::angle); this bounds those set in memory.
+void check_angle(IssueLog& log, double rad, const std::string& at) {
+  const double limit = kMaxAngle_deg * (kPi / 180.0);
+  log.in_range(rad, at, -limit, true, limit);
+}
+
 void check_shape(IssueLog& log, const Obstacle& o, const std::string& at) {
   if (!log.usable(at)) return;
   if (const auto* wall = std::get_if<WallObstacle>(&o)) {
@@ -114,7 +125,7 @@ void check_shape(IssueLog& log, const Obstacle& o, const std::string& at) {
     log.finite(box->center, at + "/center");
     log.positive(box->half_extents_m.x(), at + "/half_extents_m/0", INFINITY);
     log.positive(box->half_extents_m.y(), at + "/half_extents_m/1", INFINITY);
-    log.finite(box->angle_rad, at + "/angle_rad");
+    check_angle(log, box->angle_rad, at + "/angle_rad");
   } else if (const auto* polygon = std::get_if<PolygonObstacle>(&o)) {
     check_polygon(log, polygon->vertices, at + "/vertices");
   } else {
@@ -141,7 +152,7 @@ void check_person_values(const Scenario& s, IssueLog& log, std::size_t i) {
   for (std::size_t k = 0; k < p.waypoints.size(); ++k)
     log.finite(p.waypoints[k], at + "/waypoints/" + std::to_string(k));
   log.positive(p.speed_mps, at + "/speed_mps", kMaxPersonSpeed_mps);
-  log.positive(p.radius_m, at + "/radius_m", kMaxPersonRadius_m);
+  log.in_range(p.radius_m, at + "/radius_m", kMinPersonRadius_m, true, kMaxPersonRadius_m);
   if (!log.usable(at + "/kind") || !log.usable(at + "/waypoints")) return;
   if (p.kind == PersonKind::route && p.waypoints.empty())
     log.error(at + "/waypoints", "a route person needs at least one waypoint");
@@ -169,6 +180,11 @@ void check_person_values(const Scenario& s, IssueLog& log, std::size_t i) {
     else if (p.start.x() < p.region->min.x() || p.start.y() < p.region->min.y() || p.start.x() > p.region->max.x() ||
              p.start.y() > p.region->max.y())
       log.error(at + "/region", "the start " + point_text(p.start) + " is outside the person's region");
+    else if (log.usable("/bounds") && (p.region->min.x() < s.bounds.min.x() || p.region->min.y() < s.bounds.min.y() ||
+                                       p.region->max.x() > s.bounds.max.x() || p.region->max.y() > s.bounds.max.y()))
+      log.error(at + "/region", "the region " + point_text(p.region->min) + " - " + point_text(p.region->max) +
+                                    " reaches outside the bounds " + point_text(s.bounds.min) + " - " +
+                                    point_text(s.bounds.max) + " (the person would walk off the world)");
   }
 }
 
@@ -179,17 +195,25 @@ void check_values(const Scenario& s, IssueLog& log) {
   if (log.usable("/name") && s.name.empty()) log.error("/name", "must not be empty");
   log.finite(s.bounds.min, "/bounds/min");
   log.finite(s.bounds.max, "/bounds/max");
+  if (log.usable("/bounds"))
+    for (const Vec2& corner : {s.bounds.min, s.bounds.max})
+      if (std::abs(corner.x()) > kMaxCoordinate_m || std::abs(corner.y()) > kMaxCoordinate_m) {
+        log.error("/bounds", "reach " + point_text(corner) + "; every coordinate must be within +-" +
+                                 format_number(kMaxCoordinate_m) +
+                                 " m, where single precision (the physics) still resolves 0.5 mm");
+        break;
+      }
   if (log.usable("/bounds") && (s.bounds.min.x() >= s.bounds.max.x() || s.bounds.min.y() >= s.bounds.max.y()))
     log.error("/bounds", "min " + point_text(s.bounds.min) + " must be below max " + point_text(s.bounds.max) +
                              " in both x and y");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) check_shape(log, s.obstacles[i], index_pointer("/obstacles", i));
 
   log.finite(s.robot_start.position, "/robot/start");
-  log.finite(s.robot_start.heading_rad, "/robot/heading_rad");
+  check_angle(log, s.robot_start.heading_rad, "/robot/heading_rad");
   log.finite(s.goal.position, "/goal/position");
   log.positive(s.goal.radius_m, "/goal/radius_m", kMaxGoalRadius_m);
   log.finite(s.partner.start, "/partner/start");
-  log.positive(s.partner.radius_m, "/partner/radius_m", kMaxPersonRadius_m);
+  log.in_range(s.partner.radius_m, "/partner/radius_m", kMinPersonRadius_m, true, kMaxPersonRadius_m);
   log.positive(s.partner.max_speed_mps, "/partner/max_speed_mps", kMaxPartnerSpeed_mps);
   log.positive(s.partner.arrival_m, "/partner/arrival_m", kMaxArrival_m);
 

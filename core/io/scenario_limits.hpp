@@ -13,6 +13,17 @@ constexpr std::size_t kMaxPeople = 1000;
 constexpr std::size_t kMaxWaypoints = 1000;  // per person
 constexpr std::size_t kMaxNameBytes = 200;   // scenario and person names
 
+// Every coordinate (the bounds, and so all that must lie inside them): Box2D computes in
+// float, whose spacing is at most 2^-12 m (0.24 mm) below 4,096 m and 0.49 mm at it, a tenth
+// of Box2D's linear slop and a fifth of the 2.5 mm the robot moves in one 50 ms sub-step at
+// 0.05 m/s. At 1e7 m the spacing is 1 m and the robot cannot move at all.
+constexpr double kMaxCoordinate_m = 4096.0;
+// Angles (box angle, robot heading): within ten turns either way, so their float is finite
+// and its sine and cosine are those of an angle.
+constexpr double kMaxAngle_deg = 3600.0;
+// The smallest radius of a person or the partner (their Box2D mass is 70 kg over the disc).
+constexpr double kMinPersonRadius_m = 0.05;
+
 // Value ranges of single fields.
 constexpr double kMinEdge_m = 0.005;  // Box2D's linear slop: shorter edges cannot be built
 constexpr double kMaxPersonRadius_m = 1.0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/sim/box2d_exact.hpp"
 #include "core/sim/obstacle_geometry.hpp"
 
 namespace sfgm {
@@ -116,7 +117,7 @@ World::World(const Scenario& scenario, RobotSpec robot)
       fixture.shape = &shape;
       body->CreateFixture(&fixture);
     } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
-               polygon && is_small_convex(polygon->vertices)) {
+               polygon && is_small_convex(polygon->vertices) && box2d_polygon_as_given(polygon->vertices)) {
       // One shape to ray cast instead of one edge per side.
       std::vector<b2Vec2> points;
       for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
@@ -272,8 +273,10 @@ RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) cons
     }
   } callback;
   callback.ignore_robot = ignore_robot;
-  if ((to - from).squaredNorm() <= 0.0) return {};
-  physics_->RayCast(&callback, to_b2(from), to_b2(to));
+  // b2DynamicTree::RayCast asserts a ray of non-zero length in float.
+  const b2Vec2 p1 = to_b2(from), p2 = to_b2(to);
+  if (!((p2 - p1).LengthSquared() > 0.0f)) return {};
+  physics_->RayCast(&callback, p1, p2);
   return callback.hit;
 }
 

@@ -284,7 +284,7 @@ Scenario small_room() {
 TEST(RoundTrip, AnglesAndAwkwardNumbersSurviveExactly) {
   TempDir dir;
   const std::vector<double> headings = {
-      0.0, -0.0, 0.1, 1.0 / 3.0, kPi / 2.0, -kPi, 2.9999999999999996, std::nextafter(1.0, 2.0), 1e-300, 123.456};
+      0.0, -0.0, 0.1, 1.0 / 3.0, kPi / 2.0, -kPi, 2.9999999999999996, std::nextafter(1.0, 2.0), 1e-300, 12.3456};
   for (const double heading : headings) {
     SCOPED_TRACE(heading);
     Scenario s = small_room();
@@ -361,7 +361,20 @@ const BadFile kBadFiles[] = {
     {"infinite_number.json", "/time_limit_s", "not finite (1e999 at line 80, column 19 overflows a double)"},
     {"null_number.json", "/goal/radius_m", "expected a number, got null"},
     {"nan_string.json", "/lrf/noise_stddev_m", "expected a number, got string \"NaN\""},
-    {"negative_radius.json", "/people/0/radius_m", "must be > 0.0, got -0.25"},
+    {"negative_radius.json", "/people/0/radius_m", "must be >= 0.05, got -0.25"},
+    {"person_radius_too_small.json", "/people/0/radius_m", "must be >= 0.05, got 1e-30"},
+    {"wall_edge_at_slop_in_float.json", "/obstacles/6/points/1",
+     "point 1 [0.505, 1.4] is not farther than 0.005 m (Box2D's linear slop, in single precision) from point 0"},
+    {"heading_beyond_ten_turns.json", "/robot/heading_deg",
+     "must be within +-3600.0 degrees (ten turns), got 1.7e+308"},
+    {"box_angle_beyond_ten_turns.json", "/obstacles/4/angle_deg",
+     "must be within +-3600.0 degrees (ten turns), got 1e+300"},
+    {"bounds_beyond_float_precision.json", "/bounds",
+     "reach [10000000.0, 10000000.0]; every coordinate must be within +-4096.0 m"},
+    {"region_outside_bounds.json", "/people/2/region",
+     "the region [1.0, 5.0] - [14.0, 7.5] reaches outside the bounds [0.0, 0.0] - [10.0, 8.0]"},
+    {"robot_inside_closed_wall.json", "/goal/position",
+     "the goal [8.5, 4.0] is outside closed wall /obstacles/6 and the robot starts inside it"},
     {"zero_time_limit.json", "/time_limit_s", "must be > 0.0, got 0.0"},
     {"partner_too_fast.json", "/partner/max_speed_mps", "must be <= 2.0, got 5.0"},
     {"robot_inside_obstacle.json", "/robot/start", "[5.1, 3.9] is inside obstacle /obstacles/4 (box)"},

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/io/scenario_io.hpp"
+#include "core/sim/box2d_exact.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/world.hpp"
@@ -178,6 +180,35 @@ TEST(World, StepsWithoutReadingBox2DsProfilingClock) {
     clocked_ms += profile.step + profile.solve + profile.solvePosition;
   }
   EXPECT_EQ(clocked_ms, 0.0f);
+}
+
+// A triangle that is one in double but flat in float (0.0001 m is under half the float
+// spacing at 4,000 m): b2PolygonShape::Set would assert (hull of 2 points); World builds it
+// as a chain loop instead, and it still blocks the robot.
+TEST(World, PolygonsBox2DWouldRefuseBecomeChainLoops) {
+  const std::vector<Vec2> flat = {{4000.0, 4000.0}, {4000.5, 4000.0001}, {4001.0, 4000.0}};
+  EXPECT_FALSE(box2d_polygon_as_given(flat));
+  EXPECT_TRUE(box2d_polygon_as_given({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}));
+  EXPECT_FALSE(box2d_polygon_as_given({{0.0, 0.0}, {1.0, 0.0}, {1.002, 0.0}, {1.0, 1.0}}));  // welded
+  Scenario s = test::corridor();
+  s.bounds = {{3990.0, 3990.0}, {4010.0, 4010.0}};
+  s.obstacles = {PolygonObstacle{flat}};
+  s.robot_start = {{3995.0, 3995.0}, 0.0};
+  s.goal = {{4005.0, 4005.0}, 0.5};
+  s.partner.start = {3994.0, 3994.0};
+  ASSERT_TRUE(check_scenario(s, "flat").empty()) << check_scenario(s, "flat").front().str();
+  World world(s);
+  world.command_robot(0.5, 0.0);
+  for (int i = 0; i < 20; ++i) world.step(0.05);
+  EXPECT_TRUE(std::isfinite(world.robot().position.x()));
+  EXPECT_GT(world.robot().position.x(), 3995.4);
+}
+
+// Box2D sees its float vertices: 0.005 m in double may be under the slop in float.
+TEST(World, EdgesAreCheckedAgainstTheSlopInFloat) {
+  EXPECT_FALSE(box2d_points_apart({0.5, 1.4}, {0.505, 1.4}));
+  EXPECT_TRUE(box2d_points_apart({0.5, 1.4}, {0.5051, 1.4}));
+  EXPECT_FALSE(box2d_points_apart({4000.0, 0.0}, {4000.0049, 0.0}));
 }
 
 }  // namespace
