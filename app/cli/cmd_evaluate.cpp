@@ -13,12 +13,14 @@
 #include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
+#include "core/base/seed.hpp"
 #include "core/base/text_format.hpp"
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/output_set.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/learn/evaluation.hpp"
+#include "core/learn/tuning.hpp"
 #include "core/report/family_summary.hpp"
 #include "core/report/figure_names.hpp"
 #include "core/report/report.hpp"
@@ -122,7 +124,7 @@ void evaluate_command(const EvaluateOptions& o) {
   std::optional<TunedLevels> shared_tuned;
   if (!o.tuned_baseline_from.empty()) {
     shared_tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
-    if (!shared_tuned) throw PolicyError(o.tuned_baseline_from, "holds no tuned baseline");
+    if (!shared_tuned) throw FileError(o.tuned_baseline_from, "holds no tuned baseline");
   }
   std::vector<Scenario> training;
   for (const std::string& f : o.tune_on) training.push_back(load_scenario_or_exit(f));

@@ -20,7 +20,7 @@ namespace {
 bool validate_file(const std::string& file) {
   try {
     load_scenario(file);
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     for (const ScenarioIssue& issue : e.issues()) std::cout << issue.str() << "\n";
     return false;
   }

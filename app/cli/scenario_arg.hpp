@@ -11,7 +11,7 @@ namespace sfgm::cli {
 inline Scenario load_scenario_or_exit(const std::string& file) {
   try {
     return load_scenario(file);
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     for (const ScenarioIssue& issue : e.issues()) std::cerr << issue.str() << "\n";
     std::exit(1);
   }

@@ -7,6 +7,7 @@
 
 #include "core/learn/evaluation.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/learn/tuning.hpp"
 
 namespace sfgm::cli {
 

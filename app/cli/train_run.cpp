@@ -17,6 +17,7 @@
 #include "app/cli/scenario_arg.hpp"
 #include "app/cli/train_options.hpp"
 #include "app/cli/train_seeds.hpp"
+#include "core/base/seed.hpp"
 #include "core/gen/curriculum.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/output_path.hpp"
@@ -24,6 +25,7 @@
 #include "core/io/policy_io.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/learn/tuning.hpp"
 #include "core/report/report.hpp"
 
 namespace sfgm::cli {
@@ -157,11 +159,11 @@ void run_training(const TrainOptions& o) {
   if (o.resume && std::filesystem::exists(o.out)) {
     Policy policy = load_policy(o.out);
     if (o.seed_given && o.seed != policy.seed)
-      throw PolicyError(o.out, "trained with seed " + std::to_string(policy.seed) + ", --seed " +
-                                   std::to_string(o.seed) + " given: resume continues the same run");
+      throw FileError(o.out, "trained with seed " + std::to_string(policy.seed) + ", --seed " + std::to_string(o.seed) +
+                                 " given: resume continues the same run");
     if (o.layout_given && policy.config.q.layout != config.q.layout)
-      throw PolicyError(o.out, "trained with layout " + std::string(layout_name(policy.config.q.layout)) +
-                                   ", --layout " + o.layout + " given");
+      throw FileError(o.out, "trained with layout " + std::string(layout_name(policy.config.q.layout)) + ", --layout " +
+                                 o.layout + " given");
     tuned = policy.tuned_baseline;
     trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
     std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
@@ -170,7 +172,7 @@ void run_training(const TrainOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     if (!o.tuned_baseline_from.empty()) {
       tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
-      if (!tuned) throw PolicyError(o.tuned_baseline_from, "holds no tuned baseline");
+      if (!tuned) throw FileError(o.tuned_baseline_from, "holds no tuned baseline");
       if (!o.quiet)
         std::cerr << "tuned baseline taken from " << o.tuned_baseline_from << ": score " << tuned->score << " ("
                   << tuned->method << ")\n";

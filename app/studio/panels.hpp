@@ -53,8 +53,7 @@ struct PathPrompt {
 // OK, sets the matching request in `actions` (an absolute path).
 void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* initial);
 void draw_path_prompt(PathPrompt& prompt, Actions& actions, const std::vector<std::string>& recent);
-void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
-                           Actions& actions);
+void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions);
 void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
 // The reward terms of the step into the frame shown and of the step from it (null: none).

@@ -30,8 +30,7 @@ void layer_row(const char* label, const char* key, bool& on, const Color& color)
 
 }  // namespace
 
-void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const PolicyInUse& policy,
-                           Actions& actions) {
+void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions) {
   const float w = ImGui::GetContentRegionAvail().x;
   const float bw = (w - 3 * ImGui::GetStyle().ItemSpacing.x) / 4.0f;
   if (ImGui::Button(steps.paused() ? "Play" : "Pause", ImVec2(bw, 0))) steps.toggle();

@@ -68,7 +68,7 @@ class Studio {
   };
   // The policies the studio knows: the one driving the robot, the last loaded file.
   struct Policies {
-    PolicyInUse in_use;
+    Method in_use = fixed_levels_method(mid_levels(), "fixed (mid levels)");  // who decides the live episode
     std::shared_ptr<const Policy> loaded;
     std::vector<std::uint32_t> coverage;  // visits per state of the policy shown
   };

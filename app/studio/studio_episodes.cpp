@@ -25,8 +25,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::string& name) {
-  policies_.in_use.learner = learner;
-  policies_.in_use.name = name;
+  policies_.in_use = learner ? greedy_policy_method(learner, name) : fixed_levels_method(mid_levels(), name);
   policies_.coverage.clear();
   if (learner) {
     policies_.coverage.resize(kStateCount);
@@ -35,7 +34,8 @@ void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::stri
   live_->set_source(current_source(), name);
 }
 
-std::shared_ptr<ParameterSource> Studio::current_source() const { return policies_.in_use.source(); }
+// The live episode's source draws nothing (greedy or fixed levels): the seed is unused.
+std::shared_ptr<ParameterSource> Studio::current_source() const { return policies_.in_use.source(0); }
 
 void Studio::open_scenario(Scenario scenario, const std::string& path) {
   archive_live_episode();

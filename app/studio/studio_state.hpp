@@ -48,16 +48,6 @@ struct TrainingInputs {
   bool play_whole = false;
 };
 
-struct PolicyInUse {
-  std::shared_ptr<const QLearner> learner;  // null: fixed mid levels
-  std::string name = "fixed (mid levels)";
-  // Who picks the live episode's parameters: the policy's greedy decisions, or mid levels.
-  std::shared_ptr<ParameterSource> source() const {
-    if (learner) return std::make_shared<GreedyPolicySource>(learner);
-    return std::make_shared<FixedSource>(Decision::of_levels(mid_levels()));
-  }
-};
-
 // A command of the action table (action_table.hpp) that a panel's button asks for; it runs
 // at the next safe point, exactly as its key or menu entry would.
 enum class Command {

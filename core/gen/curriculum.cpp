@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/learn/trainer.hpp"
+#include "core/base/seed.hpp"
 
 namespace sfgm {
 

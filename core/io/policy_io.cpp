@@ -15,7 +15,7 @@ using nlohmann::json;
 
 constexpr const char* kMagic = "SFGM-POLICY";
 
-[[noreturn]] void fail(const std::string& source, const std::string& what) { throw PolicyError(source, what); }
+[[noreturn]] void fail(const std::string& source, const std::string& what) { throw FileError(source, what); }
 
 template <typename T>
 void put(std::string& out, const T& v) {

@@ -3,7 +3,7 @@
 //   SFGM-POLICY <version> <header bytes> <payload bytes> <FNV-1a 64 of header+payload, hex>
 // then a JSON header (training configuration, seed, scenarios, training progress, the tuned
 // baseline) and a binary payload with the Q values and update counts of the visited states only. Written
-// atomically; corrupt, truncated or mismatched files are refused with a PolicyError that
+// atomically; corrupt, truncated or mismatched files are refused with a FileError that
 // names the file and what is wrong. The checksum detects corruption (a
 // damaged or truncated copy); it is no authentication: anyone can write a matching one.
 #include <cstdint>
@@ -22,9 +22,8 @@ namespace sfgm {
 // 2: update counts per entry and the averaging/trust settings (version 1 policies must be retrained).
 constexpr int kPolicyVersion = 2;
 
-// A refused policy file: the reader's FileError (file, and for the JSON header line, column
+// A refused policy file throws FileError (the file, and for the JSON header line the column
 // and key of each problem).
-using PolicyError = FileError;
 
 // The file of the trainer's policy with `tuned` as its tuned baseline, written from the
 // trainer's own tables: byte for byte serialize_policy of policy_from_trainer (with `tuned`),

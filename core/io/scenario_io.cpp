@@ -21,7 +21,7 @@ std::string read_scenario_file(const std::filesystem::path& file) {
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name) {
   std::vector<ScenarioIssue> geometric;
   Scenario scenario = parse_scenario_for_editing(json_text, source_name, geometric);
-  if (!geometric.empty()) throw ScenarioError(std::move(geometric));
+  if (!geometric.empty()) throw FileError(std::move(geometric));
   return scenario;
 }
 
@@ -41,7 +41,7 @@ Scenario parse_scenario_for_editing(const std::string& json_text, const std::str
   if (readable) geometric = scenario_detail::check_scenario_except(scenario, source_name, reader.unreadable());
   const bool read_well = readable && reader.ok();
   std::vector<ScenarioIssue> issues = reader.take_issues(std::move(geometric));
-  if (!read_well) throw ScenarioError(std::move(issues));  // the same report as parse_scenario
+  if (!read_well) throw FileError(std::move(issues));  // the same report as parse_scenario
   geometric_issues = std::move(issues);
   return scenario;
 }

@@ -12,16 +12,15 @@
 
 namespace sfgm {
 
-// One problem, and the refusal carrying them all: the reader's FileIssue and FileError
-// (core/io/json_reader.hpp) under the names the scenario's callers know.
+// One problem of a scenario: the reader's FileIssue (core/base/file_error.hpp); a refused
+// scenario throws FileError carrying them all.
 using ScenarioIssue = FileIssue;
-using ScenarioError = FileError;
 
-Scenario load_scenario(const std::filesystem::path& file);  // throws ScenarioError
+Scenario load_scenario(const std::filesystem::path& file);  // throws FileError
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name);
 // For the editor: like parse_scenario, but a file that reads well and only fails the geometric
 // checks is returned (its problems in *geometric_issues) so the user can fix it; syntax and
-// structure problems still throw ScenarioError.
+// structure problems still throw FileError.
 Scenario parse_scenario_for_editing(const std::string& json_text, const std::string& source_name,
                                     std::vector<ScenarioIssue>& geometric_issues);
 Scenario load_scenario_for_editing(const std::filesystem::path& file, std::vector<ScenarioIssue>& geometric_issues);

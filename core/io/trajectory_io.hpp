@@ -22,9 +22,8 @@ struct RecordedEpisode {
   Trajectory trajectory;
 };
 
-// A refused recording: the reader's FileError, each issue with its line (and column and
-// JSON pointer inside that line's object where there is one).
-using TrajectoryFileError = FileError;
+// A refused recording throws FileError, each issue with its line (and column and JSON
+// pointer inside that line's object where there is one).
 
 // Writes atomically (core/io/atomic_file.hpp): a reader never sees half a file.
 void write_trajectory(const Trajectory& t, const Scenario& scenario, const std::filesystem::path& file);

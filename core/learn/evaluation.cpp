@@ -8,50 +8,14 @@
 #include <thread>
 
 #include "core/base/fnv1a.hpp"
-#include "core/learn/trainer.hpp"
+#include "core/base/parallel_for.hpp"
+#include "core/base/seed.hpp"
 
 namespace sfgm {
-
-Method greedy_policy_method(const QLearner& learner, std::string name) {
-  const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
-  return {std::move(name), [q](std::uint64_t) { return std::make_unique<GreedyPolicySource>(*q); }};
-}
-
-Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
-  const Decision decision = Decision::of_levels(levels);
-  return {std::move(name), [decision](std::uint64_t) { return std::make_unique<FixedSource>(decision); }};
-}
-
-Method random_levels_method(std::string name) {
-  return {std::move(name), [](std::uint64_t seed) { return std::make_unique<RandomSource>(seed); }};
-}
 
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& scenario_name, int trial) {
   const std::uint64_t h = fnv1a64(scenario_name.data(), scenario_name.size());
   return mix_seed(seed, h, static_cast<std::uint64_t>(trial));
-}
-
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn, const CancelFlag* cancel) {
-  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(n)));
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (std::size_t i = next++; i < n && !cancel_requested(cancel); i = next++) {
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (cancel_requested(cancel)) throw Cancelled();
 }
 
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
@@ -142,53 +106,6 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
     m.smoothness_std = m.trials > 1 ? std::sqrt(ss / (m.trials - 1)) : 0.0;
   }
   return out;
-}
-
-std::vector<std::pair<std::size_t, int>> tuning_episodes(std::size_t scenario_count, const TuningConfig& config) {
-  const std::size_t all = scenario_count * static_cast<std::size_t>(config.episodes_per_scenario);
-  const std::size_t n = config.max_episodes_per_candidate > 0
-                            ? std::min(all, static_cast<std::size_t>(config.max_episodes_per_candidate))
-                            : all;
-  std::vector<std::pair<std::size_t, int>> out;
-  if (n < scenario_count) {
-    // A cap below the curriculum's size: spread the episodes evenly over it (a generated
-    // curriculum lists its families one after another, so its first n would be one or two
-    // families only).
-    for (std::size_t i = 0; i < n; ++i) out.emplace_back(i * scenario_count / n, 0);
-    return out;
-  }
-  for (std::size_t i = 0; i < n; ++i) out.emplace_back(i % scenario_count, static_cast<int>(i / scenario_count));
-  return out;
-}
-
-double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
-                          const TuningConfig& config, double* success_percent) {
-  const Method m = fixed_levels_method(levels, "candidate");
-  const std::vector<std::pair<std::size_t, int>> episodes = tuning_episodes(scenarios.size(), config);
-  std::vector<EpisodeMetrics> metrics(episodes.size());
-  parallel_for(
-      metrics.size(), config.threads,
-      [&](std::size_t i) {
-        const Scenario& s = scenarios[episodes[i].first];
-        const int k = episodes[i].second;
-        // Tuning seeds are a stream of their own: never the evaluation trials' seeds. Every
-        // candidate meets the very same episodes (common random numbers).
-        EpisodeConfig settings;
-        settings.plan_cache = config.plan_cache;
-        metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k), settings).metrics;
-      },
-      config.cancel);
-  double successes = 0, smooth = 0, time = 0, heading = 0;
-  for (const EpisodeMetrics& e : metrics) {
-    successes += e.success ? 1 : 0;
-    smooth += e.smoothness;
-    time += e.time_s;
-    heading += e.heading_change_mean_deg;
-  }
-  const double n = static_cast<double>(metrics.size());
-  if (success_percent) *success_percent = 100.0 * successes / n;
-  const double score = 100.0 * successes / n - smooth / n - 0.1 * time / n;
-  return config.heading_weight > 0.0 ? score - config.heading_weight * heading / n : score;
 }
 
 }  // namespace sfgm

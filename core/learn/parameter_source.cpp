@@ -1,6 +1,6 @@
 #include "core/learn/parameter_source.hpp"
 
-#include "core/learn/trainer.hpp"  // mix_seed
+#include "core/base/seed.hpp"
 
 namespace sfgm {
 
@@ -32,6 +32,26 @@ Trajectory run_episode(const Scenario& scenario, std::uint64_t seed, ParameterSo
   Episode episode(scenario, seed, config);
   while (!episode.done()) episode.step(source.decide(episode.observation()));
   return episode.trajectory();
+}
+
+Method greedy_policy_method(const QLearner& learner, std::string name) {
+  const QLearner* q = &learner;  // the caller keeps the learner alive while evaluating
+  return {std::move(name), [q](std::uint64_t) { return std::make_unique<GreedyPolicySource>(*q); },
+          std::shared_ptr<const QLearner>(std::shared_ptr<const QLearner>(), q)};  // not owned
+}
+
+Method greedy_policy_method(std::shared_ptr<const QLearner> learner, std::string name) {
+  SourceFactory source = [learner](std::uint64_t) { return std::make_unique<GreedyPolicySource>(learner); };
+  return {std::move(name), std::move(source), std::move(learner)};
+}
+
+Method fixed_levels_method(const ParameterLevels& levels, std::string name) {
+  const Decision decision = Decision::of_levels(levels);
+  return {std::move(name), [decision](std::uint64_t) { return std::make_unique<FixedSource>(decision); }, nullptr};
+}
+
+Method random_levels_method(std::string name) {
+  return {std::move(name), [](std::uint64_t seed) { return std::make_unique<RandomSource>(seed); }, nullptr};
 }
 
 }  // namespace sfgm

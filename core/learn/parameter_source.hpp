@@ -1,13 +1,15 @@
 #pragma once
 // Who picks the parameters: the one interface the trainer, the evaluator, the CLI and the
-// studio use. A source reads the robot's observation at the start of a decision and returns
-// the Decision the episode applies. Implementations: fixed levels or values, the greedy
-// policy of a trained learner, epsilon-greedy exploration (training) and uniform random
-// levels (a baseline).
+// studio use. A Method names who decides ("ql-sfgm", "fixed-mid", ...) and makes, for each
+// episode, the ParameterSource that decides in it. A source reads the robot's observation at
+// the start of a decision and returns the Decision the episode applies. Implementations:
+// fixed levels or values, the greedy policy of a trained learner, epsilon-greedy exploration
+// (training) and uniform random levels (a baseline).
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "core/learn/qlearning.hpp"
 #include "core/model/decision.hpp"
@@ -79,6 +81,23 @@ class RandomSource final : public ParameterSource {
 // Makes one source per episode; `seed` is the episode's seed, for sources that draw.
 // Called concurrently from several threads: it must only read shared data.
 using SourceFactory = std::function<std::unique_ptr<ParameterSource>(std::uint64_t seed)>;
+
+// Who decides, by name: what trials, reports and the studio show, and the source it makes for
+// each episode. `learner` is the trained policy behind it (null for fixed or random levels).
+struct Method {
+  std::string name;  // "ql-sfgm", "fixed-mid", "tuned-fixed", "random-levels", ...
+  SourceFactory source;
+  std::shared_ptr<const QLearner> learner;
+};
+
+// The greedy policy of `learner`. From a reference the caller keeps the learner alive while
+// the method is used (`learner` then does not own it); from a shared pointer the method shares it.
+Method greedy_policy_method(const QLearner& learner, std::string name = "ql-sfgm");
+Method greedy_policy_method(std::shared_ptr<const QLearner> learner, std::string name);
+Method fixed_levels_method(const ParameterLevels& levels, std::string name);
+// Levels drawn uniformly from 1..25 per parameter and per state, from the trial's seed
+// (RandomSource): the control for "does learning pick better levels than chance per state".
+Method random_levels_method(std::string name = "random-levels");
 
 // Runs a whole episode with the decisions of `source`.
 Trajectory run_episode(const Scenario& scenario, std::uint64_t seed, ParameterSource& source,

@@ -2,6 +2,7 @@
 
 #include "core/base/file_error.hpp"
 #include "core/base/fnv1a.hpp"
+#include "core/base/seed.hpp"
 
 namespace sfgm {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/base/scenario.hpp"
-#include "core/learn/evaluation.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/learn/tuning.hpp"
 
 namespace sfgm {
 

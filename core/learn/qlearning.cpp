@@ -16,14 +16,6 @@ std::optional<ActionLayout> layout_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-bool QLearningConfig::operator==(const QLearningConfig& o) const {
-  return layout == o.layout && learning_rate == o.learning_rate && discount == o.discount &&
-         epsilon_start == o.epsilon_start && epsilon_decay == o.epsilon_decay && epsilon_min == o.epsilon_min &&
-         initial_q == o.initial_q && sample_average_start == o.sample_average_start &&
-         trusted_updates == o.trusted_updates && fallback_levels == o.fallback_levels &&
-         correction_margin == o.correction_margin;
-}
-
 double epsilon_at(const QLearningConfig& config, std::int64_t episode) {
   const double e = config.epsilon_start * std::pow(config.epsilon_decay, static_cast<double>(episode));
   return std::max(config.epsilon_min, e);

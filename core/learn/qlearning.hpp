@@ -7,8 +7,10 @@
 #include <optional>
 #include <random>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
+#include "core/base/field_count.hpp"
 #include "core/model/parameters.hpp"
 #include "core/model/state.hpp"
 
@@ -51,9 +53,15 @@ struct QLearningConfig {
   // argmax over 25 values averaged from a few noisy returns each picks lucky ones; a margin
   // over the fallback's own estimate asks for evidence before leaving it. Negative: off.
   double correction_margin = -1.0;
-  bool operator==(const QLearningConfig& o) const;
+  // Every field, in order: what == compares (field_count.hpp checks none is missing).
+  auto members() const {
+    return std::tie(layout, learning_rate, discount, epsilon_start, epsilon_decay, epsilon_min, initial_q,
+                    sample_average_start, trusted_updates, fallback_levels, correction_margin);
+  }
+  bool operator==(const QLearningConfig& o) const { return members() == o.members(); }
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
 };
+static_assert(members_cover_fields<QLearningConfig>(), "a field of QLearningConfig is missing from members()");
 
 // Exploration rate of episode `episode` (0-based), a pure function of the episode number
 // so that a resumed run explores exactly as an uninterrupted one.

@@ -8,73 +8,17 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "core/base/fnv1a.hpp"
+#include "core/base/seed.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/learn/parameter_source.hpp"
 
 namespace sfgm {
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-using Fingerprint = Fnv1a;
-
-}  // namespace
-
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  return splitmix64(splitmix64(splitmix64(seed) ^ a) ^ b);
-}
-
-std::uint64_t scenario_fingerprint(const Scenario& s) {
-  Fingerprint f;
-  f.text(s.name);
-  f.vec(s.bounds.min);
-  f.vec(s.bounds.max);
-  f.integer(s.obstacles.size());
-  for (const Obstacle& o : s.obstacles) {
-    f.integer(o.index());
-    if (const auto* w = std::get_if<WallObstacle>(&o)) {
-      f.points(w->points);
-      f.integer(w->closed ? 1 : 0);
-    } else if (const auto* b = std::get_if<BoxObstacle>(&o)) {
-      f.vec(b->center);
-      f.vec(b->half_extents_m);
-      f.number(b->angle_rad);
-    } else if (const auto* p = std::get_if<PolygonObstacle>(&o)) {
-      f.points(p->vertices);
-    } else if (const auto* c = std::get_if<CircleObstacle>(&o)) {
-      f.vec(c->center);
-      f.number(c->radius_m);
-    }
-  }
-  f.vec(s.robot_start.position);
-  f.number(s.robot_start.heading_rad);
-  f.vec(s.goal.position);
-  f.number(s.goal.radius_m);
-  f.vec(s.partner.start);
-  f.number(s.partner.radius_m);
-  f.number(s.partner.max_speed_mps);
-  f.integer(s.people.size());
-  for (const PersonSpec& p : s.people) {
-    f.text(p.name);
-    f.integer(static_cast<std::uint64_t>(p.kind));
-    f.vec(p.start);
-    f.points(p.waypoints);
-    f.number(p.speed_mps);
-    f.integer(p.loop ? 1 : 0);
-    f.number(p.radius_m);
-  }
-  f.integer(static_cast<std::uint64_t>(s.lrf.preset));
-  f.number(s.lrf.noise_stddev_m);
-  f.number(s.time_limit_s);
-  f.integer(s.seed);
-  return f.value();
+double step_reward(const TrainingConfig& config, const RewardTerms& reward, double heading_change_rad) {
+  double r = config.guide_reward ? reward.total() + (config.turn_weight - 1.0) * reward.r_turn : reward.paper_total();
+  if (config.guide_reward && config.heading_step_weight > 0.0)
+    r -= config.heading_step_weight * std::abs(heading_change_rad) * 180.0 / kPi;
+  return r;
 }
 
 bool EpisodeSummary::same_run(const EpisodeSummary& o) const {
@@ -145,13 +89,13 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   while (!episode.done()) {
     const Frame& frame = episode.step(decision);
     if (ledger) ledger->stepped(episode.world().robot().heading_rad);
-    double r = config_.guide_reward ? frame.reward.total() + (config_.turn_weight - 1.0) * frame.reward.r_turn
-                                    : frame.reward.paper_total();
+    double heading_change_rad = 0.0;
     if (heading_term) {
       const double heading_after = episode.world().robot().heading_rad;
-      r -= config_.heading_step_weight * std::abs(wrap_angle(heading_after - heading_before)) * 180.0 / kPi;
+      heading_change_rad = wrap_angle(heading_after - heading_before);
       heading_before = heading_after;
     }
+    const double r = step_reward(config_, frame.reward, heading_change_rad);
     const std::uint32_t next = episode.observation().state.index;
     held_reward += held_discount * r;
     held_discount *= gamma;

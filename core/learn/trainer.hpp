@@ -7,8 +7,10 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/base/field_count.hpp"
 #include "core/base/scenario.hpp"
 #include "core/learn/qlearning.hpp"
 #include "core/learn/turn_credit.hpp"
@@ -16,15 +18,8 @@
 
 namespace sfgm {
 
-// Deterministic seed streams: splitmix64(splitmix64(splitmix64(seed) ^ a) ^ b). Every episode
-// and every trial draws its randomness from (training seed, episode, stream), never from a
-// shared engine, so resuming or reordering gives the very same runs.
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0);
 // Streams of a training episode.
 enum class SeedStream : std::uint64_t { episode = 0, exploration = 1, scenario_choice = 2 };
-
-// FNV-1a 64 over every field of a scenario: resuming refuses other scenarios.
-std::uint64_t scenario_fingerprint(const Scenario& scenario);
 
 enum class ScenarioOrder : std::uint8_t { cycle, sample };  // e mod n, or uniform per episode
 
@@ -52,13 +47,23 @@ struct TrainingConfig {
   // Parameter blending time constant of the training episodes (EpisodeConfig; 0: off), an
   // ablation switch; the evaluation uses the policy's.
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;
-  bool operator==(const TrainingConfig& o) const {
-    return q == o.q && order == o.order && hold_while_state_unchanged == o.hold_while_state_unchanged &&
-           guide_reward == o.guide_reward && turn_weight == o.turn_weight && turn_credit == o.turn_credit &&
-           heading_step_weight == o.heading_step_weight && parameter_blend_time_s == o.parameter_blend_time_s;
+  // Every field, in order: what == compares (resuming refuses a policy whose configuration
+  // differs). The static_assert below stops the build when a field is missing from it.
+  auto members() const {
+    return std::tie(q, order, hold_while_state_unchanged, guide_reward, turn_weight, turn_credit, heading_step_weight,
+                    parameter_blend_time_s);
   }
+  bool operator==(const TrainingConfig& o) const { return members() == o.members(); }
   bool operator!=(const TrainingConfig& o) const { return !(*this == o); }
 };
+static_assert(members_cover_fields<TrainingConfig>(), "a field of TrainingConfig is missing from members()");
+
+// The reward the learner gets for one step (Sec. III-D, docs/LEARNING.md): the guide reward
+// (eq. 20 plus r_turn and r_lag) with r_turn weighted by turn_weight, minus heading_step_weight
+// x |heading_change_rad| in degrees; or, with the paper's reward, eq. (20) alone. The terms
+// are Episode::step's (the other step_reward, core/model/reward.hpp); heading_change_rad is the
+// step's wrapped change of the robot's heading.
+double step_reward(const TrainingConfig& config, const RewardTerms& reward, double heading_change_rad);
 
 struct EpisodeSummary {
   std::int64_t episode = 0;  // 0-based

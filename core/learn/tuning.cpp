@@ -2,14 +2,17 @@
 // optimiser: pagmo2's CMA-ES (default) or simple genetic algorithm (in the module that
 // core/learn/tuning_module.hpp loads), or the earlier random search + local mutation.
 // docs/LEARNING.md, "Tuned baseline".
+#include "core/learn/tuning.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <stdexcept>
 
+#include "core/base/parallel_for.hpp"
+#include "core/base/seed.hpp"
 #include "core/learn/evaluation.hpp"
-#include "core/learn/trainer.hpp"
 #include "core/learn/tuning_module.hpp"
 
 namespace sfgm {
@@ -93,6 +96,53 @@ TunedLevels tune_fixed_levels(const std::vector<Scenario>& scenarios, const Tuni
   if (!c.plan_cache) c.plan_cache = std::make_shared<PlanCache>();
   if (c.method == TuningMethod::random_local) return random_local_search(scenarios, c);
   return pagmo_search(scenarios, c);
+}
+
+std::vector<std::pair<std::size_t, int>> tuning_episodes(std::size_t scenario_count, const TuningConfig& config) {
+  const std::size_t all = scenario_count * static_cast<std::size_t>(config.episodes_per_scenario);
+  const std::size_t n = config.max_episodes_per_candidate > 0
+                            ? std::min(all, static_cast<std::size_t>(config.max_episodes_per_candidate))
+                            : all;
+  std::vector<std::pair<std::size_t, int>> out;
+  if (n < scenario_count) {
+    // A cap below the curriculum's size: spread the episodes evenly over it (a generated
+    // curriculum lists its families one after another, so its first n would be one or two
+    // families only).
+    for (std::size_t i = 0; i < n; ++i) out.emplace_back(i * scenario_count / n, 0);
+    return out;
+  }
+  for (std::size_t i = 0; i < n; ++i) out.emplace_back(i % scenario_count, static_cast<int>(i / scenario_count));
+  return out;
+}
+
+double score_fixed_levels(const std::vector<Scenario>& scenarios, const ParameterLevels& levels,
+                          const TuningConfig& config, double* success_percent) {
+  const Method m = fixed_levels_method(levels, "candidate");
+  const std::vector<std::pair<std::size_t, int>> episodes = tuning_episodes(scenarios.size(), config);
+  std::vector<EpisodeMetrics> metrics(episodes.size());
+  parallel_for(
+      metrics.size(), config.threads,
+      [&](std::size_t i) {
+        const Scenario& s = scenarios[episodes[i].first];
+        const int k = episodes[i].second;
+        // Tuning seeds are a stream of their own: never the evaluation trials' seeds. Every
+        // candidate meets the very same episodes (common random numbers).
+        EpisodeConfig settings;
+        settings.plan_cache = config.plan_cache;
+        metrics[i] = run_trial(s, m, k, trial_seed(mix_seed(config.seed, 0x7475ULL), s.name, k), settings).metrics;
+      },
+      config.cancel);
+  double successes = 0, smooth = 0, time = 0, heading = 0;
+  for (const EpisodeMetrics& e : metrics) {
+    successes += e.success ? 1 : 0;
+    smooth += e.smoothness;
+    time += e.time_s;
+    heading += e.heading_change_mean_deg;
+  }
+  const double n = static_cast<double>(metrics.size());
+  if (success_percent) *success_percent = 100.0 * successes / n;
+  const double score = 100.0 * successes / n - smooth / n - 0.1 * time / n;
+  return config.heading_weight > 0.0 ? score - config.heading_weight * heading / n : score;
 }
 
 }  // namespace sfgm

@@ -11,8 +11,10 @@
 // Q -= eta_n x W x turns with the entry's own rate, so with the TD update it settles at the
 // TD target minus W x the expected turns that follow the correction. docs/LEARNING.md.
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
+#include "core/base/field_count.hpp"
 #include "core/learn/qlearning.hpp"
 #include "core/model/constants.hpp"
 
@@ -22,10 +24,10 @@ struct TurnCreditConfig {
   double weight = 0.0;     // charge per sudden turn (0: off)
   double horizon_s = 2.0;  // turns this long after a decision's last step still count for it
   double threshold_rad = 30.0 * kPi / 180.0;
-  bool operator==(const TurnCreditConfig& o) const {
-    return weight == o.weight && horizon_s == o.horizon_s && threshold_rad == o.threshold_rad;
-  }
+  auto members() const { return std::tie(weight, horizon_s, threshold_rad); }  // every field (field_count.hpp)
+  bool operator==(const TurnCreditConfig& o) const { return members() == o.members(); }
 };
+static_assert(members_cover_fields<TurnCreditConfig>(), "a field of TurnCreditConfig is missing from members()");
 
 class TurnCreditLedger {
  public:

@@ -10,6 +10,7 @@
 #include "core/learn/evaluation.hpp"
 #include "core/learn/paired_comparison.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/learn/tuning.hpp"
 
 namespace sfgm {
 

@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "core/base/seed.hpp"
 #include "core/gen/curriculum.hpp"
 #include "core/learn/trainer.hpp"
 

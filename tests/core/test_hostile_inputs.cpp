@@ -28,7 +28,7 @@ std::string shipped_text(const std::string& name) { return read_file(source_dir(
 std::string scenario_refusal(const std::string& text) {
   try {
     parse_scenario(text, "s.json");
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     return e.what();
   }
   return "accepted";
@@ -146,7 +146,7 @@ TEST(HostileFiles, DevZeroIsRefusedAtTheSizeLimit) {
   try {
     load_scenario("/dev/zero");
     FAIL() << "read /dev/zero";
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("/dev/zero: larger than the limit of 8 MiB"), std::string::npos) << e.what();
   }
 }
@@ -215,7 +215,7 @@ json levels_as_json(double level) {
 std::string policy_refusal(const std::string& bytes) {
   try {
     parse_policy(bytes, "p.policy");
-  } catch (const PolicyError& e) {
+  } catch (const FileError& e) {
     return e.what();
   }
   return "accepted";

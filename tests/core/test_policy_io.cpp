@@ -5,10 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <tuple>
+#include <vector>
 
 #include "core/base/fnv1a.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/policy_io.hpp"
+#include "core/learn/tuning.hpp"
 
 namespace sfgm {
 namespace {
@@ -51,7 +55,7 @@ Policy sample_policy() {
 std::string message_of(const std::string& bytes) {
   try {
     parse_policy(bytes, "bad.policy");
-  } catch (const PolicyError& e) {
+  } catch (const FileError& e) {
     return e.what();
   }
   return "accepted";
@@ -104,6 +108,48 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
   EXPECT_EQ(levels_of(q.learner.greedy(5), q.config.q.layout), p.tuned_baseline->levels);  // an unvisited state
 }
 
+// Every field that TrainingConfig's == compares (its members(), checked against the struct by
+// field_count) is written to the policy file and read back: a field added to the configuration
+// needs its change here (the counts below fail first), and the change must survive the file.
+TEST(PolicyIo, EveryComparedConfigurationFieldSurvivesTheFile) {
+  using Change = std::function<void(TrainingConfig&)>;
+  const std::vector<Change> q_changes = {
+      [](TrainingConfig& c) { c.q.layout = ActionLayout::joint; },
+      [](TrainingConfig& c) { c.q.learning_rate = 0.25; },
+      [](TrainingConfig& c) { c.q.discount = 0.5; },
+      [](TrainingConfig& c) { c.q.epsilon_start = 0.4; },
+      [](TrainingConfig& c) { c.q.epsilon_decay = 0.99; },
+      [](TrainingConfig& c) { c.q.epsilon_min = 0.05; },
+      [](TrainingConfig& c) { c.q.initial_q = -2.5f; },
+      [](TrainingConfig& c) { c.q.sample_average_start = false; },
+      [](TrainingConfig& c) { c.q.trusted_updates = 3; },
+      [](TrainingConfig& c) { c.q.fallback_levels[4] = 20; },
+      [](TrainingConfig& c) { c.q.correction_margin = 1.5; },
+  };
+  const std::vector<Change> changes = {
+      [](TrainingConfig& c) { c.q.learning_rate = 0.5; },  // q: each of its fields above
+      [](TrainingConfig& c) { c.order = ScenarioOrder::sample; },
+      [](TrainingConfig& c) { c.hold_while_state_unchanged = false; },
+      [](TrainingConfig& c) { c.guide_reward = false; },
+      [](TrainingConfig& c) { c.turn_weight = 2.0; },
+      // threshold_rad, the third field, is the evaluation's 30 degrees: no option sets it.
+      [](TrainingConfig& c) { c.turn_credit.weight = 3.0, c.turn_credit.horizon_s = 1.5; },
+      [](TrainingConfig& c) { c.heading_step_weight = 0.5; },
+      [](TrainingConfig& c) { c.parameter_blend_time_s += 0.25; },
+  };
+  ASSERT_EQ(q_changes.size(), std::tuple_size_v<decltype(QLearningConfig{}.members())>);
+  ASSERT_EQ(changes.size(), std::tuple_size_v<decltype(TrainingConfig{}.members())>);
+  std::vector<Change> all = q_changes;
+  all.insert(all.end(), changes.begin(), changes.end());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    TrainingConfig config;
+    all[i](config);
+    ASSERT_NE(config, TrainingConfig{}) << "change " << i << " touches no compared field";
+    const Policy p{config, 1, {}, {}, std::nullopt, QLearner(config.q)};
+    EXPECT_EQ(parse_policy(serialize_policy(p), "p.policy").config, config) << "change " << i;
+  }
+}
+
 TEST(PolicyIo, OnlyVisitedStatesAreStored) {
   const Policy p = sample_policy();
   const std::string bytes = serialize_policy(p);
@@ -127,7 +173,7 @@ TEST(PolicyIo, FileRoundTripIsAtomicAndLoadable) {
   try {
     load_policy(dir / "missing.policy");
     FAIL() << "loaded a missing file";
-  } catch (const PolicyError& e) {
+  } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.policy"), std::string::npos);
   }
   std::filesystem::remove_all(dir);

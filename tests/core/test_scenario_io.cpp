@@ -128,7 +128,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
 std::vector<ScenarioIssue> issues_of_file(const fs::path& file) {
   try {
     load_scenario(file);
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     return e.issues();
   }
   return {};
@@ -137,7 +137,7 @@ std::vector<ScenarioIssue> issues_of_file(const fs::path& file) {
 std::vector<ScenarioIssue> issues_of_text(const std::string& text) {
   try {
     parse_scenario(text, "inline.json");
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     return e.issues();
   }
   return {};
@@ -458,7 +458,7 @@ TEST(BadFiles, ErrorTextNamesFileLocationAndMessage) {
   try {
     load_scenario(kBadDir / "wrong_type.json");
     FAIL() << "no error";
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     EXPECT_EQ(std::string(e.what()),
               (kBadDir / "wrong_type.json").string() +
                   ": line 62, column 20: /people/0/speed_mps: expected a number, got string \"fast\"");

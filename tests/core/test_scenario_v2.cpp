@@ -81,18 +81,18 @@ TEST(ScenarioV2, VersionOneFilesKeepTheDefaultsAndStayVersionOne) {
 TEST(ScenarioV2, VersionOneRefusesTheNewKeysAndBadValuesAreReported) {
   std::string v1 = kV2;
   v1.replace(v1.find("\"version\": 2"), 12, "\"version\": 1");
-  EXPECT_THROW(parse_scenario(v1, "v1.json"), ScenarioError);
+  EXPECT_THROW(parse_scenario(v1, "v1.json"), FileError);
   std::string both = kV2;
   both.replace(both.find("\"loop\": false"), 13, "\"loop\": true ");
   try {
     parse_scenario(both, "both.json");
     FAIL() << "loop with leave_at_end accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     EXPECT_EQ(e.issues().at(0).pointer, "/people/0/leave_at_end");
   }
   std::string outside = kV2;
   outside.replace(outside.find("[7, 2]"), 6, "[2, 8]");
-  EXPECT_THROW(parse_scenario(outside, "outside.json"), ScenarioError);
+  EXPECT_THROW(parse_scenario(outside, "outside.json"), FileError);
 }
 
 TEST(ScenarioV2, DelayedWalkerStandsThenWalksAndLeavesAtTheEnd) {

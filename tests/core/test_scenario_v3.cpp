@@ -44,7 +44,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 std::string first_problem(const std::string& text) {
   try {
     parse_scenario(text, "t.json");
-  } catch (const ScenarioError& e) {
+  } catch (const FileError& e) {
     return e.issues().at(0).pointer;
   }
   return "";

@@ -1,9 +1,11 @@
 // Training: deterministic seeds, exact resume, live callback, and learning that works.
 #include <gtest/gtest.h>
 
+#include "core/base/seed.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/learn/tuning.hpp"
 
 namespace sfgm {
 namespace {
@@ -138,7 +140,7 @@ TEST(Trainer, ResumeRefusesOtherScenarios) {
   try {
     resume_trainer(p, {open_hall()}, "run.policy");
     FAIL() << "resume accepted another scenario";
-  } catch (const PolicyError& e) {
+  } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("run.policy"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("open-hall"), std::string::npos);
   }

@@ -419,7 +419,7 @@ void expect_refused(const std::string& text, int line, const std::string& what) 
   try {
     read_trajectory(file);
     ADD_FAILURE() << "accepted a file that should fail at line " << line << " with: " << what;
-  } catch (const TrajectoryFileError& e) {
+  } catch (const FileError& e) {
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_EQ(e.file(), file.string());
     EXPECT_NE(std::string(e.what()).find(file.string() + ": line " + std::to_string(line) + ", column "),

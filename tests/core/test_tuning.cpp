@@ -10,6 +10,7 @@
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/learn/evaluation.hpp"
+#include "core/learn/tuning.hpp"
 #include "core/learn/tuning_module.hpp"
 
 namespace sfgm {
