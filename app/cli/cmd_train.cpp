@@ -9,9 +9,10 @@
 
 namespace sfgm::cli {
 
-void add_train_command(CLI::App& app) {
-  auto o = std::make_shared<TrainOptions>();
-  auto* cmd = app.add_subcommand("train", "Train the QL-SFGM policy on scenarios (docs/LEARNING.md)");
+namespace {
+
+// What to train on, for how long, where the policy goes, and the learner's settings.
+void add_learning_options(CLI::App* cmd, const std::shared_ptr<TrainOptions>& o) {
   cmd->add_option("scenarios", o->scenarios, "Training scenario JSON files or folders of them")
       ->check(CLI::ExistingPath);
   cmd->add_option("--generate", o->generate,
@@ -58,6 +59,10 @@ void add_train_command(CLI::App& app) {
                   "Leave the fallback level only where it is trusted and another trusted action's Q beats it by more "
                   "than M (default: off, plain trusted argmax)")
       ->check(number_in(0.0, 1e6));
+}
+
+// The tuned baseline, progress, validation and the reward's deviations from the paper.
+void add_baseline_validation_reward_options(CLI::App* cmd, const std::shared_ptr<TrainOptions>& o) {
   cmd->add_flag("!--no-tune-baseline", o->tune_baseline, "Skip tuning the fixed-parameter baseline");
   cmd->add_option("--tune-method", o->tune_method,
                   "Baseline search: cmaes (pagmo2 CMA-ES, default), sga (pagmo2 genetic algorithm) or random-local");
@@ -109,6 +114,16 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--decide-every-step", o->decide_every_step,
                 "A new action and one-step update every decision (default: hold it while the state is unchanged)");
+}
+
+}  // namespace
+
+// The options in the order --help lists them.
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  auto* cmd = app.add_subcommand("train", "Train the QL-SFGM policy on scenarios (docs/LEARNING.md)");
+  add_learning_options(cmd, o);
+  add_baseline_validation_reward_options(cmd, o);
   cmd->callback([o] { run_training(*o); });
 }
 

@@ -127,6 +127,108 @@ void SceneLayers::set_all(bool on) {
   force_terms.fill(on);
 }
 
+namespace {
+
+void draw_state_zones(DebugDraw& draw, const Frame& frame, const Pose& robot_pose, const StateGeometry& g,
+                      const ScenePalette& palette) {
+  const StateFeatures active = decode_state(frame.state_index);
+  draw_partner_zones(draw, robot_pose, g, active.partner_zone, palette.zone_partner_active, palette.zone_outline);
+  draw_obstacle_zones(draw, robot_pose, g, g.dynamic_front_m, g.dynamic_front_side_m, g.dynamic_side_m,
+                      active.dynamic_zones, palette.zone_dynamic_active, palette.zone_outline);
+  draw_obstacle_zones(draw, robot_pose, g, g.static_front_m, g.static_front_side_m, g.static_side_m,
+                      active.static_zones, palette.zone_static_active, palette.zone_outline);
+}
+
+// The global path e0 follows (eq. 1's desired direction points along it), dashed.
+void draw_global_path(DebugDraw& draw, const std::vector<Vec2>& path, double px, const ScenePalette& palette) {
+  const double dash = 10.0 * px, gap = 6.0 * px, width = 2.0 * px;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 d = path[i] - path[i - 1];
+    const double length = d.norm();
+    if (length < 1e-12) continue;
+    const Vec2 u = d / length;
+    for (double at = 0.0; at < length; at += dash + gap)
+      draw_thick_segment(draw, path[i - 1] + at * u, path[i - 1] + std::min(at + dash, length) * u, width,
+                         palette.global_path);
+  }
+}
+
+void draw_routes(DebugDraw& draw, const Scenario& scenario, const ScenePalette& palette) {
+  const Color route = with_alpha(palette.person, 0.35f);
+  for (const PersonSpec& person : scenario.people) {
+    if (person.kind != PersonKind::route || person.waypoints.empty()) continue;
+    std::vector<Vec2> path{person.start};
+    path.insert(path.end(), person.waypoints.begin(), person.waypoints.end());
+    draw_polyline(draw, path, person.loop, route);
+    for (const Vec2& w : person.waypoints) draw.point(w, 4.0f, route);
+  }
+}
+
+void draw_trails(DebugDraw& draw, const Frame& frame, const SceneHistory& history, const SceneView& view,
+                 const ScenePalette& palette) {
+  const std::size_t end = std::min(history.end, history.frames->size());
+  const SceneHistory h{history.frames, end};
+  const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
+  const double step = 4.0 * view.metres_per_pixel;
+  for (std::size_t i = 0; i < frame.people.size(); ++i)
+    draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
+  draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
+  draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
+}
+
+void draw_people(DebugDraw& draw, const Frame& frame, const ScenePalette& palette) {
+  for (const AgentState& person : frame.people) {
+    draw.circle(person.position, person.radius_m, with_alpha(palette.person, 0.85f), palette.person);
+    if (person.velocity.norm() > 0.05)
+      draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(palette.person, 0.8f));
+  }
+}
+
+void draw_partner(DebugDraw& draw, const Frame& frame, double px, const ScenePalette& palette) {
+  const AgentState& p = frame.partner;
+  draw.circle(p.position, p.radius_m, with_alpha(palette.partner, 0.85f), palette.partner);
+  // Head orientation (beta's reference): a line from the centre out past the body.
+  const Vec2 head = p.position + (p.radius_m + 0.45) * unit_from_angle(frame.partner_features.head_direction_rad);
+  draw.segment(p.position, head, {1, 1, 1, 0.95f});
+  draw.circle(head, 4.0 * px, {1, 1, 1, 0.95f}, kNone);
+}
+
+void draw_force_arrows(DebugDraw& draw, const Frame& frame, const SceneLayers& layers, const SceneView& view,
+                       const ScenePalette& palette) {
+  const double width = 3.0 * view.metres_per_pixel;
+  for (const ForceArrow& a : force_arrows(frame, layers, view)) {
+    const Color& color = palette.forces[static_cast<std::size_t>(a.term)];
+    draw_arrow(draw, a.from, a.tip, a.velocity_mps >= 0 ? 1.6 * width : width, color);
+    if (!a.cut) continue;
+    const Vec2 d = a.tip - a.from;
+    const double drawn_m = d.norm();
+    const Vec2 u = d / drawn_m;
+    const Vec2 n(-u.y(), u.x());
+    for (double at : {0.72, 0.76}) {
+      const Vec2 c = a.from + at * drawn_m * u;
+      const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
+                           c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
+      draw.polygon(bar, 4, color, kNone);
+    }
+  }
+}
+
+// The goal's ring and cross, drawn over everything: it must not vanish under the robot or the
+// LRF's glow when the robot arrives.
+void draw_goal_marker(DebugDraw& draw, const GoalSpec& goal, double px, const ScenePalette& palette) {
+  const double ring = 2.5 * px, s = std::max(goal.radius_m * 0.5, 6.0 * px);
+  for (int k = 0; k < 24; ++k) {
+    const double a0 = 2.0 * kPi * k / 24, a1 = 2.0 * kPi * (k + 1) / 24;
+    draw_thick_segment(draw, goal.position + goal.radius_m * unit_from_angle(a0),
+                       goal.position + goal.radius_m * unit_from_angle(a1), ring, palette.goal);
+  }
+  draw_thick_segment(draw, goal.position - Vec2(s, 0), goal.position + Vec2(s, 0), ring, palette.goal);
+  draw_thick_segment(draw, goal.position - Vec2(0, s), goal.position + Vec2(0, s), ring, palette.goal);
+}
+
+}  // namespace
+
+// Layer by layer, back to front: what is looked for first (the robot, the goal) is drawn last.
 void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, const SceneLayers& layers,
                 const SceneView& view, const ScenePalette& palette, const SceneHistory& history) {
   const double px = view.metres_per_pixel;
@@ -139,16 +241,7 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
                      {scenario.bounds.min.x(), scenario.bounds.max.y()}};
   draw.polygon(b, 4, kNone, palette.bounds);
 
-  if (layers.state_zones) {
-    const StateFeatures active = decode_state(frame.state_index);
-    const StateGeometry& g = view.zones;
-    draw_partner_zones(draw, robot_pose, g, active.partner_zone, palette.zone_partner_active, palette.zone_outline);
-    draw_obstacle_zones(draw, robot_pose, g, g.dynamic_front_m, g.dynamic_front_side_m, g.dynamic_side_m,
-                        active.dynamic_zones, palette.zone_dynamic_active, palette.zone_outline);
-    draw_obstacle_zones(draw, robot_pose, g, g.static_front_m, g.static_front_side_m, g.static_side_m,
-                        active.static_zones, palette.zone_static_active, palette.zone_outline);
-  }
-
+  if (layers.state_zones) draw_state_zones(draw, frame, robot_pose, view.zones, palette);
   if (layers.proxemics) {
     for (const AgentState& person : frame.people) {
       draw.circle(person.position, kSocial_m, kNone, palette.social);
@@ -156,123 +249,36 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
       draw.circle(person.position, kIntimate_m, palette.intimate, with_alpha(palette.intimate, 0.7f));
     }
   }
-
   if (layers.obstacles) draw_obstacles(draw, scenario, palette, view.wall_width_px * px);
-
-  if (layers.path && view.global_path != nullptr && view.global_path->size() > 1) {
-    // The global path e0 follows (eq. 1's desired direction points along it), dashed.
-    const std::vector<Vec2>& path = *view.global_path;
-    const double dash = 10.0 * px, gap = 6.0 * px, width = 2.0 * px;
-    for (std::size_t i = 1; i < path.size(); ++i) {
-      const Vec2 d = path[i] - path[i - 1];
-      const double length = d.norm();
-      if (length < 1e-12) continue;
-      const Vec2 u = d / length;
-      for (double at = 0.0; at < length; at += dash + gap)
-        draw_thick_segment(draw, path[i - 1] + at * u, path[i - 1] + std::min(at + dash, length) * u, width,
-                           palette.global_path);
-    }
-  }
-
-  if (layers.routes) {
-    const Color route = with_alpha(palette.person, 0.35f);
-    for (const PersonSpec& person : scenario.people) {
-      if (person.kind != PersonKind::route || person.waypoints.empty()) continue;
-      std::vector<Vec2> path{person.start};
-      path.insert(path.end(), person.waypoints.begin(), person.waypoints.end());
-      draw_polyline(draw, path, person.loop, route);
-      for (const Vec2& w : person.waypoints) draw.point(w, 4.0f, route);
-    }
-  }
-
+  if (layers.path && view.global_path != nullptr && view.global_path->size() > 1)
+    draw_global_path(draw, *view.global_path, px, palette);
+  if (layers.routes) draw_routes(draw, scenario, palette);
   if (layers.goal) {
     const GoalSpec& goal = scenario.goal;
     draw.circle(goal.position, goal.radius_m, with_alpha(palette.goal, 0.18f), palette.goal);
   }
-
-  if (layers.trails && history.frames != nullptr && history.end > 1) {
-    const std::size_t end = std::min(history.end, history.frames->size());
-    const SceneHistory h{history.frames, end};
-    const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
-    const double step = 4.0 * px;
-    for (std::size_t i = 0; i < frame.people.size(); ++i)
-      draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
-    draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
-    draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
-  }
-
+  if (layers.trails && history.frames != nullptr && history.end > 1) draw_trails(draw, frame, history, view, palette);
   if (layers.lrf) draw_lrf(draw, frame.scan, view.lrf_ray_stride, px, palette);
-
-  if (layers.people) {
-    for (const AgentState& person : frame.people) {
-      draw.circle(person.position, person.radius_m, with_alpha(palette.person, 0.85f), palette.person);
-      if (person.velocity.norm() > 0.05)
-        draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(palette.person, 0.8f));
-    }
-  }
-
-  if (layers.partner) {
-    const AgentState& p = frame.partner;
-    draw.circle(p.position, p.radius_m, with_alpha(palette.partner, 0.85f), palette.partner);
-    // Head orientation (beta's reference): a line from the centre out past the body.
-    const Vec2 head = p.position + (p.radius_m + 0.45) * unit_from_angle(frame.partner_features.head_direction_rad);
-    draw.segment(p.position, head, {1, 1, 1, 0.95f});
-    draw.circle(head, 4.0 * px, {1, 1, 1, 0.95f}, kNone);
-  }
-
+  if (layers.people) draw_people(draw, frame, palette);
+  if (layers.partner) draw_partner(draw, frame, px, palette);
   if (layers.interaction_ellipse) {
     const RobotConstants c;
     const auto e =
         ellipse_points(frame.robot.position, c.ellipse_major_m, c.ellipse_minor_m, frame.robot.heading_rad, 64);
     draw.polygon(e.data(), static_cast<int>(e.size()), with_alpha(palette.ellipse, 0.06f), palette.ellipse);
   }
-
-  if (layers.forces) {
-    const double width = 3.0 * px;
-    for (const ForceArrow& a : force_arrows(frame, layers, view)) {
-      const Color& color = palette.forces[static_cast<std::size_t>(a.term)];
-      draw_arrow(draw, a.from, a.tip, a.velocity_mps >= 0 ? 1.6 * width : width, color);
-      if (!a.cut) continue;
-      const Vec2 d = a.tip - a.from;
-      const double drawn_m = d.norm();
-      const Vec2 u = d / drawn_m;
-      const Vec2 n(-u.y(), u.x());
-      for (double at : {0.72, 0.76}) {
-        const Vec2 c = a.from + at * drawn_m * u;
-        const Vec2 bar[4] = {c + 4.0 * width * n - 0.4 * width * u, c + 4.0 * width * n + 0.4 * width * u,
-                             c - 4.0 * width * n + 0.4 * width * u, c - 4.0 * width * n - 0.4 * width * u};
-        draw.polygon(bar, 4, color, kNone);
-      }
-    }
-  }
-
+  if (layers.forces) draw_force_arrows(draw, frame, layers, view, palette);
   if (layers.people_forces) draw_people_forces(draw, frame, view, palette);
-
   if (layers.path && layers.robot && view.local_goal && frame.local_goal.norm() > 0.0) {
     // Over the arrows (its tip is where F_g points). Where e0 aims (the look-ahead point on the global path): why the
     // robot heads that way.
     draw.segment(frame.robot.position, frame.local_goal, with_alpha(palette.global_path, 0.9f));
     draw.circle(frame.local_goal, 5.0 * px, with_alpha(palette.global_path, 1.0f), {1, 1, 1, 0.9f});
   }
-
   draw_hand(draw, frame, px, palette);
-
   // The body last: the arrows start at its centre and must not hide it (what the user looks for first).
   if (layers.robot) draw_p3dx(draw, frame.robot, view.robot_body, palette.robot, palette.robot_outline);
-
-  // The goal's ring and cross over everything: it must not vanish under the robot or the
-  // LRF's glow when the robot arrives.
-  if (layers.goal) {
-    const GoalSpec& goal = scenario.goal;
-    const double ring = 2.5 * px, s = std::max(goal.radius_m * 0.5, 6.0 * px);
-    for (int k = 0; k < 24; ++k) {
-      const double a0 = 2.0 * kPi * k / 24, a1 = 2.0 * kPi * (k + 1) / 24;
-      draw_thick_segment(draw, goal.position + goal.radius_m * unit_from_angle(a0),
-                         goal.position + goal.radius_m * unit_from_angle(a1), ring, palette.goal);
-    }
-    draw_thick_segment(draw, goal.position - Vec2(s, 0), goal.position + Vec2(s, 0), ring, palette.goal);
-    draw_thick_segment(draw, goal.position - Vec2(0, s), goal.position + Vec2(0, s), ring, palette.goal);
-  }
+  if (layers.goal) draw_goal_marker(draw, scenario.goal, px, palette);
 }
 
 }  // namespace sfgm

@@ -83,6 +83,115 @@ class World::ContactRecorder : public b2ContactListener {
   World& world_;
 };
 
+namespace {
+
+// The fixture user data naming a body: a BodyRef that `tags` owns.
+b2FixtureUserData tag_body(std::vector<std::unique_ptr<BodyRef>>& tags, BodyKind kind, int index) {
+  tags.push_back(std::make_unique<BodyRef>(BodyRef{kind, index}));
+  b2FixtureUserData data;
+  data.pointer = reinterpret_cast<uintptr_t>(tags.back().get());
+  return data;
+}
+
+// A static obstacle's body: one shape where Box2D has one that is the obstacle as given, else
+// edges or a chain.
+b2Body* add_obstacle_body(b2World& physics, const Obstacle& obstacle, std::vector<std::unique_ptr<BodyRef>>& tags,
+                          int index) {
+  b2BodyDef def;
+  def.type = b2_staticBody;
+  b2Body* body = physics.CreateBody(&def);
+  b2FixtureDef fixture;
+  fixture.userData = tag_body(tags, BodyKind::obstacle, index);
+  fixture.friction = 0.3f;
+  if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
+    b2CircleShape shape;
+    shape.m_p = to_b2(circle->center);
+    shape.m_radius = static_cast<float>(circle->radius_m);
+    fixture.shape = &shape;
+    body->CreateFixture(&fixture);
+  } else if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>(box->half_extents_m.x()), static_cast<float>(box->half_extents_m.y()),
+                   to_b2(box->center), static_cast<float>(box->angle_rad));
+    fixture.shape = &shape;
+    body->CreateFixture(&fixture);
+  } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
+             polygon && is_small_convex(polygon->vertices) && box2d_polygon_as_given(polygon->vertices)) {
+    // One shape to ray cast instead of one edge per side.
+    std::vector<b2Vec2> points;
+    for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
+    b2PolygonShape shape;
+    shape.Set(points.data(), static_cast<int32>(points.size()));
+    fixture.shape = &shape;
+    body->CreateFixture(&fixture);
+  } else {
+    // Walls, and polygons that are concave or have more than 8 vertices, become edges or chains.
+    const std::vector<Vec2> outline = obstacle_outline(obstacle);
+    const bool closed = obstacle_is_closed(obstacle);
+    std::vector<b2Vec2> points;
+    for (const Vec2& p : outline) points.push_back(to_b2(p));
+    if (points.size() == 2) {
+      b2EdgeShape shape;
+      shape.SetTwoSided(points[0], points[1]);
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
+    } else if (points.size() > 2) {
+      b2ChainShape shape;
+      if (closed) {
+        shape.CreateLoop(points.data(), static_cast<int32>(points.size()));
+      } else {
+        const b2Vec2 before = points[0] + (points[0] - points[1]);
+        const b2Vec2 after = points.back() + (points.back() - points[points.size() - 2]);
+        shape.CreateChain(points.data(), static_cast<int32>(points.size()), before, after);
+      }
+      fixture.shape = &shape;
+      body->CreateFixture(&fixture);
+    }
+  }
+  return body;
+}
+
+// The P3DX's box, its mass spread over its footprint.
+b2Body* add_robot_body(b2World& physics, const Pose& start, const RobotSpec& spec,
+                       std::vector<std::unique_ptr<BodyRef>>& tags) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = to_b2(start.position);
+  def.angle = static_cast<float>(start.heading_rad);
+  b2Body* robot = physics.CreateBody(&def);
+  b2PolygonShape shape;
+  shape.SetAsBox(static_cast<float>(0.5 * spec.length_m), static_cast<float>(0.5 * spec.width_m));
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = static_cast<float>(spec.mass_kg / (spec.length_m * spec.width_m));
+  fixture.friction = 0.3f;
+  fixture.userData = tag_body(tags, BodyKind::robot, 0);
+  robot->CreateFixture(&fixture);
+  return robot;
+}
+
+// A walker (the partner or a person): a disc that does not rotate.
+b2Body* add_person_body(b2World& physics, const Vec2& start, double radius_m, BodyKind kind, int index,
+                        std::vector<std::unique_ptr<BodyRef>>& tags) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = to_b2(start);
+  def.fixedRotation = true;
+  b2Body* body = physics.CreateBody(&def);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(radius_m);
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = static_cast<float>(kPersonMass_kg / (kPi * radius_m * radius_m));
+  fixture.friction = 0.3f;
+  fixture.userData = tag_body(tags, kind, index);
+  body->CreateFixture(&fixture);
+  return body;
+}
+
+}  // namespace
+
+// Bodies in a fixed order (obstacles, robot, partner, people): Box2D steps them in that order.
 World::World(const Scenario& scenario, RobotSpec robot)
     : scenario_(scenario),
       robot_spec_(robot),
@@ -90,68 +199,9 @@ World::World(const Scenario& scenario, RobotSpec robot)
       physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       contacts_(std::make_unique<ContactRecorder>(*this)) {
   physics_->SetContactListener(contacts_.get());
-
-  auto make_tag = [this](BodyKind kind, int index) {
-    tags_.push_back(std::make_unique<BodyRef>(BodyRef{kind, index}));
-    b2FixtureUserData data;
-    data.pointer = reinterpret_cast<uintptr_t>(tags_.back().get());
-    return data;
-  };
-
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
-    b2BodyDef def;
-    def.type = b2_staticBody;
-    b2Body* body = physics_->CreateBody(&def);
-    b2FixtureDef fixture;
-    fixture.userData = make_tag(BodyKind::obstacle, static_cast<int>(i));
-    fixture.friction = 0.3f;
     const Obstacle& obstacle = scenario_.obstacles[i];
-    if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
-      b2CircleShape shape;
-      shape.m_p = to_b2(circle->center);
-      shape.m_radius = static_cast<float>(circle->radius_m);
-      fixture.shape = &shape;
-      body->CreateFixture(&fixture);
-    } else if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-      b2PolygonShape shape;
-      shape.SetAsBox(static_cast<float>(box->half_extents_m.x()), static_cast<float>(box->half_extents_m.y()),
-                     to_b2(box->center), static_cast<float>(box->angle_rad));
-      fixture.shape = &shape;
-      body->CreateFixture(&fixture);
-    } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
-               polygon && is_small_convex(polygon->vertices) && box2d_polygon_as_given(polygon->vertices)) {
-      // One shape to ray cast instead of one edge per side.
-      std::vector<b2Vec2> points;
-      for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
-      b2PolygonShape shape;
-      shape.Set(points.data(), static_cast<int32>(points.size()));
-      fixture.shape = &shape;
-      body->CreateFixture(&fixture);
-    } else {
-      // Walls, and polygons that are concave or have more than 8 vertices, become edges or chains.
-      const std::vector<Vec2> outline = obstacle_outline(obstacle);
-      const bool closed = obstacle_is_closed(obstacle);
-      std::vector<b2Vec2> points;
-      for (const Vec2& p : outline) points.push_back(to_b2(p));
-      if (points.size() == 2) {
-        b2EdgeShape shape;
-        shape.SetTwoSided(points[0], points[1]);
-        fixture.shape = &shape;
-        body->CreateFixture(&fixture);
-      } else if (points.size() > 2) {
-        b2ChainShape shape;
-        if (closed) {
-          shape.CreateLoop(points.data(), static_cast<int32>(points.size()));
-        } else {
-          const b2Vec2 before = points[0] + (points[0] - points[1]);
-          const b2Vec2 after = points.back() + (points.back() - points[points.size() - 2]);
-          shape.CreateChain(points.data(), static_cast<int32>(points.size()), before, after);
-        }
-        fixture.shape = &shape;
-        body->CreateFixture(&fixture);
-      }
-    }
-    obstacles_.push_back(body);
+    obstacles_.push_back(add_obstacle_body(*physics_, obstacle, tags_, static_cast<int>(i)));
     const std::vector<Vec2> outline = obstacle_outline(obstacle);
     if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
       circles_.push_back({circle->center, circle->radius_m});
@@ -161,43 +211,12 @@ World::World(const Scenario& scenario, RobotSpec robot)
       for (std::size_t e = 0; e < edges && n >= 2; ++e) segments_.push_back({outline[e], outline[(e + 1) % n]});
     }
   }
-
-  {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position = to_b2(scenario_.robot_start.position);
-    def.angle = static_cast<float>(scenario_.robot_start.heading_rad);
-    robot_ = physics_->CreateBody(&def);
-    b2PolygonShape shape;
-    shape.SetAsBox(static_cast<float>(0.5 * robot_spec_.length_m), static_cast<float>(0.5 * robot_spec_.width_m));
-    b2FixtureDef fixture;
-    fixture.shape = &shape;
-    fixture.density = static_cast<float>(robot_spec_.mass_kg / (robot_spec_.length_m * robot_spec_.width_m));
-    fixture.friction = 0.3f;
-    fixture.userData = make_tag(BodyKind::robot, 0);
-    robot_->CreateFixture(&fixture);
-  }
-
-  auto make_person_body = [&](const Vec2& start, double radius_m, BodyKind kind, int index) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position = to_b2(start);
-    def.fixedRotation = true;
-    b2Body* body = physics_->CreateBody(&def);
-    b2CircleShape shape;
-    shape.m_radius = static_cast<float>(radius_m);
-    b2FixtureDef fixture;
-    fixture.shape = &shape;
-    fixture.density = static_cast<float>(kPersonMass_kg / (kPi * radius_m * radius_m));
-    fixture.friction = 0.3f;
-    fixture.userData = make_tag(kind, index);
-    body->CreateFixture(&fixture);
-    return body;
-  };
-  partner_ = make_person_body(scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0);
+  robot_ = add_robot_body(*physics_, scenario_.robot_start, robot_spec_, tags_);
+  partner_ =
+      add_person_body(*physics_, scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0, tags_);
   for (std::size_t i = 0; i < scenario_.people.size(); ++i)
-    people_.push_back(make_person_body(scenario_.people[i].start, scenario_.people[i].radius_m, BodyKind::person,
-                                       static_cast<int>(i)));
+    people_.push_back(add_person_body(*physics_, scenario_.people[i].start, scenario_.people[i].radius_m,
+                                      BodyKind::person, static_cast<int>(i), tags_));
   refresh_agent_states();
 }
 
