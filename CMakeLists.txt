@@ -45,7 +45,7 @@ endif()
 # holds a Vec2), nlohmann-json and GoogleTest cost 2-4 s of parsing in each file that includes
 # them, before any of our code; precompiled, each target parses them once. A ccache build gains
 # little from them and ccache caches an object built with one only with
-# sloppiness=pch_defines,time_macros, so a build through ccache (the worktrees' build.sh) goes
+# sloppiness=pch_defines,time_macros, so a build through ccache goes
 # without. SFGM_PCH=OFF compiles every file with its own includes only.
 if(SFGM_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
   message(STATUS "SFGM_PCH off under ccache")

@@ -20,7 +20,7 @@ using editor::Tool;
 
 constexpr double kDeg = 180.0 / kPi;
 
-// Field helpers: the value changes live; `commit` is called once the edit is done.
+// Field editors: the value changes live; `commit` is called once the edit is done.
 // What a field shows: a value that prints as zero at `decimals` is 0, never "-0.00".
 double shown_value(double v, int decimals) { return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v; }
 

@@ -3,8 +3,8 @@
 //   1. $SFGM_DATA_DIR when set;
 //   2. PREFIX/share/sfgm when the running binary is PREFIX/bin/<name> (an installed copy);
 //   3. the source tree at build time (the development fallback, source_dir()).
-// source_dir() is kept out of every other file's compile flags, so moving the tree (or a
-// second worktree) recompiles one file, not the whole core.
+// source_dir() is kept out of every other file's compile flags, so moving the tree (or building
+// a second checkout of it) recompiles one file, not the whole core.
 #include <filesystem>
 
 namespace sfgm {

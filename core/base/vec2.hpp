@@ -1,5 +1,5 @@
 #pragma once
-// Planar geometry shared by every core module: Eigen's 2-vector plus the few helpers
+// Planar geometry shared by every core module: Eigen's 2-vector plus the few functions
 // the social force equations need.
 #include <Eigen/Core>
 #include <cmath>
