@@ -11,6 +11,7 @@
 
 #include "core/base/fnv1a.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/policy_header.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/learn/tuning.hpp"
 
@@ -110,7 +111,8 @@ TEST(PolicyIo, TheFallbackLevelsRoundTripAndAreAbsentForMid) {
 
 // Every field that TrainingConfig's == compares (its members(), checked against the struct by
 // field_count) is written to the policy file and read back: a field added to the configuration
-// needs its change here (the counts below fail first), and the change must survive the file.
+// needs its change here (the counts below fail first), and the change must survive the file's
+// header (the configuration's part of it, written and read as serialize_policy and parse_policy do).
 TEST(PolicyIo, EveryComparedConfigurationFieldSurvivesTheFile) {
   using Change = std::function<void(TrainingConfig&)>;
   const std::vector<Change> q_changes = {
@@ -145,8 +147,11 @@ TEST(PolicyIo, EveryComparedConfigurationFieldSurvivesTheFile) {
     TrainingConfig config;
     all[i](config);
     ASSERT_NE(config, TrainingConfig{}) << "change " << i << " touches no compared field";
-    const Policy p{config, 1, {}, {}, std::nullopt, QLearner(config.q)};
-    EXPECT_EQ(parse_policy(serialize_policy(p), "p.policy").config, config) << "change " << i;
+    policy_detail::PolicyHeader header;  // the file's JSON header, without 65 MB of tables to copy
+    header.config = config;
+    header.tables = 1;
+    const std::string text = policy_detail::header_to_json(header).dump(1) + "\n";
+    EXPECT_EQ(policy_detail::read_policy_header(text, "p.policy", 2).config, config) << "change " << i;
   }
 }
 
