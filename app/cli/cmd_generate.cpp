@@ -1,6 +1,7 @@
-// `sfgm generate FAMILY --count N --seed S --out DIR`: procedurally generated scenarios
-// (core/gen/scenario_generator.hpp), written as DIR/<family>_<index>.json. Every file is
-// loaded back with the full checks before the command reports it.
+// `sfgm generate FAMILY --tier T --count N --seed S --out DIR`: procedurally generated
+// scenarios (core/gen/scenario_generator.hpp), written as DIR/<name>.json. Every file is
+// loaded back with the full checks before the command reports it. Above the easy tier a draw
+// is kept only when fixed mid levels solve it on one of three trials (docs/SCENARIO.md).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -13,8 +14,23 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/model/parameters.hpp"
 
 namespace sfgm::cli {
+
+namespace {
+
+// "Some method can solve it": fixed mid levels reach the goal with the partner in one of the
+// first `trials` trials (the trial seeds an evaluation with --seed 1 would use).
+bool solved_by_mid_levels(const Scenario& s, int trials) {
+  const Method mid = fixed_levels_method(mid_levels(), "fixed-mid");
+  for (int k = 0; k < trials; ++k)
+    if (run_trial(s, mid, k, trial_seed(1, s.name, k)).metrics.success) return true;
+  return false;
+}
+
+}  // namespace
 
 void add_generate_command(CLI::App& app) {
   struct Options {
@@ -23,6 +39,8 @@ void add_generate_command(CLI::App& app) {
     std::uint64_t seed = 1;
     std::string out;
     bool overwrite = false;
+    std::string tier = "easy";
+    int solvable_trials = 3;
   };
   auto o = std::make_shared<Options>();
   std::string families;
@@ -34,6 +52,12 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Generator seed (the same seed gives the same files)")->check(seed_value());
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace files of the same name that hold other scenarios");
+  cmd->add_option("--tier", o->tier,
+                  "Difficulty: easy (the families as they always were), medium, hard or stress (docs/SCENARIO.md)")
+      ->check(CLI::IsMember({"easy", "medium", "hard", "stress"}));
+  cmd->add_option("--solvable-trials", o->solvable_trials,
+                  "Above easy: keep a draw only if fixed mid levels succeed in one of this many trials (0: no check)")
+      ->check(whole_in(0, 100));
   cmd->callback([o] {
     std::vector<ScenarioFamily> chosen;
     if (o->family == "all") {
@@ -52,8 +76,12 @@ void add_generate_command(CLI::App& app) {
     // that holds something else (a scenario edited since, another seed's) is never replaced
     // without --overwrite.
     std::vector<std::pair<std::filesystem::path, std::string>> files;
+    const Tier tier = *tier_from_name(o->tier);
+    GeneratorLimits limits;
+    if (tier != Tier::easy && o->solvable_trials > 0)
+      limits.solvable = [trials = o->solvable_trials](const Scenario& s) { return solved_by_mid_levels(s, trials); };
     for (ScenarioFamily f : chosen)
-      for (const Scenario& s : generate_family(f, o->count, o->seed))
+      for (const Scenario& s : generate_family(f, o->count, o->seed, limits, tier))
         files.emplace_back(std::filesystem::path(o->out) / (s.name + ".json"), scenario_text(s));
     std::vector<std::string> differing;
     for (const auto& [file, text] : files)

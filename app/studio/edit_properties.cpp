@@ -10,6 +10,7 @@
 
 #include "app/studio/edit_panels.hpp"
 #include "core/io/scenario_io.hpp"
+#include "editor/behaviour_fields.hpp"
 
 namespace sfgm::studio {
 namespace {
@@ -98,6 +99,28 @@ void vertex_list(Fields& f, std::vector<Vec2>& points, std::size_t min_count, ed
   }
 }
 
+// Format 3: the person's reactions (editor/behaviour_fields.hpp), a checkbox each.
+void person_flags(Fields& f, PersonSpec& p) {
+  for (const editor::PersonFlag& flag : editor::kPersonFlags) {
+    row(flag.label);
+    ImGui::PushID(flag.label);
+    if (ImGui::Checkbox("##flag", &(p.*flag.member))) f.now();
+    ImGui::PopID();
+  }
+}
+
+// Format 3: the partner's behaviour, its numbers and the right of way.
+void partner_behaviour_fields(Fields& f, PartnerBehaviourSpec& b) {
+  for (const editor::BehaviourNumber& field : editor::kPartnerNumbers) {
+    row(field.label);
+    ImGui::PushID(field.label);
+    f.number("##b", b.*field.member, "%.2f");
+    ImGui::PopID();
+  }
+  row("right of way");
+  if (ImGui::Checkbox("##row", &b.right_of_way)) f.now();
+}
+
 }  // namespace
 
 void draw_edit_properties(editor::EditorSession& s) {
@@ -179,6 +202,7 @@ void draw_edit_properties(editor::EditorSession& s) {
         row("speed m/s");
         f.number("##speed", p.speed_mps);
       }
+      person_flags(f, p);  // format 3
       if (p.kind == PersonKind::route) {
         row("loop");
         if (ImGui::Checkbox("##loop", &p.loop)) f.now();
@@ -237,6 +261,7 @@ void draw_edit_properties(editor::EditorSession& s) {
       f.number("##r", sc.partner.radius_m);
       row("max speed m/s");
       f.number("##v", sc.partner.max_speed_mps);
+      partner_behaviour_fields(f, sc.partner.behaviour);  // format 3
       break;
   }
   ImGui::EndTable();
@@ -270,6 +295,13 @@ void draw_edit_scenario_fields(editor::EditorSession& s) {
   f.number("##noise", sc.lrf.noise_stddev_m);
   row("time limit s");
   f.number("##time", sc.time_limit_s, "%.1f");
+  row("tier");
+  int tier = editor::tier_choice(sc);
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  if (ImGui::Combo("##tier", &tier, editor::kTierChoices.data(), static_cast<int>(editor::kTierChoices.size()))) {
+    editor::set_tier_choice(sc, tier);
+    f.now();
+  }
   row("seed");
   ImGui::SetNextItemWidth(-FLT_MIN);
   ImGui::InputScalar("##seed", ImGuiDataType_U64, &sc.seed);

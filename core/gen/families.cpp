@@ -9,9 +9,9 @@
 namespace sfgm::generation {
 namespace {
 
-Scenario corridor(Draw& d) {
+Scenario corridor(Draw& d, const TierSpec& tier) {
   Scenario s;
-  const double width = cm(d.uniform(1.6, 2.6));
+  const double width = cm(d.uniform(tier.corridor_width_m.lo, tier.corridor_width_m.hi));
   const CentreLine line = draw_turning_line(d, d.integer(2, 3), 3.5, 9.0);
   s.obstacles.push_back(corridor_walls(line, width));
   common_fields(s, d);
@@ -23,9 +23,9 @@ Scenario corridor(Draw& d) {
   return s;
 }
 
-Scenario counterflow(Draw& d) {
+Scenario counterflow(Draw& d, const TierSpec& tier) {
   Scenario s;
-  const double width = cm(d.uniform(3.5, 4.5));
+  const double width = cm(d.uniform(tier.counterflow_width_m.lo, tier.counterflow_width_m.hi));
   CentreLine line;
   line.points = {{0.0, 0.0}, {cm(d.uniform(9.5, 26.0)), 0.0}};
   s.obstacles.push_back(corridor_walls(line, width));
@@ -38,11 +38,11 @@ Scenario counterflow(Draw& d) {
   return s;
 }
 
-Scenario doorway(Draw& d) {
+Scenario doorway(Draw& d, const TierSpec& tier) {
   Scenario s;
   const double wa = cm(d.uniform(4.0, 9.0)), wb = cm(d.uniform(4.0, 9.0)), h = cm(d.uniform(4.5, 9.0));
   const double t = 0.15;  // the dividing wall's thickness
-  const double door = cm(d.uniform(1.0, 1.6));
+  const double door = cm(d.uniform(tier.door_width_m.lo, tier.door_width_m.hi));
   const double door_y = cm(d.uniform(0.6 + door / 2.0, h - 0.6 - door / 2.0));
   const double x_wall = wa + t / 2.0;
   s.obstacles.push_back(rectangle_walls({0.0, 0.0}, {wa + t + wb, h}));
@@ -190,18 +190,18 @@ Scenario outdoor(Draw& d) {
 
 // Paper Fig. 6(c): an L-shaped corridor, a cabinet in the second leg, one free person in the
 // first leg and one walker back and forth along the second.
-Scenario narrow(Draw& d) {
+Scenario narrow(Draw& d, const TierSpec& tier) {
   Scenario s;
-  const double width = cm(d.uniform(2.0, 2.6));
+  const double width = cm(d.uniform(tier.narrow_width_m.lo, tier.narrow_width_m.hi));
   const CentreLine line = draw_turning_line(d, 2, 5.0, 10.0);
   s.obstacles.push_back(corridor_walls(line, width));
   common_fields(s, d);
   place_on_line(s, d, line, width);
   fit_bounds(s, 0.5);
-  // The cabinet against one wall of the second leg, leaving at least 1.6 m.
+  // The cabinet against one wall of the second leg, leaving at least the tier's passage.
   const double leg2 = line.leg_start(1);
   const double cabinet_s = leg2 + d.uniform(1.8, std::max(1.9, line.length_m() - leg2 - 2.5));
-  const double depth = std::min(0.3, width - 1.6);
+  const double depth = std::min(0.3, width - tier.min_passage_m);
   const double side = d.chance(0.5) ? 1.0 : -1.0;
   const Vec2 dir = line.direction(1);
   const Vec2 c = line.at(cabinet_s, side * (width / 2.0 - depth / 2.0));
@@ -224,24 +224,24 @@ Scenario narrow(Draw& d) {
 
 }  // namespace
 
-Scenario draw_family(ScenarioFamily family, Draw& d) {
+Scenario draw_family(ScenarioFamily family, Draw& d, const TierSpec& tier) {
   switch (family) {
     case ScenarioFamily::corridor:
-      return corridor(d);
+      return corridor(d, tier);
     case ScenarioFamily::doorway:
-      return doorway(d);
+      return doorway(d, tier);
     case ScenarioFamily::plaza:
       return plaza(d);
     case ScenarioFamily::counterflow:
-      return counterflow(d);
+      return counterflow(d, tier);
     case ScenarioFamily::indoor:
       return indoor(d);
     case ScenarioFamily::outdoor:
       return outdoor(d);
     case ScenarioFamily::narrow:
-      return narrow(d);
+      return narrow(d, tier);
   }
-  return corridor(d);
+  return corridor(d, tier);
 }
 
 }  // namespace sfgm::generation

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/gen/families.hpp"
+#include "core/gen/tier_layer.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/sim/path_planner.hpp"
 
@@ -67,30 +68,37 @@ std::optional<ScenarioFamily> family_of(const std::string& scenario_name) {
   return family_from_name(std::string_view(scenario_name).substr(0, underscore));
 }
 
-Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index, const GeneratorLimits& limits) {
+Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index, const GeneratorLimits& limits,
+                           Tier tier) {
   char name[64];
-  std::snprintf(name, sizeof name, "%s_%03d", std::string(family_name(family)).c_str(), index);
+  const std::string family_text(family_name(family));
+  if (tier == Tier::easy)
+    std::snprintf(name, sizeof name, "%s_%03d", family_text.c_str(), index);
+  else
+    std::snprintf(name, sizeof name, "%s_%c%03d", family_text.c_str(), tier_name(tier).front(), index);
+  const TierSpec spec = tier_spec(tier);
   for (int attempt = 0; attempt < limits.max_attempts; ++attempt) {
     const std::uint64_t stream =
         splitmix(splitmix(splitmix(seed) ^ static_cast<std::uint64_t>(family)) ^ static_cast<std::uint64_t>(index)) ^
         static_cast<std::uint64_t>(attempt);
     Draw d(splitmix(stream));
-    Scenario s = generation::draw_family(family, d);
+    Scenario s = generation::draw_family(family, d, spec);
+    generation::apply_tier(s, d, spec);
     s.name = name;
     if (const std::optional<Path> path = usable(s, limits)) {
       // Room for a slow partner: about 4 s per metre of path beyond half a minute.
       s.time_limit_s = std::ceil(30.0 + 4.0 * path->length_m());
-      return s;
+      if (!limits.solvable || limits.solvable(s)) return s;
     }
   }
-  throw std::runtime_error(std::string(name) + ": no valid, reachable draw in " + std::to_string(limits.max_attempts) +
-                           " attempts");
+  throw std::runtime_error(std::string(name) + ": no valid, reachable" + (limits.solvable ? ", solvable" : "") +
+                           " draw in " + std::to_string(limits.max_attempts) + " attempts");
 }
 
 std::vector<Scenario> generate_family(ScenarioFamily family, int count, std::uint64_t seed,
-                                      const GeneratorLimits& limits) {
+                                      const GeneratorLimits& limits, Tier tier) {
   std::vector<Scenario> out;
-  for (int i = 0; i < count; ++i) out.push_back(generate_scenario(family, seed, i, limits));
+  for (int i = 0; i < count; ++i) out.push_back(generate_scenario(family, seed, i, limits, tier));
   return out;
 }
 
