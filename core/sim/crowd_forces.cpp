@@ -11,9 +11,6 @@ namespace {
 
 SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
 
-// Pair (lo, hi), lo < hi, of a triangular table.
-std::size_t pair_slot(std::size_t lo, std::size_t hi) { return hi * (hi - 1) / 2 + lo; }
-
 }  // namespace
 
 template <bool kTerms>
@@ -37,11 +34,13 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
   double headway = 1.0;
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
-    // The others before and after i in two loops: no branch on j == i.
-    for (std::size_t j = 0; j < i; ++j)
-      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
-    for (std::size_t j = i + 1; j < now.people.size(); ++j)
-      headway = std::min(headway, headway_factor(self, heading, v0, now.people[j], model_));
+    // The others within reach, before and after i in two loops: no branch on j == i. Those
+    // out of reach have a factor of exactly 1 (crowd_neighbours.hpp).
+    for (const CrowdNeighbours::Lower& low : now.near.lower(i))
+      headway =
+          std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(low.index)], model_));
+    for (int j : now.near.upper(i))
+      headway = std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(j)], model_));
     headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
     headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
   }
@@ -55,28 +54,32 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   };
   const double lambda = model_.person_anisotropy;
   const double clearance_m = model_.person_passing_clearance_m;
-  // The others in index order, those before i and those after in two loops (no branch on
-  // which side j is). A pair's distance, exponential, time of closest approach and missed
-  // clearance are the same bits either way round (the same squares, products and sums):
-  // whoever of two moving people comes first leaves them for the other.
-  auto pair_with = [&](std::size_t j, bool earlier) {
+  // The others within reach in index order, those before i and those after in two loops (no
+  // branch on which side j is); the others add exactly nothing. A pair's distance,
+  // exponential, time of closest approach and missed clearance are the same bits either way
+  // round (the same squares, products and sums): whoever of two moving people comes first
+  // leaves them for the other, in the pair's slot.
+  auto pair_with = [&](std::size_t j, std::size_t slot, bool earlier) {
     const SocialAgent& other = now.people[j];
     const Vec2 r = self.position - other.position;  // other -> self
     const Vec2 u = self.velocity - other.velocity;  // self relative to other
     PairTerms pair;
     if (earlier && now.moving[j]) {
-      pair = pairs[pair_slot(j, i)];
+      pair = pairs[slot];
     } else {
       const double r_ij = self.radius_m + other.radius_m;
       pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
       pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
-      if (!earlier && now.moving[j]) pairs[pair_slot(i, j)] = pair;
+      if (!earlier && now.moving[j]) pairs[slot] = pair;
     }
     add(t.people, repulsion_of(pair.repulsion, r, heading, lambda));
     add(t.anticipation, anticipation_of(pair.anticipation, r, u, heading, model_));
   };
-  for (std::size_t j = 0; j < i; ++j) pair_with(j, true);
-  for (std::size_t j = i + 1; j < now.people.size(); ++j) pair_with(j, false);
+  for (const CrowdNeighbours::Lower& low : now.near.lower(i))
+    pair_with(static_cast<std::size_t>(low.index), static_cast<std::size_t>(low.slot), true);
+  const CrowdNeighbours::Span<int> above = now.near.upper(i);
+  const auto first_slot = static_cast<std::size_t>(now.near.upper_slot(i));
+  for (std::size_t k = 0; k < above.size(); ++k) pair_with(static_cast<std::size_t>(above[k]), first_slot + k, false);
   add(t.people,
       agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
   add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
@@ -107,6 +110,7 @@ void Crowd::take_snapshot(const World& world, Snapshot& now) const {
     now.people[static_cast<std::size_t>(i)] = social_agent(world.person(i));
   now.robot = social_agent(world.robot());
   now.partner = social_agent(world.partner());
+  now.near.build(now.people, speed_bound_mps_, model_, area_, search_);
 }
 
 bool Crowd::moves_now(int index, double time_s) const {
@@ -116,12 +120,10 @@ bool Crowd::moves_now(int index, double time_s) const {
          time_s >= spec.start_delay_s;
 }
 
-std::size_t Crowd::pair_count(std::size_t people) { return people * (people - std::min<std::size_t>(people, 1)) / 2; }
-
 std::vector<PersonForces> Crowd::forces_now(const World& world) const {
   Snapshot now;
   take_snapshot(world, now);
-  std::vector<PairTerms> pairs(pair_count(people_.size()));
+  std::vector<PairTerms> pairs(now.near.pair_count());
   std::vector<PersonForces> out(people_.size());
   for (int i = 0; i < static_cast<int>(people_.size()); ++i)
     if (now.moving[static_cast<std::size_t>(i)]) social_acceleration(i, now, pairs, &out[static_cast<std::size_t>(i)]);

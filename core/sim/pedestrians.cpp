@@ -21,13 +21,15 @@ Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
       walls_(wall_geometry(scenario)),
+      area_(scenario.bounds),
       now_{},
       model_(model),
-      states_(scenario.people.size()),
-      pairs_(pair_count(scenario.people.size())) {
+      states_(scenario.people.size()) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
+    // v0 is his speed, less near a route's end, or a share of it while he gives way.
+    speed_bound_mps_.push_back(spec.speed_mps * std::max(1.0, model_.yield_speed_share));
     s.goal = spec.start;
     if (spec.kind == PersonKind::route) {
       if (spec.waypoints.empty()) {
@@ -134,11 +136,11 @@ void Crowd::fill_intents(const World& world, std::vector<Intent>& all) const {
   const AgentState& robot = world.robot();
   all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0});
   all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), 1});
+  // Everyone, at 2 + his index; one who has left is kept out of every face-off.
   for (std::size_t j = 0; j < people_.size(); ++j) {
-    if (states_[j].left) continue;
     const bool going = walking_to_goal(static_cast<int>(j)) && world.time_s() >= people_[j].start_delay_s;
     const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
-    all.push_back({now_.people[j], way, 2 + static_cast<int>(j)});
+    all.push_back({now_.people[j], way, 2 + static_cast<int>(j), !states_[j].left});
   }
 }
 
@@ -158,10 +160,19 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   // Who faces whom is needed only by someone stalled or standing at his route's end: filled
   // (in place) at the first need, which comes before any goal below changes.
   bool filled = false;
-  auto everyone = [&]() -> const std::vector<Intent>& {
+  // The first of the robot, the partner and person i's neighbours, in that order, for whom
+  // `test` holds (or null): people out of his reach cannot face him (crowd_neighbours.hpp).
+  auto first_near = [&](std::size_t i, auto&& test) -> const Intent* {
     if (!filled) fill_intents(world, intents_);
     filled = true;
-    return intents_;
+    auto passes = [&](std::size_t k) { return intents_[k].present && test(intents_[k]); };
+    for (std::size_t k = 0; k < 2; ++k)
+      if (passes(k)) return &intents_[k];
+    for (const CrowdNeighbours::Lower& low : now_.near.lower(i))
+      if (passes(2 + static_cast<std::size_t>(low.index))) return &intents_[2 + static_cast<std::size_t>(low.index)];
+    for (int j : now_.near.upper(i))
+      if (passes(2 + static_cast<std::size_t>(j))) return &intents_[2 + static_cast<std::size_t>(j)];
+    return nullptr;
   };
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
@@ -180,29 +191,25 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
       if (s.stalled_s < model_.face_off_time_s) continue;
       const Vec2 way = unit_or_zero(s.goal - self.position);
       if (way.squaredNorm() < 1e-12) continue;
-      for (const Intent& other : everyone()) {
-        if (other.rank >= rank || other.direction.dot(way) >= model_.face_off_opposed_cos) continue;
-        if (!faces(self, way, other.agent, model_)) continue;
+      const Intent* oncoming = first_near(i, [&](const Intent& other) {
+        return other.rank < rank && !(other.direction.dot(way) >= model_.face_off_opposed_cos) &&
+               faces(self, way, other.agent, model_);
+      });
+      if (oncoming) {
         const Vec2 right(way.y(), -way.x());
         s.yield_direction = unit_or_zero(right - way);  // back off, and to his right
         s.yield_left_s = model_.yield_time_s;
         s.stalled_s = 0.0;
-        break;
       }
       continue;
     }
     if (spec.kind != PersonKind::route || !s.route_finished) continue;
     // Standing at the end of his route in the way of someone slowed in front of him: after a
     // moment he steps aside, to that one's left (it keeps right), or right if a wall is there.
-    const Intent* held = nullptr;
-    for (const Intent& other : everyone()) {
-      if (other.rank == rank || other.direction.squaredNorm() < 1e-12) continue;
-      if (other.agent.velocity.norm() >= 0.2) continue;
-      if (faces(other.agent, other.direction, self, model_)) {
-        held = &other;
-        break;
-      }
-    }
+    const Intent* held = first_near(i, [&](const Intent& other) {
+      return other.rank != rank && !(other.direction.squaredNorm() < 1e-12) && !(other.agent.velocity.norm() >= 0.2) &&
+             faces(other.agent, other.direction, self, model_);
+    });
     s.blocking_s = held ? s.blocking_s + dt_s : 0.0;
     if (!held || s.blocking_s < model_.face_off_time_s) continue;
     const Vec2 left(-held->direction.y(), held->direction.x());
@@ -228,6 +235,7 @@ const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_
 
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
+  pairs_.resize(now_.near.pair_count());
   resolve_face_offs(world, dt_s);
   velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {

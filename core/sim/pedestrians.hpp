@@ -9,6 +9,7 @@
 #include "core/base/mt19937_64.hpp"
 #include "core/base/scenario.hpp"
 #include "core/sim/agents.hpp"
+#include "core/sim/crowd_neighbours.hpp"
 #include "core/sim/pedestrian_model.hpp"
 #include "core/sim/social_terms.hpp"
 
@@ -63,6 +64,9 @@ class Crowd {
   // force), as update() would sum them; zero for those who stand, wait or have left.
   std::vector<PersonForces> forces_now(const World& world) const;
   const PedestrianModel& model() const { return model_; }
+  // How each person finds the others his pair terms act on (the trajectories are the same
+  // either way; all_pairs is the slow reference the tests compare with).
+  void set_neighbour_search(NeighbourSearch search) { search_ = search; }
 
  private:
   struct PersonState {
@@ -84,6 +88,7 @@ class Crowd {
     SocialAgent agent;
     Vec2 direction{0, 0};  // unit, zero if it wants to go nowhere
     int rank = 0;          // the lower rank has the right of way
+    bool present = true;   // false for one who has left the scene
   };
   void fill_intents(const World& world, std::vector<Intent>& all) const;
   void resolve_face_offs(const World& world, double dt_s);
@@ -97,6 +102,7 @@ class Crowd {
     std::vector<SocialAgent> people;
     std::vector<char> moving;  // moves_now(i, time_s)
     SocialAgent robot, partner;
+    CrowdNeighbours near;  // who may act on whom (crowd_neighbours.hpp)
   };
   void take_snapshot(const World& world, Snapshot& now) const;
   bool moves_now(int index, double time_s) const;
@@ -106,15 +112,17 @@ class Crowd {
     AnticipationPair anticipation;
   };
   // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
-  // `pairs` (pair_count(people) long) carries each pair's shared terms from the first of two
-  // moving people to the second; the callers go through the moving people in order.
+  // `pairs` (now.near.pair_count() long) carries each pair's shared terms from the first of
+  // two moving people to the second; the callers go through the moving people in order.
   Vec2 social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
                            PersonForces* terms = nullptr) const;
   template <bool kTerms>
   Vec2 sum_forces(std::size_t index, const Snapshot& now, std::vector<PairTerms>& pairs, PersonForces& terms) const;
-  static std::size_t pair_count(std::size_t people);
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
+  Bounds area_;                          // where the neighbour grid lies
+  std::vector<double> speed_bound_mps_;  // each person's largest desired speed
+  NeighbourSearch search_ = NeighbourSearch::grid;
   // This step's snapshot of everyone, taken before any velocity is computed.
   Snapshot now_;
   PedestrianModel model_;

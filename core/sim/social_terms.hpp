@@ -25,6 +25,8 @@ namespace social_detail {
 // Far above the rounding of a squared distance (~1e-16 relative): a squared test that clears
 // its threshold by this share decides the same as the exact test on the root.
 constexpr double kSquaredMargin = 1e-9;
+// The repulsion between people is cut off this many ranges B beyond the two radii.
+constexpr double kRepulsionCutoffRanges = 12.0;
 
 // Anisotropy of Helbing-Molnar: lambda + (1 - lambda)(1 + cos phi)/2, phi between the
 // walking direction and the direction to the other. A person with no walking direction
@@ -48,7 +50,7 @@ inline RepulsionPair repulsion_pair(const Vec2& away, double r_ij, double streng
   const double d2 = away.squaredNorm();
   // Beyond 12 ranges the term is below 1e-5 of A: skipped, to keep crowds cheap. Pairs that
   // far are told by the squared distance, without the root.
-  const double cutoff_m = 12.0 * range_m;
+  const double cutoff_m = social_detail::kRepulsionCutoffRanges * range_m;
   const double reach_m = r_ij + cutoff_m;
   if (d2 > reach_m * reach_m * (1.0 + social_detail::kSquaredMargin)) return {};
   const double d_ij = std::sqrt(d2);  // away.norm()

@@ -1,0 +1,103 @@
+#pragma once
+// Who may act on whom in the crowd's pair terms at one moment: for each person, the other
+// people whose repulsion, look-ahead, headway or face-off test can come out non-zero, by a
+// bound on each term's reach (docs/MODEL.md, "Neighbours"). They are found through a uniform
+// grid of cells rebuilt from every snapshot, so a step costs about the crowd's size times the
+// people within reach instead of its square. Every list is in ascending index order and every
+// pair left out adds exactly nothing, so the crowd's sums over the lists are bit for bit its
+// sums over everyone.
+#include <cstddef>
+#include <vector>
+
+#include "core/base/scenario.hpp"
+#include "core/sim/pedestrian_model.hpp"
+#include "core/sim/social_terms.hpp"
+
+namespace sfgm {
+
+enum class NeighbourSearch : unsigned char {
+  grid,       // the cells round each person (the default)
+  all_pairs,  // everyone with everyone: the reference the grid is tested against
+};
+
+class CrowdNeighbours {
+ public:
+  // A neighbour of lower index than the person, and where their shared pair terms are
+  // (the slot the lower one of the two writes).
+  struct Lower {
+    int index = 0;
+    int slot = 0;
+  };
+  template <class T>
+  struct Span {
+    const T* first = nullptr;
+    const T* last = nullptr;
+    const T* begin() const { return first; }
+    const T* end() const { return last; }
+    std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    const T& operator[](std::size_t k) const { return first[k]; }
+  };
+
+  // The lists of `people` at one moment. `area` places the grid (people outside it fall into
+  // its border cells, still found); `speed_bound_mps` holds each person's largest desired
+  // speed (the headway's reach). Buffers are reused: no allocation once they have held a
+  // crowd this large.
+  void build(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
+             const PedestrianModel& model, const Bounds& area, NeighbourSearch search = NeighbourSearch::grid);
+
+  std::size_t size() const { return upper_begin_.empty() ? 0 : upper_begin_.size() - 1; }
+  // Person i's neighbours below and above him, each in ascending index order.
+  Span<Lower> lower(std::size_t i) const {
+    return {lower_.data() + lower_begin_[i], lower_.data() + lower_begin_[i + 1]};
+  }
+  Span<int> upper(std::size_t i) const {
+    return {upper_.data() + upper_begin_[i], upper_.data() + upper_begin_[i + 1]};
+  }
+  // The slot of (i, upper(i)[k]) is upper_slot(i) + k; slots run from 0 to pair_count().
+  int upper_slot(std::size_t i) const { return upper_begin_[i]; }
+  std::size_t pair_count() const { return upper_.size(); }
+
+  // The test each listed pair passed (symmetric in i and j; true for every pair any of the
+  // terms can act on), on the last build's snapshot. The grid lists exactly the pairs it holds.
+  bool may_interact(std::size_t i, std::size_t j) const;
+
+ private:
+  // One person as the test sees him, kept in the grid's cell order for the scan.
+  struct Agent {
+    double x = 0, y = 0;
+    double radius_m = 0;
+    double reach_m = 0;           // beyond the two radii: repulsion, headway, face-off
+    double low_x = 0, low_y = 0;  // the box swept by his look-ahead: p .. p + horizon v
+    double high_x = 0, high_y = 0;
+    int index = 0;
+  };
+  static bool may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m);
+  void describe(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
+                const PedestrianModel& model);
+  void fill_grid(const Bounds& area);
+  // Person i's upper neighbours into out (room for everyone), ascending; their count.
+  std::size_t gather_upper(std::size_t i, int* out) const;
+  void list_all_pairs();
+  void list_lower();
+
+  std::vector<Agent> agents_;  // by person index
+  double clearance_m_ = 0.0;   // the look-ahead's wanted gap beyond the radii
+  double margin_m_ = 0.0;      // far above the rounding of every distance and time tested
+  double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
+  double sweep_x_m_ = 0.0, sweep_y_m_ = 0.0;  // the widest swept box
+
+  // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes sorted_ (the people
+  // of each cell, ascending) cell by cell, so a run of cells in a row is one range.
+  double origin_x_ = 0.0, origin_y_ = 0.0, cell_m_ = 1.0, inverse_cell_ = 1.0;
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> cell_of_, cell_begin_;
+  std::vector<Agent> sorted_;
+
+  std::vector<int> upper_begin_, upper_;
+  std::vector<int> lower_begin_;
+  std::vector<Lower> lower_;
+  std::vector<int> found_;   // one person's upper neighbours while they are gathered
+  std::vector<int> cursor_;  // each cell's or list's next free place while they are filled
+};
+
+}  // namespace sfgm
