@@ -11,5 +11,6 @@ void add_bench_command(CLI::App& app);     // cmd_bench.cpp
 void add_train_command(CLI::App& app);     // cmd_train.cpp
 void add_evaluate_command(CLI::App& app);  // cmd_evaluate.cpp
 void add_generate_command(CLI::App& app);  // cmd_generate.cpp
+void add_tracks_command(CLI::App& app);    // cmd_tracks.cpp
 
 }  // namespace sfgm::cli

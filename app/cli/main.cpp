@@ -8,7 +8,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "sfgm: headless QL-SFGM guide-robot simulator (validate, run, forces, bench, train, evaluate, generate)"};
+      "sfgm: headless QL-SFGM guide-robot simulator (validate, run, forces, bench, train, evaluate, generate, tracks)"};
   app.require_subcommand(1);
   sfgm::cli::add_validate_command(app);
   sfgm::cli::add_run_command(app);
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sfgm::cli::add_train_command(app);
   sfgm::cli::add_evaluate_command(app);
   sfgm::cli::add_generate_command(app);
+  sfgm::cli::add_tracks_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/base/crowd_tracks.hpp"
 #include "core/base/vec2.hpp"
 
 namespace sfgm {
@@ -89,6 +90,8 @@ struct Scenario {
   LrfSpec lrf;
   double time_limit_s = 60.0;
   std::uint64_t seed = 1;
+  // Version 3: recorded people replayed without reacting (docs/SCENARIO.md, "Recorded crowds").
+  std::vector<CrowdTracks> crowd_tracks;
 };
 
 }  // namespace sfgm

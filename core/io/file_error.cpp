@@ -88,7 +88,8 @@ std::string escape_control(std::string_view text) {
 }
 
 std::string FileIssue::location() const {
-  std::string at = line == 0 ? "" : "line " + std::to_string(line) + ", column " + std::to_string(column);
+  std::string at = line == 0 ? "" : "line " + std::to_string(line);
+  if (line != 0 && column != 0) at += ", column " + std::to_string(column);
   if (!pointer.empty()) at += (at.empty() ? "" : ": ") + pointer;
   return at;
 }
