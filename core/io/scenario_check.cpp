@@ -53,6 +53,7 @@ std::vector<ScenarioIssue> check_scenario_except(const Scenario& scenario, const
   IssueLog log(source_name, unreadable);
   check_values(scenario, log);
   check_geometry(scenario, log);
+  check_crowd_tracks(scenario, log);
   return log.take_issues();
 }
 

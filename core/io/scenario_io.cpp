@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "core/io/crowd_tracks_load.hpp"
 #include "core/io/scenario_io_detail.hpp"
 #include "core/io/scenario_limits.hpp"
 
@@ -14,6 +15,17 @@ namespace {
 
 std::string read_scenario_file(const std::filesystem::path& file) {
   return read_text_file(file.string(), kMaxScenarioFileBytes);
+}
+
+// Version 3: the recorded tracks, read from the scenario's folder once their entries are
+// well formed; their problems join the scenario's (the editor can still open the file).
+void read_crowd_tracks(Scenario& scenario, const std::string& source_name, std::vector<ScenarioIssue>& issues) {
+  if (scenario.crowd_tracks.empty()) return;
+  for (const ScenarioIssue& issue : issues)
+    if (issue.pointer.rfind("/crowd_tracks", 0) == 0) return;
+  for (ScenarioIssue& issue :
+       load_crowd_tracks(scenario, std::filesystem::path(source_name).parent_path(), source_name))
+    issues.push_back(std::move(issue));
 }
 
 }  // namespace
@@ -40,6 +52,7 @@ Scenario parse_scenario_for_editing(const std::string& json_text, const std::str
   std::vector<ScenarioIssue> geometric;
   if (readable) geometric = scenario_detail::check_scenario_except(scenario, source_name, reader.unreadable());
   const bool read_well = readable && reader.ok();
+  if (read_well) read_crowd_tracks(scenario, source_name, geometric);
   std::vector<ScenarioIssue> issues = reader.take_issues(std::move(geometric));
   if (!read_well) throw ScenarioError(std::move(issues));  // the same report as parse_scenario
   geometric_issues = std::move(issues);

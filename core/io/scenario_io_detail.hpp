@@ -13,7 +13,7 @@
 namespace sfgm::scenario_detail {
 
 constexpr const char* kFormatName = "sfgm-scenario";
-constexpr std::uint64_t kFormatVersion = 2;  // reads 1 and 2
+constexpr std::uint64_t kFormatVersion = 3;  // reads 1, 2 and 3
 
 // The one conversion used by both reading and writing, so a degree value that the writer
 // chose because it maps back to the same radians always does.

@@ -34,5 +34,6 @@ class IssueLog {
 
 void check_values(const Scenario& s, IssueLog& log);
 void check_geometry(const Scenario& s, IssueLog& log);
+void check_crowd_tracks(const Scenario& s, IssueLog& log);  // scenario_check_tracks.cpp
 
 }  // namespace sfgm::scenario_detail

@@ -10,8 +10,10 @@ constexpr double kMaxBoundsSide_m = 1000.0;              // each side of the bou
 constexpr std::size_t kMaxObstacles = 2000;
 constexpr std::size_t kMaxShapePoints = 1000;  // points of a wall, vertices of a polygon
 constexpr std::size_t kMaxPeople = 1000;
-constexpr std::size_t kMaxWaypoints = 1000;  // per person
-constexpr std::size_t kMaxNameBytes = 200;   // scenario and person names
+constexpr std::size_t kMaxWaypoints = 1000;       // per person
+constexpr std::size_t kMaxNameBytes = 200;        // scenario and person names
+constexpr std::size_t kMaxCrowdTrackFiles = 16;   // crowd_tracks entries (format version 3)
+constexpr std::size_t kMaxReplayedPeople = 2000;  // people replayed from them in all
 
 // Value ranges of single fields.
 constexpr double kMinEdge_m = 0.005;  // Box2D's linear slop: shorter edges cannot be built

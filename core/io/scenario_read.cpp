@@ -1,6 +1,8 @@
 // Reading the scenario's fields (docs/SCENARIO.md) with the strict JSON reader: structure
 // and types, each problem at its JSON pointer. The geometric checks are in scenario_check.cpp.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/io/json_reader.hpp"
 #include "core/io/scenario_io_detail.hpp"
@@ -89,11 +91,47 @@ PersonSpec read_person(JsonReader& r, const Json& v, const Pointer& at, std::uin
   return person;
 }
 
+// Version 3: one entry of "crowd_tracks" (docs/SCENARIO.md, "Recorded crowds"). The file
+// itself is read when the scenario is loaded from its folder (crowd_tracks_load.cpp).
+CrowdTracks read_crowd_track(JsonReader& r, const Json& v, const Pointer& at) {
+  CrowdTracks c;
+  if (!r.object(v, at, {"file", "format", "frame_rate_hz", "window_s"},
+                {"transform", "radius_m", "homography", "pause_on_collide"}))
+    return c;
+  if (auto f = r.string(v, at, "file")) c.file = *f;
+  if (auto f = r.choice(v, at, "format", {"eth-obsmat", "trajnet", "ucy-vsp"})) c.format = static_cast<TrackFormat>(*f);
+  if (auto h = r.number(v, at, "frame_rate_hz")) c.frame_rate_hz = *h;
+  if (auto w = r.vec2(v, at, "window_s")) {
+    c.window_start_s = w->x();
+    c.window_end_s = w->y();
+  }
+  if (const Json* t = v.contains("transform") ? r.member(v, at, "transform") : nullptr;
+      t && r.object(*t, at / "transform", {}, {"translate", "rotate_deg", "swap_xy", "flip_x", "flip_y"})) {
+    const Pointer tat = at / "transform";
+    if (t->contains("translate"))
+      if (auto p = r.vec2(*t, tat, "translate")) c.transform.translate = *p;
+    if (t->contains("rotate_deg"))
+      if (auto d = r.number(*t, tat, "rotate_deg")) c.transform.rotate_deg = *d;
+    for (const auto& [key, flag] : {std::pair<const char*, bool*>{"swap_xy", &c.transform.swap_xy},
+                                    {"flip_x", &c.transform.flip_x},
+                                    {"flip_y", &c.transform.flip_y}})
+      if (t->contains(key))
+        if (auto b = r.boolean(*t, tat, key)) *flag = *b;
+  }
+  if (v.contains("radius_m"))
+    if (auto radius = r.number(v, at, "radius_m")) c.radius_m = *radius;
+  if (v.contains("homography"))
+    if (auto h = r.string(v, at, "homography")) c.homography = *h;
+  if (v.contains("pause_on_collide"))
+    if (auto p = r.boolean(v, at, "pause_on_collide")) c.pause_on_collide = *p;
+  return c;
+}
+
 }  // namespace
 
 namespace scenario_detail {
 
-// Reads every part it can; returns false when the file is no sfgm-scenario version 1 or 2 at all.
+// Reads every part it can; returns false when the file is no sfgm-scenario version 1, 2 or 3 at all.
 bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Scenario& s) {
   if (!root.is_object()) {
     r.error(at, "expected the scenario object {\"format\": \"sfgm-scenario\", ...}, got " + describe_json(root));
@@ -116,7 +154,7 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
     r.error(at / "version",
             "unsupported version " +
                 (root.at("version").is_primitive() ? root.at("version").dump() : describe_json(root.at("version"))) +
-                " (this build reads versions 1 and 2)");
+                " (this build reads versions 1, 2 and 3)");
     recognised = false;
   }
   if (!recognised) return false;
@@ -124,7 +162,8 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
 
   r.object(root, at,
            {"format", "version", "name", "description", "bounds", "obstacles", "robot", "goal", "partner", "people",
-            "lrf", "time_limit_s", "seed"});
+            "lrf", "time_limit_s", "seed"},
+           version >= 3 ? std::vector<std::string_view>{"crowd_tracks"} : std::vector<std::string_view>{});
   if (auto v = r.string(root, at, "name")) s.name = *v;
   if (auto v = r.string(root, at, "description")) s.description = *v;
 
@@ -181,6 +220,8 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
   }
   if (auto v = r.number(root, at, "time_limit_s")) s.time_limit_s = *v;
   if (auto v = r.unsigned_integer(root, at, "seed")) s.seed = *v;
+  if (version >= 3 && root.contains("crowd_tracks"))
+    read_list("crowd_tracks", "crowd track entries", read_crowd_track, s.crowd_tracks);
   return true;
 }
 

@@ -100,12 +100,37 @@ bool needs_version_2(const Scenario& s) {
   return false;
 }
 
+// Version 3 (recorded crowds), in the order of docs/SCENARIO.md.
+template <class J>
+J crowd_tracks_json(const std::vector<CrowdTracks>& list) {
+  static const char* kFormats[] = {"eth-obsmat", "trajnet", "ucy-vsp"};
+  J out = J::array();
+  for (const CrowdTracks& c : list) {
+    J entry;
+    entry["file"] = c.file;
+    entry["format"] = kFormats[static_cast<int>(c.format)];
+    entry["frame_rate_hz"] = c.frame_rate_hz;
+    entry["window_s"] = point<J>(Vec2(c.window_start_s, c.window_end_s));
+    entry["transform"]["translate"] = point<J>(c.transform.translate);
+    entry["transform"]["rotate_deg"] = c.transform.rotate_deg + 0.0;
+    entry["transform"]["swap_xy"] = c.transform.swap_xy;
+    entry["transform"]["flip_x"] = c.transform.flip_x;
+    entry["transform"]["flip_y"] = c.transform.flip_y;
+    entry["radius_m"] = c.radius_m;
+    if (!c.homography.empty()) entry["homography"] = c.homography;
+    if (c.pause_on_collide) entry["pause_on_collide"] = true;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
 template <class J>
 J to_json(const Scenario& s) {
   J root;
   const bool v2 = needs_version_2(s);
+  const bool v3 = !s.crowd_tracks.empty();
   root["format"] = "sfgm-scenario";
-  root["version"] = std::uint64_t{v2 ? 2u : 1u};
+  root["version"] = std::uint64_t{v3 ? 3u : v2 ? 2u : 1u};
   root["name"] = s.name;
   root["description"] = s.description;
   root["bounds"]["min"] = point<J>(s.bounds.min);
@@ -119,7 +144,7 @@ J to_json(const Scenario& s) {
   root["partner"]["start"] = point<J>(s.partner.start);
   root["partner"]["radius_m"] = s.partner.radius_m;
   root["partner"]["max_speed_mps"] = s.partner.max_speed_mps;
-  if (v2) root["partner"]["arrival_m"] = s.partner.arrival_m;
+  if (v2 || v3) root["partner"]["arrival_m"] = s.partner.arrival_m;
   root["people"] = J::array();
   for (const PersonSpec& p : s.people) {
     J person;
@@ -142,6 +167,7 @@ J to_json(const Scenario& s) {
   root["lrf"]["noise_stddev_m"] = s.lrf.noise_stddev_m;
   root["time_limit_s"] = s.time_limit_s;
   root["seed"] = s.seed;
+  if (v3) root["crowd_tracks"] = crowd_tracks_json<J>(s.crowd_tracks);
   return root;
 }
 

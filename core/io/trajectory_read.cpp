@@ -3,6 +3,7 @@
 // refusal names the file, the line, the column and the JSON pointer inside the line.
 #include <climits>
 #include <cmath>
+#include <limits>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -43,6 +44,22 @@ AgentState agent_from(JsonReader& r, const Json& v, const Pointer& at) {
   a.velocity = vec_or_zero(r, v, at, "velocity");
   a.heading_rad = number_or_zero(r, v, at, "heading_rad");
   a.radius_m = number_or_zero(r, v, at, "radius_m");
+  return a;
+}
+
+// A person of a frame; a replayed one (scenario format 3) also has his file's "track_id".
+AgentState person_from(JsonReader& r, const Json& v, const Pointer& at, std::optional<std::int64_t>& track_id) {
+  track_id.reset();
+  if (!v.is_object() || !v.contains("track_id")) return agent_from(r, v, at);
+  AgentState a;
+  if (!r.object(v, at, {"position", "velocity", "heading_rad", "radius_m", "track_id"})) return a;
+  a.position = vec_or_zero(r, v, at, "position");
+  a.velocity = vec_or_zero(r, v, at, "velocity");
+  a.heading_rad = number_or_zero(r, v, at, "heading_rad");
+  a.radius_m = number_or_zero(r, v, at, "radius_m");
+  track_id =
+      r.integer(v, at, "track_id", std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max())
+          .value_or(0);
   return a;
 }
 
@@ -186,8 +203,16 @@ Frame read_frame(JsonReader& r, const Json& j) {
   if (const Json* v = r.member(j, at, "partner")) f.partner = agent_from(r, *v, at / "partner");
   if (const Json* v = r.member(j, at, "partner_features"))
     read_doubles(r, *v, at / "partner_features", kPartnerFeatureFields, f.partner_features);
-  if (const Json* people = r.array(j, at, "people"))
-    for (std::size_t i = 0; i < people->size(); ++i) f.people.push_back(agent_from(r, (*people)[i], at / "people" / i));
+  if (const Json* people = r.array(j, at, "people")) {
+    std::optional<std::int64_t> track_id;
+    for (std::size_t i = 0; i < people->size(); ++i) {
+      f.people.push_back(person_from(r, (*people)[i], at / "people" / i, track_id));
+      if (track_id)
+        f.track_ids.push_back(*track_id);
+      else if (!f.track_ids.empty())
+        r.error(at / "people" / i, "a person without \"track_id\" after a replayed one: the replayed come last");
+    }
+  }
   if (const Json* v = r.member(j, at, "forces")) f.forces = forces_from(r, *v, at / "forces");
   f.desired_velocity = vec_or_zero(r, j, at, "desired_velocity");
   f.local_goal = vec_or_zero(r, j, at, "local_goal");

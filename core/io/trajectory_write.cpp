@@ -1,5 +1,6 @@
 // Writing the recording (trajectory_io.hpp): doubles round-trip bit for bit, non-finite
 // values as the strings "inf", "-inf", "nan".
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -88,7 +89,11 @@ json footer_to_json(const Trajectory& t) {
 
 nlohmann::json frame_to_json(const Frame& f) {
   json people = json::array();
-  for (const AgentState& p : f.people) people.push_back(agent_to_json(p));
+  const std::size_t first_replayed = f.people.size() - std::min(f.people.size(), f.track_ids.size());
+  for (std::size_t i = 0; i < f.people.size(); ++i) {
+    people.push_back(agent_to_json(f.people[i]));
+    if (i >= first_replayed) people.back()["track_id"] = f.track_ids[i - first_replayed];  // scenario format 3
+  }
   json features = json::object();
   for (const auto& field : kPartnerFeatureFields) features[field.name] = number(f.partner_features.*field.member);
   json parameters = json::object();

@@ -100,7 +100,9 @@ Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<Pair
 
 void Crowd::take_snapshot(const World& world, Snapshot& now) const {
   now.time_s = world.time_s();
-  now.moving.resize(people_.size());
+  // Replayed people (World::replayed_begin) are in `people` as others, never moving of their
+  // own: no force is computed for them, theirs are fresh in every pair.
+  now.moving.assign(static_cast<std::size_t>(world.person_count()), 0);
   for (std::size_t i = 0; i < people_.size(); ++i) now.moving[i] = moves_now(static_cast<int>(i), now.time_s);
   now.people.resize(static_cast<std::size_t>(world.person_count()));
   for (int i = 0; i < world.person_count(); ++i)

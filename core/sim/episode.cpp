@@ -34,6 +34,7 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
       rng_(seed),
       world_(std::make_unique<World>(scenario_)),
       crowd_(scenario_),
+      replayed_(scenario_),
       lrf_(lrf_model(scenario_.lrf.preset)),
       scanner_(*world_, lrf_),
       drive_(world_->robot_spec(), DriveConfig{config_.guard_motion, config_.guard_margin_m}) {
@@ -55,6 +56,7 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   trajectory_.seed = seed;
   trajectory_.decision_period_s = config_.decision_period_s;
   trajectory_.head_model = partner_->behaviour().head_model;
+  replayed_.place(*world_);
   sense();
 }
 
@@ -229,11 +231,13 @@ void Episode::advance(const RobotCommand& command) {
       else
         world_->command_person(person, person == held_person ? held(world_->person(person).position) : velocities[i]);
     }
+    replayed_.command(*world_, dt);
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);
     // Nothing reads the people's headings before the last sub-step: only it refreshes them.
     const bool last = s + 1 == substeps;
     world_->step(dt, last ? World::Headings::refresh : World::Headings::keep);
+    replayed_.take_contacts(*world_);
     bool robot_hit = false;
     for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)
       robot_hit = robot_hit || world_->collisions()[k].a.kind == BodyKind::robot;
@@ -308,6 +312,8 @@ void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreak
     frame.scan = LrfScan{};
   frame.collisions.clear();
   frame.people_forces = config_.record_people_forces ? crowd_.forces_now(*world_) : std::vector<PersonForces>{};
+  if (config_.record_people_forces) frame.people_forces.resize(frame.people.size());  // the replayed: none
+  frame.track_ids = replayed_.track_ids();
   frame.hand.reset();
 }
 

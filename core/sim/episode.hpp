@@ -16,6 +16,7 @@
 #include "core/sim/path_planner.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/plan_cache.hpp"
+#include "core/sim/replayed_crowd.hpp"
 #include "core/sim/robot.hpp"
 #include "core/sim/scan_hits.hpp"
 #include "core/sim/stage_profile.hpp"
@@ -83,6 +84,7 @@ class Episode {
   bool done() const { return status_ != EpisodeStatus::running; }
   const World& world() const { return *world_; }
   const Crowd& crowd() const { return crowd_; }
+  const ReplayedCrowd& replayed() const { return replayed_; }
   const Partner& partner() const { return *partner_; }
   const Trajectory& trajectory() const { return trajectory_; }
   const Frame& last_frame() const { return last_frame_; }
@@ -125,6 +127,7 @@ class Episode {
   Mt19937_64 rng_;
   std::unique_ptr<World> world_;
   Crowd crowd_;
+  ReplayedCrowd replayed_;  // the recorded people (format 3), after the crowd in the world
   std::unique_ptr<Partner> partner_;
   LrfModel lrf_;
   LrfScanner scanner_;

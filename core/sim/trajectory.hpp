@@ -27,6 +27,9 @@ struct Frame {
   AgentState partner;
   PartnerFeatures partner_features;
   std::vector<AgentState> people;
+  // The file's id of each replayed person (scenario format 3): they are the last
+  // track_ids.size() of `people`. Empty without recorded crowds; not part of trajectory_hash.
+  std::vector<std::int64_t> track_ids;
   ForceBreakdown forces;  // evaluated at this frame's state, applied until the next
   Vec2 desired_velocity{0, 0};
   Vec2 local_goal{0, 0};  // where e0 aimed: the look-ahead point on the global path

@@ -192,9 +192,22 @@ World::World(const Scenario& scenario, RobotSpec robot)
     return body;
   };
   partner_ = make_person_body(scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0);
-  for (std::size_t i = 0; i < scenario_.people.size(); ++i)
+  for (std::size_t i = 0; i < scenario_.people.size(); ++i) {
     people_.push_back(make_person_body(scenario_.people[i].start, scenario_.people[i].radius_m, BodyKind::person,
                                        static_cast<int>(i)));
+    people_radii_m_.push_back(scenario_.people[i].radius_m);
+  }
+  for (const CrowdTracks& c : scenario_.crowd_tracks) {
+    if (!c.replay) continue;
+    for (std::size_t k = 0; k < c.replay->size(); ++k) {
+      const int index = static_cast<int>(people_.size());
+      b2Body* body = make_person_body(Vec2(0.0, 0.0), c.radius_m, BodyKind::person, index);
+      body->SetType(b2_kinematicBody);
+      park(index, body);
+      people_.push_back(body);
+      people_radii_m_.push_back(c.radius_m);
+    }
+  }
   refresh_agent_states();
 }
 
@@ -207,15 +220,37 @@ void World::command_robot(double forward_mps, double turn_rps) {
 
 void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(to_b2(velocity)); }
 
-void World::remove_person(int index) {
-  b2Body* body = people_.at(static_cast<std::size_t>(index));
-  if (!body->IsEnabled()) return;
+void World::park(int index, b2Body* body) const {
   const b2Vec2 parking(static_cast<float>(scenario_.bounds.max.x() + 1000.0 + 10.0 * index),
                        static_cast<float>(scenario_.bounds.max.y() + 1000.0));
   body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   body->SetTransform(parking, 0.0f);
   body->SetEnabled(false);
+}
+
+void World::remove_person(int index) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  if (!body->IsEnabled()) return;
+  park(index, body);
   refresh_agent_states();
+}
+
+void World::set_person_present(int index, bool present, const Vec2& at) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  if (body->IsEnabled() == present) return;
+  if (present) {
+    body->SetTransform(to_b2(at), 0.0f);
+    body->SetEnabled(true);
+  } else {
+    park(index, body);
+  }
+  refresh_agent_states();
+}
+
+void World::move_kinematic(int index, const Vec2& to, double dt_s) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  body->SetLinearVelocity(to_b2((to - from_b2(body->GetPosition())) / dt_s));
+  pins_.push_back({body, to});
 }
 
 void World::command_person(int index, const Vec2& velocity) {
@@ -237,6 +272,8 @@ void World::step(double dt_s, Headings headings) {
   robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
   robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
   physics_->Step(static_cast<float>(dt_s), 8, 3);
+  for (const auto& [body, at] : pins_) body->SetTransform(to_b2(at), 0.0f);
+  pins_.clear();
   time_s_ += dt_s;
   refresh_agent_states(headings);
 }
@@ -254,7 +291,7 @@ void World::refresh_agent_states(Headings headings) {
   update_person_state(partner_state_, partner_, scenario_.partner.radius_m, headings);
   people_states_.resize(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i)
-    update_person_state(people_states_[i], people_[i], scenario_.people[i].radius_m, headings);
+    update_person_state(people_states_[i], people_[i], people_radii_m_[i], headings);
 }
 
 void World::refresh_headings() { refresh_agent_states(Headings::refresh); }

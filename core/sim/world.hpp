@@ -42,6 +42,16 @@ class World {
   // distance-based term of the others falls to nothing. There is no way back.
   void remove_person(int index);
   bool person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
+  // Replayed people (scenario format 3, crowd_tracks; core/sim/replayed_crowd.hpp) follow the
+  // scenario's people, from index replayed_begin(), one per track of each entry's replay in
+  // order. Their bodies are kinematic: they push and are seen, nothing pushes them. Each
+  // starts absent (parked and out of the physics as a person who left).
+  int replayed_begin() const { return static_cast<int>(scenario_.people.size()); }
+  // The next step moves person `index` to `to` exactly (velocity (to - position) / dt_s for
+  // its contacts, then placed at `to`, so no rounding of Box2D's integration accumulates).
+  void move_kinematic(int index, const Vec2& to, double dt_s);
+  // A replayed person enters the scene at `at`, or leaves it (parked as by remove_person).
+  void set_person_present(int index, bool present, const Vec2& at = {0.0, 0.0});
   // What a step refreshes of the people's and partner's states: everything, or all but their
   // headings (an atan2 each), for a caller that steps again before anyone reads them
   // (Episode::advance's sub-steps); refresh_headings() catches them up.
@@ -79,12 +89,15 @@ class World {
   b2Body* robot_ = nullptr;
   b2Body* partner_ = nullptr;
   std::vector<b2Body*> people_;
+  std::vector<double> people_radii_m_;
+  std::vector<std::pair<b2Body*, Vec2>> pins_;  // move_kinematic's targets for the next step
   std::vector<b2Body*> obstacles_;
   std::vector<CollisionEvent> collisions_;
   std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances
   std::vector<std::pair<Vec2, double>> circles_;
   double time_s_ = 0.0;
   void refresh_agent_states(Headings headings = Headings::refresh);  // once per step: read many times
+  void park(int index, b2Body* body) const;
   AgentState partner_state_;
   std::vector<AgentState> people_states_;
   double robot_forward_mps_ = 0.0;

@@ -354,7 +354,7 @@ const BadFile kBadFiles[] = {
     {"empty_file.json", "line 1, column 1", "unexpected end of input"},
     {"not_an_object.json", "", "expected the scenario object"},
     {"wrong_format.json", "/format", "not a scenario file: expected \"sfgm-scenario\", got string \"sfgm-scenery\""},
-    {"wrong_version.json", "/version", "unsupported version 3"},
+    {"wrong_version.json", "/version", "unsupported version 4"},
     {"unknown_key.json", "/goal/colour", "unknown key \"colour\" (allowed here: position, radius_m)"},
     {"wrong_type.json", "/people/0/speed_mps", "expected a number, got string \"fast\""},
     {"missing_field.json", "/partner/max_speed_mps", "missing required key \"max_speed_mps\""},

@@ -159,6 +159,8 @@ Frame synthetic_frame(int index, Awkward& a) {
   if (index % 2 == 1)
     for (std::size_t i = 0; i < f.people.size(); ++i)
       f.people_forces.push_back({a.vec(), a.vec(), a.vec(), a.vec(), a.vec()});
+  // The last person replayed from a recorded track (scenario format 3), a large id.
+  if (!f.people.empty()) f.track_ids = {std::int64_t{1} << 40};
   if (index >= 2) {
     Hand h;
     h.agent = index == 2 ? Hand::Agent::person : Hand::Agent::partner;
@@ -233,6 +235,7 @@ void expect_same(const Frame& a, const Frame& b) {
   }
   ASSERT_EQ(a.people.size(), b.people.size()) << at;
   for (std::size_t i = 0; i < a.people.size(); ++i) expect_same(a.people[i], b.people[i], at + " person");
+  EXPECT_EQ(a.track_ids, b.track_ids) << at;
   const ForceBreakdown &fa = a.forces, &fb = b.forces;
   for (auto m :
        {&ForceBreakdown::F_g, &ForceBreakdown::F_kappa, &ForceBreakdown::F_h, &ForceBreakdown::F_nav,
@@ -311,7 +314,7 @@ TEST(TrajectoryIo, RecordedStructsHaveTheFieldsTheWriterKnows) {
   EXPECT_EQ(sizeof(LrfScan), 96u);
   EXPECT_EQ(sizeof(PersonForces), 5 * 16u);
   EXPECT_EQ(sizeof(Hand), 48u);
-  EXPECT_EQ(sizeof(Frame), 1008u);
+  EXPECT_EQ(sizeof(Frame), 1040u);
 }
 
 TEST(TrajectoryIo, RoundTripIsLosslessFieldByField) {
