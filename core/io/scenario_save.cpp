@@ -109,7 +109,7 @@ bool default_behaviour(const PartnerBehaviourSpec& b) {
 
 // Version 3 likewise only when a version-3 field is not its default.
 bool needs_version_3(const Scenario& s) {
-  if (!s.tier.empty() || !default_behaviour(s.partner.behaviour)) return true;
+  if (!s.tier.empty() || !default_behaviour(s.partner.behaviour) || !s.crowd_tracks.empty()) return true;
   for (const PersonSpec& p : s.people)
     if (!p.reacts_to_robot || !p.gives_way) return true;
   return false;
@@ -126,6 +126,30 @@ J behaviour_json(const PartnerBehaviourSpec& b) {
   }
   o["right_of_way"] = b.right_of_way;
   return o;
+}
+
+// Version 3 (recorded crowds), in the order of docs/SCENARIO.md.
+template <class J>
+J crowd_tracks_json(const std::vector<CrowdTracks>& list) {
+  static const char* kFormats[] = {"eth-obsmat", "trajnet", "ucy-vsp"};
+  J out = J::array();
+  for (const CrowdTracks& c : list) {
+    J entry;
+    entry["file"] = c.file;
+    entry["format"] = kFormats[static_cast<int>(c.format)];
+    entry["frame_rate_hz"] = c.frame_rate_hz;
+    entry["window_s"] = point<J>(Vec2(c.window_start_s, c.window_end_s));
+    entry["transform"]["translate"] = point<J>(c.transform.translate);
+    entry["transform"]["rotate_deg"] = c.transform.rotate_deg + 0.0;
+    entry["transform"]["swap_xy"] = c.transform.swap_xy;
+    entry["transform"]["flip_x"] = c.transform.flip_x;
+    entry["transform"]["flip_y"] = c.transform.flip_y;
+    entry["radius_m"] = c.radius_m;
+    if (!c.homography.empty()) entry["homography"] = c.homography;
+    if (c.pause_on_collide) entry["pause_on_collide"] = true;
+    out.push_back(std::move(entry));
+  }
+  return out;
 }
 
 template <class J>
@@ -175,6 +199,7 @@ J to_json(const Scenario& s) {
   root["lrf"]["noise_stddev_m"] = s.lrf.noise_stddev_m;
   root["time_limit_s"] = s.time_limit_s;
   root["seed"] = s.seed;
+  if (!s.crowd_tracks.empty()) root["crowd_tracks"] = crowd_tracks_json<J>(s.crowd_tracks);
   return root;
 }
 
