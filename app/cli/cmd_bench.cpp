@@ -82,7 +82,8 @@ class NaiveRunner {
       for (int i = 0; i < 16; ++i, ++decisions) {
         if (!world_ || steps_ >= limit) world_.emplace(scenario_), steps_ = 0;
         const double t = world_->time_s();
-        for (int p = 0; p < world_->person_count(); ++p)
+        // The scenario's people only: replayed ones (format 3) stay out of the naive world.
+        for (int p = 0; p < static_cast<int>(scenario_.people.size()); ++p)
           world_->command_person(
               p, scenario_.people[static_cast<std::size_t>(p)].speed_mps * unit_from_angle(0.7 * t + p));
         world_->command_robot(0.5, 0.3);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/generate_recorded.hpp"
 #include "app/cli/option_range.hpp"
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/atomic_file.hpp"
@@ -23,19 +24,37 @@ void add_generate_command(CLI::App& app) {
     std::uint64_t seed = 1;
     std::string out;
     bool overwrite = false;
+    RecordedOptions recorded;
   };
   auto o = std::make_shared<Options>();
   std::string families;
   for (ScenarioFamily f : kAllFamilies) families += (families.empty() ? "" : ", ") + std::string(family_name(f));
   auto* cmd = app.add_subcommand("generate", "Generate valid, reachable scenarios of one family (" + families +
-                                                 ", or all) with start-goal distances of 6-25 m");
-  cmd->add_option("family", o->family, "Family: " + families + ", or all")->required();
+                                                 ", or all) with start-goal distances of 6-25 m, or recorded "
+                                                 "episodes from a track file (recorded --tracks FILE)");
+  cmd->add_option("family", o->family, "Family: " + families + ", all, or recorded")->required();
+  cmd->add_option("--tracks", o->recorded.tracks, "recorded: the track file (copied beside the scenarios)");
+  cmd->add_option("--format", o->recorded.format, "recorded: eth-obsmat, trajnet or ucy-vsp");
+  cmd->add_option("--frame-rate", o->recorded.frame_rate_hz, "recorded: video frames per second (time = frame / rate)")
+      ->check(number_in(0.001, 1000.0));
+  cmd->add_option("--homography", o->recorded.homography, "recorded, ucy-vsp: the pixel-to-metre H.txt (copied too)");
+  cmd->add_option("--walls", o->recorded.walls, "recorded: obstacles, a JSON list of segments [[[x1, y1], [x2, y2]]]");
+  cmd->add_option("--window", o->recorded.window_s, "recorded: seconds of each episode's window and time limit")
+      ->check(number_in(5.0, 3600.0));
   cmd->add_option("--count", o->count, "Scenarios per family")->check(whole_in(1, 10000));
   cmd->add_option("--seed", o->seed, "Generator seed (the same seed gives the same files)")->check(seed_value());
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace files of the same name that hold other scenarios");
   cmd->callback([o] {
     std::vector<ScenarioFamily> chosen;
+    if (o->family == "recorded") {
+      std::error_code ec;
+      std::filesystem::create_directories(o->out, ec);
+      if (!std::filesystem::is_directory(o->out))
+        throw FileError(o->out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
+      generate_recorded_files(o->recorded, o->count, o->seed, o->out, o->overwrite);
+      return;
+    }
     if (o->family == "all") {
       chosen.assign(std::begin(kAllFamilies), std::end(kAllFamilies));
     } else if (const auto f = family_from_name(o->family)) {

@@ -240,6 +240,8 @@ Scenario draw_family(ScenarioFamily family, Draw& d) {
       return outdoor(d);
     case ScenarioFamily::narrow:
       return narrow(d);
+    case ScenarioFamily::recorded:
+      break;  // drawn from a track file (recorded_episodes.cpp); generate_scenario refuses it
   }
   return corridor(d);
 }

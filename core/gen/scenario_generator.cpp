@@ -51,6 +51,8 @@ std::string_view family_name(ScenarioFamily family) {
       return "outdoor";
     case ScenarioFamily::narrow:
       return "narrow";
+    case ScenarioFamily::recorded:
+      return "recorded";
   }
   return "corridor";
 }
@@ -64,10 +66,14 @@ std::optional<ScenarioFamily> family_from_name(std::string_view name) {
 std::optional<ScenarioFamily> family_of(const std::string& scenario_name) {
   const std::size_t underscore = scenario_name.rfind('_');
   if (underscore == std::string::npos) return std::nullopt;
-  return family_from_name(std::string_view(scenario_name).substr(0, underscore));
+  const std::string_view stem = std::string_view(scenario_name).substr(0, underscore);
+  if (stem == family_name(ScenarioFamily::recorded)) return ScenarioFamily::recorded;
+  return family_from_name(stem);
 }
 
 Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index, const GeneratorLimits& limits) {
+  if (family == ScenarioFamily::recorded)
+    throw std::runtime_error("recorded episodes are drawn from a track file: sfgm generate recorded --tracks FILE");
   char name[64];
   std::snprintf(name, sizeof name, "%s_%03d", std::string(family_name(family)).c_str(), index);
   for (int attempt = 0; attempt < limits.max_attempts; ++attempt) {

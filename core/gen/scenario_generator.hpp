@@ -14,7 +14,9 @@
 
 namespace sfgm {
 
-enum class ScenarioFamily { corridor, doorway, plaza, counterflow, indoor, outdoor, narrow };
+// `recorded` is drawn from a track file (core/gen/recorded_episodes.hpp), not procedurally:
+// it is in no kAllFamilies, and family_from_name does not give it.
+enum class ScenarioFamily { corridor, doorway, plaza, counterflow, indoor, outdoor, narrow, recorded };
 
 inline constexpr ScenarioFamily kAllFamilies[] = {
     ScenarioFamily::corridor, ScenarioFamily::doorway, ScenarioFamily::plaza, ScenarioFamily::counterflow,
@@ -35,8 +37,8 @@ Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index,
 std::vector<Scenario> generate_family(ScenarioFamily family, int count, std::uint64_t seed,
                                       const GeneratorLimits& limits = {});
 
-// The family a scenario was generated in, read from its name ("doorway_004" -> doorway);
-// nothing for hand-made scenarios.
+// The family a scenario was generated in, read from its name ("doorway_004" -> doorway,
+// "recorded_002" -> recorded); nothing for hand-made scenarios.
 std::optional<ScenarioFamily> family_of(const std::string& scenario_name);
 
 }  // namespace sfgm

@@ -249,8 +249,9 @@ void World::set_person_present(int index, bool present, const Vec2& at) {
 
 void World::move_kinematic(int index, const Vec2& to, double dt_s) {
   b2Body* body = people_.at(static_cast<std::size_t>(index));
+  // Box2D integrates p + dt v in float: the step lands on `to` within a few float ulps, and the
+  // next one aims from where it landed, so no error accumulates.
   body->SetLinearVelocity(to_b2((to - from_b2(body->GetPosition())) / dt_s));
-  pins_.push_back({body, to});
 }
 
 void World::command_person(int index, const Vec2& velocity) {
@@ -272,8 +273,6 @@ void World::step(double dt_s, Headings headings) {
   robot_->SetLinearVelocity(to_b2(robot_forward_mps_ * unit_from_angle(heading)));
   robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
   physics_->Step(static_cast<float>(dt_s), 8, 3);
-  for (const auto& [body, at] : pins_) body->SetTransform(to_b2(at), 0.0f);
-  pins_.clear();
   time_s_ += dt_s;
   refresh_agent_states(headings);
 }

@@ -47,8 +47,8 @@ class World {
   // order. Their bodies are kinematic: they push and are seen, nothing pushes them. Each
   // starts absent (parked and out of the physics as a person who left).
   int replayed_begin() const { return static_cast<int>(scenario_.people.size()); }
-  // The next step moves person `index` to `to` exactly (velocity (to - position) / dt_s for
-  // its contacts, then placed at `to`, so no rounding of Box2D's integration accumulates).
+  // The next step of dt_s moves kinematic person `index` to `to`: velocity (to - position) / dt_s,
+  // which Box2D integrates (in float, so within a few ulps; the next move starts from there).
   void move_kinematic(int index, const Vec2& to, double dt_s);
   // A replayed person enters the scene at `at`, or leaves it (parked as by remove_person).
   void set_person_present(int index, bool present, const Vec2& at = {0.0, 0.0});
@@ -90,7 +90,6 @@ class World {
   b2Body* partner_ = nullptr;
   std::vector<b2Body*> people_;
   std::vector<double> people_radii_m_;
-  std::vector<std::pair<b2Body*, Vec2>> pins_;  // move_kinematic's targets for the next step
   std::vector<b2Body*> obstacles_;
   std::vector<CollisionEvent> collisions_;
   std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances

@@ -1,0 +1,89 @@
+// `sfgm generate recorded`: episodes drawn from a track file (core/gen/recorded_episodes.hpp),
+// after SocNavBench's cross / against / follow, windows chosen by density tier.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/gen/recorded_episodes.hpp"
+#include "core/gen/scenario_generator.hpp"
+#include "core/io/scenario_io.hpp"
+#include "tests/support/cli_run.hpp"
+#include "tests/support/track_files.hpp"
+
+namespace sfgm {
+namespace {
+
+// A flow along +x at 1 m/s across a 20 x 10 m area, rows every 0.4 s (TrajNet at 25 Hz): one
+// person enters every `gap` rows; the first 150 s sparse (every 8 rows), then dense (every 2).
+std::string flow_rows() {
+  std::string text;
+  int id = 0;
+  for (int start = 0; start < 750; start += start < 375 ? 8 : 2) {
+    ++id;
+    const double y = 1.0 + std::fmod(id * 3.7, 8.0);
+    for (int k = 0; k <= 50; ++k)
+      text += std::to_string(10 * (start + k)) + " " + std::to_string(id) + " " + std::to_string(0.4 * k) + " " +
+              std::to_string(y) + "\n";
+  }
+  return text;
+}
+
+RecordedRequest request_for(const std::string& text) {
+  RecordedRequest r;
+  TrackReadOptions o;
+  o.format = TrackFormat::trajnet;
+  o.frame_rate_hz = 25.0;
+  r.tracks = parse_tracks(text, "flow.txt", o);
+  r.track_file = "flow.txt";
+  r.format = TrackFormat::trajnet;
+  r.frame_rate_hz = 25.0;
+  return r;
+}
+
+TEST(RecordedGeneration, KindsFollowTheMainFlowAndTiersTheDensity) {
+  const RecordedRequest r = request_for(flow_rows());
+  EXPECT_NEAR(main_flow(r.tracks).x(), 1.0, 1e-9);
+  const std::vector<Scenario> set = generate_recorded_set(r, 9, 4);
+  ASSERT_EQ(set.size(), 9u);
+  for (int i = 0; i < 9; ++i) {
+    const Scenario& s = set[static_cast<std::size_t>(i)];
+    EXPECT_EQ(family_of(s.name), ScenarioFamily::recorded);
+    ASSERT_EQ(s.crowd_tracks.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.crowd_tracks[0].window_end_s - s.crowd_tracks[0].window_start_s, 60.0);
+    const Vec2 way = unit_or_zero(s.goal.position - s.robot_start.position);
+    const double along = way.x();
+    if (i % 3 == 0) EXPECT_NEAR(along, 0.0, 1e-9) << s.name;   // cross
+    if (i % 3 == 1) EXPECT_NEAR(along, -1.0, 1e-9) << s.name;  // against
+    if (i % 3 == 2) EXPECT_NEAR(along, 1.0, 1e-9) << s.name;   // follow
+    EXPECT_TRUE(check_scenario(s, s.name).empty()) << s.name;
+  }
+  // Tier low draws its windows from the sparse part, tier high from the dense part.
+  EXPECT_LT(set[0].crowd_tracks[0].window_start_s, 150.0);
+  EXPECT_GT(set[6].crowd_tracks[0].window_start_s, 150.0);
+  EXPECT_NE(set[6].description.find("density tier high"), std::string::npos) << set[6].description;
+  // The same seed gives the same scenarios.
+  EXPECT_EQ(scenario_text(generate_recorded(r, 4, 5)), scenario_text(set[5]));
+}
+
+TEST(RecordedGeneration, CliWritesScenariosBesideACopyOfTheTrackFile) {
+  const test::TempFolder folder("recorded_cli");
+  const auto tracks = folder.write("flow.txt", flow_rows());
+  const auto walls = folder.write("walls.json", "[[[-1, 0], [21, 0]], [[-1, 10], [21, 10]]]");
+  const auto out = folder.path() / "out";
+  const test::CliResult r = test::run_sfgm("generate recorded --tracks " + tracks.string() +
+                                           " --format trajnet --frame-rate 25 --count 3 --seed 2 --walls " +
+                                           walls.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out / "flow.txt"));
+  const Scenario s = load_scenario(out / "recorded_001.json");  // loads the copy beside it
+  ASSERT_TRUE(s.crowd_tracks[0].replay);
+  EXPECT_FALSE(s.crowd_tracks[0].replay->empty());
+  EXPECT_EQ(s.obstacles.size(), 2u);
+  const test::CliResult bad =
+      test::run_sfgm("generate recorded --tracks " + tracks.string() + " --format trajnet --frame-rate 25 --walls " +
+                     tracks.string() + " --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.out;
+}
+
+}  // namespace
+}  // namespace sfgm
