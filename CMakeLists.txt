@@ -10,6 +10,8 @@ option(SFGM_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang; implies
 option(SFGM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(SFGM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(SFGM_UNITY "Compile the json-heavy core directories and the CLI in unity batches (quicker clean builds)" ON)
+# The Python module `sfgm` (app/python): AUTO builds it when Python 3, pybind11 and numpy are found.
+set(SFGM_BUILD_PYTHON AUTO CACHE STRING "Build the sfgm Python module: AUTO (when pybind11 and numpy are found), ON or OFF")
 option(SFGM_PCH "Precompile the heavy third-party headers (Eigen, nlohmann-json, GoogleTest, ImGui) per target" ON)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -68,6 +70,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # pagmo2 (Debian libpagmo-dev): CMA-ES and the genetic algorithm of the tuned baseline.
 find_package(Pagmo REQUIRED)
+
+include(cmake/python.cmake)  # sets SFGM_PYTHON (the module is built) from SFGM_BUILD_PYTHON
 
 if(SFGM_BUILD_GUI)
   find_package(PkgConfig REQUIRED)

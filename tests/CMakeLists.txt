@@ -59,3 +59,13 @@ get_target_property(SFGM_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTOR
 list(GET SFGM_EIGEN_INCLUDES 0 SFGM_EIGEN_INCLUDE)
 add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_free_headers.sh ${CMAKE_CXX_COMPILER}
                                          ${PROJECT_SOURCE_DIR} ${SFGM_EIGEN_INCLUDE})
+
+# The Python module (app/python), with pytest, against Debian's python3 the module was built for.
+if(SFGM_PYTHON)
+  foreach(suite env sweep)
+    add_test(NAME python_${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SFGM_BIN=$<TARGET_FILE:sfgm>")
+  endforeach()
+endif()

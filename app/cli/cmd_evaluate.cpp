@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/evaluation_runner.hpp"
 #include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
@@ -44,6 +45,7 @@ struct EvaluateOptions {
   std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
   std::optional<double> correction_margin;
   std::string command;
+  EvaluationRunner runner;  // empty: evaluate()
 };
 
 // Method names of policy i: "ql-sfgm" / "tuned-fixed" with one policy; with several,
@@ -190,7 +192,8 @@ void evaluate_command(const EvaluateOptions& o) {
   config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
   const auto start = std::chrono::steady_clock::now();
   config.cancel = interrupt.flag();
-  const std::vector<TrialResult> trials = stop_if_cancelled([&] { return evaluate(scenarios, methods, config); });
+  const std::vector<TrialResult> trials = stop_if_cancelled(
+      [&] { return o.runner ? o.runner(scenarios, methods, config) : evaluate(scenarios, methods, config); });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<MethodSummary> summaries = summarise(trials);
 
@@ -239,8 +242,11 @@ void evaluate_command(const EvaluateOptions& o) {
 
 }  // namespace
 
-void add_evaluate_command(CLI::App& app) {
+void add_evaluate_command(CLI::App& app) { add_evaluate_command(app, {}); }
+
+void add_evaluate_command(CLI::App& app, EvaluationRunner runner) {
   auto o = std::make_shared<EvaluateOptions>();
+  o->runner = std::move(runner);
   auto* cmd = app.add_subcommand("evaluate", "Evaluate a policy and the baselines on the same trials");
   cmd->add_option("scenarios", o->scenarios, "Test scenario JSON files")->required()->check(CLI::ExistingFile);
   auto* one = cmd->add_option("--policy", o->policy, "Policy file from `sfgm train`")->check(CLI::ExistingFile);

@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/interrupt.hpp"
+#include "app/cli/scenario_arg.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const sfgm::cli::ScenarioRejected&) {
+    return 1;  // its problems are printed
   } catch (const sfgm::cli::Interrupted& e) {
     std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "sfgm: " << e.what() << "\n";  // after a progress bar
     return e.exit_code;

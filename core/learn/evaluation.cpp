@@ -73,21 +73,33 @@ TrialResult run_trial(const Scenario& scenario, const Method& method, int trial,
   return r;
 }
 
+std::size_t evaluation_size(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                            const EvaluationConfig& config) {
+  return scenarios.size() * methods.size() * static_cast<std::size_t>(config.trials);
+}
+
 std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
                                   const EvaluationConfig& config) {
+  return evaluate_trials(scenarios, methods, config, 0, evaluation_size(scenarios, methods, config));
+}
+
+std::vector<TrialResult> evaluate_trials(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                                         const EvaluationConfig& config, std::size_t begin, std::size_t end) {
   const auto plans = std::make_shared<PlanCache>();  // one global path per scenario, not per trial
   const std::size_t per_scenario = methods.size() * static_cast<std::size_t>(config.trials);
-  std::vector<TrialResult> results(scenarios.size() * per_scenario);
+  end = std::min(end, evaluation_size(scenarios, methods, config));
+  std::vector<TrialResult> results(end > begin ? end - begin : 0);
   parallel_for(
       results.size(), config.threads,
-      [&](std::size_t i) {
+      [&](std::size_t slot) {
+        const std::size_t i = begin + slot;
         const Scenario& s = scenarios[i / per_scenario];
         const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
         const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
         EpisodeConfig settings;
         settings.parameter_blend_time_s = config.parameter_blend_time_s;
         settings.plan_cache = plans;
-        results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
+        results[slot] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
       },
       config.cancel);
   return results;

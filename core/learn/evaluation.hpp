@@ -57,6 +57,12 @@ struct EvaluationConfig {
 // Every (scenario, method, trial); ordered by scenario, then method, then trial.
 std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
                                   const EvaluationConfig& config);
+// Slots [begin, end) of evaluate()'s result (of evaluation_size() in all), the same results:
+// a part of an evaluation run elsewhere (the Python module's Dask sweep).
+std::vector<TrialResult> evaluate_trials(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                                         const EvaluationConfig& config, std::size_t begin, std::size_t end);
+std::size_t evaluation_size(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
+                            const EvaluationConfig& config);
 // One trial on the calling thread.
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
                       EpisodeConfig config = {});  // scans are never recorded

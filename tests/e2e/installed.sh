@@ -19,6 +19,19 @@ test -f "$tmp/prefix/lib/sfgm/libsfgm_pagmo_tuning.so"
 "$tmp/prefix/bin/sfgm" train "$tmp/prefix/share/sfgm/scenarios/train_outdoor.json" --episodes 1 --tune-budget 4 \
     --tune-episodes 1 --quiet --out "$tmp/tuned.policy"
 grep -aq "CMA-ES (pagmo2)" "$tmp/tuned.policy"
+# The Python package, when built: PREFIX/lib/python3/dist-packages/sfgm (on Debian's path for the
+# prefixes /usr and /usr/local; here, a temporary prefix, through PYTHONPATH), finding the shipped
+# data and the tuning module under the prefix.
+if [[ -d $tmp/prefix/lib/python3/dist-packages/sfgm ]]; then
+  PYTHONPATH="$tmp/prefix/lib/python3/dist-packages" SFGM_DATA_DIR= SFGM_TUNING_MODULE= /usr/bin/python3 -c "
+import os, sfgm
+assert os.environ['SFGM_TUNING_MODULE'] == '$tmp/prefix/lib/sfgm/libsfgm_pagmo_tuning.so', os.environ['SFGM_TUNING_MODULE']
+assert os.environ['SFGM_DATA_DIR'] == '$tmp/prefix/share/sfgm', os.environ['SFGM_DATA_DIR']
+env = sfgm.GuideEnv('$tmp/prefix/share/sfgm/scenarios/test_narrow.json', max_steps=2)
+env.reset(seed=1)
+env.step(env.mid_levels())
+"
+fi
 if [[ -n $under_x && -x $tmp/prefix/bin/sfgm-studio ]] && { [[ -n ${DISPLAY:-} ]] || command -v xvfb-run >/dev/null; }; then
   # The default scenario comes from the install prefix; the screenshot shows it loaded (the
   # robot drawn where --info puts it, not merely a file: a blank frame fails gui_check).
