@@ -7,6 +7,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/evaluation_runner.hpp"
 #include "app/python/bindings.hpp"
+#include "app/python/evaluation_session.hpp"
 #include "app/python/trial_codec.hpp"
 
 namespace sfgm::py {
@@ -42,30 +43,6 @@ void run_cli(const std::vector<std::string>& args) {
   run_app(app, args);
 }
 
-// Ends the evaluate command once its trials are run (before anything is written).
-struct BatchDone {};
-
-// Slots [begin, end) of the evaluation `sfgm evaluate ARGS` makes, encoded (trial_codec.hpp).
-pyb::bytes evaluate_batch(const std::vector<std::string>& args, std::size_t begin, std::size_t end) {
-  std::string encoded;
-  bool ran = false;
-  CLI::App app{"sfgm"};
-  new_app(app);
-  cli::add_evaluate_command(app,
-                            [&](const std::vector<Scenario>& s, const std::vector<Method>& m,
-                                const EvaluationConfig& c) -> std::vector<TrialResult> {
-                              encoded = encode_trials(evaluate_trials(s, m, c, begin, end));
-                              ran = true;
-                              throw BatchDone{};
-                            });
-  try {
-    run_app(app, args);
-  } catch (const BatchDone&) {
-  }
-  if (!ran) throw pyb::value_error("sfgm evaluate: no trials were run");
-  return pyb::bytes(encoded);
-}
-
 // `sfgm evaluate ARGS` with its trials from `runner(n)`: a list of encoded batches that hold,
 // in order, all n trials of the evaluation.
 void evaluate_with(const std::vector<std::string>& args, const pyb::function& runner) {
@@ -96,7 +73,20 @@ void evaluate_with(const std::vector<std::string>& args, const pyb::function& ru
 
 void bind_cli(pyb::module_& m) {
   m.def("_run_cli", &run_cli, pyb::arg("args"), "Runs `sfgm ARGS...` (train or evaluate) in this process");
-  m.def("_evaluate_batch", &evaluate_batch, pyb::arg("args"), pyb::arg("begin"), pyb::arg("end"));
+  pyb::class_<EvaluationSession>(m, "_EvaluationSession")
+      .def(pyb::init<std::vector<std::string>>(), pyb::arg("args"), pyb::call_guard<pyb::gil_scoped_release>())
+      .def_property_readonly("size", &EvaluationSession::size)
+      .def(
+          "run",
+          [](EvaluationSession& s, std::size_t begin, std::size_t end) {
+            std::string encoded;
+            {
+              pyb::gil_scoped_release release;
+              encoded = s.run(begin, end);
+            }
+            return pyb::bytes(encoded);
+          },
+          pyb::arg("begin"), pyb::arg("end"));
   m.def("_evaluate_with", &evaluate_with, pyb::arg("args"), pyb::arg("runner"));
 }
 

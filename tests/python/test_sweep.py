@@ -26,6 +26,22 @@ def cli_evaluate(sfgm_bin, out):
     return written
 
 
+@pytest.fixture(scope="module")
+def expected(sfgm_bin, tmp_path_factory):
+    """`sfgm evaluate EVALUATE --out OUT`'s files, and OUT (now free for the other runs)."""
+    out = tmp_path_factory.mktemp("cli") / "report"
+    return cli_evaluate(sfgm_bin, out), out
+
+
+@pytest.fixture
+def local_client():
+    """A Dask cluster in this process, one worker thread: quick to start, for the tests that
+    need no worker processes."""
+    from distributed import Client
+    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=":0") as client:
+        yield client
+
+
 def sweep(*args):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([os.path.dirname(os.path.dirname(sfgm.__file__))] +
                                                       sys.path))
@@ -33,62 +49,65 @@ def sweep(*args):
                           timeout=240)
 
 
-def test_evaluate_call_writes_the_cli_s_files(sfgm_bin, tmp_path):
-    out = tmp_path / "report"
-    expected = cli_evaluate(sfgm_bin, out)
+def test_evaluate_call_writes_the_cli_s_files(expected):
+    files, out = expected
     result = sfgm.evaluate(*EVALUATE[:2], out=out, policy=POLICY, trials=2, seed=5)
-    assert files_of(out) == expected
+    assert files_of(out) == files
+    shutil.rmtree(out)
     assert len(result.trials) == 2 * 2 * 4 and result.trials[0]["method"] == "ql-sfgm"
     assert str(out / "trials.csv") in result.files
 
 
-def test_sweep_on_two_local_workers_writes_the_cli_s_files(sfgm_bin, tmp_path):
-    out = tmp_path / "report"
-    expected = cli_evaluate(sfgm_bin, out)
+def test_sweep_on_two_local_workers_writes_the_cli_s_files(expected):
+    files, out = expected
     done = sweep("evaluate", *EVALUATE, "--out", str(out), "--workers", "2", "--batch", "3")
     assert done.returncode == 0, done.stderr
-    assert files_of(out) == expected  # trials.csv, report.md, families.md, the figures
+    assert files_of(out) == files  # trials.csv, report.md, families.md, the figures
+    shutil.rmtree(out)
     assert "6/6 batches done" in done.stderr
     assert not os.path.exists(str(out) + ".sweep")
 
 
-def test_a_sweep_resumes_from_its_kept_tasks(sfgm_bin, tmp_path):
-    out = tmp_path / "report"
-    expected = cli_evaluate(sfgm_bin, out)
+def test_a_sweep_resumes_from_its_kept_tasks(expected, local_client, capfd):
+    files, out = expected
     from sfgm import sweep as module
-    # A first run that loses its tasks after the first three: the finished ones are kept.
+    own = module.split_arguments(["evaluate", "--batch", "3"])[2]
+    args = [*EVALUATE, "--out", str(out)]
     real = module.evaluate_task
-    calls = []
 
-    def flaky(args, inputs, begin, end):
-        calls.append(begin)
+    def flaky(args, inputs, key, begin, end):  # a first run whose worker is lost after three batches
         if begin >= 9:
             raise RuntimeError("worker lost")
-        return real(args, inputs, begin, end)
+        return real(args, inputs, key, begin, end)
 
-    from distributed import Client
-    own = module.split_arguments(["evaluate", "--batch", "3"])[2]
-    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
-        module.evaluate_task = flaky
+    for task in (flaky, real):
+        module.evaluate_task = task
         try:
-            with pytest.raises(RuntimeError, match="worker lost"):
-                module.sweep_evaluate(client, [*EVALUATE, "--out", str(out)], own, 1)
+            if task is flaky:
+                with pytest.raises(RuntimeError, match="worker lost"):
+                    module.sweep_evaluate(local_client, args, own, 1)
+                kept = sorted(f for f in os.listdir(str(out) + ".sweep") if f.endswith(".task"))
+                assert 1 <= len(kept) <= 3 and set(kept) <= {"000000-000003.task", "000003-000006.task",
+                                                             "000006-000009.task"}
+                assert not os.path.exists(out)
+                capfd.readouterr()
+            else:
+                module.sweep_evaluate(local_client, args, own, 1)
         finally:
             module.evaluate_task = real
-    kept = [f for f in os.listdir(str(out) + ".sweep") if f.endswith(".task")]
-    assert 1 <= len(kept) <= 3 and not os.path.exists(out)
-    done = sweep("evaluate", *EVALUATE, "--out", str(out), "--workers", "1", "--batch", "3")
-    assert done.returncode == 0, done.stderr
-    assert "(%d kept from an earlier run)" % len(kept) in done.stderr
-    assert files_of(out) == expected
+    assert "sweep: 6/6 batches done (%d kept from an earlier run)" % len(kept) in capfd.readouterr().err
+    assert files_of(out) == files and not os.path.exists(str(out) + ".sweep")
+    shutil.rmtree(out)
 
 
-def test_train_sweep_writes_each_seed_s_files(sfgm_bin, tmp_path):
+def test_train_sweep_writes_each_seed_s_files(sfgm_bin, tmp_path, local_client):
     args = [scenario("train_narrow.json"), "--episodes", "3", "--no-tune-baseline"]
     for s in (1, 2):
         run_cli(sfgm_bin, "train", *args, "--seed", str(s), "--out", str(tmp_path / ("cli.seed%d.policy" % s)))
-    done = sweep("train", *args, "--seeds", "1-2", "--out", str(tmp_path / "p.policy"), "--workers", "2")
-    assert done.returncode == 0, done.stderr
+    from sfgm import sweep as module
+    own = module.split_arguments(["train"])[2]
+    module.sweep_train(local_client, [*args, "--seeds", "1-2", "--out", str(tmp_path / "p.policy")], own, 1)
+    assert not os.path.exists(tmp_path / "p.policy.sweep")
     for s in (1, 2):
         for suffix in ("", ".curve.csv", ".curve.svg"):
             a = open(tmp_path / ("cli.seed%d.policy%s" % (s, suffix)), "rb").read()

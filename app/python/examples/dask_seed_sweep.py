@@ -35,7 +35,7 @@ def main():
     a = p.parse_args()
     text = open(a.scenario).read()  # sent to the workers: they need no copy of the file
     client = Client(a.scheduler) if a.scheduler else Client(
-        LocalCluster(n_workers=a.workers, threads_per_worker=1, dashboard_address=None))
+        LocalCluster(n_workers=a.workers, threads_per_worker=1, dashboard_address=":0"))
     futures = [client.submit(play, text, s, pol, pure=False) for s in range(a.seeds) for pol in ("mid", "random")]
     results = []
     for i, f in enumerate(as_completed(futures), 1):

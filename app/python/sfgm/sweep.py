@@ -17,6 +17,7 @@ import shutil
 import sys
 import tempfile
 import time
+import uuid
 
 from . import _sfgm
 
@@ -126,13 +127,29 @@ def publish(path, data):
 # ---- tasks (run on the workers) ---------------------------------------------------------------
 
 
-def evaluate_task(args, inputs, begin, end):
+class Sessions:
+    """This worker process's planned evaluation (one at a time), kept between the batches of a
+    sweep so a batch costs only its trials: a new command (another digest) replaces it."""
+
+    key, session = None, None
+
+    @classmethod
+    def get(cls, args, inputs, key):
+        if cls.key != key:
+            cls.session, cls.key = None, None
+            with tempfile.TemporaryDirectory(prefix="sfgm-sweep-") as tmp:
+                local = materialise(args, inputs, tmp)  # read while planning, not after
+                local = without(without(local, "--out"), "--threads")
+                cls.session = _sfgm._EvaluationSession(
+                    ["evaluate", *local, "--out", os.path.join(tmp, "out"), "--threads", "1"])
+            cls.key = key
+        return cls.session
+
+
+def evaluate_task(args, inputs, key, begin, end):
     """Trials [begin, end) of `sfgm evaluate ARGS`, encoded; one thread per task (a worker
     process runs one task at a time, the cluster gives the parallelism)."""
-    with tempfile.TemporaryDirectory(prefix="sfgm-sweep-") as tmp:
-        local = materialise(args, inputs, tmp)
-        local = without(without(local, "--out"), "--threads") + ["--out", os.path.join(tmp, "out"), "--threads", "1"]
-        return _sfgm._evaluate_batch(["evaluate", *local], begin, end)
+    return Sessions.get(args, inputs, key).run(begin, end)
 
 
 def train_task(args, inputs, seed, out_name):
@@ -216,10 +233,10 @@ def run_tasks(client, store, tasks, what):
     from distributed import as_completed
     results = {key: store.load(key) for key, *_ in tasks if store.has(key)}
     progress = Progress(what, len(tasks), len(results))
-    futures = {}
+    futures, run = {}, uuid.uuid4().hex[:8]  # a key of this run: a failed run's futures are not reused
     for key, fn, *args in tasks:
         if key not in results:
-            futures[client.submit(fn, *args, key="sfgm-%s-%s" % (what, key), pure=False)] = key
+            futures[client.submit(fn, *args, key="sfgm-%s-%s-%s" % (what, key, run), pure=False)] = key
     try:
         for future in as_completed(list(futures)):
             key = futures[future]
@@ -253,9 +270,10 @@ def sweep_evaluate(client, args, own, workers):
     def runner(n):
         batch = own.batch or max(1, -(-n // (8 * workers)))  # about 8 tasks per worker
         spans = [(b, min(n, b + batch)) for b in range(0, n, batch)]
-        store = Store(out.rstrip("/") + ".sweep", {"command": ["evaluate"] + args, "inputs": digest(inputs),
-                                                    "trials": n, "batch": batch})
-        tasks = [("%06d-%06d" % span, evaluate_task, args, shared, span[0], span[1]) for span in spans]
+        manifest = {"command": ["evaluate"] + args, "inputs": digest(inputs), "trials": n, "batch": batch}
+        store = Store(out.rstrip("/") + ".sweep", manifest)
+        key = hashlib.sha256(json.dumps(manifest).encode()).hexdigest()
+        tasks = [("%06d-%06d" % span, evaluate_task, args, shared, key, span[0], span[1]) for span in spans]
         results = run_tasks(client, store, tasks, "batches")
         runner.store = store
         return [results["%06d-%06d" % span] for span in spans]
@@ -320,7 +338,7 @@ def connect(own):
         client = Client(own.scheduler)
         return client, max(1, len(client.scheduler_info().get("workers", {})))
     workers = own.workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                            host="127.0.0.1")
     return Client(cluster), workers
 
