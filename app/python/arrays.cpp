@@ -66,6 +66,21 @@ std::vector<int> levels_from(const pyb::handle& action, std::size_t rows) {
 }
 
 ParameterLevels one_action(const pyb::handle& action) {
+  // The common case read in place: a numpy int64 vector of 12 (what action_space.sample and
+  // mid_levels() give).
+  if (pyb::isinstance<pyb::array_t<std::int64_t>>(action)) {
+    const auto a = pyb::reinterpret_borrow<pyb::array_t<std::int64_t>>(action);
+    if (a.ndim() == 1 && a.shape(0) == static_cast<pyb::ssize_t>(kParameterCount)) {
+      ParameterLevels levels{};
+      bool good = true;
+      for (std::size_t i = 0; i < kParameterCount; ++i) {
+        const std::int64_t v = a.at(static_cast<pyb::ssize_t>(i));
+        good = good && v >= 1 && v <= kLevelCount;
+        levels[i] = static_cast<int>(v);
+      }
+      if (good) return levels;
+    }
+  }
   const std::vector<int> l = levels_from(action, 0);
   ParameterLevels levels{};
   std::copy(l.begin(), l.end(), levels.begin());

@@ -1,6 +1,7 @@
 // _Episode: one GuideEpisode with numpy observations; sfgm.GuideEnv (sfgm/env.py) is the
 // Gymnasium-style class around it.
 #include <pybind11/stl.h>
+#include <time.h>
 
 #include "app/python/arrays.hpp"
 #include "app/python/bindings.hpp"
@@ -15,38 +16,46 @@ namespace pyb = pybind11;
 
 pyb::tuple vec(const Vec2& v) { return pyb::make_tuple(v.x(), v.y()); }
 
-pyb::dict reward_terms(const RewardTerms& r) {
+// The info dict's keys and status names, made once per env: a step then builds its dicts
+// without making a string.
+struct InfoKeys {
+  pyb::str status{"status"}, decisions{"decisions"}, time_s{"time_s"}, seed{"seed"}, reward_terms{"reward_terms"},
+      forces{"forces"}, trajectory_hash{"trajectory_hash"};
+  std::vector<pyb::str> reward_names, force_names, status_names;
+  InfoKeys() {
+    for (const char* n :
+         {"r_theta", "r_kappa", "r_h", "r_partner", "r_success", "r_turn", "r_lag", "paper_total", "total"})
+      reward_names.emplace_back(n);
+    for (const char* n : {"F_g", "F_kappa", "F_h", "F_nav", "F_rho", "F_alpha", "F_beta", "F_coord", "F_guide"})
+      force_names.emplace_back(n);
+    for (EpisodeStatus s : {EpisodeStatus::running, EpisodeStatus::success, EpisodeStatus::collision,
+                            EpisodeStatus::partner_lost, EpisodeStatus::timeout})
+      status_names.emplace_back(status_name(s));
+  }
+};
+
+// The terms of eq. 20 and the guide's, and their sums.
+pyb::dict reward_terms(const InfoKeys& k, const RewardTerms& r) {
   pyb::dict d;
-  d["r_theta"] = r.r_theta;
-  d["r_kappa"] = r.r_kappa;
-  d["r_h"] = r.r_h;
-  d["r_partner"] = r.r_partner;
-  d["r_success"] = r.r_success;
-  d["r_turn"] = r.r_turn;
-  d["r_lag"] = r.r_lag;
-  d["paper_total"] = r.paper_total();
-  d["total"] = r.total();
+  const double values[] = {r.r_theta, r.r_kappa, r.r_h,           r.r_partner, r.r_success,
+                           r.r_turn,  r.r_lag,   r.paper_total(), r.total()};
+  for (std::size_t i = 0; i < k.reward_names.size(); ++i) d[k.reward_names[i]] = pyb::float_(values[i]);
   return d;
 }
 
-pyb::dict force_terms(const ForceBreakdown& f) {
+// The forces of eq. 1-15 as (x, y) in N.
+pyb::dict force_terms(const InfoKeys& k, const ForceBreakdown& f) {
   pyb::dict d;
-  d["F_g"] = vec(f.F_g);
-  d["F_kappa"] = vec(f.F_kappa);
-  d["F_h"] = vec(f.F_h);
-  d["F_nav"] = vec(f.F_nav);
-  d["F_rho"] = vec(f.F_rho);
-  d["F_alpha"] = vec(f.F_alpha);
-  d["F_beta"] = vec(f.F_beta);
-  d["F_coord"] = vec(f.F_coord);
-  d["F_guide"] = vec(f.F_guide);
+  const Vec2* values[] = {&f.F_g,     &f.F_kappa, &f.F_h,     &f.F_nav,  &f.F_rho,
+                          &f.F_alpha, &f.F_beta,  &f.F_coord, &f.F_guide};
+  for (std::size_t i = 0; i < k.force_names.size(); ++i) d[k.force_names[i]] = vec(*values[i]);
   return d;
 }
 
 class PyEpisode {
  public:
-  PyEpisode(const pyb::object& scenario, const std::string& lrf, std::optional<int> max_steps)
-      : episode_(scenario_from(scenario), lrf_from(lrf), max_steps),
+  PyEpisode(const pyb::object& scenario, const std::string& lrf, std::optional<int> max_steps, bool record)
+      : episode_(scenario_from(scenario), lrf_from(lrf), max_steps, record),
         fields_(observation_fields(episode_.beam_count(), episode_.max_range_m())) {}
 
   pyb::tuple reset(std::optional<std::uint64_t> seed) {
@@ -93,29 +102,62 @@ class PyEpisode {
   pyb::dict info(const Frame* frame) const {
     const Episode& e = episode_.episode();
     pyb::dict d;
-    d["status"] = status_name(e.status());
-    d["decisions"] = e.decisions();
-    d["time_s"] = e.world().time_s();
-    d["seed"] = episode_.seed();
+    d[keys_.status] = keys_.status_names[static_cast<std::size_t>(e.status())];
+    d[keys_.decisions] = pyb::int_(e.decisions());
+    d[keys_.time_s] = pyb::float_(e.world().time_s());
+    d[keys_.seed] = pyb::int_(episode_.seed());
     if (frame) {
-      d["reward_terms"] = reward_terms(frame->reward);
-      d["forces"] = force_terms(frame->forces);
-      d["levels"] = frame->levels;
+      d[keys_.reward_terms] = reward_terms(keys_, frame->reward);
+      d[keys_.forces] = force_terms(keys_, frame->forces);
     }
-    if (episode_.over()) d["trajectory_hash"] = episode_.hash();
+    if (episode_.over())
+      if (const std::optional<std::uint64_t> h = episode_.hash()) d[keys_.trajectory_hash] = pyb::int_(*h);
     return d;
   }
 
   GuideEpisode episode_;
   std::vector<ObsField> fields_;
+  InfoKeys keys_;
 };
+
+// `sfgm bench`'s loop (app/cli/cmd_bench.cpp: mid levels, episodes of seeds 1, 2, ..., one
+// global path per scenario, no frames recorded) for `cpu_s` of this thread's CPU time; with
+// `as_run`, every frame recorded and each episode's trajectory_hash computed, as `sfgm run
+// --json` does. The references GuideEnv.step is measured against, in the same process and run.
+pyb::tuple bench_decisions(const pyb::object& scenario_arg, double cpu_s, bool as_run) {
+  const Scenario scenario = scenario_from(scenario_arg);
+  EpisodeConfig config;
+  config.record_frames = as_run;
+  config.plan_cache = std::make_shared<PlanCache>();
+  const Decision mid = Decision::of_levels(mid_levels());
+  const auto cpu_now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  long decisions = 0;
+  double used_s = 0.0;
+  std::uint64_t hashes = 0;  // kept, so the hashing is not optimised away
+  {
+    pyb::gil_scoped_release release;
+    const double start = cpu_now();
+    for (std::uint64_t seed = 1; cpu_now() - start < cpu_s; ++seed) {
+      Episode episode(scenario, seed, config);
+      for (; !episode.done(); ++decisions) episode.step(mid);
+      if (as_run) hashes ^= trajectory_hash(episode.trajectory());
+    }
+    used_s = cpu_now() - start;
+  }
+  return pyb::make_tuple(decisions, used_s, hashes);
+}
 
 }  // namespace
 
 void bind_env(pyb::module_& m) {
+  m.def("_bench_decisions", &bench_decisions, pyb::arg("scenario"), pyb::arg("cpu_s"), pyb::arg("as_run"));
   pyb::class_<PyEpisode>(m, "_Episode")
-      .def(pyb::init<const pyb::object&, const std::string&, std::optional<int>>(), pyb::arg("scenario"),
-           pyb::arg("lrf"), pyb::arg("max_steps"))
+      .def(pyb::init<const pyb::object&, const std::string&, std::optional<int>, bool>(), pyb::arg("scenario"),
+           pyb::arg("lrf"), pyb::arg("max_steps"), pyb::arg("record"))
       .def("reset", &PyEpisode::reset, pyb::arg("seed"))
       .def("step", &PyEpisode::step, pyb::arg("action"))
       .def("fields", &PyEpisode::fields)

@@ -15,8 +15,8 @@ namespace pyb = pybind11;
 class PyVector {
  public:
   PyVector(const pyb::list& scenarios, int n, std::uint64_t seed, int threads, const std::string& lrf,
-           std::optional<int> max_steps)
-      : episodes_(load(scenarios), n, seed, threads, lrf_from(lrf), max_steps) {}
+           std::optional<int> max_steps, bool record)
+      : episodes_(load(scenarios), n, seed, threads, lrf_from(lrf), max_steps, record) {}
 
   pyb::dict reset(std::optional<std::uint64_t> seed) {
     const ObsArrays obs = make_obs_arrays(episodes_.fields(), rows());
@@ -74,9 +74,9 @@ class PyVector {
 
 void bind_vector(pyb::module_& m) {
   pyb::class_<PyVector>(m, "_VectorEpisodes")
-      .def(pyb::init<const pyb::list&, int, std::uint64_t, int, const std::string&, std::optional<int>>(),
+      .def(pyb::init<const pyb::list&, int, std::uint64_t, int, const std::string&, std::optional<int>, bool>(),
            pyb::arg("scenarios"), pyb::arg("n"), pyb::arg("seed"), pyb::arg("threads"), pyb::arg("lrf"),
-           pyb::arg("max_steps"))
+           pyb::arg("max_steps"), pyb::arg("record"))
       .def("reset", &PyVector::reset, pyb::arg("seed"))
       .def("step", &PyVector::step, pyb::arg("actions"))
       .def_property_readonly("size", &PyVector::size)

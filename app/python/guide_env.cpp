@@ -6,10 +6,11 @@
 
 namespace sfgm::py {
 
-GuideEpisode::GuideEpisode(Scenario scenario, LrfMethod lrf, std::optional<int> max_steps)
+GuideEpisode::GuideEpisode(Scenario scenario, LrfMethod lrf, std::optional<int> max_steps, bool record)
     : scenario_(std::move(scenario)), max_steps_(max_steps), next_seed_(scenario_.seed) {
   if (max_steps_ && *max_steps_ < 1) throw std::invalid_argument("max_steps must be at least 1");
   config_.lrf_method = lrf;  // everything else as `sfgm run`: frames and scans recorded, hashed
+  config_.record_frames = record;
   // The episodes of one env share the scenario's global path (the same path either way).
   config_.plan_cache = std::make_shared<PlanCache>();
   // The observation's shape is the scenario's LRF: read once from a first episode.
@@ -40,6 +41,9 @@ StepEnd GuideEpisode::end() const {
   return e;
 }
 
-std::uint64_t GuideEpisode::hash() const { return episode_ ? trajectory_hash(episode_->trajectory()) : 0; }
+std::optional<std::uint64_t> GuideEpisode::hash() const {
+  if (!episode_ || !config_.record_frames) return std::nullopt;
+  return trajectory_hash(episode_->trajectory());
+}
 
 }  // namespace sfgm::py

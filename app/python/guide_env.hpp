@@ -24,7 +24,9 @@ struct StepEnd {
 class GuideEpisode {
  public:
   // max_steps: decisions after which an episode is truncated (none: the scenario's time limit only).
-  GuideEpisode(Scenario scenario, LrfMethod lrf, std::optional<int> max_steps);
+  // record: keep every frame, as `sfgm run` does, for the trajectory_hash (false: no hash, and
+  // no cost of recording and hashing).
+  GuideEpisode(Scenario scenario, LrfMethod lrf, std::optional<int> max_steps, bool record = true);
 
   // Starts the episode of `seed`; without one, the next seed of the sequence the last seeded
   // reset started (the scenario's seed before any): seed s, then s + 1, s + 2, ...
@@ -38,8 +40,8 @@ class GuideEpisode {
   std::uint64_t seed() const { return seed_; }
   StepEnd end() const;
   bool over() const { return end().terminated || end().truncated; }
-  // trajectory_hash of the episode so far (core/sim/trajectory.hpp).
-  std::uint64_t hash() const;
+  // trajectory_hash of the episode so far (core/sim/trajectory.hpp); none unless recording.
+  std::optional<std::uint64_t> hash() const;
   int beam_count() const { return beam_count_; }
   double max_range_m() const { return max_range_m_; }
 

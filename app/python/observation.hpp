@@ -19,14 +19,12 @@ struct ObsField {
   double low, high;  // bounds of every element (the Box space)
 };
 // The fields, in dict order, for an LRF of `beams` beams reaching `max_range_m`:
-//   state        x of eq. (17), Table I
-//   state_parts  x1..x6 of eq. (16)
-//   features     partner zone, movement, head, robot heading (segment index, -1 none), static
-//                and dynamic zones (bit k = s_k / d_k active)
-//   lrf          the ranges, m
-//   partner      rho m, alpha rad, beta rad (eq. 8-13), partner speed m/s
-//   robot        x m, y m, heading rad, vx m/s, vy m/s
-//   goal         x m, y m
+//   state     x of eq. (17), Table I
+//   features  x1..x6 of eq. (16), then the partner zone, movement and head and the robot heading
+//             (segment index, -1 none), the static and dynamic zones (bit k: s_k / d_k active)
+//   lrf       the ranges, m
+//   partner   rho m, alpha rad, beta rad (eq. 8-13), partner speed m/s
+//   robot     x m, y m, heading rad, vx m/s, vy m/s, and the goal's x m, y m
 std::vector<ObsField> observation_fields(int beams, double max_range_m);
 
 // Where each field's numbers go, in observation_fields order.

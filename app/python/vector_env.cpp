@@ -7,13 +7,13 @@ namespace sfgm::py {
 std::size_t element_bytes(ObsType t) { return t == ObsType::float32 ? 4 : 8; }
 
 VectorEpisodes::VectorEpisodes(const std::vector<Scenario>& scenarios, int n, std::uint64_t seed, int threads,
-                               LrfMethod lrf, std::optional<int> max_steps)
+                               LrfMethod lrf, std::optional<int> max_steps, bool record)
     : seed_(seed), episode_count_(static_cast<std::size_t>(std::max(n, 0)), 0), pool_(threads) {
   if (scenarios.empty()) throw std::invalid_argument("VectorEnv needs at least one scenario");
   if (n < 1) throw std::invalid_argument("VectorEnv needs n >= 1 episodes");
   episodes_.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
-    episodes_.emplace_back(scenarios[static_cast<std::size_t>(i) % scenarios.size()], lrf, max_steps);
+    episodes_.emplace_back(scenarios[static_cast<std::size_t>(i) % scenarios.size()], lrf, max_steps, record);
   for (const GuideEpisode& e : episodes_)
     if (e.beam_count() != episodes_.front().beam_count())
       throw std::invalid_argument("VectorEnv: scenario \"" + e.scenario().name + "\" has " +
@@ -59,7 +59,7 @@ void VectorEpisodes::step(const int* levels, const BatchBuffers& out) {
     out.final_seed[i] = 0;
     if (out.ended[i]) {
       fill_observation(e.episode().observation(), row(out.final_obs, i));
-      out.final_hash[i] = e.hash();
+      out.final_hash[i] = e.hash().value_or(0);
       out.final_seed[i] = e.seed();
       e.reset(seed_ + i + episode_count_[i] * n);
       ++episode_count_[i];

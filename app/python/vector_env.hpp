@@ -23,14 +23,14 @@ struct BatchBuffers {
   bool* truncated = nullptr;
   bool* ended = nullptr;                // row i's episode ended at this step (and was reset)
   std::int32_t* status = nullptr;       // EpisodeStatus of the episode that stepped
-  std::uint64_t* final_hash = nullptr;  // trajectory_hash of an ended episode, else 0
+  std::uint64_t* final_hash = nullptr;  // trajectory_hash of an ended episode (recording), else 0
   std::uint64_t* final_seed = nullptr;  // its seed, else 0
 };
 
 class VectorEpisodes {
  public:
   VectorEpisodes(const std::vector<Scenario>& scenarios, int n, std::uint64_t seed, int threads, LrfMethod lrf,
-                 std::optional<int> max_steps);
+                 std::optional<int> max_steps, bool record);
   int size() const { return static_cast<int>(episodes_.size()); }
   const std::vector<ObsField>& fields() const { return fields_; }
   // Resets every episode to its first seed of the sequence (or of `seed`, when given).

@@ -3,9 +3,11 @@ moves both sides alike). Not a test: the figures are read by people (docs/PYTHON
 
     PYTHONPATH=build/python /usr/bin/python3 tests/python/bench_python.py [--quick]
 
-1. GuideEnv.step (mid levels, from Python) against `sfgm bench` (the CLI's own decision loop,
-   nothing recorded) and against `sfgm run` (the same loop recording every frame, as GuideEnv
-   does for its trajectory_hash), on the same scenario, in decisions per second.
+1. GuideEnv.step (mid levels, from Python) against `sfgm bench`'s decision loop (nothing
+   recorded) and against the loop of `sfgm run --json` (every frame recorded, each episode's
+   trajectory_hash computed, as GuideEnv does), on the same scenario, in decisions per CPU
+   second of one process (robust on a busy machine), and in wall-clock decisions per second
+   against `sfgm bench` itself.
 2. VectorEnv of 4 episodes on 2 threads against 1 thread.
 3. python3 -m sfgm.sweep evaluate on a LocalCluster of 2 workers against
    sfgm evaluate --threads 2, the same arguments, wall time (cluster start included).
@@ -13,6 +15,7 @@ moves both sides alike). Not a test: the figures are read by people (docs/PYTHON
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -27,11 +30,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SFGM = os.environ.get("SFGM_BIN", os.path.join(ROOT, "build", "bin", "sfgm"))
 
 
-def env_rate(path, seconds):
-    env = sfgm.GuideEnv(path)
+def env_rate(path, seconds, clock=time.perf_counter, record=True):
+    env = sfgm.GuideEnv(path, record=record)
     mid = env.mid_levels()
-    steps, start, seed = 0, time.perf_counter(), 1
-    while time.perf_counter() - start < seconds:
+    steps, start, seed = 0, clock(), 1
+    while clock() - start < seconds:
         env.reset(seed=seed)
         seed += 1
         done = False
@@ -39,7 +42,21 @@ def env_rate(path, seconds):
             _, _, terminated, truncated, _ = env.step(mid)
             steps += 1
             done = terminated or truncated
-    return steps / (time.perf_counter() - start)
+    return steps / (clock() - start)
+
+
+def cpu_rates(path, seconds, rounds):
+    """Decisions per CPU second of GuideEnv.step and of `sfgm bench`'s own loop (without and with
+    frames recorded), interleaved in one process: the best round of each."""
+    best = {"GuideEnv.step": 0.0, "sfgm bench loop": 0.0, "sfgm run loop (frames, hash)": 0.0}
+    for _ in range(rounds):
+        best["GuideEnv.step"] = max(best["GuideEnv.step"], env_rate(path, seconds, time.process_time))
+        best["GuideEnv.step, record=False"] = max(best.get("GuideEnv.step, record=False", 0.0),
+                                                  env_rate(path, seconds, time.process_time, record=False))
+        for name, as_run in (("sfgm bench loop", False), ("sfgm run loop (frames, hash)", True)):
+            decisions, cpu, _ = sfgm._sfgm._bench_decisions(path, seconds, as_run)
+            best[name] = max(best[name], decisions / cpu)
+    return best
 
 
 def bench_rate(path, seconds):
@@ -49,13 +66,13 @@ def bench_rate(path, seconds):
     return entry.get("decisions_per_s") or entry.get("steps_per_s"), entry
 
 
-def run_rate(path, episodes):
-    decisions, start = 0, time.perf_counter()
-    for seed in range(1, episodes + 1):
-        out = subprocess.run([SFGM, "run", path, "--seed", str(seed), "--json"], capture_output=True, text=True,
-                             check=True).stdout
-        decisions += json.loads(out)["frames"] - 1
-    return decisions / (time.perf_counter() - start)
+def vector_rates(paths, seconds, rounds):
+    """Best wall-clock steps/s of VectorEnv(4) on 1 and on 2 threads, alternated."""
+    best = {1: 0.0, 2: 0.0}
+    for _ in range(rounds):
+        for threads in (1, 2):
+            best[threads] = max(best[threads], vector_rate(paths, threads, seconds))
+    return best
 
 
 def vector_rate(paths, threads, seconds):
@@ -70,20 +87,24 @@ def vector_rate(paths, threads, seconds):
 
 
 def evaluate_times(args):
+    """(CLI wall s, its trials' s, sweep wall s, its trials' s, files identical)."""
     tmp = tempfile.mkdtemp(prefix="sfgm-bench-")
     out = os.path.join(tmp, "report")
     start = time.perf_counter()
-    subprocess.run([SFGM, "evaluate", *args, "--threads", "2", "--out", out], check=True, capture_output=True)
-    cli = time.perf_counter() - start
+    cli = subprocess.run([SFGM, "evaluate", *args, "--threads", "2", "--out", out], check=True,
+                         capture_output=True, text=True).stdout
+    cli_s = time.perf_counter() - start
+    cli_trials_s = float(re.search(r"trials in ([0-9.]+) s wall", cli).group(1))
     expected = {f: open(os.path.join(out, f), "rb").read() for f in os.listdir(out)}
     shutil.rmtree(out)
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "sfgm.sweep", "evaluate", *args, "--out", out, "--workers", "2"],
-                   check=True, capture_output=True)
-    dask = time.perf_counter() - start
+    done = subprocess.run([sys.executable, "-m", "sfgm.sweep", "evaluate", *args, "--out", out, "--workers", "2"],
+                          check=True, capture_output=True, text=True)
+    dask_s = time.perf_counter() - start
+    dask_trials_s = float(re.findall(r"batches done .*, ([0-9.]+) s", done.stderr)[-1])
     same = expected == {f: open(os.path.join(out, f), "rb").read() for f in os.listdir(out)}
     shutil.rmtree(tmp)
-    return cli, dask, same
+    return cli_s, cli_trials_s, dask_s, dask_trials_s, same
 
 
 def main():
@@ -91,23 +112,29 @@ def main():
     p.add_argument("--quick", action="store_true")
     p.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "test_indoor.json"))
     a = p.parse_args()
-    s = 2 if a.quick else 6
+    s, rounds = (1, 2) if a.quick else (2, 4)
     print("load average before: %.1f %.1f %.1f" % os.getloadavg())
-    py = env_rate(a.scenario, s)
-    cli, entry = bench_rate(a.scenario, s)
-    run = run_rate(a.scenario, 2 if a.quick else 5)
-    print(f"GuideEnv.step         {py:9.0f} decisions/s")
-    print(f"sfgm bench            {cli:9.0f} decisions/s  -> GuideEnv {100 * py / cli:.0f} %")
-    print(f"sfgm run (recording)  {run:9.0f} decisions/s  -> GuideEnv {100 * py / run:.0f} %")
+    rates = cpu_rates(a.scenario, s, rounds)
+    ref = rates["sfgm bench loop"]
+    for name, rate in rates.items():
+        print(f"{name:34s} {rate:9.0f} decisions per CPU s  ({100 * rate / ref:.0f} % of sfgm bench's loop)")
+    wall = env_rate(a.scenario, s)
+    cli, _ = bench_rate(a.scenario, 2 * s)
+    print(f"wall clock: GuideEnv.step {wall:.0f} decisions/s, sfgm bench {cli:.0f} decisions/s ({100 * wall / cli:.0f} %)")
     paths = [os.path.join(ROOT, "scenarios", n) for n in ("test_indoor.json", "test_narrow.json")]
-    one, two = vector_rate(paths, 1, s), vector_rate(paths, 2, s)
-    print(f"VectorEnv(4) 1 thread {one:9.0f} steps/s, 2 threads {two:.0f} steps/s -> {two / one:.2f}x")
-    trials = "3" if a.quick else "8"
-    args = [os.path.join(ROOT, "scenarios", n) for n in ("test_indoor.json", "test_outdoor.json", "test_narrow.json")]
-    args += ["--policy", os.path.join(ROOT, "assets", "ql-sfgm.policy"), "--trials", trials, "--seed", "1"]
-    cli_s, dask_s, same = evaluate_times(args)
-    print(f"evaluate {trials} trials x 3 scenarios x 4 methods: sfgm evaluate --threads 2 {cli_s:.1f} s, "
-          f"sweep on 2 workers {dask_s:.1f} s -> {100 * (dask_s / cli_s - 1):+.0f} %, files identical: {same}")
+    v = vector_rates(paths, s, rounds)
+    print(f"VectorEnv(4): 1 thread {v[1]:.0f} steps/s, 2 threads {v[2]:.0f} steps/s -> {v[2] / v[1]:.2f}x")
+    folder = os.path.join(ROOT, "scenarios", "validation")
+    scenarios = sorted(os.path.join(folder, f) for f in os.listdir(folder))[:(12 if a.quick else 70)]
+    trials = "2" if a.quick else "3"
+    args = scenarios + ["--policy", os.path.join(ROOT, "assets", "ql-sfgm.policy"), "--trials", trials, "--seed", "1"]
+    cli_s, cli_t, dask_s, dask_t, same = evaluate_times(args)
+    n = len(scenarios) * 4 * int(trials)
+    print(f"evaluate {n} trials ({len(scenarios)} validation scenarios x 4 methods x {trials}):")
+    print(f"  sfgm evaluate --threads 2: {cli_s:.1f} s wall, trials {cli_t:.1f} s ({n / cli_t:.1f} trials/s)")
+    print(f"  sfgm.sweep, 2 local workers: {dask_s:.1f} s wall (cluster start and stop included), trials "
+          f"{dask_t:.1f} s ({n / dask_t:.1f} trials/s) -> trials {100 * (dask_t / cli_t - 1):+.0f} %, "
+          f"wall {100 * (dask_s / cli_s - 1):+.0f} %; files identical: {same}")
     print("load average after: %.1f %.1f %.1f" % os.getloadavg())
 
 

@@ -26,7 +26,7 @@ def run(env, actions, seed):
 
 def test_signatures_follow_gymnasium():
     init = inspect.signature(sfgm.GuideEnv.__init__).parameters
-    assert list(init) == ["self", "scenario", "lrf", "max_steps"]
+    assert list(init) == ["self", "scenario", "lrf", "max_steps", "record"]
     assert init["lrf"].kind is inspect.Parameter.KEYWORD_ONLY and init["lrf"].default == "analytic"
     assert init["max_steps"].kind is inspect.Parameter.KEYWORD_ONLY and init["max_steps"].default is None
     reset = inspect.signature(sfgm.GuideEnv.reset).parameters
@@ -38,7 +38,7 @@ def test_spaces_describe_the_observations_and_actions():
     env = sfgm.GuideEnv(NARROW)
     obs, info = env.reset(seed=3)
     space = env.observation_space
-    assert list(obs) == list(space.keys()) == ["state", "state_parts", "features", "lrf", "partner", "robot", "goal"]
+    assert list(obs) == list(space.keys()) == ["state", "features", "lrf", "partner", "robot"]
     for key, value in obs.items():
         assert isinstance(value, np.ndarray)
         assert value.dtype == space[key].dtype and value.shape == space[key].shape, key
@@ -64,7 +64,7 @@ def test_a_step_reports_the_reward_terms_and_forces():
         terms["r_theta"] + terms["r_kappa"] + terms["r_h"] + terms["r_partner"] + terms["r_success"]
         + terms["r_turn"] + terms["r_lag"])
     assert set(info["forces"]) >= {"F_g", "F_kappa", "F_h", "F_rho", "F_alpha", "F_beta", "F_guide"}
-    assert info["levels"] == [13] * 12 and info["decisions"] == 1
+    assert info["decisions"] == 1 and info["status"] == "running"
     assert not terminated and not truncated and "trajectory_hash" not in info
 
 
@@ -129,6 +129,14 @@ def test_a_bad_scenario_raises_with_the_located_message(tmp_path):
         sfgm.GuideEnv(doc)
     with pytest.raises(sfgm.FileError, match="nothing_here.json"):
         sfgm.GuideEnv(tmp_path / "nothing_here.json")
+
+
+def test_without_recording_the_same_episode_has_no_hash():
+    levels = lambda k: np.full(12, 9)
+    a = run(sfgm.GuideEnv(NARROW, record=False), levels, seed=6)
+    b = run(sfgm.GuideEnv(NARROW), levels, seed=6)
+    assert "trajectory_hash" not in a[2] and "trajectory_hash" in b[2]
+    assert a[1] == b[1] and all(np.array_equal(x["robot"], y["robot"]) for x, y in zip(a[0], b[0]))
 
 
 def test_a_scenario_dict_plays_as_its_file():

@@ -11,20 +11,23 @@ class GuideEnv:
         scenario raises sfgm.FileError (a ValueError) naming the file, the place and the problem.
     lrf: "analytic" (default) or "box2d", the LRF scan (as `sfgm run --lrf-reference`).
     max_steps: decisions after which an episode is truncated (None: the scenario's time limit).
+    record: keep every frame, as `sfgm run` does, for info["trajectory_hash"] (default). False
+        skips the recording and the hash (FNV-1a over every frame's LRF ranges, most of the cost
+        of a step beyond the simulation): the same episodes, no trajectory_hash.
 
     action: 12 integer levels 1..25 in parameter_names() order (Table II); mid_levels() is the
         fixed-parameter default of `sfgm run`.
     reward: the step reward (eq. 19-20 plus the guide terms; info["reward_terms"] has each term).
     terminated: success, collision or partner lost; truncated: the time limit or max_steps.
-    info["trajectory_hash"] (once the episode is over) is `sfgm run --json`'s trajectory_hash for
-    the same scenario, seed and levels, bit for bit.
+    info["trajectory_hash"] (once the episode is over, when recording) is `sfgm run --json`'s
+    trajectory_hash for the same scenario, seed and levels, bit for bit.
     """
 
     metadata = {"render_modes": []}
     render_mode = None
 
-    def __init__(self, scenario, *, lrf="analytic", max_steps=None):
-        self._episode = _sfgm._Episode(scenario, lrf, max_steps)
+    def __init__(self, scenario, *, lrf="analytic", max_steps=None, record=True):
+        self._episode = _sfgm._Episode(scenario, lrf, max_steps, record)
         self.observation_space = spaces.observation_space(self._episode.fields())
         self.action_space = spaces.action_space()
         self.max_steps = max_steps
@@ -70,7 +73,7 @@ class GuideEnv:
         return False
 
 
-def gymnasium_env(scenario, *, lrf="analytic", max_steps=None):
+def gymnasium_env(scenario, *, lrf="analytic", max_steps=None, record=True):
     """The same environment as a gymnasium.Env subclass with gymnasium spaces (a Dict of Box
     observations, a Box action of 12 int64 levels 1..25). Raises ImportError when gymnasium is
     not installed."""
@@ -80,7 +83,7 @@ def gymnasium_env(scenario, *, lrf="analytic", max_steps=None):
         metadata = {"render_modes": []}
 
         def __init__(self):
-            self._env = GuideEnv(scenario, lrf=lrf, max_steps=max_steps)
+            self._env = GuideEnv(scenario, lrf=lrf, max_steps=max_steps, record=record)
             self.observation_space = gymnasium.spaces.Dict({
                 k: gymnasium.spaces.Box(s.low, s.high, s.shape, s.dtype)
                 for k, s in self._env.observation_space.items()})

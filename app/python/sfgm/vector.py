@@ -16,17 +16,18 @@ class VectorEnv:
     Auto-reset: an episode that ends is reset at once; its row of obs is then the new episode's
     first observation, and info holds, for the rows where info["_final_observation"] is True,
     info["final_observation"] (the ended episode's last observation), info["trajectory_hash"]
-    and info["seed"] (0 elsewhere). info["status"] indexes sfgm.STATUS_NAMES.
+    and info["seed"] (0 elsewhere; the hash 0 also without recording, record=False as GuideEnv's).
+    info["status"] indexes sfgm.STATUS_NAMES.
     """
 
-    def __init__(self, scenarios, n, seed=0, *, threads=None, lrf="analytic", max_steps=None):
+    def __init__(self, scenarios, n, seed=0, *, threads=None, lrf="analytic", max_steps=None, record=True):
         if isinstance(scenarios, (str, os.PathLike, dict)):
             scenarios = [scenarios]
         threads = threads if threads is not None else min(n, os.cpu_count() or 1)
-        self._episodes = _sfgm._VectorEpisodes(list(scenarios), n, seed, threads, lrf, max_steps)
+        self._episodes = _sfgm._VectorEpisodes(list(scenarios), n, seed, threads, lrf, max_steps, record)
         self.num_envs = n
         self.threads = self._episodes.threads
-        probe = _sfgm._Episode(scenarios[0], lrf, max_steps)
+        probe = _sfgm._Episode(scenarios[0], lrf, max_steps, False)
         self.single_observation_space = spaces.observation_space(probe.fields())
         self.single_action_space = spaces.action_space()
         self.observation_space = spaces.observation_space(probe.fields(), batch=n)
