@@ -62,3 +62,13 @@ add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_f
 
 # The layers of core: no folder of core includes one above it (docs/ARCHITECTURE.md).
 add_test(NAME core_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/core_layers.sh ${PROJECT_SOURCE_DIR})
+
+# The Python module (app/python), with pytest, against Debian's python3 the module was built for.
+if(SFGM_PYTHON)
+  foreach(suite env sweep)
+    add_test(NAME python_${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SFGM_BIN=$<TARGET_FILE:sfgm>")
+  endforeach()
+endif()
