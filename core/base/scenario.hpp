@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/base/crowd_tracks.hpp"
 #include "core/base/vec2.hpp"
 
 namespace sfgm {
@@ -114,6 +115,8 @@ struct Scenario {
   // Version 3: the difficulty tier of a generated scenario ("medium", "hard", "stress";
   // empty = none, as in every version 1 and 2 file). Only reports read it.
   std::string tier;
+  // Version 3: recorded people replayed without reacting (docs/SCENARIO.md, "Recorded crowds").
+  std::vector<CrowdTracks> crowd_tracks;
 };
 
 }  // namespace sfgm

@@ -240,6 +240,8 @@ Scenario draw_family(ScenarioFamily family, Draw& d, const TierSpec& tier) {
       return outdoor(d);
     case ScenarioFamily::narrow:
       return narrow(d, tier);
+    case ScenarioFamily::recorded:
+      break;  // drawn from a track file (recorded_episodes.cpp); generate_scenario refuses it
   }
   return corridor(d, tier);
 }

@@ -52,6 +52,8 @@ std::string_view family_name(ScenarioFamily family) {
       return "outdoor";
     case ScenarioFamily::narrow:
       return "narrow";
+    case ScenarioFamily::recorded:
+      return "recorded";
   }
   return "corridor";
 }
@@ -65,11 +67,15 @@ std::optional<ScenarioFamily> family_from_name(std::string_view name) {
 std::optional<ScenarioFamily> family_of(const std::string& scenario_name) {
   const std::size_t underscore = scenario_name.rfind('_');
   if (underscore == std::string::npos) return std::nullopt;
-  return family_from_name(std::string_view(scenario_name).substr(0, underscore));
+  const std::string_view stem = std::string_view(scenario_name).substr(0, underscore);
+  if (stem == family_name(ScenarioFamily::recorded)) return ScenarioFamily::recorded;
+  return family_from_name(stem);
 }
 
 Scenario generate_scenario(ScenarioFamily family, std::uint64_t seed, int index, const GeneratorLimits& limits,
                            Tier tier) {
+  if (family == ScenarioFamily::recorded)
+    throw std::runtime_error("recorded episodes are drawn from a track file: sfgm generate recorded --tracks FILE");
   char name[64];
   const std::string family_text(family_name(family));
   if (tier == Tier::easy)
