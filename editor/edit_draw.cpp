@@ -58,6 +58,16 @@ void draw_edit_scene(DebugDraw& d, const EditorSession& session, const EditView&
            palette.goal);
   d.point(s.goal.position, 6.0f, palette.goal);
 
+  // Recorded crowds (format 3): each replayed track as the window plays it, where it starts.
+  for (const CrowdTracks& c : s.crowd_tracks) {
+    if (!c.replay) continue;
+    const Color track{palette.replayed.r, palette.replayed.g, palette.replayed.b, 0.35f};
+    for (const ReplayTrack& t : *c.replay) {
+      polyline(d, t.position, false, track);
+      d.circle(t.position.front(), c.radius_m, track, palette.replayed);
+    }
+  }
+
   // People, their routes and waypoints.
   for (const PersonSpec& p : s.people) {
     if (!p.waypoints.empty()) {

@@ -276,6 +276,10 @@ void draw_edit_scenario_fields(editor::EditorSession& s) {
   if (ImGui::IsItemDeactivatedAfterEdit()) s.commit();
   ImGui::EndTable();
   ImGui::TextDisabled("%zu obstacles, %zu people", sc.obstacles.size(), sc.people.size());
+  // Recorded crowds (format 3): shown on the map (routes layer), kept as they are on saving.
+  for (const CrowdTracks& c : sc.crowd_tracks)
+    ImGui::TextDisabled("recorded: %s, %zu people, window [%g, %g] s", c.file.c_str(), c.replay ? c.replay->size() : 0,
+                        c.window_start_s, c.window_end_s);
 }
 
 }  // namespace sfgm::studio

@@ -105,11 +105,15 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   std::snprintf(buf, sizeof buf, "rho %.2f m  alpha %.0f deg  beta %.0f deg", frame.partner_features.rho_m,
                 frame.partner_features.alpha_rad * 180.0 / kPi, frame.partner_features.beta_rad * 180.0 / kPi);
   show(frame.partner.position, frame.partner.radius_m, "partner", buf);
+  // Replayed people (recorded crowds) come last in `people`: named by their file's track id.
+  const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
     const AgentState& p = frame.people[i];
-    const std::string name = i < scenario.people.size() && !scenario.people[i].name.empty()
-                                 ? scenario.people[i].name
-                                 : "person " + std::to_string(i);
+    if (i >= first_replayed && p.position.x() > scenario.bounds.max.x() + 500.0) continue;  // out of the scene
+    const std::string name =
+        i >= first_replayed ? "track " + std::to_string(frame.track_ids[i - first_replayed]) + " (recorded)"
+        : i < scenario.people.size() && !scenario.people[i].name.empty() ? scenario.people[i].name
+                                                                         : "person " + std::to_string(i);
     std::snprintf(buf, sizeof buf, "%.2f m/s  %.2f m from the robot", p.velocity.norm(),
                   (p.position - frame.robot.position).norm());
     show(p.position, p.radius_m, name, buf);

@@ -75,6 +75,9 @@ void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, Tra
 int draw_kept_training_episodes(const std::vector<std::shared_ptr<const TrainingRecording>>& kept,
                                 std::size_t kept_bytes, bool training_active);
 // Timeline over `frame_count` frames; `trajectory` (may be null) gives times and events.
+// "   track time 212.3 s of [200, 260]" for a scenario with recorded crowds (format 3): the
+// window the timeline plays; "" without.
+std::string replay_window_text(const Scenario& scenario, double time_s);
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
                    StepController& steps, Actions& actions, const std::string& label);
 // The F1 help lists `rows` (from the action table, so it always matches the keys).

@@ -117,6 +117,17 @@ void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& v
   }
 }
 
+std::string replay_window_text(const Scenario& scenario, double time_s) {
+  std::string text;
+  char buf[96];
+  for (const CrowdTracks& c : scenario.crowd_tracks) {
+    std::snprintf(buf, sizeof buf, "   track time %.1f s of [%g, %g]", c.window_start_s + time_s, c.window_start_s,
+                  c.window_end_s);
+    text += buf;
+  }
+  return text;
+}
+
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
                    StepController& steps, Actions& actions, const std::string& label) {
   const int last = frame_count > 0 ? static_cast<int>(frame_count) - 1 : 0;

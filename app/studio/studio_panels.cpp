@@ -92,7 +92,8 @@ void Studio::frame_panels() {
       if (edit_->active())
         edit_->draw_status_bar(camera_);
       else
-        draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_, s.label);
+        draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_,
+                      s.label + replay_window_text(*s.scenario, s.frame->time_s));
     }
     ImGui::End();
   }

@@ -175,6 +175,11 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
   }
 
   if (layers.routes) {
+    // The recorded crowds' tracks, as the window plays them.
+    for (const CrowdTracks& c : scenario.crowd_tracks)
+      if (c.replay)
+        for (const ReplayTrack& t : *c.replay)
+          draw_polyline(draw, t.position, false, with_alpha(palette.replayed, 0.25f));
     const Color route = with_alpha(palette.person, 0.35f);
     for (const PersonSpec& person : scenario.people) {
       if (person.kind != PersonKind::route || person.waypoints.empty()) continue;
@@ -195,7 +200,8 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
     const SceneHistory h{history.frames, end};
     const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
     const double step = 4.0 * px;
-    for (std::size_t i = 0; i < frame.people.size(); ++i)
+    // Not the replayed people's (they enter from and leave to a parking place far away).
+    for (std::size_t i = 0; i + frame.track_ids.size() < frame.people.size(); ++i)
       draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
     draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
     draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
@@ -204,10 +210,17 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
   if (layers.lrf) draw_lrf(draw, frame.scan, view.lrf_ray_stride, px, palette);
 
   if (layers.people) {
-    for (const AgentState& person : frame.people) {
-      draw.circle(person.position, person.radius_m, with_alpha(palette.person, 0.85f), palette.person);
+    // Replayed people (the last track_ids.size()) in their own colour, hollow: they follow a
+    // recording and react to nobody.
+    const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
+    for (std::size_t i = 0; i < frame.people.size(); ++i) {
+      const AgentState& person = frame.people[i];
+      const bool replayed = i >= first_replayed;
+      const Color c = replayed ? palette.replayed : palette.person;
+      draw.circle(person.position, person.radius_m, with_alpha(c, replayed ? 0.30f : 0.85f), c);
+      if (replayed) draw.point(person.position, 3.0f, c);
       if (person.velocity.norm() > 0.05)
-        draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(palette.person, 0.8f));
+        draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(c, 0.8f));
     }
   }
 
