@@ -2,7 +2,10 @@
 # whose ABI and site-packages differ), its development headers, pybind11 and numpy.
 # SFGM_PYTHON is ON when the module is built.
 set(SFGM_PYTHON OFF)
-if(NOT SFGM_BUILD_PYTHON STREQUAL "OFF")
+if(SFGM_SANITIZE AND SFGM_BUILD_PYTHON STREQUAL "AUTO")
+  # python3 cannot load a module built with AddressSanitizer unless the runtime is preloaded.
+  message(STATUS "Python module sfgm: not built with the sanitizers (SFGM_BUILD_PYTHON=ON forces it)")
+elseif(NOT SFGM_BUILD_PYTHON STREQUAL "OFF")
   if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the sfgm module is built for and tested with")
   endif()
