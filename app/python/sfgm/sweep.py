@@ -127,6 +127,16 @@ def publish(path, data):
 # ---- tasks (run on the workers) ---------------------------------------------------------------
 
 
+def relax_malloc_trim():
+    """Undo the nanny's MALLOC_TRIM_THRESHOLD_=65536 (Dask's default for worker processes) in
+    this process: with it glibc hands memory back after nearly every episode, and the trials run
+    about 1.7x slower (measured: `sfgm evaluate` 8.6 s against 5.2 s with the default)."""
+    if os.environ.get("MALLOC_TRIM_THRESHOLD_") and not getattr(relax_malloc_trim, "done", False):
+        import ctypes
+        ctypes.CDLL("libc.so.6").mallopt(-1, 64 << 20)  # M_TRIM_THRESHOLD: 64 MiB
+        relax_malloc_trim.done = True
+
+
 class Sessions:
     """This worker process's planned evaluation (one at a time), kept between the batches of a
     sweep so a batch costs only its trials: a new command (another digest) replaces it."""
@@ -135,6 +145,7 @@ class Sessions:
 
     @classmethod
     def get(cls, args, inputs, key):
+        relax_malloc_trim()
         if cls.key != key:
             cls.session, cls.key = None, None
             with tempfile.TemporaryDirectory(prefix="sfgm-sweep-") as tmp:
@@ -155,6 +166,7 @@ def evaluate_task(args, inputs, key, begin, end):
 def train_task(args, inputs, seed, out_name):
     """`sfgm train ARGS --seed SEED --out OUT_NAME` in a scratch folder: {suffix: bytes} of the
     files it wrote (the policy, its curves, its validation)."""
+    relax_malloc_trim()
     with tempfile.TemporaryDirectory(prefix="sfgm-sweep-") as tmp:
         local = materialise(args, inputs, tmp)
         out = os.path.join(tmp, "out", out_name)
@@ -333,7 +345,11 @@ def sweep_train(client, args, own, workers):
 
 def connect(own):
     """(client, worker count): the --scheduler's cluster, or a LocalCluster here."""
+    import dask
     from distributed import Client, LocalCluster
+    # The workers' statistical profiler samples every thread 100 times a second: CPU the trials
+    # need, for a dashboard nobody reads here.
+    dask.config.set({"distributed.worker.profile.enabled": False})
     if own.scheduler:
         client = Client(own.scheduler)
         return client, max(1, len(client.scheduler_info().get("workers", {})))
