@@ -6,7 +6,7 @@ set(SFGM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set_target_properties(sfgm_core sfgm_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(_sfgm module.cpp bind_env.cpp bind_vector.cpp bind_cli.cpp arrays.cpp guide_env.cpp
-                    observation.cpp vector_env.cpp batch_pool.cpp trial_codec.cpp evaluation_session.cpp)
+                    observation.cpp vector_env.cpp batch_pool.cpp trial_codec.cpp planned_evaluation.cpp)
 target_link_libraries(_sfgm PRIVATE sfgm_cli sfgm_core)
 set_target_properties(_sfgm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SFGM_PYTHON_DIR}/sfgm)
 # pybind11's own headers warn under our -Wold-style-cast/-Wshadow: theirs, not ours.

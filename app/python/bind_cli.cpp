@@ -7,7 +7,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/evaluation_runner.hpp"
 #include "app/python/bindings.hpp"
-#include "app/python/evaluation_session.hpp"
+#include "app/python/planned_evaluation.hpp"
 #include "app/python/trial_codec.hpp"
 
 namespace sfgm::py {
@@ -73,12 +73,12 @@ void evaluate_with(const std::vector<std::string>& args, const pyb::function& ru
 
 void bind_cli(pyb::module_& m) {
   m.def("_run_cli", &run_cli, pyb::arg("args"), "Runs `sfgm ARGS...` (train or evaluate) in this process");
-  pyb::class_<EvaluationSession>(m, "_EvaluationSession")
+  pyb::class_<PlannedEvaluation>(m, "_PlannedEvaluation")
       .def(pyb::init<std::vector<std::string>>(), pyb::arg("args"), pyb::call_guard<pyb::gil_scoped_release>())
-      .def_property_readonly("size", &EvaluationSession::size)
+      .def_property_readonly("size", &PlannedEvaluation::size)
       .def(
           "run",
-          [](EvaluationSession& s, std::size_t begin, std::size_t end) {
+          [](PlannedEvaluation& s, std::size_t begin, std::size_t end) {
             std::string encoded;
             {
               pyb::gil_scoped_release release;

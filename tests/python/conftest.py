@@ -11,7 +11,7 @@ def scenario(name):
     return os.path.join(ROOT, "scenarios", name)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def sfgm_bin():
     path = os.environ.get("SFGM_BIN", os.path.join(ROOT, "build", "bin", "sfgm"))
     assert os.path.exists(path), "the sfgm CLI is built: " + path

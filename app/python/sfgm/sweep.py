@@ -137,30 +137,30 @@ def relax_malloc_trim():
         relax_malloc_trim.done = True
 
 
-class Sessions:
+class Plans:
     """This worker process's planned evaluation (one at a time), kept between the batches of a
     sweep so a batch costs only its trials: a new command (another digest) replaces it."""
 
-    key, session = None, None
+    key, plan = None, None
 
     @classmethod
     def get(cls, args, inputs, key):
         relax_malloc_trim()
         if cls.key != key:
-            cls.session, cls.key = None, None
+            cls.plan, cls.key = None, None
             with tempfile.TemporaryDirectory(prefix="sfgm-sweep-") as tmp:
                 local = materialise(args, inputs, tmp)  # read while planning, not after
                 local = without(without(local, "--out"), "--threads")
-                cls.session = _sfgm._EvaluationSession(
+                cls.plan = _sfgm._PlannedEvaluation(
                     ["evaluate", *local, "--out", os.path.join(tmp, "out"), "--threads", "1"])
             cls.key = key
-        return cls.session
+        return cls.plan
 
 
 def evaluate_task(args, inputs, key, begin, end):
     """Trials [begin, end) of `sfgm evaluate ARGS`, encoded; one thread per task (a worker
     process runs one task at a time, the cluster gives the parallelism)."""
-    return Sessions.get(args, inputs, key).run(begin, end)
+    return Plans.get(args, inputs, key).run(begin, end)
 
 
 def train_task(args, inputs, seed, out_name):

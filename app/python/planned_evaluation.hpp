@@ -15,13 +15,13 @@
 
 namespace sfgm::py {
 
-class EvaluationSession {
+class PlannedEvaluation {
  public:
   // Plans the evaluation of `args` ("evaluate", ...); throws what the command threw on the way.
-  explicit EvaluationSession(std::vector<std::string> args);
-  EvaluationSession(const EvaluationSession&) = delete;
-  EvaluationSession& operator=(const EvaluationSession&) = delete;
-  ~EvaluationSession();
+  explicit PlannedEvaluation(std::vector<std::string> args);
+  PlannedEvaluation(const PlannedEvaluation&) = delete;
+  PlannedEvaluation& operator=(const PlannedEvaluation&) = delete;
+  ~PlannedEvaluation();
 
   std::size_t size() const { return size_; }  // trials in all
   // Slots [begin, end) of the evaluation, encoded (trial_codec.hpp).

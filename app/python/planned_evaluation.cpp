@@ -1,4 +1,4 @@
-#include "app/python/evaluation_session.hpp"
+#include "app/python/planned_evaluation.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -9,11 +9,11 @@
 namespace sfgm::py {
 namespace {
 
-struct SessionOver {};  // ends the command at its trials, before anything is written
+struct EvaluationOver {};  // ends the command at its trials, before anything is written
 
 }  // namespace
 
-EvaluationSession::EvaluationSession(std::vector<std::string> args) {
+PlannedEvaluation::PlannedEvaluation(std::vector<std::string> args) {
   thread_ = std::thread([this, a = std::move(args)]() mutable { serve(std::move(a)); });
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return planned_ || finished_; });
@@ -24,7 +24,7 @@ EvaluationSession::EvaluationSession(std::vector<std::string> args) {
   }
 }
 
-EvaluationSession::~EvaluationSession() {
+PlannedEvaluation::~PlannedEvaluation() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -33,7 +33,7 @@ EvaluationSession::~EvaluationSession() {
   if (thread_.joinable()) thread_.join();
 }
 
-void EvaluationSession::serve(std::vector<std::string> args) {
+void PlannedEvaluation::serve(std::vector<std::string> args) {
   CLI::App app{"sfgm"};
   app.require_subcommand(1);
   cli::add_evaluate_command(app,
@@ -45,7 +45,7 @@ void EvaluationSession::serve(std::vector<std::string> args) {
                               changed_.notify_all();
                               for (;;) {
                                 changed_.wait(lock, [&] { return stopping_ || request_; });
-                                if (stopping_) throw SessionOver{};
+                                if (stopping_) throw EvaluationOver{};
                                 const auto [begin, end] = *request_;
                                 request_.reset();
                                 lock.unlock();
@@ -68,7 +68,7 @@ void EvaluationSession::serve(std::vector<std::string> args) {
   std::exception_ptr error;
   try {
     app.parse(args);
-  } catch (const SessionOver&) {
+  } catch (const EvaluationOver&) {
   } catch (...) {
     error = std::current_exception();
   }
@@ -78,15 +78,15 @@ void EvaluationSession::serve(std::vector<std::string> args) {
   changed_.notify_all();
 }
 
-std::string EvaluationSession::run(std::size_t begin, std::size_t end) {
+std::string PlannedEvaluation::run(std::size_t begin, std::size_t end) {
   std::unique_lock<std::mutex> lock(mutex_);
-  if (finished_) throw std::runtime_error("evaluate: the session has ended");
+  if (finished_) throw std::runtime_error("evaluate: the planned evaluation has ended");
   error_ = nullptr;
   request_ = {begin, end};
   changed_.notify_all();
   changed_.wait(lock, [&] { return reply_ || error_ || finished_; });
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  if (!reply_) throw std::runtime_error("evaluate: the session has ended");
+  if (!reply_) throw std::runtime_error("evaluate: the planned evaluation has ended");
   std::string out = std::move(*reply_);
   reply_.reset();
   return out;
