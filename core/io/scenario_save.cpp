@@ -100,13 +100,67 @@ bool needs_version_2(const Scenario& s) {
   return false;
 }
 
+bool default_behaviour(const PartnerBehaviourSpec& b) {
+  const PartnerBehaviourSpec d{};
+  return b.min_speed_mps == d.min_speed_mps && b.pause_every_min_s == d.pause_every_min_s &&
+         b.pause_every_max_s == d.pause_every_max_s && b.pause_duration_min_s == d.pause_duration_min_s &&
+         b.pause_duration_max_s == d.pause_duration_max_s && b.right_of_way == d.right_of_way;
+}
+
+// Version 3 likewise only when a version-3 field is not its default.
+bool needs_version_3(const Scenario& s) {
+  if (!s.tier.empty() || !default_behaviour(s.partner.behaviour) || !s.crowd_tracks.empty()) return true;
+  for (const PersonSpec& p : s.people)
+    if (!p.reacts_to_robot || !p.gives_way) return true;
+  return false;
+}
+
+template <class J>
+J behaviour_json(const PartnerBehaviourSpec& b) {
+  J o;
+  if (b.min_speed_mps != 0.0) o["min_speed_mps"] = b.min_speed_mps;
+  if (b.pause_every_min_s != 0.0 || b.pause_every_max_s != 0.0 || b.pause_duration_min_s != 0.0 ||
+      b.pause_duration_max_s != 0.0) {
+    o["pause_every_s"] = J::array({b.pause_every_min_s, b.pause_every_max_s});
+    o["pause_duration_s"] = J::array({b.pause_duration_min_s, b.pause_duration_max_s});
+  }
+  o["right_of_way"] = b.right_of_way;
+  return o;
+}
+
+// Version 3 (recorded crowds), in the order of docs/SCENARIO.md.
+template <class J>
+J crowd_tracks_json(const std::vector<CrowdTracks>& list) {
+  static const char* kFormats[] = {"eth-obsmat", "trajnet", "ucy-vsp"};
+  J out = J::array();
+  for (const CrowdTracks& c : list) {
+    J entry;
+    entry["file"] = c.file;
+    entry["format"] = kFormats[static_cast<int>(c.format)];
+    entry["frame_rate_hz"] = c.frame_rate_hz;
+    entry["window_s"] = point<J>(Vec2(c.window_start_s, c.window_end_s));
+    entry["transform"]["translate"] = point<J>(c.transform.translate);
+    entry["transform"]["rotate_deg"] = c.transform.rotate_deg + 0.0;
+    entry["transform"]["swap_xy"] = c.transform.swap_xy;
+    entry["transform"]["flip_x"] = c.transform.flip_x;
+    entry["transform"]["flip_y"] = c.transform.flip_y;
+    entry["radius_m"] = c.radius_m;
+    if (!c.homography.empty()) entry["homography"] = c.homography;
+    if (c.pause_on_collide) entry["pause_on_collide"] = true;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
 template <class J>
 J to_json(const Scenario& s) {
   J root;
-  const bool v2 = needs_version_2(s);
+  const bool v3 = needs_version_3(s);
+  const bool v2 = v3 || needs_version_2(s);
   root["format"] = "sfgm-scenario";
-  root["version"] = std::uint64_t{v2 ? 2u : 1u};
+  root["version"] = std::uint64_t{v3 ? 3u : v2 ? 2u : 1u};
   root["name"] = s.name;
+  if (!s.tier.empty()) root["tier"] = s.tier;
   root["description"] = s.description;
   root["bounds"]["min"] = point<J>(s.bounds.min);
   root["bounds"]["max"] = point<J>(s.bounds.max);
@@ -120,6 +174,7 @@ J to_json(const Scenario& s) {
   root["partner"]["radius_m"] = s.partner.radius_m;
   root["partner"]["max_speed_mps"] = s.partner.max_speed_mps;
   if (v2) root["partner"]["arrival_m"] = s.partner.arrival_m;
+  if (!default_behaviour(s.partner.behaviour)) root["partner"]["behaviour"] = behaviour_json<J>(s.partner.behaviour);
   root["people"] = J::array();
   for (const PersonSpec& p : s.people) {
     J person;
@@ -136,12 +191,15 @@ J to_json(const Scenario& s) {
       person["region"]["min"] = point<J>(p.region->min);
       person["region"]["max"] = point<J>(p.region->max);
     }
+    if (!p.reacts_to_robot) person["reacts_to_robot"] = false;
+    if (!p.gives_way) person["gives_way"] = false;
     root["people"].push_back(std::move(person));
   }
   root["lrf"]["preset"] = s.lrf.preset == LrfPreset::urg_04lx ? "URG-04LX" : "UTM-30LX";
   root["lrf"]["noise_stddev_m"] = s.lrf.noise_stddev_m;
   root["time_limit_s"] = s.time_limit_s;
   root["seed"] = s.seed;
+  if (!s.crowd_tracks.empty()) root["crowd_tracks"] = crowd_tracks_json<J>(s.crowd_tracks);
   return root;
 }
 
