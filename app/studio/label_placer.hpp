@@ -2,7 +2,9 @@
 // Where the viewport's text boxes go: each one is moved by whole rows until it overlaps none
 // placed before it. One placer serves every kind of label of a frame (the agents' names, the
 // state zones' names, the robot's force terms, the people's own forces), so that labels of different kinds near the
-// robot do not cover each other either. No ImGui here, so it is unit-tested headless.
+// robot do not cover each other either. What a label must not cover besides other labels (the
+// agents' discs, the force arrows, the outcome banner) is registered first with `avoid`, and
+// `keep_within` keeps boxes inside the viewport. No ImGui here, so it is unit-tested headless.
 #include <vector>
 
 namespace sfgm::studio {
@@ -17,17 +19,37 @@ struct LabelBox {
   bool overlaps(const LabelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
+// A screen segment a label must not cross (an arrow), `half_width_px` either side of it.
+struct AvoidSegment {
+  float ax = 0, ay = 0, bx = 0, by = 0, half_width_px = 1;
+};
+
 class LabelPlacer {
  public:
+  // Screen areas no label may cover: an agent's disc (by its bounding square), a box (a banner),
+  // a segment (an arrow). Registered before the labels are placed.
+  void avoid_disc(float cx, float cy, float radius_px);
+  void avoid_box(float x0, float y0, float x1, float y1);
+  void avoid_segment(const AvoidSegment& s) { segments_.push_back(s); }
+  // Boxes are kept inside this rectangle where they fit (shifted in x; rows outside it are
+  // taken only when no row inside is free).
+  void keep_within(float x0, float y0, float x1, float y1);
+
   // Where a box of this size, wanted with its top-left corner at (x, y), is drawn; it is then
   // taken. It keeps its x and moves by whole rows (its height and a pixel): to the nearest free
   // row within `near_moves` rows, below before above, else to the first free row below those.
-  // It never overlaps a box placed before it.
+  // It never overlaps a box placed before it; it covers nothing avoided unless every row does.
   LabelBox place(float x, float y, float width, float height, LabelKind kind = LabelKind::agent, int near_moves = 8);
   const std::vector<LabelBox>& placed() const { return placed_; }
 
  private:
+  bool free(const LabelBox& box) const;
+  bool inside(const LabelBox& box) const;
   std::vector<LabelBox> placed_;
+  std::vector<LabelBox> avoided_;
+  std::vector<AvoidSegment> segments_;
+  bool bounded_ = false;
+  LabelBox bounds_;
 };
 
 }  // namespace sfgm::studio

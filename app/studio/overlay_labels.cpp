@@ -119,6 +119,15 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   return hovered;
 }
 
+void draw_drag_label(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Hand& hand,
+                     const std::string& name) {
+  // Beside the point the agent is pulled to, through the placer: over no name and no agent.
+  const ImVec2 b = screen(camera, hand.target_m);
+  const std::string text = "dragging " + name;
+  label(list, placer, ImVec2(b.x + 8.0f, b.y - 18.0f), text.c_str(), LabelKind::agent,
+        coloured(IM_COL32(255, 235, 120, 240)));
+}
+
 std::string draw_zone_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                              const std::vector<ZoneMark>& marks, ImVec2 mouse, bool always,
                              std::vector<std::string>& shown) {

@@ -95,6 +95,8 @@ struct OverlayOptions {
   bool force_log = true;
   bool drive_as_velocity = true;
   double force_scale_m_per_N = 0.005;
+  std::string drag_name;             // the agent held by drag to perturb ("" none): its label
+  std::array<float, 4> banner_px{};  // the outcome banner's box (all 0: none); labels avoid it
 };
 
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);
@@ -117,6 +119,9 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or
 // when `always`, each centred on its zone through the frame's `placer` like every other label;
 // `shown` gets every name drawn. Returns the zone hovered ("" if none).
+// "dragging NAME" beside where drag to perturb pulls the agent.
+void draw_drag_label(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Hand& hand,
+                     const std::string& name);
 std::string draw_zone_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                              const std::vector<ZoneMark>& marks, ImVec2 mouse, bool always,
                              std::vector<std::string>& shown);

@@ -119,7 +119,6 @@ class Studio {
   void toggle_ghosts();
   void draw_compare_panel();
   nlohmann::json ghosts_info() const;
-  void draw_drag_overlay(ImDrawList* list, const Frame& frame) const;
 
   // The action table (studio_actions.cpp).
   void build_actions();
@@ -170,6 +169,8 @@ class Studio {
   std::vector<unsigned char> viewport_overlay_key_;
   SceneView scene_view() const;  // the layers' drawing options from the settings
   void draw_outcome_banner(const ShownEpisode& s);
+  // Where the outcome banner goes this frame (all 0: none), so the labels make way for it.
+  std::array<float, 4> outcome_banner_px(const ShownEpisode& s) const;
   void draw_right_tabs(const ShownEpisode& s, TrainingPhase phase);
   // Under 1000 px wide (simulate mode) the side panels fold into strips of icons.
   bool compact_panels() const;

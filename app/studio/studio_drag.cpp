@@ -61,14 +61,4 @@ void Studio::frame_drag(bool mouse_in_viewport) {
   live_->set_hand(hand);
 }
 
-void Studio::draw_drag_overlay(ImDrawList* list, const Frame& frame) const {
-  // The hand's line is part of the scene (draw_hand: replays and exports show it too); the
-  // live drag adds its name.
-  if (!drag_ || !frame.hand) return;
-  const Vec2 b = camera_.world_to_screen(frame.hand->target_m);
-  const std::string text = "dragging " + drag_->name;
-  list->AddText(ImVec2(static_cast<float>(b.x()) + 8.0f, static_cast<float>(b.y()) - 18.0f),
-                IM_COL32(255, 235, 120, 230), text.c_str());
-}
-
 }  // namespace sfgm::studio

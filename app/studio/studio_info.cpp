@@ -119,8 +119,17 @@ nlohmann::json Studio::info() const {
                    {"total", p.total},
                    {"cancel_px", export_cancel_px_}};
   }
-  nlohmann::json people_m = nlohmann::json::array();
-  for (const AgentState& p : f.people) people_m.push_back({p.position.x(), p.position.y()});
+  nlohmann::json people_m = nlohmann::json::array(), people_r = nlohmann::json::array();
+  for (const AgentState& p : f.people) {
+    people_m.push_back({p.position.x(), p.position.y()});
+    people_r.push_back(p.radius_m);
+  }
+  nlohmann::json arrow_segments = nlohmann::json::object();  // each force arrow's shaft, pixels
+  if (settings_.layers.forces)
+    for (const ForceArrow& a : force_arrows(f, settings_.layers, scene_view())) {
+      const Vec2 a0 = camera_.world_to_screen(a.from), a1 = camera_.world_to_screen(a.tip);
+      arrow_segments[force_term_name(a.term)] = {a0.x(), a0.y(), a1.x(), a1.y()};
+    }
   return {{"source", view_.source == ViewSource::live      ? "live"
                      : view_.source == ViewSource::episode ? "episode"
                                                            : "training"},
@@ -133,6 +142,8 @@ nlohmann::json Studio::info() const {
           {"robot_px", {px.x(), px.y()}},
           {"partner_m", {f.partner.position.x(), f.partner.position.y()}},
           {"people_m", people_m},
+          {"agent_radii_m", {{"robot", f.robot.radius_m}, {"partner", f.partner.radius_m}, {"people", people_r}}},
+          {"arrow_segments_px", arrow_segments},
           {"camera",
            {{"center", {camera_.center().x(), camera_.center().y()}},
             {"pixels_per_m", camera_.pixels_per_m()},
@@ -185,6 +196,7 @@ nlohmann::json Studio::info() const {
           {"people_forces_frames", f.people_forces.size()},
           {"hand", hand_json},
           {"outcome", outcome_},
+          {"outcome_px", outcome_.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome_banner_px(s))},
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},

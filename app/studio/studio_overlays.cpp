@@ -28,10 +28,38 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
                                  const OverlayOptions& options, std::vector<std::string>* zone_labels,
                                  std::string* hovered, std::vector<LabelBox>* label_boxes) const {
   draw_scale_bar(list, camera);
-  // One placer for every label of the frame. The agents' names first: they keep their place;
-  // then the zones' names, centred on their zones unless a name is there; the force terms make
-  // way for both.
+  // One placer for every label of the frame. What they name comes first, as places no label may
+  // cover: the agents' discs, the force arrows (the robot's and, with their layer, the people's)
+  // and the outcome banner; labels stay inside the viewport, below its status line and above
+  // the legend. Then the agents' names: they keep their place; then the zones' names, centred on
+  // their zones unless a name is there; the force terms make way for both.
   LabelPlacer placer;
+  const render::ScreenRect& vp = camera.viewport();
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const float legend = options.legend ? legend_strip_height(layers, vp.width) : 0.0f;
+  placer.keep_within(vp.x, vp.y + line + 10.0f, vp.x + vp.width, vp.y + vp.height - legend);
+  const float ppm = static_cast<float>(camera.pixels_per_m());
+  auto avoid_agent = [&](const AgentState& a) {
+    const Vec2 c = camera.world_to_screen(a.position);
+    placer.avoid_disc(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(a.radius_m) * ppm);
+  };
+  if (layers.robot) avoid_agent(frame.robot);
+  if (layers.partner) avoid_agent(frame.partner);
+  if (layers.people)
+    for (const AgentState& p : frame.people) avoid_agent(p);
+  auto avoid_arrow = [&](const Vec2& from, const Vec2& tip) {
+    const Vec2 a = camera.world_to_screen(from), b = camera.world_to_screen(tip);
+    placer.avoid_segment({static_cast<float>(a.x()), static_cast<float>(a.y()), static_cast<float>(b.x()),
+                          static_cast<float>(b.y()), 2.0f});
+  };
+  const std::vector<ForceArrow> arrows = layers.forces ? force_arrows(frame, layers, view) : std::vector<ForceArrow>{};
+  for (const ForceArrow& a : arrows) avoid_arrow(a.from, a.tip);
+  const std::vector<PersonForceArrow> person_arrows =
+      layers.people_forces ? people_force_arrows(frame, view) : std::vector<PersonForceArrow>{};
+  for (const PersonForceArrow& a : person_arrows) avoid_arrow(a.from, a.tip);
+  const std::array<float, 4>& banner = options.banner_px;
+  if (banner[2] > banner[0]) placer.avoid_box(banner[0], banner[1], banner[2], banner[3]);
+  if (!options.drag_name.empty() && frame.hand) draw_drag_label(list, placer, camera, *frame.hand, options.drag_name);
   std::string agent = draw_agent_labels(list, placer, camera, scenario, frame, mouse, options.agent_labels);
   if (layers.state_zones) {
     std::vector<std::string> shown;
@@ -39,10 +67,9 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
                                               options.agent_labels, zone_labels != nullptr ? *zone_labels : shown);
     if (agent.empty()) agent = zone;
   }
-  if (layers.forces && options.force_labels)
-    draw_force_labels(list, placer, camera, force_arrows(frame, layers, view), palette_);
+  if (layers.forces && options.force_labels) draw_force_labels(list, placer, camera, arrows, palette_);
   if (layers.people_forces && options.force_labels)
-    draw_people_force_labels(list, placer, camera, people_force_arrows(frame, view), palette_);
+    draw_people_force_labels(list, placer, camera, person_arrows, palette_);
   if (hovered != nullptr) *hovered = agent;
   if (label_boxes != nullptr) *label_boxes = placer.placed();
   if (!options.legend) return;

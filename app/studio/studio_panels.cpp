@@ -106,9 +106,11 @@ void Studio::frame_panels() {
     const ImVec2 mouse = over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f);
     zone_labels_.clear();
     begin_viewport_overlay();
+    OverlayOptions options = overlay_options();
+    options.banner_px = outcome_banner_px(s);
+    if (drag_) options.drag_name = drag_->name;
     draw_scene_overlays(viewport_overlay_.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
-                        overlay_options(), &zone_labels_, &hovered_, &label_boxes_);
-    draw_drag_overlay(overlay, *s.frame);
+                        options, &zone_labels_, &hovered_, &label_boxes_);
   }
   const bool watching_training =
       view_.source == ViewSource::training &&
@@ -260,14 +262,34 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
   }
 }
 
+std::array<float, 4> Studio::outcome_banner_px(const ShownEpisode& s) const {
+  if (edit_->active() || s.trajectory == nullptr || s.trajectory->status == EpisodeStatus::running ||
+      s.frame_count == 0 || view_.cursor + 1 < s.frame_count)
+    return {};
+  // Its size as ImGui lays it out: the text and its small buttons on one line, in the window's
+  // padding; centred at the top, or under the export's progress box while one runs (a box of
+  // two frame rows at the right, which it would cover).
+  const ImGuiStyle& style = ImGui::GetStyle();
+  auto button = [&style](const char* text) { return ImGui::CalcTextSize(text).x + 2.0f * style.FramePadding.x; };
+  float w = ImGui::CalcTextSize(outcome_text(*s.trajectory, *s.scenario).c_str()).x + style.ItemSpacing.x +
+            button("replay") + 2.0f * style.WindowPadding.x;
+  if (s.trajectory->status == EpisodeStatus::collision) w += style.ItemSpacing.x + button("jump to it (C)");
+  const float h = ImGui::GetFrameHeight() + 2.0f * style.WindowPadding.y;
+  const render::ScreenRect& vp = camera_.viewport();
+  const float top = export_
+                        ? vp.y + 36.0f + 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * style.WindowPadding.y + 6.0f
+                        : vp.y + 44.0f;
+  const float x0 = vp.x + vp.width * 0.5f - w * 0.5f;
+  return {x0, top, x0 + w, top + h};
+}
+
 void Studio::draw_outcome_banner(const ShownEpisode& s) {
   // At the end of a finished episode: what happened, with a jump to the cause.
   outcome_.clear();
-  if (s.trajectory == nullptr || s.trajectory->status == EpisodeStatus::running || s.frame_count == 0) return;
-  if (view_.cursor + 1 < s.frame_count) return;
+  const std::array<float, 4> box = outcome_banner_px(s);
+  if (box[2] <= box[0]) return;
   outcome_ = outcome_text(*s.trajectory, *s.scenario);
-  const render::ScreenRect& vp = camera_.viewport();
-  ImGui::SetNextWindowPos(ImVec2(vp.x + vp.width * 0.5f, vp.y + 44.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowPos(ImVec2(box[0], box[1]), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.88f);
   const bool good = s.trajectory->status == EpisodeStatus::success;
   ImGui::PushStyleColor(ImGuiCol_WindowBg,

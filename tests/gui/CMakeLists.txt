@@ -238,6 +238,14 @@ sfgm_gui_test(gui_training_play_whole
 sfgm_gui_test(gui_labels_apart
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")
 
+# Labels make way for what they name: no label box covers the robot's, the partner's or a
+# person's disc, or crosses a force arrow of the robot (before, the F_kappa label hid the robot
+# and its F_g and F_guide arrows, and a person's force label sat on the robot), in the crowded
+# outdoor frame with every layer on and in the indoor start; none is under the outcome banner
+# or cut at the viewport's edge (a 900 px window at the end of an indoor replay).
+sfgm_gui_test(gui_labels_clear_of_agents
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_clear_a.png --info ${GUI_OUT}/labels_clear_a.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_a.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --play --frame-dt 0.05 --frames 60 --layers all --screenshot ${GUI_OUT}/labels_clear_b.png --info ${GUI_OUT}/labels_clear_b.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_b.json && ${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/labels_clear.jsonl 5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/labels_clear.jsonl --frame 100000 --width 900 --height 600 --layers all --frames 3 --screenshot ${GUI_OUT}/labels_clear_c.png --info ${GUI_OUT}/labels_clear_c.json && ${CHECK} info ${GUI_OUT}/labels_clear_c.json '/outcome~SUCCESS' && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_c.json")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit

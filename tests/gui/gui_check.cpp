@@ -23,6 +23,10 @@
 //   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
 //   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
 //                                                    among them one of each KIND (zone, force, ...)
+//   gui_check labels_clear INFO.json                 no viewport label covers an agent's disc (robot,
+//                                                    partner, people, from /robot_px, /partner_m,
+//                                                    /people_m, /camera, /agent_radii_m) or crosses
+//                                                    a force arrow (/arrow_segments_px)
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
 //       /pointer~TEXT     the string there contains TEXT
@@ -431,6 +435,74 @@ int check_labels_apart(const std::string& info_path, std::size_t min_count, cons
   return failures == 0 ? 0 : 1;
 }
 
+int check_labels_clear(const std::string& info_path) {
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& cam = info.at("camera");
+  const double ppm = cam.at("pixels_per_m").get<double>();
+  const double cx = cam["viewport"][0].get<double>() + 0.5 * cam["viewport"][2].get<double>();
+  const double cy = cam["viewport"][1].get<double>() + 0.5 * cam["viewport"][3].get<double>();
+  auto to_px = [&](const nlohmann::json& m) {
+    return std::array<double, 2>{cx + (m[0].get<double>() - cam["center"][0].get<double>()) * ppm,
+                                 cy - (m[1].get<double>() - cam["center"][1].get<double>()) * ppm};
+  };
+  struct Disc {
+    std::string name;
+    std::array<double, 2> px;
+    double r_px;
+  };
+  const nlohmann::json& radii = info.at("agent_radii_m");
+  std::vector<Disc> discs{{"robot",
+                           {info["robot_px"][0].get<double>(), info["robot_px"][1].get<double>()},
+                           radii.at("robot").get<double>() * ppm},
+                          {"partner", to_px(info.at("partner_m")), radii.at("partner").get<double>() * ppm}};
+  for (std::size_t i = 0; i < info.at("people_m").size(); ++i)
+    discs.push_back(
+        {"person " + std::to_string(i), to_px(info["people_m"][i]), radii.at("people")[i].get<double>() * ppm});
+  std::string covered;
+  std::size_t n = 0;
+  for (const nlohmann::json& b : info.at("label_boxes")) {
+    ++n;
+    for (const Disc& d : discs) {
+      // The box's point nearest the centre is inside the disc (half a pixel of rounding).
+      const double nx = std::clamp(d.px[0], b[0].get<double>(), b[2].get<double>());
+      const double ny = std::clamp(d.px[1], b[1].get<double>(), b[3].get<double>());
+      if (std::hypot(nx - d.px[0], ny - d.px[1]) < d.r_px - 0.5)
+        covered += " label " + std::to_string(n - 1) + " on " + d.name + ";";
+    }
+    for (const auto& [term, seg] : info.at("arrow_segments_px").items()) {
+      // Sampled every pixel along the arrow's shaft: a sample strictly inside the box.
+      const double ax = seg[0].get<double>(), ay = seg[1].get<double>(), bx = seg[2].get<double>(),
+                   by = seg[3].get<double>();
+      const int steps = std::max(1, static_cast<int>(std::hypot(bx - ax, by - ay)));
+      for (int k = 0; k <= steps; ++k) {
+        const double t = static_cast<double>(k) / steps, x = ax + t * (bx - ax), y = ay + t * (by - ay);
+        if (x > b[0].get<double>() + 0.5 && x < b[2].get<double>() - 0.5 && y > b[1].get<double>() + 0.5 &&
+            y < b[3].get<double>() - 0.5) {
+          covered += " label " + std::to_string(n - 1) + " on arrow " + term + ";";
+          break;
+        }
+      }
+    }
+  }
+  // The outcome banner and the viewport's edges: no label under the banner or cut at an edge.
+  const nlohmann::json& vp = cam.at("viewport");
+  std::string outside;
+  for (std::size_t i = 0; i < info["label_boxes"].size(); ++i) {
+    const nlohmann::json& b = info["label_boxes"][i];
+    const nlohmann::json& o = info.value("outcome_px", nlohmann::json(nullptr));
+    if (o.is_array() && b[0].get<double>() < o[2].get<double>() && o[0].get<double>() < b[2].get<double>() &&
+        b[1].get<double>() < o[3].get<double>() && o[1].get<double>() < b[3].get<double>())
+      covered += " label " + std::to_string(i) + " under the outcome banner;";
+    if (b[0].get<double>() < vp[0].get<double>() || b[2].get<double>() > vp[0].get<double>() + vp[2].get<double>() ||
+        b[1].get<double>() < vp[1].get<double>() || b[3].get<double>() > vp[1].get<double>() + vp[3].get<double>())
+      outside += " " + std::to_string(i);
+  }
+  expect(n > 0, std::to_string(n) + " labels drawn");
+  expect(covered.empty(), "no label covers an agent, a force arrow or the banner (" + covered + ")");
+  expect(outside.empty(), "every label inside the viewport (outside:" + outside + ")");
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -453,6 +525,7 @@ int main(int argc, char** argv) {
                               std::stoi(a[6]), a.size() == 8 && a[7] == "absent");
     if (a.size() >= 3 && a[0] == "labels_apart")
       return check_labels_apart(a[1], std::stoul(a[2]), {a.begin() + 3, a.end()});
+    if (a.size() == 2 && a[0] == "labels_clear") return check_labels_clear(a[1]);
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";

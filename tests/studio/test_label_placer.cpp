@@ -51,5 +51,34 @@ TEST(LabelPlacer, ACrowdGoesBelowEveryoneAndNeverOverlaps) {
   EXPECT_FLOAT_EQ(placer.placed()[4].y0, 33);
 }
 
+// An agent's disc and an arrow are avoided like a label: the F_kappa label wanted over the
+// robot (a disc of 10 px round (100, 100)) goes to the first row below the disc, and a label
+// wanted across an arrow moves off it.
+TEST(LabelPlacer, DiscsAndArrowsAreAvoided) {
+  LabelPlacer placer;
+  placer.avoid_disc(100, 100, 10);
+  const LabelBox a = placer.place(95, 95, 40, 14);
+  EXPECT_FLOAT_EQ(a.y0, 95 + 15);  // rows of 15 px: 110 is the disc's bottom edge
+  placer.avoid_segment({200, 50, 300, 50, 2});
+  const LabelBox b = placer.place(240, 45, 30, 10);
+  EXPECT_TRUE(b.y1 <= 48 || b.y0 >= 52) << b.y0;
+  // A segment that ends before the box does not move it.
+  EXPECT_FLOAT_EQ(placer.place(320, 45, 30, 10).y0, 45);
+}
+
+// Kept within the viewport: a label wanted past the right edge is shifted in, not cut.
+TEST(LabelPlacer, KeptWithinTheViewport) {
+  LabelPlacer placer;
+  placer.keep_within(0, 20, 400, 300);
+  const LabelBox a = placer.place(380, 100, 60, 14);
+  EXPECT_FLOAT_EQ(a.x1, 400);
+  EXPECT_FLOAT_EQ(a.y0, 100);
+  const LabelBox b = placer.place(10, 5, 60, 14);  // above the top: moved down into it
+  EXPECT_GE(b.y0, 20);
+  // A banner avoided at the top: a label wanted there goes under it.
+  placer.avoid_box(100, 20, 300, 50);
+  EXPECT_GE(placer.place(150, 25, 40, 14).y0, 50);
+}
+
 }  // namespace
 }  // namespace sfgm::studio
