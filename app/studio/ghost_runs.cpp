@@ -6,6 +6,13 @@
 
 namespace sfgm::studio {
 
+Color ghost_colour(const std::string& source_name) {
+  if (source_name == kGhostPolicy) return {0.40f, 0.75f, 1.00f, 1.0f};     // blue
+  if (source_name == kGhostMidLevels) return {1.00f, 0.45f, 0.85f, 1.0f};  // pink
+  if (source_name == kGhostTuned) return {0.75f, 1.00f, 0.35f, 1.0f};      // green
+  return {0.85f, 0.85f, 0.85f, 1.0f};
+}
+
 void GhostRuns::set_sources(std::vector<GhostSource> sources) {
   sources_ = std::move(sources);
   runs_.clear();
@@ -90,7 +97,7 @@ void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::siz
 std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts) {
   std::vector<GhostCopy> out;
   for (const GhostRun& g : ghosts.runs()) {
-    GhostCopy copy{{}, g.source.colour};
+    GhostCopy copy{{}, g.source.colour, g.source.name};
     copy.frames.reserve(g.sim->frame_count());
     for (std::size_t i = 0; i < g.sim->frame_count(); ++i) {
       copy.frames.push_back(g.sim->frame(i));

@@ -15,6 +15,12 @@
 
 namespace sfgm::studio {
 
+// The ghosts' sources by name; each has its own colour, whichever others run beside it.
+inline constexpr const char* kGhostMidLevels = "fixed (mid levels)";
+inline constexpr const char* kGhostPolicy = "policy";
+inline constexpr const char* kGhostTuned = "tuned fixed";
+Color ghost_colour(const std::string& source_name);
+
 struct GhostSource {
   std::string name;
   std::shared_ptr<ParameterSource> source;
@@ -37,6 +43,7 @@ void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, co
 struct GhostCopy {
   std::vector<Frame> frames;
   Color colour;
+  std::string name;  // its source, for the legend
 };
 void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel);

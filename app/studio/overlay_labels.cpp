@@ -119,6 +119,23 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   return hovered;
 }
 
+std::string draw_ghost_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                              const std::vector<std::pair<std::string, AgentState>>& robots, ImVec2 mouse) {
+  // A ghost under the mouse is named by its source, in its colour's legend words.
+  for (const auto& [name, robot] : robots) {
+    const ImVec2 s = screen(camera, robot.position);
+    const float r = static_cast<float>(robot.radius_m * camera.pixels_per_m());
+    if (std::hypot(s.x - mouse.x, s.y - mouse.y) > r + 10.0f) continue;
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "  (%.2f, %.2f) m  %.0f deg", robot.position.x(), robot.position.y(),
+                  robot.heading_rad * 180.0 / kPi);
+    const std::string text = "ghost: " + name + detail;
+    label(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), text.c_str(), LabelKind::agent);
+    return "ghost: " + name;
+  }
+  return "";
+}
+
 void draw_drag_label(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Hand& hand,
                      const std::string& name) {
   // Beside the point the agent is pulled to, through the placer: over no name and no agent.

@@ -30,14 +30,8 @@ void draw_scale_bar(ImDrawList* list, const render::Camera& camera) {
   list->AddText(ImVec2(a.x + length * 0.5f - ImGui::CalcTextSize(text).x * 0.5f, a.y - 19), white, text);
 }
 
-namespace {
-
-struct LegendEntry {
-  const char* name;
-  Color color;
-};
-
-std::vector<LegendEntry> legend_entries(const SceneLayers& layers, const ScenePalette& p) {
+std::vector<LegendEntry> legend_entries(const SceneLayers& layers, const ScenePalette& p,
+                                        const std::vector<LegendEntry>& extra) {
   std::vector<LegendEntry> entries;
   if (layers.robot) entries.push_back({"robot (P3DX)", p.robot});
   if (layers.partner) entries.push_back({"partner, head", p.partner});
@@ -64,10 +58,13 @@ std::vector<LegendEntry> legend_entries(const SceneLayers& layers, const ScenePa
                                                               "person: avoid", "person: walls"};
     for (std::size_t i = 0; i < kPersonForceTermCount; ++i) entries.push_back({kNames[i], p.people_forces[i]});
   }
+  entries.insert(entries.end(), extra.begin(), extra.end());
   return entries;
 }
 
-float entry_width(const LegendEntry& e) { return ImGui::GetFontSize() + 14.0f + ImGui::CalcTextSize(e.name).x; }
+namespace {
+
+float entry_width(const LegendEntry& e) { return ImGui::GetFontSize() + 14.0f + ImGui::CalcTextSize(e.name.c_str()).x; }
 
 // Rows of entries flowed left to right within `width` (after the scale bar's place).
 int legend_rows(const std::vector<LegendEntry>& entries, float width, const std::string& note) {
@@ -90,18 +87,18 @@ constexpr float kScaleBarRoom = 150.0f;  // the scale bar sits at the strip's le
 
 }  // namespace
 
-float legend_strip_height(const SceneLayers& layers, float viewport_width) {
-  const std::vector<LegendEntry> entries = legend_entries(layers, ScenePalette{});
+float legend_strip_height(const SceneLayers& layers, float viewport_width, const std::vector<LegendEntry>& extra) {
+  const std::vector<LegendEntry> entries = legend_entries(layers, ScenePalette{}, extra);
   const int rows =
       legend_rows(entries, viewport_width - kScaleBarRoom - 16.0f, "arrows: 1 m = 200 N, F_g F_guide in m/s");
   return 12.0f + ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::max(rows, 1));
 }
 
 void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers, const ScenePalette& p,
-                 const std::string& arrow_note) {
+                 const std::string& arrow_note, const std::vector<LegendEntry>& extra) {
   // A strip along the viewport's bottom: the camera's fit leaves it free (Studio::fit_camera),
   // so the legend does not cover the scene.
-  const std::vector<LegendEntry> entries = legend_entries(layers, p);
+  const std::vector<LegendEntry> entries = legend_entries(layers, p, extra);
   if (entries.empty()) return;
   const render::ScreenRect& vp = camera.viewport();
   const float line = ImGui::GetTextLineHeightWithSpacing();
@@ -120,7 +117,7 @@ void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLaye
       y += line;
     }
     list->AddRectFilled(ImVec2(o.x + 8 + x, y + 2), ImVec2(o.x + 8 + x + s, y + s), to_u32(e.color, 1.0f));
-    list->AddText(ImVec2(o.x + 8 + x + s + 5, y), IM_COL32(225, 228, 235, 255), e.name);
+    list->AddText(ImVec2(o.x + 8 + x + s + 5, y), IM_COL32(225, 228, 235, 255), e.name.c_str());
     x += w;
   }
   if (!note.empty()) {

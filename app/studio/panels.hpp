@@ -86,6 +86,12 @@ int draw_force_panel(const Trajectory* trajectory, std::size_t end, std::size_t 
                      PlotsDrawn& drawn);
 
 // Overlays in the viewport (ImGui draw lists, on top of the batched scene).
+// One entry of the legend strip: a colour and what it means.
+struct LegendEntry {
+  std::string name;
+  Color color;
+};
+
 // What the viewport's overlays show besides the layers (from the settings; an export keeps
 // the ones it started with).
 struct OverlayOptions {
@@ -97,13 +103,19 @@ struct OverlayOptions {
   double force_scale_m_per_N = 0.005;
   std::string drag_name;             // the agent held by drag to perturb ("" none): its label
   std::array<float, 4> banner_px{};  // the outcome banner's box (all 0: none); labels avoid it
+  std::vector<LegendEntry> ghosts;   // the side-by-side ghosts, named by their source
+  // The ghosts' robots at the frame shown, by source, for their hover labels.
+  std::vector<std::pair<std::string, AgentState>> ghost_robots;
 };
 
 void draw_scale_bar(ImDrawList* list, const render::Camera& camera);
+// The legend's entries for these layers, then `extra` (the ghosts).
+std::vector<LegendEntry> legend_entries(const SceneLayers& layers, const ScenePalette& palette,
+                                        const std::vector<LegendEntry>& extra = {});
 void draw_legend(ImDrawList* list, const render::Camera& camera, const SceneLayers& layers, const ScenePalette& palette,
-                 const std::string& arrow_note);
-// Height of the legend strip along the viewport's bottom for these layers.
-float legend_strip_height(const SceneLayers& layers, float viewport_width);
+                 const std::string& arrow_note, const std::vector<LegendEntry>& extra = {});
+// Height of the legend strip along the viewport's bottom for these layers (and extra entries).
+float legend_strip_height(const SceneLayers& layers, float viewport_width, const std::vector<LegendEntry>& extra = {});
 void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const std::string& text);
 // Each arrow's name and magnitude at its tip (labels pushed apart so they do not overlap).
 // Every label of a frame goes through one `placer`, so labels of different kinds do not overlap.
@@ -119,6 +131,9 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or
 // when `always`, each centred on its zone through the frame's `placer` like every other label;
 // `shown` gets every name drawn. Returns the zone hovered ("" if none).
+// The side-by-side ghost robot under the mouse named by its source; returns "ghost: SOURCE" or "".
+std::string draw_ghost_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                              const std::vector<std::pair<std::string, AgentState>>& robots, ImVec2 mouse);
 // "dragging NAME" beside where drag to perturb pulls the agent.
 void draw_drag_label(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Hand& hand,
                      const std::string& name);

@@ -117,8 +117,12 @@ class Studio {
   void frame_drag(bool mouse_in_viewport);
   // Side by side (studio_ghosts.cpp).
   void toggle_ghosts();
+  std::vector<GhostSource> ghost_sources();  // every source but the live one's
+  void refresh_ghosts();                     // after the live source changed
   void draw_compare_panel();
   nlohmann::json ghosts_info() const;
+  nlohmann::json compare_info() const;
+  std::vector<std::pair<std::string, std::string>> best_;  // Compare: each row's best source (--info)
 
   // The action table (studio_actions.cpp).
   void build_actions();

@@ -33,6 +33,7 @@ void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::stri
     for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
   }
   live_->set_source(current_source(), name);
+  refresh_ghosts();
 }
 
 std::shared_ptr<ParameterSource> Studio::current_source() const { return policies_.in_use.source(); }

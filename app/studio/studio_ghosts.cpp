@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "app/studio/studio_app.hpp"
 #include "core/base/source_dir.hpp"
@@ -13,9 +14,7 @@
 namespace sfgm::studio {
 namespace {
 
-const Color kGhostColours[] = {{0.40f, 0.75f, 1.00f, 1.0f}, {1.00f, 0.45f, 0.85f, 1.0f}, {0.75f, 1.00f, 0.35f, 1.0f}};
-
-double episode_return(const Trajectory& t) {
+double reward_sum(const Trajectory& t) {
   double sum = 0.0;
   for (const Frame& f : t.frames) sum += f.reward.total();
   return sum;
@@ -23,12 +22,7 @@ double episode_return(const Trajectory& t) {
 
 }  // namespace
 
-void Studio::toggle_ghosts() {
-  if (ghosts_.active()) {
-    ghosts_.clear();
-    notify("side by side off");
-    return;
-  }
+std::vector<GhostSource> Studio::ghost_sources() {
   // The policy: the one loaded, else the shipped one (it also keeps the tuned fixed levels).
   std::shared_ptr<const Policy> policy = policies_.loaded;
   if (!policy) {
@@ -39,17 +33,39 @@ void Studio::toggle_ghosts() {
       notify(std::string("no policy for the ghosts: ") + e.what());
     }
   }
+  // Every source but the one driving the live episode; each keeps its colour whatever the others.
   std::vector<GhostSource> sources;
   const bool live_is_mid = policies_.in_use.learner == nullptr;
-  if (!live_is_mid) sources.push_back({"fixed (mid levels)", fixed_mid_levels(), {}});
+  if (!live_is_mid) sources.push_back({kGhostMidLevels, fixed_mid_levels(), ghost_colour(kGhostMidLevels)});
   if (policy && (live_is_mid || policies_.in_use.learner.get() != &policy->learner))
-    sources.push_back({"policy",
+    sources.push_back({kGhostPolicy,
                        std::make_shared<GreedyPolicySource>(std::shared_ptr<const QLearner>(policy, &policy->learner)),
-                       {}});
+                       ghost_colour(kGhostPolicy)});
   if (policy && policy->tuned_baseline)
-    sources.push_back(
-        {"tuned fixed", std::make_shared<FixedSource>(Decision::of_levels(policy->tuned_baseline->levels)), {}});
-  for (std::size_t i = 0; i < sources.size(); ++i) sources[i].colour = kGhostColours[i % 3];
+    sources.push_back({kGhostTuned, std::make_shared<FixedSource>(Decision::of_levels(policy->tuned_baseline->levels)),
+                       ghost_colour(kGhostTuned)});
+  return sources;
+}
+
+void Studio::refresh_ghosts() {
+  // The live episode changed hands (Drive with ...): the ghosts are the other sources again.
+  if (!ghosts_.active()) return;
+  std::vector<GhostSource> sources = ghost_sources();
+  if (sources.empty()) {
+    ghosts_.clear();
+    return;
+  }
+  ghosts_.set_sources(std::move(sources));
+  ghosts_.follow(*live_);
+}
+
+void Studio::toggle_ghosts() {
+  if (ghosts_.active()) {
+    ghosts_.clear();
+    notify("side by side off");
+    return;
+  }
+  std::vector<GhostSource> sources = ghost_sources();
   if (sources.empty()) {
     notify("side by side needs another parameter source (a policy)");
     return;
@@ -85,46 +101,90 @@ void Studio::draw_compare_panel() {
   ImGui::TableNextColumn();
   ImGui::TextUnformatted("metric");
   for (const Column& c : columns) {
+    // Wrapped in its column: a source's whole name, never cut.
     ImGui::TableNextColumn();
-    ImGui::TextColored(ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f), "%s", c.name.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f));
+    ImGui::TextWrapped("%s", c.name.c_str());
+    ImGui::PopStyleColor();
   }
-  auto row = [&](const char* label, auto&& cell) {
+  // One row: each column's value; the best one (by `better`: +1 more is better, -1 less is,
+  // 0 no order) is drawn green with a star (each of them on a tie) when the columns differ.
+  auto row = [&](const char* label, const char* format, int better, auto&& value, const char* tip = nullptr) {
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(value(static_cast<std::size_t>(i)));
+    std::size_t best = v.size();
+    if (better != 0) {
+      bool differ = false;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!std::isfinite(v[i])) continue;
+        if (best == v.size() || better * (v[i] - v[best]) > 0) best = i;
+        differ = differ || (i > 0 && v[i] != v[0]);
+      }
+      if (!differ) best = v.size();
+    }
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(label);
-    for (int i = 0; i < n; ++i) {
+    if (tip != nullptr && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    for (std::size_t i = 0; i < v.size(); ++i) {
       ImGui::TableNextColumn();
-      cell(static_cast<std::size_t>(i));
+      char text[32] = "-";
+      if (std::isfinite(v[i])) std::snprintf(text, sizeof text, format, v[i]);
+      if (best < v.size() && v[i] == v[best]) {  // ties: each best one
+        ImGui::TextColored(ImVec4(0.45f, 0.95f, 0.5f, 1.0f), "%s *", text);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("the best of the sources");
+      } else if (std::isfinite(v[i])) {
+        ImGui::TextUnformatted(text);
+      } else {
+        ImGui::TextDisabled("-");
+      }
     }
+    best_.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
   };
-  row("outcome", [&](std::size_t i) { ImGui::TextUnformatted(m[i].status.c_str()); });
-  row("time (s)", [&](std::size_t i) { ImGui::Text("%.1f", m[i].time_s); });
-  row("path (m)", [&](std::size_t i) { ImGui::Text("%.2f", m[i].path_length_m); });
-  row("smoothness", [&](std::size_t i) { ImGui::Text("%d", m[i].smoothness); });
-  row("nearest (m)", [&](std::size_t i) {
-    if (std::isfinite(m[i].min_person_distance_m))
-      ImGui::Text("%.2f", m[i].min_person_distance_m);
+  best_.clear();
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted("outcome");
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    ImGui::TableNextColumn();
+    if (m[i].status == "success")
+      ImGui::TextColored(ImVec4(0.45f, 0.95f, 0.5f, 1.0f), "%s", m[i].status.c_str());
     else
-      ImGui::TextDisabled("-");
-  });
-  row("intimate (s)", [&](std::size_t i) { ImGui::Text("%.1f", m[i].intimate_time_s); });
-  row("personal (s)", [&](std::size_t i) { ImGui::Text("%.1f", m[i].personal_time_s); });
-  row("partner dist (m)", [&](std::size_t i) { ImGui::Text("%.2f", m[i].partner_distance_mean_m); });
-  row("partner comfort", [&](std::size_t i) { ImGui::Text("%.0f %%", 100.0 * m[i].partner_comfort_share); });
-  row("collisions", [&](std::size_t i) {
+      ImGui::TextUnformatted(m[i].status.c_str());
+  }
+  row("time (s)", "%.1f", -1, [&](std::size_t i) { return m[i].time_s; });
+  row("path (m)", "%.2f", -1, [&](std::size_t i) { return m[i].path_length_m; });
+  row(
+      "smoothness", "%.0f", -1, [&](std::size_t i) { return static_cast<double>(m[i].smoothness); },
+      "sudden turns (Sec. IV-D): fewer is smoother");
+  row("nearest (m)", "%.2f", +1, [&](std::size_t i) { return m[i].min_person_distance_m; });
+  row("intimate (s)", "%.1f", -1, [&](std::size_t i) { return m[i].intimate_time_s; });
+  row("personal (s)", "%.1f", -1, [&](std::size_t i) { return m[i].personal_time_s; });
+  row("partner dist (m)", "%.2f", 0, [&](std::size_t i) { return m[i].partner_distance_mean_m; });
+  row("partner comfort", "%.0f %%", +1, [&](std::size_t i) { return 100.0 * m[i].partner_comfort_share; });
+  row("collisions", "%.0f", -1, [&](std::size_t i) {
     int total = 0;
     for (const auto& kv : m[i].collisions_by_kind) total += kv.second;
-    ImGui::Text("%d", total);
+    return static_cast<double>(total);
   });
-  row("return", [&](std::size_t i) { ImGui::Text("%.1f", episode_return(*columns[i].t)); });
-  row("frames", [&](std::size_t i) { ImGui::Text("%zu", columns[i].t->frames.size()); });
+  row(
+      "reward sum", "%.1f", +1, [&](std::size_t i) { return reward_sum(*columns[i].t); },
+      "the plain sum of the step rewards of eq. (19)-(20), r_success included; the Training tab's\n"
+      "\"return\" is eq. (21)'s discounted return of a training episode, another quantity");
+  row("frames", "%.0f", 0, [&](std::size_t i) { return static_cast<double>(columns[i].t->frames.size()); });
   ImGui::EndTable();
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped(
-      "Same scenario and seed; nearest: the closest person, centre to centre; a drag on the live "
-      "episode holds the ghosts' person too.");
+      "Same scenario and seed; * marks the best source of a row; nearest: the closest person, centre "
+      "to centre; a drag on the live episode holds the ghosts' person too.");
   ImGui::PopStyleColor();
   if (ImGui::Button("Stop side by side (G)")) toggle_ghosts();
+}
+
+nlohmann::json Studio::compare_info() const {
+  nlohmann::json out = nlohmann::json::object();  // each row's best source ("" none), as drawn
+  for (const auto& [row, source] : best_) out[row] = source;
+  return out;
 }
 
 nlohmann::json Studio::ghosts_info() const {
@@ -132,7 +192,9 @@ nlohmann::json Studio::ghosts_info() const {
   for (const GhostRun& g : ghosts_.runs()) {
     const std::size_t n = g.sim->frame_count();
     const Frame& f = g.sim->frame(std::min(view_.cursor, n - 1));
+    const Color& c = g.source.colour;
     out.push_back({{"source", g.source.name},
+                   {"colour", {c.r, c.g, c.b}},
                    {"frames", g.sim->trajectory().frames.size()},
                    {"status", status_name(g.sim->status())},
                    {"frame_index", f.index},

@@ -100,9 +100,14 @@ nlohmann::json Studio::info() const {
     }
   const Vec2 b0 = camera_.world_to_screen(s.scenario->bounds.min), b1 = camera_.world_to_screen(s.scenario->bounds.max);
   nlohmann::json legend = nullptr;
-  if (settings_.show_legend && !edit_->active())
-    legend = {vp.x, vp.y + vp.height - legend_strip_height(settings_.layers, vp.width), vp.x + vp.width,
+  nlohmann::json legend_names = nlohmann::json::array();  // the legend's entries by name
+  const std::vector<LegendEntry> ghost_entries = overlay_options().ghosts;
+  if (settings_.show_legend && !edit_->active()) {
+    legend = {vp.x, vp.y + vp.height - legend_strip_height(settings_.layers, vp.width, ghost_entries), vp.x + vp.width,
               vp.y + vp.height};
+    for (const LegendEntry& e : legend_entries(settings_.layers, palette_, ghost_entries))
+      legend_names.push_back(e.name);
+  }
   nlohmann::json episode_labels = nlohmann::json::array();
   for (const SessionEpisode& e : episodes_) episode_labels.push_back(e.label);
   nlohmann::json help_json = nlohmann::json::array();
@@ -191,6 +196,7 @@ nlohmann::json Studio::info() const {
           {"probes", probes},
           {"bounds_px", {b0.x(), b1.y(), b1.x(), b0.y()}},
           {"legend_px", legend},
+          {"legend", legend_names},
           {"arrows", arrows},
           {"people_arrows", people_arrows},
           {"people_forces_frames", f.people_forces.size()},
@@ -201,6 +207,7 @@ nlohmann::json Studio::info() const {
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},
           {"ghosts", ghosts_info()},
+          {"compare_best", compare_info()},
           {"plots", plots_json},
           {"compact_panels", compact_panels()},
           {"compact_open", compact_open_},

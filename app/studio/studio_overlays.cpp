@@ -20,6 +20,9 @@ OverlayOptions Studio::overlay_options() const {
   o.force_log = settings_.force_log;
   o.drive_as_velocity = settings_.drive_as_velocity;
   o.force_scale_m_per_N = settings_.force_scale_m_per_N;
+  // The ghosts are drawn over the live episode only: named in the legend by their source.
+  if (ghosts_.active() && view_.source == ViewSource::live)
+    for (const GhostRun& g : ghosts_.runs()) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
   return o;
 }
 
@@ -36,7 +39,7 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
   LabelPlacer placer;
   const render::ScreenRect& vp = camera.viewport();
   const float line = ImGui::GetTextLineHeightWithSpacing();
-  const float legend = options.legend ? legend_strip_height(layers, vp.width) : 0.0f;
+  const float legend = options.legend ? legend_strip_height(layers, vp.width, options.ghosts) : 0.0f;
   placer.keep_within(vp.x, vp.y + line + 10.0f, vp.x + vp.width, vp.y + vp.height - legend);
   const float ppm = static_cast<float>(camera.pixels_per_m());
   auto avoid_agent = [&](const AgentState& a) {
@@ -61,6 +64,8 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
   if (banner[2] > banner[0]) placer.avoid_box(banner[0], banner[1], banner[2], banner[3]);
   if (!options.drag_name.empty() && frame.hand) draw_drag_label(list, placer, camera, *frame.hand, options.drag_name);
   std::string agent = draw_agent_labels(list, placer, camera, scenario, frame, mouse, options.agent_labels);
+  const std::string ghost = draw_ghost_labels(list, placer, camera, options.ghost_robots, mouse);
+  if (agent.empty()) agent = ghost;
   if (layers.state_zones) {
     std::vector<std::string> shown;
     const std::string zone = draw_zone_labels(list, placer, camera, state_zone_marks(frame, view.zones), mouse,
@@ -80,7 +85,7 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
     std::snprintf(note, sizeof note, "arrows: 1 m = %.0f N", 1.0 / options.force_scale_m_per_N);
   std::string text = note;
   if (options.drive_as_velocity) text += ", F_g F_guide in m/s";
-  draw_legend(list, camera, layers, palette_, text);
+  draw_legend(list, camera, layers, palette_, text, options.ghosts);
 }
 
 void Studio::begin_viewport_overlay() {

@@ -109,6 +109,10 @@ void Studio::frame_panels() {
     OverlayOptions options = overlay_options();
     options.banner_px = outcome_banner_px(s);
     if (drag_) options.drag_name = drag_->name;
+    if (!options.ghosts.empty())
+      for (const GhostRun& g : ghosts_.runs())
+        options.ghost_robots.push_back(
+            {g.source.name, g.sim->frame(std::min(view_.cursor, g.sim->frame_count() - 1)).robot});
     draw_scene_overlays(viewport_overlay_.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
                         options, &zone_labels_, &hovered_, &label_boxes_);
   }

@@ -44,7 +44,7 @@ void Studio::fit_camera(const Bounds& bounds) {
   const render::ScreenRect vp = camera_.viewport();
   const float top = ImGui::GetTextLineHeightWithSpacing() + 14.0f;
   const float bottom = !edit_->active() && settings_.show_legend
-                           ? legend_strip_height(settings_.layers, vp.width)
+                           ? legend_strip_height(settings_.layers, vp.width, overlay_options().ghosts)
                            : ImGui::GetTextLineHeightWithSpacing() + 14.0f;  // the scale bar
   render::Camera free = camera_;
   free.set_viewport({vp.x, vp.y + top, vp.width, std::max(vp.height - top - bottom, 16.0f)});

@@ -186,6 +186,14 @@ endforeach()
 sfgm_gui_test(gui_ghosts
   "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")
 
+# Ghosts follow who drives and are told apart: after Training > Drive with the fixed parameters
+# the ghosts are the policy and the tuned levels (not a mid-level copy of the live run); each is
+# named in the legend by its source, and its colour is its source's in both runs (before, the
+# colour followed the slot: blue was the mid levels in one run and the policy in the other).
+sfgm_gui_script(ghosts_drive.script ${GUI_OUT}/ghosts_drive.script GHOSTS_DRIVE ${GUI_OUT}/ghosts_drive)
+sfgm_gui_test(gui_ghosts_follow_driver
+  "rm -f ${GUI_OUT}/ghosts_drive_before.json ${GUI_OUT}/ghosts_drive_after.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/ghosts_drive.script && ${CHECK} info ${GUI_OUT}/ghosts_drive_before.json /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" '/legend~ghost: fixed (mid levels)' '/legend~ghost: tuned fixed' /ghosts/0/colour/0=1 && ${CHECK} info ${GUI_OUT}/ghosts_drive_after.json /ghosts/0/source=\\\"policy\\\" /ghosts/1/source=\\\"tuned\\ fixed\\\" '/legend~ghost: policy' '/legend!~ghost: fixed' /ghosts/0/colour/1=0.75 /ghosts/1/colour/0=0.75 '/compare_best/reward sum~'")
+
 # Plots with axes: a 60-episode training draws the return (with its moving average), the
 # success rate and the greedy policy's validation success (after episodes 25 and 50), with
 # tick values on both axes.
@@ -205,10 +213,12 @@ sfgm_gui_test(gui_people_forces
   "${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces.script --frames 10 --screenshot ${GUI_OUT}/people_forces_on.png --info ${GUI_OUT}/people_forces_on.json && ${CHECK} info ${GUI_OUT}/people_forces_on.json /layers/people_forces=true /people_forces_frames=2 /people_arrows/0/term=\\\"goal\\\" '/people_arrows/0/mps2>1.5' && ${CHECK} probe ${GUI_OUT}/people_forces_on.png ${GUI_OUT}/people_forces_on.json person_force 3 4 && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --frames 10 --screenshot ${GUI_OUT}/people_forces_off.png --info ${GUI_OUT}/people_forces_off.json && ${CHECK} info ${GUI_OUT}/people_forces_off.json /layers/people_forces=false && ${CHECK} probe ${GUI_OUT}/people_forces_off.png ${GUI_OUT}/people_forces_off.json person_force 3 4 absent")
 
 # What the viewport shows goes into a video: the side-by-side ghosts (their blue trail and robot
-# outline) and the overlays (the legend's text) are in the exported GIF's last frame.
+# outline) and the overlays (the legend's text) are in the exported GIF's last frame. The
+# policy ghost's trail: 200 pixels or more near its blue, more than its legend swatch could give
+# (the GIF's palette, of the frame's most frequent colours, shares one entry for both blues).
 sfgm_gui_script(export_ghosts.script ${GUI_OUT}/export_ghosts.script EXPORT_DIR ${GUI_OUT})
 sfgm_gui_test(gui_export_ghosts_and_labels
-  "rm -f ${GUI_OUT}/ghosts.gif && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_ghosts.script && ${CHECK} info ${GUI_OUT}/ghosts_export.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 91 167 222 14 8 && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 225 228 235 8 30")
+  "rm -f ${GUI_OUT}/ghosts.gif && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_ghosts.script && ${CHECK} info ${GUI_OUT}/ghosts_export.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 91 167 222 30 200 && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 225 228 235 8 30")
 
 # A recording keeps the hand of drag to perturb: a drag, exported through File > Export
 # trajectory as .jsonl, replays with the hand in its frames and the yellow hand line drawn.

@@ -29,7 +29,8 @@
 //                                                    a force arrow (/arrow_segments_px)
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
-//       /pointer~TEXT     the string there contains TEXT
+//       /pointer~TEXT     the string there contains TEXT (an array: one of its strings does)
+//       /pointer!~TEXT    it does not
 //       /pointer=@/other  equal to the value at /other in the same file
 //       /pointer!=VALUE   not equal
 //       /pointer>NUMBER   greater;  /pointer<NUMBER  less
@@ -361,7 +362,7 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
     if (op == std::string::npos) throw std::runtime_error("cannot read the check " + c);
     const nlohmann::json::json_pointer pointer(c.substr(0, op));
     const bool negate = c[op] == '!';
-    const char kind = negate ? '=' : c[op];
+    const char kind = negate ? (op + 1 < c.size() && c[op + 1] == '~' ? '~' : '=') : c[op];
     const std::string value = c.substr(op + (negate ? 2 : 1));
     if (!info.contains(pointer)) {
       expect(false, c + ": " + c.substr(0, op) + " is not in " + path);
@@ -382,6 +383,11 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
       if (negate) ok = !ok;
     } else if (kind == '~') {
       ok = got.is_string() && got.get<std::string>().find(value) != std::string::npos;
+      if (got.is_array())  // an array: one of its strings contains TEXT
+        ok = std::any_of(got.begin(), got.end(), [&value](const nlohmann::json& e) {
+          return e.is_string() && e.get<std::string>().find(value) != std::string::npos;
+        });
+      if (negate) ok = !ok;
     } else {
       ok = got.is_number() &&
            (kind == '>' ? got.get<double>() > std::stod(value) : got.get<double>() < std::stod(value));
