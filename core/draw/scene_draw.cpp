@@ -180,7 +180,10 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
       if (person.kind != PersonKind::route || person.waypoints.empty()) continue;
       std::vector<Vec2> path{person.start};
       path.insert(path.end(), person.waypoints.begin(), person.waypoints.end());
-      draw_polyline(draw, path, person.loop, route);
+      draw_polyline(draw, path, false, route);
+      // A loop walks back to the first waypoint, not to the start (Crowd::advance_goal).
+      if (person.loop && person.waypoints.size() >= 2)
+        draw.segment(person.waypoints.back(), person.waypoints.front(), route);
       for (const Vec2& w : person.waypoints) draw.point(w, 4.0f, route);
     }
   }

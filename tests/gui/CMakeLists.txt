@@ -256,6 +256,12 @@ sfgm_gui_test(gui_labels_apart
 sfgm_gui_test(gui_labels_clear_of_agents
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_clear_a.png --info ${GUI_OUT}/labels_clear_a.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_a.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --play --frame-dt 0.05 --frames 60 --layers all --screenshot ${GUI_OUT}/labels_clear_b.png --info ${GUI_OUT}/labels_clear_b.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_b.json && ${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/labels_clear.jsonl 5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/labels_clear.jsonl --frame 100000 --width 900 --height 600 --layers all --frames 3 --screenshot ${GUI_OUT}/labels_clear_c.png --info ${GUI_OUT}/labels_clear_c.json && ${CHECK} info ${GUI_OUT}/labels_clear_c.json '/outcome~SUCCESS' && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_c.json")
 
+# The Routes layer closes a looping route to its first waypoint, as the simulation walks it (before,
+# to the start: a diagonal from (8, 4) to (2, 8) through whatever stands there). A point on that
+# diagonal is background; one on the route's first leg is drawn.
+sfgm_gui_test(gui_route_loop
+  "${X} ${STUDIO} ${ED}/route_loop.json --no-settings --layers -lrf,-path,+routes --frames 3 --screenshot ${GUI_OUT}/route_loop.png --info ${GUI_OUT}/route_loop.json && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.6 5.6 background && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.3 8.0 drawn && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 8.0 6.3 drawn")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit

@@ -27,6 +27,9 @@
 //                                                    partner, people, from /robot_px, /partner_m,
 //                                                    /people_m, /camera, /agent_radii_m) or crosses
 //                                                    a force arrow (/arrow_segments_px)
+//   gui_check world_pixel SHOT.png INFO.json X Y background|drawn
+//                                                    the 5x5 pixels at world point (X, Y) m are all
+//                                                    the background's colour (within 6), or not all
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
 //       /pointer~TEXT     the string there contains TEXT (an array: one of its strings does)
@@ -441,6 +444,36 @@ int check_labels_apart(const std::string& info_path, std::size_t min_count, cons
   return failures == 0 ? 0 : 1;
 }
 
+int check_world_pixel(const std::string& png, const std::string& info_path, double x, double y, bool background) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& cam = info.at("camera");
+  const double ppm = cam.at("pixels_per_m").get<double>();
+  const int px =
+      static_cast<int>(std::lround(cam["viewport"][0].get<double>() + 0.5 * cam["viewport"][2].get<double>() +
+                                   (x - cam["center"][0].get<double>()) * ppm));
+  const int py =
+      static_cast<int>(std::lround(cam["viewport"][1].get<double>() + 0.5 * cam["viewport"][3].get<double>() -
+                                   (y - cam["center"][1].get<double>()) * ppm));
+  if (px < 0 || py < 0 || px >= image.width || py >= image.height) throw std::runtime_error("point off the screenshot");
+  // The 5x5 pixels round it (a 1-px line is drawn within a pixel or two of the exact point).
+  const nlohmann::json& bg = info.at("palette").at("background");
+  int drawn = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const unsigned char* p =
+          image.at(std::clamp(px + dx, 0, image.width - 1), std::clamp(py + dy, 0, image.height - 1));
+      bool is_background = true;
+      for (int k = 0; k < 3; ++k)
+        is_background = is_background && std::abs(static_cast<int>(p[k]) -
+                                                  static_cast<int>(std::lround(bg[k].get<double>() * 255.0))) <= 6;
+      drawn += is_background ? 0 : 1;
+    }
+  expect(background ? drawn == 0 : drawn > 0, "round (" + std::to_string(x) + ", " + std::to_string(y) + ") m " +
+                                                  std::to_string(drawn) + " of 25 pixels differ from the background");
+  return failures == 0 ? 0 : 1;
+}
+
 int check_labels_clear(const std::string& info_path) {
   const nlohmann::json info = load_json(info_path);
   const nlohmann::json& cam = info.at("camera");
@@ -531,6 +564,8 @@ int main(int argc, char** argv) {
                               std::stoi(a[6]), a.size() == 8 && a[7] == "absent");
     if (a.size() >= 3 && a[0] == "labels_apart")
       return check_labels_apart(a[1], std::stoul(a[2]), {a.begin() + 3, a.end()});
+    if (a.size() == 6 && a[0] == "world_pixel")
+      return check_world_pixel(a[1], a[2], std::stod(a[3]), std::stod(a[4]), a[5] == "background");
     if (a.size() == 2 && a[0] == "labels_clear") return check_labels_clear(a[1]);
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
