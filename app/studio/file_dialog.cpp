@@ -167,10 +167,15 @@ std::optional<fs::path> draw_file_dialog(FileDialog& dialog, const std::vector<s
 
   std::array<char, 1024> buffer{};
   std::snprintf(buffer.data(), buffer.size(), "%s", b.typed().c_str());
-  if (ImGui::IsWindowAppearing() || dialog.refocus) ImGui::SetKeyboardFocusHere();
+  // Opened, the proposed name is selected, so typing replaces it (each time it opens, not only
+  // the first); after Enter opened a directory the field just takes the keyboard again.
+  const bool appearing = ImGui::IsWindowAppearing();
+  if (appearing || dialog.refocus) ImGui::SetKeyboardFocusHere();
   dialog.refocus = false;
   ImGui::SetNextItemWidth(-font * 4.0f);
-  const bool enter = ImGui::InputText("path", buffer.data(), buffer.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool enter =
+      ImGui::InputText("path", buffer.data(), buffer.size(),
+                       ImGuiInputTextFlags_EnterReturnsTrue | (appearing ? ImGuiInputTextFlags_AutoSelectAll : 0));
   b.typed() = buffer.data();
   ImGui::SetNextItemWidth(font * 22.0f);
   if (ImGui::BeginCombo("filter", b.filters()[b.filter_index()].label.c_str())) {
@@ -191,7 +196,9 @@ std::optional<fs::path> draw_file_dialog(FileDialog& dialog, const std::vector<s
     dialog.refocus = enter;  // keep typing after Enter opened a directory
   }
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel", ImVec2(font * 7.0f, 0));
+  // Esc cancels, as the Cancel button does.
+  const bool cancel = ImGui::Button("Cancel", ImVec2(font * 7.0f, 0)) ||
+                      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
   if (chosen || cancel) {
     closed = true;
     ImGui::CloseCurrentPopup();

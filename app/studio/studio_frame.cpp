@@ -38,6 +38,15 @@ void Studio::frame_input() {
       presses.erase(esc);
     }
   }
+  if (open_menu_.empty() && !prompt_.dialog && actions_.show_help) {
+    // Esc closes the F1 help (the file browser closes itself on Esc: its field has the keys).
+    const auto esc =
+        std::find_if(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == GLFW_KEY_ESCAPE; });
+    if (esc != presses.end()) {
+      actions_.show_help = false;
+      presses.erase(esc);
+    }
+  }
   if (io.WantCaptureKeyboard || io.WantTextInput) presses.clear();
   // The editor's keys first in edit mode (they reuse letters); the table then runs the
   // studio's actions whose keys work in the current mode.

@@ -26,7 +26,12 @@ constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFl
                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                          ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
 
-std::vector<HelpRow> mouse_help() { return {{"Wheel", "zoom about the cursor"}, {"Middle / right drag", "pan"}}; }
+std::vector<HelpRow> mouse_help() {
+  return {{"Wheel", "zoom about the cursor"},
+          {"Middle / right drag", "pan"},
+          {"Left drag on a person or the partner", "drag to perturb: hold it while the live episode runs"},
+          {"Esc", "close the open menu, the file browser or this help"}};
+}
 
 }  // namespace
 

@@ -262,6 +262,12 @@ sfgm_gui_test(gui_labels_clear_of_agents
 sfgm_gui_test(gui_route_loop
   "${X} ${STUDIO} ${ED}/route_loop.json --no-settings --layers -lrf,-path,+routes --frames 3 --screenshot ${GUI_OUT}/route_loop.png --info ${GUI_OUT}/route_loop.json && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.6 5.6 background && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.3 8.0 drawn && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 8.0 6.3 drawn")
 
+# Esc closes the F1 help and the file browser; the browser opened a second time has its proposed
+# name selected, so what is typed replaces it.
+sfgm_gui_script(escape_closes.script ${GUI_OUT}/escape_closes.script ESC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_escape_closes
+  "rm -f ${GUI_OUT}/esc_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/escape_closes.script && ${CHECK} info ${GUI_OUT}/esc_help_open.json help:F1=Keyboard 'help:Left drag on a person or the partner=drag to perturb' && ${CHECK} info ${GUI_OUT}/esc_help_closed.json /help_rows=[] && ${CHECK} info ${GUI_OUT}/esc_dialog_open.json /file_dialog/typed=\\\"trajectory.csv\\\" && ${CHECK} info ${GUI_OUT}/esc_dialog_closed.json /file_dialog=null && ${CHECK} info ${GUI_OUT}/esc_dialog_typed.json /file_dialog/typed=\\\"t2.csv\\\"")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
