@@ -183,7 +183,13 @@ void write_trajectory_csv(const Trajectory& t, const std::filesystem::path& file
   for (std::size_t i = 0; i < kForceTermCount; ++i) out << ',' << force_term_name(force_term_at(i)) << "_N";
   out << ",r_theta,r_kappa,r_h,r_partner,r_success,reward";
   for (std::size_t i = 0; i < kParameterCount; ++i) out << ',' << parameter_name(parameter_at(i));
-  out << ",collisions\n";
+  out << ",collisions";
+  // The people last, where each one is (dragged ones where the hand held them): as many
+  // column pairs as the most people of a frame, empty where a person has left.
+  std::size_t people = 0;
+  for (const Frame& f : t.frames) people = std::max(people, f.people.size());
+  for (std::size_t i = 0; i < people; ++i) out << ",person_" << i << "_x_m,person_" << i << "_y_m";
+  out << '\n';
   for (const Frame& f : t.frames) {
     out << f.index << ',' << f.time_s << ',' << f.robot.position.x() << ',' << f.robot.position.y() << ','
         << f.robot.heading_rad << ',' << f.robot_forward_mps << ',' << f.robot_turn_rps << ',' << f.partner.position.x()
@@ -194,7 +200,14 @@ void write_trajectory_csv(const Trajectory& t, const std::filesystem::path& file
     out << ',' << f.reward.r_theta << ',' << f.reward.r_kappa << ',' << f.reward.r_h << ',' << f.reward.r_partner << ','
         << f.reward.r_success << ',' << f.reward.total();
     for (std::size_t i = 0; i < kParameterCount; ++i) out << ',' << f.parameters.get(parameter_at(i));
-    out << ',' << f.collisions.size() << '\n';
+    out << ',' << f.collisions.size();
+    for (std::size_t i = 0; i < people; ++i) {
+      if (i < f.people.size())
+        out << ',' << f.people[i].position.x() << ',' << f.people[i].position.y();
+      else
+        out << ",,";
+    }
+    out << '\n';
   }
   write_file_atomically(file, out.str());
 }

@@ -268,6 +268,12 @@ sfgm_gui_script(escape_closes.script ${GUI_OUT}/escape_closes.script ESC_OUT ${G
 sfgm_gui_test(gui_escape_closes
   "rm -f ${GUI_OUT}/esc_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/escape_closes.script && ${CHECK} info ${GUI_OUT}/esc_help_open.json help:F1=Keyboard 'help:Left drag on a person or the partner=drag to perturb' && ${CHECK} info ${GUI_OUT}/esc_help_closed.json /help_rows=[] && ${CHECK} info ${GUI_OUT}/esc_dialog_open.json /file_dialog/typed=\\\"trajectory.csv\\\" && ${CHECK} info ${GUI_OUT}/esc_dialog_closed.json /file_dialog=null && ${CHECK} info ${GUI_OUT}/esc_dialog_typed.json /file_dialog/typed=\\\"t2.csv\\\"")
 
+# The CSV trajectory export holds the people's positions (docs/STUDIO.md says it shows dragged
+# positions; before, it had no people columns): P1 of test_outdoor starts at (4, 2.6).
+sfgm_gui_script(export_csv.script ${GUI_OUT}/export_csv.script CSV_OUT ${GUI_OUT})
+sfgm_gui_test(gui_export_csv_people
+  "rm -f ${GUI_OUT}/people.csv && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_csv.script && head -n 1 ${GUI_OUT}/people.csv | grep -q ',person_0_x_m,person_0_y_m' && awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == \"person_0_x_m\") c = i } NR == 2 { exit !(($c - 4) ^ 2 < 1e-9 && ($(c + 1) - 2.6) ^ 2 < 1e-9) }' ${GUI_OUT}/people.csv")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
