@@ -246,7 +246,7 @@ void Studio::run_command(Command c) {
       break;
     }
     case Command::start_training:
-      start_training();
+      request_training_start();
       break;
     case Command::pause_training:
       training_.worker.pause();

@@ -84,6 +84,7 @@ class Studio {
     bool want_coverage = false;
     bool unsaved = false;                        // a training ran and its policy has not been saved since
     bool recordings_listed = false;              // its recorded episodes are in the episode list
+    int run = 0;                                 // trainings started in this session (names their episodes)
     std::map<std::int64_t, std::size_t> listed;  // training episode -> its place in episodes_
     // Watching whole episodes: the one handed over last, where it is listed, and whether
     // the worker was told it was played.
@@ -142,6 +143,7 @@ class Studio {
   QView q_view();
   void archive_live_episode();
   void start_training();
+  void request_training_start();  // Start: asks first when a finished training is unsaved
   // A kept training episode in the Episodes list (once: listed again it is the same entry).
   std::size_t list_training_episode(const TrainingRecording& r, std::size_t scenario_hint);
   void watch_whole_training_episodes();                         // play_whole: play the handed-over one, then let go
@@ -277,7 +279,10 @@ class Studio {
   std::vector<LabelBox> label_boxes_;     // where the viewport's labels went (--info)
   std::string outcome_;                   // the outcome banner shown (also in --info)
   mutable GlobalPathCache path_cache_;    // recordings' and training's global paths
-  bool ask_training_quit_ = false, training_quit_confirmed_ = false;
+  // The unsaved-training prompt: asked on quitting or on starting a new training over it.
+  enum class UnsavedAsk { none, quit, new_training };
+  UnsavedAsk ask_unsaved_ = UnsavedAsk::none;
+  bool training_quit_confirmed_ = false;
   std::array<char, 512> quit_policy_path_{};
 };
 

@@ -216,6 +216,10 @@ nlohmann::json Studio::info() const {
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
           {"title", window_title_},
           {"training_phase", training_phase_name(training_.phase_seen)},
+          {"training_run", training_.run},
+          {"unsaved_prompt", ask_unsaved_ == UnsavedAsk::quit           ? "quit"
+                             : ask_unsaved_ == UnsavedAsk::new_training ? "new_training"
+                                                                        : ""},
           {"training_done", plots.summaries.size()},
           {"training_kept", training_.worker.recordings().size()},
           {"training_kept_bytes", training_.worker.recordings_bytes()},

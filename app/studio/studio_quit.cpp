@@ -1,6 +1,6 @@
 // Closing the studio: unsaved edits ask through edit mode's own prompt; a training whose
 // policy was never saved asks Save / Discard / Cancel here, so closing the window does not
-// throw away minutes of learning.
+// throw away minutes of learning. Starting a new training over an unsaved one asks the same.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -15,13 +15,23 @@ bool Studio::quit_allowed() {
   if (!edit_->quit_allowed()) return false;
   const bool has_learning = training_.unsaved && training_.plots.summaries.size() > 0;
   if (!has_learning || training_quit_confirmed_) return true;
-  ask_training_quit_ = true;
+  ask_unsaved_ = UnsavedAsk::quit;
   return false;
+}
+
+void Studio::request_training_start() {
+  // A finished training's policy not saved yet: the new one would replace it, so ask first.
+  if (training_.unsaved && !training_.plots.summaries.empty() && !training_.active()) {
+    ask_unsaved_ = UnsavedAsk::new_training;
+    return;
+  }
+  start_training();
 }
 
 void Studio::draw_quit_prompt() {
   static constexpr const char* kTitle = "Unsaved training";
-  if (ask_training_quit_ && !ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  if (ask_unsaved_ != UnsavedAsk::none && !ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  const bool quitting = ask_unsaved_ == UnsavedAsk::quit;
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   std::array<char, 512>& path = quit_policy_path_;
@@ -30,24 +40,33 @@ void Studio::draw_quit_prompt() {
   ImGui::Text("The policy trained in this session (%zu episode%s) has not been saved.", episodes,
               episodes == 1 ? "" : "s");
   if (training_.active()) ImGui::TextDisabled("The training is still running; saving stops it first.");
+  if (!quitting) ImGui::TextDisabled("A new training replaces it (its kept episodes stay listed).");
   ImGui::SetNextItemWidth(360);
   ImGui::InputText("file", path.data(), path.size());
   auto close = [this] {
-    ask_training_quit_ = false;
+    ask_unsaved_ = UnsavedAsk::none;
     ImGui::CloseCurrentPopup();
   };
-  if (ImGui::Button("Save and quit", ImVec2(130, 0))) {
+  if (ImGui::Button(quitting ? "Save and quit" : "Save and start", ImVec2(130, 0))) {
     training_.worker.stop();  // the learner as far as it got
     if (save_trained_policy(path.data())) {
-      training_quit_confirmed_ = true;
-      glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+      if (quitting) {
+        training_quit_confirmed_ = true;
+        glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+      } else {
+        start_training();
+      }
     }
     close();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Discard", ImVec2(110, 0))) {
-    training_quit_confirmed_ = true;
-    glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+  if (ImGui::Button(quitting ? "Discard" : "Discard and start", ImVec2(quitting ? 110 : 150, 0))) {
+    if (quitting) {
+      training_quit_confirmed_ = true;
+      glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+    } else {
+      start_training();
+    }
     close();
   }
   ImGui::SameLine();

@@ -49,6 +49,7 @@ void Studio::start_training() {
   training_.has_frame = false;
   training_.trail.clear();
   training_.worker.start(std::move(r));
+  ++training_.run;
   training_.recordings_listed = false;
   training_.listed.clear();
   training_.playing_serial = 0;
@@ -106,7 +107,9 @@ std::size_t Studio::list_training_episode(const TrainingRecording& r, std::size_
     if (sc.name == r.summary.scenario) recording->scenario = sc;
   recording->trajectory = r.trajectory;
   SessionEpisode e;
-  e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + r.summary.scenario + ": " +
+  // A second training's episodes are told from the first's by its run number.
+  const std::string run = training_.run > 1 ? "(run " + std::to_string(training_.run) + ") " : std::string();
+  e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + run + r.summary.scenario + ": " +
             status_name(r.summary.status);
   e.recording = recording;
   episodes_.push_back(std::move(e));

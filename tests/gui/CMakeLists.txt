@@ -274,6 +274,12 @@ sfgm_gui_script(export_csv.script ${GUI_OUT}/export_csv.script CSV_OUT ${GUI_OUT
 sfgm_gui_test(gui_export_csv_people
   "rm -f ${GUI_OUT}/people.csv && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_csv.script && head -n 1 ${GUI_OUT}/people.csv | grep -q ',person_0_x_m,person_0_y_m' && awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == \"person_0_x_m\") c = i } NR == 2 { exit !(($c - 4) ^ 2 < 1e-9 && ($(c + 1) - 2.6) ^ 2 < 1e-9) }' ${GUI_OUT}/people.csv")
 
+# Starting a training over a finished one whose policy is not saved asks first (before, the
+# first was silently dropped and the episode list mixed both under the same names).
+sfgm_gui_script(training_again.script ${GUI_OUT}/training_again.script AGAIN_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_again_asks
+  "rm -f ${GUI_OUT}/again_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --input-script ${GUI_OUT}/training_again.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/again_asked.json /unsaved_prompt=\\\"new_training\\\" /training_run=1 /training_done=3 && ${CHECK} info ${GUI_OUT}/again_cancelled.json /unsaved_prompt=\\\"\\\" /training_run=1 /training_done=3 /training_phase=\\\"finished\\\"")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
