@@ -250,6 +250,10 @@ void Studio::run_command(Command c) {
       break;
     case Command::pause_training:
       training_.worker.pause();
+      // The episode it waits for, shown playing, pauses with it (else it played on while the
+      // training was paused).
+      if (!training_.playing_acked && view_.source == ViewSource::episode && view_.episode == training_.playing_episode)
+        steps_.pause();
       break;
     case Command::resume_training:
       training_.worker.resume();

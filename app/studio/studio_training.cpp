@@ -140,14 +140,17 @@ void Studio::watch_whole_training_episodes() {
 }
 
 void Studio::play_kept_training_episode(const TrainingRecording& r) {
-  if (training_.worker.phase() == TrainingPhase::running) training_.worker.pause();
+  const bool pausing = training_.worker.phase() == TrainingPhase::running;
+  if (pausing) training_.worker.pause();
   view_.source = ViewSource::episode;
   view_.episode = list_training_episode(r, 0);
   view_.cursor = 0;
   view_.follow_head = false;
   steps_.set_speed(1.0);
   steps_.play();
-  notify("training paused: playing training episode " + std::to_string(r.summary.episode + 1) + " at 1x");
+  // "paused" only when this paused it: after the training's end there is nothing to pause.
+  notify(std::string(pausing ? "training paused: " : "") + "playing training episode " +
+         std::to_string(r.summary.episode + 1) + " at 1x");
 }
 
 QView Studio::q_view() {

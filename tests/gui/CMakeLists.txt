@@ -280,6 +280,13 @@ sfgm_gui_script(training_again.script ${GUI_OUT}/training_again.script AGAIN_OUT
 sfgm_gui_test(gui_training_again_asks
   "rm -f ${GUI_OUT}/again_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --input-script ${GUI_OUT}/training_again.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/again_asked.json /unsaved_prompt=\\\"new_training\\\" /training_run=1 /training_done=3 && ${CHECK} info ${GUI_OUT}/again_cancelled.json /unsaved_prompt=\\\"\\\" /training_run=1 /training_done=3 /training_phase=\\\"finished\\\"")
 
+# What the status says of a training is how it stands: a kept episode played after the training's
+# end is not "training paused: ..."; pausing a training also pauses the episode it waits for.
+sfgm_gui_script(training_status.script ${GUI_OUT}/training_status.script STATUS_OUT ${GUI_OUT})
+sfgm_gui_script(training_pause_playing.script ${GUI_OUT}/training_pause_playing.script STATUS_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_status
+  "rm -f ${GUI_OUT}/status_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --tab training --input-script ${GUI_OUT}/training_status.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_kept.json /source=\\\"episode\\\" '/notice~playing training episode' '/notice!~training paused' /training_phase=\\\"finished\\\" && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --tab training --input-script ${GUI_OUT}/training_pause_playing.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_paused.json /training_phase=\\\"paused\\\" /source=\\\"episode\\\" /paused=true")
+
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
