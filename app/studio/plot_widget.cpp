@@ -23,7 +23,9 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
   const float font = ImGui::GetFontSize();
   const float width = std::max(ImGui::GetContentRegionAvail().x, 8.0f * font);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton(id, ImVec2(width, style.height_px + font * 1.2f));
+  // The title on a line of its own above the curves, never under them.
+  const float title_h = ImGui::GetTextLineHeight() + 2.0f;
+  ImGui::InvisibleButton(id, ImVec2(width, title_h + style.height_px + font * 1.2f));
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* list = ImGui::GetWindowDrawList();
   if (values.empty()) {
@@ -37,9 +39,9 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
   auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
   double lo = *lo_it, hi = *hi_it;
   if (style.y_from_zero) lo = std::min(lo, 0.0);
-  if (style.y_unit_interval) {
-    lo = 0.0;
-    hi = 1.0;
+  if (style.y_unit_interval) {  // 0..1 with room, so a rate of 1.00 is not on the top border
+    lo = -0.05;
+    hi = 1.05;
   }
   if (hi - lo < 1e-9) {
     hi += 0.5 + std::abs(hi) * 0.05;
@@ -48,16 +50,21 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
     hi += (hi - lo) * 0.05;
     if (!style.y_from_zero || lo < 0.0) lo -= (hi - lo) * 0.05;
   }
-  const std::vector<double> y_ticks =
-      nice_ticks(lo, hi, std::max(2, static_cast<int>(style.height_px / (font * 1.4f))));
+  // As many ticks as fit, and at least two (a 1-2-5 step rounded up over a low plot could
+  // leave only the "0" tick).
+  std::vector<double> y_ticks;
+  for (int m = std::max(2, static_cast<int>(style.height_px / (font * 1.4f))); m < 12 && y_ticks.size() < 2; ++m)
+    y_ticks = style.y_unit_interval ? nice_ticks(0.0, 1.0, m) : nice_ticks(lo, hi, m);
   const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : nice_step(lo, hi, 4);
   float label_w = 0.0f;
   for (double t : y_ticks) {
     drawn.y_labels.push_back(tick_label(t, y_step));
     label_w = std::max(label_w, ImGui::CalcTextSize(drawn.y_labels.back().c_str()).x);
   }
-  const ImVec2 p0(origin.x + label_w + 6.0f, origin.y);
-  const ImVec2 p1(origin.x + width - 4.0f, origin.y + style.height_px);
+  const ImVec2 p0(origin.x + label_w + 6.0f, origin.y + title_h);
+  const ImVec2 p1(origin.x + width - 4.0f, origin.y + title_h + style.height_px);
+  drawn.y_range = {lo, hi};
+  drawn.area_px = {p0.x, p0.y, p1.x, p1.y};
   const std::size_t n = values.size();
   const double x_last = style.x_first + style.x_step * static_cast<double>(n - 1);
   auto sx = [&](double i) {
@@ -121,7 +128,9 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
     std::snprintf(avg, sizeof avg, style.value_format.c_str(), static_cast<double>(average[shown]));
     head += "  (mean of " + std::to_string(style.moving_average) + ": " + avg + ")";
   }
-  list->AddText(ImVec2(p0.x + 4.0f, p0.y + 2.0f), colour_of(style.colour, 1.0f), head.c_str());
+  const ImVec2 head_size = ImGui::CalcTextSize(head.c_str());
+  list->AddText(ImVec2(p0.x, origin.y), colour_of(style.colour, 1.0f), head.c_str());
+  drawn.title_px = {p0.x, origin.y, p0.x + head_size.x, origin.y + head_size.y};
 
   if (hovered && n > 0) {
     const float mx = ImGui::GetIO().MousePos.x;

@@ -3,6 +3,7 @@
 // caller's units (episodes, frames), the series, an optional moving average drawn over it,
 // an optional marker (the frame shown) and a hover readout. ImGui 1.86 has only PlotLines,
 // which has neither axes nor values.
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 namespace sfgm::studio {
 
 struct PlotStyle {
-  std::string title;   // drawn top left inside the plot
+  std::string title;   // drawn on a line of its own above the curves
   std::string x_unit;  // "episode", "frame"
   std::string value_format = "%.2f";
   float height_px = 80.0f;
@@ -28,6 +29,9 @@ struct PlotStyle {
 // What was drawn, for --info and tests.
 struct PlotDrawn {
   std::size_t points = 0;
+  std::array<double, 2> y_range{};  // the y axis's bottom and top
+  std::array<float, 4> area_px{};   // the curves' rectangle: x0, y0, x1, y1
+  std::array<float, 4> title_px{};  // the title line's box, above the curves
   std::vector<std::string> y_labels;
   std::vector<std::string> x_labels;
 };

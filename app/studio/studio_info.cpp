@@ -114,7 +114,8 @@ nlohmann::json Studio::info() const {
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
   nlohmann::json plots_json = nlohmann::json::object();
   for (const auto& [title, p] : plots_drawn_)
-    plots_json[title] = {{"points", p.points}, {"y_labels", p.y_labels}, {"x_labels", p.x_labels}};
+    plots_json[title] = {{"points", p.points},   {"y_labels", p.y_labels}, {"x_labels", p.x_labels},
+                         {"y_range", p.y_range}, {"area_px", p.area_px},   {"title_px", p.title_px}};
   nlohmann::json export_info = nullptr;
   if (export_) {
     const ExportProgress p = export_->job->progress();

@@ -152,7 +152,7 @@ sfgm_gui_test(gui_export_gif_mp4
 # The force panel plots every term over the whole recorded episode (75 frames of this one),
 # the frame shown marked.
 sfgm_gui_test(gui_force_panel
-  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30 /plots/F_g/points=@/frame_count /plots/F_kappa/y_labels/0=\\\"0\\\"")
+  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30 /plots/F_g/points=@/frame_count /plots/F_kappa/y_labels/0=\\\"0\\\" '/plots/F_kappa/y_labels/1~' '/plots/F_rho/y_labels/1~' '/plots/F_g/y_labels/1~'")
 
 # Out-of-range numbers on the studio's command line are refused before any window opens.
 add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_option_ranges.sh ${STUDIO})
@@ -198,7 +198,7 @@ sfgm_gui_test(gui_ghosts_follow_driver
 # success rate and the greedy policy's validation success (after episodes 25 and 50), with
 # tick values on both axes.
 sfgm_gui_test(gui_plots
-  "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]'")
+  "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]' '/plots/validation success/y_range/1>1.01' '/plots/return/title_px/3<@/plots/return/area_px/1'")
 
 # Under 1000 px wide the side panels fold into icon strips: the viewport keeps nearly the
 # whole width, and each icon opens its section over it.

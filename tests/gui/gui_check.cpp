@@ -36,7 +36,7 @@
 //       /pointer!~TEXT    it does not
 //       /pointer=@/other  equal to the value at /other in the same file
 //       /pointer!=VALUE   not equal
-//       /pointer>NUMBER   greater;  /pointer<NUMBER  less
+//       /pointer>NUMBER   greater;  /pointer<NUMBER  less (NUMBER may be @/other)
 //       help:KEY=TEXT     the F1 help lists KEY with a line containing TEXT
 //       nohelp:KEY=TEXT   it does not
 #include <stb_image.h>
@@ -392,8 +392,11 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
         });
       if (negate) ok = !ok;
     } else {
-      ok = got.is_number() &&
-           (kind == '>' ? got.get<double>() > std::stod(value) : got.get<double>() < std::stod(value));
+      // ">@/other" and "<@/other" compare with another number of the same file.
+      const double bound = !value.empty() && value[0] == '@'
+                               ? info.at(nlohmann::json::json_pointer(value.substr(1))).get<double>()
+                               : std::stod(value);
+      ok = got.is_number() && (kind == '>' ? got.get<double>() > bound : got.get<double>() < bound);
     }
     expect(ok, c + " (is " + got.dump() + ")");
   }
