@@ -100,16 +100,22 @@ nlohmann::json Studio::info() const {
     }
   const Vec2 b0 = camera_.world_to_screen(s.scenario->bounds.min), b1 = camera_.world_to_screen(s.scenario->bounds.max);
   nlohmann::json legend = nullptr;
-  if (settings_.show_legend && !edit_->active())
-    legend = {vp.x, vp.y + vp.height - legend_strip_height(settings_.layers, vp.width), vp.x + vp.width,
+  nlohmann::json legend_names = nlohmann::json::array();  // the legend's entries by name
+  const std::vector<LegendEntry> ghost_entries = overlay_options().ghosts;
+  if (settings_.show_legend && !edit_->active()) {
+    legend = {vp.x, vp.y + vp.height - legend_strip_height(settings_.layers, vp.width, ghost_entries), vp.x + vp.width,
               vp.y + vp.height};
+    for (const LegendEntry& e : legend_entries(settings_.layers, palette_, ghost_entries))
+      legend_names.push_back(e.name);
+  }
   nlohmann::json episode_labels = nlohmann::json::array();
   for (const SessionEpisode& e : episodes_) episode_labels.push_back(e.label);
   nlohmann::json help_json = nlohmann::json::array();
   for (const HelpRow& r : help_rows_shown_) help_json.push_back({r.keys, r.what});
   nlohmann::json plots_json = nlohmann::json::object();
   for (const auto& [title, p] : plots_drawn_)
-    plots_json[title] = {{"points", p.points}, {"y_labels", p.y_labels}, {"x_labels", p.x_labels}};
+    plots_json[title] = {{"points", p.points},   {"y_labels", p.y_labels}, {"x_labels", p.x_labels},
+                         {"y_range", p.y_range}, {"area_px", p.area_px},   {"title_px", p.title_px}};
   nlohmann::json export_info = nullptr;
   if (export_) {
     const ExportProgress p = export_->job->progress();
@@ -119,8 +125,17 @@ nlohmann::json Studio::info() const {
                    {"total", p.total},
                    {"cancel_px", export_cancel_px_}};
   }
-  nlohmann::json people_m = nlohmann::json::array();
-  for (const AgentState& p : f.people) people_m.push_back({p.position.x(), p.position.y()});
+  nlohmann::json people_m = nlohmann::json::array(), people_r = nlohmann::json::array();
+  for (const AgentState& p : f.people) {
+    people_m.push_back({p.position.x(), p.position.y()});
+    people_r.push_back(p.radius_m);
+  }
+  nlohmann::json arrow_segments = nlohmann::json::object();  // each force arrow's shaft, pixels
+  if (settings_.layers.forces)
+    for (const ForceArrow& a : force_arrows(f, settings_.layers, scene_view())) {
+      const Vec2 a0 = camera_.world_to_screen(a.from), a1 = camera_.world_to_screen(a.tip);
+      arrow_segments[force_term_name(a.term)] = {a0.x(), a0.y(), a1.x(), a1.y()};
+    }
   return {{"source", view_.source == ViewSource::live      ? "live"
                      : view_.source == ViewSource::episode ? "episode"
                                                            : "training"},
@@ -133,6 +148,8 @@ nlohmann::json Studio::info() const {
           {"robot_px", {px.x(), px.y()}},
           {"partner_m", {f.partner.position.x(), f.partner.position.y()}},
           {"people_m", people_m},
+          {"agent_radii_m", {{"robot", f.robot.radius_m}, {"partner", f.partner.radius_m}, {"people", people_r}}},
+          {"arrow_segments_px", arrow_segments},
           {"camera",
            {{"center", {camera_.center().x(), camera_.center().y()}},
             {"pixels_per_m", camera_.pixels_per_m()},
@@ -180,15 +197,18 @@ nlohmann::json Studio::info() const {
           {"probes", probes},
           {"bounds_px", {b0.x(), b1.y(), b1.x(), b0.y()}},
           {"legend_px", legend},
+          {"legend", legend_names},
           {"arrows", arrows},
           {"people_arrows", people_arrows},
           {"people_forces_frames", f.people_forces.size()},
           {"hand", hand_json},
           {"outcome", outcome_},
+          {"outcome_px", outcome_.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome_banner_px(s))},
           {"inspector", inspector_json},
           {"file_dialog", prompt_.dialog ? file_dialog_info(*prompt_.dialog) : nlohmann::json(nullptr)},
           {"export", export_info},
           {"ghosts", ghosts_info()},
+          {"compare_best", compare_info()},
           {"plots", plots_json},
           {"compact_panels", compact_panels()},
           {"compact_open", compact_open_},
@@ -197,6 +217,10 @@ nlohmann::json Studio::info() const {
           {"notice", now_s_ < notice_until_s_ ? notice_ : std::string()},
           {"title", window_title_},
           {"training_phase", training_phase_name(training_.phase_seen)},
+          {"training_run", training_.run},
+          {"unsaved_prompt", ask_unsaved_ == UnsavedAsk::quit           ? "quit"
+                             : ask_unsaved_ == UnsavedAsk::new_training ? "new_training"
+                                                                        : ""},
           {"training_done", plots.summaries.size()},
           {"training_kept", training_.worker.recordings().size()},
           {"training_kept_bytes", training_.worker.recordings_bytes()},

@@ -49,6 +49,7 @@ void Studio::start_training() {
   training_.has_frame = false;
   training_.trail.clear();
   training_.worker.start(std::move(r));
+  ++training_.run;
   training_.recordings_listed = false;
   training_.listed.clear();
   training_.playing_serial = 0;
@@ -106,7 +107,9 @@ std::size_t Studio::list_training_episode(const TrainingRecording& r, std::size_
     if (sc.name == r.summary.scenario) recording->scenario = sc;
   recording->trajectory = r.trajectory;
   SessionEpisode e;
-  e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + r.summary.scenario + ": " +
+  // A second training's episodes are told from the first's by its run number.
+  const std::string run = training_.run > 1 ? "(run " + std::to_string(training_.run) + ") " : std::string();
+  e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + run + r.summary.scenario + ": " +
             status_name(r.summary.status);
   e.recording = recording;
   episodes_.push_back(std::move(e));
@@ -137,14 +140,17 @@ void Studio::watch_whole_training_episodes() {
 }
 
 void Studio::play_kept_training_episode(const TrainingRecording& r) {
-  if (training_.worker.phase() == TrainingPhase::running) training_.worker.pause();
+  const bool pausing = training_.worker.phase() == TrainingPhase::running;
+  if (pausing) training_.worker.pause();
   view_.source = ViewSource::episode;
   view_.episode = list_training_episode(r, 0);
   view_.cursor = 0;
   view_.follow_head = false;
   steps_.set_speed(1.0);
   steps_.play();
-  notify("training paused: playing training episode " + std::to_string(r.summary.episode + 1) + " at 1x");
+  // "paused" only when this paused it: after the training's end there is nothing to pause.
+  notify(std::string(pausing ? "training paused: " : "") + "playing training episode " +
+         std::to_string(r.summary.episode + 1) + " at 1x");
 }
 
 QView Studio::q_view() {
