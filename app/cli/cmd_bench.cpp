@@ -2,6 +2,7 @@
 // same scenario in the same run (so the ratio holds on a busy machine), optionally with the
 // share of time per stage of a decision.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +11,15 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/lrf_option.hpp"
 #include "app/cli/option_range.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/base/source_dir.hpp"
+#include "core/gen/crowd_plaza.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/stage_profile.hpp"
 
@@ -32,6 +36,13 @@ double peak_rss_mib() {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// This thread's processor time: on a shared machine, the wall time less the waits for a core.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Fixed-parameter episodes (seeds 1, 2, ...), run in slices.
 class EpisodeRunner {
  public:
@@ -44,6 +55,7 @@ class EpisodeRunner {
   }
   void run_for(double slice_s) {
     const auto start = Clock::now();
+    const double cpu_start = thread_cpu_s();
     do {
       if (!episode_ || episode_->done()) {
         if (episode_) simulated_s += episode_->world().time_s();
@@ -53,13 +65,14 @@ class EpisodeRunner {
       for (int i = 0; i < 16 && !episode_->done(); ++i, ++decisions) episode_->step(decision_);
     } while (seconds_since(start) < slice_s);
     wall_s += seconds_since(start);
+    cpu_s += thread_cpu_s() - cpu_start;
   }
   double simulated_total_s() const { return simulated_s + (episode_ ? episode_->world().time_s() : 0.0); }
   int substeps() const { return static_cast<int>(std::lround(config_.decision_period_s / config_.physics_step_s)); }
 
   long decisions = 0;
   int episodes = 0;
-  double wall_s = 0.0, simulated_s = 0.0;
+  double wall_s = 0.0, cpu_s = 0.0, simulated_s = 0.0;
 
  private:
   const Scenario& scenario_;
@@ -112,7 +125,29 @@ struct BenchOptions {
   double seconds = 1.0;
   LrfMethod lrf = LrfMethod::analytic;
   std::vector<std::string> files;
+  std::string people_sweep_text;  // "25,50,...": the crowd sizes of the sweep (empty: the scenario files)
+  double density_per_m2 = 0.1;
+  std::uint64_t sweep_seed = 1;
 };
+
+// Each stage's share of the runner's wall time, and the rest as "other".
+nlohmann::json stage_shares(const StageProfile& profile, double wall_s) {
+  nlohmann::json shares = nlohmann::json::object();
+  double staged = 0.0;
+  for (std::size_t i = 0; i < kStageCount; ++i) {
+    shares[std::string(stage_name(static_cast<Stage>(i)))] = profile.seconds[i] / wall_s;
+    staged += profile.seconds[i];
+  }
+  shares["other"] = std::max(0.0, 1.0 - staged / wall_s);
+  return shares;
+}
+
+void print_shares(const nlohmann::json& shares) {
+  std::cout << "    ";
+  for (const auto& [stage, share] : shares.items())
+    std::cout << stage << " " << std::setprecision(1) << 100.0 * share.get<double>() << "%  ";
+  std::cout << "\n";
+}
 
 std::vector<std::string> default_files() {
   std::vector<std::string> list;
@@ -158,31 +193,112 @@ void bench(const BenchOptions& o) {
                           {"lrf", std::string(lrf_preset_name(scenario.lrf.preset))},
                           {"lrf_method", o.lrf == LrfMethod::box2d ? "box2d" : "analytic"},
                           {"peak_rss_mib", peak_rss_mib()}};
-    if (o.profile) {
-      nlohmann::json shares = nlohmann::json::object();
-      double staged = 0.0;
-      for (std::size_t i = 0; i < kStageCount; ++i) {
-        shares[std::string(stage_name(static_cast<Stage>(i)))] = profile.seconds[i] / ours.wall_s;
-        staged += profile.seconds[i];
-      }
-      shares["other"] = std::max(0.0, 1.0 - staged / ours.wall_s);
-      row["profile"] = shares;
-    }
+    if (o.profile) row["profile"] = stage_shares(profile, ours.wall_s);
     out[name] = row;
     if (!o.json) {
       std::cout << std::left << std::setw(16) << name << std::right << std::fixed << std::setprecision(0)
                 << std::setw(12) << rtf << std::setw(14) << rate << std::setw(14) << naive_rate << std::setprecision(2)
                 << std::setw(9) << rate / naive_rate << "x" << std::setw(10) << ours.episodes << std::setprecision(1)
                 << std::setw(10) << peak_rss_mib() << "\n";
-      if (o.profile) {
-        std::cout << "    ";
-        for (const auto& [stage, share] : row["profile"].items())
-          std::cout << stage << " " << std::setprecision(1) << 100.0 * share.get<double>() << "%  ";
-        std::cout << "\n";
-      }
+      if (o.profile) print_shares(row["profile"]);
     }
   }
   if (o.json) std::cout << out.dump(2) << "\n";
+}
+
+// The exponent k of cost ~ n^k: least squares of log(seconds per decision) on log(people),
+// over the sizes from 50 to 400 people (all of them when fewer than two are in that range).
+double cost_exponent(const std::vector<std::pair<int, double>>& sizes, int& low, int& high) {
+  std::vector<std::pair<int, double>> fit;
+  for (const auto& s : sizes)
+    if (s.first >= 50 && s.first <= 400) fit.push_back(s);
+  if (fit.size() < 2) fit = sizes;
+  double mx = 0, my = 0;
+  for (const auto& [n, cost] : fit) mx += std::log(n), my += std::log(cost);
+  mx /= static_cast<double>(fit.size()), my /= static_cast<double>(fit.size());
+  double sxy = 0, sxx = 0;
+  for (const auto& [n, cost] : fit) {
+    sxy += (std::log(n) - mx) * (std::log(cost) - my);
+    sxx += (std::log(n) - mx) * (std::log(n) - mx);
+  }
+  low = fit.front().first, high = fit.back().first;
+  return sxx > 0.0 ? sxy / sxx : 0.0;
+}
+
+// "25,50,100" -> {25, 50, 100}; each a whole number of people from 1 to 100,000.
+std::vector<int> sweep_sizes(const std::string& text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || n < 1 || n > 100000)
+      throw CLI::ValidationError("--people-sweep",
+                                 "'" + item + "' in '" + text + "' is not a number of people from 1 to 100000");
+    sizes.push_back(n);
+  }
+  if (sizes.empty()) throw CLI::ValidationError("--people-sweep", "no crowd size given");
+  std::sort(sizes.begin(), sizes.end());
+  return sizes;
+}
+
+// --people-sweep: one seeded plaza of free walkers per size (core/gen/crowd_plaza.hpp), our
+// program only, `--seconds` each.
+void people_sweep(const BenchOptions& o, const std::vector<int>& sizes) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<std::pair<int, double>> costs;
+  if (!o.json)
+    std::cout << std::right << std::setw(7) << "people" << std::setw(10) << "plaza m" << std::setw(13) << "real-time x"
+              << std::setw(14) << "decisions/s" << std::setw(14) << "us/decision"
+              << "\n";
+  for (int people : sizes) {
+    const Scenario scenario = generation::crowd_plaza({people, o.density_per_m2, o.sweep_seed});
+    StageProfile profile;
+    EpisodeRunner ours(scenario, o.lrf, o.profile ? &profile : nullptr);
+    ours.run_for(o.seconds);
+    const double rate = static_cast<double>(ours.decisions) / ours.wall_s;
+    const double rtf = ours.simulated_total_s() / ours.wall_s;
+    const double side = scenario.bounds.max.x() - scenario.bounds.min.x();
+    costs.emplace_back(static_cast<int>(scenario.people.size()), 1.0 / rate);
+    nlohmann::json row = {{"people", scenario.people.size()},
+                          {"plaza_side_m", side},
+                          {"real_time_factor", rtf},
+                          {"decisions_per_s", rate},
+                          {"seconds_per_decision", 1.0 / rate},
+                          {"episodes", ours.episodes},
+                          {"decisions", ours.decisions},
+                          {"wall_s", ours.wall_s},
+                          {"cpu_s", ours.cpu_s},
+                          {"real_time_factor_per_cpu_s", ours.simulated_total_s() / ours.cpu_s}};
+    if (o.profile) row["profile"] = stage_shares(profile, ours.wall_s);
+    if (!o.json) {
+      std::cout << std::setw(7) << scenario.people.size() << std::fixed << std::setprecision(1) << std::setw(10) << side
+                << std::setprecision(0) << std::setw(13) << rtf << std::setw(14) << rate << std::setprecision(1)
+                << std::setw(14) << 1e6 / rate << std::setprecision(0) << std::setw(14)
+                << ours.simulated_total_s() / ours.cpu_s << "\n";
+      if (o.profile) print_shares(row["profile"]);
+    }
+    rows.push_back(row);
+  }
+  int low = 0, high = 0;
+  const double exponent = costs.size() >= 2 ? cost_exponent(costs, low, high) : 0.0;
+  if (o.json) {
+    std::cout << nlohmann::json({{"density_per_m2", o.density_per_m2},
+                                 {"seed", o.sweep_seed},
+                                 {"sizes", rows},
+                                 {"cost_exponent", exponent},
+                                 {"exponent_people", {low, high}}})
+                     .dump(2)
+              << "\n";
+  } else if (costs.size() >= 2) {
+    std::cout << "cost per decision grows like n^" << std::setprecision(2) << exponent << " (least squares on log-log, "
+              << low << "-" << high << " people)\n";
+  }
 }
 
 }  // namespace
@@ -197,7 +313,19 @@ void add_bench_command(CLI::App& app) {
       ->check(number_in(0.001, 3600));
   add_lrf_reference_option(cmd, o->lrf);
   cmd->add_option("scenarios", o->files, "Scenario files (default: scenarios/*.json and scenarios/bench/*.json)");
-  cmd->callback([o] { bench(*o); });
+  cmd->add_option(
+      "--people-sweep", o->people_sweep_text,
+      "Crowd sizes, e.g. 25,50,100,200,400: a seeded open plaza of that many free walkers each, with the "
+      "real-time factor, decisions/s and the exponent of the cost per decision (instead of scenario files)");
+  cmd->add_option("--density", o->density_per_m2, "People per m^2 of the sweep's plazas (default 0.1)")
+      ->check(number_in(0.001, 2.0));
+  cmd->add_option("--sweep-seed", o->sweep_seed, "Seed of the sweep's plazas (default 1)");
+  cmd->callback([o] {
+    if (o->people_sweep_text.empty()) return bench(*o);
+    if (!o->files.empty())
+      throw CLI::ValidationError("--people-sweep", "draws its own plazas: give no scenario files with it");
+    people_sweep(*o, sweep_sizes(o->people_sweep_text));
+  });
 }
 
 }  // namespace sfgm::cli
