@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/base/source_dir.hpp"
+#include "core/gen/crowd_plaza.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/path_planner.hpp"
@@ -134,6 +135,40 @@ void BM_CrowdStepOutdoor(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * s.people.size());
 }
 BENCHMARK(BM_CrowdStepOutdoor);
+
+// `sfgm bench --people-sweep`'s workload: a decision of a seeded open plaza of range(0) free
+// walkers at 0.1 per m^2 (the full LRF). The cost per decision should grow about linearly.
+void BM_DecisionPeopleSweep(benchmark::State& state) {
+  const sfgm::Scenario s = sfgm::generation::crowd_plaza({static_cast<int>(state.range(0)), 0.1, 1});
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  config.plan_cache = std::make_shared<sfgm::PlanCache>();
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
+  std::uint64_t seed = 1;
+  auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
+  for (auto _ : state) {
+    if (episode->done()) episode = std::make_unique<sfgm::Episode>(s, ++seed, config);
+    episode->step(d);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["people"] = static_cast<double>(s.people.size());
+}
+BENCHMARK(BM_DecisionPeopleSweep)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
+
+// One physics step of the pedestrian model alone on that plaza, 5 s into an episode.
+void BM_CrowdStepPeopleSweep(benchmark::State& state) {
+  const sfgm::Scenario s = sfgm::generation::crowd_plaza({static_cast<int>(state.range(0)), 0.1, 1});
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  sfgm::Episode episode(s, 1, config);
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
+  for (int i = 0; i < 50 && !episode.done(); ++i) episode.step(d);
+  sfgm::Crowd crowd = episode.crowd();
+  sfgm::Mt19937_64 rng(1);
+  for (auto _ : state) benchmark::DoNotOptimize(crowd.update(episode.world(), config.physics_step_s, rng).data());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.people.size()));
+}
+BENCHMARK(BM_CrowdStepPeopleSweep)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
 
 void BM_PlanPath(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_narrow");
