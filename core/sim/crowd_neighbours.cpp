@@ -15,6 +15,9 @@ constexpr double kRelativeSlack = 1e-6;
 // far larger than the crowd gets coarser cells, not more of them).
 constexpr int kCellsPerPerson = 4;
 constexpr int kMinCells = 64;
+// Up to this many people, everyone is listed with everyone: the sums are as cheap as the grid
+// would make them, and the lists, which then never change, are kept from step to step.
+constexpr std::size_t kSmallCrowd = 24;
 
 bool finite(const SocialAgent& a) {
   return std::isfinite(a.position.x()) && std::isfinite(a.position.y()) && std::isfinite(a.velocity.x()) &&
@@ -151,8 +154,7 @@ std::size_t CrowdNeighbours::gather_upper(std::size_t i, int* out) const {
   return count;
 }
 
-void CrowdNeighbours::list_all_pairs() {
-  const std::size_t n = agents_.size();
+void CrowdNeighbours::list_all_pairs(std::size_t n) {
   upper_begin_.resize(n + 1);
   upper_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -165,7 +167,7 @@ void CrowdNeighbours::list_all_pairs() {
 void CrowdNeighbours::list_lower() {
   // Transposed from the upper lists: i ascending, so each lower list comes out ascending too,
   // and the lists are symmetric by construction.
-  const std::size_t n = agents_.size();
+  const std::size_t n = upper_begin_.size() - 1;
   lower_begin_.assign(n + 1, 0);
   for (int j : upper_) ++lower_begin_[static_cast<std::size_t>(j) + 1];
   for (std::size_t i = 1; i <= n; ++i) lower_begin_[i] += lower_begin_[i - 1];
@@ -180,24 +182,33 @@ void CrowdNeighbours::list_lower() {
 
 void CrowdNeighbours::build(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
                             const PedestrianModel& model, const Bounds& area, NeighbourSearch search) {
-  describe(people, speed_bound_mps, model);
   const bool all_finite = std::all_of(people.begin(), people.end(), finite);
-  if (search == NeighbourSearch::all_pairs || !all_finite) {
-    list_all_pairs();
-  } else {
-    fill_grid(area);
-    const std::size_t n = agents_.size();
-    upper_begin_.resize(n + 1);
-    upper_.clear();
-    found_.resize(n + 1);  // room for everyone gathered round one person
-    for (std::size_t i = 0; i < n; ++i) {
-      upper_begin_[i] = static_cast<int>(upper_.size());
-      const std::size_t count = gather_upper(i, found_.data());
-      upper_.insert(upper_.end(), found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count));
-    }
-    upper_begin_[n] = static_cast<int>(upper_.size());
+  if (search == NeighbourSearch::all_pairs || people.size() <= kSmallCrowd || !all_finite) {
+    // The same lists as last step when they already hold everyone: nothing to do.
+    if (listing_all_ && size() == people.size()) return;
+    list_all_pairs(people.size());
+    list_lower();
+    listing_all_ = true;
+    return;
   }
+  listing_all_ = false;
+  describe(people, speed_bound_mps, model);
+  list_by_grid(area);
   list_lower();
+}
+
+void CrowdNeighbours::list_by_grid(const Bounds& area) {
+  fill_grid(area);
+  const std::size_t n = agents_.size();
+  upper_begin_.resize(n + 1);
+  upper_.clear();
+  found_.resize(n + 1);  // room for everyone gathered round one person
+  for (std::size_t i = 0; i < n; ++i) {
+    upper_begin_[i] = static_cast<int>(upper_.size());
+    const std::size_t count = gather_upper(i, found_.data());
+    upper_.insert(upper_.end(), found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count));
+  }
+  upper_begin_[n] = static_cast<int>(upper_.size());
 }
 
 }  // namespace sfgm

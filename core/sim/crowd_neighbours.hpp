@@ -38,10 +38,10 @@ class CrowdNeighbours {
     const T& operator[](std::size_t k) const { return first[k]; }
   };
 
-  // The lists of `people` at one moment. `area` places the grid (people outside it fall into
-  // its border cells, still found); `speed_bound_mps` holds each person's largest desired
-  // speed (the headway's reach). Buffers are reused: no allocation once they have held a
-  // crowd this large.
+  // The lists of `people` at one moment (a crowd of up to 24 lists everyone with everyone).
+  // `area` places the grid (people outside it fall into its border cells, still found); `speed_bound_mps` holds each
+  // person's largest desired speed (the headway's reach). Buffers are reused: no allocation once they have held a crowd
+  // this large.
   void build(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
              const PedestrianModel& model, const Bounds& area, NeighbourSearch search = NeighbourSearch::grid);
 
@@ -58,7 +58,8 @@ class CrowdNeighbours {
   std::size_t pair_count() const { return upper_.size(); }
 
   // The test each listed pair passed (symmetric in i and j; true for every pair any of the
-  // terms can act on), on the last build's snapshot. The grid lists exactly the pairs it holds.
+  // terms can act on), on the last build's snapshot if it used the grid (more than 24 people,
+  // every state finite). The grid lists exactly the pairs it holds.
   bool may_interact(std::size_t i, std::size_t j) const;
 
  private:
@@ -77,7 +78,8 @@ class CrowdNeighbours {
   void fill_grid(const Bounds& area);
   // Person i's upper neighbours into out (room for everyone), ascending; their count.
   std::size_t gather_upper(std::size_t i, int* out) const;
-  void list_all_pairs();
+  void list_by_grid(const Bounds& area);
+  void list_all_pairs(std::size_t people);
   void list_lower();
 
   std::vector<Agent> agents_;  // by person index
@@ -96,8 +98,9 @@ class CrowdNeighbours {
   std::vector<int> upper_begin_, upper_;
   std::vector<int> lower_begin_;
   std::vector<Lower> lower_;
-  std::vector<int> found_;   // one person's upper neighbours while they are gathered
-  std::vector<int> cursor_;  // each cell's or list's next free place while they are filled
+  bool listing_all_ = false;  // the lists hold every pair (all_pairs, a small crowd)
+  std::vector<int> found_;    // one person's upper neighbours while they are gathered
+  std::vector<int> cursor_;   // each cell's or list's next free place while they are filled
 };
 
 }  // namespace sfgm

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -95,6 +96,30 @@ TEST(Cli, BenchJsonIsKeyedByScenario) {
   const nlohmann::json& row = j["test_outdoor"];
   EXPECT_NEAR(row.at("ratio_to_naive").get<double>(),
               row.at("steps_per_s").get<double>() / row.at("naive_steps_per_s").get<double>(), 1e-9);
+}
+
+TEST(Cli, BenchPeopleSweepReportsEachSizeAndTheExponent) {
+  const Result r = run("bench --json --seconds 0.05 --people-sweep 60,30");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& sizes = j.at("sizes");
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(sizes[0].at("people").get<int>(), 30);  // in ascending order
+  EXPECT_EQ(sizes[1].at("people").get<int>(), 60);
+  // The plaza grows with the crowd: 0.1 people per m^2 (at least 12 m a side).
+  EXPECT_NEAR(sizes[1].at("plaza_side_m").get<double>(), std::sqrt(600.0), 0.01);
+  for (const nlohmann::json& row : sizes) {
+    EXPECT_GT(row.at("decisions").get<long>(), 0);
+    EXPECT_NEAR(row.at("seconds_per_decision").get<double>() * row.at("decisions_per_s").get<double>(), 1.0, 1e-9);
+  }
+  // Two sizes: the exponent is the slope of the line through their log-log points.
+  const double expected =
+      std::log(sizes[1].at("seconds_per_decision").get<double>() / sizes[0].at("seconds_per_decision").get<double>()) /
+      std::log(2.0);
+  EXPECT_NEAR(j.at("cost_exponent").get<double>(), expected, 1e-9);
+  const Result bad = run("bench --people-sweep 10,ten");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.out.find("'ten' in '10,ten' is not a number of people"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, BenchProfileSharesCoverTheDecision) {

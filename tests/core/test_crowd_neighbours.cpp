@@ -53,21 +53,30 @@ std::vector<int> listed(const CrowdNeighbours& n, std::size_t i) {
 
 TEST(CrowdNeighbours, GridListsAreTheBruteForceListsOnRandomCrowds) {
   const PedestrianModel model;
-  CrowdNeighbours grid, all;
+  CrowdNeighbours grid;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const RandomCrowd c = random_crowd(seed, 40 + 15 * static_cast<int>(seed), 0.75 * static_cast<double>(seed % 4));
     grid.build(c.people, c.speed_bounds, model, c.area);  // the same object reused: no stale cells
-    all.build(c.people, c.speed_bounds, model, c.area, NeighbourSearch::all_pairs);
     std::size_t total = 0;
     for (std::size_t i = 0; i < c.people.size(); ++i) {
       std::vector<int> brute;
       for (std::size_t j = 0; j < c.people.size(); ++j)
-        if (j != i && all.may_interact(i, j)) brute.push_back(static_cast<int>(j));
+        if (j != i && grid.may_interact(i, j)) brute.push_back(static_cast<int>(j));
       ASSERT_EQ(listed(grid, i), brute) << "seed " << seed << " person " << i;
       total += brute.size();
     }
     EXPECT_GT(total, c.people.size());                        // the crowds are dense enough to have neighbours
     EXPECT_LT(total, c.people.size() * c.people.size() / 4);  // and the lists are short
+  }
+}
+
+TEST(CrowdNeighbours, ASmallCrowdListsEveryoneWithEveryone) {
+  const RandomCrowd c = random_crowd(3, 12);
+  CrowdNeighbours n;
+  for (int step = 0; step < 2; ++step) {  // the second build keeps the lists
+    n.build(c.people, c.speed_bounds, PedestrianModel{}, c.area);
+    ASSERT_EQ(n.pair_count(), 12u * 11u / 2u);
+    for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(listed(n, i).size(), 11u);
   }
 }
 
