@@ -1,6 +1,7 @@
-// `sfgm generate FAMILY --count N --seed S --out DIR`: procedurally generated scenarios
-// (core/gen/scenario_generator.hpp), written as DIR/<family>_<index>.json. Every file is
-// loaded back with the full checks before the command reports it.
+// `sfgm generate FAMILY --tier T --count N --seed S --out DIR`: procedurally generated
+// scenarios (core/gen/scenario_generator.hpp), written as DIR/<name>.json. Every file is
+// loaded back with the full checks before the command reports it. Above the easy tier a draw
+// is kept only when fixed mid levels solve it on one of three trials (docs/SCENARIO.md).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -8,13 +9,29 @@
 #include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/generate_recorded.hpp"
 #include "app/cli/option_range.hpp"
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/model/parameters.hpp"
 
 namespace sfgm::cli {
+
+namespace {
+
+// "Some method can solve it": fixed mid levels reach the goal with the partner in one of the
+// first `trials` trials (the trial seeds an evaluation with --seed 1 would use).
+bool solved_by_mid_levels(const Scenario& s, int trials) {
+  const Method mid = fixed_levels_method(mid_levels(), "fixed-mid");
+  for (int k = 0; k < trials; ++k)
+    if (run_trial(s, mid, k, trial_seed(1, s.name, k)).metrics.success) return true;
+  return false;
+}
+
+}  // namespace
 
 void add_generate_command(CLI::App& app) {
   struct Options {
@@ -23,19 +40,45 @@ void add_generate_command(CLI::App& app) {
     std::uint64_t seed = 1;
     std::string out;
     bool overwrite = false;
+    std::string tier = "easy";
+    int solvable_trials = 3;
+    RecordedOptions recorded;
   };
   auto o = std::make_shared<Options>();
   std::string families;
   for (ScenarioFamily f : kAllFamilies) families += (families.empty() ? "" : ", ") + std::string(family_name(f));
   auto* cmd = app.add_subcommand("generate", "Generate valid, reachable scenarios of one family (" + families +
-                                                 ", or all) with start-goal distances of 6-25 m");
-  cmd->add_option("family", o->family, "Family: " + families + ", or all")->required();
+                                                 ", or all) with start-goal distances of 6-25 m, or recorded "
+                                                 "episodes from a track file (recorded --tracks FILE)");
+  cmd->add_option("family", o->family, "Family: " + families + ", all, or recorded")->required();
+  cmd->add_option("--tracks", o->recorded.tracks, "recorded: the track file (copied beside the scenarios)");
+  cmd->add_option("--format", o->recorded.format, "recorded: eth-obsmat, trajnet or ucy-vsp");
+  cmd->add_option("--frame-rate", o->recorded.frame_rate_hz, "recorded: video frames per second (time = frame / rate)")
+      ->check(number_in(0.001, 1000.0));
+  cmd->add_option("--homography", o->recorded.homography, "recorded, ucy-vsp: the pixel-to-metre H.txt (copied too)");
+  cmd->add_option("--walls", o->recorded.walls, "recorded: obstacles, a JSON list of segments [[[x1, y1], [x2, y2]]]");
+  cmd->add_option("--window", o->recorded.window_s, "recorded: seconds of each episode's window and time limit")
+      ->check(number_in(5.0, 3600.0));
   cmd->add_option("--count", o->count, "Scenarios per family")->check(whole_in(1, 10000));
   cmd->add_option("--seed", o->seed, "Generator seed (the same seed gives the same files)")->check(seed_value());
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace files of the same name that hold other scenarios");
+  cmd->add_option("--tier", o->tier,
+                  "Difficulty: easy (the families as they always were), medium, hard or stress (docs/SCENARIO.md)")
+      ->check(CLI::IsMember({"easy", "medium", "hard", "stress"}));
+  cmd->add_option("--solvable-trials", o->solvable_trials,
+                  "Above easy: keep a draw only if fixed mid levels succeed in one of this many trials (0: no check)")
+      ->check(whole_in(0, 100));
   cmd->callback([o] {
     std::vector<ScenarioFamily> chosen;
+    if (o->family == "recorded") {
+      std::error_code ec;
+      std::filesystem::create_directories(o->out, ec);
+      if (!std::filesystem::is_directory(o->out))
+        throw FileError(o->out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
+      generate_recorded_files(o->recorded, o->count, o->seed, o->out, o->overwrite);
+      return;
+    }
     if (o->family == "all") {
       chosen.assign(std::begin(kAllFamilies), std::end(kAllFamilies));
     } else if (const auto f = family_from_name(o->family)) {
@@ -52,8 +95,12 @@ void add_generate_command(CLI::App& app) {
     // that holds something else (a scenario edited since, another seed's) is never replaced
     // without --overwrite.
     std::vector<std::pair<std::filesystem::path, std::string>> files;
+    const Tier tier = *tier_from_name(o->tier);
+    GeneratorLimits limits;
+    if (tier != Tier::easy && o->solvable_trials > 0)
+      limits.solvable = [trials = o->solvable_trials](const Scenario& s) { return solved_by_mid_levels(s, trials); };
     for (ScenarioFamily f : chosen)
-      for (const Scenario& s : generate_family(f, o->count, o->seed))
+      for (const Scenario& s : generate_family(f, o->count, o->seed, limits, tier))
         files.emplace_back(std::filesystem::path(o->out) / (s.name + ".json"), scenario_text(s));
     std::vector<std::string> differing;
     for (const auto& [file, text] : files)

@@ -32,6 +32,7 @@ void Studio::use_policy(std::shared_ptr<const QLearner> learner, const std::stri
     for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
   }
   live_->set_source(current_source(), name);
+  refresh_ghosts();
 }
 
 // The live episode's source draws nothing (greedy or fixed levels): the seed is unused.

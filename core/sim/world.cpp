@@ -214,9 +214,22 @@ World::World(const Scenario& scenario, RobotSpec robot)
   robot_ = add_robot_body(*physics_, scenario_.robot_start, robot_spec_, tags_);
   partner_ =
       add_person_body(*physics_, scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0, tags_);
-  for (std::size_t i = 0; i < scenario_.people.size(); ++i)
+  for (std::size_t i = 0; i < scenario_.people.size(); ++i) {
     people_.push_back(add_person_body(*physics_, scenario_.people[i].start, scenario_.people[i].radius_m,
                                       BodyKind::person, static_cast<int>(i), tags_));
+    people_radii_m_.push_back(scenario_.people[i].radius_m);
+  }
+  for (const CrowdTracks& c : scenario_.crowd_tracks) {
+    if (!c.replay) continue;
+    for (std::size_t k = 0; k < c.replay->size(); ++k) {
+      const int index = static_cast<int>(people_.size());
+      b2Body* body = add_person_body(*physics_, Vec2(0.0, 0.0), c.radius_m, BodyKind::person, index, tags_);
+      body->SetType(b2_kinematicBody);
+      park(index, body);
+      people_.push_back(body);
+      people_radii_m_.push_back(c.radius_m);
+    }
+  }
   refresh_agent_states();
 }
 
@@ -231,15 +244,38 @@ void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(
 
 bool World::person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
 
-void World::remove_person(int index) {
-  b2Body* body = people_.at(static_cast<std::size_t>(index));
-  if (!body->IsEnabled()) return;
+void World::park(int index, b2Body* body) const {
   const b2Vec2 parking(static_cast<float>(scenario_.bounds.max.x() + 1000.0 + 10.0 * index),
                        static_cast<float>(scenario_.bounds.max.y() + 1000.0));
   body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   body->SetTransform(parking, 0.0f);
   body->SetEnabled(false);
+}
+
+void World::remove_person(int index) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  if (!body->IsEnabled()) return;
+  park(index, body);
   refresh_agent_states();
+}
+
+void World::set_person_present(int index, bool present, const Vec2& at) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  if (body->IsEnabled() == present) return;
+  if (present) {
+    body->SetTransform(to_b2(at), 0.0f);
+    body->SetEnabled(true);
+  } else {
+    park(index, body);
+  }
+  refresh_agent_states();
+}
+
+void World::move_kinematic(int index, const Vec2& to, double dt_s) {
+  b2Body* body = people_.at(static_cast<std::size_t>(index));
+  // Box2D integrates p + dt v in float: the step lands on `to` within a few float ulps, and the
+  // next one aims from where it landed, so no error accumulates.
+  body->SetLinearVelocity(to_b2((to - from_b2(body->GetPosition())) / dt_s));
 }
 
 void World::command_person(int index, const Vec2& velocity) {
@@ -278,7 +314,7 @@ void World::refresh_agent_states(Headings headings) {
   update_person_state(partner_state_, partner_, scenario_.partner.radius_m, headings);
   people_states_.resize(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i)
-    update_person_state(people_states_[i], people_[i], scenario_.people[i].radius_m, headings);
+    update_person_state(people_states_[i], people_[i], people_radii_m_[i], headings);
 }
 
 void World::refresh_headings() { refresh_agent_states(Headings::refresh); }

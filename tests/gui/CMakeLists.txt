@@ -152,7 +152,7 @@ sfgm_gui_test(gui_export_gif_mp4
 # The force panel plots every term over the whole recorded episode (75 frames of this one),
 # the frame shown marked.
 sfgm_gui_test(gui_force_panel
-  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30 /plots/F_g/points=@/frame_count /plots/F_kappa/y_labels/0=\\\"0\\\"")
+  "${CHECK} record ${SCENARIOS}/test_outdoor.json ${GUI_OUT}/forces.jsonl 7 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/forces.jsonl --frame 30 --tab forces --frames 3 --screenshot ${GUI_OUT}/forces.png --info ${GUI_OUT}/forces.json && ${CHECK} info ${GUI_OUT}/forces.json /force_plot_frames=@/frame_count /cursor=30 /plots/F_g/points=@/frame_count /plots/F_kappa/y_labels/0=\\\"0\\\" '/plots/F_kappa/y_labels/1~' '/plots/F_rho/y_labels/1~' '/plots/F_g/y_labels/1~'")
 
 # Out-of-range numbers on the studio's command line are refused before any window opens.
 add_test(NAME studio_option_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studio_option_ranges.sh ${STUDIO})
@@ -186,11 +186,19 @@ endforeach()
 sfgm_gui_test(gui_ghosts
   "rm -f ${GUI_OUT}/ghosts_policy.json ${GUI_OUT}/ghosts_mid.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --input-script ${GUI_OUT}/ghosts_policy.script && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ghosts_mid.script && ${CHECK} info ${GUI_OUT}/ghosts_policy.json /frame_index=30 /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" /ghosts/0/frame_index=30 /ghosts/1/source=\\\"tuned\\ fixed\\\" && ${CHECK} info ${GUI_OUT}/ghosts_mid.json /frame_index=30 /ghosts/0/source=\\\"policy\\\" /ghosts/0/frame_index=30 && ${CHECK} ghost_is_live ${GUI_OUT}/ghosts_policy.json 0 ${GUI_OUT}/ghosts_mid.json")
 
+# Ghosts follow who drives and are told apart: after Training > Drive with the fixed parameters
+# the ghosts are the policy and the tuned levels (not a mid-level copy of the live run); each is
+# named in the legend by its source, and its colour is its source's in both runs (before, the
+# colour followed the slot: blue was the mid levels in one run and the policy in the other).
+sfgm_gui_script(ghosts_drive.script ${GUI_OUT}/ghosts_drive.script GHOSTS_DRIVE ${GUI_OUT}/ghosts_drive)
+sfgm_gui_test(gui_ghosts_follow_driver
+  "rm -f ${GUI_OUT}/ghosts_drive_before.json ${GUI_OUT}/ghosts_drive_after.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/ghosts_drive.script && ${CHECK} info ${GUI_OUT}/ghosts_drive_before.json /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" '/legend~ghost: fixed (mid levels)' '/legend~ghost: tuned fixed' /ghosts/0/colour/0=1 && ${CHECK} info ${GUI_OUT}/ghosts_drive_after.json /ghosts/0/source=\\\"policy\\\" /ghosts/1/source=\\\"tuned\\ fixed\\\" '/legend~ghost: policy' '/legend!~ghost: fixed' /ghosts/0/colour/1=0.75 /ghosts/1/colour/0=0.75 '/compare_best/reward sum~'")
+
 # Plots with axes: a 60-episode training draws the return (with its moving average), the
 # success rate and the greedy policy's validation success (after episodes 25 and 50), with
 # tick values on both axes.
 sfgm_gui_test(gui_plots
-  "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]'")
+  "${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 60 --tab training --frames 2 --screenshot ${GUI_OUT}/plots.png --info ${GUI_OUT}/plots.json && ${CHECK} info ${GUI_OUT}/plots.json /plots/return/points=60 '/plots/return/x_labels/2=\"60\"' '/plots/return/y_labels/0!=\"\"' '/plots/success (last 50)/y_labels=[\"0.0\",\"0.5\",\"1.0\"]' '/plots/validation success/points=2' '/plots/validation success/x_labels=[\"25\",\"50\"]' '/plots/validation success/y_range/1>1.01' '/plots/return/title_px/3<@/plots/return/area_px/1'")
 
 # Under 1000 px wide the side panels fold into icon strips: the viewport keeps nearly the
 # whole width, and each icon opens its section over it.
@@ -205,10 +213,12 @@ sfgm_gui_test(gui_people_forces
   "${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces.script --frames 10 --screenshot ${GUI_OUT}/people_forces_on.png --info ${GUI_OUT}/people_forces_on.json && ${CHECK} info ${GUI_OUT}/people_forces_on.json /layers/people_forces=true /people_forces_frames=2 /people_arrows/0/term=\\\"goal\\\" '/people_arrows/0/mps2>1.5' && ${CHECK} probe ${GUI_OUT}/people_forces_on.png ${GUI_OUT}/people_forces_on.json person_force 3 4 && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --frames 10 --screenshot ${GUI_OUT}/people_forces_off.png --info ${GUI_OUT}/people_forces_off.json && ${CHECK} info ${GUI_OUT}/people_forces_off.json /layers/people_forces=false && ${CHECK} probe ${GUI_OUT}/people_forces_off.png ${GUI_OUT}/people_forces_off.json person_force 3 4 absent")
 
 # What the viewport shows goes into a video: the side-by-side ghosts (their blue trail and robot
-# outline) and the overlays (the legend's text) are in the exported GIF's last frame.
+# outline) and the overlays (the legend's text) are in the exported GIF's last frame. The
+# policy ghost's trail: 200 pixels or more near its blue, more than its legend swatch could give
+# (the GIF's palette, of the frame's most frequent colours, shares one entry for both blues).
 sfgm_gui_script(export_ghosts.script ${GUI_OUT}/export_ghosts.script EXPORT_DIR ${GUI_OUT})
 sfgm_gui_test(gui_export_ghosts_and_labels
-  "rm -f ${GUI_OUT}/ghosts.gif && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_ghosts.script && ${CHECK} info ${GUI_OUT}/ghosts_export.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 91 167 222 14 8 && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 225 228 235 8 30")
+  "rm -f ${GUI_OUT}/ghosts.gif && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_ghosts.script && ${CHECK} info ${GUI_OUT}/ghosts_export.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 91 167 222 30 200 && ${CHECK} gif_colour ${GUI_OUT}/ghosts.gif 225 228 235 8 30")
 
 # A recording keeps the hand of drag to perturb: a drag, exported through File > Export
 # trajectory as .jsonl, replays with the hand in its frames and the yellow hand line drawn.
@@ -237,6 +247,45 @@ sfgm_gui_test(gui_training_play_whole
 # default 1/60 s that would take 450 frames.
 sfgm_gui_test(gui_labels_apart
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_apart.png --info ${GUI_OUT}/labels_apart.json && ${CHECK} labels_apart ${GUI_OUT}/labels_apart.json 12 zone force people_force")
+
+# Labels make way for what they name: no label box covers the robot's, the partner's or a
+# person's disc, or crosses a force arrow of the robot (before, the F_kappa label hid the robot
+# and its F_g and F_guide arrows, and a person's force label sat on the robot), in the crowded
+# outdoor frame with every layer on and in the indoor start; none is under the outcome banner
+# or cut at the viewport's edge (a 900 px window at the end of an indoor replay).
+sfgm_gui_test(gui_labels_clear_of_agents
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --play --frame-dt 0.05 --frames 150 --layers all --screenshot ${GUI_OUT}/labels_clear_a.png --info ${GUI_OUT}/labels_clear_a.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_a.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --play --frame-dt 0.05 --frames 60 --layers all --screenshot ${GUI_OUT}/labels_clear_b.png --info ${GUI_OUT}/labels_clear_b.json && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_b.json && ${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/labels_clear.jsonl 5 && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/labels_clear.jsonl --frame 100000 --width 900 --height 600 --layers all --frames 3 --screenshot ${GUI_OUT}/labels_clear_c.png --info ${GUI_OUT}/labels_clear_c.json && ${CHECK} info ${GUI_OUT}/labels_clear_c.json '/outcome~SUCCESS' && ${CHECK} labels_clear ${GUI_OUT}/labels_clear_c.json")
+
+# The Routes layer closes a looping route to its first waypoint, as the simulation walks it (before,
+# to the start: a diagonal from (8, 4) to (2, 8) through whatever stands there). A point on that
+# diagonal is background; one on the route's first leg is drawn.
+sfgm_gui_test(gui_route_loop
+  "${X} ${STUDIO} ${ED}/route_loop.json --no-settings --layers -lrf,-path,+routes --frames 3 --screenshot ${GUI_OUT}/route_loop.png --info ${GUI_OUT}/route_loop.json && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.6 5.6 background && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 5.3 8.0 drawn && ${CHECK} world_pixel ${GUI_OUT}/route_loop.png ${GUI_OUT}/route_loop.json 8.0 6.3 drawn")
+
+# Esc closes the F1 help and the file browser; the browser opened a second time has its proposed
+# name selected, so what is typed replaces it.
+sfgm_gui_script(escape_closes.script ${GUI_OUT}/escape_closes.script ESC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_escape_closes
+  "rm -f ${GUI_OUT}/esc_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/escape_closes.script && ${CHECK} info ${GUI_OUT}/esc_help_open.json help:F1=Keyboard 'help:Left drag on a person or the partner=drag to perturb' && ${CHECK} info ${GUI_OUT}/esc_help_closed.json /help_rows=[] && ${CHECK} info ${GUI_OUT}/esc_dialog_open.json /file_dialog/typed=\\\"trajectory.csv\\\" && ${CHECK} info ${GUI_OUT}/esc_dialog_closed.json /file_dialog=null && ${CHECK} info ${GUI_OUT}/esc_dialog_typed.json /file_dialog/typed=\\\"t2.csv\\\"")
+
+# The CSV trajectory export holds the people's positions (docs/STUDIO.md says it shows dragged
+# positions; before, it had no people columns): P1 of test_outdoor starts at (4, 2.6).
+sfgm_gui_script(export_csv.script ${GUI_OUT}/export_csv.script CSV_OUT ${GUI_OUT})
+sfgm_gui_test(gui_export_csv_people
+  "rm -f ${GUI_OUT}/people.csv && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/export_csv.script && head -n 1 ${GUI_OUT}/people.csv | grep -q ',person_0_x_m,person_0_y_m' && awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == \"person_0_x_m\") c = i } NR == 2 { exit !(($c - 4) ^ 2 < 1e-9 && ($(c + 1) - 2.6) ^ 2 < 1e-9) }' ${GUI_OUT}/people.csv")
+
+# Starting a training over a finished one whose policy is not saved asks first (before, the
+# first was silently dropped and the episode list mixed both under the same names).
+sfgm_gui_script(training_again.script ${GUI_OUT}/training_again.script AGAIN_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_again_asks
+  "rm -f ${GUI_OUT}/again_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --input-script ${GUI_OUT}/training_again.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/again_asked.json /unsaved_prompt=\\\"new_training\\\" /training_run=1 /training_done=3 && ${CHECK} info ${GUI_OUT}/again_cancelled.json /unsaved_prompt=\\\"\\\" /training_run=1 /training_done=3 /training_phase=\\\"finished\\\"")
+
+# What the status says of a training is how it stands: a kept episode played after the training's
+# end is not "training paused: ..."; pausing a training also pauses the episode it waits for.
+sfgm_gui_script(training_status.script ${GUI_OUT}/training_status.script STATUS_OUT ${GUI_OUT})
+sfgm_gui_script(training_pause_playing.script ${GUI_OUT}/training_pause_playing.script STATUS_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_status
+  "rm -f ${GUI_OUT}/status_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --tab training --input-script ${GUI_OUT}/training_status.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_kept.json /source=\\\"episode\\\" '/notice~playing training episode' '/notice!~training paused' /training_phase=\\\"finished\\\" && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --tab training --input-script ${GUI_OUT}/training_pause_playing.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_paused.json /training_phase=\\\"paused\\\" /source=\\\"episode\\\" /paused=true")
 
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.

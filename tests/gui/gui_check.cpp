@@ -23,12 +23,20 @@
 //   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
 //   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
 //                                                    among them one of each KIND (zone, force, ...)
+//   gui_check labels_clear INFO.json                 no viewport label covers an agent's disc (robot,
+//                                                    partner, people, from /robot_px, /partner_m,
+//                                                    /people_m, /camera, /agent_radii_m) or crosses
+//                                                    a force arrow (/arrow_segments_px)
+//   gui_check world_pixel SHOT.png INFO.json X Y background|drawn
+//                                                    the 5x5 pixels at world point (X, Y) m are all
+//                                                    the background's colour (within 6), or not all
 //   gui_check info INFO.json CHECK...                 each CHECK on the --info file:
 //       /pointer=VALUE    equal (VALUE as JSON: 5, true, "text")
-//       /pointer~TEXT     the string there contains TEXT
+//       /pointer~TEXT     the string there contains TEXT (an array: one of its strings does)
+//       /pointer!~TEXT    it does not
 //       /pointer=@/other  equal to the value at /other in the same file
 //       /pointer!=VALUE   not equal
-//       /pointer>NUMBER   greater;  /pointer<NUMBER  less
+//       /pointer>NUMBER   greater;  /pointer<NUMBER  less (NUMBER may be @/other)
 //       help:KEY=TEXT     the F1 help lists KEY with a line containing TEXT
 //       nohelp:KEY=TEXT   it does not
 #include <stb_image.h>
@@ -357,7 +365,7 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
     if (op == std::string::npos) throw std::runtime_error("cannot read the check " + c);
     const nlohmann::json::json_pointer pointer(c.substr(0, op));
     const bool negate = c[op] == '!';
-    const char kind = negate ? '=' : c[op];
+    const char kind = negate ? (op + 1 < c.size() && c[op + 1] == '~' ? '~' : '=') : c[op];
     const std::string value = c.substr(op + (negate ? 2 : 1));
     if (!info.contains(pointer)) {
       expect(false, c + ": " + c.substr(0, op) + " is not in " + path);
@@ -378,9 +386,17 @@ int check_info(const std::string& path, const std::vector<std::string>& checks) 
       if (negate) ok = !ok;
     } else if (kind == '~') {
       ok = got.is_string() && got.get<std::string>().find(value) != std::string::npos;
+      if (got.is_array())  // an array: one of its strings contains TEXT
+        ok = std::any_of(got.begin(), got.end(), [&value](const nlohmann::json& e) {
+          return e.is_string() && e.get<std::string>().find(value) != std::string::npos;
+        });
+      if (negate) ok = !ok;
     } else {
-      ok = got.is_number() &&
-           (kind == '>' ? got.get<double>() > std::stod(value) : got.get<double>() < std::stod(value));
+      // ">@/other" and "<@/other" compare with another number of the same file.
+      const double bound = !value.empty() && value[0] == '@'
+                               ? info.at(nlohmann::json::json_pointer(value.substr(1))).get<double>()
+                               : std::stod(value);
+      ok = got.is_number() && (kind == '>' ? got.get<double>() > bound : got.get<double>() < bound);
     }
     expect(ok, c + " (is " + got.dump() + ")");
   }
@@ -431,6 +447,104 @@ int check_labels_apart(const std::string& info_path, std::size_t min_count, cons
   return failures == 0 ? 0 : 1;
 }
 
+int check_world_pixel(const std::string& png, const std::string& info_path, double x, double y, bool background) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& cam = info.at("camera");
+  const double ppm = cam.at("pixels_per_m").get<double>();
+  const int px =
+      static_cast<int>(std::lround(cam["viewport"][0].get<double>() + 0.5 * cam["viewport"][2].get<double>() +
+                                   (x - cam["center"][0].get<double>()) * ppm));
+  const int py =
+      static_cast<int>(std::lround(cam["viewport"][1].get<double>() + 0.5 * cam["viewport"][3].get<double>() -
+                                   (y - cam["center"][1].get<double>()) * ppm));
+  if (px < 0 || py < 0 || px >= image.width || py >= image.height) throw std::runtime_error("point off the screenshot");
+  // The 5x5 pixels round it (a 1-px line is drawn within a pixel or two of the exact point).
+  const nlohmann::json& bg = info.at("palette").at("background");
+  int drawn = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const unsigned char* p =
+          image.at(std::clamp(px + dx, 0, image.width - 1), std::clamp(py + dy, 0, image.height - 1));
+      bool is_background = true;
+      for (int k = 0; k < 3; ++k)
+        is_background = is_background && std::abs(static_cast<int>(p[k]) -
+                                                  static_cast<int>(std::lround(bg[k].get<double>() * 255.0))) <= 6;
+      drawn += is_background ? 0 : 1;
+    }
+  expect(background ? drawn == 0 : drawn > 0, "round (" + std::to_string(x) + ", " + std::to_string(y) + ") m " +
+                                                  std::to_string(drawn) + " of 25 pixels differ from the background");
+  return failures == 0 ? 0 : 1;
+}
+
+int check_labels_clear(const std::string& info_path) {
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& cam = info.at("camera");
+  const double ppm = cam.at("pixels_per_m").get<double>();
+  const double cx = cam["viewport"][0].get<double>() + 0.5 * cam["viewport"][2].get<double>();
+  const double cy = cam["viewport"][1].get<double>() + 0.5 * cam["viewport"][3].get<double>();
+  auto to_px = [&](const nlohmann::json& m) {
+    return std::array<double, 2>{cx + (m[0].get<double>() - cam["center"][0].get<double>()) * ppm,
+                                 cy - (m[1].get<double>() - cam["center"][1].get<double>()) * ppm};
+  };
+  struct Disc {
+    std::string name;
+    std::array<double, 2> px;
+    double r_px;
+  };
+  const nlohmann::json& radii = info.at("agent_radii_m");
+  std::vector<Disc> discs{{"robot",
+                           {info["robot_px"][0].get<double>(), info["robot_px"][1].get<double>()},
+                           radii.at("robot").get<double>() * ppm},
+                          {"partner", to_px(info.at("partner_m")), radii.at("partner").get<double>() * ppm}};
+  for (std::size_t i = 0; i < info.at("people_m").size(); ++i)
+    discs.push_back(
+        {"person " + std::to_string(i), to_px(info["people_m"][i]), radii.at("people")[i].get<double>() * ppm});
+  std::string covered;
+  std::size_t n = 0;
+  for (const nlohmann::json& b : info.at("label_boxes")) {
+    ++n;
+    for (const Disc& d : discs) {
+      // The box's point nearest the centre is inside the disc (half a pixel of rounding).
+      const double nx = std::clamp(d.px[0], b[0].get<double>(), b[2].get<double>());
+      const double ny = std::clamp(d.px[1], b[1].get<double>(), b[3].get<double>());
+      if (std::hypot(nx - d.px[0], ny - d.px[1]) < d.r_px - 0.5)
+        covered += " label " + std::to_string(n - 1) + " on " + d.name + ";";
+    }
+    for (const auto& [term, seg] : info.at("arrow_segments_px").items()) {
+      // Sampled every pixel along the arrow's shaft: a sample strictly inside the box.
+      const double ax = seg[0].get<double>(), ay = seg[1].get<double>(), bx = seg[2].get<double>(),
+                   by = seg[3].get<double>();
+      const int steps = std::max(1, static_cast<int>(std::hypot(bx - ax, by - ay)));
+      for (int k = 0; k <= steps; ++k) {
+        const double t = static_cast<double>(k) / steps, x = ax + t * (bx - ax), y = ay + t * (by - ay);
+        if (x > b[0].get<double>() + 0.5 && x < b[2].get<double>() - 0.5 && y > b[1].get<double>() + 0.5 &&
+            y < b[3].get<double>() - 0.5) {
+          covered += " label " + std::to_string(n - 1) + " on arrow " + term + ";";
+          break;
+        }
+      }
+    }
+  }
+  // The outcome banner and the viewport's edges: no label under the banner or cut at an edge.
+  const nlohmann::json& vp = cam.at("viewport");
+  std::string outside;
+  for (std::size_t i = 0; i < info["label_boxes"].size(); ++i) {
+    const nlohmann::json& b = info["label_boxes"][i];
+    const nlohmann::json& o = info.value("outcome_px", nlohmann::json(nullptr));
+    if (o.is_array() && b[0].get<double>() < o[2].get<double>() && o[0].get<double>() < b[2].get<double>() &&
+        b[1].get<double>() < o[3].get<double>() && o[1].get<double>() < b[3].get<double>())
+      covered += " label " + std::to_string(i) + " under the outcome banner;";
+    if (b[0].get<double>() < vp[0].get<double>() || b[2].get<double>() > vp[0].get<double>() + vp[2].get<double>() ||
+        b[1].get<double>() < vp[1].get<double>() || b[3].get<double>() > vp[1].get<double>() + vp[3].get<double>())
+      outside += " " + std::to_string(i);
+  }
+  expect(n > 0, std::to_string(n) + " labels drawn");
+  expect(covered.empty(), "no label covers an agent, a force arrow or the banner (" + covered + ")");
+  expect(outside.empty(), "every label inside the viewport (outside:" + outside + ")");
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -453,6 +567,9 @@ int main(int argc, char** argv) {
                               std::stoi(a[6]), a.size() == 8 && a[7] == "absent");
     if (a.size() >= 3 && a[0] == "labels_apart")
       return check_labels_apart(a[1], std::stoul(a[2]), {a.begin() + 3, a.end()});
+    if (a.size() == 6 && a[0] == "world_pixel")
+      return check_world_pixel(a[1], a[2], std::stod(a[3]), std::stod(a[4]), a[5] == "background");
+    if (a.size() == 2 && a[0] == "labels_clear") return check_labels_clear(a[1]);
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";
