@@ -12,6 +12,7 @@
 #include "core/io/trajectory_io.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/learn/parameter_source.hpp"
+#include "core/sim/crowd_alone.hpp"
 #include "core/sim/episode.hpp"
 
 namespace sfgm::cli {
@@ -46,7 +47,8 @@ void run(const RunOptions& o) {
   EpisodeConfig config;
   config.lrf_method = o.lrf;
   const Trajectory trajectory = run_episode(scenario, seed, *source, config);
-  const EpisodeMetrics metrics = compute_metrics(trajectory);
+  EpisodeMetrics metrics = compute_metrics(trajectory);
+  add_ped_extra_time(scenario, trajectory, route_end_times_alone(scenario, seed, scenario.time_limit_s), metrics);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);
   if (o.json) {
     nlohmann::json j = metrics_to_json(metrics);

@@ -9,6 +9,7 @@
 
 #include "core/base/fnv1a.hpp"
 #include "core/learn/trainer.hpp"
+#include "core/sim/crowd_alone.hpp"
 
 namespace sfgm {
 
@@ -55,7 +56,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
 }
 
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
-                      EpisodeConfig config) {
+                      EpisodeConfig config, const std::vector<double>* alone_route_end_s) {
   config.record_scans = false;
   const std::unique_ptr<ParameterSource> source = method.source(seed);
   const Trajectory trajectory = run_episode(scenario, seed, *source, config);
@@ -65,6 +66,7 @@ TrialResult run_trial(const Scenario& scenario, const Method& method, int trial,
   r.trial = trial;
   r.seed = seed;
   r.metrics = compute_metrics(trajectory);
+  if (alone_route_end_s) add_ped_extra_time(scenario, trajectory, *alone_route_end_s, r.metrics);
   r.outcome = guide_outcome(trajectory);
   for (const Frame& f : trajectory.frames) {
     r.robot_path.push_back(f.robot.position);
@@ -76,18 +78,39 @@ TrialResult run_trial(const Scenario& scenario, const Method& method, int trial,
 std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
                                   const EvaluationConfig& config) {
   const auto plans = std::make_shared<PlanCache>();  // one global path per scenario, not per trial
-  const std::size_t per_scenario = methods.size() * static_cast<std::size_t>(config.trials);
+  const std::size_t trials = static_cast<std::size_t>(config.trials);
+  const std::size_t per_scenario = methods.size() * trials;
+  // The people on their own, once per (scenario, trial): every method's trial meets the same.
+  std::vector<std::vector<double>> alone(scenarios.size() * trials);
+  const EpisodeConfig defaults;
+  parallel_for(
+      alone.size(), config.threads,
+      [&](std::size_t k) {
+        const Scenario& s = scenarios[k / trials];
+        const int trial = static_cast<int>(k % trials);
+        alone[k] =
+            route_end_times_alone(s, trial_seed(config.seed, s.name, trial), s.time_limit_s, defaults.physics_step_s);
+      },
+      config.cancel);
   std::vector<TrialResult> results(scenarios.size() * per_scenario);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
   parallel_for(
       results.size(), config.threads,
       [&](std::size_t i) {
-        const Scenario& s = scenarios[i / per_scenario];
-        const Method& m = methods[(i % per_scenario) / static_cast<std::size_t>(config.trials)];
-        const int trial = static_cast<int>(i % static_cast<std::size_t>(config.trials));
+        const std::size_t scenario = i / per_scenario;
+        const Scenario& s = scenarios[scenario];
+        const Method& m = methods[(i % per_scenario) / trials];
+        const int trial = static_cast<int>(i % trials);
         EpisodeConfig settings;
         settings.parameter_blend_time_s = config.parameter_blend_time_s;
         settings.plan_cache = plans;
-        results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings);
+        results[i] = run_trial(s, m, trial, trial_seed(config.seed, s.name, trial), settings,
+                               &alone[scenario * trials + static_cast<std::size_t>(trial)]);
+        if (config.progress) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);
+          config.progress(++done, results.size());
+        }
       },
       config.cancel);
   return results;
@@ -117,6 +140,14 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
     m.partner_distance_mean_m += e.partner_distance_mean_m;
     m.partner_comfort_share_mean += e.partner_comfort_share;
     m.mean_jerk_mps3 += e.mean_jerk_mps3;
+    m.spl_mean += e.spl;
+    if (e.success) m.time_ratio_mean += e.time_ratio;
+    m.min_ttc_mean_s += e.min_ttc_s;
+    m.near_misses_mean += e.near_misses;
+    m.ped_extra_time_mean_s += e.ped_extra_time_s;
+    m.give_ways_mean += e.give_ways;
+    m.partner_max_lag_mean_m += e.partner_max_lag_m;
+    m.wait_time_mean_s += e.wait_time_s;
     for (const auto& [kind, n] : e.collisions_by_kind) m.collisions += n;
     m.partner_lost += e.status == "partner_lost" ? 1 : 0;
     m.timeouts += e.status == "timeout" ? 1 : 0;
@@ -133,6 +164,14 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
     m.partner_distance_mean_m /= n;
     m.partner_comfort_share_mean /= n;
     m.mean_jerk_mps3 /= n;
+    m.spl_mean /= n;
+    m.time_ratio_mean = m.successes > 0 ? m.time_ratio_mean / m.successes : 0.0;
+    m.min_ttc_mean_s /= n;
+    m.near_misses_mean /= n;
+    m.ped_extra_time_mean_s /= n;
+    m.give_ways_mean /= n;
+    m.partner_max_lag_mean_m /= n;
+    m.wait_time_mean_s /= n;
   }
   for (MethodSummary& m : out) {  // sample standard deviation of the smoothness counts
     double ss = 0.0;

@@ -52,14 +52,19 @@ struct EvaluationConfig {
   int threads = 2;
   double parameter_blend_time_s = EpisodeConfig{}.parameter_blend_time_s;  // the policy's (0: no blending)
   const CancelFlag* cancel = nullptr;  // checked between trials (core/base/cancel.hpp)
+  // Called after each finished trial with (trials done, trials in all), one call at a time,
+  // from the thread that ran it (`sfgm evaluate`'s progress line); null: not called.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 // Every (scenario, method, trial); ordered by scenario, then method, then trial.
 std::vector<TrialResult> evaluate(const std::vector<Scenario>& scenarios, const std::vector<Method>& methods,
                                   const EvaluationConfig& config);
-// One trial on the calling thread.
+// One trial on the calling thread; scans are never recorded. ped_extra_time_s is computed when
+// the people's route-end times alone are given (route_end_times_alone for this seed, as
+// evaluate() passes them; the same for every method), else left at 0.
 TrialResult run_trial(const Scenario& scenario, const Method& method, int trial, std::uint64_t seed,
-                      EpisodeConfig config = {});  // scans are never recorded
+                      EpisodeConfig config = {}, const std::vector<double>* alone_route_end_s = nullptr);
 
 struct MethodSummary {
   std::string scenario, method;
@@ -72,6 +77,9 @@ struct MethodSummary {
   double partner_distance_mean_m = 0.0, partner_comfort_share_mean = 0.0;
   double mean_jerk_mps3 = 0.0;
   int collisions = 0, partner_lost = 0, timeouts = 0;
+  // The benchmark's measures, means over all trials (time_ratio: over the successful ones).
+  double spl_mean = 0.0, time_ratio_mean = 0.0, min_ttc_mean_s = 0.0, near_misses_mean = 0.0;
+  double ped_extra_time_mean_s = 0.0, give_ways_mean = 0.0, partner_max_lag_mean_m = 0.0, wait_time_mean_s = 0.0;
 };
 std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials);
 

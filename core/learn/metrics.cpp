@@ -123,6 +123,19 @@ void add_collisions(const Trajectory& t, EpisodeMetrics& m) {
   }
 }
 
+void add_measures(const Trajectory& t, const MetricsConfig& c, EpisodeMetrics& m) {
+  MeasureConfig mc;
+  mc.partner_lag_from_m = c.partner_comfort_m + c.partner_comfort_band_m;
+  m.planned_path_m = t.planned_path_m;
+  m.spl = spl(m.success, m.path_length_m, t.planned_path_m);
+  m.time_ratio = time_ratio(m.time_s, t.planned_path_m, t.partner_top_speed_mps);
+  m.min_ttc_s = min_ttc_s(t, mc);
+  m.near_misses = near_misses(t, mc);
+  m.give_ways = t.give_ways;
+  m.partner_max_lag_m = partner_max_lag_m(t, mc);
+  m.wait_time_s = wait_time_s(t, mc);
+}
+
 }  // namespace
 
 std::vector<double> unwrapped_headings_rad(const Trajectory& t) {
@@ -162,7 +175,13 @@ EpisodeMetrics compute_metrics(const Trajectory& t, const MetricsConfig& c) {
   add_partner(t, c, m);
   add_collisions(t, m);
   m.mean_jerk_mps3 = mean_jerk_mps3(t.frames, t.decision_period_s);
+  add_measures(t, c, m);
   return m;
+}
+
+void add_ped_extra_time(const Scenario& scenario, const Trajectory& t, const std::vector<double>& alone_route_end_s,
+                        EpisodeMetrics& m) {
+  m.ped_extra_time_s = ped_extra_time_s(scenario, t, alone_route_end_s);
 }
 
 nlohmann::json metrics_to_json(const EpisodeMetrics& m) {
@@ -182,6 +201,15 @@ nlohmann::json metrics_to_json(const EpisodeMetrics& m) {
   j["mean_jerk_mps3"] = m.mean_jerk_mps3;
   j["frames"] = m.frames;
   j["non_robot_contacts"] = m.non_robot_contacts;
+  j["planned_path_m"] = m.planned_path_m;
+  j["spl"] = m.spl;
+  j["time_ratio"] = m.time_ratio;
+  j["min_ttc_s"] = m.min_ttc_s;
+  j["near_misses"] = m.near_misses;
+  j["ped_extra_time_s"] = m.ped_extra_time_s;
+  j["give_ways"] = m.give_ways;
+  j["partner_max_lag_m"] = m.partner_max_lag_m;
+  j["wait_time_s"] = m.wait_time_s;
   return j;
 }
 
@@ -204,6 +232,14 @@ std::string metrics_table(const EpisodeMetrics& m) {
     rows.emplace_back("collisions with " + kind, std::to_string(count));
   }
   rows.emplace_back("mean jerk [m/s^3]", fixed_decimals(m.mean_jerk_mps3, 3));
+  rows.emplace_back("spl", fixed_decimals(m.spl, 3));
+  rows.emplace_back("time ratio", fixed_decimals(m.time_ratio, 3));
+  rows.emplace_back("min time to collision [s]", fixed_decimals(m.min_ttc_s, 2));
+  rows.emplace_back("near misses", std::to_string(m.near_misses));
+  rows.emplace_back("people's extra time [s]", fixed_decimals(m.ped_extra_time_s, 2));
+  rows.emplace_back("people gave way", std::to_string(m.give_ways));
+  rows.emplace_back("partner max lag [m]", fixed_decimals(m.partner_max_lag_m, 2));
+  rows.emplace_back("robot waiting [s]", fixed_decimals(m.wait_time_s, 2));
   rows.emplace_back("frames", std::to_string(m.frames));
   std::size_t width = 0;
   for (const auto& row : rows) width = std::max(width, row.first.size());

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/learn/measures.hpp"
 #include "core/model/constants.hpp"
 #include "core/sim/trajectory.hpp"
 
@@ -42,9 +43,24 @@ struct EpisodeMetrics {
   double mean_jerk_mps3 = 0.0;
   int frames = 0;              // frames the metrics were computed over
   int non_robot_contacts = 0;  // recorded contacts without the robot (not in collisions_by_kind)
+  // The benchmark's measures (core/learn/measures.hpp; docs/RECORDING.md, "Metrics").
+  double planned_path_m = 0.0;     // the global path start -> goal the spl and time_ratio use
+  double spl = 0.0;                // success x planned / max(path, planned)
+  double time_ratio = 0.0;         // time_s / (planned / the partner's top speed)
+  double min_ttc_s = 10.0;         // least time to collision with a person, capped at 10 s
+  int near_misses = 0;             // entries into 0.2 m of a person without contact
+  double ped_extra_time_s = 0.0;   // the route walkers' mean delay against the run without robot and partner
+  int give_ways = 0;               // the people's give-way and step-aside rules fired for the robot or partner
+  double partner_max_lag_m = 0.0;  // largest distance beyond the comfort band's far edge (2.7 m)
+  double wait_time_s = 0.0;        // time the robot moved slower than 0.05 m/s
 };
 
+// Every field but ped_extra_time_s, which needs the rerun without the robot and the partner
+// (add_ped_extra_time below; sfgm evaluate and sfgm run add it).
 EpisodeMetrics compute_metrics(const Trajectory& t, const MetricsConfig& c = {});
+// Sets m.ped_extra_time_s from the route walkers' times alone (route_end_times_alone).
+void add_ped_extra_time(const Scenario& scenario, const Trajectory& t, const std::vector<double>& alone_route_end_s,
+                        EpisodeMetrics& m);
 
 // The robot's heading per frame, unwrapped (no +-2 pi jumps between consecutive frames).
 std::vector<double> unwrapped_headings_rad(const Trajectory& t);

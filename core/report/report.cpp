@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/base/text_format.hpp"
+#include "core/report/measures_report.hpp"
 #include "core/report/text_escape.hpp"
 
 namespace sfgm {
@@ -105,7 +106,8 @@ std::string trials_csv(const std::vector<TrialResult>& trials, bool heading_smoo
   std::ostringstream o;
   o << "scenario,method,trial,seed,success,smoothness,time_s,status,path_length_m,min_person_distance_m,"
        "intimate_time_s,personal_time_s,partner_distance_mean_m,partner_comfort_share,partner_lost_events,"
-       "collisions,mean_jerk_mps3"
+       "collisions,mean_jerk_mps3,spl,time_ratio,min_ttc_s,near_misses,ped_extra_time_s,give_ways,"
+       "partner_max_lag_m,wait_time_s"
     << (heading_smoothness ? ",heading_change_mean_deg,heading_change_std_deg\n" : "\n");
   for (const TrialResult& t : trials) {
     const EpisodeMetrics& m = t.metrics;
@@ -116,7 +118,10 @@ std::string trials_csv(const std::vector<TrialResult>& trials, bool heading_smoo
       << ',' << fixed_decimals(m.path_length_m, 3) << ',' << fixed_decimals(m.min_person_distance_m, 3) << ','
       << fixed_decimals(m.intimate_time_s, 3) << ',' << fixed_decimals(m.personal_time_s, 3) << ','
       << fixed_decimals(m.partner_distance_mean_m, 3) << ',' << fixed_decimals(m.partner_comfort_share, 3) << ','
-      << m.partner_lost_events << ',' << collisions << ',' << fixed_decimals(m.mean_jerk_mps3, 3);
+      << m.partner_lost_events << ',' << collisions << ',' << fixed_decimals(m.mean_jerk_mps3, 3) << ','
+      << fixed_decimals(m.spl, 4) << ',' << fixed_decimals(m.time_ratio, 4) << ',' << fixed_decimals(m.min_ttc_s, 3)
+      << ',' << m.near_misses << ',' << fixed_decimals(m.ped_extra_time_s, 3) << ',' << m.give_ways << ','
+      << fixed_decimals(m.partner_max_lag_m, 3) << ',' << fixed_decimals(m.wait_time_s, 3);
     if (heading_smoothness)
       o << ',' << fixed_decimals(m.heading_change_mean_deg, 4) << ',' << fixed_decimals(m.heading_change_std_deg, 4);
     o << '\n';
@@ -239,7 +244,7 @@ std::string report_markdown(const std::vector<MethodSummary>& summaries, const R
       << fixed_decimals(m.partner_distance_mean_m) << " | " << fixed_decimals(m.partner_comfort_share_mean) << " | "
       << fixed_decimals(m.mean_jerk_mps3) << " | " << m.collisions << " | " << m.partner_lost << " | " << m.timeouts
       << " |\n";
-  o << "\n(min person distance is -1 where a scenario has no other people.)\n";
+  o << "\n(min person distance is -1 where a scenario has no other people.)\n" << measures_markdown(summaries);
 
   if (!c.figure_files.empty()) {
     o << "\n## Trajectories\n\n";

@@ -42,19 +42,32 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   // (their positions come from the simulator, Sec. IV-A); if they close every way, it is
   // planned through them and the social forces handle them (docs/MODEL.md).
   const Vec2 start = scenario_.robot_start.position, goal = scenario_.goal.position;
-  auto plan = [&](const Scenario& map) {
-    return config_.plan_cache ? config_.plan_cache->plan(map, start, goal, config_.planner)
-                              : plan_path(map, start, goal, config_.planner);
+  auto plan_with = [&](const Scenario& map, const PlannerConfig& planner) {
+    return config_.plan_cache ? config_.plan_cache->plan(map, start, goal, planner)
+                              : plan_path(map, start, goal, planner);
   };
   // Without standing people both maps are the scenario's own: one plan, no copy of it.
   const bool standing = has_standing_people(scenario_);
-  std::optional<Path> path = plan(standing ? with_standing_people(scenario_) : scenario_);
-  if (!path && standing) path = plan(scenario_);
+  auto plan = [&](const PlannerConfig& planner) {
+    std::optional<Path> p = plan_with(standing ? with_standing_people(scenario_) : scenario_, planner);
+    if (!p && standing) p = plan_with(scenario_, planner);
+    return p;
+  };
+  std::optional<Path> path = plan(config_.planner);
   if (path) follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
   trajectory_.scenario_name = scenario_.name;
   trajectory_.seed = seed;
   trajectory_.decision_period_s = config_.decision_period_s;
   trajectory_.head_model = partner_->behaviour().head_model;
+  // The measures' planned path (spl, time_ratio): the planner's shortest path, without the cost
+  // that keeps e0's path off the walls, to the goal's disc (docs/RECORDING.md, "Metrics").
+  PlannerConfig shortest = config_.planner;
+  shortest.wall_cost = 0.0;
+  shortest.comfort_m = shortest.clearance_m + 0.01;  // the string pulling keeps only the clearance
+  const std::optional<Path> shortest_path = plan(shortest);
+  const double planned_m = shortest_path ? shortest_path->length_m() : (goal - start).norm();
+  trajectory_.planned_path_m = std::max(0.0, planned_m - scenario_.goal.radius_m);
+  trajectory_.partner_top_speed_mps = scenario_.partner.max_speed_mps;
   sense();
 }
 
@@ -268,6 +281,10 @@ void Episode::record(const SfgmParameters& parameters, const ParameterLevels& le
   }
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
+  trajectory_.give_ways = crowd_.give_ways_to_guide();
+  trajectory_.route_end_s.resize(static_cast<std::size_t>(world_->person_count()));
+  for (int i = 0; i < world_->person_count(); ++i)
+    trajectory_.route_end_s[static_cast<std::size_t>(i)] = crowd_.route_end_time_s(i);
 }
 
 Frame Episode::preview(const Decision& decision) const {

@@ -91,6 +91,7 @@ void Crowd::advance_goal(int index, const World& world, const Vec2& position, do
       if ((position - spec.waypoints[static_cast<std::size_t>(s.next_waypoint)]).norm() < model_.waypoint_tolerance_m) {
         ++s.next_waypoint;
         if (s.next_waypoint >= count) {
+          if (std::isinf(s.route_end_s)) s.route_end_s = world.time_s();
           if (spec.loop) {
             s.next_waypoint = 0;
           } else if (spec.leave_at_end) {
@@ -187,6 +188,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
         s.yield_direction = unit_or_zero(right - way);  // back off, and to his right
         s.yield_left_s = model_.yield_time_s;
         s.stalled_s = 0.0;
+        if (other.rank < 2) ++give_ways_to_guide_;  // rank 0 the robot, 1 the partner
         break;
       }
       continue;
@@ -212,6 +214,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // Both sides walled (a narrow corridor): he goes left as far as the wall lets him.
     s.goal = left_blocked && !world.point_in_obstacle(to_right, spec.radius_m) ? to_right : to_left;
     s.blocking_s = 0.0;
+    if (held->rank < 2) ++give_ways_to_guide_;
   }
 }
 

@@ -3,6 +3,7 @@
 // other people, walls and the robot) with kinds static, route and free. People also
 // anticipate collisions (a time-to-closest-approach look-ahead), so they step aside for
 // the robot and for each other instead of walking into them (docs/MODEL.md, "People").
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -63,6 +64,13 @@ class Crowd {
   // force), as update() would sum them; zero for those who stand, wait or have left.
   std::vector<PersonForces> forces_now(const World& world) const;
   const PedestrianModel& model() const { return model_; }
+  // When the route person first reached his last waypoint (the end of his route, or of his
+  // first lap on a loop); +infinity until then and for everyone else. ped_extra_time_s
+  // compares it with the same seed's rerun without the robot and the partner.
+  double route_end_time_s(int person) const { return states_.at(static_cast<std::size_t>(person)).route_end_s; }
+  // Activations of the give-way and step-aside rules (resolve_face_offs) whose cause was the
+  // robot or the partner; the give_ways measure. Counting changes nothing in the motion.
+  int give_ways_to_guide() const { return give_ways_to_guide_; }
 
  private:
   struct PersonState {
@@ -78,6 +86,7 @@ class Crowd {
     double yield_left_s = 0.0;    // giving way: backing off along yield_direction
     Vec2 yield_direction{0, 0};
     double blocking_s = 0.0;  // standing at the route's end in someone's way this long
+    double route_end_s = std::numeric_limits<double>::infinity();
   };
   // Who is facing whom: every agent's position, disc and the way it wants to go.
   struct Intent {
@@ -123,6 +132,7 @@ class Crowd {
   std::vector<Vec2> velocities_;
   std::vector<PairTerms> pairs_;
   bool initialised_ = false;
+  int give_ways_to_guide_ = 0;
 };
 
 }  // namespace sfgm

@@ -57,6 +57,12 @@ struct Trajectory {
   // partner had arrived (within the scenario's arrival_m, clear line of sight) when it ended.
   bool robot_arrived = false;
   bool partner_arrived = false;
+  // What the measures read beside the frames (docs/RECORDING.md, "Metrics"); set by the
+  // episode, not part of trajectory_hash and not written to recordings.
+  double planned_path_m = 0.0;         // the shortest planned path to the goal's disc (Episode)
+  double partner_top_speed_mps = 0.0;  // the scenario's partner.max_speed_mps
+  int give_ways = 0;                   // Crowd::give_ways_to_guide when it ended
+  std::vector<double> route_end_s;     // Crowd::route_end_time_s per person when it ended
 };
 
 // FNV-1a over every number of every frame, bit for bit: the determinism check.

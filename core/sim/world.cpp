@@ -218,6 +218,19 @@ void World::remove_person(int index) {
   refresh_agent_states();
 }
 
+void World::remove_robot_and_partner() {
+  const double x = scenario_.bounds.max.x() + 1000.0, y = scenario_.bounds.max.y() + 2000.0;
+  robot_forward_mps_ = robot_turn_rps_ = 0.0;
+  b2Body* const bodies[] = {robot_, partner_};
+  for (std::size_t k = 0; k < 2; ++k) {
+    bodies[k]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    bodies[k]->SetAngularVelocity(0.0f);
+    bodies[k]->SetTransform(b2Vec2(static_cast<float>(x + 10.0 * static_cast<double>(k)), static_cast<float>(y)), 0.0f);
+    bodies[k]->SetEnabled(false);
+  }
+  refresh_agent_states();
+}
+
 void World::command_person(int index, const Vec2& velocity) {
   people_.at(static_cast<std::size_t>(index))->SetLinearVelocity(to_b2(velocity));
 }

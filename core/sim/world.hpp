@@ -41,6 +41,9 @@ class World {
   // the physics (no contacts, no LRF hits) and parked far outside the bounds, so every
   // distance-based term of the others falls to nothing. There is no way back.
   void remove_person(int index);
+  // The robot and the partner taken out the same way (no contacts, no LRF hits, parked far
+  // away): the people on their own, for the rerun ped_extra_time_s compares with.
+  void remove_robot_and_partner();
   bool person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
   // What a step refreshes of the people's and partner's states: everything, or all but their
   // headings (an atan2 each), for a caller that steps again before anyone reads them

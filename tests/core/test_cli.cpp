@@ -27,8 +27,10 @@ TEST(Cli, RunPrintsTheMetricsOfEachTestScenario) {
     const Result r = run("run " + scenario(name) + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.out;
     const nlohmann::json j = nlohmann::json::parse(r.out);
-    for (const char* key : {"success", "smoothness", "time_s", "path_length_m", "min_person_distance_m",
-                            "partner_distance_mean_m", "collisions_by_kind", "mean_jerk_mps3"})
+    for (const char* key :
+         {"success", "smoothness", "time_s", "path_length_m", "min_person_distance_m", "partner_distance_mean_m",
+          "collisions_by_kind", "mean_jerk_mps3", "spl", "time_ratio", "min_ttc_s", "near_misses", "ped_extra_time_s",
+          "give_ways", "partner_max_lag_m", "wait_time_s"})
       EXPECT_TRUE(j.contains(key)) << name << " lacks " << key;
     EXPECT_GT(j.at("path_length_m").get<double>(), 1.0) << name;
     EXPECT_EQ(j.at("success").get<bool>(), j.at("status") == "success") << name;
@@ -162,6 +164,12 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");
   // header, 3 methods (ql-sfgm, fixed-mid, random-levels) x 2 trials
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2) << csv;
+  // The benchmark's measures, under exactly these names (docs/RECORDING.md, "Metrics").
+  EXPECT_NE(csv.find(",mean_jerk_mps3,spl,time_ratio,min_ttc_s,near_misses,ped_extra_time_s,give_ways,"
+                     "partner_max_lag_m,wait_time_s\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(md.find("## Benchmark measures"), std::string::npos) << md;
   EXPECT_NE(md.find("## Significance (same trials"), std::string::npos) << md;
   EXPECT_NE(md.find("Holm-Bonferroni over m = 4 tests (2 comparisons"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "test_outdoor.svg"));

@@ -1,0 +1,45 @@
+#include "core/sim/crowd_alone.hpp"
+
+#include <cmath>
+
+#include "core/base/mt19937_64.hpp"
+#include "core/sim/pedestrians.hpp"
+#include "core/sim/world.hpp"
+
+namespace sfgm {
+
+bool is_route_walker(const PersonSpec& person) {
+  return person.kind == PersonKind::route && !person.waypoints.empty() && person.speed_mps > 0.0;
+}
+
+std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,
+                                          double physics_step_s) {
+  World world(scenario);
+  world.remove_robot_and_partner();
+  Crowd crowd(scenario);
+  // The trial's seed: in the episode the partner and the LRF noise draw from this engine too,
+  // so free walkers draw other goals here; route walkers draw nothing (docs/RECORDING.md).
+  Mt19937_64 rng(seed);
+  const int count = world.person_count();
+  auto all_arrived = [&] {
+    for (int i = 0; i < count; ++i)
+      if (is_route_walker(scenario.people[static_cast<std::size_t>(i)]) && std::isinf(crowd.route_end_time_s(i)))
+        return false;
+    return true;
+  };
+  while (world.time_s() < until_s - 1e-9 && !all_arrived()) {
+    const std::vector<Vec2>& velocities = crowd.update(world, physics_step_s, rng);
+    for (int i = 0; i < count; ++i) {
+      if (crowd.has_left(i))
+        world.remove_person(i);
+      else
+        world.command_person(i, velocities[static_cast<std::size_t>(i)]);
+    }
+    world.step(physics_step_s);
+  }
+  std::vector<double> out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = crowd.route_end_time_s(i);
+  return out;
+}
+
+}  // namespace sfgm

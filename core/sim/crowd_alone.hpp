@@ -1,0 +1,20 @@
+#pragma once
+// The people of a scenario on their own: the same seed's crowd with the robot and the partner
+// taken out of the world (World::remove_robot_and_partner), stepped as Episode::advance steps
+// it. The reference of the ped_extra_time_s measure (docs/RECORDING.md, "Metrics").
+#include <cstdint>
+#include <vector>
+
+#include "core/base/scenario.hpp"
+
+namespace sfgm {
+
+// Each person's Crowd::route_end_time_s in that run (+infinity when not reached), stepped at
+// `physics_step_s` until `until_s` or until every route walker has reached his route's end.
+std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,
+                                          double physics_step_s = 0.05);
+
+// Who takes part in ped_extra_time_s: route people with waypoints and a walking speed.
+bool is_route_walker(const PersonSpec& person);
+
+}  // namespace sfgm
