@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "core/base/text_format.hpp"
-#include "core/report/text_escape.hpp"
+#include "core/io/text_escape.hpp"
 
 namespace sfgm {
 
