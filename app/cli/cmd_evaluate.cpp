@@ -12,6 +12,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/interrupt.hpp"
 #include "app/cli/option_range.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/base/text_format.hpp"
 #include "core/gen/scenario_generator.hpp"
@@ -20,9 +21,11 @@
 #include "core/io/policy_io.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/family_summary.hpp"
+#include "core/report/density_figure.hpp"
 #include "core/report/figure_names.hpp"
 #include "core/report/report.hpp"
 #include "core/report/significance_report.hpp"
+#include "core/report/tier_report.hpp"
 
 namespace sfgm::cli {
 namespace {
@@ -40,6 +43,8 @@ struct EvaluateOptions {
   std::string tuned_baseline_from;  // a policy whose tuned set is every policy's tuned-fixed baseline
   bool baselines = true;
   bool by_family = false;
+  bool by_tier = false;
+  bool progress = false;                         // the progress line also when stderr is not a terminal
   bool heading_smoothness = false;               // the secondary smoothness measure (docs/LEARNING.md)
   std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
   std::optional<double> correction_margin;
@@ -67,28 +72,14 @@ void check_distinct_scenarios(const std::vector<std::string>& files, const std::
   }
 }
 
-// The trials regrouped by family ("doorway_004" -> doorway; a hand-made scenario is its own
-// family): trial t of the k-th scenario of a family becomes trial k x trials + t of the family,
-// so every method's trials still pair one to one and the significance tests run per family.
-std::vector<TrialResult> trials_by_family(const std::vector<TrialResult>& trials, int trials_per_scenario) {
-  std::map<std::string, std::map<std::string, int>> position;  // family -> scenario -> k
-  std::vector<TrialResult> out;
-  out.reserve(trials.size());
-  for (const TrialResult& t : trials) {
-    const std::optional<ScenarioFamily> f = family_of(t.scenario);
-    const std::string family = f ? std::string(family_name(*f)) : t.scenario;
-    auto& scenarios = position[family];
-    const int k = scenarios.emplace(t.scenario, static_cast<int>(scenarios.size())).first->second;
-    TrialResult r;
-    r.scenario = family;
-    r.method = t.method;
-    r.trial = k * trials_per_scenario + t.trial;
-    r.seed = t.seed;
-    r.metrics = t.metrics;
-    r.outcome = t.outcome;
-    out.push_back(std::move(r));
-  }
-  return out;
+// --by-tier: tiers.md (per tier and family, each tier's headroom) and density.svg.
+void write_by_tier(OutputDirectory& out, const std::vector<Scenario>& scenarios, const std::vector<TrialResult>& trials,
+                   int trials_per_scenario, const SignificanceConfig& significance) {
+  const std::map<std::string, ScenarioTag> tags = scenario_tags(scenarios);
+  out.write("tiers.md", tiers_markdown(trials, tags, trials_per_scenario, significance));
+  std::map<std::string, double> density;
+  for (const auto& [name, tag] : tags) density[name] = tag.density_per_m2;
+  out.write("density.svg", density_svg(density_points(trials, density)));
 }
 
 void evaluate_command(const EvaluateOptions& o) {
@@ -190,6 +181,9 @@ void evaluate_command(const EvaluateOptions& o) {
   config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
   const auto start = std::chrono::steady_clock::now();
   config.cancel = interrupt.flag();
+  ProgressLine progress("evaluate", o.progress);
+  if (progress.shown())
+    config.progress = [&progress](std::size_t done, std::size_t all) { progress.update(done, all); };
   const std::vector<TrialResult> trials = stop_if_cancelled([&] { return evaluate(scenarios, methods, config); });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<MethodSummary> summaries = summarise(trials);
@@ -222,7 +216,8 @@ void evaluate_command(const EvaluateOptions& o) {
               "# Significance per family\n\nThe trials of each family pooled (a hand-made scenario is its own family): "
               "in the tables below a 'scenario' is a family, and each family's trials are paired across methods "
               "trial by trial as in report.md.\n" +
-                  significance_markdown(trials_by_family(trials, o.trials), significance));
+                  significance_markdown(pool_by_family(trials, o.trials), significance));
+  if (o.by_tier) write_by_tier(out, scenarios, trials, o.trials, significance);
   for (std::size_t i = 0; i < scenarios.size(); ++i)
     out.write(context.figure_files[i], scenario_svg(scenarios[i], trials));
   out.commit();
@@ -269,6 +264,11 @@ void add_evaluate_command(CLI::App& app) {
       ->check(number_in(0.0, 1e6));
   cmd->add_flag("--by-family", o->by_family,
                 "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
+  cmd->add_flag("--by-tier", o->by_tier,
+                "Also write DIR/tiers.md (results per tier and family, each tier's headroom) and DIR/density.svg "
+                "(success and spl against crowd density)");
+  cmd->add_flag("--progress", o->progress,
+                "Show the progress line (trials done, elapsed, ETA) on stderr also when it is not a terminal");
   cmd->add_flag("--heading-smoothness", o->heading_smoothness,
                 "Also test the mean filtered heading change per trial (deg; paired t, in the Holm family) and "
                 "write it to trials.csv");
@@ -280,6 +280,7 @@ void add_evaluate_command(CLI::App& app) {
     for (const std::string& p : o->policies) o->command += " " + p;
     o->command += " --trials " + std::to_string(o->trials) + " --seed " + std::to_string(o->seed) + " --out " + o->out;
     if (o->by_family) o->command += " --by-family";
+    if (o->by_tier) o->command += " --by-tier";
     if (o->heading_smoothness) o->command += " --heading-smoothness";
     if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
     if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);

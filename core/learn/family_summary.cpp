@@ -1,11 +1,37 @@
 #include "core/learn/family_summary.hpp"
 
 #include <cstdio>
+#include <map>
 
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/text_escape.hpp"
 
 namespace sfgm {
+
+std::string family_label(const std::string& scenario_name) {
+  const std::optional<ScenarioFamily> f = family_of(scenario_name);
+  return f ? std::string(family_name(*f)) : scenario_name;
+}
+
+std::vector<TrialResult> pool_by_family(const std::vector<TrialResult>& trials, int trials_per_scenario) {
+  std::map<std::string, std::map<std::string, int>> position;  // family -> scenario -> k
+  std::vector<TrialResult> out;
+  out.reserve(trials.size());
+  for (const TrialResult& t : trials) {
+    const std::string family = family_label(t.scenario);
+    auto& scenarios = position[family];
+    const int k = scenarios.emplace(t.scenario, static_cast<int>(scenarios.size())).first->second;
+    TrialResult r;
+    r.scenario = family;
+    r.method = t.method;
+    r.trial = k * trials_per_scenario + t.trial;
+    r.seed = t.seed;
+    r.metrics = t.metrics;
+    r.outcome = t.outcome;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
 
 std::vector<FamilySummary> summarise_families(const std::vector<TrialResult>& trials) {
   std::vector<FamilySummary> out;

@@ -22,4 +22,12 @@ struct FamilySummary {
 std::vector<FamilySummary> summarise_families(const std::vector<TrialResult>& trials);
 std::string families_markdown(const std::vector<FamilySummary>& rows);
 
+// The family a scenario's name belongs to ("doorway_004" -> doorway); a hand-made scenario is
+// its own family.
+std::string family_label(const std::string& scenario_name);
+// The trials regrouped by family: trial t of the k-th scenario of a family becomes trial
+// k x trials_per_scenario + t of the family (its `scenario` the family's name), so every
+// method's trials still pair one to one and the paired tests run per family.
+std::vector<TrialResult> pool_by_family(const std::vector<TrialResult>& trials, int trials_per_scenario);
+
 }  // namespace sfgm

@@ -117,4 +117,16 @@ std::vector<double> holm_adjusted(const std::vector<double>& p) {
   return adjusted;
 }
 
+Proportion wilson_interval(int successes, int n, double z) {
+  Proportion p;
+  if (n <= 0) return p;
+  const double share = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (share + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(share * (1.0 - share) / n + z2 / (4.0 * n * n));
+  p.share = share;
+  p.low = std::max(0.0, centre - half);
+  p.high = std::min(1.0, centre + half);
+  return p;
+}
+
 }  // namespace sfgm

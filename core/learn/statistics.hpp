@@ -33,6 +33,12 @@ struct MeanInterval {
 };
 MeanInterval mean_interval(const std::vector<double>& values, double alpha = 0.05);
 
+// Wilson score interval of a binomial proportion, successes of n at the (1 - alpha) level
+// (z = 1.96 for the default): [low, high] within [0, 1]; [0, 1] when n is 0.
+struct Proportion {
+  double share = 0.0, low = 0.0, high = 1.0;
+};
+Proportion wilson_interval(int successes, int n, double z = 1.959963984540054);
 // Holm-Bonferroni step-down correction of m = p_values.size() comparisons: the adjusted
 // p-values (in the input order), p_adj(i) = max over the j ranked no later than i of
 // min(1, (m - rank_j) p_j). A comparison is significant at family-wise level alpha when its

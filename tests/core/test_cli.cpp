@@ -321,3 +321,37 @@ TEST(Cli, EverySubcommandHasHelp) {
 }
 
 }  // namespace
+
+TEST(Cli, EvaluateByTierWritesTheTierTablesAndTheDensityFigureAndProgressLeavesTheFilesAlone) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-tiers-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // A validation corridor as a hard-tier scenario (format 3's "tier" key) beside it as easy.
+  nlohmann::json hard =
+      nlohmann::json::parse(sfgm::read_file(sfgm::source_dir() / "scenarios" / "validation" / "corridor_001.json"));
+  hard["version"] = 3;
+  hard["tier"] = "hard";
+  std::ofstream(dir / "hard.json") << hard.dump();
+  const std::string scenarios = (sfgm::source_dir() / "scenarios" / "validation" / "corridor_000.json").string() + " " +
+                                (dir / "hard.json").string();
+  const std::string policy = (sfgm::source_dir() / "assets" / "ql-sfgm.policy").string();
+  const std::string common = "evaluate " + scenarios + " --policy " + policy + " --trials 2 --seed 3 --by-tier";
+  const Result quiet = run(common + " --out " + (dir / "a").string());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("trials  elapsed"), std::string::npos) << quiet.out;  // stderr is no terminal here
+  const Result shown = run(common + " --progress --out " + (dir / "b").string());
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  // 2 scenarios x 4 methods x 2 trials, the last line at 16 of 16.
+  EXPECT_NE(shown.out.find("evaluate: 16/16 trials  elapsed "), std::string::npos) << shown.out;
+  // The same files (report.md names its own --out, so it differs there only).
+  for (const char* file : {"tiers.md", "density.svg", "trials.csv", "families.md"})
+    EXPECT_EQ(sfgm::read_file(dir / "a" / file), sfgm::read_file(dir / "b" / file)) << file;
+  const std::string md = sfgm::read_file(dir / "a" / "tiers.md");
+  const std::size_t easy = md.find("## Tier easy"), hard_at = md.find("## Tier hard");
+  ASSERT_NE(easy, std::string::npos) << md;
+  ASSERT_NE(hard_at, std::string::npos) << md;
+  EXPECT_LT(easy, hard_at);
+  EXPECT_NE(md.find("| corridor | fixed-mid | 2 | ", hard_at), std::string::npos) << md;
+  EXPECT_NE(md.find("### Headroom of the hard tier", hard_at), std::string::npos) << md;
+  EXPECT_NE(sfgm::read_file(dir / "a" / "density.svg").find(">ql-sfgm</text>"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}

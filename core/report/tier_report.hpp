@@ -1,0 +1,31 @@
+#pragma once
+// `sfgm evaluate --by-tier`: the results grouped by difficulty tier, then family, for each
+// method (success with its Wilson interval, spl with its t interval, the benchmark measures),
+// each tier's headroom bound with its families pooled, and the density figure's points.
+// docs/LEARNING.md, "Tiers".
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/base/scenario.hpp"
+#include "core/learn/evaluation.hpp"
+#include "core/report/significance_report.hpp"
+
+namespace sfgm {
+
+// A scenario's tier for the grouping: its "tier" key (format 3), "easy" when empty.
+std::string tier_label(const Scenario& scenario);
+
+struct ScenarioTag {
+  std::string tier, family;
+  double density_per_m2 = 0.0;  // crowd_density_per_m2
+};
+std::map<std::string, ScenarioTag> scenario_tags(const std::vector<Scenario>& scenarios);
+
+// The tiers in the report's order: easy, medium, hard, stress, then any other name sorted.
+std::vector<std::string> tier_order(const std::map<std::string, ScenarioTag>& tags);
+
+std::string tiers_markdown(const std::vector<TrialResult>& trials, const std::map<std::string, ScenarioTag>& tags,
+                           int trials_per_scenario, const SignificanceConfig& significance);
+
+}  // namespace sfgm
