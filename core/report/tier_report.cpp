@@ -5,8 +5,8 @@
 
 #include "core/base/text_format.hpp"
 #include "core/io/text_escape.hpp"
-#include "core/learn/family_summary.hpp"
 #include "core/learn/statistics.hpp"
+#include "core/report/family_summary.hpp"
 #include "core/report/headroom.hpp"
 #include "core/report/scenario_density.hpp"
 
