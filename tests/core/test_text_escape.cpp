@@ -10,7 +10,7 @@
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/io/text_escape.hpp"
-#include "core/learn/family_summary.hpp"
+#include "core/report/family_summary.hpp"
 #include "core/report/figure_names.hpp"
 #include "core/report/report.hpp"
 #include "core/report/significance_report.hpp"
@@ -67,7 +67,7 @@ TEST(TextEscape, TrialsAndCurveCsvKeepTheirColumnsWithAHostileName) {
   const auto rows = parse_csv(trials_csv({t, t}));
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
-  EXPECT_EQ(rows[0].size(), 17u);
+  EXPECT_EQ(rows[0].size(), 25u);  // 17 and the 8 benchmark measures
   EXPECT_EQ(rows[1][0], kHostileName);
   EXPECT_EQ(rows[1][1], "m,1");
 
