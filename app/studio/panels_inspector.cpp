@@ -32,13 +32,39 @@ void row(const char* name, const char* fmt, double value) {
   ImGui::Text(fmt, value);
 }
 
-void row_text(const char* name, const std::string& value) {
+void row_text(const char* name, const std::string& value, const char* key = nullptr) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(name);
+  if (key != nullptr && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key);
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(value.c_str());
+  if (key != nullptr && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key);
 }
+
+// What each state code means (core/model/state.cpp, Fig. 3 and Table I), for the hover key.
+constexpr const char* kPartnerZoneKey =
+    "p: where the partner is (Fig. 3b)\n"
+    "p0 nearer than the near radius\n"
+    "p1 in the comfort band, behind the robot (bearing over 90 deg)\n"
+    "p2 farther than the far radius\n"
+    "p3 in the comfort band, ahead or beside (bearing up to 90 deg)\n"
+    "none: the partner is not seen";
+constexpr const char* kMovementKey =
+    "b: how the partner moves relative to the robot (Fig. 3c)\n"
+    "b0 towards the robot\nb1 across\nb2 away from it\nnone: standing still";
+constexpr const char* kHeadKey =
+    "f: where the partner's head points (Fig. 3c)\n"
+    "f0 at the robot\nf1 to its left\nf2 to its right\nf3 away from it";
+constexpr const char* kHeadingKey =
+    "h: the robot's heading against the goal's direction (Fig. 3d)\n"
+    "h0 within the tolerance\nh1 the goal is to the left\nh2 the goal is to the right";
+constexpr const char* kStaticKey =
+    "s: the static-obstacle zones the LRF finds occupied (Fig. 3e, Table I)\n"
+    "s0 left, s1 front-left, s4 front, s2 front-right, s3 right";
+constexpr const char* kDynamicKey =
+    "d: the zones with a person in them (Fig. 3f, Table I)\n"
+    "d0 left, d1 front-left, d4 front, d2 front-right, d3 right";
 
 bool begin_table(const char* id) {
   return ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp);
@@ -64,12 +90,12 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
     char b[16];
     if (begin_table("state")) {
       row("state index x", "%.0f", f.state_index);
-      row_text("partner position p", segment_name("p", s.partner_zone, b, sizeof b));
-      row_text("partner movement b", segment_name("b", s.partner_movement, b, sizeof b));
-      row_text("partner head f", segment_name("f", s.partner_head, b, sizeof b));
-      row_text("robot heading h", segment_name("h", s.robot_heading, b, sizeof b));
-      row_text("static zones s", zones_name("s", s.static_zones));
-      row_text("dynamic zones d", zones_name("d", s.dynamic_zones));
+      row_text("partner position p", segment_name("p", s.partner_zone, b, sizeof b), kPartnerZoneKey);
+      row_text("partner movement b", segment_name("b", s.partner_movement, b, sizeof b), kMovementKey);
+      row_text("partner head f", segment_name("f", s.partner_head, b, sizeof b), kHeadKey);
+      row_text("robot heading h", segment_name("h", s.robot_heading, b, sizeof b), kHeadingKey);
+      row_text("static zones s", zones_name("s", s.static_zones), kStaticKey);
+      row_text("dynamic zones d", zones_name("d", s.dynamic_zones), kDynamicKey);
       ImGui::EndTable();
     }
   }

@@ -17,6 +17,7 @@ struct StudioSettings {
   bool show_right_panel = true;
   bool show_timeline = true;
   bool show_legend = true;
+  bool follow_robot = false;  // the camera keeps the shown robot at the viewport's centre (V)
   bool vsync = true;
   double speed = 1.0;                  // multiple of real time
   double force_scale_m_per_N = 0.005;  // 1 m per 200 N (F^g_max of Table II), linear lengths

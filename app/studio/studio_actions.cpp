@@ -122,6 +122,13 @@ void Studio::build_actions() {
             is_on(settings_.show_timeline), toggle(settings_.show_timeline)));
   t.add(act("Fit to scenario", "F", {K{GLFW_KEY_F}}, Menu::view, Modes::simulate, false, false, nullptr, nullptr,
             [this] { actions_.fit = true; }));
+  t.add(act("Camera follows the robot", "V", {K{GLFW_KEY_V}}, Menu::view, Modes::simulate, false, false, nullptr,
+            is_on(settings_.follow_robot), toggle(settings_.follow_robot)));
+  t.add(act("Reset layers to their defaults", "", {}, Menu::view, Modes::simulate, false, false, nullptr, nullptr,
+            [this] {
+              settings_.layers = SceneLayers{};
+              notify("layers reset to their defaults");
+            }));
   t.add(act("Vertical sync", "", {}, Menu::view, Modes::simulate, false, false, nullptr, is_on(settings_.vsync),
             toggle(settings_.vsync)));
 
@@ -159,6 +166,9 @@ void Studio::build_actions() {
   t.add(act(
       "Side by side: the other parameter sources as ghosts", "G", {K{GLFW_KEY_G}}, Menu::simulation, Modes::simulate,
       false, true, nullptr, [this] { return ghosts_.active(); }, [this] { toggle_ghosts(); }));
+
+  t.add(act("Switch between the policy and the fixed parameters", "P", {K{GLFW_KEY_P}}, Menu::simulation,
+            Modes::simulate, false, false, simulating, nullptr, cmd(Command::toggle_policy)));
 
   // Training
   t.add(act("Start", "", {}, Menu::training, Modes::simulate, false, false, training_off, nullptr,
@@ -245,6 +255,20 @@ void Studio::run_command(Command c) {
       }
       break;
     }
+    case Command::toggle_policy:
+      // The live episode goes on with the other one: the fixed mid levels, or else the
+      // policy trained here (when there is one) or the one loaded (the shipped one by default).
+      if (policies_.in_use.learner) {
+        use_policy(nullptr, "fixed (mid levels)");
+      } else if (auto trainer = training_.worker.finished_trainer()) {
+        use_policy(std::shared_ptr<const QLearner>(trainer, &trainer->learner()), "trained in the studio");
+      } else if (policies_.loaded) {
+        use_policy(std::shared_ptr<const QLearner>(policies_.loaded, &policies_.loaded->learner), "loaded policy");
+      } else {
+        load_policy_file((sfgm::data_dir() / "assets" / "ql-sfgm.policy").string());
+      }
+      notify("driving with " + policies_.in_use.name);
+      break;
     case Command::start_training:
       request_training_start();
       break;

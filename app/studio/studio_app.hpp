@@ -141,6 +141,8 @@ class Studio {
   ShownEpisode shown() const;
   static ShownReward shown_reward(const ShownEpisode& s);
   QView q_view();
+  // The Q-tables shown when no training runs, and what they are.
+  std::pair<std::shared_ptr<const QLearner>, std::string> shown_learner() const;
   void archive_live_episode();
   void start_training();
   void request_training_start();  // Start: asks first when a finished training is unsaved

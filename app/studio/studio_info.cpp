@@ -218,6 +218,9 @@ nlohmann::json Studio::info() const {
           {"title", window_title_},
           {"training_phase", training_phase_name(training_.phase_seen)},
           {"training_run", training_.run},
+          {"driving", policies_.in_use.name},
+          {"follow_robot", settings_.follow_robot},
+          {"q_source", training_.active() ? std::string("training in progress") : shown_learner().second},
           {"unsaved_prompt", ask_unsaved_ == UnsavedAsk::quit           ? "quit"
                              : ask_unsaved_ == UnsavedAsk::new_training ? "new_training"
                                                                         : ""},

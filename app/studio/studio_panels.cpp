@@ -37,6 +37,8 @@ std::vector<HelpRow> mouse_help() {
 
 void Studio::frame_panels() {
   plots_drawn_.clear();
+  if (settings_.follow_robot && !edit_->active())  // the camera on the robot shown, at its zoom
+    camera_.set(shown().frame->robot.position, camera_.pixels_per_m());
   const TrainingPhase phase = training_.worker.phase();
   const std::string was_open = open_menu_;
   open_menu_ = table_.draw_menu_bar(edit_->active(), escape_closes_menu_);

@@ -62,6 +62,7 @@ struct PolicyInUse {
 // at the next safe point, exactly as its key or menu entry would.
 enum class Command {
   play_pause,
+  toggle_policy,
   step_forward,
   step_back,
   branch,

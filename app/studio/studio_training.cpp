@@ -153,6 +153,22 @@ void Studio::play_kept_training_episode(const TrainingRecording& r) {
          std::to_string(r.summary.episode + 1) + " at 1x");
 }
 
+std::pair<std::shared_ptr<const QLearner>, std::string> Studio::shown_learner() const {
+  // A kept episode of the training that has ended: that training's tables, whatever drives the
+  // live robot (before, a replayed training episode showed the loaded policy's).
+  const bool kept = view_.source == ViewSource::episode &&
+                    std::any_of(training_.listed.begin(), training_.listed.end(),
+                                [this](const auto& entry) { return entry.second == view_.episode; });
+  auto trainer = training_.worker.finished_trainer();
+  if (kept && trainer)
+    return {std::shared_ptr<const QLearner>(trainer, &trainer->learner()), "the training that ran this episode"};
+  // The policy driving the robot, else the one a finished training left.
+  if (policies_.in_use.learner) return {policies_.in_use.learner, policies_.in_use.name};
+  if (trainer)
+    return {std::shared_ptr<const QLearner>(trainer, &trainer->learner()), "trained in the studio (not driving)"};
+  return {nullptr, ""};
+}
+
 QView Studio::q_view() {
   QView q;
   const ShownEpisode s = shown();
@@ -174,18 +190,10 @@ QView Studio::q_view() {
     q.coverage = &training_.q.visit_counts;
     return q;
   }
-  // The policy driving the robot, else the one a finished training left.
-  std::shared_ptr<const QLearner> learner = policies_.in_use.learner;
-  std::string source = policies_.in_use.name;
-  if (!learner) {
-    if (auto trainer = training_.worker.finished_trainer()) {
-      learner = std::shared_ptr<const QLearner>(trainer, &trainer->learner());
-      source = "trained in the studio (not driving)";
-      if (policies_.coverage.size() != kStateCount) {
-        policies_.coverage.resize(kStateCount);
-        for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
-      }
-    }
+  auto [learner, source] = shown_learner();
+  if (learner && learner != policies_.in_use.learner && policies_.coverage.size() != kStateCount) {
+    policies_.coverage.resize(kStateCount);
+    for (std::uint32_t x = 0; x < kStateCount; ++x) policies_.coverage[x] = learner->tables().visits(x);
   }
   if (!learner) return q;
   const QTables& t = learner->tables();
@@ -200,7 +208,8 @@ QView Studio::q_view() {
   q.trusted_updates = learner->config().trusted_updates;
   q.state = state;
   q.visits = t.visits(state);
-  q.coverage = &policies_.coverage;
+  // The coverage counted is the driving policy's (or, with none, the finished training's).
+  q.coverage = policies_.in_use.learner && learner != policies_.in_use.learner ? nullptr : &policies_.coverage;
   return q;
 }
 

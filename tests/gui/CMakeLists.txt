@@ -75,7 +75,7 @@ sfgm_gui_test(gui_branch
 # The F1 help is generated from the action table: in simulate mode it lists E and B and the
 # layer keys; in edit mode the editor's keys (B is the box tool there) and not the simulation's.
 sfgm_gui_test(gui_help_matches_keys
-  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/help_sim.png --info ${GUI_OUT}/help_sim.json && ${CHECK} info ${GUI_OUT}/help_sim.json help:E=Edit help:B=Continue help:Space=Play help:1=Force help:Ctrl+O=Open nohelp:Ctrl+Z=undo && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys_edit.script --frames 14 --screenshot ${GUI_OUT}/help_edit.png --info ${GUI_OUT}/help_edit.json && ${CHECK} info ${GUI_OUT}/help_edit.json help:B=box help:Ctrl+Z=undo help:E=Edit help:F1=Keyboard nohelp:B=Continue nohelp:Space=Play")
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/help_sim.png --info ${GUI_OUT}/help_sim.json && ${CHECK} info ${GUI_OUT}/help_sim.json help:E=Edit help:B=Continue help:Space=Play help:1=Force help:Ctrl+O=Open 'help:V=Camera follows the robot' 'help:P=Switch between the policy and the fixed' 'help:Left drag on a person or the partner=drag to perturb' nohelp:Ctrl+Z=undo && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys_edit.script --frames 14 --screenshot ${GUI_OUT}/help_edit.png --info ${GUI_OUT}/help_edit.json && ${CHECK} info ${GUI_OUT}/help_edit.json help:B=box help:Ctrl+Z=undo help:E=Edit help:F1=Keyboard nohelp:B=Continue nohelp:Space=Play")
 
 # Short key taps are not dropped: five Right presses and releases within one frame step five times.
 sfgm_gui_test(gui_short_key_taps
@@ -286,6 +286,18 @@ sfgm_gui_script(training_status.script ${GUI_OUT}/training_status.script STATUS_
 sfgm_gui_script(training_pause_playing.script ${GUI_OUT}/training_pause_playing.script STATUS_OUT ${GUI_OUT})
 sfgm_gui_test(gui_training_status
   "rm -f ${GUI_OUT}/status_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --train-episodes 3 --tab training --input-script ${GUI_OUT}/training_status.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_kept.json /source=\\\"episode\\\" '/notice~playing training episode' '/notice!~training paused' /training_phase=\\\"finished\\\" && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --tab training --input-script ${GUI_OUT}/training_pause_playing.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/status_paused.json /training_phase=\\\"paused\\\" /source=\\\"episode\\\" /paused=true")
+
+# A kept training episode replayed shows the Q-tables of the training that ran it (before, the
+# loaded policy's).
+sfgm_gui_script(training_q_source.script ${GUI_OUT}/training_q_source.script QSRC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_training_q_source
+  "rm -f ${GUI_OUT}/qsrc_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --policy ${POLICY} --train-episodes 3 --tab q-values --input-script ${GUI_OUT}/training_q_source.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/qsrc_kept.json /source=\\\"episode\\\" '/episode_labels/0~training ep 1 ' '/q_source~training that ran' && ${CHECK} info ${GUI_OUT}/qsrc_live.json '/q_source~ql-sfgm'")
+
+# What a simulator viewer has: the camera follows the robot (V), one key switches between the
+# policy and the fixed parameters (P), and View > Reset layers to their defaults.
+sfgm_gui_script(viewer_keys.script ${GUI_OUT}/viewer_keys.script VIEW_OUT ${GUI_OUT})
+sfgm_gui_test(gui_viewer_keys
+  "rm -f ${GUI_OUT}/view_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --layers all --input-script ${GUI_OUT}/viewer_keys.script && ${CHECK} info ${GUI_OUT}/view_follow.json /follow_robot=true /frame_index=20 /camera/center/0=@/robot/x /camera/center/1=@/robot/y && ${CHECK} info ${GUI_OUT}/view_policy.json '/driving~policy' && ${CHECK} info ${GUI_OUT}/view_fixed.json '/driving~mid levels' && ${CHECK} info ${GUI_OUT}/view_reset.json /layers/zones=false /layers/lrf=true /layers/people_forces=false && ${CHECK} info ${GUI_OUT}/view_follow.json /layers/zones=true")
 
 # A wait_* step whose condition never comes stops the studio with an error naming the script's
 # line once its wall-time limit is spent, instead of running into the test's timeout.
