@@ -14,6 +14,39 @@
 namespace sfgm::studio {
 namespace {
 
+// One source's column of the Compare table.
+struct Column {
+  std::string name;
+  const Trajectory* t;
+  Color colour;
+};
+
+void header_row(const std::vector<Column>& columns) {
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted("metric");
+  for (const Column& c : columns) {
+    // Wrapped in its column: a source's whole name, never cut.
+    ImGui::TableNextColumn();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f));
+    ImGui::TextWrapped("%s", c.name.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+void outcome_row(const std::vector<EpisodeMetrics>& m) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted("outcome");
+  for (const EpisodeMetrics& e : m) {
+    ImGui::TableNextColumn();
+    if (e.status == "success")
+      ImGui::TextColored(ImVec4(0.45f, 0.95f, 0.5f, 1.0f), "%s", e.status.c_str());
+    else
+      ImGui::TextUnformatted(e.status.c_str());
+  }
+}
+
 double reward_sum(const Trajectory& t) {
   double sum = 0.0;
   for (const Frame& f : t.frames) sum += f.reward.total();
@@ -83,11 +116,6 @@ void Studio::draw_compare_panel() {
     if (ImGui::Button("Start side by side (G)")) toggle_ghosts();
     return;
   }
-  struct Column {
-    std::string name;
-    const Trajectory* t;
-    Color colour;
-  };
   ImGui::TextDisabled("live: %s", live_->source_name().c_str());
   std::vector<Column> columns{{"live", &live_->trajectory(), palette_.robot}};
   for (const GhostRun& g : ghosts_.runs()) columns.push_back({g.source.name, &g.sim->trajectory(), g.source.colour});
@@ -97,16 +125,7 @@ void Studio::draw_compare_panel() {
   if (!ImGui::BeginTable("compare", n + 1, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
   ImGui::TableSetupColumn("metric", ImGuiTableColumnFlags_WidthStretch, 1.3f);
   for (const Column& c : columns) ImGui::TableSetupColumn(c.name.c_str(), ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
-  ImGui::TableNextColumn();
-  ImGui::TextUnformatted("metric");
-  for (const Column& c : columns) {
-    // Wrapped in its column: a source's whole name, never cut.
-    ImGui::TableNextColumn();
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f));
-    ImGui::TextWrapped("%s", c.name.c_str());
-    ImGui::PopStyleColor();
-  }
+  header_row(columns);
   // One row: each column's value; the best one (by `better`: +1 more is better, -1 less is,
   // 0 no order) is drawn green with a star (each of them on a tie) when the columns differ.
   auto row = [&](const char* label, const char* format, int better, auto&& value, const char* tip = nullptr) {
@@ -142,16 +161,7 @@ void Studio::draw_compare_panel() {
     best_.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
   };
   best_.clear();
-  ImGui::TableNextRow();
-  ImGui::TableNextColumn();
-  ImGui::TextUnformatted("outcome");
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    ImGui::TableNextColumn();
-    if (m[i].status == "success")
-      ImGui::TextColored(ImVec4(0.45f, 0.95f, 0.5f, 1.0f), "%s", m[i].status.c_str());
-    else
-      ImGui::TextUnformatted(m[i].status.c_str());
-  }
+  outcome_row(m);
   row("time (s)", "%.1f", -1, [&](std::size_t i) { return m[i].time_s; });
   row("path (m)", "%.2f", -1, [&](std::size_t i) { return m[i].path_length_m; });
   row(
