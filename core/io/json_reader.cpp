@@ -2,6 +2,7 @@
 // typed getters every file format reads its fields with.
 #include "core/io/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -89,22 +90,39 @@ std::vector<FileIssue> JsonReader::take_issues(std::vector<FileIssue> extra) {
     if (issue.line == 0) wanted.insert(issue.pointer);
   if (wanted.empty() || text_.empty()) return all;
   const std::map<std::string, std::size_t> offsets = json_text::locate_pointers(text_, wanted);
+  // The value itself, or (for a missing key) the nearest enclosing value that exists.
+  std::vector<std::pair<std::size_t, FileIssue*>> located;
   for (FileIssue& issue : all) {
     if (issue.line != 0) continue;
-    // The value itself, or (for a missing key) the nearest enclosing value that exists.
     std::string p = issue.pointer;
     for (;;) {
       const auto it = offsets.find(p);
       if (it != offsets.end()) {
-        const json_text::Position pos = json_text::position_of(text_, it->second, first_line_);
-        issue.line = pos.line;
-        issue.column = pos.column;
+        located.emplace_back(std::min(it->second, text_.size()), &issue);
         break;
       }
       const std::size_t slash = p.rfind('/');
       if (slash == std::string::npos) break;
       p.resize(slash);
     }
+  }
+  // Lines and columns in one pass over the text, in the order of the offsets: thousands of
+  // problems in a large file cost one reading of it, not one each.
+  std::stable_sort(located.begin(), located.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  json_text::Position pos{first_line_, 1};
+  std::size_t at = 0;
+  for (const auto& [offset, issue] : located) {
+    for (; at < offset; ++at) {
+      const auto c = static_cast<unsigned char>(text_[at]);
+      if (c == '\n') {
+        ++pos.line;
+        pos.column = 1;
+      } else if ((c & 0xC0u) != 0x80u) {
+        ++pos.column;
+      }
+    }
+    issue->line = pos.line;
+    issue->column = pos.column;
   }
   return all;
 }

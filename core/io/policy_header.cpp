@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/io/json_reader.hpp"
+#include "core/io/scenario_limits.hpp"
 #include "core/model/state.hpp"
 
 namespace sfgm::policy_detail {
@@ -154,6 +155,13 @@ std::vector<EpisodeSummary> history_from_json(JsonReader& r, const Json& j, cons
     EpisodeSummary s;
     s.episode = r.integer(row[0], p / 0, static_cast<std::int64_t>(i), static_cast<std::int64_t>(i)).value_or(0);
     s.scenario = r.string(row[1], p / 1).value_or("");
+    // A scenario name, as the scenario checks allow it: it reaches curve.csv and terminals.
+    if (s.scenario.size() > kMaxNameBytes)
+      r.error(p / 1, "scenario name of " + std::to_string(s.scenario.size()) + " bytes, more than the limit of " +
+                         std::to_string(kMaxNameBytes));
+    else if (escape_control(s.scenario) != s.scenario)
+      r.error(p / 1, "scenario name holds characters that cannot be shown as they are: \"" +
+                         escape_control(s.scenario) + "\"");
     s.return_value = r.number(row[2], p / 2).value_or(0.0);
     s.reward_sum = r.number(row[3], p / 3).value_or(0.0);
     s.steps = static_cast<int>(r.integer(row[4], p / 4, 0, INT32_MAX).value_or(0));

@@ -1,5 +1,6 @@
 #include "core/io/policy_io.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -178,7 +179,14 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
     previous = x;
     t.set_visits(x, visits);
     for (int k = 0; k < t.table_count(); ++k)
-      for (int a = 0; a < kActionCount; ++a) t.set_q(k, x, a, take<float>(cursor));
+      for (int a = 0; a < kActionCount; ++a) {
+        const float q = take<float>(cursor);
+        // A checksum proves the bytes, not the values: a NaN would spread through every update.
+        if (!std::isfinite(q))
+          fail(source, "corrupt payload: Q value of state " + std::to_string(x) + ", table " + std::to_string(k) +
+                           ", action " + std::to_string(a) + " is not finite");
+        t.set_q(k, x, a, q);
+      }
     for (int k = 0; k < t.table_count(); ++k)
       for (int a = 0; a < kActionCount; ++a) t.set_update_count(k, x, a, take<std::uint8_t>(cursor));
   }

@@ -1,11 +1,14 @@
 // The geometric checks of docs/SCENARIO.md, "Checks": starts, goal and routes against the
 // obstacles and the bounds, and starts against each other.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 
+#include "core/io/obstacle_index.hpp"
 #include "core/io/scenario_issue_log.hpp"
+#include "core/io/scenario_limits.hpp"
 #include "core/io/segment_geometry.hpp"
 #include "core/sim/obstacle_geometry.hpp"
 #include "core/sim/robot_spec.hpp"
@@ -15,8 +18,8 @@ namespace {
 
 // Reports if a disc of `radius` at p leaves the bounds or comes closer than `radius` to an
 // obstacle. Returns true when it is clear.
-bool disc_clear(const Scenario& s, IssueLog& log, const Vec2& p, double radius, const std::string& at,
-                const std::string& what) {
+bool disc_clear(const Scenario& s, IssueLog& log, ObstacleIndex& index, const Vec2& p, double radius,
+                const std::string& at, const std::string& what) {
   if (log.usable("/bounds")) {
     const Bounds& b = s.bounds;
     if (p.x() - radius < b.min.x() || p.y() - radius < b.min.y() || p.x() + radius > b.max.x() ||
@@ -29,22 +32,16 @@ bool disc_clear(const Scenario& s, IssueLog& log, const Vec2& p, double radius, 
       return false;
     }
   }
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const std::string obstacle_at = index_pointer("/obstacles", i);
-    if (!log.usable(obstacle_at)) continue;
-    const Obstacle& o = s.obstacles[i];
-    if (point_inside_obstacle(o, p)) {
-      log.error(at, what + " " + point_text(p) + " is inside obstacle " + obstacle_at + " (" + type_name(o) + ")");
-      return false;
-    }
-    const double d = distance_to_obstacle(o, p);
-    if (d < radius) {
-      log.error(at, what + " " + point_text(p) + " is " + metres(d) + " from obstacle " + obstacle_at + " (" +
-                        type_name(o) + "), less than its radius " + metres(radius));
-      return false;
-    }
-  }
-  return true;
+  const std::optional<std::size_t> i = index.first_near_point(p, radius);
+  if (!i) return true;
+  const std::string obstacle_at = index_pointer("/obstacles", *i);
+  const Obstacle& o = s.obstacles[*i];
+  if (point_inside_obstacle(o, p))
+    log.error(at, what + " " + point_text(p) + " is inside obstacle " + obstacle_at + " (" + type_name(o) + ")");
+  else
+    log.error(at, what + " " + point_text(p) + " is " + metres(distance_to_obstacle(o, p)) + " from obstacle " +
+                      obstacle_at + " (" + type_name(o) + "), less than its radius " + metres(radius));
+  return false;
 }
 
 void discs_apart(IssueLog& log, const Vec2& a, double ra, const Vec2& b, double rb, const std::string& at,
@@ -77,39 +74,32 @@ void check_obstacles_inside_bounds(const Scenario& s, IssueLog& log) {
   }
 }
 
-void check_route(const Scenario& s, IssueLog& log, std::size_t i) {
+// False when the index's work passed kMaxCheckWork (then the routes are not checked further).
+bool check_route(const Scenario& s, IssueLog& log, ObstacleIndex& index, std::size_t i) {
   const PersonSpec& p = s.people[i];
   const std::string at = index_pointer("/people", i);
   bool waypoints_clear = true;
   for (std::size_t k = 0; k < p.waypoints.size(); ++k)
-    waypoints_clear = disc_clear(s, log, p.waypoints[k], p.radius_m, at + "/waypoints/" + std::to_string(k),
+    waypoints_clear = disc_clear(s, log, index, p.waypoints[k], p.radius_m, at + "/waypoints/" + std::to_string(k),
                                  "waypoint " + std::to_string(k)) &&
                       waypoints_clear;
-  if (!waypoints_clear || !log.usable(at + "/start")) return;
-  // Legs: start -> w0 -> w1 ... and, looping, back from the last waypoint to w0.
-  std::vector<std::pair<Vec2, Vec2>> legs;
-  std::vector<std::string> leg_at;
+  if (!waypoints_clear || !log.usable(at + "/start")) return index.work() <= kMaxCheckWork;
+  // Legs: start -> w0 -> w1 ... and, looping, back from the last waypoint to w0. Their ends
+  // are clear of every obstacle (checked above), so none is inside a solid shape.
+  const auto leg = [&](const Vec2& a, const Vec2& b, const std::string& leg_at) {
+    if (const std::optional<std::size_t> j = index.first_near_segment(a, b, p.radius_m))
+      log.error(leg_at, "the route leg " + point_text(a) + " -> " + point_text(b) +
+                            " passes closer than the person's radius to obstacle " + index_pointer("/obstacles", *j) +
+                            " (" + type_name(s.obstacles[*j]) + ")");
+  };
   Vec2 from = p.start;
-  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
-    legs.emplace_back(from, p.waypoints[k]);
-    leg_at.push_back(at + "/waypoints/" + std::to_string(k));
+  for (std::size_t k = 0; k < p.waypoints.size() && index.work() <= kMaxCheckWork; ++k) {
+    leg(from, p.waypoints[k], at + "/waypoints/" + std::to_string(k));
     from = p.waypoints[k];
   }
-  if (p.loop && p.waypoints.size() >= 2 && log.usable(at + "/loop")) {
-    legs.emplace_back(p.waypoints.back(), p.waypoints.front());
-    leg_at.push_back(at + "/loop");
-  }
-  for (std::size_t k = 0; k < legs.size(); ++k)
-    for (std::size_t j = 0; j < s.obstacles.size(); ++j) {
-      const std::string obstacle_at = index_pointer("/obstacles", j);
-      if (!log.usable(obstacle_at)) continue;
-      if (segment_obstacle_distance(s.obstacles[j], legs[k].first, legs[k].second) < p.radius_m) {
-        log.error(leg_at[k], "the route leg " + point_text(legs[k].first) + " -> " + point_text(legs[k].second) +
-                                 " passes closer than the person's radius to obstacle " + obstacle_at + " (" +
-                                 type_name(s.obstacles[j]) + ")");
-        break;
-      }
-    }
+  if (p.loop && p.waypoints.size() >= 2 && log.usable(at + "/loop"))
+    leg(p.waypoints.back(), p.waypoints.front(), at + "/loop");
+  return index.work() <= kMaxCheckWork;
 }
 
 // A closed wall is thin, not solid (things may stand inside it, a room's outline), but nothing
@@ -140,10 +130,13 @@ void check_geometry(const Scenario& s, IssueLog& log) {
   const double robot_radius_m = 0.5 * std::hypot(robot.length_m, robot.width_m);
   check_obstacles_inside_bounds(s, log);
   check_closed_walls(s, log);
+  std::vector<bool> indexed(s.obstacles.size());
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) indexed[i] = log.usable(index_pointer("/obstacles", i));
+  ObstacleIndex index(s.obstacles, indexed, kMaxPersonRadius_m);
   const double robot_r = robot_radius_m;
   const bool robot_ok = log.usable("/robot/start");
   if (robot_ok)
-    disc_clear(s, log, s.robot_start.position, robot_r, "/robot/start",
+    disc_clear(s, log, index, s.robot_start.position, robot_r, "/robot/start",
                "robot start (footprint radius " + metres(robot_r) + ")");
 
   if (log.usable("/goal/position")) {
@@ -174,7 +167,7 @@ void check_geometry(const Scenario& s, IssueLog& log) {
 
   const bool partner_ok = log.usable("/partner/start") && log.usable("/partner/radius_m");
   if (partner_ok) {
-    disc_clear(s, log, s.partner.start, s.partner.radius_m, "/partner/start", "partner start");
+    disc_clear(s, log, index, s.partner.start, s.partner.radius_m, "/partner/start", "partner start");
     if (robot_ok)
       discs_apart(log, s.partner.start, s.partner.radius_m, s.robot_start.position, robot_r, "/partner/start",
                   "partner start overlaps the robot");
@@ -186,7 +179,7 @@ void check_geometry(const Scenario& s, IssueLog& log) {
     if (!log.usable(at + "/radius_m")) continue;
     if (log.usable(at + "/start")) {
       const std::string who = "person \"" + p.name + "\" start";
-      if (disc_clear(s, log, p.start, p.radius_m, at + "/start", who)) {
+      if (disc_clear(s, log, index, p.start, p.radius_m, at + "/start", who)) {
         if (robot_ok)
           discs_apart(log, p.start, p.radius_m, s.robot_start.position, robot_r, at + "/start",
                       who + " overlaps the robot");
@@ -201,8 +194,14 @@ void check_geometry(const Scenario& s, IssueLog& log) {
         }
       }
     }
-    if (p.kind == PersonKind::route && log.usable(at + "/waypoints") && log.usable(at + "/kind"))
-      check_route(s, log, i);
+    if (p.kind == PersonKind::route && log.usable(at + "/waypoints") && log.usable(at + "/kind") &&
+        !check_route(s, log, index, i)) {
+      log.error(at + "/waypoints", "the routes run near more obstacle edges than the checks' limit of " +
+                                       std::to_string(kMaxCheckWork) +
+                                       " exact tests (docs/SCENARIO.md, \"Limits\"); simplify the obstacles "
+                                       "near the routes or shorten them");
+      return;
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 // What a scenario file may hold at most (docs/SCENARIO.md, "Limits"). The caps keep every
 // consumer's work bounded: the planner's grid, the world's bodies, the checks' pairs.
 #include <cstddef>
+#include <cstdint>
 
 namespace sfgm {
 
@@ -12,6 +13,11 @@ constexpr std::size_t kMaxShapePoints = 1000;  // points of a wall, vertices of 
 constexpr std::size_t kMaxPeople = 1000;
 constexpr std::size_t kMaxWaypoints = 1000;  // per person
 constexpr std::size_t kMaxNameBytes = 200;   // scenario and person names
+// Exact distance and containment tests the geometric checks may make (after their spatial
+// index has picked the obstacle edges near each start, waypoint and route leg): a bound on
+// validation time (docs/SCENARIO.md, "Limits") that only routes running along dense
+// obstacles for hundreds of kilometres in total reach.
+constexpr std::uint64_t kMaxCheckWork = 200'000'000;
 
 // Every coordinate (the bounds, and so all that must lie inside them): Box2D computes in
 // float, whose spacing is at most 2^-12 m (0.24 mm) below 4,096 m and 0.49 mm at it, a tenth

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/base/fnv1a.hpp"
 #include "core/io/atomic_file.hpp"
@@ -55,6 +56,30 @@ std::string message_of(const std::string& bytes) {
     return e.what();
   }
   return "accepted";
+}
+
+// A valid checksum over a NaN or infinite Q value: refused, not trained on (--resume).
+TEST(PolicyIo, NonFiniteQValuesAreRefusedWhateverTheChecksum) {
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    Policy p = sample_policy();
+    p.learner.tables().set_q(0, 600, 3, bad);
+    EXPECT_NE(message_of(serialize_policy(p)).find("Q value of state 600, table 0, action 3 is not finite"),
+              std::string::npos)
+        << message_of(serialize_policy(p));
+  }
+}
+
+// History names are scenario names: no control characters (an ESC reached curve.csv), and
+// at most the names' length limit.
+TEST(PolicyIo, HistoryNamesAreCheckedAsScenarioNames) {
+  Policy p = sample_policy();
+  p.history[1].scenario = "\x1b[2Jhall";
+  EXPECT_NE(message_of(serialize_policy(p)).find("/history/1/1: scenario name holds characters"), std::string::npos)
+      << message_of(serialize_policy(p));
+  p.history[1].scenario = std::string(100000, 'a');
+  EXPECT_NE(message_of(serialize_policy(p)).find("scenario name of 100000 bytes, more than the limit of 200"),
+            std::string::npos)
+      << message_of(serialize_policy(p));
 }
 
 TEST(PolicyIo, RoundTripKeepsEverything) {
