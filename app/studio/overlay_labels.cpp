@@ -105,11 +105,15 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   std::snprintf(buf, sizeof buf, "rho %.2f m  alpha %.0f deg  beta %.0f deg", frame.partner_features.rho_m,
                 frame.partner_features.alpha_rad * 180.0 / kPi, frame.partner_features.beta_rad * 180.0 / kPi);
   show(frame.partner.position, frame.partner.radius_m, "partner", buf);
+  // Replayed people (recorded crowds) come last in `people`: named by their file's track id.
+  const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
     const AgentState& p = frame.people[i];
-    const std::string name = i < scenario.people.size() && !scenario.people[i].name.empty()
-                                 ? scenario.people[i].name
-                                 : "person " + std::to_string(i);
+    if (i >= first_replayed && p.position.x() > scenario.bounds.max.x() + 500.0) continue;  // out of the scene
+    const std::string name =
+        i >= first_replayed ? "track " + std::to_string(frame.track_ids[i - first_replayed]) + " (recorded)"
+        : i < scenario.people.size() && !scenario.people[i].name.empty() ? scenario.people[i].name
+                                                                         : "person " + std::to_string(i);
     std::snprintf(buf, sizeof buf, "%.2f m/s  %.2f m from the robot", p.velocity.norm(),
                   (p.position - frame.robot.position).norm());
     show(p.position, p.radius_m, name, buf);
@@ -117,6 +121,32 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   std::snprintf(buf, sizeof buf, "%.2f m away", (scenario.goal.position - frame.robot.position).norm());
   show(scenario.goal.position, scenario.goal.radius_m, "goal", buf);
   return hovered;
+}
+
+std::string draw_ghost_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
+                              const std::vector<std::pair<std::string, AgentState>>& robots, ImVec2 mouse) {
+  // A ghost under the mouse is named by its source, in its colour's legend words.
+  for (const auto& [name, robot] : robots) {
+    const ImVec2 s = screen(camera, robot.position);
+    const float r = static_cast<float>(robot.radius_m * camera.pixels_per_m());
+    if (std::hypot(s.x - mouse.x, s.y - mouse.y) > r + 10.0f) continue;
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "  (%.2f, %.2f) m  %.0f deg", robot.position.x(), robot.position.y(),
+                  robot.heading_rad * 180.0 / kPi);
+    const std::string text = "ghost: " + name + detail;
+    label(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), text.c_str(), LabelKind::agent);
+    return "ghost: " + name;
+  }
+  return "";
+}
+
+void draw_drag_label(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Hand& hand,
+                     const std::string& name) {
+  // Beside the point the agent is pulled to, through the placer: over no name and no agent.
+  const ImVec2 b = screen(camera, hand.target_m);
+  const std::string text = "dragging " + name;
+  label(list, placer, ImVec2(b.x + 8.0f, b.y - 18.0f), text.c_str(), LabelKind::agent,
+        coloured(IM_COL32(255, 235, 120, 240)));
 }
 
 std::string draw_zone_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,

@@ -41,8 +41,10 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
           std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(low.index)], model_));
     for (int j : now.near.upper(i))
       headway = std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(j)], model_));
-    headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
-    headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+    if (spec.reacts_to_robot) {  // an impassive walker (format 3) does not slow for them
+      headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
+      headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
+    }
   }
   Vec2 a = (headway * v0 * e - self.velocity) / model_.relaxation_time_s;
   if constexpr (kTerms) t.goal = a;
@@ -80,13 +82,15 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   const CrowdNeighbours::Span<int> above = now.near.upper(i);
   const auto first_slot = static_cast<std::size_t>(now.near.upper_slot(i));
   for (std::size_t k = 0; k < above.size(); ++k) pair_with(static_cast<std::size_t>(above[k]), first_slot + k, false);
-  add(t.people,
-      agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
+  if (spec.reacts_to_robot) {  // an impassive walker (format 3) ignores the guided pair
+    add(t.people,
+        agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, now.partner, clearance_m, model_));
 
-  // The robot: stronger and longer-ranged, and a wider passing clearance.
-  add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
-  add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
+    // The robot: stronger and longer-ranged, and a wider passing clearance.
+    add(t.robot, agent_repulsion(self, heading, now.robot, model_.robot_strength_mps2, model_.robot_range_m, lambda));
+    add(t.anticipation, collision_anticipation(self, heading, now.robot, model_.robot_passing_clearance_m, model_));
+  }
 
   add(t.walls, wall_repulsion(walls_, self.position, self.radius_m, model_));
   // A copy, not `a` itself: a returned `a` would be built in the caller's memory, which the
@@ -103,7 +107,9 @@ Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<Pair
 
 void Crowd::take_snapshot(const World& world, Snapshot& now) const {
   now.time_s = world.time_s();
-  now.moving.resize(people_.size());
+  // Replayed people (World::replayed_begin) are in `people` as others, never moving of their
+  // own: no force is computed for them, theirs are fresh in every pair.
+  now.moving.assign(static_cast<std::size_t>(world.person_count()), 0);
   for (std::size_t i = 0; i < people_.size(); ++i) now.moving[i] = moves_now(static_cast<int>(i), now.time_s);
   now.people.resize(static_cast<std::size_t>(world.person_count()));
   for (int i = 0; i < world.person_count(); ++i)

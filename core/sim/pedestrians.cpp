@@ -134,13 +134,15 @@ void Crowd::fill_intents(const World& world, std::vector<Intent>& all) const {
   // The robot and its partner have the right of way over the people (a guided pair, as
   // people already give the robot a wider berth); among people the lower index has it.
   const AgentState& robot = world.robot();
-  all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0});
-  all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), 1});
+  all.push_back({now_.robot, Vec2(std::cos(robot.heading_rad), std::sin(robot.heading_rad)), 0, true, true});
+  // A partner without right of way (format 3) ranks after every person: nobody yields to him.
+  const int partner_rank = world.scenario().partner.behaviour.right_of_way ? 1 : 2 + static_cast<int>(people_.size());
+  all.push_back({now_.partner, unit_or_zero(now_.robot.position - now_.partner.position), partner_rank, true, true});
   // Everyone, at 2 + his index; one who has left is kept out of every face-off.
   for (std::size_t j = 0; j < people_.size(); ++j) {
     const bool going = walking_to_goal(static_cast<int>(j)) && world.time_s() >= people_[j].start_delay_s;
     const Vec2 way = going ? unit_or_zero(states_[j].goal - now_.people[j].position) : Vec2(0.0, 0.0);
-    all.push_back({now_.people[j], way, 2 + static_cast<int>(j), !states_[j].left});
+    all.push_back({now_.people[j], way, 2 + static_cast<int>(j), false, !states_[j].left});
   }
 }
 
@@ -165,7 +167,9 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   auto first_near = [&](std::size_t i, auto&& test) -> const Intent* {
     if (!filled) fill_intents(world, intents_);
     filled = true;
-    auto passes = [&](std::size_t k) { return intents_[k].present && test(intents_[k]); };
+    // Replayed people (after the crowd's own in the world) are in the lists but have no intent:
+    // they never take part in a face-off.
+    auto passes = [&](std::size_t k) { return k < intents_.size() && intents_[k].present && test(intents_[k]); };
     for (std::size_t k = 0; k < 2; ++k)
       if (passes(k)) return &intents_[k];
     for (const CrowdNeighbours::Lower& low : now_.near.lower(i))
@@ -177,8 +181,12 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const PersonSpec& spec = people_[i];
     PersonState& s = states_[i];
-    if (spec.kind == PersonKind::static_person || s.left || world.time_s() < spec.start_delay_s) continue;
+    // gives_way false (format 3): neither rule below is his.
+    if (spec.kind == PersonKind::static_person || s.left || world.time_s() < spec.start_delay_s || !spec.gives_way)
+      continue;
     const SocialAgent& self = now_.people[i];
+    // An impassive walker (format 3) sees neither the robot nor the partner.
+    auto ignored = [&spec](const Intent& other) { return other.guided && !spec.reacts_to_robot; };
     const int rank = 2 + static_cast<int>(i);
     if (s.yield_left_s > 0.0) {
       s.yield_left_s = std::max(0.0, s.yield_left_s - dt_s);
@@ -192,7 +200,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
       const Vec2 way = unit_or_zero(s.goal - self.position);
       if (way.squaredNorm() < 1e-12) continue;
       const Intent* oncoming = first_near(i, [&](const Intent& other) {
-        return other.rank < rank && !(other.direction.dot(way) >= model_.face_off_opposed_cos) &&
+        return other.rank < rank && !(other.direction.dot(way) >= model_.face_off_opposed_cos) && !ignored(other) &&
                faces(self, way, other.agent, model_);
       });
       if (oncoming) {
@@ -207,8 +215,8 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // Standing at the end of his route in the way of someone slowed in front of him: after a
     // moment he steps aside, to that one's left (it keeps right), or right if a wall is there.
     const Intent* held = first_near(i, [&](const Intent& other) {
-      return other.rank != rank && !(other.direction.squaredNorm() < 1e-12) && !(other.agent.velocity.norm() >= 0.2) &&
-             faces(other.agent, other.direction, self, model_);
+      return other.rank != rank && !(other.direction.squaredNorm() < 1e-12) && !ignored(other) &&
+             !(other.agent.velocity.norm() >= 0.2) && faces(other.agent, other.direction, self, model_);
     });
     s.blocking_s = held ? s.blocking_s + dt_s : 0.0;
     if (!held || s.blocking_s < model_.face_off_time_s) continue;

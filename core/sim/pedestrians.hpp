@@ -88,6 +88,7 @@ class Crowd {
     SocialAgent agent;
     Vec2 direction{0, 0};  // unit, zero if it wants to go nowhere
     int rank = 0;          // the lower rank has the right of way
+    bool guided = false;   // the robot or its partner (impassive walkers ignore them)
     bool present = true;   // false for one who has left the scene
   };
   void fill_intents(const World& world, std::vector<Intent>& all) const;
