@@ -168,7 +168,9 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   auto first_near = [&](std::size_t i, auto&& test) -> const Intent* {
     if (!filled) fill_intents(world, intents_);
     filled = true;
-    auto passes = [&](std::size_t k) { return intents_[k].present && test(intents_[k]); };
+    // Replayed people (after the crowd's own in the world) are in the lists but have no intent:
+    // they never take part in a face-off.
+    auto passes = [&](std::size_t k) { return k < intents_.size() && intents_[k].present && test(intents_[k]); };
     for (std::size_t k = 0; k < 2; ++k)
       if (passes(k)) return &intents_[k];
     for (const CrowdNeighbours::Lower& low : now_.near.lower(i))
