@@ -8,7 +8,7 @@ namespace sfgm::py {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x53464754;  // "SFGT", then the layout's version
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;         // 2: the benchmark's measures
 
 class Writer {
  public:
@@ -70,9 +70,11 @@ void write_metrics(Writer& w, const EpisodeMetrics& m) {
   w.text(m.status);
   for (double v :
        {m.time_s, m.heading_change_mean_deg, m.heading_change_std_deg, m.path_length_m, m.min_person_distance_m,
-        m.intimate_time_s, m.personal_time_s, m.partner_distance_mean_m, m.partner_comfort_share, m.mean_jerk_mps3})
+        m.intimate_time_s, m.personal_time_s, m.partner_distance_mean_m, m.partner_comfort_share, m.mean_jerk_mps3,
+        m.planned_path_m, m.spl, m.time_ratio, m.min_ttc_s, m.ped_extra_time_s, m.partner_max_lag_m, m.wait_time_s})
     w.raw(v);
-  for (int v : {m.smoothness, m.partner_lost_events, m.frames, m.non_robot_contacts}) w.raw(v);
+  for (int v : {m.smoothness, m.partner_lost_events, m.frames, m.non_robot_contacts, m.near_misses, m.give_ways})
+    w.raw(v);
   w.raw(static_cast<std::uint64_t>(m.collisions_by_kind.size()));
   for (const auto& [kind, n] : m.collisions_by_kind) w.text(kind), w.raw(n);
 }
@@ -83,9 +85,11 @@ EpisodeMetrics read_metrics(Reader& r) {
   m.status = r.text();
   for (double* v : {&m.time_s, &m.heading_change_mean_deg, &m.heading_change_std_deg, &m.path_length_m,
                     &m.min_person_distance_m, &m.intimate_time_s, &m.personal_time_s, &m.partner_distance_mean_m,
-                    &m.partner_comfort_share, &m.mean_jerk_mps3})
+                    &m.partner_comfort_share, &m.mean_jerk_mps3, &m.planned_path_m, &m.spl, &m.time_ratio, &m.min_ttc_s,
+                    &m.ped_extra_time_s, &m.partner_max_lag_m, &m.wait_time_s})
     *v = r.raw<double>();
-  for (int* v : {&m.smoothness, &m.partner_lost_events, &m.frames, &m.non_robot_contacts}) *v = r.raw<int>();
+  for (int* v : {&m.smoothness, &m.partner_lost_events, &m.frames, &m.non_robot_contacts, &m.near_misses, &m.give_ways})
+    *v = r.raw<int>();
   const auto kinds = r.raw<std::uint64_t>();
   for (std::uint64_t k = 0; k < kinds; ++k) {
     std::string kind = r.text();

@@ -52,6 +52,7 @@ struct TrainingInputs {
 // at the next safe point, exactly as its key or menu entry would.
 enum class Command {
   play_pause,
+  toggle_policy,
   step_forward,
   step_back,
   branch,

@@ -93,6 +93,7 @@ void Crowd::advance_goal(int index, const World& world, const Vec2& position, do
       if ((position - spec.waypoints[static_cast<std::size_t>(s.next_waypoint)]).norm() < model_.waypoint_tolerance_m) {
         ++s.next_waypoint;
         if (s.next_waypoint >= count) {
+          if (std::isinf(s.route_end_s)) s.route_end_s = world.time_s();
           if (spec.loop) {
             s.next_waypoint = 0;
           } else if (spec.leave_at_end) {
@@ -167,7 +168,9 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   auto first_near = [&](std::size_t i, auto&& test) -> const Intent* {
     if (!filled) fill_intents(world, intents_);
     filled = true;
-    auto passes = [&](std::size_t k) { return intents_[k].present && test(intents_[k]); };
+    // Replayed people (after the crowd's own in the world) are in the lists but have no intent:
+    // they never take part in a face-off.
+    auto passes = [&](std::size_t k) { return k < intents_.size() && intents_[k].present && test(intents_[k]); };
     for (std::size_t k = 0; k < 2; ++k)
       if (passes(k)) return &intents_[k];
     for (const CrowdNeighbours::Lower& low : now_.near.lower(i))
@@ -206,6 +209,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
         s.yield_direction = unit_or_zero(right - way);  // back off, and to his right
         s.yield_left_s = model_.yield_time_s;
         s.stalled_s = 0.0;
+        if (oncoming->guided) ++give_ways_to_guide_;  // the robot or the partner
       }
       continue;
     }
@@ -225,6 +229,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
     // Both sides walled (a narrow corridor): he goes left as far as the wall lets him.
     s.goal = left_blocked && !world.point_in_obstacle(to_right, spec.radius_m) ? to_right : to_left;
     s.blocking_s = 0.0;
+    if (held->guided) ++give_ways_to_guide_;
   }
 }
 

@@ -28,8 +28,10 @@ TEST(Cli, RunPrintsTheMetricsOfEachTestScenario) {
     const Result r = run("run " + scenario(name) + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.out;
     const nlohmann::json j = nlohmann::json::parse(r.out);
-    for (const char* key : {"success", "smoothness", "time_s", "path_length_m", "min_person_distance_m",
-                            "partner_distance_mean_m", "collisions_by_kind", "mean_jerk_mps3"})
+    for (const char* key :
+         {"success", "smoothness", "time_s", "path_length_m", "min_person_distance_m", "partner_distance_mean_m",
+          "collisions_by_kind", "mean_jerk_mps3", "spl", "time_ratio", "min_ttc_s", "near_misses", "ped_extra_time_s",
+          "give_ways", "partner_max_lag_m", "wait_time_s"})
       EXPECT_TRUE(j.contains(key)) << name << " lacks " << key;
     EXPECT_GT(j.at("path_length_m").get<double>(), 1.0) << name;
     EXPECT_EQ(j.at("success").get<bool>(), j.at("status") == "success") << name;
@@ -187,6 +189,12 @@ TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const std::string csv = sfgm::read_file(dir / "report" / "trials.csv");
   // header, 3 methods (ql-sfgm, fixed-mid, random-levels) x 2 trials
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2) << csv;
+  // The benchmark's measures, under exactly these names (docs/RECORDING.md, "Metrics").
+  EXPECT_NE(csv.find(",mean_jerk_mps3,spl,time_ratio,min_ttc_s,near_misses,ped_extra_time_s,give_ways,"
+                     "partner_max_lag_m,wait_time_s\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(md.find("## Benchmark measures"), std::string::npos) << md;
   EXPECT_NE(md.find("## Significance (same trials"), std::string::npos) << md;
   EXPECT_NE(md.find("Holm-Bonferroni over m = 4 tests (2 comparisons"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "test_outdoor.svg"));
@@ -338,3 +346,37 @@ TEST(Cli, EverySubcommandHasHelp) {
 }
 
 }  // namespace
+
+TEST(Cli, EvaluateByTierWritesTheTierTablesAndTheDensityFigureAndProgressLeavesTheFilesAlone) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-tiers-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // A validation corridor as a hard-tier scenario (format 3's "tier" key) beside it as easy.
+  nlohmann::json hard =
+      nlohmann::json::parse(sfgm::read_file(sfgm::source_dir() / "scenarios" / "validation" / "corridor_001.json"));
+  hard["version"] = 3;
+  hard["tier"] = "hard";
+  std::ofstream(dir / "hard.json") << hard.dump();
+  const std::string scenarios = (sfgm::source_dir() / "scenarios" / "validation" / "corridor_000.json").string() + " " +
+                                (dir / "hard.json").string();
+  const std::string policy = (sfgm::source_dir() / "assets" / "ql-sfgm.policy").string();
+  const std::string common = "evaluate " + scenarios + " --policy " + policy + " --trials 2 --seed 3 --by-tier";
+  const Result quiet = run(common + " --out " + (dir / "a").string());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("trials  elapsed"), std::string::npos) << quiet.out;  // stderr is no terminal here
+  const Result shown = run(common + " --progress --out " + (dir / "b").string());
+  ASSERT_EQ(shown.exit_code, 0) << shown.out;
+  // 2 scenarios x 4 methods x 2 trials, the last line at 16 of 16.
+  EXPECT_NE(shown.out.find("evaluate: 16/16 trials  elapsed "), std::string::npos) << shown.out;
+  // The same files (report.md names its own --out, so it differs there only).
+  for (const char* file : {"tiers.md", "density.svg", "trials.csv", "families.md"})
+    EXPECT_EQ(sfgm::read_file(dir / "a" / file), sfgm::read_file(dir / "b" / file)) << file;
+  const std::string md = sfgm::read_file(dir / "a" / "tiers.md");
+  const std::size_t easy = md.find("## Tier easy"), hard_at = md.find("## Tier hard");
+  ASSERT_NE(easy, std::string::npos) << md;
+  ASSERT_NE(hard_at, std::string::npos) << md;
+  EXPECT_LT(easy, hard_at);
+  EXPECT_NE(md.find("| corridor | fixed-mid | 2 | ", hard_at), std::string::npos) << md;
+  EXPECT_NE(md.find("### Headroom of the hard tier", hard_at), std::string::npos) << md;
+  EXPECT_NE(sfgm::read_file(dir / "a" / "density.svg").find(">ql-sfgm</text>"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
