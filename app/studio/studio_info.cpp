@@ -58,8 +58,23 @@ nlohmann::json Studio::info() const {
       if (((*s.global_path)[i] - (*s.global_path)[i - 1]).norm() >
           ((*s.global_path)[longest] - (*s.global_path)[longest - 1]).norm())
         longest = i;
-    probes["global_path"] =
-        probe(0.5 * ((*s.global_path)[longest] + (*s.global_path)[longest - 1]), palette_.global_path);
+    // Halfway if no label covers it there, else the nearest of a few points along it that none covers.
+    const Vec2 from = (*s.global_path)[longest - 1], to = (*s.global_path)[longest];
+    auto covered = [&](const Vec2& world) {
+      const Vec2 p = camera_.world_to_screen(world);
+      const double margin = 10.0;  // the tests look within 8 px
+      for (const LabelBox& b : label_boxes_)
+        if (p.x() > b.x0 - margin && p.x() < b.x1 + margin && p.y() > b.y0 - margin && p.y() < b.y1 + margin)
+          return true;
+      return false;
+    };
+    Vec2 at = 0.5 * (from + to);
+    for (double t : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8})
+      if (!covered(from + t * (to - from))) {
+        at = from + t * (to - from);
+        break;
+      }
+    probes["global_path"] = probe(at, palette_.global_path);
   }
   if (f.local_goal.norm() > 0.0) {
     Color marker = palette_.global_path;

@@ -286,8 +286,9 @@ void Episode::record(const SfgmParameters& parameters, const ParameterLevels& le
   trajectory_.status = status_;
   trajectory_.end_time_s = world_->time_s();
   trajectory_.give_ways = crowd_.give_ways_to_guide();
-  trajectory_.route_end_s.resize(static_cast<std::size_t>(world_->person_count()));
-  for (int i = 0; i < world_->person_count(); ++i)
+  // The scenario's own people only: replayed ones (after them in the world) have no route.
+  trajectory_.route_end_s.resize(static_cast<std::size_t>(world_->replayed_begin()));
+  for (int i = 0; i < world_->replayed_begin(); ++i)
     trajectory_.route_end_s[static_cast<std::size_t>(i)] = crowd_.route_end_time_s(i);
 }
 

@@ -121,7 +121,8 @@ TEST(PlanCache, EpisodesOfOneScenarioPlanOnceAndRunTheSame) {
     while (!b.done()) b.step(Decision::of_levels(mid_levels()));
     EXPECT_EQ(trajectory_hash(a.trajectory()), trajectory_hash(b.trajectory())) << seed;
   }
-  EXPECT_EQ(cached.plan_cache->plans_made(), 1u);
+  // Two plans: e0's path and the measures' shortest path (docs/RECORDING.md, "Metrics").
+  EXPECT_EQ(cached.plan_cache->plans_made(), 2u);
   // Another map (an obstacle moved by one bit's worth) is another plan, not the cached one.
   Scenario moved = s;
   ASSERT_FALSE(moved.obstacles.empty());
@@ -138,9 +139,9 @@ TEST(PlanCache, EpisodesOfOneScenarioPlanOnceAndRunTheSame) {
       moved.obstacles[0]);
   PlanCache& cache = *cached.plan_cache;
   cache.plan(moved, moved.robot_start.position, moved.goal.position, {});
-  EXPECT_EQ(cache.plans_made(), 2u);
+  EXPECT_EQ(cache.plans_made(), 3u);
   cache.plan(s, s.robot_start.position, s.goal.position, {});
-  EXPECT_EQ(cache.plans_made(), 2u);
+  EXPECT_EQ(cache.plans_made(), 3u);
 }
 
 }  // namespace
