@@ -74,7 +74,9 @@ TEST(ObstacleIndex, AnswersAsTestingEveryObstacleDoes) {
       const auto found = index.first_near_segment(p, q, r);
       ASSERT_EQ(found.has_value(), brute_segment(obstacles, p, q, r).has_value())
           << p.transpose() << " -> " << q.transpose() << " r " << r;
-      if (found) EXPECT_LT(segment_obstacle_distance(obstacles[*found], p, q), r);
+      if (found) {
+        EXPECT_LT(segment_obstacle_distance(obstacles[*found], p, q), r);
+      }
     }
   }
   EXPECT_GT(near, 1000);  // the cases where something is near, not only misses

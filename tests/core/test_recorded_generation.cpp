@@ -52,9 +52,8 @@ TEST(RecordedGeneration, KindsFollowTheMainFlowAndTiersTheDensity) {
     EXPECT_DOUBLE_EQ(s.crowd_tracks[0].window_end_s - s.crowd_tracks[0].window_start_s, 60.0);
     const Vec2 way = unit_or_zero(s.goal.position - s.robot_start.position);
     const double along = way.x();
-    if (i % 3 == 0) EXPECT_NEAR(along, 0.0, 1e-9) << s.name;   // cross
-    if (i % 3 == 1) EXPECT_NEAR(along, -1.0, 1e-9) << s.name;  // against
-    if (i % 3 == 2) EXPECT_NEAR(along, 1.0, 1e-9) << s.name;   // follow
+    const double expected = i % 3 == 0 ? 0.0 : i % 3 == 1 ? -1.0 : 1.0;  // cross, against, follow
+    EXPECT_NEAR(along, expected, 1e-9) << s.name;
     EXPECT_TRUE(check_scenario(s, s.name).empty()) << s.name;
   }
   // Tier low draws its windows from the sparse part, tier high from the dense part.
