@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -11,6 +12,18 @@
 
 namespace sfgm {
 namespace {
+
+// Within this of its waiting point the robot giving way stands still.
+constexpr double kAtWaitingPoint_m = 0.25;
+
+// How far the partner has to walk to the robot: to the oldest breadcrumb, along the trail, and
+// from the newest to the robot.
+double trail_distance(const std::deque<Vec2>& trail, const Vec2& partner, const Vec2& robot) {
+  if (trail.empty()) return (robot - partner).norm();
+  double total = (trail.front() - partner).norm() + (robot - trail.back()).norm();
+  for (std::size_t i = 1; i < trail.size(); ++i) total += (trail[i] - trail[i - 1]).norm();
+  return total;
+}
 
 bool has_standing_people(const Scenario& scenario) {
   for (const PersonSpec& p : scenario.people)
@@ -37,6 +50,7 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
       replayed_(scenario_),
       lrf_(lrf_model(scenario_.lrf.preset)),
       scanner_(*world_, lrf_),
+      sight_lines_(scenario_.obstacles, scenario_.bounds),
       drive_(world_->robot_spec(), DriveConfig{config_.guard_motion, config_.guard_margin_m}) {
   partner_ = std::make_unique<Partner>(scenario_, rng_);
   // The global path goes round people who stand for the whole episode as round a cabinet
@@ -56,6 +70,7 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   };
   std::optional<Path> path = plan(config_.planner);
   if (path) follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
+  if (!follower_.empty()) narrow_ = NarrowPassages(follower_.path(), sight_lines_, config_.pass_width_m);
   trajectory_.scenario_name = scenario_.name;
   trajectory_.seed = seed;
   trajectory_.decision_period_s = config_.decision_period_s;
@@ -130,6 +145,30 @@ void Episode::sense() {
     }
   }
   if (!in.closest_person) in.closest_person = nearest_person;
+  o.giving_way = false;
+  const NarrowStretch* entrance = narrow_.entrance_ahead(robot.position);
+  // Out of sight and farther than the wait distance along the trail he walks: the guide waits,
+  // but not in a narrow passage or in its mouth, where it would block whoever comes out.
+  const Vec2 partner_at = world_->partner().position;
+  o.partner_hidden =
+      config_.partner_sight_wait_m > 0.0 &&
+      trail_distance(partner_->robot_trail(), partner_at, robot.position) > config_.partner_sight_wait_m &&
+      !narrow_.in_or_at_exit() && !sight_lines_.clear(robot.position, partner_at);
+  if (entrance) {
+    for (int i = 0; i < world_->person_count() && !o.giving_way; ++i) {
+      if (!world_->person_present(i)) continue;
+      const AgentState& p = world_->person(i);
+      // The replayed people (after the crowd) have no goal the robot could guess.
+      const Vec2 to_goal = i < crowd_.size() ? Vec2(crowd_.current_goal(i) - p.position) : Vec2(0.0, 0.0);
+      const Vec2 wants = to_goal.norm() > 1e-9 ? Vec2(to_goal.normalized()) : Vec2(0.0, 0.0);
+      o.giving_way = narrow_.comes_the_other_way(*entrance, p, wants);
+    }
+    if (o.giving_way) {
+      narrow_.note_wait(*entrance, config_.decision_period_s);
+      o.waiting_point = narrow_.waiting_point(*entrance, sight_lines_);
+      in.goal = o.waiting_point;  // e0 of eq. (1) aims aside, off the passage's mouth
+    }
+  }
 
   state_timer.stop();
   {
@@ -187,6 +226,10 @@ const Frame& Episode::step(const Decision& decision) {
   guide.at_goal = (before.force_inputs.robot.position - scenario_.goal.position).norm() <= scenario_.goal.radius_m;
   guide.slow_m = config_.partner_slow_m;
   guide.stop_m = config_.partner_stop_m;
+  guide.partner_hidden = before.partner_hidden;
+  // Giving way, it drives to its waiting point and stands there.
+  guide.giving_way =
+      before.giving_way && (before.force_inputs.robot.position - before.waiting_point).norm() < kAtWaitingPoint_m;
   forces_timer.stop();
   StageTimer guard_timer(profile_, Stage::guard);  // the drive: PID and motion guard
   // scan_hits_ still holds before.scan's hits: the next sense() comes after the drive.

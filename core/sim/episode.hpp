@@ -13,12 +13,14 @@
 #include "core/model/scan_hits.hpp"
 #include "core/model/state.hpp"
 #include "core/sim/lrf_scan.hpp"
+#include "core/sim/narrow_passages.hpp"
 #include "core/sim/partner.hpp"
 #include "core/sim/path_planner.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/plan_cache.hpp"
 #include "core/sim/replayed_crowd.hpp"
 #include "core/sim/robot.hpp"
+#include "core/sim/sight_lines.hpp"
 #include "core/sim/stage_profile.hpp"
 #include "core/sim/trajectory.hpp"
 #include "core/sim/world.hpp"
@@ -33,6 +35,15 @@ struct EpisodeConfig {
   // partner_stop_m (below the loss limit, so a standing partner is never walked away from).
   double partner_slow_m = 3.0;
   double partner_stop_m = 4.0;
+  // The guide does not walk on out of its partner's sight: with the partner farther than
+  // this along the robot's trail (the way he walks) and a wall or obstacle between them, it
+  // waits until he comes round into view
+  // (docs/MODEL.md, "waiting where the partner would go out of sight"); 0 turns the rule off.
+  double partner_sight_wait_m = 2.0;
+  // Who backs out of a passage too narrow for the robot and a person to pass: the robot waits
+  // before one while somebody comes the other way through it (docs/MODEL.md, "Giving way
+  // before a narrow passage"). Passages narrower than this are narrow; 0 turns the rule off.
+  double pass_width_m = 1.7;
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;
@@ -66,6 +77,14 @@ struct Observation {
   PartnerFeatures partner;
   StateFeatures features;
   StateCode state;
+  // Whether the partner is out of the robot's sight behind an obstacle outline, farther than
+  // EpisodeConfig::partner_sight_wait_m along the trail, with the robot clear of any narrow
+  // passage (what makes the guide wait for him).
+  bool partner_hidden = false;
+  // Whether the robot stands before a narrow passage somebody comes through the other way,
+  // and where it waits meanwhile (NarrowPassages::waiting_point; e0 aims there).
+  bool giving_way = false;
+  Vec2 waiting_point{0.0, 0.0};
 };
 
 class Episode {
@@ -136,6 +155,8 @@ class Episode {
   ScanHits scan_hits_;
   StateInputs state_inputs_;  // sense()'s, refilled in place: its people keep their buffer
   PathFollower follower_;
+  SightLines sight_lines_;
+  NarrowPassages narrow_;
   RobotDrive drive_;
   Observation observation_;
   Observation previous_;  // during step(): the observation the decision acts on

@@ -56,6 +56,7 @@ class Crowd {
   // The returned velocities are the crowd's own buffer, valid until the next update.
   const std::vector<Vec2>& update(const World& world, double dt_s, Mt19937_64& rng);
 
+  int size() const { return static_cast<int>(states_.size()); }  // the world's first people
   Vec2 current_goal(int person) const;
   int waypoint_index(int person) const;  // route kind: next waypoint
   // Route persons with leave_at_end who reached their last waypoint: the episode removes them

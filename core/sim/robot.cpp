@@ -44,6 +44,8 @@ MotionTarget motion_target(const ForceInputs& in, const Vec2& v_asked, const Gui
   // "The robot will stop or wait when the target partner left behind" (Sec. III-B).
   if (guide.stop_m > guide.slow_m)
     target.speed_mps *= std::clamp((guide.stop_m - guide.partner_distance_m) / (guide.stop_m - guide.slow_m), 0.0, 1.0);
+  if (guide.partner_hidden) target.speed_mps = 0.0;  // he comes round into view on the trail
+  if (guide.giving_way) target.speed_mps = 0.0;      // until nobody comes the other way
   return target;
 }
 

@@ -28,13 +28,16 @@ struct MotionTarget {
 // the coordination part of v_d acts only along the path (its sideways part turned the robot
 // into the inner wall of a turn while it waited), the forward speed falls to zero as the
 // partner falls behind from slow_m to stop_m (no creeping away from a partner who stopped),
-// and at the goal the robot stands and waits for him.
+// and at the goal the robot stands and waits for him, as it does wherever he is out of its
+// sight behind an obstacle.
 struct GuideContext {
   double partner_distance_m = 0.0;
   Vec2 coordination_velocity{0.0, 0.0};  // F_coord / c, the partner's share of v_d
   bool at_goal = false;
   double slow_m = 3.0;
   double stop_m = 4.0;
+  bool partner_hidden = false;  // out of sight behind an obstacle: the guide waits for him
+  bool giving_way = false;      // before a narrow passage somebody comes through: it waits
 };
 MotionTarget motion_target(const ForceInputs& in, const Vec2& v_desired, const GuideContext& guide = {});
 

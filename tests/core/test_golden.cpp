@@ -33,8 +33,8 @@ const std::map<std::string, Golden> kGolden = {
     {"test_indoor", {0x0463ef6938a10788ull, 0x549ed92497c012b3ull}},
     {"test_narrow", {0xb9a747df78fe3248ull, 0x0199ae56830e76c9ull}},
     {"test_outdoor", {0x68a920d90cd90110ull, 0x69fc52d61591320bull}},
-    {"train_indoor", {0xc8a8f09bb18709cdull, 0x6622347c1ab33ad2ull}},
-    {"train_narrow", {0x558793669b4ddfe3ull, 0xf7bd542cd88237f2ull}},
+    {"train_indoor", {0x79e91caa60e9a54full, 0x3048239359d17340ull}},
+    {"train_narrow", {0xa00a0bd8a8f980f0ull, 0xe9263d6c01c553efull}},
     {"train_outdoor", {0xa5e10244a125acf3ull, 0xe6628b8af9964eb8ull}},
     // END GOLDEN
 };

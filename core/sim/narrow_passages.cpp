@@ -1,0 +1,129 @@
+#include "core/sim/narrow_passages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sfgm {
+namespace {
+
+constexpr double kSpacing_m = 0.1;  // path samples
+// Narrow stretches closer than this are one: a gap shorter than the robot is no room to wait in.
+constexpr double kMergeGap_m = 0.6;
+// The robot waits when the entrance is this close ahead: far enough back that whoever comes
+// out has room to walk round it.
+constexpr double kHold_m = 2.0;
+// Somebody this far past the far end, coming in, counts as inside.
+constexpr double kBeyondEnd_m = 1.0;
+// Walking against the path faster than this is coming the other way.
+constexpr double kOncoming_mps = 0.2;
+// The waiting point: at least this far back from the entrance along the path, this far aside
+// at most, keeping this clearance (the P3DX's half diagonal and a margin) from what is beside.
+constexpr double kWaitBack_m = 1.2;
+constexpr double kWaitAside_m = 1.0;
+constexpr double kWaitClearance_m = 0.45;
+// Shorter narrow stretches are doors, not corridors: there the people's own give-way rule
+// settles who goes first (docs/MODEL.md, "People give way"), and waiting for a stream of
+// people through a door would only hold the guide up.
+constexpr double kMinCorridor_m = 1.0;
+// A robot standing closer than this past a passage's exit blocks whoever comes out.
+constexpr double kClearOfExit_m = 1.5;
+// A goal direction this much against the path (cosine) is a wish to come the other way.
+constexpr double kWantsAgainst = 0.5;
+// How far the progress search looks ahead of and behind the last progress, in samples.
+constexpr std::size_t kSearchAhead = 40, kSearchBack = 10;
+
+}  // namespace
+
+NarrowPassages::NarrowPassages(const Path& path, const SightLines& sight, double pass_width_m) {
+  if (pass_width_m <= 0.0 || path.points.size() < 2) return;
+  double arc = 0.0;
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const Vec2 a = path.points[i - 1], b = path.points[i];
+    const double length = (b - a).norm();
+    if (length < 1e-9) continue;
+    const Vec2 along = (b - a) / length;
+    const Vec2 left(-along.y(), along.x());
+    for (double s = 0.0; s < length; s += kSpacing_m) {
+      const Vec2 p = a + along * s;
+      samples_.push_back(p);
+      tangents_.push_back(along);
+      arc_m_.push_back(arc + s);
+      width_m_.push_back(sight.free_distance(p, left, pass_width_m) + sight.free_distance(p, -left, pass_width_m));
+    }
+    arc += length;
+  }
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    if (width_m_[i] >= pass_width_m) continue;
+    if (!stretches_.empty() && arc_m_[i] - stretches_.back().to_m < kMergeGap_m)
+      stretches_.back().to_m = arc_m_[i];
+    else
+      stretches_.push_back({arc_m_[i], arc_m_[i]});
+  }
+  waited_s_.assign(stretches_.size(), 0.0);
+}
+
+void NarrowPassages::note_wait(const NarrowStretch& stretch, double dt_s) {
+  waited_s_[static_cast<std::size_t>(&stretch - stretches_.data())] += dt_s;
+}
+
+std::size_t NarrowPassages::nearest_sample(const Vec2& p, std::size_t from, std::size_t to) const {
+  std::size_t best = from;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = from; i < to; ++i) {
+    const double d = (samples_[i] - p).squaredNorm();
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+bool NarrowPassages::comes_the_other_way(const NarrowStretch& stretch, const AgentState& person,
+                                         const Vec2& wants) const {
+  const auto first = std::lower_bound(arc_m_.begin(), arc_m_.end(), stretch.from_m) - arc_m_.begin();
+  const auto last = std::upper_bound(arc_m_.begin(), arc_m_.end(), stretch.to_m + kBeyondEnd_m) - arc_m_.begin();
+  if (first >= last) return false;
+  const std::size_t i =
+      nearest_sample(person.position, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+  // Inside: no farther from the path than the passage's half width and his own radius.
+  const double reach = 0.5 * width_m_[i] + person.radius_m;
+  if ((person.position - samples_[i]).norm() > reach) return false;
+  // Held up by the robot, he slows down before it: his wish still counts.
+  return person.velocity.dot(tangents_[i]) < -kOncoming_mps || wants.dot(tangents_[i]) < -kWantsAgainst;
+}
+
+Vec2 NarrowPassages::waiting_point(const NarrowStretch& stretch, const SightLines& sight) const {
+  const double at = std::min(arc_m_[progress_], stretch.from_m - kWaitBack_m);
+  const std::size_t i = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(0, std::lower_bound(arc_m_.begin(), arc_m_.end(), at) - arc_m_.begin()));
+  const Vec2 p = samples_[std::min(i, samples_.size() - 1)];
+  const Vec2 t = tangents_[std::min(i, samples_.size() - 1)];
+  const Vec2 right(t.y(), -t.x());
+  const double reach = kWaitAside_m + kWaitClearance_m;
+  for (const Vec2& side : {right, Vec2(-right)}) {
+    const double room = sight.free_distance(p, side, reach) - kWaitClearance_m;
+    if (room >= 0.5 * kWaitAside_m) return p + side * std::min(room, kWaitAside_m);
+  }
+  return p;  // no room aside: it waits on the path
+}
+
+bool NarrowPassages::in_or_at_exit() const {
+  if (stretches_.empty()) return false;
+  const double here = arc_m_[progress_];
+  return std::any_of(stretches_.begin(), stretches_.end(),
+                     [&](const NarrowStretch& s) { return here >= s.from_m && here < s.to_m + kClearOfExit_m; });
+}
+
+const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
+  if (stretches_.empty()) return nullptr;
+  const std::size_t from = progress_ > kSearchBack ? progress_ - kSearchBack : 0;
+  progress_ = nearest_sample(robot, from, std::min(samples_.size(), progress_ + kSearchAhead));
+  const double here = arc_m_[progress_];
+  const auto next = std::find_if(stretches_.begin(), stretches_.end(), [&](const NarrowStretch& s) {
+    return s.to_m > here && s.to_m - s.from_m >= kMinCorridor_m &&
+           waited_s_[static_cast<std::size_t>(&s - stretches_.data())] < kGiveWayPatience_s;
+  });
+  if (next == stretches_.end() || next->from_m <= here || next->from_m - here > kHold_m) return nullptr;
+  return &*next;
+}
+
+}  // namespace sfgm
