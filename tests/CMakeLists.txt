@@ -47,6 +47,11 @@ add_test(NAME reproducible_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/reproducible.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproducible_outputs PROPERTIES TIMEOUT 300)
 
+# train and evaluate refuse an unusable --out or a bad --validate-on file before any work.
+add_test(NAME plan_before_work
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plan_before_work.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(plan_before_work PROPERTIES TIMEOUT 300)
+
 # An installed copy runs from another directory (data found relative to the binaries).
 if(SFGM_BUILD_GUI)
   set(SFGM_RUN_UNDER_X ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_under_x.sh)

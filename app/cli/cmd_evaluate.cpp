@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "app/cli/commands.hpp"
@@ -86,20 +87,32 @@ void write_by_tier(OutputDirectory& out, const std::vector<Scenario>& scenarios,
   out.write("density.svg", density_svg(density_points(trials, density)));
 }
 
-void evaluate_command(const EvaluateOptions& o) {
+// Everything an evaluation needs, loaded and checked before any tuning or trial.
+struct EvaluationPlan {
   std::vector<Scenario> scenarios;
-  for (const std::string& f : o.scenarios) scenarios.push_back(load_scenario_or_exit(f));
-  check_distinct_scenarios(o.scenarios, scenarios);
+  std::vector<std::string> policy_files;    // --policy, then --policies
+  std::vector<Policy> policies;             // their greedy rules overridden as asked
+  std::optional<TunedLevels> shared_tuned;  // --tuned-baseline-from
+  std::vector<Scenario> training;           // --tune-on
+  std::unique_ptr<OutputDirectory> out;     // DIR checked usable, its staging directory made
+};
+
+// The policy files, each given once: the same policy twice would count one training twice in
+// the mean across seeds.
+std::vector<std::string> policy_files_of(const EvaluateOptions& o) {
   std::vector<std::string> files = o.policies;
   if (!o.policy.empty()) files.insert(files.begin(), o.policy);
   if (files.empty()) throw std::runtime_error("--policy POLICY or --policies POLICY... is required");
-  // The same policy twice would count one training twice in the mean across seeds.
   for (std::size_t i = 0; i < files.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) {
       std::error_code ec;
       if (std::filesystem::equivalent(files[i], files[j], ec))
         throw FileError(files[i], "is also given as " + files[j] + "; give each policy once");
     }
+  return files;
+}
+
+std::vector<Policy> load_policies(const EvaluateOptions& o, const std::vector<std::string>& files) {
   std::vector<Policy> policies;
   for (const std::string& f : files) {
     recover_output_files(f);  // a training killed while publishing its set: finish it first
@@ -111,90 +124,102 @@ void evaluate_command(const EvaluateOptions& o) {
       p.learner.set_selection_rule(p.config.q.trusted_updates, p.config.q.correction_margin);
     }
   }
+  return policies;
+}
 
+EvaluationPlan plan_evaluation(const EvaluateOptions& o) {
+  EvaluationPlan plan;
+  for (const std::string& f : o.scenarios) plan.scenarios.push_back(load_scenario_or_exit(f));
+  check_distinct_scenarios(o.scenarios, plan.scenarios);
+  plan.policy_files = policy_files_of(o);
+  plan.policies = load_policies(o, plan.policy_files);
   // One tuned set for every policy: each policy is then compared with the very same fixed set
   // (e.g. a policy that plays another tuned set against the global one, docs/LEARNING.md).
-  std::optional<TunedLevels> shared_tuned;
   if (!o.tuned_baseline_from.empty()) {
-    shared_tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
-    if (!shared_tuned) throw FileError(o.tuned_baseline_from, "holds no tuned baseline");
+    plan.shared_tuned = load_policy(o.tuned_baseline_from).tuned_baseline;
+    if (!plan.shared_tuned) throw FileError(o.tuned_baseline_from, "holds no tuned baseline");
   }
-  std::vector<Scenario> training;
-  for (const std::string& f : o.tune_on) training.push_back(load_scenario_or_exit(f));
-  // Checked before any simulation. An input file given as --out is no directory and is
-  // refused; inputs inside DIR are carried over into the new DIR.
-  OutputDirectory out(o.out, "report.md");
-  const InterruptScope interrupt;
-  const auto stop_if_cancelled = [&](const auto& work) {
-    try {
-      return work();
-    } catch (const Cancelled&) {
-      interrupt.stop("interrupted: " + o.out + " was left as it was");
-    }
-  };
-  std::vector<Method> methods, tuned_methods;  // the policies, then fixed-mid, the tuned levels, random levels
-  std::vector<std::optional<TunedLevels>> tuned(policies.size());
+  for (const std::string& f : o.tune_on) plan.training.push_back(load_scenario_or_exit(f));
+  // An input file given as --out is no directory and is refused; inputs inside DIR are
+  // carried over into the new DIR; a place the set cannot be published to fails here.
+  plan.out = std::make_unique<OutputDirectory>(o.out, "report.md");
+  return plan;
+}
+
+// The work `work()` returns, or the command stopped with DIR left as it was on Ctrl-C.
+template <class Work>
+auto unless_interrupted(const InterruptScope& interrupt, const std::string& out, const Work& work) {
+  try {
+    return work();
+  } catch (const Cancelled&) {
+    interrupt.stop("interrupted: " + out + " was left as it was");
+  }
+}
+
+// The methods that play the trials and what the significance tests compare.
+struct Contenders {
+  std::vector<Method> methods;                    // the policies, then fixed-mid, the tuned levels, random levels
+  std::vector<std::optional<TunedLevels>> tuned;  // each policy's tuned baseline
   SignificanceConfig significance;
-  significance.heading_smoothness = o.heading_smoothness;
-  for (std::size_t i = 0; i < policies.size(); ++i) {
-    const std::string suffix = policy_suffix(policies, i);
-    methods.push_back(greedy_policy_method(policies[i].learner, "ql-sfgm" + suffix));
-    PolicyUnderTest put{"ql-sfgm" + suffix, "", policies[i].seed};
-    if (o.baselines) {
-      tuned[i] = shared_tuned ? shared_tuned : policies[i].tuned_baseline;
-      if (!tuned[i] && !training.empty()) {
-        TuningConfig tc;
-        tc.threads = o.threads;
-        tc.seed = mix_seed(policies[i].seed, 0x62617365ULL);
-        std::cerr << "tuning the fixed-parameter baseline of " << files[i] << " on " << training.size()
-                  << " scenarios ...\n";
-        tc.cancel = interrupt.flag();
-        tuned[i] = stop_if_cancelled([&] { return tune_fixed_levels(training, tc); });
-      }
-      if (tuned[i]) {
-        // A shared set is one method, played once, whatever the number of policies.
-        if (!shared_tuned || tuned_methods.empty())
-          tuned_methods.push_back(
-              fixed_levels_method(tuned[i]->levels, shared_tuned ? "tuned-fixed" : "tuned-fixed" + suffix));
-        put.tuned_method = tuned_methods.back().name;
-        if (shared_tuned)
-          put.tuned_label =
-              "tuned-fixed (shared, from " + std::filesystem::path(o.tuned_baseline_from).filename().string() + ")";
-      } else {
-        std::cerr << "note: " << files[i] << " holds no tuned baseline and no --tune-on was given: tuned-fixed"
-                  << suffix << " skipped\n";
-      }
+};
+
+// Policy i's tuned baseline: the shared set, its own, or one tuned now on --tune-on.
+std::optional<TunedLevels> tuned_baseline_of(const EvaluateOptions& o, const EvaluationPlan& plan, std::size_t i,
+                                             const InterruptScope& interrupt) {
+  const std::optional<TunedLevels> known = plan.shared_tuned ? plan.shared_tuned : plan.policies[i].tuned_baseline;
+  if (known || plan.training.empty()) return known;
+  TuningConfig tc;
+  tc.threads = o.threads;
+  tc.seed = mix_seed(plan.policies[i].seed, 0x62617365ULL);
+  std::cerr << "tuning the fixed-parameter baseline of " << plan.policy_files[i] << " on " << plan.training.size()
+            << " scenarios ...\n";
+  tc.cancel = interrupt.flag();
+  return unless_interrupted(interrupt, o.out, [&] { return tune_fixed_levels(plan.training, tc); });
+}
+
+// Each policy's method and tuned baseline, then the shared baselines.
+Contenders contenders(const EvaluateOptions& o, const EvaluationPlan& plan, const InterruptScope& interrupt) {
+  Contenders c;
+  std::vector<Method> tuned_methods;
+  c.tuned.resize(plan.policies.size());
+  c.significance.heading_smoothness = o.heading_smoothness;
+  for (std::size_t i = 0; i < plan.policies.size(); ++i) {
+    const std::string suffix = policy_suffix(plan.policies, i);
+    c.methods.push_back(greedy_policy_method(plan.policies[i].learner, "ql-sfgm" + suffix));
+    PolicyUnderTest put{"ql-sfgm" + suffix, "", plan.policies[i].seed};
+    if (o.baselines) c.tuned[i] = tuned_baseline_of(o, plan, i, interrupt);
+    if (c.tuned[i]) {
+      // A shared set is one method, played once, whatever the number of policies.
+      if (!plan.shared_tuned || tuned_methods.empty())
+        tuned_methods.push_back(
+            fixed_levels_method(c.tuned[i]->levels, plan.shared_tuned ? "tuned-fixed" : "tuned-fixed" + suffix));
+      put.tuned_method = tuned_methods.back().name;
+      if (plan.shared_tuned)
+        put.tuned_label =
+            "tuned-fixed (shared, from " + std::filesystem::path(o.tuned_baseline_from).filename().string() + ")";
+    } else if (o.baselines) {
+      std::cerr << "note: " << plan.policy_files[i]
+                << " holds no tuned baseline and no --tune-on was given: tuned-fixed" << suffix << " skipped\n";
     }
-    significance.policies.push_back(put);
+    c.significance.policies.push_back(put);
   }
   if (o.baselines) {
-    methods.push_back(fixed_levels_method(mid_levels(), "fixed-mid"));
-    significance.shared_baselines.push_back("fixed-mid");
-    methods.insert(methods.end(), tuned_methods.begin(), tuned_methods.end());
+    c.methods.push_back(fixed_levels_method(mid_levels(), "fixed-mid"));
+    c.significance.shared_baselines.push_back("fixed-mid");
+    c.methods.insert(c.methods.end(), tuned_methods.begin(), tuned_methods.end());
     if (o.random_levels) {
-      methods.push_back(random_levels_method());
-      significance.shared_baselines.push_back("random-levels");
+      c.methods.push_back(random_levels_method());
+      c.significance.shared_baselines.push_back("random-levels");
     }
   }
-  const Policy& policy = policies.front();
+  return c;
+}
 
-  EvaluationConfig config;
-  config.trials = o.trials;
-  config.seed = o.seed;
-  config.threads = o.threads;
-  config.parameter_blend_time_s = policy.config.parameter_blend_time_s;  // every method plays the same model
-  const auto start = std::chrono::steady_clock::now();
-  config.cancel = interrupt.flag();
-  ProgressLine progress("evaluate", o.progress);
-  if (progress.shown())
-    config.progress = [&progress](std::size_t done, std::size_t all) { progress.update(done, all); };
-  const std::vector<TrialResult> trials = stop_if_cancelled(
-      [&] { return o.runner ? o.runner(scenarios, methods, config) : evaluate(scenarios, methods, config); });
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<MethodSummary> summaries = summarise(trials);
-
+// The policy file(s) and the first policy's training, for the report's header.
+ReportContext report_context(const EvaluateOptions& o, const EvaluationPlan& plan, const Contenders& c) {
+  const Policy& policy = plan.policies.front();
   ReportContext context;
-  for (const std::string& f : files) context.policy_file += (context.policy_file.empty() ? "" : ", ") + f;
+  for (const std::string& f : plan.policy_files) context.policy_file += (context.policy_file.empty() ? "" : ", ") + f;
   context.policy_summary = std::string(layout_name(policy.config.q.layout)) + " layout, " +
                            std::to_string(policy.history.size()) + " training episodes on";
   if (policy.scenarios.size() <= 6)
@@ -204,16 +229,22 @@ void evaluate_command(const EvaluateOptions& o) {
                               policy.scenarios.front().name + " ... " + policy.scenarios.back().name + ")";
   context.policy_summary += ", seed " + std::to_string(policy.seed) + ", " +
                             std::to_string(policy.learner.tables().visited_state_count()) + " visited states";
-  context.tuned = tuned.front();
-  context.evaluation = config;
+  context.tuned = c.tuned.front();
   context.scenario_files = o.scenarios;
   context.command = o.command;
-  context.paired = policy_comparisons(trials, significance);
   context.figure_files = figure_file_names(o.scenarios);
+  return context;
+}
+
+// The set DIR holds, published at once; returns the per-family table (also printed).
+std::string write_report(const EvaluateOptions& o, EvaluationPlan& plan, const Contenders& c, ReportContext context,
+                         const std::vector<TrialResult>& trials) {
+  OutputDirectory& out = *plan.out;
+  context.paired = policy_comparisons(trials, c.significance);
   // Small files first: a failure part-way (a full disk) is then a set half written, and
   // the old set must stay (tests/core/test_output_sets.cpp).
   out.write("trials.csv", trials_csv(trials, o.heading_smoothness));
-  out.write("report.md", report_markdown(summaries, context) + significance_markdown(trials, significance));
+  out.write("report.md", report_markdown(summarise(trials), context) + significance_markdown(trials, c.significance));
   const std::string families = families_markdown(summarise_families(trials));
   out.write("families.md", "# Per family\n\n" + families);
   if (o.by_family)
@@ -221,20 +252,49 @@ void evaluate_command(const EvaluateOptions& o) {
               "# Significance per family\n\nThe trials of each family pooled (a hand-made scenario is its own family): "
               "in the tables below a 'scenario' is a family, and each family's trials are paired across methods "
               "trial by trial as in report.md.\n" +
-                  significance_markdown(pool_by_family(trials, o.trials), significance));
-  if (o.by_tier) write_by_tier(out, scenarios, trials, o.trials, significance);
-  for (std::size_t i = 0; i < scenarios.size(); ++i)
-    out.write(context.figure_files[i], scenario_svg(scenarios[i], trials));
+                  significance_markdown(pool_by_family(trials, o.trials), c.significance));
+  if (o.by_tier) write_by_tier(out, plan.scenarios, trials, o.trials, c.significance);
+  for (std::size_t i = 0; i < plan.scenarios.size(); ++i)
+    out.write(context.figure_files[i], scenario_svg(plan.scenarios[i], trials));
   out.commit();
+  return families;
+}
 
+void print_results(const EvaluateOptions& o, const std::vector<TrialResult>& trials, const std::string& families,
+                   double wall_s, int threads) {
   std::printf("%-28s %-16s %18s %10s %9s\n", "scenario", "method", "smoothness", "success %", "time s");
-  for (const MethodSummary& m : summaries)
+  for (const MethodSummary& m : summarise(trials))
     std::printf("%-28s %-16s %8.2f +- %6.2f %10.2f %9.2f\n", m.scenario.c_str(), m.method.c_str(), m.smoothness_mean,
                 m.smoothness_std, m.success_percent, m.time_mean_s);
   // Per family, with the failure causes (success = robot at the goal with the partner arrived).
   std::printf("\n%s\n", families.c_str());
-  std::printf("%zu trials in %.2f s wall on %d threads; wrote %s\n", trials.size(), wall_s, config.threads,
+  std::printf("%zu trials in %.2f s wall on %d threads; wrote %s\n", trials.size(), wall_s, threads,
               (std::filesystem::path(o.out) / "report.md").string().c_str());
+}
+
+// Plan (every file loaded, every option and DIR checked), run (tuning, trials), write, print.
+void evaluate_command(const EvaluateOptions& o) {
+  EvaluationPlan plan = plan_evaluation(o);
+  const InterruptScope interrupt;
+  const Contenders c = contenders(o, plan, interrupt);
+  EvaluationConfig config;
+  config.trials = o.trials;
+  config.seed = o.seed;
+  config.threads = o.threads;
+  config.parameter_blend_time_s = plan.policies.front().config.parameter_blend_time_s;  // every method plays one model
+  config.cancel = interrupt.flag();
+  ProgressLine progress("evaluate", o.progress);
+  if (progress.shown())
+    config.progress = [&progress](std::size_t done, std::size_t all) { progress.update(done, all); };
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<TrialResult> trials = unless_interrupted(interrupt, o.out, [&] {
+    return o.runner ? o.runner(plan.scenarios, c.methods, config) : evaluate(plan.scenarios, c.methods, config);
+  });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ReportContext context = report_context(o, plan, c);
+  context.evaluation = config;
+  const std::string families = write_report(o, plan, c, std::move(context), trials);
+  print_results(o, trials, families, wall_s, config.threads);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/cli/command_failed.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/interrupt.hpp"
 #include "app/cli/scenario_arg.hpp"
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     return 1;  // its problems are printed
   } catch (const sfgm::cli::Interrupted& e) {
     std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "sfgm: " << e.what() << "\n";  // after a progress bar
+    return e.exit_code;
+  } catch (const sfgm::cli::CommandFailed& e) {
+    std::cerr << "sfgm: " << e.what() << "\n";
     return e.exit_code;
   } catch (const std::exception& e) {
     std::cerr << "sfgm: " << e.what() << "\n";

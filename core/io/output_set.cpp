@@ -14,6 +14,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/output_path.hpp"
 
 namespace sfgm {
 namespace fs = std::filesystem;
@@ -118,21 +119,39 @@ void write_staged(const fs::path& stage, const std::string& name, const fs::path
   }
 }
 
+// An existing output directory is swapped with the new set by a rename and then deleted
+// with the old set in it: refused now, before any work, when either cannot happen.
+void check_replaceable(const fs::path& dir) {
+  if (is_mount_point(dir))
+    throw FileError(dir.string(),
+                    "is a mount point: the new set replaces the whole directory by a rename, which a "
+                    "mount point refuses; give a directory inside it, e.g. " +
+                        (dir / "report").string());
+  const fs::path probe = dir / (".sfgm-probe." + std::to_string(static_cast<long>(::getpid())));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+  if (fd < 0) fail(dir, "cannot be written: the directory is not writable", errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 }  // namespace
 
 OutputDirectory::OutputDirectory(fs::path dir, std::string marker)
     : dir_(resolved(folder_path(dir))), marker_(std::move(marker)) {
   std::error_code ec;
+  check_not_dangling(dir_);
   if (fs::exists(dir_, ec)) {
     if (!fs::is_directory(dir_, ec)) throw FileError(dir_.string(), "exists and is not a directory");
     if (!fs::is_empty(dir_, ec) && !fs::exists(dir_ / marker_, ec) && !fs::exists(dir_ / kSetList, ec))
       throw FileError(dir_.string(), "exists, is not empty and holds no " + marker_ +
                                          " of an earlier run; the whole directory is replaced, so give a new or "
                                          "empty one");
+    check_replaceable(dir_);
   }
   fs::create_directories(dir_.parent_path(), ec);
   if (!fs::is_directory(dir_.parent_path()))
-    throw FileError(dir_.string(), "cannot be written: cannot create directory " + dir_.parent_path().string());
+    throw FileError(dir_.string(), "cannot be written: cannot create directory " + dir_.parent_path().string() +
+                                       (ec ? " (" + ec.message() + ")" : std::string()));
   for (const fs::path& stale : stale_stages(dir_)) fs::remove_all(stale, ec);
   stage_ = make_stage(dir_);
 }

@@ -114,5 +114,30 @@ TEST(OutputPaths, EvaluateRefusesThePolicyGivenTwice) {
   EXPECT_FALSE(fs::exists(s.dir / "e"));
 }
 
+// A rename cannot replace a mount point (EBUSY), so a set published there failed only after
+// the whole evaluation; a dangling link was replaced by the file, or failed at the end.
+TEST(OutputPaths, MountPointsAndDanglingLinksAreToldApart) {
+  const Scratch s;
+  EXPECT_TRUE(is_mount_point("/"));
+  EXPECT_FALSE(is_mount_point(s.dir));
+  std::ofstream(s.dir / "file") << "x";
+  EXPECT_FALSE(is_mount_point(s.dir / "file"));
+  EXPECT_FALSE(is_mount_point(s.dir / "missing"));
+  fs::create_symlink(s.dir / "file", s.dir / "link");
+  fs::create_symlink(s.dir / "missing", s.dir / "dangling");
+  EXPECT_NO_THROW(check_not_dangling(s.dir / "link"));
+  EXPECT_NO_THROW(check_not_dangling(s.dir / "file"));
+  EXPECT_NO_THROW(check_not_dangling(s.dir / "missing"));
+  try {
+    check_output_path((s.dir / "dangling").string(), {});
+    FAIL() << "accepted a dangling link";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a symbolic link to " + (s.dir / "missing").string() + ", which does not"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(s.dir / "missing"));
+}
+
 }  // namespace
 }  // namespace sfgm
