@@ -47,6 +47,9 @@ add_test(NAME reproducible_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/reproducible.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproducible_outputs PROPERTIES TIMEOUT 300)
 
+# No function of 100 lines or more in core, app, editor or render (Universal Ctags' lengths).
+add_test(NAME function_lengths COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/function_lengths.sh ${PROJECT_SOURCE_DIR})
+
 # train and evaluate refuse an unusable --out or a bad --validate-on file before any work.
 add_test(NAME plan_before_work
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plan_before_work.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})

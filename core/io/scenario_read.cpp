@@ -1,5 +1,6 @@
 // Reading the scenario's fields (docs/SCENARIO.md) with the strict JSON reader: structure
 // and types, each problem at its JSON pointer. The geometric checks are in scenario_check.cpp.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -155,6 +156,91 @@ CrowdTracks read_crowd_track(JsonReader& r, const Json& v, const Pointer& at) {
   return c;
 }
 
+// The format and version keys; the version, or nothing when the file is no sfgm-scenario
+// version 1, 2 or 3 at all (then nothing else is read).
+std::optional<std::uint64_t> read_format_version(JsonReader& r, const Json& root, const Pointer& at) {
+  bool recognised = true;
+  if (!root.contains("format")) {
+    r.error(at / "format",
+            std::string("missing required key \"format\" (must be \"") + scenario_detail::kFormatName + "\")");
+    recognised = false;
+  } else if (!root.at("format").is_string() || root.at("format").get<std::string>() != scenario_detail::kFormatName) {
+    r.error(at / "format", std::string("not a scenario file: expected \"") + scenario_detail::kFormatName + "\", got " +
+                               describe_json(root.at("format")));
+    recognised = false;
+  }
+  if (!root.contains("version")) {
+    r.error(at / "version", "missing required key \"version\" (must be 1)");
+    recognised = false;
+  } else if (!root.at("version").is_number_unsigned() || root.at("version").get<std::uint64_t>() < 1 ||
+             root.at("version").get<std::uint64_t>() > scenario_detail::kFormatVersion) {
+    r.error(at / "version",
+            "unsupported version " +
+                (root.at("version").is_primitive() ? root.at("version").dump() : describe_json(root.at("version"))) +
+                " (this build reads versions 1, 2 and 3)");
+    recognised = false;
+  }
+  if (!recognised) return std::nullopt;
+  return root.at("version").get<std::uint64_t>();
+}
+
+// An array of items, each read on its own; an item with problems is marked unreadable so
+// later checks that depend on it are skipped instead of piling up knock-on errors.
+template <class ReadItem, class Out>
+void read_list(JsonReader& r, const Json& root, const Pointer& at, const char* key, const char* what,
+               const ReadItem& read_item, Out& out) {
+  const Json* list = r.member(root, at, key);
+  if (!list) return;
+  if (!list->is_array()) {
+    r.error(at / key, std::string("expected an array of ") + what + ", got " + describe_json(*list));
+    return;
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::size_t before = r.issue_count();
+    out.push_back(read_item(r, (*list)[i], at / key / i));
+    if (r.issue_count() != before) r.mark_unreadable(at / key / i);
+  }
+}
+
+void read_robot_and_goal(JsonReader& r, const Json& root, const Pointer& at, Scenario& s) {
+  if (const Json* robot = r.member(root, at, "robot");
+      robot && r.object(*robot, at / "robot", {"start"}, {"heading_deg", "heading_rad"})) {
+    if (auto v = r.vec2(*robot, at / "robot", "start")) s.robot_start.position = *v;
+    if (auto v = r.angle(*robot, at / "robot", "heading")) s.robot_start.heading_rad = *v;
+  }
+  if (const Json* goal = r.member(root, at, "goal"); goal && r.object(*goal, at / "goal", {"position", "radius_m"})) {
+    if (auto v = r.vec2(*goal, at / "goal", "position")) s.goal.position = *v;
+    if (auto v = r.number(*goal, at / "goal", "radius_m")) s.goal.radius_m = *v;
+  }
+}
+
+// The partner's keys by version: arrival_m from 2, behaviour from 3.
+void read_partner(JsonReader& r, const Json& root, const Pointer& at, std::uint64_t version, Scenario& s) {
+  if (const Json* partner = r.member(root, at, "partner");
+      partner &&
+      (version >= 3
+           ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m", "behaviour"})
+       : version >= 2 ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m"})
+                      : r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}))) {
+    if (auto v = r.vec2(*partner, at / "partner", "start")) s.partner.start = *v;
+    if (auto v = r.number(*partner, at / "partner", "radius_m")) s.partner.radius_m = *v;
+    if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
+    if (partner->contains("arrival_m"))
+      if (auto v = r.number(*partner, at / "partner", "arrival_m")) s.partner.arrival_m = *v;
+    if (partner->contains("behaviour") && version >= 3)
+      if (const Json* b = r.member(*partner, at / "partner", "behaviour"))
+        read_partner_behaviour(r, *b, at / "partner" / "behaviour", s.partner.behaviour);
+  }
+}
+
+void read_lrf(JsonReader& r, const Json& root, const Pointer& at, Scenario& s) {
+  if (const Json* lrf = r.member(root, at, "lrf"); lrf && r.object(*lrf, at / "lrf", {"preset", "noise_stddev_m"})) {
+    if (auto v = r.choice(*lrf, at / "lrf", "preset", {"URG-04LX", "UTM-30LX"}))
+      s.lrf.preset = *v == 0 ? LrfPreset::urg_04lx : LrfPreset::utm_30lx;
+    if (auto v = r.number(*lrf, at / "lrf", "noise_stddev_m")) s.lrf.noise_stddev_m = *v;
+  }
+}
+
 }  // namespace
 
 namespace scenario_detail {
@@ -165,28 +251,9 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
     r.error(at, "expected the scenario object {\"format\": \"sfgm-scenario\", ...}, got " + describe_json(root));
     return false;
   }
-  bool recognised = true;
-  if (!root.contains("format")) {
-    r.error(at / "format", std::string("missing required key \"format\" (must be \"") + kFormatName + "\")");
-    recognised = false;
-  } else if (!root.at("format").is_string() || root.at("format").get<std::string>() != kFormatName) {
-    r.error(at / "format", std::string("not a scenario file: expected \"") + kFormatName + "\", got " +
-                               describe_json(root.at("format")));
-    recognised = false;
-  }
-  if (!root.contains("version")) {
-    r.error(at / "version", "missing required key \"version\" (must be 1)");
-    recognised = false;
-  } else if (!root.at("version").is_number_unsigned() || root.at("version").get<std::uint64_t>() < 1 ||
-             root.at("version").get<std::uint64_t>() > kFormatVersion) {
-    r.error(at / "version",
-            "unsupported version " +
-                (root.at("version").is_primitive() ? root.at("version").dump() : describe_json(root.at("version"))) +
-                " (this build reads versions 1, 2 and 3)");
-    recognised = false;
-  }
-  if (!recognised) return false;
-  const std::uint64_t version = root.at("version").get<std::uint64_t>();
+  const std::optional<std::uint64_t> format_version = read_format_version(r, root, at);
+  if (!format_version) return false;
+  const std::uint64_t version = *format_version;
 
   r.object(root, at,
            {"format", "version", "name", "description", "bounds", "obstacles", "robot", "goal", "partner", "people",
@@ -203,62 +270,17 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
     if (auto v = r.vec2(*b, at / "bounds", "min")) s.bounds.min = *v;
     if (auto v = r.vec2(*b, at / "bounds", "max")) s.bounds.max = *v;
   }
-
-  // An array of items, each read on its own; an item with problems is marked unreadable so
-  // later checks that depend on it are skipped instead of piling up knock-on errors.
-  auto read_list = [&](const char* key, const char* what, auto read_item, auto& out) {
-    const Json* list = r.member(root, at, key);
-    if (!list) return;
-    if (!list->is_array()) {
-      r.error(at / key, std::string("expected an array of ") + what + ", got " + describe_json(*list));
-      return;
-    }
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      const std::size_t before = r.issue_count();
-      out.push_back(read_item(r, (*list)[i], at / key / i));
-      if (r.issue_count() != before) r.mark_unreadable(at / key / i);
-    }
-  };
-  read_list("obstacles", "obstacles", read_obstacle, s.obstacles);
-
-  if (const Json* robot = r.member(root, at, "robot");
-      robot && r.object(*robot, at / "robot", {"start"}, {"heading_deg", "heading_rad"})) {
-    if (auto v = r.vec2(*robot, at / "robot", "start")) s.robot_start.position = *v;
-    if (auto v = r.angle(*robot, at / "robot", "heading")) s.robot_start.heading_rad = *v;
-  }
-  if (const Json* goal = r.member(root, at, "goal"); goal && r.object(*goal, at / "goal", {"position", "radius_m"})) {
-    if (auto v = r.vec2(*goal, at / "goal", "position")) s.goal.position = *v;
-    if (auto v = r.number(*goal, at / "goal", "radius_m")) s.goal.radius_m = *v;
-  }
-  if (const Json* partner = r.member(root, at, "partner");
-      partner &&
-      (version >= 3
-           ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m", "behaviour"})
-       : version >= 2 ? r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}, {"arrival_m"})
-                      : r.object(*partner, at / "partner", {"start", "radius_m", "max_speed_mps"}))) {
-    if (auto v = r.vec2(*partner, at / "partner", "start")) s.partner.start = *v;
-    if (auto v = r.number(*partner, at / "partner", "radius_m")) s.partner.radius_m = *v;
-    if (auto v = r.number(*partner, at / "partner", "max_speed_mps")) s.partner.max_speed_mps = *v;
-    if (partner->contains("arrival_m"))
-      if (auto v = r.number(*partner, at / "partner", "arrival_m")) s.partner.arrival_m = *v;
-    if (partner->contains("behaviour") && version >= 3)
-      if (const Json* b = r.member(*partner, at / "partner", "behaviour"))
-        read_partner_behaviour(r, *b, at / "partner" / "behaviour", s.partner.behaviour);
-  }
-
+  read_list(r, root, at, "obstacles", "obstacles", read_obstacle, s.obstacles);
+  read_robot_and_goal(r, root, at, s);
+  read_partner(r, root, at, version, s);
   read_list(
-      "people", "people",
+      r, root, at, "people", "people",
       [version](JsonReader& rr, const Json& v, const Pointer& p) { return read_person(rr, v, p, version); }, s.people);
-
-  if (const Json* lrf = r.member(root, at, "lrf"); lrf && r.object(*lrf, at / "lrf", {"preset", "noise_stddev_m"})) {
-    if (auto v = r.choice(*lrf, at / "lrf", "preset", {"URG-04LX", "UTM-30LX"}))
-      s.lrf.preset = *v == 0 ? LrfPreset::urg_04lx : LrfPreset::utm_30lx;
-    if (auto v = r.number(*lrf, at / "lrf", "noise_stddev_m")) s.lrf.noise_stddev_m = *v;
-  }
+  read_lrf(r, root, at, s);
   if (auto v = r.number(root, at, "time_limit_s")) s.time_limit_s = *v;
   if (auto v = r.unsigned_integer(root, at, "seed")) s.seed = *v;
   if (version >= 3 && root.contains("crowd_tracks"))
-    read_list("crowd_tracks", "crowd track entries", read_crowd_track, s.crowd_tracks);
+    read_list(r, root, at, "crowd_tracks", "crowd track entries", read_crowd_track, s.crowd_tracks);
   return true;
 }
 
