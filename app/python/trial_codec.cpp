@@ -2,7 +2,11 @@
 
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 namespace sfgm::py {
 namespace {
@@ -65,36 +69,45 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+using CollisionCounts = std::map<std::string, int>;
+
+// The metrics' layout (version 2): the fields of EpisodeMetrics::members() grouped by type,
+// bool, text, double, int, then the collision counts, each group in members() order.
+template <class T, class F>
+void for_each_field_of_type(F&& f) {
+  for_each_metric_field([&](const auto& field) {
+    using Field = std::decay_t<decltype(std::declval<EpisodeMetrics&>().*field.member)>;
+    static_assert(std::is_same_v<Field, bool> || std::is_same_v<Field, std::string> || std::is_same_v<Field, double> ||
+                      std::is_same_v<Field, int> || std::is_same_v<Field, CollisionCounts>,
+                  "a metric of a type the trial codec does not encode");
+    if constexpr (std::is_same_v<Field, T>) f(field.member);
+  });
+}
+
 void write_metrics(Writer& w, const EpisodeMetrics& m) {
-  w.raw(m.success);
-  w.text(m.status);
-  for (double v :
-       {m.time_s, m.heading_change_mean_deg, m.heading_change_std_deg, m.path_length_m, m.min_person_distance_m,
-        m.intimate_time_s, m.personal_time_s, m.partner_distance_mean_m, m.partner_comfort_share, m.mean_jerk_mps3,
-        m.planned_path_m, m.spl, m.time_ratio, m.min_ttc_s, m.ped_extra_time_s, m.partner_max_lag_m, m.wait_time_s})
-    w.raw(v);
-  for (int v : {m.smoothness, m.partner_lost_events, m.frames, m.non_robot_contacts, m.near_misses, m.give_ways})
-    w.raw(v);
-  w.raw(static_cast<std::uint64_t>(m.collisions_by_kind.size()));
-  for (const auto& [kind, n] : m.collisions_by_kind) w.text(kind), w.raw(n);
+  for_each_field_of_type<bool>([&](auto member) { w.raw(m.*member); });
+  for_each_field_of_type<std::string>([&](auto member) { w.text(m.*member); });
+  for_each_field_of_type<double>([&](auto member) { w.raw(m.*member); });
+  for_each_field_of_type<int>([&](auto member) { w.raw(m.*member); });
+  for_each_field_of_type<CollisionCounts>([&](auto member) {
+    w.raw(static_cast<std::uint64_t>((m.*member).size()));
+    for (const auto& [kind, n] : m.*member) w.text(kind), w.raw(n);
+  });
 }
 
 EpisodeMetrics read_metrics(Reader& r) {
   EpisodeMetrics m;
-  m.success = r.raw<bool>();
-  m.status = r.text();
-  for (double* v : {&m.time_s, &m.heading_change_mean_deg, &m.heading_change_std_deg, &m.path_length_m,
-                    &m.min_person_distance_m, &m.intimate_time_s, &m.personal_time_s, &m.partner_distance_mean_m,
-                    &m.partner_comfort_share, &m.mean_jerk_mps3, &m.planned_path_m, &m.spl, &m.time_ratio, &m.min_ttc_s,
-                    &m.ped_extra_time_s, &m.partner_max_lag_m, &m.wait_time_s})
-    *v = r.raw<double>();
-  for (int* v : {&m.smoothness, &m.partner_lost_events, &m.frames, &m.non_robot_contacts, &m.near_misses, &m.give_ways})
-    *v = r.raw<int>();
-  const auto kinds = r.raw<std::uint64_t>();
-  for (std::uint64_t k = 0; k < kinds; ++k) {
-    std::string kind = r.text();
-    m.collisions_by_kind[kind] = r.raw<int>();
-  }
+  for_each_field_of_type<bool>([&](auto member) { m.*member = r.raw<bool>(); });
+  for_each_field_of_type<std::string>([&](auto member) { m.*member = r.text(); });
+  for_each_field_of_type<double>([&](auto member) { m.*member = r.raw<double>(); });
+  for_each_field_of_type<int>([&](auto member) { m.*member = r.raw<int>(); });
+  for_each_field_of_type<CollisionCounts>([&](auto member) {
+    const auto kinds = r.raw<std::uint64_t>();
+    for (std::uint64_t k = 0; k < kinds; ++k) {
+      std::string kind = r.text();
+      (m.*member)[kind] = r.raw<int>();
+    }
+  });
   return m;
 }
 

@@ -4,8 +4,12 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <mutex>
+#include <stdexcept>
+#include <string_view>
 #include <thread>
+#include <type_traits>
 
 #include "core/base/fnv1a.hpp"
 #include "core/base/parallel_for.hpp"
@@ -98,6 +102,61 @@ std::vector<TrialResult> evaluate_trials(const std::vector<Scenario>& scenarios,
   return results;
 }
 
+namespace {
+
+// How each number of EpisodeMetrics::members() enters a method's summary: its mean over all
+// trials, or over the successful ones. The other metrics are named below as not averaged;
+// success, status and the collisions are counted in summarise itself.
+struct MeanOf {
+  const char* metric;
+  double MethodSummary::*mean;
+  bool successes_only;
+};
+constexpr MeanOf kMeans[] = {
+    {"time_s", &MethodSummary::time_mean_s, true},
+    {"smoothness", &MethodSummary::smoothness_mean, false},
+    {"path_length_m", &MethodSummary::path_length_mean_m, false},
+    {"min_person_distance_m", &MethodSummary::min_person_distance_mean_m, false},
+    {"intimate_time_s", &MethodSummary::intimate_time_mean_s, false},
+    {"personal_time_s", &MethodSummary::personal_time_mean_s, false},
+    {"partner_distance_mean_m", &MethodSummary::partner_distance_mean_m, false},
+    {"partner_comfort_share", &MethodSummary::partner_comfort_share_mean, false},
+    {"mean_jerk_mps3", &MethodSummary::mean_jerk_mps3, false},
+    {"spl", &MethodSummary::spl_mean, false},
+    {"time_ratio", &MethodSummary::time_ratio_mean, true},
+    {"min_ttc_s", &MethodSummary::min_ttc_mean_s, false},
+    {"near_misses", &MethodSummary::near_misses_mean, false},
+    {"ped_extra_time_s", &MethodSummary::ped_extra_time_mean_s, false},
+    {"give_ways", &MethodSummary::give_ways_mean, false},
+    {"partner_max_lag_m", &MethodSummary::partner_max_lag_mean_m, false},
+    {"wait_time_s", &MethodSummary::wait_time_mean_s, false},
+};
+// Per trial only (trials.csv, the paired tests), or counted from the status instead.
+constexpr std::string_view kNotAveraged[] = {"heading_change_mean_deg", "heading_change_std_deg",
+                                             "partner_lost_events",     "frames",
+                                             "non_robot_contacts",      "planned_path_m"};
+
+const MeanOf* mean_of(std::string_view metric) {
+  for (const MeanOf& m : kMeans)
+    if (metric == m.metric) return &m;
+  if (std::find(std::begin(kNotAveraged), std::end(kNotAveraged), metric) == std::end(kNotAveraged))
+    throw std::logic_error("summarise: metric " + std::string(metric) + " is neither averaged nor named as not");
+  return nullptr;
+}
+
+// Adds trial e's numbers to the sums of m (divided in summarise).
+void add_to_sums(const EpisodeMetrics& e, MethodSummary& m) {
+  for_each_metric_field([&](const auto& field) {
+    using T = std::decay_t<decltype(e.*field.member)>;
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int>) {
+      const MeanOf* mean = mean_of(field.name);
+      if (mean && (e.success || !mean->successes_only)) m.*mean->mean += e.*field.member;
+    }
+  });
+}
+
+}  // namespace
+
 std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
   std::vector<MethodSummary> out;
   auto find = [&](const TrialResult& t) -> MethodSummary& {
@@ -113,47 +172,17 @@ std::vector<MethodSummary> summarise(const std::vector<TrialResult>& trials) {
     const EpisodeMetrics& e = t.metrics;
     ++m.trials;
     m.successes += e.success ? 1 : 0;
-    m.smoothness_mean += e.smoothness;
-    if (e.success) m.time_mean_s += e.time_s;
-    m.path_length_mean_m += e.path_length_m;
-    m.min_person_distance_mean_m += e.min_person_distance_m;
-    m.intimate_time_mean_s += e.intimate_time_s;
-    m.personal_time_mean_s += e.personal_time_s;
-    m.partner_distance_mean_m += e.partner_distance_mean_m;
-    m.partner_comfort_share_mean += e.partner_comfort_share;
-    m.mean_jerk_mps3 += e.mean_jerk_mps3;
-    m.spl_mean += e.spl;
-    if (e.success) m.time_ratio_mean += e.time_ratio;
-    m.min_ttc_mean_s += e.min_ttc_s;
-    m.near_misses_mean += e.near_misses;
-    m.ped_extra_time_mean_s += e.ped_extra_time_s;
-    m.give_ways_mean += e.give_ways;
-    m.partner_max_lag_mean_m += e.partner_max_lag_m;
-    m.wait_time_mean_s += e.wait_time_s;
+    add_to_sums(e, m);
     for (const auto& [kind, n] : e.collisions_by_kind) m.collisions += n;
     m.partner_lost += e.status == "partner_lost" ? 1 : 0;
     m.timeouts += e.status == "timeout" ? 1 : 0;
   }
   for (MethodSummary& m : out) {
-    const double n = m.trials;
-    m.success_percent = 100.0 * m.successes / n;
-    m.smoothness_mean /= n;
-    m.time_mean_s = m.successes > 0 ? m.time_mean_s / m.successes : 0.0;
-    m.path_length_mean_m /= n;
-    m.min_person_distance_mean_m /= n;
-    m.intimate_time_mean_s /= n;
-    m.personal_time_mean_s /= n;
-    m.partner_distance_mean_m /= n;
-    m.partner_comfort_share_mean /= n;
-    m.mean_jerk_mps3 /= n;
-    m.spl_mean /= n;
-    m.time_ratio_mean = m.successes > 0 ? m.time_ratio_mean / m.successes : 0.0;
-    m.min_ttc_mean_s /= n;
-    m.near_misses_mean /= n;
-    m.ped_extra_time_mean_s /= n;
-    m.give_ways_mean /= n;
-    m.partner_max_lag_mean_m /= n;
-    m.wait_time_mean_s /= n;
+    m.success_percent = 100.0 * m.successes / m.trials;
+    for (const MeanOf& mean : kMeans) {
+      const int n = mean.successes_only ? m.successes : m.trials;
+      m.*mean.mean = n > 0 ? m.*mean.mean / n : 0.0;
+    }
   }
   for (MethodSummary& m : out) {  // sample standard deviation of the smoothness counts
     double ss = 0.0;

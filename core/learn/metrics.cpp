@@ -185,30 +185,10 @@ void add_ped_extra_time(const Scenario& scenario, const Trajectory& t, const std
 
 nlohmann::json metrics_to_json(const EpisodeMetrics& m) {
   nlohmann::json j;
-  j["success"] = m.success;
-  j["status"] = m.status;
-  j["time_s"] = m.time_s;
-  j["smoothness"] = m.smoothness;
-  j["path_length_m"] = m.path_length_m;
-  j["min_person_distance_m"] = std::isfinite(m.min_person_distance_m) ? m.min_person_distance_m : -1.0;
-  j["intimate_time_s"] = m.intimate_time_s;
-  j["personal_time_s"] = m.personal_time_s;
-  j["partner_distance_mean_m"] = m.partner_distance_mean_m;
-  j["partner_comfort_share"] = m.partner_comfort_share;
-  j["partner_lost_events"] = m.partner_lost_events;
-  j["collisions_by_kind"] = m.collisions_by_kind;
-  j["mean_jerk_mps3"] = m.mean_jerk_mps3;
-  j["frames"] = m.frames;
-  j["non_robot_contacts"] = m.non_robot_contacts;
-  j["planned_path_m"] = m.planned_path_m;
-  j["spl"] = m.spl;
-  j["time_ratio"] = m.time_ratio;
-  j["min_ttc_s"] = m.min_ttc_s;
-  j["near_misses"] = m.near_misses;
-  j["ped_extra_time_s"] = m.ped_extra_time_s;
-  j["give_ways"] = m.give_ways;
-  j["partner_max_lag_m"] = m.partner_max_lag_m;
-  j["wait_time_s"] = m.wait_time_s;
+  for_each_metric_field([&](const auto& field) {
+    if (field.in_json) j[field.name] = m.*field.member;
+  });
+  j["min_person_distance_m"] = std::isfinite(m.min_person_distance_m) ? m.min_person_distance_m : -1.0;  // no people
   return j;
 }
 

@@ -5,8 +5,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/base/field_count.hpp"
 #include "core/learn/measures.hpp"
 #include "core/model/constants.hpp"
 #include "core/sim/trajectory.hpp"
@@ -20,6 +22,18 @@ struct MetricsConfig {
   double partner_comfort_m = kPartnerComfort_m;
   double partner_comfort_band_m = kComfortBandHalfWidth_m;
   double partner_lost_m = kPartnerLost_m;
+};
+
+struct EpisodeMetrics;
+
+// One field of EpisodeMetrics: its name (the JSON key) and where it is. Every writer and
+// reader of the metrics (metrics_to_json, the trial codec of app/python, summarise) walks
+// EpisodeMetrics::members(), so a new field reaches each of them or stops the build there.
+template <class T>
+struct MetricField {
+  const char* name;
+  T EpisodeMetrics::*member;
+  bool in_json = true;  // false: the secondary heading measures, written by --heading-smoothness only
 };
 
 struct EpisodeMetrics {
@@ -53,7 +67,39 @@ struct EpisodeMetrics {
   int give_ways = 0;               // the people's give-way and step-aside rules fired for the robot or partner
   double partner_max_lag_m = 0.0;  // largest distance beyond the comfort band's far edge (2.7 m)
   double wait_time_s = 0.0;        // time the robot moved slower than 0.05 m/s
+
+  // Every field, in declaration order.
+  static auto members() {
+    using M = EpisodeMetrics;
+    return std::make_tuple(
+        MetricField<bool>{"success", &M::success}, MetricField<std::string>{"status", &M::status},
+        MetricField<double>{"time_s", &M::time_s}, MetricField<int>{"smoothness", &M::smoothness},
+        MetricField<double>{"heading_change_mean_deg", &M::heading_change_mean_deg, false},
+        MetricField<double>{"heading_change_std_deg", &M::heading_change_std_deg, false},
+        MetricField<double>{"path_length_m", &M::path_length_m},
+        MetricField<double>{"min_person_distance_m", &M::min_person_distance_m},
+        MetricField<double>{"intimate_time_s", &M::intimate_time_s},
+        MetricField<double>{"personal_time_s", &M::personal_time_s},
+        MetricField<double>{"partner_distance_mean_m", &M::partner_distance_mean_m},
+        MetricField<double>{"partner_comfort_share", &M::partner_comfort_share},
+        MetricField<int>{"partner_lost_events", &M::partner_lost_events},
+        MetricField<std::map<std::string, int>>{"collisions_by_kind", &M::collisions_by_kind},
+        MetricField<double>{"mean_jerk_mps3", &M::mean_jerk_mps3}, MetricField<int>{"frames", &M::frames},
+        MetricField<int>{"non_robot_contacts", &M::non_robot_contacts},
+        MetricField<double>{"planned_path_m", &M::planned_path_m}, MetricField<double>{"spl", &M::spl},
+        MetricField<double>{"time_ratio", &M::time_ratio}, MetricField<double>{"min_ttc_s", &M::min_ttc_s},
+        MetricField<int>{"near_misses", &M::near_misses}, MetricField<double>{"ped_extra_time_s", &M::ped_extra_time_s},
+        MetricField<int>{"give_ways", &M::give_ways}, MetricField<double>{"partner_max_lag_m", &M::partner_max_lag_m},
+        MetricField<double>{"wait_time_s", &M::wait_time_s});
+  }
 };
+static_assert(members_cover_fields<EpisodeMetrics>(), "a field of EpisodeMetrics is missing from members()");
+
+// Calls f(field) for every MetricField of EpisodeMetrics::members(), in order.
+template <class F>
+void for_each_metric_field(F&& f) {
+  std::apply([&](const auto&... field) { (f(field), ...); }, EpisodeMetrics::members());
+}
 
 // Every field but ped_extra_time_s, which needs the rerun without the robot and the partner
 // (add_ped_extra_time below; sfgm evaluate and sfgm run add it).

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "core/learn/metrics.hpp"
@@ -248,6 +250,27 @@ TEST(Output, JsonHoldsEveryMetricAndTheTableNamesThem) {
   EXPECT_NE(table.find(row("partner within 2.2+-0.5 m [%]", "60.0")), std::string::npos) << table;
   EXPECT_NE(table.find(row("collisions with person", "1")), std::string::npos) << table;
   EXPECT_NE(table.find(row("min person distance [m]", "- (no people)")), std::string::npos) << table;
+}
+
+}  // namespace
+}  // namespace sfgm
+
+namespace sfgm {
+namespace {
+
+// metrics_to_json, the trial codec and summarise walk EpisodeMetrics::members(): the JSON
+// holds exactly its fields (less the two secondary heading measures), each once.
+TEST(Metrics, TheJsonHoldsEveryMemberOnce) {
+  EpisodeMetrics m;
+  m.min_person_distance_m = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = metrics_to_json(m);
+  std::set<std::string> names;
+  for_each_metric_field([&](const auto& field) {
+    EXPECT_TRUE(names.insert(field.name).second) << field.name;
+    EXPECT_EQ(j.contains(field.name), field.in_json) << field.name;
+  });
+  EXPECT_EQ(names.size(), j.size() + 2);
+  EXPECT_EQ(j["min_person_distance_m"], -1.0);  // no people
 }
 
 }  // namespace
