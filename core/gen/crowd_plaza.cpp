@@ -42,14 +42,14 @@ Scenario crowd_plaza(const CrowdPlazaSpec& spec) {
   std::vector<Vec2> taken = {s.robot_start.position, s.partner.start};
   const int pillars = std::max(1, static_cast<int>(side * side / kPillarArea_m2));
   for (int k = 0; k < pillars; ++k) {
-    const Vec2 c = cm(Vec2(d.uniform(4.0, side - 1.0), d.uniform(1.0, side - 1.0)));
+    const Vec2 c = cm(d.point(4.0, side - 1.0, 1.0, side - 1.0));
     if (std::abs(c.y() - mid) < 1.5) continue;  // the robot's way stays open
     s.obstacles.push_back(CircleObstacle{c, kPillarRadius_m});
     taken.push_back(c);
   }
   const std::size_t fixed = taken.size();
   for (int tries = 0; static_cast<int>(s.people.size()) < people && tries < kTriesPerPerson * people; ++tries) {
-    const Vec2 p = cm(Vec2(d.uniform(0.5, side - 0.5), d.uniform(0.5, side - 0.5)));
+    const Vec2 p = cm(d.point(0.5, side - 0.5, 0.5, side - 0.5));
     const Points walkers = taken.cbegin() + static_cast<std::ptrdiff_t>(fixed);
     const bool clear =
         far_from_all(p, taken.cbegin(), walkers, 1.5) && far_from_all(p, walkers, taken.cend(), kWalkerSpacing_m);

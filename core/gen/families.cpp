@@ -54,7 +54,7 @@ Scenario doorway(Draw& d, const TierSpec& tier) {
   // Robot in room A, partner behind it (away from the door), goal in room B.
   const Vec2 door_a(wa - 0.3, door_y);
   for (int tries = 0; tries < 100; ++tries) {
-    const Vec2 r(d.uniform(0.8, wa - 0.8), d.uniform(0.8, h - 0.8));
+    const Vec2 r = d.point(0.8, wa - 0.8, 0.8, h - 0.8);
     const Vec2 back = (r - door_a).norm() > 1e-6 ? Vec2((r - door_a).normalized()) : Vec2(-1.0, 0.0);
     const Vec2 p = r + d.uniform(1.2, 2.0) * back;
     if (clearance(s, r) < 0.6 || clearance(s, p) < 0.6) continue;
@@ -63,12 +63,14 @@ Scenario doorway(Draw& d, const TierSpec& tier) {
     s.partner.start = cm(p);
     break;
   }
-  s.goal.position = cm(Vec2(wa + t + d.uniform(0.8, wb - 0.8), d.uniform(0.8, h - 0.8)));
+  const double goal_y = d.uniform(0.8, h - 0.8);
+  s.goal.position = cm(Vec2(wa + t + d.uniform(0.8, wb - 0.8), goal_y));
   // Furniture in each room, off the door.
   for (int k = d.integer(0, 3); k > 0; --k) {
     const bool in_a = d.chance(0.5);
-    const Vec2 c(in_a ? d.uniform(0.8, wa - 1.2) : wa + t + d.uniform(1.2, wb - 0.8), d.uniform(0.8, h - 0.8));
-    const Vec2 half(cm(d.uniform(0.2, 0.6)), cm(d.uniform(0.2, 0.6)));
+    const double y = d.uniform(0.8, h - 0.8);
+    const Vec2 c(in_a ? d.uniform(0.8, wa - 1.2) : wa + t + d.uniform(1.2, wb - 0.8), y);
+    const Vec2 half = cm(d.point(0.2, 0.6, 0.2, 0.6));
     if ((c - s.robot_start.position).norm() < 1.5 || (c - s.partner.start).norm() < 1.5 ||
         (c - s.goal.position).norm() < 1.5 || std::abs(c.x() - x_wall) < 1.6)
       continue;
@@ -76,9 +78,10 @@ Scenario doorway(Draw& d, const TierSpec& tier) {
   }
   // People coming through the door from room B, and someone standing or walking about.
   for (int k = d.integer(1, 2), tries = 0; k > 0 && tries < 100; ++tries) {
-    const Vec2 p(wa + t + d.uniform(0.8, wb - 0.8), d.uniform(0.8, h - 0.8));
+    const double y = d.uniform(0.8, h - 0.8);
+    const Vec2 p(wa + t + d.uniform(0.8, wb - 0.8), y);
     if (!free_for_person(s, p)) continue;
-    const Vec2 target(d.uniform(0.8, wa - 0.8), d.uniform(0.8, h - 0.8));
+    const Vec2 target = d.point(0.8, wa - 0.8, 0.8, h - 0.8);
     if (clearance(s, target) < 0.6) continue;
     add_back_and_forth(s, person(s, PersonKind::route, p, d.uniform(0.7, 1.2)),
                        {Vec2(wa + t + 0.8, door_y), Vec2(wa - 0.8, door_y), target});
@@ -86,7 +89,8 @@ Scenario doorway(Draw& d, const TierSpec& tier) {
   }
   if (d.chance(0.5)) {
     for (int tries = 0; tries < 100; ++tries) {
-      const Vec2 p(wa + t + d.uniform(0.8, wb - 0.8), d.uniform(0.8, h - 0.8));
+      const double y = d.uniform(0.8, h - 0.8);
+      const Vec2 p(wa + t + d.uniform(0.8, wb - 0.8), y);
       if (!free_for_person(s, p) || (p - s.goal.position).norm() < 1.2) continue;
       s.people.push_back(person(s, PersonKind::static_person, p, 1.0));
       break;
@@ -102,22 +106,23 @@ Scenario plaza(Draw& d) {
   const double w = cm(d.uniform(12.0, 24.0)), h = cm(d.uniform(10.0, 18.0));
   s.bounds = {{0.0, 0.0}, {w, h}};
   common_fields(s, d);
-  s.robot_start.position = cm(Vec2(d.uniform(2.5, 4.0), d.uniform(1.5, h - 1.5)));
+  s.robot_start.position = cm(d.point(2.5, 4.0, 1.5, h - 1.5));
   s.robot_start.heading_rad = 0.0;
   s.partner.start = cm(s.robot_start.position - Vec2(d.uniform(1.2, 2.0), 0.0));
-  s.goal.position = cm(Vec2(d.uniform(w / 2.0, w - 1.5), d.uniform(1.5, h - 1.5)));
+  s.goal.position = cm(d.point(w / 2.0, w - 1.5, 1.5, h - 1.5));
   for (int k = d.integer(2, 6); k > 0; --k) {
-    const Vec2 c(d.uniform(4.5, w - 1.0), d.uniform(1.0, h - 1.0));
+    const Vec2 c = d.point(4.5, w - 1.0, 1.0, h - 1.0);
     if ((c - s.goal.position).norm() < 1.5 || (c - s.robot_start.position).norm() < 2.0) continue;
     if (d.chance(0.6))
       s.obstacles.push_back(CircleObstacle{cm(c), cm(d.uniform(0.2, 0.5))});
     else
-      s.obstacles.push_back(BoxObstacle{cm(c), cm(Vec2(d.uniform(0.3, 0.9), d.uniform(0.2, 0.4))), 0.0});
+      s.obstacles.push_back(BoxObstacle{cm(c), cm(d.point(0.3, 0.9, 0.2, 0.4)), 0.0});
   }
   const int crowd = d.integer(8, 20);
   const int walkers = crowd / 3;
   for (int k = 0, tries = 0; k < walkers && tries < 200; ++tries) {
-    const Vec2 a(d.uniform(1.0, w - 1.0), d.uniform(1.0, h - 1.0)), b(d.uniform(1.0, w - 1.0), d.uniform(1.0, h - 1.0));
+    const Vec2 a = d.point(1.0, w - 1.0, 1.0, h - 1.0);
+    const Vec2 b = d.point(1.0, w - 1.0, 1.0, h - 1.0);
     if (!free_for_person(s, a) || clearance(s, b) < 0.7 || (a - b).norm() < 5.0) continue;
     add_back_and_forth(s, person(s, PersonKind::route, a, d.uniform(0.7, 1.3)), {b});
     ++k;
@@ -136,10 +141,10 @@ Scenario indoor(Draw& d) {
   s.obstacles.push_back(rectangle_walls({0.0, 0.0}, {w, h}));
   s.bounds = {{0.0, 0.0}, {w, h}};
   common_fields(s, d);
-  s.robot_start.position = cm(Vec2(d.uniform(2.2, 3.0), d.uniform(1.5, h - 1.5)));
+  s.robot_start.position = cm(d.point(2.2, 3.0, 1.5, h - 1.5));
   s.robot_start.heading_rad = 0.0;
   s.partner.start = cm(s.robot_start.position - Vec2(d.uniform(1.2, 1.8), 0.0));
-  s.goal.position = cm(Vec2(d.uniform(w - 3.0, w - 1.0), d.uniform(1.2, h - 1.2)));
+  s.goal.position = cm(d.point(w - 3.0, w - 1.0, 1.2, h - 1.2));
   const Vec2 a = s.robot_start.position, b = s.goal.position;
   for (int k = d.integer(3, 6); k > 0; --k) {
     const double t = d.uniform(0.25, 0.8);
@@ -147,7 +152,7 @@ Scenario indoor(Draw& d) {
     if ((c - b).norm() < 1.4 || (c - a).norm() < 1.4 || clearance(s, c) < 1.0) continue;
     const int shape = d.integer(0, 2);
     if (shape == 0)
-      s.obstacles.push_back(BoxObstacle{cm(c), cm(Vec2(d.uniform(0.2, 0.6), d.uniform(0.2, 0.6))), 0.0});
+      s.obstacles.push_back(BoxObstacle{cm(c), cm(d.point(0.2, 0.6, 0.2, 0.6)), 0.0});
     else if (shape == 1)
       s.obstacles.push_back(CircleObstacle{cm(c), cm(d.uniform(0.15, 0.35))});
     else
@@ -167,17 +172,17 @@ Scenario outdoor(Draw& d) {
   const double w = cm(d.uniform(10.0, 18.0)), h = cm(d.uniform(9.0, 14.0));
   s.bounds = {{0.0, 0.0}, {w, h}};
   common_fields(s, d);
-  s.robot_start.position = cm(Vec2(d.uniform(2.5, 3.5), d.uniform(2.0, h - 2.0)));
+  s.robot_start.position = cm(d.point(2.5, 3.5, 2.0, h - 2.0));
   s.robot_start.heading_rad = 0.0;
   s.partner.start = cm(s.robot_start.position - Vec2(d.uniform(1.2, 1.8), 0.0));
-  s.goal.position = cm(Vec2(d.uniform(w - 4.0, w - 1.2), d.uniform(2.0, h - 2.0)));
+  s.goal.position = cm(d.point(w - 4.0, w - 1.2, 2.0, h - 2.0));
   for (int k = d.integer(3, 5); k > 0; --k) {
-    const Vec2 c(d.uniform(4.5, w - 1.0), d.uniform(1.0, h - 1.0));
+    const Vec2 c = d.point(4.5, w - 1.0, 1.0, h - 1.0);
     if ((c - s.goal.position).norm() < 1.5) continue;
     if (d.chance(0.5))
       s.obstacles.push_back(CircleObstacle{cm(c), cm(d.uniform(0.25, 0.5))});
     else
-      s.obstacles.push_back(BoxObstacle{cm(c), cm(Vec2(d.uniform(0.4, 1.0), d.uniform(0.2, 0.5))), 0.0});
+      s.obstacles.push_back(BoxObstacle{cm(c), cm(d.point(0.4, 1.0, 0.2, 0.5)), 0.0});
   }
   const Vec2 a = s.robot_start.position, b = s.goal.position;
   const Vec2 lo = a.cwiseMin(b) - Vec2(0.0, 3.0), hi = a.cwiseMax(b) + Vec2(0.0, 3.0);
@@ -210,7 +215,8 @@ Scenario narrow(Draw& d, const TierSpec& tier) {
   if ((c - s.goal.position).norm() > 1.5) s.obstacles.push_back(BoxObstacle{cm(c), cm(half), 0.0});
   // The free person in the first leg, the walker in the second.
   for (int tries = 0; tries < 100; ++tries) {
-    const Vec2 p = line.at(d.uniform(2.5, line.leg_start(1)), d.uniform(-0.3, 0.3) * width);
+    const double lateral = d.uniform(-0.3, 0.3) * width;
+    const Vec2 p = line.at(d.uniform(2.5, line.leg_start(1)), lateral);
     if (!free_for_person(s, p)) continue;
     s.people.push_back(person(s, PersonKind::free, p, d.uniform(0.8, 1.2)));
     break;

@@ -84,7 +84,7 @@ void add_back_and_forth(Scenario& s, PersonSpec p, std::vector<Vec2> there) {
 // Free persons at random free points of the box [lo, hi].
 void add_free_people(Scenario& s, Draw& d, int count, const Vec2& lo, const Vec2& hi) {
   for (int k = 0, tries = 0; k < count && tries < 200; ++tries) {
-    const Vec2 p(d.uniform(lo.x(), hi.x()), d.uniform(lo.y(), hi.y()));
+    const Vec2 p = d.point(lo.x(), hi.x(), lo.y(), hi.y());
     if (!free_for_person(s, p)) continue;
     s.people.push_back(person(s, PersonKind::free, p, d.uniform(0.7, 1.3)));
     ++k;
@@ -109,7 +109,9 @@ void place_on_line(Scenario& s, Draw& d, const CentreLine& line, double width_m)
   s.partner.start = cm(line.at(partner_s, d.uniform(-lateral, lateral)));
   s.robot_start.position = cm(line.at(robot_s, d.uniform(-lateral, lateral)));
   s.robot_start.heading_rad = line.heading_at(robot_s);
-  s.goal.position = cm(line.at(line.length_m() - d.uniform(0.7, 1.2), d.uniform(-lateral, lateral)));
+  const double goal_lateral = d.uniform(-lateral, lateral);
+  const double goal_s = line.length_m() - d.uniform(0.7, 1.2);
+  s.goal.position = cm(line.at(goal_s, goal_lateral));
 }
 
 CentreLine draw_turning_line(Draw& d, int legs, double min_leg_m, double max_leg_m) {

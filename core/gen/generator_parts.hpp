@@ -20,13 +20,22 @@ inline double cm(double v) { return std::round(v * 100.0) / 100.0; }
 inline Vec2 cm(const Vec2& p) { return {cm(p.x()), cm(p.y())}; }
 
 // Uniform draws of our own (not std::uniform_real_distribution, whose output the standard
-// leaves to the library), so a generated file is the same on every platform.
+// leaves to the library), so a generated file is the same on every platform and compiler.
+// Never two draws in one call's arguments (Vec2(d.uniform(..), d.uniform(..))): C++ leaves
+// their order to the compiler. Each draw is a statement of its own, or point() below.
 class Draw {
  public:
   explicit Draw(std::uint64_t seed) : engine_(seed) {}
   double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   int integer(int lo, int hi) { return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1)); }
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
+  // A point uniform in [x_lo, x_hi] x [y_lo, y_hi], y drawn first: the order in which the
+  // shipped files were made (GCC on x86-64 evaluated Vec2(x, y)'s two draws right to left).
+  Vec2 point(double x_lo, double x_hi, double y_lo, double y_hi) {
+    const double y = uniform(y_lo, y_hi);
+    const double x = uniform(x_lo, x_hi);
+    return {x, y};
+  }
 
  private:
   std::mt19937_64 engine_;

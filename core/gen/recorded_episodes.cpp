@@ -69,7 +69,7 @@ Scenario episode_of(const RecordedRequest& r, const Bounds& area, double window_
                                                    : generation::left_normal(flow) * (d.chance(0.5) ? 1.0 : -1.0);
   const Vec2 middle = 0.5 * (area.min + area.max);
   // Through the window's crowd, kept where the way fits in the area (its middle across the way).
-  const Vec2 crowd = crowd_centre(tracks, r.window_s, middle) + Vec2(d.uniform(-1.0, 1.0), d.uniform(-1.0, 1.0));
+  const Vec2 crowd = crowd_centre(tracks, r.window_s, middle) + d.point(-1.0, 1.0, -1.0, 1.0);
   const Vec2 off = crowd - middle;
   const Vec2 centre = middle + off - way * way.dot(off);
   // Start and goal inside the people's area, the partner 1.2 m behind the start: half the

@@ -59,13 +59,7 @@ std::string file_text(const std::filesystem::path& file) {
 TEST(Tiers, EasyIsTheGeneratorAsItWasByteForByte) {
   // scenarios/validation was made with `sfgm generate all --count 10 --seed 1 --out
   // scenarios/validation` before tiers existed (docs/SCENARIO.md); easy must give those files.
-#if defined(__clang__)
-  // Known defect: a clang build generates other files than the GCC build that made
-  // scenarios/validation (the goals differ). The likely cause: the generator draws two numbers
-  // inside one call's arguments, e.g. Vec2(d.uniform(..), d.uniform(..)) in core/gen/families.cpp,
-  // an order C++ leaves to the compiler. Until the draws are sequenced, only GCC builds compare.
-  GTEST_SKIP() << "clang orders a call's arguments' draws unlike the GCC build that made the files";
-#endif
+  // Every compiler: the generator never draws twice in one call's arguments (generator_parts.hpp).
   int compared = 0;
   for (ScenarioFamily f : kAllFamilies)
     for (const Scenario& s : generate_family(f, 10, 1, {}, Tier::easy)) {
