@@ -3,6 +3,11 @@
 // how they were calibrated).
 #include "core/gen/tiers.hpp"
 
+#include <cstddef>
+#include <iterator>
+
+#include "core/base/field_count.hpp"
+
 namespace sfgm {
 
 std::string_view tier_name(Tier tier) {
@@ -25,61 +30,50 @@ std::optional<Tier> tier_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+// One number of the tiers: its field and its value in easy, medium, hard and stress (the
+// order of Tier). Easy's widths are the families' own ranges, and easy adds nothing on top.
+template <class T>
+struct TierRow {
+  T TierSpec::*field;
+  T by_tier[std::size(kAllTiers)];
+};
+
+// clang-format off
+constexpr TierRow<Span> kRanges[] = {
+    //                                easy          medium        hard          stress
+    {&TierSpec::corridor_width_m,    {{1.6, 2.6},   {1.5, 2.4},   {1.3, 2.0},   {1.2, 1.8}}},
+    {&TierSpec::counterflow_width_m, {{3.5, 4.5},   {3.0, 4.0},   {1.5, 2.3},   {1.3, 2.0}}},
+    {&TierSpec::narrow_width_m,      {{2.0, 2.6},   {1.8, 2.4},   {1.5, 2.0},   {1.4, 1.8}}},
+    {&TierSpec::door_width_m,        {{1.0, 1.6},   {1.0, 1.4},   {1.0, 1.3},   {1.0, 1.2}}},
+    {&TierSpec::density_per_m2,      {{0.0, 0.0},   {0.05, 0.05}, {0.08, 0.08}, {0.12, 0.20}}},
+    {&TierSpec::walking_speed_mps,   {{0.7, 1.3},   {0.7, 1.4},   {0.8, 1.5},   {0.8, 1.6}}},
+    {&TierSpec::lrf_noise_m,         {{0.01, 0.01}, {0.02, 0.02}, {0.03, 0.03}, {0.05, 0.05}}},
+};
+constexpr TierRow<double> kNumbers[] = {
+    //                                  easy  medium hard  stress
+    {&TierSpec::min_passage_m,         {1.6,  1.5,   1.3,  1.2}},
+    {&TierSpec::free_share,            {0.5,  0.5,   0.3,  0.3}},
+    {&TierSpec::crossing_share,        {0.0,  0.3,   0.7,  0.7}},
+    {&TierSpec::stubborn_share,        {0.0,  0.2,   0.5,  0.3}},
+    {&TierSpec::impassive_share,       {0.0,  0.0,   0.0,  0.25}},
+    {&TierSpec::slow_partner_share,    {0.0,  0.3,   0.5,  0.7}},
+    {&TierSpec::pausing_partner_share, {0.0,  0.3,   0.5,  0.7}},
+    {&TierSpec::no_right_of_way_share, {0.0,  0.3,   0.5,  1.0}},
+};
+// clang-format on
+static_assert(field_count<TierSpec>() == 1 + std::size(kRanges) + std::size(kNumbers),
+              "every number of TierSpec has its row in the table");
+
+}  // namespace
+
 TierSpec tier_spec(Tier tier) {
+  const auto column = static_cast<std::size_t>(tier);
   TierSpec t;
   t.tier = tier;
-  switch (tier) {
-    case Tier::easy:
-      break;
-    case Tier::medium:
-      t.corridor_width_m = {1.5, 2.4};
-      t.counterflow_width_m = {3.0, 4.0};
-      t.narrow_width_m = {1.8, 2.4};
-      t.door_width_m = {1.0, 1.4};
-      t.min_passage_m = 1.5;
-      t.density_per_m2 = {0.05, 0.05};
-      t.crossing_share = 0.3;
-      t.walking_speed_mps = {0.7, 1.4};
-      t.stubborn_share = 0.2;
-      t.slow_partner_share = 0.3;
-      t.pausing_partner_share = 0.3;
-      t.no_right_of_way_share = 0.3;
-      t.lrf_noise_m = {0.02, 0.02};
-      break;
-    case Tier::hard:
-      t.corridor_width_m = {1.3, 2.0};
-      t.counterflow_width_m = {1.5, 2.3};
-      t.narrow_width_m = {1.5, 2.0};
-      t.door_width_m = {1.0, 1.3};
-      t.min_passage_m = 1.3;
-      t.density_per_m2 = {0.08, 0.08};
-      t.free_share = 0.3;
-      t.crossing_share = 0.7;
-      t.walking_speed_mps = {0.8, 1.5};
-      t.stubborn_share = 0.5;
-      t.slow_partner_share = 0.5;
-      t.pausing_partner_share = 0.5;
-      t.no_right_of_way_share = 0.5;
-      t.lrf_noise_m = {0.03, 0.03};
-      break;
-    case Tier::stress:
-      t.corridor_width_m = {1.2, 1.8};
-      t.counterflow_width_m = {1.3, 2.0};
-      t.narrow_width_m = {1.4, 1.8};
-      t.door_width_m = {1.0, 1.2};
-      t.min_passage_m = 1.2;
-      t.density_per_m2 = {0.12, 0.20};
-      t.free_share = 0.3;
-      t.crossing_share = 0.7;
-      t.walking_speed_mps = {0.8, 1.6};
-      t.stubborn_share = 0.3;
-      t.impassive_share = 0.25;
-      t.slow_partner_share = 0.7;
-      t.pausing_partner_share = 0.7;
-      t.no_right_of_way_share = 1.0;
-      t.lrf_noise_m = {0.05, 0.05};
-      break;
-  }
+  for (const TierRow<Span>& row : kRanges) t.*row.field = row.by_tier[column];
+  for (const TierRow<double>& row : kNumbers) t.*row.field = row.by_tier[column];
   return t;
 }
 

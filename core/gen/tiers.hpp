@@ -20,29 +20,31 @@ struct Span {
   double lo = 0.0, hi = 0.0;
 };
 
-// The numbers of one tier (the table in docs/SCENARIO.md). Easy's widths are the families'
-// own, and easy adds nothing on top of a family's draw.
+// The numbers of one tier (the table in docs/SCENARIO.md; their one home is the table in
+// core/gen/tiers.cpp, which tier_spec reads). Easy's widths are the families' own, and easy
+// adds nothing on top of a family's draw.
 struct TierSpec {
   Tier tier = Tier::easy;
   // Widths of the passages, m (the families' ranges; easy: the ranges they always had).
-  Span corridor_width_m{1.6, 2.6};
-  Span counterflow_width_m{3.5, 4.5};
-  Span narrow_width_m{2.0, 2.6};
-  Span door_width_m{1.0, 1.6};
-  double min_passage_m = 1.6;  // the narrow family's cabinet leaves at least this
+  Span corridor_width_m;
+  Span counterflow_width_m;
+  Span narrow_width_m;
+  Span door_width_m;
+  double min_passage_m = 0.0;  // the narrow family's cabinet leaves at least this
   // On top of the family's draw (none for easy):
-  Span density_per_m2{0.0, 0.0};       // people per m^2 of free area; walkers are added up to it
-  double free_share = 0.5;             // open ground: of the added people, free ones (the rest walk routes)
+  Span density_per_m2;                 // people per m^2 of free area; walkers are added up to it
+  double free_share = 0.0;             // open ground: of the added people, free ones (the rest walk routes)
   double crossing_share = 0.0;         // of the added route walkers: their way crosses the robot's line
-  Span walking_speed_mps{0.7, 1.3};    // every person's speed is drawn again in this range
+  Span walking_speed_mps;              // every person's speed is drawn again in this range
   double stubborn_share = 0.0;         // of the people: gives_way false
   double impassive_share = 0.0;        // of the people: reacts_to_robot false (and gives_way false)
   double slow_partner_share = 0.0;     // partner speeds U[0.3, 0.5] m/s instead of U[0, 0.75]
   double pausing_partner_share = 0.0;  // stop-and-look pauses every 5-12 s for 1-3 s
   double no_right_of_way_share = 0.0;  // nobody gives way to the partner
-  Span lrf_noise_m{0.01, 0.01};
+  Span lrf_noise_m;
 };
 
+// The numbers of `tier`, every field from the table.
 TierSpec tier_spec(Tier tier);
 
 }  // namespace sfgm
