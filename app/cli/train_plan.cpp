@@ -110,6 +110,10 @@ std::optional<TunedLevels> tuned_baseline_from(const TrainOptions& o) {
   return tuned;
 }
 
+[[noreturn]] void throw_no_tuned_baseline() {
+  throw std::runtime_error("--fallback tuned needs the tuned baseline: drop --no-tune-baseline");
+}
+
 // Every file of the set at `out` can be written, and none of them is an input.
 void check_outputs(const TrainOptions& o, const std::string& out) {
   std::vector<std::string> inputs = o.scenarios;
@@ -121,7 +125,7 @@ void check_outputs(const TrainOptions& o, const std::string& out) {
 void check_combinations(const TrainOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out POLICY is required");
   if (o.fallback == "tuned" && !o.resume && !o.tune_baseline && o.tuned_baseline_from.empty())
-    throw std::runtime_error("--fallback tuned needs the tuned baseline: drop --no-tune-baseline");
+    throw_no_tuned_baseline();
   if (!o.generate.empty()) parse_families(o.generate);  // throws naming an unknown family
 }
 
@@ -178,6 +182,7 @@ TrainingPlan plan_training(const TrainOptions& o) {
   plan.scenarios = std::move(scenarios);
   plan.tuned = tuned_baseline_from(o);
   if (!plan.tuned && o.tune_baseline) plan.tuning = tuning;
+  if (o.fallback == "tuned" && !plan.tuned && !plan.tuning) throw_no_tuned_baseline();
   return plan;
 }
 
