@@ -145,6 +145,34 @@ void Episode::sense() {
     }
   }
   if (!in.closest_person) in.closest_person = nearest_person;
+  sense_guide_rules(o);
+
+  state_timer.stop();
+  {
+    const StageTimer timer(profile_, Stage::partner);
+    o.partner = partner_->features(*world_);
+    in.partner = partner_->observation(*world_, o.partner);
+  }
+  const StageTimer classify_timer(profile_, Stage::state);
+
+  StateInputs& state_in = state_inputs_;
+  state_in.robot = in.robot;
+  state_in.goal = in.goal;
+  state_in.partner.reset();
+  if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
+  state_in.partner_speed_mps = o.partner.speed_mps;
+  state_in.scan = &o.scan;
+  state_in.hits = &scan_hits_;
+  o.features = classify_state(state_in, config_.robot);
+  o.state = encode_state(o.features);
+}
+
+// The guide's rules beyond the paper (docs/MODEL.md): is the partner out of sight, and does
+// somebody come the other way through the narrow passage ahead (then e0 aims at the waiting
+// point beside it)?
+void Episode::sense_guide_rules(Observation& o) {
+  const AgentState robot = world_->robot();
+  ForceInputs& in = o.force_inputs;
   o.giving_way = false;
   const NarrowStretch* entrance = narrow_.entrance_ahead(robot.position);
   // Out of sight and farther than the wait distance along the trail he walks: the guide waits,
@@ -169,25 +197,6 @@ void Episode::sense() {
       in.goal = o.waiting_point;  // e0 of eq. (1) aims aside, off the passage's mouth
     }
   }
-
-  state_timer.stop();
-  {
-    const StageTimer timer(profile_, Stage::partner);
-    o.partner = partner_->features(*world_);
-    in.partner = partner_->observation(*world_, o.partner);
-  }
-  const StageTimer classify_timer(profile_, Stage::state);
-
-  StateInputs& state_in = state_inputs_;
-  state_in.robot = in.robot;
-  state_in.goal = in.goal;
-  state_in.partner.reset();
-  if (o.partner.rho_m <= config_.partner_lost_m) state_in.partner = in.partner;
-  state_in.partner_speed_mps = o.partner.speed_mps;
-  state_in.scan = &o.scan;
-  state_in.hits = &scan_hits_;
-  o.features = classify_state(state_in, config_.robot);
-  o.state = encode_state(o.features);
 }
 
 SfgmParameters Episode::blended(const SfgmParameters& chosen) const {

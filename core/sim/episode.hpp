@@ -124,6 +124,7 @@ class Episode {
 
  private:
   void sense();
+  void sense_guide_rules(Observation& o);
   void check_end();
   // Moves the parameters in force towards `chosen` by one decision's blending.
   const SfgmParameters& blend_towards(const SfgmParameters& chosen);

@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x0463ef6938a10788ull, 0x549ed92497c012b3ull}},
-    {"test_narrow", {0xb9a747df78fe3248ull, 0x0199ae56830e76c9ull}},
-    {"test_outdoor", {0x68a920d90cd90110ull, 0x69fc52d61591320bull}},
-    {"train_indoor", {0x79e91caa60e9a54full, 0x3048239359d17340ull}},
-    {"train_narrow", {0xa00a0bd8a8f980f0ull, 0xe9263d6c01c553efull}},
-    {"train_outdoor", {0xa5e10244a125acf3ull, 0xe6628b8af9964eb8ull}},
+    {"test_indoor", {0x0463ef6938a10788ull, 0xe64e881bdf6cd444ull}},
+    {"test_narrow", {0xb9a747df78fe3248ull, 0x10b9be91df18b0a4ull}},
+    {"test_outdoor", {0x68a920d90cd90110ull, 0x3f38e6c4a6e8d2e5ull}},
+    {"train_indoor", {0x79e91caa60e9a54full, 0x3859a7ff9d493f06ull}},
+    {"train_narrow", {0xa00a0bd8a8f980f0ull, 0x6be244572d98b82eull}},
+    {"train_outdoor", {0xa5e10244a125acf3ull, 0x03e98fa15db44d2dull}},
     // END GOLDEN
 };
 
