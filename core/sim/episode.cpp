@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/sim/obstacle_geometry.hpp"
+#include "core/sim/plan_cache.hpp"
 #include "core/sim/static_obstacle.hpp"
 
 namespace sfgm {
@@ -43,9 +44,11 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   // (their positions come from the simulator, Sec. IV-A); if they close every way, it is
   // planned through them and the social forces handle them (docs/MODEL.md).
   const Vec2 start = scenario_.robot_start.position, goal = scenario_.goal.position;
+  // Without a shared cache, one of its own: e0's path and the measures' path share one grid.
+  PlanCache own;
+  PlanCache& plans = config_.plan_cache ? *config_.plan_cache : own;
   auto plan_with = [&](const Scenario& map, const PlannerConfig& planner) {
-    return config_.plan_cache ? config_.plan_cache->plan(map, start, goal, planner)
-                              : plan_path(map, start, goal, planner);
+    return plans.plan(map, start, goal, planner);
   };
   // Without standing people both maps are the scenario's own: one plan, no copy of it.
   const bool standing = has_standing_people(scenario_);

@@ -6,116 +6,12 @@
 #include <queue>
 
 #include "core/sim/obstacle_geometry.hpp"
+#include "core/sim/planner_grid.hpp"
 
 namespace sfgm {
 namespace {
 
-struct Grid {
-  Vec2 origin;
-  double cell = 0.1;
-  int width = 0, height = 0;
-  std::vector<float> clearance;  // distance from each cell centre to the nearest obstacle
-
-  int index(int x, int y) const { return y * width + x; }
-  Vec2 centre(int x, int y) const { return origin + Vec2((x + 0.5) * cell, (y + 0.5) * cell); }
-  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
-  // Points far outside (or not finite) map to -1, never to an int the cast cannot hold.
-  std::pair<int, int> cell_of(const Vec2& p) const {
-    const auto axis = [this](double offset, int size) {
-      const double c = std::floor(offset / cell);
-      return c >= 0.0 && c < static_cast<double>(size) ? static_cast<int>(c) : -1;
-    };
-    return {axis(p.x() - origin.x(), width), axis(p.y() - origin.y(), height)};
-  }
-  // The cell, clamped to -1 .. size on each axis (for loops over a bounding box).
-  std::pair<int, int> cell_clamped(const Vec2& p) const {
-    const auto axis = [this](double offset, int size) {
-      const double c = std::floor(offset / cell);
-      return !(c >= -1.0) ? -1 : c > static_cast<double>(size) ? size : static_cast<int>(c);
-    };
-    return {axis(p.x() - origin.x(), width), axis(p.y() - origin.y(), height)};
-  }
-};
-
-// The grid's cell size: the configured one, or coarser where the bounds would need more than
-// kMaxPlannerCells cells at it (sizes computed in 64-bit floating point, never in int).
-double grid_cell_m(const Bounds& b, double cell_m) {
-  const double w = b.max.x() - b.min.x(), h = b.max.y() - b.min.y();
-  if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(w) || !std::isfinite(h)) return 0.0;
-  double cell = cell_m;
-  while (std::ceil(w / cell) * std::ceil(h / cell) > static_cast<double>(kMaxPlannerCells))
-    cell *=
-        std::max(1.01, std::sqrt(std::ceil(w / cell) * std::ceil(h / cell) / static_cast<double>(kMaxPlannerCells)));
-  return cell;
-}
-
-// Rasterises the obstacles, then a two-pass chamfer distance transform (weights 1 and
-// sqrt 2) gives every cell's clearance in O(cells): a few milliseconds less per episode than
-// exact geometry per cell, at an error below one cell.
-Grid build_grid(const Scenario& s, double cell_m) {
-  Grid g;
-  g.origin = s.bounds.min;
-  cell_m = grid_cell_m(s.bounds, cell_m);
-  if (cell_m <= 0.0) return g;  // no area: an empty grid, every cell outside
-  g.cell = cell_m;
-  g.width = std::max(1, static_cast<int>(std::ceil((s.bounds.max.x() - s.bounds.min.x()) / cell_m)));
-  g.height = std::max(1, static_cast<int>(std::ceil((s.bounds.max.y() - s.bounds.min.y()) / cell_m)));
-  const float inf = std::numeric_limits<float>::infinity();
-  g.clearance.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), inf);
-  auto mark = [&](const Vec2& p) {
-    const auto [x, y] = g.cell_of(p);
-    if (g.inside(x, y)) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
-  };
-  for (const Obstacle& o : s.obstacles) {
-    const std::vector<Vec2> outline = obstacle_outline(o);
-    const bool closed = obstacle_is_closed(o);
-    const std::size_t n = outline.size();
-    const std::size_t edges = closed ? n : (n == 0 ? 0 : n - 1);
-    for (std::size_t e = 0; e < edges && n >= 2; ++e) {
-      const Vec2 a = outline[e], b = outline[(e + 1) % n];
-      const double wanted = std::ceil((b - a).norm() / (0.3 * cell_m));
-      const int samples = wanted >= 1.0 && wanted < 1e7 ? static_cast<int>(wanted) : wanted >= 1e7 ? 10'000'000 : 1;
-      for (int i = 0; i <= samples; ++i) mark(a + (b - a) * (static_cast<double>(i) / samples));
-    }
-    if (!obstacle_is_solid(o) || outline.size() < 3) continue;  // walls, even closed ones, are thin
-    Vec2 lo = outline.front(), hi = outline.front();
-    for (const Vec2& p : outline) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    const auto [x0, y0] = g.cell_clamped(lo);
-    const auto [x1, y1] = g.cell_clamped(hi);
-    for (int y = std::max(0, y0); y <= std::min(g.height - 1, y1); ++y)
-      for (int x = std::max(0, x0); x <= std::min(g.width - 1, x1); ++x)
-        if (point_in_polygon(outline, g.centre(x, y))) g.clearance[static_cast<std::size_t>(g.index(x, y))] = 0.0f;
-  }
-  const float diagonal = std::sqrt(2.0f);
-  auto relax = [&](int x, int y, int dx, int dy, float w) {
-    const int nx = x + dx, ny = y + dy;
-    if (!g.inside(nx, ny)) return;
-    float& here = g.clearance[static_cast<std::size_t>(g.index(x, y))];
-    here = std::min(here, g.clearance[static_cast<std::size_t>(g.index(nx, ny))] + w);
-  };
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width; ++x) {
-      relax(x, y, -1, 0, 1.0f);
-      relax(x, y, 0, -1, 1.0f);
-      relax(x, y, -1, -1, diagonal);
-      relax(x, y, 1, -1, diagonal);
-    }
-  for (int y = g.height - 1; y >= 0; --y)
-    for (int x = g.width - 1; x >= 0; --x) {
-      relax(x, y, 1, 0, 1.0f);
-      relax(x, y, 0, 1, 1.0f);
-      relax(x, y, 1, 1, diagonal);
-      relax(x, y, -1, 1, diagonal);
-    }
-  // Cells to metres; an obstacle cell's own centre may lie up to half a cell from the surface.
-  for (float& c : g.clearance) c = c == inf ? inf : std::max(0.0f, (c - 0.5f) * static_cast<float>(cell_m));
-  return g;
-}
-
-bool line_of_sight(const Grid& g, const Vec2& a, const Vec2& b, double clearance_m) {
+bool line_of_sight(const OccupancyGrid& g, const Vec2& a, const Vec2& b, double clearance_m) {
   const double length = (b - a).norm();
   const double wanted = std::ceil(length / (0.5 * g.cell));
   const int samples = wanted >= 1.0 && wanted < 1e7 ? static_cast<int>(wanted) : wanted >= 1e7 ? 10'000'000 : 1;
@@ -135,7 +31,10 @@ double Path::length_m() const {
 }
 
 std::optional<Path> plan_path(const Scenario& scenario, const Vec2& from, const Vec2& to, const PlannerConfig& c) {
-  const Grid g = build_grid(scenario, c.cell_m);
+  return plan_path(build_occupancy_grid(scenario, c.cell_m), from, to, c);
+}
+
+std::optional<Path> plan_path(const OccupancyGrid& g, const Vec2& from, const Vec2& to, const PlannerConfig& c) {
   // Plain ints, not structured bindings: lambdas below capture them (C++17 forbids capturing bindings).
   const std::pair<int, int> start_cell = g.cell_of(from), goal_cell = g.cell_of(to);
   const int sx = start_cell.first, sy = start_cell.second, gx = goal_cell.first, gy = goal_cell.second;

@@ -6,12 +6,9 @@
 #include <vector>
 
 #include "core/base/scenario.hpp"
+#include "core/sim/planner_grid.hpp"
 
 namespace sfgm {
-
-// The grid holds at most this many cells (16 MB of clearances): bounds that would need more
-// at PlannerConfig::cell_m get a coarser grid instead (a 1000 m square: 0.5 m cells).
-constexpr long long kMaxPlannerCells = 4'000'000;
 
 struct PlannerConfig {
   double cell_m = 0.1;
@@ -28,6 +25,9 @@ struct Path {
 // Empty when the goal cannot be reached by a body of the clearance's size.
 std::optional<Path> plan_path(const Scenario& scenario, const Vec2& from, const Vec2& to,
                               const PlannerConfig& config = {});
+// The same on a grid already built (build_occupancy_grid at config.cell_m): the plans of one
+// map share it.
+std::optional<Path> plan_path(const OccupancyGrid& grid, const Vec2& from, const Vec2& to, const PlannerConfig& config);
 
 // Follows a path: the point `lookahead_m` further along the path than the closest point to
 // `position`, searching forward from the last progress so the follower never skips back.

@@ -7,52 +7,86 @@
 namespace sfgm {
 namespace {
 
-// The bits of every input plan_path uses: bounds, obstacle outlines and kinds, the two
-// points and the planner settings.
-std::vector<std::uint64_t> plan_key(const Scenario& s, const Vec2& from, const Vec2& to, const PlannerConfig& c) {
+void add_number(std::vector<std::uint64_t>& key, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  key.push_back(bits);
+}
+
+// The bits of every input the occupancy grid uses: bounds, cell size, obstacle outlines and kinds.
+std::vector<std::uint64_t> map_key(const Scenario& s, double cell_m) {
   std::vector<std::uint64_t> key;
-  auto number = [&key](double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    key.push_back(bits);
-  };
-  for (const double v : {s.bounds.min.x(), s.bounds.min.y(), s.bounds.max.x(), s.bounds.max.y(), from.x(), from.y(),
-                         to.x(), to.y(), c.cell_m, c.clearance_m, c.comfort_m, c.wall_cost})
-    number(v);
+  for (const double v : {s.bounds.min.x(), s.bounds.min.y(), s.bounds.max.x(), s.bounds.max.y(), cell_m})
+    add_number(key, v);
   for (const Obstacle& o : s.obstacles) {
     const std::vector<Vec2> outline = obstacle_outline(o);
     key.push_back((static_cast<std::uint64_t>(o.index()) << 2) | (obstacle_is_closed(o) ? 2u : 0u) |
                   (obstacle_is_solid(o) ? 1u : 0u));
     key.push_back(outline.size());
     for (const Vec2& p : outline) {
-      number(p.x());
-      number(p.y());
+      add_number(key, p.x());
+      add_number(key, p.y());
     }
   }
   return key;
 }
 
+// The map's key followed by the two points and the search's settings.
+std::vector<std::uint64_t> plan_key(std::vector<std::uint64_t> key, const Vec2& from, const Vec2& to,
+                                    const PlannerConfig& c) {
+  for (const double v : {from.x(), from.y(), to.x(), to.y(), c.clearance_m, c.comfort_m, c.wall_cost})
+    add_number(key, v);
+  return key;
+}
+
+// The value under `key`, made by `make` outside the lock by the first thread that asks; the
+// others wait for that one's result. `made` counts the makings; the map is emptied at `cap`.
+template <class Value, class Make>
+Value once(std::mutex& mutex, std::map<std::vector<std::uint64_t>, std::shared_future<Value>>& cache,
+           std::vector<std::uint64_t> key, std::size_t cap, std::size_t& made, const Make& make) {
+  std::promise<Value> promise;
+  std::unique_lock<std::mutex> lock(mutex);
+  if (const auto hit = cache.find(key); hit != cache.end()) {
+    const std::shared_future<Value> pending = hit->second;
+    lock.unlock();  // wait for the thread making it without holding the others up
+    return pending.get();
+  }
+  if (cache.size() >= cap) cache.clear();  // futures already handed out stay valid
+  cache.emplace(std::move(key), promise.get_future().share());
+  ++made;
+  lock.unlock();
+  try {
+    Value value = make();
+    promise.set_value(value);
+    return value;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
 }  // namespace
+
+PlanCache::Grid PlanCache::grid(const Scenario& scenario, double cell_m) {
+  return once<Grid>(mutex_, grids_, map_key(scenario, cell_m), kMaxGrids, built_,
+                    [&] { return std::make_shared<const OccupancyGrid>(build_occupancy_grid(scenario, cell_m)); });
+}
 
 std::optional<Path> PlanCache::plan(const Scenario& scenario, const Vec2& from, const Vec2& to,
                                     const PlannerConfig& config) {
-  std::vector<std::uint64_t> key = plan_key(scenario, from, to, config);
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (const auto hit = plans_.find(key); hit != plans_.end()) return hit->second;
-  }
-  // Planned outside the lock: two threads that miss together make the same plan.
-  std::optional<Path> path = plan_path(scenario, from, to, config);
-  const std::lock_guard<std::mutex> lock(mutex_);
-  ++made_;
-  if (plans_.size() >= kMaxPlans) plans_.clear();
-  plans_.emplace(std::move(key), path);
-  return path;
+  return once<std::optional<Path>>(mutex_, plans_, plan_key(map_key(scenario, config.cell_m), from, to, config),
+                                   kMaxPlans, made_,
+                                   [&] { return plan_path(*grid(scenario, config.cell_m), from, to, config); });
 }
 
 std::size_t PlanCache::plans_made() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return made_;
+}
+
+std::size_t PlanCache::grids_built() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return built_;
 }
 
 }  // namespace sfgm

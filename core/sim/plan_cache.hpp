@@ -3,11 +3,16 @@
 // static map, the start, the goal and the planner settings, so episodes of one scenario
 // (training, evaluation trials, tuning candidates) share it. Keyed by the exact bits of
 // everything plan_path reads, so a cached plan is the very plan plan_path would make and
-// trajectories stay bit-identical; an edited scenario has another key. Thread-safe, for
-// the parallel evaluation; owned by whoever runs the episodes (no global cache).
+// trajectories stay bit-identical; an edited scenario has another key. The occupancy grid is
+// kept per map too, so the plans on one map (e0's path and the measures' shortest path) build
+// it once. Thread-safe, for the parallel evaluation: a thread that asks for a plan or a grid
+// being made waits for it instead of making it again. Owned by whoever runs the episodes (no
+// global cache).
 #include <cstddef>
 #include <cstdint>
+#include <future>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -19,13 +24,20 @@ namespace sfgm {
 class PlanCache {
  public:
   std::optional<Path> plan(const Scenario& scenario, const Vec2& from, const Vec2& to, const PlannerConfig& config);
-  std::size_t plans_made() const;  // grids built so far (the misses)
+  std::size_t plans_made() const;   // paths searched so far (the misses)
+  std::size_t grids_built() const;  // occupancy grids built so far
 
  private:
+  using Key = std::vector<std::uint64_t>;
+  using Grid = std::shared_ptr<const OccupancyGrid>;
+  Grid grid(const Scenario& scenario, double cell_m);
+
   static constexpr std::size_t kMaxPlans = 1024;  // a generated curriculum of many scenarios stays bounded
+  static constexpr std::size_t kMaxGrids = 2;     // up to 16 MB each; an episode plans on at most two maps
   mutable std::mutex mutex_;
-  std::map<std::vector<std::uint64_t>, std::optional<Path>> plans_;
-  std::size_t made_ = 0;
+  std::map<Key, std::shared_future<std::optional<Path>>> plans_;
+  std::map<Key, std::shared_future<Grid>> grids_;
+  std::size_t made_ = 0, built_ = 0;
 };
 
 }  // namespace sfgm

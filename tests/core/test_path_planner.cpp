@@ -123,6 +123,7 @@ TEST(PlanCache, EpisodesOfOneScenarioPlanOnceAndRunTheSame) {
   }
   // Two plans: e0's path and the measures' shortest path (docs/RECORDING.md, "Metrics").
   EXPECT_EQ(cached.plan_cache->plans_made(), 2u);
+  EXPECT_EQ(cached.plan_cache->grids_built(), 1u);  // on one grid
   // Another map (an obstacle moved by one bit's worth) is another plan, not the cached one.
   Scenario moved = s;
   ASSERT_FALSE(moved.obstacles.empty());
