@@ -28,6 +28,9 @@ std::string describe_json(const nlohmann::json& v) {
     case Json::value_t::boolean:
       return std::string("boolean ") + (v.get<bool>() ? "true" : "false");
     default:
+      // "-0" reads as a signed integer zero, which dump() shows as "0": say what the file holds.
+      if (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() == 0)
+        return "number -0 (a negative zero)";
       return "number " + v.dump();
   }
 }

@@ -11,9 +11,18 @@
 
 namespace sfgm {
 
+void refuse_dangling_link(const std::string& output) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(output, ec) && !fs::exists(output, ec))
+    throw FileError(output, "is a symbolic link to " + fs::read_symlink(output, ec).string() +
+                                ", which does not exist: give an existing target or another path");
+}
+
 void check_output_path(const std::string& output, const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  refuse_dangling_link(output);
   for (const std::string& input : inputs) {
     const bool same = fs::exists(output, ec) ? fs::equivalent(output, input, ec)
                                              : fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec);

@@ -14,6 +14,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/output_path.hpp"
 
 namespace sfgm {
 namespace fs = std::filesystem;
@@ -31,6 +32,13 @@ fs::path folder_path(const fs::path& p) {
   fs::path a = fs::absolute(p).lexically_normal();
   if (!a.has_filename()) a = a.parent_path();
   return a;
+}
+
+// The folder, refused when it is a symbolic link to nothing (the swap would replace the link).
+fs::path linked_folder(const fs::path& p) {
+  const fs::path folder = folder_path(p);
+  refuse_dangling_link(folder.string());
+  return folder;
 }
 
 void sync_directory(const fs::path& dir) {
@@ -121,7 +129,7 @@ void write_staged(const fs::path& stage, const std::string& name, const fs::path
 }  // namespace
 
 OutputDirectory::OutputDirectory(fs::path dir, std::string marker)
-    : dir_(resolved(folder_path(dir))), marker_(std::move(marker)) {
+    : dir_(resolved(linked_folder(dir))), marker_(std::move(marker)) {
   std::error_code ec;
   if (fs::exists(dir_, ec)) {
     if (!fs::is_directory(dir_, ec)) throw FileError(dir_.string(), "exists and is not a directory");
@@ -194,6 +202,7 @@ void OutputDirectory::commit() {
 OutputFiles::OutputFiles(std::vector<fs::path> files) : files_(std::move(files)) {
   for (fs::path& f : files_) f = fs::absolute(f).lexically_normal();
   recover_output_files(files_.front());
+  remove_stale_temporaries(files_);  // of single saves of these files that were killed
   stage_ = make_stage(files_.front());
 }
 

@@ -19,13 +19,23 @@ void check_printable(IssueLog& log, const std::string& at, const std::string& te
   if (!log.usable(at)) return;
   std::string checked = text;
   if (line_breaks_allowed)
-    for (char& c : checked)
-      if (c == '\n' || c == '\t') c = ' ';
-  if (escape_control(checked) != checked)
+    for (std::size_t i = 0; i < checked.size(); ++i) {
+      const bool crlf = checked[i] == '\r' && i + 1 < checked.size() && checked[i + 1] == '\n';
+      if (checked[i] == '\n' || checked[i] == '\t' || crlf) checked[i] = ' ';  // "\r\n": a Windows line break
+    }
+  if (escape_control(checked) != checked) {
     log.error(at,
               "holds characters that cannot be shown as they are (control characters, bytes that are not "
               "UTF-8 or text-direction overrides): \"" +
                   escape_control(text) + "\"");
+    return;
+  }
+  // U+2028 and U+2029 are line breaks to many CSV readers and editors: a name holding one
+  // would split its row of trials.csv.
+  const bool separator =
+      text.find("\xE2\x80\xA8") != std::string::npos || text.find("\xE2\x80\xA9") != std::string::npos;
+  if (!line_breaks_allowed && separator)
+    log.error(at, "holds a Unicode line or paragraph separator (U+2028, U+2029), which splits lines in CSV readers");
 }
 
 // The caps of scenario_limits.hpp, checked first: a list over its cap is reported once

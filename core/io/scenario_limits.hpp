@@ -20,6 +20,11 @@ constexpr std::size_t kMaxReplayedPeople = 2000;  // people replayed from them i
 // validation time (docs/SCENARIO.md, "Limits") that only routes running along dense
 // obstacles for hundreds of kilometres in total reach.
 constexpr std::uint64_t kMaxCheckWork = 200'000'000;
+// Steps the global path planner may take to rasterise the obstacles on its grid (an edge sample
+// every 0.3 cells, and a row crossed by a solid obstacle's edge; core/sim/planner_grid.hpp):
+// a bound on planning time that only hundreds of kilometres of edges reach (the shipped
+// scenarios need under 10,000).
+constexpr std::uint64_t kMaxPlannerWork = 500'000'000;
 
 // Every coordinate (the bounds, and so all that must lie inside them): Box2D computes in
 // float, whose spacing is at most 2^-12 m (0.24 mm) below 4,096 m and 0.49 mm at it, a tenth

@@ -10,8 +10,10 @@
 
 #include "core/io/json_reader.hpp"
 #include "core/io/scenario_io_detail.hpp"
+#include "core/io/text_lines.hpp"
 #include "core/io/trajectory_fields.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "core/model/lrf.hpp"
 #include "core/model/state.hpp"
 
 namespace sfgm {
@@ -24,6 +26,9 @@ namespace {
 
 // A recording of the longest allowed episode (1 h at 20 decisions per second) is ~1.5 GB.
 constexpr std::size_t kMaxRecordingBytes = std::size_t{2} << 30;
+// One line: the header holds the scenario (at most 8 MiB as a file, a little more as written
+// back); a frame of 1,000 people and a 1,081-beam scan takes well under 1 MiB.
+constexpr std::size_t kMaxRecordingLineBytes = std::size_t{32} << 20;
 
 template <class Table>
 void add_names(const Table& table, std::vector<std::string_view>& names) {
@@ -37,13 +42,25 @@ Vec2 vec_or_zero(JsonReader& r, const Json& v, const Pointer& at, const char* ke
   return r.recorded_vec2(v, at, key).value_or(Vec2(0.0, 0.0));
 }
 
-AgentState agent_from(JsonReader& r, const Json& v, const Pointer& at) {
-  AgentState a;
-  if (!r.object(v, at, {"position", "velocity", "heading_rad", "radius_m"})) return a;
+// An agent's state is a body's: NaN or an infinity there ("nan", "inf") is no position.
+void agent_fields(JsonReader& r, const Json& v, const Pointer& at, AgentState& a) {
   a.position = vec_or_zero(r, v, at, "position");
   a.velocity = vec_or_zero(r, v, at, "velocity");
   a.heading_rad = number_or_zero(r, v, at, "heading_rad");
   a.radius_m = number_or_zero(r, v, at, "radius_m");
+  const auto finite = [&](bool ok, const char* key, const char* what) {
+    if (!ok) r.error(at / key, std::string("must be finite: ") + what + " of a body, not NaN or an infinity");
+  };
+  finite(a.position.allFinite(), "position", "the position");
+  finite(a.velocity.allFinite(), "velocity", "the velocity");
+  finite(std::isfinite(a.heading_rad), "heading_rad", "the heading");
+  finite(std::isfinite(a.radius_m), "radius_m", "the radius");
+}
+
+AgentState agent_from(JsonReader& r, const Json& v, const Pointer& at) {
+  AgentState a;
+  if (!r.object(v, at, {"position", "velocity", "heading_rad", "radius_m"})) return a;
+  agent_fields(r, v, at, a);
   return a;
 }
 
@@ -53,10 +70,7 @@ AgentState person_from(JsonReader& r, const Json& v, const Pointer& at, std::opt
   if (!v.is_object() || !v.contains("track_id")) return agent_from(r, v, at);
   AgentState a;
   if (!r.object(v, at, {"position", "velocity", "heading_rad", "radius_m", "track_id"})) return a;
-  a.position = vec_or_zero(r, v, at, "position");
-  a.velocity = vec_or_zero(r, v, at, "velocity");
-  a.heading_rad = number_or_zero(r, v, at, "heading_rad");
-  a.radius_m = number_or_zero(r, v, at, "radius_m");
+  agent_fields(r, v, at, a);
   track_id =
       r.integer(v, at, "track_id", std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max())
           .value_or(0);
@@ -305,22 +319,33 @@ Frame frame_from_json(const nlohmann::json& j, const std::string& source_name, i
   return f;
 }
 
-RecordedEpisode parse_trajectory(const std::string& jsonl, const std::string& source_name) {
-  std::vector<std::string_view> lines;
-  const std::string_view text(jsonl);
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view l = text.substr(start, end - start);
-    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    lines.push_back(l);
-    start = end + 1;
-  }
-  if (lines.empty()) refuse_line(source_name, 1, "empty file, expected the header line");
+namespace {
 
-  const auto parse_line = [&](JsonReader& r, std::size_t i) {
-    std::optional<Json> j = r.parse(std::string(lines[i]));
+// A frame whose people or scan do not fit the header's scenario would be drawn and measured as
+// another episode's: the scenario's own people come first, one per scenario person, and a
+// recorded scan has one range per beam of the scenario's LRF.
+void check_frame_fits(JsonReader& r, const Frame& f, const Scenario& scenario) {
+  const std::size_t own = f.people.size() - f.track_ids.size();
+  if (own != scenario.people.size())
+    r.error(Pointer("/people"), "holds " + std::to_string(own) +
+                                    " of the scenario's people, the header's scenario has " +
+                                    std::to_string(scenario.people.size()));
+  const std::size_t beams = static_cast<std::size_t>(lrf_model(scenario.lrf.preset).beam_count);
+  if (!f.scan.ranges_m.empty() && f.scan.ranges_m.size() != beams)
+    r.error(Pointer("/scan/ranges_m"), "holds " + std::to_string(f.scan.ranges_m.size()) + " ranges, the scenario's " +
+                                           std::string(lrf_preset_name(scenario.lrf.preset)) + " has " +
+                                           std::to_string(beams) + " beams");
+}
+
+// The lines after the header: frames, then the footer, then nothing. `next` gives each line
+// and its number.
+template <class NextLine>
+RecordedEpisode parse_lines(const std::string& source_name, const NextLine& next) {
+  std::string text;
+  std::size_t line = 0;
+  if (!next(text, line)) refuse_line(source_name, 1, "empty file, expected the header line");
+  const auto parse_line = [&](JsonReader& r) {
+    std::optional<Json> j = r.parse(text);
     if (!j) {
       std::vector<FileIssue> issues = r.take_issues();
       for (FileIssue& issue : issues) issue.message = "not valid JSON: " + issue.message;
@@ -329,32 +354,54 @@ RecordedEpisode parse_trajectory(const std::string& jsonl, const std::string& so
     return std::move(*j);
   };
   JsonReader header_reader(source_name, 1);
-  Header header = header_from(header_reader, parse_line(header_reader, 0));
+  Header header = header_from(header_reader, parse_line(header_reader));
   header_reader.throw_if_any();
   RecordedEpisode episode{std::move(header.scenario), std::move(header.trajectory)};
   Trajectory& t = episode.trajectory;
   bool footer_seen = false;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::size_t line = i + 1;
+  while (next(text, line)) {
     if (footer_seen) refuse_line(source_name, line, "content after the footer line {\"end\": ...}");
-    if (lines[i].empty()) refuse_line(source_name, line, "empty line, expected a frame or the footer");
+    if (text.empty()) refuse_line(source_name, line, "empty line, expected a frame or the footer");
     JsonReader r(source_name, line);
-    const Json j = parse_line(r, i);
+    const Json j = parse_line(r);
     if (j.is_object() && j.contains("end")) {
       footer_into(r, j, t);
       footer_seen = true;
     } else {
       t.frames.push_back(read_frame(r, j));
+      if (r.ok()) check_frame_fits(r, t.frames.back(), episode.scenario);
     }
     r.throw_if_any();
   }
-  if (!footer_seen)
-    refuse_line(source_name, lines.size() + 1, "file ends before the footer line {\"end\": ...} (truncated?)");
+  if (!footer_seen) refuse_line(source_name, line + 1, "file ends before the footer line {\"end\": ...} (truncated?)");
   return episode;
 }
 
+}  // namespace
+
+RecordedEpisode parse_trajectory(const std::string& jsonl, const std::string& source_name) {
+  const std::string_view all(jsonl);
+  std::size_t start = 0, count = 0;
+  return parse_lines(source_name, [&](std::string& text, std::size_t& line) {
+    if (start >= all.size()) return false;
+    std::size_t end = all.find('\n', start);
+    if (end == std::string_view::npos) end = all.size();
+    std::string_view l = all.substr(start, end - start);
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    text.assign(l);
+    start = end + 1;
+    line = ++count;
+    return true;
+  });
+}
+
 RecordedEpisode read_trajectory(const std::filesystem::path& file) {
-  return parse_trajectory(read_text_file(file.string(), kMaxRecordingBytes), file.string());
+  TextLines lines(file.string(), kMaxRecordingBytes, kMaxRecordingLineBytes);
+  return parse_lines(file.string(), [&lines](std::string& text, std::size_t& line) {
+    const bool more = lines.next(text);
+    line = more ? lines.line_number() : line;
+    return more;
+  });
 }
 
 }  // namespace sfgm

@@ -13,7 +13,7 @@ bool is_route_walker(const PersonSpec& person) {
 }
 
 std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,
-                                          double physics_step_s) {
+                                          double physics_step_s, const std::function<void(double time_s)>& progress) {
   World world(scenario);
   world.remove_robot_and_partner();
   Crowd crowd(scenario);
@@ -36,6 +36,7 @@ std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_
         world.command_person(i, velocities[static_cast<std::size_t>(i)]);
     }
     world.step(physics_step_s);
+    if (progress) progress(world.time_s());
   }
   std::vector<double> out(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = crowd.route_end_time_s(i);

@@ -3,6 +3,7 @@
 // taken out of the world (World::remove_robot_and_partner), stepped as Episode::advance steps
 // it. The reference of the ped_extra_time_s measure (docs/RECORDING.md, "Metrics").
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/base/scenario.hpp"
@@ -11,8 +12,10 @@ namespace sfgm {
 
 // Each person's Crowd::route_end_time_s in that run (+infinity when not reached), stepped at
 // `physics_step_s` until `until_s` or until every route walker has reached his route's end.
+// `progress`, when given, is called with the simulated time after each step.
 std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,
-                                          double physics_step_s = 0.05);
+                                          double physics_step_s = 0.05,
+                                          const std::function<void(double time_s)>& progress = {});
 
 // Who takes part in ped_extra_time_s: route people with waypoints and a walking speed.
 bool is_route_walker(const PersonSpec& person);

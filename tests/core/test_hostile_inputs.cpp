@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -35,6 +36,63 @@ std::string scenario_refusal(const std::string& text) {
 }
 
 json shipped_json(const std::string& name) { return json::parse(shipped_text(name)); }
+
+// ---- names and numbers as written ------------------------------------------------------
+
+TEST(HostileScenario, LineSeparatorsInNamesAreRefusedAndWindowsLineBreaksInADescriptionAccepted) {
+  json s = shipped_json("test_indoor");
+  s["description"] = "first line\r\nsecond line\r\n";
+  EXPECT_EQ(scenario_refusal(s.dump()), "accepted");
+  s["description"] = "a lone \r is no line break";
+  EXPECT_NE(scenario_refusal(s.dump()), "accepted");
+  for (const char* separator : {"\xE2\x80\xA8", "\xE2\x80\xA9"}) {
+    json named = shipped_json("test_indoor");
+    named["name"] = std::string("two") + separator + "lines";
+    std::string why = scenario_refusal(named.dump());
+    EXPECT_NE(why.find("/name: holds a Unicode line or paragraph separator (U+2028, U+2029)"), std::string::npos)
+        << why;
+    named = shipped_json("test_indoor");
+    named["people"][0]["name"] = std::string("Anna") + separator;
+    why = scenario_refusal(named.dump());
+    EXPECT_NE(why.find("/people/0/name: holds a Unicode line or paragraph separator"), std::string::npos) << why;
+  }
+}
+
+TEST(HostileScenario, ANegativeZeroIsShownAsWritten) {
+  std::string text = shipped_text("test_indoor");
+  const std::size_t at = text.find("\"seed\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find_first_of(",\n}", at) - at, "\"seed\": -0");
+  const std::string why = scenario_refusal(text);
+  EXPECT_NE(why.find("/seed: "), std::string::npos) << why;
+  EXPECT_NE(why.find("got number -0 (a negative zero)"), std::string::npos) << why;
+}
+
+// ---- planning work -----------------------------------------------------------------------
+
+// Zigzag polygons across a 1,000 m world: their edges would keep the planner's rasterisation
+// busy for minutes, so past kMaxPlannerWork the file is refused at the obstacle that crossed it.
+TEST(HostileScenario, ObstaclesBeyondThePlannersWorkAreRefusedAtTheObstacle) {
+  json s = shipped_json("test_indoor");
+  s["bounds"] = {{"min", {0.0, 0.0}}, {"max", {1000.0, 1000.0}}};
+  json obstacles = json::array();
+  for (int k = 0; k < 100; ++k) {
+    json v = json::array();
+    const double x0 = 200.0 + 0.5 * k;
+    for (int t = 0; t < 998; ++t) {
+      const double x = x0 + 0.0001 * t;  // teeth 0.1 mm apart: one long zigzag
+      v.push_back({x, t % 2 == 0 ? 100.0 : 990.0});
+    }
+    v.push_back({x0 + 0.2, 990.0});
+    v.push_back({x0 + 0.2, 100.0});
+    obstacles.push_back({{"type", "wall"}, {"points", v}, {"closed", false}});
+  }
+  s["obstacles"] = obstacles;
+  const std::string why = scenario_refusal(s.dump());
+  EXPECT_NE(why.find("edges too long in all for the global path planner: over 500000000 steps of its 0.5 m grid"),
+            std::string::npos)
+      << why.substr(0, 2000);
+}
 
 // ---- nesting, NUL, DEL, control characters ----------------------------------------------
 
@@ -263,6 +321,7 @@ std::string recording_refusal(const std::function<void(json&)>& edit_frame) {
   t.scenario_name = scenario.name;
   t.frames.emplace_back();
   t.frames.back().levels = mid_levels();
+  t.frames.back().people.resize(scenario.people.size());  // one per person of the scenario
   const std::string text = trajectory_to_jsonl(t, scenario);
   const std::size_t line2 = text.find('\n') + 1, line3 = text.find('\n', line2) + 1;
   json frame = json::parse(text.substr(line2, line3 - line2));
@@ -286,6 +345,44 @@ TEST(HostileRecording, StateIndexAndLevelsOutOfRangeAreRefusedWithLineAndPointer
   EXPECT_NE(why.find("/levels/0: expected an integer in 0..25, got number -5"), std::string::npos) << why;
   why = recording_refusal([](json& f) { f["levels"][0] = 0; });
   EXPECT_NE(why.find("/levels: levels are either all 0"), std::string::npos) << why;
+}
+
+TEST(HostileRecording, NonFinitePositionsAndCountsThatDoNotFitTheScenarioAreRefused) {
+  std::string why = recording_refusal([](json& f) { f["people"][0]["position"] = json::array({"nan", 1.0}); });
+  EXPECT_NE(why.find("r.jsonl: line 2, column "), std::string::npos) << why;
+  EXPECT_NE(why.find("/people/0/position: must be finite"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["robot"]["heading_rad"] = "inf"; });
+  EXPECT_NE(why.find("/robot/heading_rad: must be finite"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["partner"]["velocity"] = json::array({0.0, "-inf"}); });
+  EXPECT_NE(why.find("/partner/velocity: must be finite"), std::string::npos) << why;
+  why = recording_refusal([](json& f) { f["people"].push_back(f["people"][0]); });
+  EXPECT_NE(why.find("r.jsonl: line 2"), std::string::npos) << why;
+  EXPECT_NE(why.find("/people: holds 3 of the scenario's people, the header's scenario has 2"), std::string::npos)
+      << why;
+  why = recording_refusal([](json& f) {
+    f["scan"]["ranges_m"] = json::array({1.0, 2.0, 3.0});
+    f["scan"]["hit_kinds"] = "000";
+  });
+  EXPECT_NE(why.find("/scan/ranges_m: holds 3 ranges, the scenario's URG-04LX has 683 beams"), std::string::npos)
+      << why;
+}
+
+// A huge file of NUL bytes is refused at its first block, without reading it all into memory.
+TEST(HostileRecording, AFileOfNulBytesIsRefusedAtOnce) {
+  const fs::path file = fs::temp_directory_path() / ("sfgm_nul_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << "{\"format\"";
+  }
+  fs::resize_file(file, std::uintmax_t{1} << 30);  // sparse: 1 GiB of NUL bytes after the text
+  std::string why = "accepted";
+  try {
+    read_trajectory(file);
+  } catch (const FileError& e) {
+    why = e.what();
+  }
+  fs::remove(file);
+  EXPECT_NE(why.find("line 1, column 10: a NUL byte"), std::string::npos) << why;
 }
 
 TEST(HostileRecording, DeepNestingInARecordingIsRefused) {

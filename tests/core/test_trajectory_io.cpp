@@ -159,8 +159,9 @@ Frame synthetic_frame(int index, Awkward& a) {
   if (index % 2 == 1)
     for (std::size_t i = 0; i < f.people.size(); ++i)
       f.people_forces.push_back({a.vec(), a.vec(), a.vec(), a.vec(), a.vec()});
-  // The last person replayed from a recorded track (scenario format 3), a large id.
-  if (!f.people.empty()) f.track_ids = {std::int64_t{1} << 40};
+  // The scenario's one person first, then people replayed from a recorded track (scenario
+  // format 3), with large ids.
+  for (std::size_t i = 1; i < f.people.size(); ++i) f.track_ids.push_back((std::int64_t{1} << 40) + std::int64_t(i));
   if (index >= 2) {
     Hand h;
     h.agent = index == 2 ? Hand::Agent::person : Hand::Agent::partner;
