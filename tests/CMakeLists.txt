@@ -47,6 +47,10 @@ add_test(NAME reproducible_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/reproducible.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproducible_outputs PROPERTIES TIMEOUT 300)
 
+# Killed writers' temporaries are removed by the next run; no training outlives its parent.
+add_test(NAME leftovers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/leftovers.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(leftovers PROPERTIES TIMEOUT 120)
+
 # An installed copy runs from another directory (data found relative to the binaries).
 if(SFGM_BUILD_GUI)
   set(SFGM_RUN_UNDER_X ${CMAKE_CURRENT_SOURCE_DIR}/gui/run_under_x.sh)

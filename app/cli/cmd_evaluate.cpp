@@ -111,6 +111,14 @@ void evaluate_command(const EvaluateOptions& o) {
       p.learner.set_selection_rule(p.config.q.trusted_updates, p.config.q.correction_margin);
     }
   }
+  // The mean across seeds pools the policies as runs of one method: a mix of layouts is a mix of methods.
+  for (std::size_t i = 1; i < policies.size(); ++i)
+    if (policies[i].config.q.layout != policies.front().config.q.layout) {
+      std::cerr << "warning: --policies mixes layouts (" << files.front() << ": "
+                << layout_name(policies.front().config.q.layout) << ", " << files[i] << ": "
+                << layout_name(policies[i].config.q.layout) << "); the mean across seeds pools them as one method\n";
+      break;
+    }
 
   // One tuned set for every policy: each policy is then compared with the very same fixed set
   // (e.g. a policy that plays another tuned set against the global one, docs/LEARNING.md).

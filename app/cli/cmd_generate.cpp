@@ -14,6 +14,7 @@
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/output_set.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/model/parameters.hpp"
@@ -72,10 +73,7 @@ void add_generate_command(CLI::App& app) {
   cmd->callback([o] {
     std::vector<ScenarioFamily> chosen;
     if (o->family == "recorded") {
-      std::error_code ec;
-      std::filesystem::create_directories(o->out, ec);
-      if (!std::filesystem::is_directory(o->out))
-        throw FileError(o->out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
+      prepare_output_directory(o->out);
       generate_recorded_files(o->recorded, o->count, o->seed, o->out, o->overwrite);
       return;
     }
@@ -87,10 +85,7 @@ void add_generate_command(CLI::App& app) {
       std::cerr << "sfgm generate: unknown family \"" << o->family << "\"\n";
       throw CLI::RuntimeError(2);
     }
-    std::error_code ec;
-    std::filesystem::create_directories(o->out, ec);
-    if (!std::filesystem::is_directory(o->out))
-      throw FileError(o->out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
+    prepare_output_directory(o->out);
     // Everything is made and compared before anything is written: a file of the same name
     // that holds something else (a scenario edited since, another seed's) is never replaced
     // without --overwrite.
@@ -104,16 +99,23 @@ void add_generate_command(CLI::App& app) {
         files.emplace_back(std::filesystem::path(o->out) / (s.name + ".json"), scenario_text(s));
     std::vector<std::string> differing;
     for (const auto& [file, text] : files)
-      if (std::filesystem::exists(file, ec) && read_file(file) != text) differing.push_back(file.string());
+      if (holds_other(file, text)) differing.push_back(file.string());
     if (!differing.empty() && !o->overwrite)
       throw FileError(differing.front(), "exists and holds another scenario than this command makes (" +
                                              std::to_string(differing.size()) +
                                              " such files in all); nothing was written: give --overwrite to "
                                              "replace them, or another --out");
-    for (const auto& [file, text] : files) {
-      write_file_atomically(file, text);
-      load_scenario(file);  // throws on anything the loader would refuse
-      std::cout << file.string() << "\n";
+    // One output set (core/io/output_set.hpp): a kill leaves the old files or all the new ones.
+    std::vector<std::filesystem::path> targets;
+    for (const auto& file_text : files) targets.push_back(file_text.first);
+    if (!targets.empty()) {
+      OutputFiles set(targets);
+      for (const auto& [file, text] : files) set.write(file, text);
+      set.commit();
+    }
+    for (const auto& file_text : files) {
+      load_scenario(file_text.first);  // throws on anything the loader would refuse
+      std::cout << file_text.first.string() << "\n";
     }
   });
 }

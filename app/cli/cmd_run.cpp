@@ -1,10 +1,14 @@
 // `sfgm run SCENARIO`: one episode with fixed parameters, a trained policy or random levels;
 // prints the metrics.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/lrf_option.hpp"
 #include "app/cli/option_range.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/cli/scenario_arg.hpp"
 #include "core/io/output_path.hpp"
 #include "core/io/parameters_io.hpp"
@@ -27,6 +31,7 @@ struct RunOptions {
   bool seed_given = false;
   std::string record;
   bool json = false;
+  bool progress = false;
   LrfMethod lrf = LrfMethod::analytic;
 };
 
@@ -46,9 +51,27 @@ void run(const RunOptions& o) {
   }
   EpisodeConfig config;
   config.lrf_method = o.lrf;
-  const Trajectory trajectory = run_episode(scenario, seed, *source, config);
+  // A long episode (an hour of a thousand people takes minutes) shows how far it is, on a
+  // terminal or with --progress; the same loop as run_episode, so the same trajectory.
+  const std::size_t total_s = static_cast<std::size_t>(std::ceil(scenario.time_limit_s));
+  const auto seconds = [total_s](double t) { return std::min(total_s, static_cast<std::size_t>(std::max(0.0, t))); };
+  Episode episode(scenario, seed, config);
+  {
+    ProgressLine line("episode", o.progress, "simulated s");
+    while (!episode.done()) {
+      const Frame& frame = episode.step(source->decide(episode.observation()));
+      line.update(episode.done() ? total_s : seconds(frame.time_s), total_s);
+    }
+  }
+  const Trajectory& trajectory = episode.trajectory();
   EpisodeMetrics metrics = compute_metrics(trajectory);
-  add_ped_extra_time(scenario, trajectory, route_end_times_alone(scenario, seed, scenario.time_limit_s), metrics);
+  std::vector<double> alone;
+  {
+    ProgressLine line("people alone (ped_extra_time_s)", o.progress, "simulated s");
+    alone = route_end_times_alone(scenario, seed, scenario.time_limit_s, EpisodeConfig{}.physics_step_s,
+                                  [&](double t) { line.update(seconds(t), total_s); });
+  }
+  add_ped_extra_time(scenario, trajectory, alone, metrics);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);
   if (o.json) {
     nlohmann::json j = metrics_to_json(metrics);
@@ -85,6 +108,8 @@ void add_run_command(CLI::App& app) {
       ->check(seed_value());
   cmd->add_option("--record", options->record, "Write the trajectory as JSON Lines (docs/RECORDING.md)");
   cmd->add_flag("--json", options->json, "Print the metrics as one JSON object");
+  cmd->add_flag("--progress", options->progress,
+                "Show the episode's progress on stderr also when it is not a terminal (a log)");
   add_lrf_reference_option(cmd, options->lrf);
   cmd->callback([options] { run(*options); });
 }

@@ -30,7 +30,10 @@ void add_learning_options(CLI::App* cmd, const std::shared_ptr<TrainOptions>& o)
   cmd->add_option("--out", o->out, "Policy file to write (and to continue with --resume)")->required();
   cmd->add_option("--seeds", o->seeds,
                   "Independent trainings, e.g. 1-8 or 1,3,5: one process per seed on all cores, each writing "
-                  "--out with .seedS before .policy (the same files as that seed's own run)");
+                  "--out with .seedS before .policy (the same files as that seed's own run)")
+      ->check(CLI::Validator(
+          [](const std::string& list) { return list.empty() ? std::string("an empty list: give seeds like 1-8") : ""; },
+          "SEEDS"));
   cmd->add_option("--jobs", o->jobs, "With --seeds: trainings at a time (default: one per core)")
       ->check(whole_in(1, 256));
   cmd->add_flag("--resume", o->resume, "Continue the checkpoint at --out up to --episodes in total");

@@ -8,6 +8,8 @@
 #include "core/gen/recorded_episodes.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/output_path.hpp"
+#include "core/io/output_set.hpp"
 #include "core/io/scenario_io.hpp"
 
 namespace sfgm::cli {
@@ -36,16 +38,36 @@ std::vector<std::pair<Vec2, Vec2>> read_walls(const std::string& file) {
 }
 
 // The file's copy beside the scenarios, refused (unless overwrite) over another file's.
-void copy_beside(const std::filesystem::path& from, const std::filesystem::path& to, bool overwrite) {
+std::pair<std::filesystem::path, std::string> copy_beside(const std::filesystem::path& from,
+                                                          const std::filesystem::path& to, bool overwrite) {
   const std::string text = read_file(from);
-  std::error_code ec;
-  if (std::filesystem::exists(to, ec) && read_file(to) != text && !overwrite)
+  if (holds_other(to, text) && !overwrite)
     throw FileError(to.string(), "exists and holds another file than " + from.string() +
                                      "; nothing was written: give --overwrite to replace it, or another --out");
-  write_file_atomically(to, text);
+  return {to, text};
 }
 
 }  // namespace
+
+void prepare_output_directory(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  refuse_dangling_link(out);
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw FileError(out, "cannot be used as the output directory: it exists and is not a directory");
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out))
+    throw FileError(out, "cannot be used as the output directory" + (ec ? ": " + ec.message() : std::string()));
+}
+
+bool holds_other(const std::filesystem::path& file, const std::string& text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw FileError(file.string(),
+                    "is a directory, not a file this command can write; nothing was written: "
+                    "remove it or give another --out");
+  return std::filesystem::exists(file, ec) && read_file(file) != text;
+}
 
 void generate_recorded_files(const RecordedOptions& o, int count, std::uint64_t seed, const std::string& out,
                              bool overwrite) {
@@ -69,19 +91,29 @@ void generate_recorded_files(const RecordedOptions& o, int count, std::uint64_t 
   if (!o.walls.empty()) request.walls = read_walls(o.walls);
   request.window_s = o.window_s;
   const std::vector<Scenario> scenarios = generate_recorded_set(request, count, seed);
-  copy_beside(o.tracks, std::filesystem::path(out) / request.track_file, overwrite);
-  if (!o.homography.empty()) copy_beside(o.homography, std::filesystem::path(out) / request.homography, overwrite);
-  std::error_code ec;
+  // Everything is made and compared first, then written as one output set
+  // (core/io/output_set.hpp): a kill leaves the old files or all the new ones.
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  files.push_back(copy_beside(o.tracks, std::filesystem::path(out) / request.track_file, overwrite));
+  if (!o.homography.empty())
+    files.push_back(copy_beside(o.homography, std::filesystem::path(out) / request.homography, overwrite));
   for (const Scenario& s : scenarios) {
     const std::filesystem::path file = std::filesystem::path(out) / (s.name + ".json");
-    const std::string text = scenario_text(s);
-    if (std::filesystem::exists(file, ec) && read_file(file) != text && !overwrite)
+    std::string text = scenario_text(s);
+    if (holds_other(file, text) && !overwrite)
       throw FileError(file.string(),
                       "exists and holds another scenario than this command makes; give --overwrite "
                       "to replace it, or another --out");
-    write_file_atomically(file, text);
-    load_scenario(file);  // throws on anything the loader would refuse, the track file read
-    std::cout << file.string() << "\n";
+    files.emplace_back(file, std::move(text));
+  }
+  std::vector<std::filesystem::path> targets;
+  for (const auto& file_text : files) targets.push_back(file_text.first);
+  OutputFiles set(targets);
+  for (const auto& [file, text] : files) set.write(file, text);
+  set.commit();
+  for (std::size_t i = files.size() - scenarios.size(); i < files.size(); ++i) {
+    load_scenario(files[i].first);  // throws on anything the loader would refuse, the track file read
+    std::cout << files[i].first.string() << "\n";
   }
 }
 

@@ -20,8 +20,9 @@ std::string clock_text(double seconds) {
   return text;
 }
 
-ProgressLine::ProgressLine(std::string what, bool forced)
+ProgressLine::ProgressLine(std::string what, bool forced, std::string unit)
     : what_(std::move(what)),
+      unit_(std::move(unit)),
       terminal_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {
@@ -45,8 +46,9 @@ void ProgressLine::update(std::size_t done, std::size_t total) {
   last_step_ = step;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double left = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
-  const std::string line = what_ + ": " + std::to_string(done) + "/" + std::to_string(total) + " trials  elapsed " +
-                           clock_text(elapsed) + "  ETA " + (done > 0 ? clock_text(left) : std::string("-"));
+  const std::string line = what_ + ": " + std::to_string(done) + "/" + std::to_string(total) + " " + unit_ +
+                           "  elapsed " + clock_text(elapsed) + "  ETA " +
+                           (done > 0 ? clock_text(left) : std::string("-"));
   if (terminal_)
     std::cerr << "\r" << line << "\x1b[K" << std::flush;  // clear what a longer line left
   else

@@ -1,5 +1,6 @@
 #pragma once
-// A progress line on stderr during a long evaluation: trials done / total, elapsed time and the
+// A progress line on stderr during long work (an evaluation's trials, an episode's simulated
+// seconds): done / total, elapsed time and the
 // time left at the pace so far. On a terminal the line is redrawn in place (at most 5 times a
 // second); with --progress and stderr not a terminal (a log), one line per 5 % instead. Wall
 // times go to stderr only, never into an output file (those stay deterministic).
@@ -11,8 +12,8 @@ namespace sfgm::cli {
 
 class ProgressLine {
  public:
-  // Shown when stderr is a terminal or when `forced` (--progress).
-  ProgressLine(std::string what, bool forced);
+  // Shown when stderr is a terminal or when `forced` (--progress); `unit` names what is counted.
+  ProgressLine(std::string what, bool forced, std::string unit = "trials");
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine();  // ends the terminal's line
@@ -21,7 +22,7 @@ class ProgressLine {
   void update(std::size_t done, std::size_t total);
 
  private:
-  std::string what_;
+  std::string what_, unit_;
   bool shown_ = false, terminal_ = false, drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::size_t last_step_ = 0;

@@ -168,6 +168,8 @@ void run_training(const TrainOptions& o) {
     trainer.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
     std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
   } else {
+    // Nothing to resume yet (a --seeds run killed before this seed's first checkpoint): start.
+    if (o.resume) std::cerr << "resume: " << o.out << " does not exist yet: training from the first episode\n";
     // A fresh run: the tuned baseline first, so that --fallback tuned can start from it.
     const auto start = std::chrono::steady_clock::now();
     if (!o.tuned_baseline_from.empty()) {

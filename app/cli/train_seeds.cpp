@@ -1,10 +1,13 @@
 #include "app/cli/train_seeds.hpp"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -15,10 +18,16 @@ namespace {
 
 constexpr std::size_t kMaxSeeds = 256;
 
+// Every seed --seed takes (0 .. 2^64 - 1).
 unsigned long long parse_number(const std::string& text, const std::string& whole) {
-  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos)
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos)
     throw std::runtime_error("--seeds: '" + whole + "' is not a seed list like 1-8 or 1,4,9-12");
-  return std::stoull(text);
+  errno = 0;
+  const unsigned long long seed = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE)
+    throw std::runtime_error("--seeds: " + text + " in '" + whole + "' is larger than the largest seed, " +
+                             std::to_string(~0ULL));
+  return seed;
 }
 
 // This process's arguments, from /proc/self/cmdline (the command line as given).
@@ -48,8 +57,13 @@ pid_t start(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
+    // A training must not outlive the command that started it (a kill -9 of the parent): the
+    // kernel kills it when the parent goes. SIGKILL, not SIGTERM, which would make it publish
+    // a checkpoint after its parent is gone. The parent may already be gone before the call.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(137);
     execv("/proc/self/exe", argv.data());
     _exit(127);
   }

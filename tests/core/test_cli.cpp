@@ -168,6 +168,50 @@ TEST(Cli, GenerateNeverReplacesAnotherScenarioWithoutOverwrite) {
   std::filesystem::remove_all(dir);
 }
 
+// A long episode (an hour of a thousand people takes minutes) shows how far it is.
+TEST(Cli, RunShowsTheEpisodesProgressWithProgress) {
+  const Result r = run("run " + scenario("test_narrow") + " --progress");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("episode: 3/60 simulated s  elapsed "), std::string::npos) << r.out;  // 5 % steps
+  EXPECT_NE(r.out.find("episode: 60/60 simulated s  elapsed "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("people alone (ped_extra_time_s): "), std::string::npos) << r.out;
+  const Result quiet = run("run " + scenario("test_narrow"));  // not a terminal, no --progress: no lines
+  EXPECT_EQ(quiet.out.find("simulated s"), std::string::npos) << quiet.out;
+}
+
+// A directory where a scenario file would go, or a --out that links to nothing, is named for
+// what it is (not "holds another scenario", not "File exists").
+TEST(Cli, GenerateNamesADirectoryInTheWayAndADanglingLinkForWhatTheyAre) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sfgm-cli-generate-odd-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "out" / "corridor_000.json");
+  Result r = run("generate corridor --seed 1 --count 1 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("corridor_000.json: is a directory, not a file this command can write"), std::string::npos)
+      << r.out;
+  std::filesystem::create_symlink(dir / "nowhere", dir / "link");
+  r = run("generate corridor --seed 1 --count 1 --out " + (dir / "link").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("link: is a symbolic link to " + (dir / "nowhere").string() + ", which does not exist"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("File exists"), std::string::npos) << r.out;
+  // The same for every output: a recording, a policy, a report directory. The link stays a link.
+  const std::string dangling = ": is a symbolic link to " + (dir / "nowhere").string() + ", which does not exist";
+  for (const std::string& command :
+       {"run " + scenario("test_narrow") + " --record ",
+        "train " + scenario("train_narrow") + " --episodes 1 --no-tune-baseline --quiet --out ",
+        "evaluate " + scenario("test_narrow") + " --policy " +
+            (sfgm::source_dir() / "assets" / "ql-sfgm.policy").string() + " --trials 1 --out "}) {
+    r = run(command + (dir / "link").string());
+    EXPECT_EQ(r.exit_code, 1) << command;
+    EXPECT_NE(r.out.find(dangling), std::string::npos) << command << ": " << r.out;
+    EXPECT_TRUE(std::filesystem::is_symlink(dir / "link")) << command;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, TrainThenEvaluateWritesThePolicyTheCurveAndTheReport) {
   const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-learn-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -51,6 +51,16 @@ TEST_F(TrainSeeds, EachSeedsFilesAreThoseOfItsSingleSeedRun) {
   EXPECT_NE(contents(dir_ / "p.seed2.policy"), contents(dir_ / "p.seed3.policy"));
 }
 
+// --seeds takes every seed --seed takes, the largest included.
+TEST_F(TrainSeeds, TheLargestSeedIsASeed) {
+  const test::CliResult r = test::run_sfgm(
+      "train " + (source_dir() / "scenarios" / "train_narrow.json").string() +
+          " --episodes 1 --no-tune-baseline --quiet --seeds 18446744073709551615 --out " + (dir_ / "p.policy").string(),
+      120);
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "p.seed18446744073709551615.policy")) << r.out;
+}
+
 TEST_F(TrainSeeds, RefusesABadListAndSeedWithSeeds) {
   for (const char* bad : {"8-1", "x", "1-", ",", "1-1000"}) {
     const test::CliResult r =
@@ -58,6 +68,14 @@ TEST_F(TrainSeeds, RefusesABadListAndSeedWithSeeds) {
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.out.find("--seeds"), std::string::npos) << bad << ": " << r.out;
   }
+  const test::CliResult empty = test::run_sfgm(command("--seeds '' --out " + (dir_ / "p").string()), 60);
+  EXPECT_NE(empty.exit_code, 0);
+  EXPECT_NE(empty.out.find("--seeds"), std::string::npos) << empty.out;
+  EXPECT_NE(empty.out.find("an empty list"), std::string::npos) << empty.out;
+  const test::CliResult over =
+      test::run_sfgm(command("--seeds 18446744073709551616 --out " + (dir_ / "p").string()), 60);
+  EXPECT_NE(over.exit_code, 0);
+  EXPECT_NE(over.out.find("larger than the largest seed, 18446744073709551615"), std::string::npos) << over.out;
   const test::CliResult both = test::run_sfgm(command("--seed 1 --seeds 1-2 --out " + (dir_ / "p").string()), 60);
   EXPECT_NE(both.exit_code, 0);
   EXPECT_NE(both.out.find("--seed and --seeds"), std::string::npos) << both.out;
