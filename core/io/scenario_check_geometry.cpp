@@ -78,9 +78,10 @@ void check_obstacles_inside_bounds(const Scenario& s, IssueLog& log) {
 
 // The global path planner rasterises every obstacle edge (core/sim/planner_grid.hpp): its work
 // grows with the edges' length in grid cells, which the file caps alone do not bound well
-// enough (500 zigzag polygons across a 1,000 m world).
-void check_planner_work(const Scenario& s, IssueLog& log) {
-  if (!log.usable("/bounds")) return;
+// enough (500 zigzag polygons across a 1,000 m world). False past the cap: the checks after
+// it, on the same edges, are skipped.
+bool check_planner_work(const Scenario& s, IssueLog& log) {
+  if (!log.usable("/bounds")) return true;
   const OccupancyGrid frame = occupancy_frame(s.bounds, PlannerConfig{}.cell_m);
   std::uint64_t work = 0;
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -91,9 +92,10 @@ void check_planner_work(const Scenario& s, IssueLog& log) {
       log.error(at, "the obstacles up to this one have edges too long in all for the global path planner: over " +
                         std::to_string(kMaxPlannerWork) + " steps of its " + metres(frame.cell) +
                         " grid (docs/SCENARIO.md, \"Limits\"); use fewer or shorter edges");
-      return;
+      return false;
     }
   }
+  return true;
 }
 
 // False when the index's work passed kMaxCheckWork (then the routes are not checked further).
@@ -151,7 +153,7 @@ void check_geometry(const Scenario& s, IssueLog& log) {
   const RobotSpec robot;
   const double robot_radius_m = 0.5 * std::hypot(robot.length_m, robot.width_m);
   check_obstacles_inside_bounds(s, log);
-  check_planner_work(s, log);
+  if (!check_planner_work(s, log)) return;
   check_closed_walls(s, log);
   std::vector<bool> indexed(s.obstacles.size());
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) indexed[i] = log.usable(index_pointer("/obstacles", i));
