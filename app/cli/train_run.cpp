@@ -110,6 +110,8 @@ Trainer start_trainer(const TrainOptions& o, TrainingPlan& plan, std::optional<T
     trainer.emplace(std::move(*plan.resumed));
     std::cerr << "resuming " << o.out << " at episode " << trainer->episodes_done() << "\n";
   } else {
+    // Nothing to resume yet (a --seeds run killed before this seed's first checkpoint): start.
+    if (o.resume) std::cerr << "resume: " << o.out << " does not exist yet: training from the first episode\n";
     tuned = tuned_baseline(o, plan, interrupt);
     if (o.fallback == "tuned") plan.config.q.fallback_levels = tuned->levels;  // the plan made sure there is one
     trainer.emplace(std::move(plan.scenarios), plan.config, o.seed);

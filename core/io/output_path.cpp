@@ -38,6 +38,7 @@ void check_not_dangling(const std::filesystem::path& path) {
 void check_output_path(const std::string& output, const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  check_not_dangling(output);
   for (const std::string& input : inputs) {
     const bool same = fs::exists(output, ec) ? fs::equivalent(output, input, ec)
                                              : fs::weakly_canonical(output, ec) == fs::weakly_canonical(input, ec);
@@ -45,7 +46,6 @@ void check_output_path(const std::string& output, const std::vector<std::string>
   }
   if (output.empty() || !fs::path(output).has_filename() || fs::is_directory(output, ec))
     throw FileError(output, "is a directory; give a file name to write");
-  check_not_dangling(output);
   if (fs::exists(output, ec) && is_mount_point(output))
     throw FileError(output, "is a mount point: it cannot be replaced by a rename, as every save is; give another path");
   fs::path dir = fs::path(output).parent_path();

@@ -34,6 +34,13 @@ fs::path folder_path(const fs::path& p) {
   return a;
 }
 
+// The folder, refused when it is a symbolic link to nothing (the swap would replace the link).
+fs::path linked_folder(const fs::path& p) {
+  const fs::path folder = folder_path(p);
+  check_not_dangling(folder);
+  return folder;
+}
+
 void sync_directory(const fs::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
@@ -137,7 +144,7 @@ void check_replaceable(const fs::path& dir) {
 }  // namespace
 
 OutputDirectory::OutputDirectory(fs::path dir, std::string marker)
-    : dir_(resolved(folder_path(dir))), marker_(std::move(marker)) {
+    : dir_(resolved(linked_folder(dir))), marker_(std::move(marker)) {
   std::error_code ec;
   check_not_dangling(dir_);
   if (fs::exists(dir_, ec)) {
@@ -213,6 +220,7 @@ void OutputDirectory::commit() {
 OutputFiles::OutputFiles(std::vector<fs::path> files) : files_(std::move(files)) {
   for (fs::path& f : files_) f = fs::absolute(f).lexically_normal();
   recover_output_files(files_.front());
+  remove_stale_temporaries(files_);  // of single saves of these files that were killed
   stage_ = make_stage(files_.front());
 }
 
