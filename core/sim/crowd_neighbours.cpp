@@ -68,11 +68,12 @@ void CrowdNeighbours::describe(const std::vector<SocialAgent>& people, const std
                                const PedestrianModel& m) {
   const std::size_t n = people.size();
   agents_.resize(n);
+  boxes_.resize(n);
   clearance_m_ = std::max(0.0, m.person_passing_clearance_m);
   const double horizon_s = std::max(0.0, m.anticipation_horizon_s);
   const double fixed_reach_m =
       std::max({0.0, social_detail::kRepulsionCutoffRanges * m.person_range_m, m.face_off_range_m});
-  largest_radius_m_ = largest_reach_m_ = sweep_x_m_ = sweep_y_m_ = 0.0;
+  largest_radius_m_ = largest_reach_m_ = 0.0;
   double extent_m = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const SocialAgent& p = people[i];
@@ -85,21 +86,36 @@ void CrowdNeighbours::describe(const std::vector<SocialAgent>& people, const std
     const double end_x = a.x + horizon_s * p.velocity.x(), end_y = a.y + horizon_s * p.velocity.y();
     a.low_x = std::min(a.x, end_x), a.high_x = std::max(a.x, end_x);
     a.low_y = std::min(a.y, end_y), a.high_y = std::max(a.y, end_y);
-    a.index = static_cast<int>(i);
     largest_radius_m_ = std::max(largest_radius_m_, a.radius_m);
     largest_reach_m_ = std::max(largest_reach_m_, a.reach_m);
-    sweep_x_m_ = std::max(sweep_x_m_, a.high_x - a.low_x);
-    sweep_y_m_ = std::max(sweep_y_m_, a.high_y - a.low_y);
     extent_m = std::max({extent_m, std::abs(a.x), std::abs(a.y), std::abs(end_x), std::abs(end_y), a.reach_m});
   }
   margin_m_ = kRelativeSlack * (1.0 + extent_m);
+  // Each person's box holds his square of half-width (r + L/2), L the largest reach, and his
+  // swept box widened by r + c/2 (c the clearance), both widened by a margin more than the
+  // test's. Two people within reach, |p_a - p_b| <= r_a + r_b + max(reach), are within the
+  // sum of those half-widths on each axis; two swept boxes within r_a + r_b + c of each other
+  // overlap once widened so. So whoever the test can pass, their boxes overlap.
+  const double m2 = 2.0 * margin_m_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Agent& a = agents_[i];
+    const double near = (a.radius_m + 0.5 * largest_reach_m_) * (1.0 + kRelativeSlack) + m2;
+    const double wide = a.radius_m + 0.5 * clearance_m_ + m2;
+    Box& b = boxes_[i];
+    b.low_x = std::min(a.x - near, a.low_x - wide);
+    b.low_y = std::min(a.y - near, a.low_y - wide);
+    b.high_x = std::max(a.x + near, a.high_x + wide);
+    b.high_y = std::max(a.y + near, a.high_y + wide);
+    b.index = static_cast<int>(i);
+  }
 }
 
 void CrowdNeighbours::fill_grid(const Bounds& area) {
-  const std::size_t n = agents_.size();
+  const std::size_t n = boxes_.size();
   const double width = std::max(area.max.x() - area.min.x(), 1e-3);
   const double height = std::max(area.max.y() - area.min.y(), 1e-3);
-  cell_m_ = std::max(0.5 * (2.0 * largest_radius_m_ + largest_reach_m_), 0.5);
+  // Cells as wide as a standing person's box: a box covers about four of them.
+  cell_m_ = std::max(2.0 * largest_radius_m_ + largest_reach_m_, 0.5);
   const double most = std::max<double>(kMinCells, kCellsPerPerson * static_cast<double>(n));
   if (width / cell_m_ * (height / cell_m_) > most) cell_m_ = std::sqrt(width * height / most);
   columns_ = std::max(1, static_cast<int>(std::ceil(width / cell_m_)));
@@ -107,51 +123,67 @@ void CrowdNeighbours::fill_grid(const Bounds& area) {
   origin_x_ = area.min.x();
   origin_y_ = area.min.y();
   inverse_cell_ = 1.0 / cell_m_;
-  // A counting sort by cell: stable, so each cell holds its people in ascending order.
+  // A counting sort of the boxes into every cell each covers.
   cell_begin_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
-  cell_of_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = cell_index(agents_[i].y, origin_y_, inverse_cell_, rows_) * columns_ +
-                  cell_index(agents_[i].x, origin_x_, inverse_cell_, columns_);
-    ++cell_begin_[static_cast<std::size_t>(cell_of_[i]) + 1];
+  for (Box& b : boxes_) {
+    b.column = cell_index(b.low_x, origin_x_, inverse_cell_, columns_);
+    b.row = cell_index(b.low_y, origin_y_, inverse_cell_, rows_);
+    const int last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
+    const int last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
+    for (int row = b.row; row <= last_row; ++row)
+      for (int column = b.column; column <= last_column; ++column)
+        ++cell_begin_[static_cast<std::size_t>(row * columns_ + column) + 1];
   }
   for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
-  sorted_.resize(n);
-  found_.assign(cell_begin_.begin(), cell_begin_.end() - 1);  // each cell's next free place
-  for (std::size_t i = 0; i < n; ++i)
-    sorted_[static_cast<std::size_t>(found_[static_cast<std::size_t>(cell_of_[i])]++)] = agents_[i];
+  entries_.resize(static_cast<std::size_t>(cell_begin_.back()));
+  cursor_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
+  for (const Box& b : boxes_) {
+    const int last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
+    const int last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
+    for (int row = b.row; row <= last_row; ++row)
+      for (int column = b.column; column <= last_column; ++column)
+        entries_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(row * columns_ + column)]++)] = b;
+  }
 }
 
-std::size_t CrowdNeighbours::gather_upper(std::size_t i, int* out) const {
-  std::size_t count = 0;
-  const Agent& a = agents_[i];
-  // Everyone the test can pass lies in this box: within the largest reach, or with a box that
-  // can come within the widest gap of his box (its person is at most the widest sweep from it).
-  const double m = margin_m_;
-  const double reach =
-      (a.radius_m + largest_radius_m_ + std::max(a.reach_m, largest_reach_m_)) * (1.0 + kRelativeSlack) + m;
-  const double wide = a.radius_m + largest_radius_m_ + clearance_m_ + m;
-  const double x0 = std::min(a.x - reach, a.low_x - wide - sweep_x_m_) - m;
-  const double x1 = std::max(a.x + reach, a.high_x + wide + sweep_x_m_) + m;
-  const double y0 = std::min(a.y - reach, a.low_y - wide - sweep_y_m_) - m;
-  const double y1 = std::max(a.y + reach, a.high_y + wide + sweep_y_m_) + m;
-  const int c0 = cell_index(x0, origin_x_, inverse_cell_, columns_);
-  const int c1 = cell_index(x1, origin_x_, inverse_cell_, columns_);
-  const int r0 = cell_index(y0, origin_y_, inverse_cell_, rows_);
-  const int r1 = cell_index(y1, origin_y_, inverse_cell_, rows_);
-  const int self = static_cast<int>(i);
-  for (int row = r0; row <= r1; ++row) {
-    const std::size_t first = static_cast<std::size_t>(row * columns_ + c0);
-    const std::size_t last = static_cast<std::size_t>(row * columns_ + c1) + 1;
-    for (int k = cell_begin_[first]; k < cell_begin_[last]; ++k) {
-      // Written always, kept when it passes (no branch, as in may_interact).
-      const Agent& b = sorted_[static_cast<std::size_t>(k)];
-      out[count] = b.index;
-      count += as_bit(b.index > self) & as_bit(may_interact(a, b, clearance_m_, m));
+void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
+  const int column = static_cast<int>(cell % static_cast<std::size_t>(columns_));
+  const int row = static_cast<int>(cell / static_cast<std::size_t>(columns_));
+  const int first = cell_begin_[cell], last = cell_begin_[cell + 1];
+  // Room for every pair of the cell; written always, kept when it passes (no branch: in a
+  // crowd which way a test goes is unpredictable, and a mispredicted branch costs more than
+  // the test).
+  const auto count = static_cast<std::size_t>(last - first);
+  std::size_t found = pair_low_.size();
+  pair_low_.resize(found + count * (count - 1) / 2 + 1);
+  pair_high_.resize(pair_low_.size());
+  for (int k = first; k < last; ++k) {
+    const Box& a = entries_[static_cast<std::size_t>(k)];
+    for (int l = k + 1; l < last; ++l) {
+      const Box& b = entries_[static_cast<std::size_t>(l)];
+      // Overlapping boxes are in every cell both cover; the pair is taken in one of them, the
+      // cell of the overlap's low corner (cell_index is monotone: that is the later of the
+      // two boxes' low-corner cells).
+      const unsigned overlap = as_bit(a.low_x <= b.high_x) & as_bit(b.low_x <= a.high_x) & as_bit(a.low_y <= b.high_y) &
+                               as_bit(b.low_y <= a.high_y) & as_bit(std::max(a.column, b.column) == column) &
+                               as_bit(std::max(a.row, b.row) == row);
+      pair_low_[found] = std::min(a.index, b.index);
+      pair_high_[found] = std::max(a.index, b.index);
+      found += overlap;
     }
   }
-  sort_small(out, count);
-  return count;
+  // Then the test itself on those.
+  std::size_t kept = first_unchecked_;
+  for (std::size_t k = first_unchecked_; k < found; ++k) {
+    const int low = pair_low_[k], high = pair_high_[k];
+    pair_low_[kept] = low;
+    pair_high_[kept] = high;
+    kept += as_bit(may_interact(agents_[static_cast<std::size_t>(low)], agents_[static_cast<std::size_t>(high)],
+                                clearance_m_, margin_m_));
+  }
+  pair_low_.resize(kept);
+  pair_high_.resize(kept);
+  first_unchecked_ = kept;
 }
 
 void CrowdNeighbours::list_all_pairs(std::size_t n) {
@@ -199,16 +231,22 @@ void CrowdNeighbours::build(const std::vector<SocialAgent>& people, const std::v
 
 void CrowdNeighbours::list_by_grid(const Bounds& area) {
   fill_grid(area);
-  const std::size_t n = agents_.size();
-  upper_begin_.resize(n + 1);
-  upper_.clear();
-  found_.resize(n + 1);  // room for everyone gathered round one person
-  for (std::size_t i = 0; i < n; ++i) {
-    upper_begin_[i] = static_cast<int>(upper_.size());
-    const std::size_t count = gather_upper(i, found_.data());
-    upper_.insert(upper_.end(), found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(count));
-  }
-  upper_begin_[n] = static_cast<int>(upper_.size());
+  pair_low_.clear();
+  pair_high_.clear();
+  first_unchecked_ = 0;
+  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) pairs_in_cell(cell);
+  // Each person's upper neighbours: counted, placed, then put in ascending order (a handful
+  // each, found nearly in order).
+  const std::size_t n = boxes_.size();
+  upper_begin_.assign(n + 1, 0);
+  for (int low : pair_low_) ++upper_begin_[static_cast<std::size_t>(low) + 1];
+  for (std::size_t i = 1; i <= n; ++i) upper_begin_[i] += upper_begin_[i - 1];
+  upper_.resize(pair_low_.size());
+  cursor_.assign(upper_begin_.begin(), upper_begin_.end() - 1);
+  for (std::size_t k = 0; k < pair_low_.size(); ++k)
+    upper_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair_low_[k])]++)] = pair_high_[k];
+  for (std::size_t i = 0; i < n; ++i)
+    sort_small(upper_.data() + upper_begin_[i], static_cast<std::size_t>(upper_begin_[i + 1] - upper_begin_[i]));
 }
 
 }  // namespace sfgm

@@ -63,43 +63,50 @@ class CrowdNeighbours {
   bool may_interact(std::size_t i, std::size_t j) const;
 
  private:
-  // One person as the test sees him, kept in the grid's cell order for the scan.
+  // One person as the test sees him.
   struct Agent {
     double x = 0, y = 0;
     double radius_m = 0;
     double reach_m = 0;           // beyond the two radii: repulsion, headway, face-off
     double low_x = 0, low_y = 0;  // the box swept by his look-ahead: p .. p + horizon v
     double high_x = 0, high_y = 0;
-    int index = 0;
   };
   static bool may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m);
+  // A box round everything of one person the test reads, so that two people whose boxes do
+  // not overlap never pass it (crowd_neighbours.cpp, describe()); kept in every cell it covers.
+  struct Box {
+    double low_x = 0, low_y = 0, high_x = 0, high_y = 0;
+    int index = 0;
+    int column = 0, row = 0;  // the cell of its low corner
+  };
   void describe(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
                 const PedestrianModel& model);
   void fill_grid(const Bounds& area);
-  // Person i's upper neighbours into out (room for everyone), ascending; their count.
-  std::size_t gather_upper(std::size_t i, int* out) const;
+  // The pairs (lower, upper) of one cell's boxes that overlap there first and pass the test.
+  void pairs_in_cell(std::size_t cell);
   void list_by_grid(const Bounds& area);
   void list_all_pairs(std::size_t people);
   void list_lower();
 
   std::vector<Agent> agents_;  // by person index
+  std::vector<Box> boxes_;     // by person index
   double clearance_m_ = 0.0;   // the look-ahead's wanted gap beyond the radii
   double margin_m_ = 0.0;      // far above the rounding of every distance and time tested
   double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
-  double sweep_x_m_ = 0.0, sweep_y_m_ = 0.0;  // the widest swept box
 
-  // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes sorted_ (the people
-  // of each cell, ascending) cell by cell, so a run of cells in a row is one range.
+  // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes entries_ (the
+  // boxes covering each cell) cell by cell.
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_m_ = 1.0, inverse_cell_ = 1.0;
   int columns_ = 1, rows_ = 1;
-  std::vector<int> cell_of_, cell_begin_;
-  std::vector<Agent> sorted_;
+  std::vector<int> cell_begin_;
+  std::vector<Box> entries_;
+  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order
+  std::size_t first_unchecked_ = 0;        // pairs before it have passed the test
 
   std::vector<int> upper_begin_, upper_;
   std::vector<int> lower_begin_;
   std::vector<Lower> lower_;
   bool listing_all_ = false;  // the lists hold every pair (all_pairs, a small crowd)
-  std::vector<int> found_;    // one person's upper neighbours while they are gathered
   std::vector<int> cursor_;   // each cell's or list's next free place while they are filled
 };
 
