@@ -2,6 +2,7 @@
 // snapshot of everyone, the repulsion of each pair of walkers computed once for both.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/world.hpp"
@@ -11,20 +12,19 @@ namespace {
 
 SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
 
-// headway_factor (social_terms.hpp) for a caller that has checked v0 and the heading, without
-// its branch: in a crowd, who stands on whose walking line is unpredictable, and a mispredicted
-// branch costs more than the root and the division. The same bits: off the line exactly 1,
-// on it the same expression.
-double headway_share(const SocialAgent& self, const Vec2& heading, double v0_mps, const SocialAgent& other,
-                     const PedestrianModel& m) {
+// The gap headway_factor (social_terms.hpp) measures to `other`, or +infinity if he is not on
+// self's walking line; without a branch: in a crowd, who stands on whose line is unpredictable,
+// and a mispredicted branch costs more than the root. The factor rises with the gap, so the
+// smallest of the crowd's factors is the factor of the smallest gap: one division and clamp
+// per person instead of one per neighbour, the same bits.
+double headway_gap(const SocialAgent& self, const Vec2& heading, const SocialAgent& other, const PedestrianModel& m) {
   const Vec2 offset = other.position - self.position;
   const double along = offset.dot(heading);
   const double r_ij = self.radius_m + other.radius_m;
   const double lateral = std::abs(heading.x() * offset.y() - heading.y() * offset.x());
   const double gap_m = offset.norm() - r_ij;
-  const double on_line = std::clamp(gap_m / (v0_mps * m.headway_time_s), m.headway_floor, 1.0);
   const unsigned off = as_bit(along <= 0.0) | as_bit(lateral >= r_ij + m.headway_lane_margin_m);
-  return off != 0 ? 1.0 : on_line;
+  return off != 0 ? std::numeric_limits<double>::infinity() : gap_m;
 }
 
 }  // namespace
@@ -52,11 +52,13 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
     // The others within reach, before and after i in two loops: no branch on j == i. Those
     // out of reach have a factor of exactly 1 (crowd_neighbours.hpp).
+    double gap_m = std::numeric_limits<double>::infinity();
     for (const CrowdNeighbours::Lower& low : now.near.lower(i))
-      headway =
-          std::min(headway, headway_share(self, heading, v0, now.people[static_cast<std::size_t>(low.index)], model_));
+      gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(low.index)], model_));
     for (int j : now.near.upper(i))
-      headway = std::min(headway, headway_share(self, heading, v0, now.people[static_cast<std::size_t>(j)], model_));
+      gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(j)], model_));
+    // headway_factor's expression on the smallest gap (off everyone's line: infinity, 1).
+    headway = std::min(headway, std::clamp(gap_m / (v0 * model_.headway_time_s), model_.headway_floor, 1.0));
     if (spec.reacts_to_robot) {  // an impassive walker (format 3) does not slow for them
       headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
       headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));

@@ -128,20 +128,18 @@ void CrowdNeighbours::fill_grid(const Bounds& area) {
   for (Box& b : boxes_) {
     b.column = cell_index(b.low_x, origin_x_, inverse_cell_, columns_);
     b.row = cell_index(b.low_y, origin_y_, inverse_cell_, rows_);
-    const int last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
-    const int last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
-    for (int row = b.row; row <= last_row; ++row)
-      for (int column = b.column; column <= last_column; ++column)
+    b.last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
+    b.last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
+    for (int row = b.row; row <= b.last_row; ++row)
+      for (int column = b.column; column <= b.last_column; ++column)
         ++cell_begin_[static_cast<std::size_t>(row * columns_ + column) + 1];
   }
   for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
   entries_.resize(static_cast<std::size_t>(cell_begin_.back()));
   cursor_.assign(cell_begin_.begin(), cell_begin_.end() - 1);
   for (const Box& b : boxes_) {
-    const int last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
-    const int last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
-    for (int row = b.row; row <= last_row; ++row)
-      for (int column = b.column; column <= last_column; ++column)
+    for (int row = b.row; row <= b.last_row; ++row)
+      for (int column = b.column; column <= b.last_column; ++column)
         entries_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(row * columns_ + column)]++)] = b;
   }
 }
@@ -150,13 +148,10 @@ void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
   const int column = static_cast<int>(cell % static_cast<std::size_t>(columns_));
   const int row = static_cast<int>(cell / static_cast<std::size_t>(columns_));
   const int first = cell_begin_[cell], last = cell_begin_[cell + 1];
-  // Room for every pair of the cell; written always, kept when it passes (no branch: in a
-  // crowd which way a test goes is unpredictable, and a mispredicted branch costs more than
-  // the test).
-  const auto count = static_cast<std::size_t>(last - first);
-  std::size_t found = pair_low_.size();
-  pair_low_.resize(found + count * (count - 1) / 2 + 1);
-  pair_high_.resize(pair_low_.size());
+  // Written always, kept when it passes (no branch: in a crowd which way a test goes is
+  // unpredictable, and a mispredicted branch costs more than the test). list_by_grid made
+  // room for every pair of every cell.
+  std::size_t found = pairs_found_;
   for (int k = first; k < last; ++k) {
     const Box& a = entries_[static_cast<std::size_t>(k)];
     for (int l = k + 1; l < last; ++l) {
@@ -173,17 +168,15 @@ void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
     }
   }
   // Then the test itself on those.
-  std::size_t kept = first_unchecked_;
-  for (std::size_t k = first_unchecked_; k < found; ++k) {
+  std::size_t kept = pairs_found_;
+  for (std::size_t k = pairs_found_; k < found; ++k) {
     const int low = pair_low_[k], high = pair_high_[k];
     pair_low_[kept] = low;
     pair_high_[kept] = high;
     kept += as_bit(may_interact(agents_[static_cast<std::size_t>(low)], agents_[static_cast<std::size_t>(high)],
                                 clearance_m_, margin_m_));
   }
-  pair_low_.resize(kept);
-  pair_high_.resize(kept);
-  first_unchecked_ = kept;
+  pairs_found_ = kept;
 }
 
 void CrowdNeighbours::list_all_pairs(std::size_t n) {
@@ -231,19 +224,29 @@ void CrowdNeighbours::build(const std::vector<SocialAgent>& people, const std::v
 
 void CrowdNeighbours::list_by_grid(const Bounds& area) {
   fill_grid(area);
-  pair_low_.clear();
-  pair_high_.clear();
-  first_unchecked_ = 0;
-  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) pairs_in_cell(cell);
+  std::size_t room = 0;
+  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) {
+    const auto count = static_cast<std::size_t>(cell_begin_[cell + 1] - cell_begin_[cell]);
+    room = std::max(room, count * (count - (count > 0 ? 1 : 0)) / 2);
+  }
+  // Kept from build to build: no allocation once they have held a crowd this large.
+  pairs_found_ = 0;
+  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) {
+    if (pair_low_.size() < pairs_found_ + room) {
+      pair_low_.resize(2 * (pairs_found_ + room));
+      pair_high_.resize(pair_low_.size());
+    }
+    pairs_in_cell(cell);
+  }
   // Each person's upper neighbours: counted, placed, then put in ascending order (a handful
   // each, found nearly in order).
   const std::size_t n = boxes_.size();
   upper_begin_.assign(n + 1, 0);
-  for (int low : pair_low_) ++upper_begin_[static_cast<std::size_t>(low) + 1];
+  for (std::size_t k = 0; k < pairs_found_; ++k) ++upper_begin_[static_cast<std::size_t>(pair_low_[k]) + 1];
   for (std::size_t i = 1; i <= n; ++i) upper_begin_[i] += upper_begin_[i - 1];
-  upper_.resize(pair_low_.size());
+  upper_.resize(pairs_found_);
   cursor_.assign(upper_begin_.begin(), upper_begin_.end() - 1);
-  for (std::size_t k = 0; k < pair_low_.size(); ++k)
+  for (std::size_t k = 0; k < pairs_found_; ++k)
     upper_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair_low_[k])]++)] = pair_high_[k];
   for (std::size_t i = 0; i < n; ++i)
     sort_small(upper_.data() + upper_begin_[i], static_cast<std::size_t>(upper_begin_[i + 1] - upper_begin_[i]));

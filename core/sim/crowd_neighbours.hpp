@@ -77,7 +77,8 @@ class CrowdNeighbours {
   struct Box {
     double low_x = 0, low_y = 0, high_x = 0, high_y = 0;
     int index = 0;
-    int column = 0, row = 0;  // the cell of its low corner
+    int column = 0, row = 0;            // the cell of its low corner
+    int last_column = 0, last_row = 0;  // and of its high corner
   };
   void describe(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
                 const PedestrianModel& model);
@@ -100,8 +101,8 @@ class CrowdNeighbours {
   int columns_ = 1, rows_ = 1;
   std::vector<int> cell_begin_;
   std::vector<Box> entries_;
-  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order
-  std::size_t first_unchecked_ = 0;        // pairs before it have passed the test
+  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order (room for more)
+  std::size_t pairs_found_ = 0;            // how many of them have passed the test
 
   std::vector<int> upper_begin_, upper_;
   std::vector<int> lower_begin_;
