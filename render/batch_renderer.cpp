@@ -144,6 +144,13 @@ void BatchRenderer::polygon(const Vec2* points, int count, const Color& fill, co
 
 int BatchRenderer::circle_segments(double radius_m) const {
   const double radius_px = radius_m * camera_.pixels_per_m();
+  // A circle under 12 px (a crowd seen whole: 400 walkers and their zones) gets as few sides
+  // as keep each chord within half a pixel of the arc, r (1 - cos(pi / n)) <= 0.5, at least 6:
+  // the rasteriser pays per triangle.
+  if (radius_px < 12.0) {
+    const double sides = radius_px > 0.5 ? kPi / std::acos(1.0 - 0.5 / radius_px) : 6.0;
+    return std::clamp(static_cast<int>(std::ceil(sides)), 6, 12);
+  }
   return std::clamp(static_cast<int>(std::ceil(radius_px * 0.4)), 12, 64);
 }
 

@@ -255,7 +255,7 @@ void people_sweep(const BenchOptions& o, const std::vector<int>& sizes) {
   std::vector<std::pair<int, double>> costs;
   if (!o.json)
     std::cout << std::right << std::setw(7) << "people" << std::setw(10) << "plaza m" << std::setw(13) << "real-time x"
-              << std::setw(14) << "decisions/s" << std::setw(14) << "us/decision"
+              << std::setw(14) << "decisions/s" << std::setw(14) << "us/decision" << std::setw(14) << "x per CPU s"
               << "\n";
   for (int people : sizes) {
     const Scenario scenario = generation::crowd_plaza({people, o.density_per_m2, o.sweep_seed});

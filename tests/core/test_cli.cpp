@@ -124,6 +124,33 @@ TEST(Cli, BenchPeopleSweepReportsEachSizeAndTheExponent) {
   EXPECT_NE(bad.out.find("'ten' in '10,ten' is not a number of people"), std::string::npos) << bad.out;
 }
 
+// The table has as many columns as its header names, the last the real-time factor per second
+// of processor time (it printed six numbers under five names).
+TEST(Cli, BenchPeopleSweepTableHasAHeaderPerColumn) {
+  const Result r = run("bench --seconds 0.05 --people-sweep 30");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::string header, row;
+  ASSERT_TRUE(std::getline(lines, header));
+  ASSERT_TRUE(std::getline(lines, row));
+  EXPECT_NE(header.find("x per CPU s"), std::string::npos) << header;
+  // Names are words separated by single spaces; columns by two or more.
+  auto columns = [](const std::string& line) {
+    int count = 0;
+    for (std::size_t k = 0; k < line.size();) {
+      const std::size_t start = line.find_first_not_of(' ', k);
+      if (start == std::string::npos) break;
+      ++count;
+      k = line.find("  ", start);
+      if (k == std::string::npos) break;
+    }
+    return count;
+  };
+  EXPECT_EQ(columns(header), 6) << header;
+  EXPECT_EQ(columns(row), 6) << row;
+  EXPECT_EQ(row.substr(0, 7), "     30") << row;
+}
+
 TEST(Cli, BenchProfileSharesCoverTheDecision) {
   const Result r = run("bench --json --profile --seconds 0.1 " + scenario("test_indoor"));
   ASSERT_EQ(r.exit_code, 0) << r.out;
