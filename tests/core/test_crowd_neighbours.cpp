@@ -70,6 +70,31 @@ TEST(CrowdNeighbours, GridListsAreTheBruteForceListsOnRandomCrowds) {
   }
 }
 
+// Each pair is found in exactly one cell however many cells the two boxes share: runners whose
+// look-ahead boxes span many cells (up to 8 m/s: 32 m in the 4 s horizon), in an area far larger
+// than the crowd (coarse cells) and in a small one (people outside the grid on every side).
+TEST(CrowdNeighbours, LongLookAheadBoxesAreListedOnceAndExactly) {
+  const PedestrianModel model;
+  CrowdNeighbours grid;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    RandomCrowd c = random_crowd(50 + seed, 120, 8.0);
+    if (seed % 2 == 0) c.area = {{-200.0, -150.0}, {400.0, 300.0}};  // 4 cells per person: coarse
+    if (seed % 3 == 0) c.area = {{10.0, 8.0}, {14.0, 11.0}};         // most people outside it
+    grid.build(c.people, c.speed_bounds, model, c.area);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < c.people.size(); ++i) {
+      std::vector<int> brute;
+      for (std::size_t j = 0; j < c.people.size(); ++j)
+        if (j != i && grid.may_interact(i, j)) brute.push_back(static_cast<int>(j));
+      const std::vector<int> l = listed(grid, i);
+      ASSERT_EQ(l, brute) << "seed " << seed << " person " << i;  // no pair twice, none missing
+      total += l.size();
+    }
+    EXPECT_EQ(total, 2 * grid.pair_count());
+    EXPECT_GT(grid.pair_count(), c.people.size());  // fast runners meet many others
+  }
+}
+
 TEST(CrowdNeighbours, ASmallCrowdListsEveryoneWithEveryone) {
   const RandomCrowd c = random_crowd(3, 12);
   CrowdNeighbours n;
