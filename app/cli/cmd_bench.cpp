@@ -20,6 +20,7 @@
 #include "app/cli/scenario_arg.hpp"
 #include "core/base/source_dir.hpp"
 #include "core/gen/crowd_plaza.hpp"
+#include "core/io/scenario_io.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/stage_profile.hpp"
 
@@ -129,6 +130,7 @@ struct BenchOptions {
   std::string people_sweep_text;  // "25,50,...": the crowd sizes of the sweep (empty: the scenario files)
   double density_per_m2 = 0.1;
   std::uint64_t sweep_seed = 1;
+  std::string save_plazas;  // a directory: each plaza also written there as plaza_<n>.json
 };
 
 // Each stage's share of the runner's wall time, and the rest as "other".
@@ -259,6 +261,10 @@ void people_sweep(const BenchOptions& o, const std::vector<int>& sizes) {
               << "\n";
   for (int people : sizes) {
     const Scenario scenario = generation::crowd_plaza({people, o.density_per_m2, o.sweep_seed});
+    if (!o.save_plazas.empty()) {  // e.g. to open one in the studio
+      std::filesystem::create_directories(o.save_plazas);
+      save_scenario(scenario, std::filesystem::path(o.save_plazas) / (scenario.name + ".json"));
+    }
     StageProfile profile;
     EpisodeRunner ours(scenario, o.lrf, o.profile ? &profile : nullptr);
     ours.run_for(o.seconds);
@@ -321,6 +327,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--density", o->density_per_m2, "People per m^2 of the sweep's plazas (default 0.1)")
       ->check(number_in(0.001, 2.0));
   cmd->add_option("--sweep-seed", o->sweep_seed, "Seed of the sweep's plazas (default 1)");
+  cmd->add_option("--save-plazas", o->save_plazas, "Also write each plaza of the sweep to DIR/plaza_<people>.json");
   cmd->callback([o] {
     if (o->people_sweep_text.empty()) return bench(*o);
     if (!o->files.empty())

@@ -7,10 +7,6 @@ namespace sfgm::studio {
 
 namespace {
 
-bool free_of(const std::vector<LabelBox>& placed, const LabelBox& box) {
-  return std::none_of(placed.begin(), placed.end(), [&box](const LabelBox& other) { return box.overlaps(other); });
-}
-
 LabelBox shifted(LabelBox box, float dy) {
   box.y0 += dy;
   box.y1 += dy;
@@ -55,11 +51,49 @@ const char* label_kind_name(LabelKind kind) {
   return "?";
 }
 
-void LabelPlacer::avoid_disc(float cx, float cy, float radius_px) {
-  avoided_.push_back({cx - radius_px, cy - radius_px, cx + radius_px, cy + radius_px});
+namespace {
+constexpr float kCellPx = 64.0f;
+constexpr float kMostCells = 64.0f;  // per axis: a larger box is kept apart
+}  // namespace
+
+bool ScreenBuckets::cells_of(float x0, float y0, float x1, float y1, CellRange& r) {
+  const float fx0 = std::floor(x0 / kCellPx), fy0 = std::floor(y0 / kCellPx);
+  const float fx1 = std::floor(x1 / kCellPx), fy1 = std::floor(y1 / kCellPx);
+  // Written so that NaN fails: a box not finite, or spanning many cells, is not in cells.
+  if (!(fx1 >= fx0 && fy1 >= fy0 && fx1 - fx0 < kMostCells && fy1 - fy0 < kMostCells && std::abs(fx0) < 1e6f &&
+        std::abs(fy0) < 1e6f))
+    return false;
+  r = {static_cast<int>(fx0), static_cast<int>(fy0), static_cast<int>(fx1), static_cast<int>(fy1)};
+  return true;
 }
 
-void LabelPlacer::avoid_box(float x0, float y0, float x1, float y1) { avoided_.push_back({x0, y0, x1, y1}); }
+void ScreenBuckets::add(int index, float x0, float y0, float x1, float y1) {
+  count_ = std::max(count_, index + 1);
+  CellRange r;
+  if (!cells_of(x0, y0, x1, y1, r)) {
+    apart_.push_back(index);
+    return;
+  }
+  for (int cy = r.y0; cy <= r.y1; ++cy)
+    for (int cx = r.x0; cx <= r.x1; ++cx) cells_[key(cx, cy)].push_back(index);
+}
+
+void LabelPlacer::avoid_disc(float cx, float cy, float radius_px) {
+  avoid_box(cx - radius_px, cy - radius_px, cx + radius_px, cy + radius_px);
+}
+
+void LabelPlacer::avoid_box(float x0, float y0, float x1, float y1) {
+  avoided_cells_.add(static_cast<int>(avoided_.size()), x0, y0, x1, y1);
+  avoided_.push_back({x0, y0, x1, y1});
+}
+
+void LabelPlacer::avoid_segment(const AvoidSegment& s) {
+  // Its box widened by its half width and a pixel: every box it crosses meets that one.
+  const float w = s.half_width_px + 1.0f;
+  segment_cells_.add(static_cast<int>(segments_.size()), std::min(s.ax, s.bx) - w, std::min(s.ay, s.by) - w,
+                     std::max(s.ax, s.bx) + w, std::max(s.ay, s.by) + w);
+  segments_.push_back(s);
+}
 
 void LabelPlacer::keep_within(float x0, float y0, float x1, float y1) {
   bounded_ = true;
@@ -70,9 +104,19 @@ bool LabelPlacer::inside(const LabelBox& box) const {
   return !bounded_ || (box.y0 >= bounds_.y0 && box.y1 <= bounds_.y1);
 }
 
+bool LabelPlacer::free_of_placed(const LabelBox& box) const {
+  return !placed_cells_.any(box.x0, box.y0, box.x1, box.y1,
+                            [&](int k) { return box.overlaps(placed_[static_cast<std::size_t>(k)]); });
+}
+
+// The same answers as testing every label, area and arrow: only those whose cells meet the
+// box's can meet it.
 bool LabelPlacer::free(const LabelBox& box) const {
-  return free_of(placed_, box) && free_of(avoided_, box) &&
-         std::none_of(segments_.begin(), segments_.end(), [&box](const AvoidSegment& s) { return crosses(s, box); });
+  return free_of_placed(box) && !avoided_cells_.any(box.x0, box.y0, box.x1, box.y1, [&](int k) {
+    return box.overlaps(avoided_[static_cast<std::size_t>(k)]);
+  }) && !segment_cells_.any(box.x0, box.y0, box.x1, box.y1, [&](int k) {
+    return crosses(segments_[static_cast<std::size_t>(k)], box);
+  });
 }
 
 LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKind kind, int near_moves) {
@@ -111,8 +155,9 @@ LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKi
   }
   if (!found) {
     box = shifted(wanted, (near_moves + 1) * step);
-    while (!free_of(placed_, box)) box = shifted(box, step);
+    while (!free_of_placed(box)) box = shifted(box, step);
   }
+  placed_cells_.add(static_cast<int>(placed_.size()), box.x0, box.y0, box.x1, box.y1);
   placed_.push_back(box);
   return box;
 }

@@ -5,6 +5,8 @@
 // robot do not cover each other either. What a label must not cover besides other labels (the
 // agents' discs, the force arrows, the outcome banner) is registered first with `avoid`, and
 // `keep_within` keeps boxes inside the viewport. No ImGui here, so it is unit-tested headless.
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace sfgm::studio {
@@ -24,13 +26,53 @@ struct AvoidSegment {
   float ax = 0, ay = 0, bx = 0, by = 0, half_width_px = 1;
 };
 
+// Which of a list of screen boxes may meet an area: each is kept in the 64 px cells its box
+// covers, so a test looks at the few near the area, not at every label of a crowd of 400. A
+// box too large or not finite is kept apart and looked at by every test.
+class ScreenBuckets {
+ public:
+  void add(int index, float x0, float y0, float x1, float y1);
+  // Whether test(index) holds for a box whose cells meet those of the area (each at least once).
+  template <class Test>
+  bool any(float x0, float y0, float x1, float y1, Test&& test) const {
+    for (int index : apart_)
+      if (test(index)) return true;
+    CellRange r;
+    if (!cells_of(x0, y0, x1, y1, r)) {
+      for (int index = 0; index < count_; ++index)
+        if (test(index)) return true;
+      return false;
+    }
+    for (int cy = r.y0; cy <= r.y1; ++cy)
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        const auto it = cells_.find(key(cx, cy));
+        if (it == cells_.end()) continue;
+        for (int index : it->second)
+          if (test(index)) return true;
+      }
+    return false;
+  }
+
+ private:
+  struct CellRange {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
+  static bool cells_of(float x0, float y0, float x1, float y1, CellRange& r);
+  static std::int64_t key(int cx, int cy) {
+    return static_cast<std::int64_t>(cx) * (std::int64_t{1} << 32) + static_cast<std::int64_t>(cy);
+  }
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::vector<int> apart_;
+  int count_ = 0;
+};
+
 class LabelPlacer {
  public:
   // Screen areas no label may cover: an agent's disc (by its bounding square), a box (a banner),
   // a segment (an arrow). Registered before the labels are placed.
   void avoid_disc(float cx, float cy, float radius_px);
   void avoid_box(float x0, float y0, float x1, float y1);
-  void avoid_segment(const AvoidSegment& s) { segments_.push_back(s); }
+  void avoid_segment(const AvoidSegment& s);
   // Boxes are kept inside this rectangle where they fit (shifted in x; rows outside it are
   // taken only when no row inside is free).
   void keep_within(float x0, float y0, float x1, float y1);
@@ -45,9 +87,11 @@ class LabelPlacer {
  private:
   bool free(const LabelBox& box) const;
   bool inside(const LabelBox& box) const;
+  bool free_of_placed(const LabelBox& box) const;
   std::vector<LabelBox> placed_;
   std::vector<LabelBox> avoided_;
   std::vector<AvoidSegment> segments_;
+  ScreenBuckets placed_cells_, avoided_cells_, segment_cells_;
   bool bounded_ = false;
   LabelBox bounds_;
 };

@@ -151,6 +151,18 @@ TEST(Cli, BenchPeopleSweepTableHasAHeaderPerColumn) {
   EXPECT_EQ(row.substr(0, 7), "     30") << row;
 }
 
+// --save-plazas writes the sweep's plaza as a scenario that loads with every check.
+TEST(Cli, BenchPeopleSweepSavesItsPlazas) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sfgm-cli-plazas-" + std::to_string(::getpid()));
+  const Result r = run("bench --json --seconds 0.02 --people-sweep 40 --save-plazas " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const Result v = run("validate " + (dir / "plaza_40.json").string());
+  EXPECT_EQ(v.exit_code, 0) << v.out;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "plaza_40.json"));
+  EXPECT_EQ(j.at("people").size(), 40u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, BenchProfileSharesCoverTheDecision) {
   const Result r = run("bench --json --profile --seconds 0.1 " + scenario("test_indoor"));
   ASSERT_EQ(r.exit_code, 0) << r.out;

@@ -3,6 +3,9 @@
 // never ends up over another box.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <vector>
+
 #include "app/studio/label_placer.hpp"
 
 namespace sfgm::studio {
@@ -78,6 +81,41 @@ TEST(LabelPlacer, KeptWithinTheViewport) {
   // A banner avoided at the top: a label wanted there goes under it.
   placer.avoid_box(100, 20, 300, 50);
   EXPECT_GE(placer.place(150, 25, 40, 14).y0, 50);
+}
+
+// A crowd of 400 labels among 400 discs, some far off screen and one huge box: the placer (which
+// looks only at what is near a box) keeps a label where it is wanted exactly when that spot
+// covers no label placed before and no disc, and never overlaps an earlier label.
+TEST(LabelPlacer, ACrowdOfLabelsIsPlacedAsByTestingEveryBox) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> x(-300.0f, 1600.0f), y(-200.0f, 900.0f), w(20.0f, 90.0f);
+  LabelPlacer placer;
+  std::vector<LabelBox> discs;
+  for (int k = 0; k < 400; ++k) {
+    const float cx = x(rng), cy = y(rng), r = 4.0f + 0.05f * w(rng);
+    placer.avoid_disc(cx, cy, r);
+    discs.push_back({cx - r, cy - r, cx + r, cy + r});
+  }
+  placer.avoid_box(5000.0f, 5000.0f, 15000.0f, 15000.0f);  // far larger than the cells: kept apart
+  std::size_t kept = 0;
+  for (int k = 0; k < 400; ++k) {
+    const LabelBox wanted{x(rng), y(rng), 0, 0};
+    const float width = w(rng);
+    const LabelBox want{wanted.x0, wanted.y0, wanted.x0 + width, wanted.y0 + 14.0f};
+    bool free = true;
+    for (const LabelBox& p : placer.placed()) free = free && !want.overlaps(p);
+    for (const LabelBox& d : discs) free = free && !want.overlaps(d);
+    const LabelBox got = placer.place(want.x0, want.y0, width, 14.0f);
+    if (free) {
+      EXPECT_FLOAT_EQ(got.y0, want.y0) << k;
+      ++kept;
+    } else {
+      EXPECT_NE(got.y0, want.y0) << k;
+    }
+    EXPECT_FALSE(overlaps_any_before(placer, placer.placed().size() - 1)) << k;
+  }
+  EXPECT_GT(kept, 100u);
+  EXPECT_LT(kept, 400u);
 }
 
 }  // namespace
