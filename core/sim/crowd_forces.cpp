@@ -52,13 +52,22 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
     // The others within reach, before and after i in two loops: no branch on j == i. Those
     // out of reach have a factor of exactly 1 (crowd_neighbours.hpp).
-    double gap_m = std::numeric_limits<double>::infinity();
-    for (const CrowdNeighbours::Lower& low : now.near.lower(i))
-      gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(low.index)], model_));
-    for (int j : now.near.upper(i))
-      gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(j)], model_));
-    // headway_factor's expression on the smallest gap (off everyone's line: infinity, 1).
-    headway = std::min(headway, std::clamp(gap_m / (v0 * model_.headway_time_s), model_.headway_floor, 1.0));
+    if (now.near.lists_everyone()) {
+      // A small crowd (the paper's scenarios): few on anyone's line, a branch predicted well.
+      for (const CrowdNeighbours::Lower& low : now.near.lower(i))
+        headway = std::min(headway,
+                           headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(low.index)], model_));
+      for (int j : now.near.upper(i))
+        headway = std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(j)], model_));
+    } else {
+      double gap_m = std::numeric_limits<double>::infinity();
+      for (const CrowdNeighbours::Lower& low : now.near.lower(i))
+        gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(low.index)], model_));
+      for (int j : now.near.upper(i))
+        gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(j)], model_));
+      // headway_factor's expression on the smallest gap (off everyone's line: infinity, 1).
+      headway = std::min(headway, std::clamp(gap_m / (v0 * model_.headway_time_s), model_.headway_floor, 1.0));
+    }
     if (spec.reacts_to_robot) {  // an impassive walker (format 3) does not slow for them
       headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
       headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));

@@ -56,6 +56,8 @@ class CrowdNeighbours {
   // The slot of (i, upper(i)[k]) is upper_slot(i) + k; slots run from 0 to pair_count().
   int upper_slot(std::size_t i) const { return upper_begin_[i]; }
   std::size_t pair_count() const { return upper_.size(); }
+  // The lists hold everyone with everyone (a small crowd, all_pairs, a state not finite).
+  bool lists_everyone() const { return listing_all_; }
 
   // The test each listed pair passed (symmetric in i and j; true for every pair any of the
   // terms can act on), on the last build's snapshot if it used the grid (more than 24 people,
