@@ -69,7 +69,8 @@ struct Trajectory {
   std::vector<double> route_end_s;     // Crowd::route_end_time_s per person when it ended
 };
 
-// FNV-1a over every number of every frame, bit for bit: the determinism check.
+// FNV-1a's step over 64-bit words of every number of every frame (two LRF ranges a word), bit
+// for bit: the determinism check (core/sim/trajectory.cpp says why words, not bytes).
 std::uint64_t trajectory_hash(const Trajectory& t);
 
 }  // namespace sfgm

@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x0463ef6938a10788ull, 0x549ed92497c012b3ull}},
-    {"test_narrow", {0xb9a747df78fe3248ull, 0x0199ae56830e76c9ull}},
-    {"test_outdoor", {0x68a920d90cd90110ull, 0x69fc52d61591320bull}},
-    {"train_indoor", {0xc8a8f09bb18709cdull, 0x6622347c1ab33ad2ull}},
-    {"train_narrow", {0x558793669b4ddfe3ull, 0xf7bd542cd88237f2ull}},
-    {"train_outdoor", {0xa5e10244a125acf3ull, 0xe6628b8af9964eb8ull}},
+    {"test_indoor", {0x9720d69e96fe30ecull, 0xae8f3c0750a11c40ull}},
+    {"test_narrow", {0x64249e48043d5445ull, 0xb400fb5993f962acull}},
+    {"test_outdoor", {0xefe3eed3e409087cull, 0x1b3224faddd31587ull}},
+    {"train_indoor", {0x36c61ad7bd6c5f29ull, 0x4292a1e40c0088fcull}},
+    {"train_narrow", {0x3b987969d8f4dadfull, 0xb77e77716e298edcull}},
+    {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x513e57dc5e4bbe36ull}},
     // END GOLDEN
 };
 
