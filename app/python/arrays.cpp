@@ -8,31 +8,50 @@ namespace sfgm::py {
 
 namespace pyb = pybind11;
 
-pyb::dict ObsArrays::as_dict(const std::vector<ObsField>& fields) const {
-  pyb::dict d;
-  for (std::size_t f = 0; f < fields.size(); ++f) d[pyb::str(fields[f].name)] = arrays[f];
-  return d;
+namespace {
+
+pyb::dtype dtype_of(ObsType t) {
+  switch (t) {
+    case ObsType::int64:
+      return pyb::dtype::of<std::int64_t>();
+    case ObsType::float32:
+      return pyb::dtype::of<float>();
+    case ObsType::float64:
+      break;
+  }
+  return pyb::dtype::of<double>();
 }
 
-ObsArrays make_obs_arrays(const std::vector<ObsField>& fields, std::optional<std::size_t> rows) {
-  ObsArrays out;
+pyb::array new_array(const pyb::dtype& dtype, int ndim, pyb::ssize_t* shape) {
+  const auto& api = pyb::detail::npy_api::get();
+  // PyArray_NewFromDescr steals a reference to the dtype.
+  PyObject* a =
+      api.PyArray_NewFromDescr_(api.PyArray_Type_, dtype.inc_ref().ptr(), ndim, shape, nullptr, nullptr, 0, nullptr);
+  if (!a) throw pyb::error_already_set();
+  return pyb::reinterpret_steal<pyb::array>(a);
+}
+
+}  // namespace
+
+pyb::array new_vector(const pyb::dtype& dtype, pyb::ssize_t n) { return new_array(dtype, 1, &n); }
+
+ObsArrayMaker::ObsArrayMaker(const std::vector<ObsField>& fields, std::optional<std::size_t> rows) : rows_(rows) {
   for (const ObsField& f : fields) {
-    std::vector<pyb::ssize_t> shape;
-    if (rows) shape.push_back(static_cast<pyb::ssize_t>(*rows));
-    shape.push_back(f.length);
-    pyb::array a;
-    switch (f.type) {
-      case ObsType::int64:
-        a = pyb::array_t<std::int64_t>(shape);
-        break;
-      case ObsType::float32:
-        a = pyb::array_t<float>(shape);
-        break;
-      case ObsType::float64:
-        a = pyb::array_t<double>(shape);
-        break;
-    }
-    out.buffers.fields.push_back(a.mutable_data());
+    dtypes_.push_back(dtype_of(f.type));
+    keys_.emplace_back(f.name);
+    lengths_.push_back(f.length);
+  }
+}
+
+ObsArrays ObsArrayMaker::make() const {
+  ObsArrays out;
+  out.arrays.reserve(dtypes_.size());
+  out.buffers.fields.reserve(dtypes_.size());
+  for (std::size_t f = 0; f < dtypes_.size(); ++f) {
+    pyb::ssize_t shape[2] = {static_cast<pyb::ssize_t>(rows_.value_or(0)), lengths_[f]};
+    pyb::array a = rows_ ? new_array(dtypes_[f], 2, shape) : new_array(dtypes_[f], 1, shape + 1);
+    out.buffers.fields.push_back(pyb::detail::array_proxy(a.ptr())->data);
+    if (PyDict_SetItem(out.dict.ptr(), keys_[f].ptr(), a.ptr()) != 0) throw pyb::error_already_set();
     out.arrays.push_back(std::move(a));
   }
   return out;

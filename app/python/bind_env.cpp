@@ -14,7 +14,25 @@ namespace {
 
 namespace pyb = pybind11;
 
-pyb::tuple vec(const Vec2& v) { return pyb::make_tuple(v.x(), v.y()); }
+// The info dicts are built with Python's C API: a step makes some 40 objects (its terms and
+// forces), and pybind11's item accessors cost several times PyDict_SetItem each.
+PyObject* checked(PyObject* o) {
+  if (!o) throw pyb::error_already_set();
+  return o;
+}
+
+// d[key] = value, the reference to value taken over.
+void put(const pyb::dict& d, const pyb::str& key, PyObject* value) {
+  const int failed = PyDict_SetItem(d.ptr(), key.ptr(), checked(value));
+  Py_DECREF(value);
+  if (failed) throw pyb::error_already_set();
+}
+
+PyObject* xy(const Vec2& v) {
+  const pyb::object x = pyb::reinterpret_steal<pyb::object>(checked(PyFloat_FromDouble(v.x())));
+  const pyb::object y = pyb::reinterpret_steal<pyb::object>(checked(PyFloat_FromDouble(v.y())));
+  return PyTuple_Pack(2, x.ptr(), y.ptr());
+}
 
 // The info dict's keys and status names, made once per env: a step then builds its dicts
 // without making a string.
@@ -39,7 +57,7 @@ pyb::dict reward_terms(const InfoKeys& k, const RewardTerms& r) {
   pyb::dict d;
   const double values[] = {r.r_theta, r.r_kappa, r.r_h,           r.r_partner, r.r_success,
                            r.r_turn,  r.r_lag,   r.paper_total(), r.total()};
-  for (std::size_t i = 0; i < k.reward_names.size(); ++i) d[k.reward_names[i]] = pyb::float_(values[i]);
+  for (std::size_t i = 0; i < k.reward_names.size(); ++i) put(d, k.reward_names[i], PyFloat_FromDouble(values[i]));
   return d;
 }
 
@@ -48,7 +66,7 @@ pyb::dict force_terms(const InfoKeys& k, const ForceBreakdown& f) {
   pyb::dict d;
   const Vec2* values[] = {&f.F_g,     &f.F_kappa, &f.F_h,     &f.F_nav,  &f.F_rho,
                           &f.F_alpha, &f.F_beta,  &f.F_coord, &f.F_guide};
-  for (std::size_t i = 0; i < k.force_names.size(); ++i) d[k.force_names[i]] = vec(*values[i]);
+  for (std::size_t i = 0; i < k.force_names.size(); ++i) put(d, k.force_names[i], xy(*values[i]));
   return d;
 }
 
@@ -56,7 +74,8 @@ class PyEpisode {
  public:
   PyEpisode(const pyb::object& scenario, const std::string& lrf, std::optional<int> max_steps, bool record)
       : episode_(scenario_from(scenario), lrf_from(lrf), max_steps, record),
-        fields_(observation_fields(episode_.beam_count(), episode_.max_range_m())) {}
+        fields_(observation_fields(episode_.beam_count(), episode_.max_range_m())),
+        arrays_(fields_, std::nullopt) {}
 
   pyb::tuple reset(std::optional<std::uint64_t> seed) {
     {
@@ -76,7 +95,13 @@ class PyEpisode {
       frame = &episode_.step(levels);
     }
     const StepEnd end = episode_.end();
-    return pyb::make_tuple(observation(), frame->reward.total(), end.terminated, end.truncated, info(frame));
+    pyb::tuple out(5);
+    PyTuple_SET_ITEM(out.ptr(), 0, observation().release().ptr());
+    PyTuple_SET_ITEM(out.ptr(), 1, checked(PyFloat_FromDouble(frame->reward.total())));
+    PyTuple_SET_ITEM(out.ptr(), 2, pyb::bool_(end.terminated).release().ptr());
+    PyTuple_SET_ITEM(out.ptr(), 3, pyb::bool_(end.truncated).release().ptr());
+    PyTuple_SET_ITEM(out.ptr(), 4, info(frame).release().ptr());
+    return out;
   }
 
   pyb::list fields() const {
@@ -93,30 +118,32 @@ class PyEpisode {
 
  private:
   pyb::dict observation() const {
-    const ObsArrays a = make_obs_arrays(fields_, std::nullopt);
+    const ObsArrays a = arrays_.make();
     fill_observation(episode_.episode().observation(), a.buffers);
-    return a.as_dict(fields_);
+    return a.dict;
   }
 
   // The step's terms (none after a reset) and, once the episode is over, its trajectory_hash.
   pyb::dict info(const Frame* frame) const {
     const Episode& e = episode_.episode();
     pyb::dict d;
-    d[keys_.status] = keys_.status_names[static_cast<std::size_t>(e.status())];
-    d[keys_.decisions] = pyb::int_(e.decisions());
-    d[keys_.time_s] = pyb::float_(e.world().time_s());
-    d[keys_.seed] = pyb::int_(episode_.seed());
+    put(d, keys_.status, keys_.status_names[static_cast<std::size_t>(e.status())].inc_ref().ptr());
+    put(d, keys_.decisions, PyLong_FromLong(e.decisions()));
+    put(d, keys_.time_s, PyFloat_FromDouble(e.world().time_s()));
+    put(d, keys_.seed, PyLong_FromUnsignedLongLong(episode_.seed()));
     if (frame) {
-      d[keys_.reward_terms] = reward_terms(keys_, frame->reward);
-      d[keys_.forces] = force_terms(keys_, frame->forces);
+      put(d, keys_.reward_terms, reward_terms(keys_, frame->reward).release().ptr());
+      put(d, keys_.forces, force_terms(keys_, frame->forces).release().ptr());
     }
     if (episode_.over())
-      if (const std::optional<std::uint64_t> h = episode_.hash()) d[keys_.trajectory_hash] = pyb::int_(*h);
+      if (const std::optional<std::uint64_t> h = episode_.hash())
+        put(d, keys_.trajectory_hash, PyLong_FromUnsignedLongLong(*h));
     return d;
   }
 
   GuideEpisode episode_;
   std::vector<ObsField> fields_;
+  ObsArrayMaker arrays_;
   InfoKeys keys_;
 };
 

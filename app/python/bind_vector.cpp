@@ -16,21 +16,22 @@ class PyVector {
  public:
   PyVector(const pyb::list& scenarios, int n, std::uint64_t seed, int threads, const std::string& lrf,
            std::optional<int> max_steps, bool record)
-      : episodes_(load(scenarios), n, seed, threads, lrf_from(lrf), max_steps, record) {}
+      : episodes_(load(scenarios), n, seed, threads, lrf_from(lrf), max_steps, record),
+        arrays_(episodes_.fields(), rows()) {}
 
   pyb::dict reset(std::optional<std::uint64_t> seed) {
-    const ObsArrays obs = make_obs_arrays(episodes_.fields(), rows());
+    const ObsArrays obs = arrays_.make();
     {
       pyb::gil_scoped_release release;
       episodes_.reset(seed, obs.buffers);
     }
-    return obs.as_dict(episodes_.fields());
+    return obs.dict;
   }
 
   pyb::tuple step(const pyb::object& actions) {
     const std::vector<int> levels = levels_from(actions, rows());
-    const ObsArrays obs = make_obs_arrays(episodes_.fields(), rows());
-    const ObsArrays final_obs = make_obs_arrays(episodes_.fields(), rows());
+    const ObsArrays obs = arrays_.make();
+    const ObsArrays final_obs = arrays_.make();
     pyb::array_t<double> reward(rows());
     pyb::array_t<bool> terminated(rows()), truncated(rows()), ended(rows());
     pyb::array_t<std::int32_t> status(rows());
@@ -49,12 +50,12 @@ class PyVector {
       episodes_.step(levels.data(), out);
     }
     pyb::dict info;
-    info["final_observation"] = final_obs.as_dict(episodes_.fields());
+    info["final_observation"] = final_obs.dict;
     info["_final_observation"] = ended;
     info["status"] = status;
     info["trajectory_hash"] = final_hash;
     info["seed"] = final_seed;
-    return pyb::make_tuple(obs.as_dict(episodes_.fields()), reward, terminated, truncated, info);
+    return pyb::make_tuple(obs.dict, reward, terminated, truncated, info);
   }
 
   int size() const { return episodes_.size(); }
@@ -68,6 +69,7 @@ class PyVector {
   }
   std::size_t rows() const { return static_cast<std::size_t>(episodes_.size()); }
   VectorEpisodes episodes_;
+  ObsArrayMaker arrays_;
 };
 
 }  // namespace

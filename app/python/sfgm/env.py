@@ -12,8 +12,8 @@ class GuideEnv:
     lrf: "analytic" (default) or "box2d", the LRF scan (as `sfgm run --lrf-reference`).
     max_steps: decisions after which an episode is truncated (None: the scenario's time limit).
     record: keep every frame, as `sfgm run` does, for info["trajectory_hash"] (default). False
-        skips the recording and the hash (FNV-1a over every frame's LRF ranges, most of the cost
-        of a step beyond the simulation): the same episodes, no trajectory_hash.
+        skips the recording and the hash (the cost of a step beyond the simulation, some 5 %):
+        the same episodes, no trajectory_hash.
 
     action: 12 integer levels 1..25 in parameter_names() order (Table II); mid_levels() is the
         fixed-parameter default of `sfgm run`.
@@ -32,6 +32,8 @@ class GuideEnv:
         self.action_space = spaces.action_space()
         self.max_steps = max_steps
         self.spec = None
+        # The extension's step itself, not a Python method calling it: one call less per step.
+        self.step = self._episode.step
 
     @property
     def scenario_name(self):
