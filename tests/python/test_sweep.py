@@ -126,3 +126,14 @@ def test_a_bad_scenario_in_a_command_raises(tmp_path):
         sfgm.evaluate(bad, out=tmp_path / "r", policy=POLICY, trials=1)
     with pytest.raises(ValueError, match="--trials"):
         sfgm.evaluate(scenario("test_narrow.json"), out=tmp_path / "r", policy=POLICY, trials=0)
+
+
+def test_guided_batches_cover_every_trial_once_large_first():
+    from sfgm import sweep as module
+    spans = module.batch_spans(840, 2)
+    assert spans[0] == (0, 210) and spans[-1][1] == 840  # a quarter first: 1/(2 x workers)
+    assert all(a[1] == b[0] for a, b in zip(spans, spans[1:]))  # contiguous, no trial twice
+    sizes = [e - b for b, e in spans]
+    assert sizes == sorted(sizes, reverse=True) and min(sizes[:-1]) == 14  # down to 840 / 64
+    assert module.batch_spans(10, 2, batch=4) == [(0, 4), (4, 8), (8, 10)]
+    assert module.batch_spans(3, 8) == [(0, 1), (1, 2), (2, 3)]

@@ -128,12 +128,18 @@ def publish(path, data):
 
 
 def relax_malloc_trim():
-    """Undo the nanny's MALLOC_TRIM_THRESHOLD_=65536 (Dask's default for worker processes) in
-    this process: with it glibc hands memory back after nearly every episode, and the trials run
-    about 1.7x slower (measured: `sfgm evaluate` 8.6 s against 5.2 s with the default)."""
+    """Undo, in this process, the MALLOC_TRIM_THRESHOLD_=65536 that Dask's nanny gives worker
+    processes (connect() drops it for a LocalCluster; a dask-worker started by hand still has it).
+    With it glibc hands memory back after nearly every episode: `sfgm evaluate` runs 1.7x slower.
+    Setting any threshold (the variable, or mallopt) also freezes glibc's mmap threshold at
+    128 kB, so every larger block of a trial is a fresh mmap: +12 % CPU (measured on `sfgm
+    evaluate --threads 1`, 30 validation scenarios x 4 methods x 3 trials). Both are set here to
+    the values glibc's own adjustment reaches: trim at 64 MiB, mmap above 32 MiB."""
     if os.environ.get("MALLOC_TRIM_THRESHOLD_") and not getattr(relax_malloc_trim, "done", False):
         import ctypes
-        ctypes.CDLL("libc.so.6").mallopt(-1, 64 << 20)  # M_TRIM_THRESHOLD: 64 MiB
+        libc = ctypes.CDLL("libc.so.6")
+        libc.mallopt(-1, 64 << 20)  # M_TRIM_THRESHOLD
+        libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD
         relax_malloc_trim.done = True
 
 
@@ -155,6 +161,13 @@ class Plans:
                     ["evaluate", *local, "--out", os.path.join(tmp, "out"), "--threads", "1"])
             cls.key = key
         return cls.plan
+
+
+def plan_task(args, inputs, key):
+    """Plans `sfgm evaluate ARGS` on this worker ahead of its batches (sent to each worker as the
+    sweep starts, while the client plans too): the import of the package and the parsing of the
+    inputs are then not in the trials' time. Returns the number of trials."""
+    return Plans.get(args, inputs, key).size
 
 
 def evaluate_task(args, inputs, key, begin, end):
@@ -246,9 +259,10 @@ def run_tasks(client, store, tasks, what):
     results = {key: store.load(key) for key, *_ in tasks if store.has(key)}
     progress = Progress(what, len(tasks), len(results))
     futures, run = {}, uuid.uuid4().hex[:8]  # a key of this run: a failed run's futures are not reused
-    for key, fn, *args in tasks:
-        if key not in results:
-            futures[client.submit(fn, *args, key="sfgm-%s-%s-%s" % (what, key, run), pure=False)] = key
+    for rank, (key, fn, *args) in enumerate(tasks):
+        if key not in results:  # in the order given (the priority), which Dask does not keep by itself
+            futures[client.submit(fn, *args, key="sfgm-%s-%s-%s" % (what, key, run), pure=False,
+                                  priority=len(tasks) - rank)] = key
     try:
         for future in as_completed(list(futures)):
             key = futures[future]
@@ -278,20 +292,41 @@ def sweep_evaluate(client, args, own, workers):
         raise SystemExit("sweep evaluate: --out DIR is required")
     inputs = collect_inputs(args, out)
     shared = client.scatter([inputs], broadcast=True)[0]  # one future: its key is no path
+    # The workers plan (import the package, parse the inputs) while the client plans.
+    plan_key = hashlib.sha256(json.dumps({"command": ["evaluate"] + args, "inputs": digest(inputs)}).encode()).hexdigest()
+    run = uuid.uuid4().hex[:8]
+    planned = [client.submit(plan_task, args, shared, plan_key, key="sfgm-plan-%s-%s" % (run, w), workers=[w],
+                             pure=False) for w in client.scheduler_info().get("workers", {})]
 
     def runner(n):
-        batch = own.batch or max(1, -(-n // (8 * workers)))  # about 8 tasks per worker
-        spans = [(b, min(n, b + batch)) for b in range(0, n, batch)]
-        manifest = {"command": ["evaluate"] + args, "inputs": digest(inputs), "trials": n, "batch": batch}
+        spans = batch_spans(n, workers, own.batch)
+        manifest = {"command": ["evaluate"] + args, "inputs": digest(inputs), "trials": n,
+                    "batch": own.batch or "guided"}
         store = Store(out.rstrip("/") + ".sweep", manifest)
-        key = hashlib.sha256(json.dumps(manifest).encode()).hexdigest()
-        tasks = [("%06d-%06d" % span, evaluate_task, args, shared, key, span[0], span[1]) for span in spans]
+        tasks = [("%06d-%06d" % span, evaluate_task, args, shared, plan_key, span[0], span[1]) for span in spans]
         results = run_tasks(client, store, tasks, "batches")
         runner.store = store
         return [results["%06d-%06d" % span] for span in spans]
 
     _sfgm._evaluate_with(["evaluate", *args], runner)
+    client.gather(planned)  # a worker that could not plan has said so in its batches already
     runner.store.remove()
+
+
+def batch_spans(n, workers, batch=None):
+    """[begin, end) of each task's trials. With --batch K, K each. Otherwise guided: each task
+    takes 1/(2 x workers) of the trials still unassigned, down to 1/(32 x workers) of them all:
+    large tasks first (few round trips), small ones last, so the workers finish together (a
+    worker that draws slow trials gets fewer of the small tasks)."""
+    if batch:
+        return [(b, min(n, b + batch)) for b in range(0, n, batch)]
+    smallest = max(1, -(-n // (32 * workers)))
+    spans, begin = [], 0
+    while begin < n:
+        size = max(smallest, -(-(n - begin) // (2 * workers)))
+        spans.append((begin, min(n, begin + size)))
+        begin += size
+    return spans
 
 
 def digest(inputs):
@@ -350,6 +385,10 @@ def connect(own):
     # The workers' statistical profiler samples every thread 100 times a second: CPU the trials
     # need, for a dashboard nobody reads here.
     dask.config.set({"distributed.worker.profile.enabled": False})
+    # Nor the nanny's MALLOC_TRIM_THRESHOLD_ (relax_malloc_trim says why), for the workers it spawns.
+    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+    dask.config.set({"distributed.nanny.pre-spawn-environ": environ})
     if own.scheduler:
         client = Client(own.scheduler)
         return client, max(1, len(client.scheduler_info().get("workers", {})))
