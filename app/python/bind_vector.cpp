@@ -32,29 +32,31 @@ class PyVector {
     const std::vector<int> levels = levels_from(actions, rows());
     const ObsArrays obs = arrays_.make();
     const ObsArrays final_obs = arrays_.make();
-    pyb::array_t<double> reward(rows());
-    pyb::array_t<bool> terminated(rows()), truncated(rows()), ended(rows());
-    pyb::array_t<std::int32_t> status(rows());
-    pyb::array_t<std::uint64_t> final_hash(rows()), final_seed(rows());
+    const auto n = static_cast<pyb::ssize_t>(rows());
+    const pyb::array reward = new_vector(types_.float64, n), terminated = new_vector(types_.boolean, n),
+                     truncated = new_vector(types_.boolean, n), ended = new_vector(types_.boolean, n),
+                     status = new_vector(types_.int32, n), final_hash = new_vector(types_.uint64, n),
+                     final_seed = new_vector(types_.uint64, n);
+    const auto data = [](const pyb::array& a) { return pyb::detail::array_proxy(a.ptr())->data; };
     BatchBuffers out{obs.buffers,
                      final_obs.buffers,
-                     reward.mutable_data(),
-                     terminated.mutable_data(),
-                     truncated.mutable_data(),
-                     ended.mutable_data(),
-                     status.mutable_data(),
-                     final_hash.mutable_data(),
-                     final_seed.mutable_data()};
+                     reinterpret_cast<double*>(data(reward)),
+                     reinterpret_cast<bool*>(data(terminated)),
+                     reinterpret_cast<bool*>(data(truncated)),
+                     reinterpret_cast<bool*>(data(ended)),
+                     reinterpret_cast<std::int32_t*>(data(status)),
+                     reinterpret_cast<std::uint64_t*>(data(final_hash)),
+                     reinterpret_cast<std::uint64_t*>(data(final_seed))};
     {
       pyb::gil_scoped_release release;
       episodes_.step(levels.data(), out);
     }
     pyb::dict info;
-    info["final_observation"] = final_obs.dict;
-    info["_final_observation"] = ended;
-    info["status"] = status;
-    info["trajectory_hash"] = final_hash;
-    info["seed"] = final_seed;
+    info[keys_.final_observation] = final_obs.dict;
+    info[keys_.final_mask] = ended;
+    info[keys_.status] = status;
+    info[keys_.trajectory_hash] = final_hash;
+    info[keys_.seed] = final_seed;
     return pyb::make_tuple(obs.dict, reward, terminated, truncated, info);
   }
 
@@ -70,6 +72,15 @@ class PyVector {
   std::size_t rows() const { return static_cast<std::size_t>(episodes_.size()); }
   VectorEpisodes episodes_;
   ObsArrayMaker arrays_;
+  // Made once: each step makes seven arrays of these and an info dict of these keys.
+  struct {
+    pyb::dtype float64 = pyb::dtype::of<double>(), boolean = pyb::dtype::of<bool>(),
+               int32 = pyb::dtype::of<std::int32_t>(), uint64 = pyb::dtype::of<std::uint64_t>();
+  } types_;
+  struct {
+    pyb::str final_observation{"final_observation"}, final_mask{"_final_observation"}, status{"status"},
+        trajectory_hash{"trajectory_hash"}, seed{"seed"};
+  } keys_;
 };
 
 }  // namespace
