@@ -10,7 +10,9 @@ moves both sides alike). Not a test: the figures are read by people (docs/PYTHON
    against `sfgm bench` itself.
 2. VectorEnv of 4 episodes on 2 threads against 1 thread.
 3. python3 -m sfgm.sweep evaluate on a LocalCluster of 2 workers against
-   sfgm evaluate --threads 2, the same arguments, wall time (cluster start included).
+   sfgm evaluate --threads 2, the same arguments: the trials' time (each command's own) and the
+   wall time (the sweep's includes starting and stopping the cluster), on the 70 validation
+   scenarios x 4 methods x 3 trials, then x 10 trials (where the cluster's start matters less).
 """
 import argparse
 import json
@@ -126,15 +128,16 @@ def main():
     print(f"VectorEnv(4): 1 thread {v[1]:.0f} steps/s, 2 threads {v[2]:.0f} steps/s -> {v[2] / v[1]:.2f}x")
     folder = os.path.join(ROOT, "scenarios", "validation")
     scenarios = sorted(os.path.join(folder, f) for f in os.listdir(folder))[:(12 if a.quick else 70)]
-    trials = "2" if a.quick else "3"
-    args = scenarios + ["--policy", os.path.join(ROOT, "assets", "ql-sfgm.policy"), "--trials", trials, "--seed", "1"]
-    cli_s, cli_t, dask_s, dask_t, same = evaluate_times(args)
-    n = len(scenarios) * 4 * int(trials)
-    print(f"evaluate {n} trials ({len(scenarios)} validation scenarios x 4 methods x {trials}):")
-    print(f"  sfgm evaluate --threads 2: {cli_s:.1f} s wall, trials {cli_t:.1f} s ({n / cli_t:.1f} trials/s)")
-    print(f"  sfgm.sweep, 2 local workers: {dask_s:.1f} s wall (cluster start and stop included), trials "
-          f"{dask_t:.1f} s ({n / dask_t:.1f} trials/s) -> trials {100 * (dask_t / cli_t - 1):+.0f} %, "
-          f"wall {100 * (dask_s / cli_s - 1):+.0f} %; files identical: {same}")
+    for trials in (["2"] if a.quick else ["3", "10"]):
+        args = scenarios + ["--policy", os.path.join(ROOT, "assets", "ql-sfgm.policy"), "--trials", trials, "--seed",
+                            "1"]
+        cli_s, cli_t, dask_s, dask_t, same = evaluate_times(args)
+        n = len(scenarios) * 4 * int(trials)
+        print(f"evaluate {n} trials ({len(scenarios)} validation scenarios x 4 methods x {trials}):")
+        print(f"  sfgm evaluate --threads 2: {cli_s:.1f} s wall, trials {cli_t:.1f} s ({n / cli_t:.1f} trials/s)")
+        print(f"  sfgm.sweep, 2 local workers: {dask_s:.1f} s wall (cluster start and stop included), trials "
+              f"{dask_t:.1f} s ({n / dask_t:.1f} trials/s) -> trials {100 * (dask_t / cli_t - 1):+.0f} %, "
+              f"wall {100 * (dask_s / cli_s - 1):+.0f} %; files identical: {same}")
     print("load average after: %.1f %.1f %.1f" % os.getloadavg())
 
 

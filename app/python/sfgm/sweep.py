@@ -385,6 +385,11 @@ def connect(own):
     # The workers' statistical profiler samples every thread 100 times a second: CPU the trials
     # need, for a dashboard nobody reads here.
     dask.config.set({"distributed.worker.profile.enabled": False})
+    # Nor the health checks 50 times a second and the memory and system monitors: each process of
+    # the cluster (and there are five on a LocalCluster of two) spent 1-3 % of a core on them idle,
+    # half that with these intervals (measured with the cluster idle for 5 s).
+    dask.config.set({"distributed.admin.tick.interval": "200ms", "distributed.admin.system-monitor.interval": "2s",
+                     "distributed.worker.memory.monitor-interval": "1s"})
     # Nor the nanny's MALLOC_TRIM_THRESHOLD_ (relax_malloc_trim says why), for the workers it spawns.
     environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
     environ.pop("MALLOC_TRIM_THRESHOLD_", None)
