@@ -1,5 +1,7 @@
 #include "app/python/batch_pool.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 
 namespace sfgm::py {
@@ -13,24 +15,28 @@ void cpu_relax() {
 
 // Spins until ready(), for at most budget_us, then gives up (the caller then sleeps). The budget
 // adapts, as adaptive mutexes do: it grows by a quarter (up to kSpin) when the wait ended while
-// spinning, and falls to a quarter when it did not. On an idle machine the other side answers within microseconds and the
-// spin stays; on a loaded one, where the two threads share fewer cores than they are, spinning
-// would take the core the other side needs, and the budget falls to nothing (sleep at once).
-// No sched_yield: on a loaded machine it hands the core to another process for a whole slice.
+// spinning, and falls to a quarter when it did not. No sched_yield: on a loaded machine it hands
+// the core to another process for a whole time slice, far longer than a step.
 template <class Ready>
 bool spin_until(const Ready& ready, int& budget_us) {
-  const auto start = std::chrono::steady_clock::now();
-  const auto give_up = start + std::chrono::microseconds(budget_us);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(budget_us);
   for (unsigned i = 1;; ++i) {
     if (ready()) {
       budget_us = std::min(budget_us + budget_us / 4 + 1, static_cast<int>(BatchPool::kSpin.count()));
       return true;
     }
+    if (budget_us == 0) break;
     cpu_relax();
     if (i % 64 == 0 && std::chrono::steady_clock::now() > give_up) break;
   }
   budget_us /= 4;
   return false;
+}
+
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -49,7 +55,9 @@ BatchPool::~BatchPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void BatchPool::run_items(std::size_t t, std::exception_ptr& error) const {
+void BatchPool::run_items(std::size_t t, std::exception_ptr& error) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_us();
   for (std::size_t i = t; i < n_; i += count_) {
     try {
       (*fn_)(i);
@@ -57,6 +65,11 @@ void BatchPool::run_items(std::size_t t, std::exception_ptr& error) const {
       if (!error) error = std::current_exception();
     }
   }
+  // A thread that got less than 80 % of a core while it worked shares its cores with other
+  // processes: spinning would take the core its partner needs. Judged on 50 us of work or more.
+  const double wall_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall_start).count();
+  if (wall_us >= 50.0) crowded_.store(thread_cpu_us() - cpu_start < 0.8 * wall_us);
 }
 
 void BatchPool::work_loop(std::size_t t) {
@@ -65,6 +78,7 @@ void BatchPool::work_loop(std::size_t t) {
   int spin_us = static_cast<int>(kSpin.count());
   const auto published = [&] { return stopping_.load() || generation_.load() != seen; };
   for (;;) {
+    if (crowded_.load()) spin_us = 0;
     if (!spin_until(published, spin_us)) {
       std::unique_lock<std::mutex> lock(mutex_);
       // Counted before the check, and the caller reads it after publishing: one of the two sees
@@ -103,6 +117,7 @@ void BatchPool::run(std::size_t n, const std::function<void(std::size_t)>& fn) {
   std::exception_ptr error;
   run_items(0, error);
   const auto finished = [&] { return all_done(generation); };
+  if (crowded_.load()) caller_spin_us_ = 0;
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
     caller_sleeping_ = true;

@@ -7,8 +7,10 @@
 // A VectorEnv step is short (a few decisions, some 20 us each), and between two steps the
 // caller spends a few microseconds in Python. Blocking on a condition variable at each step
 // costs a wake-up of a sleeping thread (tens of microseconds on a virtual machine, more than the
-// step's work), so each side first waits by spinning, up to kSpin (less where spinning did not
-// pay: batch_pool.cpp), and only then sleeps.
+// step's work), so each side first waits by spinning, up to kSpin, and only then sleeps. Not
+// where spinning does not pay: the budget shrinks when waits outlast it (batch_pool.cpp), and
+// is zero while the threads do not get whole cores (a loaded machine, where a spinning thread
+// takes the core the thread it waits for needs).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -44,7 +46,7 @@ class BatchPool {
     std::exception_ptr error;            // what its items threw in that generation
   };
   void work_loop(std::size_t t);
-  void run_items(std::size_t t, std::exception_ptr& error) const;
+  void run_items(std::size_t t, std::exception_ptr& error);
   bool all_done(std::uint64_t generation) const;
 
   const std::size_t count_;  // threads, the caller's included
@@ -57,6 +59,7 @@ class BatchPool {
   std::atomic<bool> stopping_{false};
   std::atomic<int> sleeping_workers_{0};
   std::atomic<bool> caller_sleeping_{false};
+  std::atomic<bool> crowded_{false};  // the last step's threads got less than 80 % of a core
   int caller_spin_us_ = static_cast<int>(kSpin.count());
   std::mutex mutex_;
   std::condition_variable wake_, done_;
