@@ -12,7 +12,7 @@ class GuideEnv:
     lrf: "analytic" (default) or "box2d", the LRF scan (as `sfgm run --lrf-reference`).
     max_steps: decisions after which an episode is truncated (None: the scenario's time limit).
     record: keep every frame, as `sfgm run` does, for info["trajectory_hash"] (default). False
-        skips the recording and the hash (the cost of a step beyond the simulation, some 5 %):
+        skips the recording and the hash (some 7 % of a step):
         the same episodes, no trajectory_hash.
 
     action: 12 integer levels 1..25 in parameter_names() order (Table II); mid_levels() is the
