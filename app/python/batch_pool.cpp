@@ -55,6 +55,12 @@ BatchPool::~BatchPool() {
   for (std::thread& t : workers_) t.join();
 }
 
+int BatchPool::spin_budget(int budget_us) const {
+  // Crowded: sleep at once. Otherwise at least kMinSpin, so that a budget cut down by a few long
+  // waits (a learner busy between steps, a collection) grows back once waits are short again.
+  return crowded_.load() ? 0 : std::max(budget_us, static_cast<int>(kMinSpin.count()));
+}
+
 void BatchPool::run_items(std::size_t t, std::exception_ptr& error) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_us();
@@ -78,7 +84,7 @@ void BatchPool::work_loop(std::size_t t) {
   int spin_us = static_cast<int>(kSpin.count());
   const auto published = [&] { return stopping_.load() || generation_.load() != seen; };
   for (;;) {
-    if (crowded_.load()) spin_us = 0;
+    spin_us = spin_budget(spin_us);
     if (!spin_until(published, spin_us)) {
       std::unique_lock<std::mutex> lock(mutex_);
       // Counted before the check, and the caller reads it after publishing: one of the two sees
@@ -117,7 +123,7 @@ void BatchPool::run(std::size_t n, const std::function<void(std::size_t)>& fn) {
   std::exception_ptr error;
   run_items(0, error);
   const auto finished = [&] { return all_done(generation); };
-  if (crowded_.load()) caller_spin_us_ = 0;
+  caller_spin_us_ = spin_budget(caller_spin_us_);
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
     caller_sleeping_ = true;

@@ -38,6 +38,8 @@ class BatchPool {
 
   // The longest a waiting side spins before it sleeps.
   static constexpr std::chrono::microseconds kSpin{100};
+  // The shortest spin while the threads get whole cores.
+  static constexpr std::chrono::microseconds kMinSpin{8};
 
  private:
   // One worker's state, on its own cache line: the caller polls `done` while others write theirs.
@@ -47,6 +49,7 @@ class BatchPool {
   };
   void work_loop(std::size_t t);
   void run_items(std::size_t t, std::exception_ptr& error);
+  int spin_budget(int budget_us) const;
   bool all_done(std::uint64_t generation) const;
 
   const std::size_t count_;  // threads, the caller's included
