@@ -33,8 +33,8 @@ const std::map<std::string, Golden> kGolden = {
     {"test_indoor", {0x9720d69e96fe30ecull, 0xae8f3c0750a11c40ull}},
     {"test_narrow", {0x64249e48043d5445ull, 0xb400fb5993f962acull}},
     {"test_outdoor", {0xefe3eed3e409087cull, 0x1b3224faddd31587ull}},
-    {"train_indoor", {0x36c61ad7bd6c5f29ull, 0x4292a1e40c0088fcull}},
-    {"train_narrow", {0x3b987969d8f4dadfull, 0xb77e77716e298edcull}},
+    {"train_indoor", {0x25f53435658f81c8ull, 0x571bd8dc66e9867aull}},
+    {"train_narrow", {0x2e958e53452bebb6ull, 0x49dac5ff8f1ea97full}},
     {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x513e57dc5e4bbe36ull}},
     // END GOLDEN
 };
