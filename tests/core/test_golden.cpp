@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x9720d69e96fe30ecull, 0xae8f3c0750a11c40ull}},
-    {"test_narrow", {0x64249e48043d5445ull, 0xb400fb5993f962acull}},
-    {"test_outdoor", {0xefe3eed3e409087cull, 0x1b3224faddd31587ull}},
-    {"train_indoor", {0x25f53435658f81c8ull, 0x571bd8dc66e9867aull}},
-    {"train_narrow", {0x2e958e53452bebb6ull, 0x49dac5ff8f1ea97full}},
-    {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x513e57dc5e4bbe36ull}},
+    {"test_indoor", {0x9720d69e96fe30ecull, 0xb4933129d12f0d80ull}},
+    {"test_narrow", {0x64249e48043d5445ull, 0xef67fb64d4747f42ull}},
+    {"test_outdoor", {0xefe3eed3e409087cull, 0x873685dd17137e9aull}},
+    {"train_indoor", {0x25f53435658f81c8ull, 0x38a8fc5fc14d81aeull}},
+    {"train_narrow", {0x2e958e53452bebb6ull, 0xb4577a30e8d58b4dull}},
+    {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x1287f2b9e7850494ull}},
     // END GOLDEN
 };
 
