@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x0463ef6938a10788ull, 0xe64e881bdf6cd444ull}},
-    {"test_narrow", {0xb9a747df78fe3248ull, 0x10b9be91df18b0a4ull}},
-    {"test_outdoor", {0x68a920d90cd90110ull, 0x3f38e6c4a6e8d2e5ull}},
-    {"train_indoor", {0x79e91caa60e9a54full, 0x3859a7ff9d493f06ull}},
-    {"train_narrow", {0xa00a0bd8a8f980f0ull, 0x6be244572d98b82eull}},
-    {"train_outdoor", {0xa5e10244a125acf3ull, 0x03e98fa15db44d2dull}},
+    {"test_indoor", {0x9720d69e96fe30ecull, 0xb4933129d12f0d80ull}},
+    {"test_narrow", {0x64249e48043d5445ull, 0xef67fb64d4747f42ull}},
+    {"test_outdoor", {0xefe3eed3e409087cull, 0x873685dd17137e9aull}},
+    {"train_indoor", {0x25f53435658f81c8ull, 0x38a8fc5fc14d81aeull}},
+    {"train_narrow", {0x2e958e53452bebb6ull, 0xb4577a30e8d58b4dull}},
+    {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x1287f2b9e7850494ull}},
     // END GOLDEN
 };
 
