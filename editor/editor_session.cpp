@@ -281,7 +281,8 @@ void EditorSession::finish_vertices(bool closed) {
     person.waypoints.assign(v.begin() + 1, v.end());
     person.kind = person.waypoints.empty() ? PersonKind::static_person : PersonKind::route;
     person.speed_mps = person_speed_mps;
-    person.loop = person_loop && person.waypoints.size() >= 2;
+    person.loop = person_loop && !person.waypoints.empty();
+    keep_single_waypoint_loop(person);  // one waypoint: back and forth, not a loop silently dropped
     working_.people.push_back(person);
     if (commit()) selection = {ItemRef{ItemKind::person, working_.people.size() - 1, 0}};
   }

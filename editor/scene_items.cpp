@@ -205,8 +205,11 @@ std::size_t erase_items(Scenario& s, Selection items) {
     if (item.kind == ItemKind::waypoint && item_exists(s, item)) {
       auto& w = s.people[item.index].waypoints;
       w.erase(w.begin() + static_cast<std::ptrdiff_t>(item.sub));
-      if (w.size() < 2) s.people[item.index].loop = false;
-      if (w.empty()) s.people[item.index].kind = PersonKind::static_person;
+      if (w.empty()) {
+        s.people[item.index].loop = false;
+        s.people[item.index].kind = PersonKind::static_person;
+      }
+      keep_single_waypoint_loop(s.people[item.index]);
       ++erased;
     }
   }
@@ -244,6 +247,12 @@ std::vector<Vec2> item_outline(const Scenario& s, const ItemRef& item) {
       return circle_points(s.partner.start, s.partner.radius_m + 0.08);
   }
   return {};
+}
+
+bool keep_single_waypoint_loop(PersonSpec& person) {
+  if (person.kind != PersonKind::route || !person.loop || person.waypoints.size() != 1) return false;
+  person.waypoints.push_back(person.start);
+  return true;
 }
 
 }  // namespace sfgm::editor

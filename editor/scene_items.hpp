@@ -40,4 +40,10 @@ std::vector<Vec2> item_outline(const Scenario& scenario, const ItemRef& item);
 
 const char* item_kind_name(ItemKind kind);
 
+// A looping route needs two waypoints to close (the simulation walks from the last one back to
+// the first). One waypoint with the loop on is a walk back and forth between the start and it:
+// the way back is written as a second waypoint at the start, so the loop is kept, not dropped.
+// Returns true when it added that waypoint.
+bool keep_single_waypoint_loop(PersonSpec& person);
+
 }  // namespace sfgm::editor

@@ -205,7 +205,14 @@ void draw_edit_properties(editor::EditorSession& s) {
       person_flags(f, p);  // format 3
       if (p.kind == PersonKind::route) {
         row("loop");
-        if (ImGui::Checkbox("##loop", &p.loop)) f.now();
+        if (ImGui::Checkbox("##loop", &p.loop)) {
+          editor::keep_single_waypoint_loop(p);  // one waypoint: the way back to the start is added
+          f.now();
+        }
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip(
+              "walk from the last waypoint back to the first, for ever; with one waypoint, back and\n"
+              "forth between the start and it (the start is added as the way back)");
         for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
           ImGui::PushID(static_cast<int>(k));
           char name[48];
@@ -223,7 +230,7 @@ void draw_edit_properties(editor::EditorSession& s) {
           ImGui::PopID();
           if (remove) {
             p.waypoints.erase(p.waypoints.begin() + static_cast<std::ptrdiff_t>(k));
-            if (p.waypoints.size() < 2) p.loop = false;
+            editor::keep_single_waypoint_loop(p);
             s.commit();
             break;
           }

@@ -143,6 +143,25 @@ TEST(EditorSession, RoutePersonFromClicks) {
   EXPECT_TRUE(s.validation().ok()) << s.validation().issues.front().message;
 }
 
+TEST(EditorSession, OneWaypointLoopWalksBackAndForth) {
+  // The loop ticked with one waypoint was dropped without a word; it is kept, the way back to
+  // the start written as the second waypoint (the simulation closes a loop to waypoint 0).
+  EditorSession s = room();
+  s.set_tool(Tool::person);
+  s.person_kind = PersonKind::route;
+  s.person_loop = true;
+  click(s, {2, 6});
+  click(s, {6, 6});
+  s.finish();
+  ASSERT_EQ(s.scenario().people.size(), 1u);
+  const PersonSpec& p = s.scenario().people[0];
+  EXPECT_TRUE(p.loop);
+  ASSERT_EQ(p.waypoints.size(), 2u);
+  EXPECT_EQ(p.waypoints[0], Vec2(6, 6));
+  EXPECT_EQ(p.waypoints[1], Vec2(2, 6));
+  EXPECT_TRUE(s.validation().ok()) << s.validation().issues.front().message;
+}
+
 TEST(EditorSession, FreePersonIsPlacedWithOneClick) {
   EditorSession s = room();
   s.set_tool(Tool::person);

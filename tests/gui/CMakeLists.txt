@@ -303,3 +303,9 @@ sfgm_gui_test(gui_viewer_keys
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
   "if ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --script-wait-limit 1 --input-script ${CMAKE_CURRENT_SOURCE_DIR}/wait_limit.script >${GUI_OUT}/wait_limit.log 2>&1; then echo 'the studio ended its script normally'; exit 1; fi && grep 'wait_limit.script:2: wait_training_end still waiting after 1 s' ${GUI_OUT}/wait_limit.log")
+
+# A route of one waypoint drawn with "loop" ticked keeps its loop, as a walk back and forth: the
+# start is written as the way back (before, the loop was silently dropped from the file).
+sfgm_gui_script(route_one_waypoint.script ${GUI_OUT}/route_one_waypoint.script ROUTE_OUT ${GUI_OUT}/route_one.json)
+sfgm_gui_test(gui_route_one_waypoint_loop
+  "rm -f ${GUI_OUT}/route_one.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/route_one_waypoint.script && ${CHECK} info ${GUI_OUT}/route_one.json /people/0/loop=true /people/0/waypoints/0/0=6 /people/0/waypoints/1/0=3 /people/0/waypoints/1/1=6 && ${SFGM_CLI} validate ${GUI_OUT}/route_one.json")
