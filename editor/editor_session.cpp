@@ -98,6 +98,14 @@ Vec2 EditorSession::selection_pivot() const {
 
 void EditorSession::pointer_down(const Vec2& world, Modifiers m, double tol) {
   const Vec2 p = snap.apply(world);
+  refusal_.clear();
+  const bool places_agent =
+      tool_ == Tool::robot || tool_ == Tool::goal || tool_ == Tool::partner || tool_ == Tool::person;
+  const Bounds& b = working_.bounds;
+  if (places_agent && (p.x() < b.min.x() || p.y() < b.min.y() || p.x() > b.max.x() || p.y() > b.max.y())) {
+    refusal_ = std::string(tool_name(tool_)) + ": outside the bounds, nothing placed";
+    return;
+  }
   cursor_ = p;
   press_ = p;
   switch (tool_) {

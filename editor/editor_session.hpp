@@ -62,8 +62,11 @@ class EditorSession {
   bool person_loop = true;
   Selection selection;
 
+  // Agents and route points are placed inside the bounds only: a press outside them with the
+  // robot, goal, partner or person tool places nothing, and refusal() says why.
   void pointer_down(const Vec2& world, Modifiers modifiers, double pick_tolerance_m);
-  void pointer_move(const Vec2& world);  // with or without a button held
+  const std::string& refusal() const { return refusal_; }  // of the last press ("" none)
+  void pointer_move(const Vec2& world);                    // with or without a button held
   void pointer_up(const Vec2& world);
   void double_click(const Vec2& world);  // polygon, wall, route: finish
   void finish();                         // Enter: finish the polygon, wall or route
@@ -96,6 +99,7 @@ class EditorSession {
   bool partner_follows_ = false;  // the robot tool carries the partner along (still where New put it)
   Vec2 press_{0, 0}, cursor_{0, 0}, pivot_{0, 0};
   std::vector<Vec2> vertices_;  // polygon, wall or route in progress (route: start first)
+  std::string refusal_;
 };
 
 }  // namespace sfgm::editor

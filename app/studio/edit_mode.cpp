@@ -166,8 +166,13 @@ void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presse
   const Vec2 world = camera.screen_to_world({m.x, m.y});
   cursor_world_ = world;
   const double tolerance_m = 6.0 / camera.pixels_per_m();
-  if (!io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  // A click that ends the typing in a text field only leaves the field (which then commits
+  // its text as an undo step of its own); it draws nothing. io.WantTextInput still holds the
+  // last frame's field.
+  const bool leaving_text_field = io.WantTextInput;
+  if (!io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !leaving_text_field) {
     s.pointer_down(world, {io.KeyShift, io.KeyCtrl}, tolerance_m);
+    if (!s.refusal().empty()) notice(s.refusal());
     if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) s.double_click(world);
     pressed_in_viewport_ = true;
   } else if (pressed_in_viewport_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {

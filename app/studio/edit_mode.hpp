@@ -5,6 +5,7 @@
 // after a crash, new from a template, save as), takes over the studio's scenario open /
 // save / quit requests and keeps the autosave. The editing logic itself is in editor/.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,9 @@ class EditMode {
   std::string title() const;        // "SFGM Studio - name.json *"
   std::string status_text() const;  // "name.json * | Polygon"
   std::vector<std::string> take_notices();
+  // What the editor holds, for --info (edit_info.cpp): the scenario's name, description and
+  // people, the validation's problems, the undo state.
+  nlohmann::json info() const;
 
  private:
   enum class Pending { none, quit, open, new_scenario };

@@ -195,6 +195,7 @@ nlohmann::json Studio::info() const {
           {"live_scenario", live_->scenario().name},
           {"live_seed", live_->seed()},
           {"editor_scenario", edit_->session().scenario().name},
+          {"editor", edit_->info()},
           {"edit_mode", edit_->active()},
           {"paused", steps_.paused()},
           {"speed", steps_.speed()},

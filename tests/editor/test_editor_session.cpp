@@ -162,6 +162,25 @@ TEST(EditorSession, OneWaypointLoopWalksBackAndForth) {
   EXPECT_TRUE(s.validation().ok()) << s.validation().issues.front().message;
 }
 
+TEST(EditorSession, AgentsAreNotPlacedOutsideTheBounds) {
+  // The room is 10 x 8 m: a person, the goal or the robot start at y = -0.8 is refused, and
+  // the refusal says why; inside, the same tool places as usual.
+  EditorSession s = room();
+  s.set_tool(Tool::person);
+  s.person_kind = PersonKind::static_person;
+  click(s, {5, -0.8});
+  EXPECT_TRUE(s.scenario().people.empty());
+  EXPECT_NE(s.refusal().find("outside the bounds"), std::string::npos);
+  s.set_tool(Tool::goal);
+  const Vec2 goal = s.scenario().goal.position;
+  click(s, {11, 4});
+  EXPECT_EQ(s.scenario().goal.position, goal);
+  s.set_tool(Tool::person);
+  click(s, {5, 6});
+  EXPECT_EQ(s.scenario().people.size(), 1u);
+  EXPECT_TRUE(s.refusal().empty());
+}
+
 TEST(EditorSession, FreePersonIsPlacedWithOneClick) {
   EditorSession s = room();
   s.set_tool(Tool::person);

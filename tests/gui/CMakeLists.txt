@@ -309,3 +309,10 @@ sfgm_gui_test(gui_script_wait_limit
 sfgm_gui_script(route_one_waypoint.script ${GUI_OUT}/route_one_waypoint.script ROUTE_OUT ${GUI_OUT}/route_one.json)
 sfgm_gui_test(gui_route_one_waypoint_loop
   "rm -f ${GUI_OUT}/route_one.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/route_one_waypoint.script && ${CHECK} info ${GUI_OUT}/route_one.json /people/0/loop=true /people/0/waypoints/0/0=6 /people/0/waypoints/1/0=3 /people/0/waypoints/1/1=6 && ${SFGM_CLI} validate ${GUI_OUT}/route_one.json")
+
+# A click in the viewport that leaves a text field only leaves it (before, it also placed a person,
+# outside the bounds, and one undo took the description typed before with it); the person tool
+# places nobody outside the bounds.
+sfgm_gui_script(edit_leave_field.script ${GUI_OUT}/edit_leave_field.script LEAVE_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_leave_text_field
+  "rm -f ${GUI_OUT}/leave_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_leave_field.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/leave_left.json /editor/people=[] '/editor/description=\"A T-junction office\"' && ${CHECK} info ${GUI_OUT}/leave_outside.json /editor/people=[] '/notice~outside the bounds' && ${CHECK} info ${GUI_OUT}/leave_undone.json /editor/people=[] '/editor/description=\"A T-junction office\"'")

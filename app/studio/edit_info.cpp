@@ -1,0 +1,25 @@
+// Edit mode's part of --info: what the editor holds, for the GUI tests (tests/gui).
+#include <nlohmann/json.hpp>
+
+#include "app/studio/edit_mode.hpp"
+
+namespace sfgm::studio {
+
+nlohmann::json EditMode::info() const {
+  const Scenario& s = session_.scenario();
+  nlohmann::json people = nlohmann::json::array();
+  for (const PersonSpec& p : s.people)
+    people.push_back({{"name", p.name}, {"start", {p.start.x(), p.start.y()}}, {"waypoints", p.waypoints.size()}});
+  nlohmann::json issues = nlohmann::json::array();
+  for (const editor::EditIssue& i : session_.validation().issues)
+    issues.push_back({{"pointer", i.location}, {"message", i.message}});
+  return {{"name", s.name},
+          {"description", s.description},
+          {"people", people},
+          {"issues", issues},
+          {"goal_reachable", session_.validation().goal_reachable},
+          {"can_undo", session_.can_undo()},
+          {"dirty", session_.dirty()}};
+}
+
+}  // namespace sfgm::studio
