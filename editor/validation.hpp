@@ -20,8 +20,14 @@ struct EditIssue {
 
 struct ValidationReport {
   std::vector<EditIssue> issues;
+  // What `sfgm validate` accepts but the user should know: standing people the only way to the
+  // goal runs through (the robot then has to get past them on its social forces alone).
+  std::vector<EditIssue> warnings;
   bool goal_reachable = false;
-  std::optional<Path> path;  // start -> goal when reachable, for the viewport
+  // Start -> goal when reachable, for the viewport: planned as the episode plans it, round the
+  // people who stand (core/sim/path_planner.hpp), or through them when they close every way.
+  std::optional<Path> path;
+  std::vector<std::size_t> people_on_path;  // standing people whose disc the path crosses
   bool ok() const { return issues.empty(); }
 };
 

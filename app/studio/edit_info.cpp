@@ -13,7 +13,14 @@ nlohmann::json EditMode::info() const {
   nlohmann::json issues = nlohmann::json::array();
   for (const editor::EditIssue& i : session_.validation().issues)
     issues.push_back({{"pointer", i.location}, {"message", i.message}});
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const editor::EditIssue& w : session_.validation().warnings)
+    warnings.push_back({{"pointer", w.location}, {"message", w.message}});
+  const std::optional<Path>& path = session_.validation().path;
   return {{"name", s.name},
+          {"warnings", warnings},
+          {"people_on_path", session_.validation().people_on_path},
+          {"path_length_m", path ? nlohmann::json(path->length_m()) : nlohmann::json(nullptr)},
           {"description", s.description},
           {"people", people},
           {"issues", issues},

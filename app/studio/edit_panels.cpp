@@ -104,11 +104,28 @@ ToolbarRequests draw_edit_toolbar(editor::EditorSession& s, int& snap_choice) {
   return requests;
 }
 
+// Warnings: accepted by `sfgm validate`, worth knowing (a standing person on the only way).
+void draw_edit_warnings(editor::EditorSession& session) {
+  const editor::ValidationReport& r = session.validation();
+  for (std::size_t i = 0; i < r.warnings.size(); ++i) {
+    const editor::EditIssue& w = r.warnings[i];
+    ImGui::PushID(static_cast<int>(1000 + i));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.82f, 0.35f, 1.0f));
+    ImGui::Bullet();
+    ImGui::TextWrapped("warning %s: %s", w.location.c_str(), w.message.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked() && w.item && editor::item_exists(session.scenario(), *w.item))
+      session.selection = {*w.item};
+    ImGui::PopID();
+  }
+}
+
 void draw_edit_validation(editor::EditorSession& session) {
   const editor::ValidationReport& r = session.validation();
   if (r.ok()) {
     ImGui::TextColored(ImVec4(0.35f, 0.86f, 0.45f, 1.0f), "No problems: `sfgm validate` accepts it.");
     if (r.path) ImGui::TextDisabled("path start -> goal %.1f m (dashed green)", r.path->length_m());
+    draw_edit_warnings(session);
     return;
   }
   ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.40f, 1.0f), "%zu problem(s), flagged red in the viewport:", r.issues.size());
@@ -122,6 +139,7 @@ void draw_edit_validation(editor::EditorSession& session) {
       session.selection = {*issue.item};
     ImGui::PopID();
   }
+  draw_edit_warnings(session);
 }
 
 void EditMode::draw_left_panel(const render::Camera& /*camera*/) {

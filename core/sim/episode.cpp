@@ -10,23 +10,6 @@
 #include "core/sim/static_obstacle.hpp"
 
 namespace sfgm {
-namespace {
-
-bool has_standing_people(const Scenario& scenario) {
-  for (const PersonSpec& p : scenario.people)
-    if (p.kind == PersonKind::static_person) return true;
-  return false;
-}
-
-// The scenario with every static person added as a circular obstacle, for planning only.
-Scenario with_standing_people(const Scenario& scenario) {
-  Scenario planning = scenario;
-  for (const PersonSpec& p : scenario.people)
-    if (p.kind == PersonKind::static_person) planning.obstacles.push_back(CircleObstacle{p.start, p.radius_m});
-  return planning;
-}
-
-}  // namespace
 
 Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config)
     : scenario_(scenario),

@@ -240,4 +240,17 @@ Vec2 PathFollower::local_goal(const Vec2& position) {
   return p[i] + t * (p[i + 1] - p[i]);
 }
 
+bool has_standing_people(const Scenario& scenario) {
+  for (const PersonSpec& p : scenario.people)
+    if (p.kind == PersonKind::static_person) return true;
+  return false;
+}
+
+Scenario with_standing_people(const Scenario& scenario) {
+  Scenario planning = scenario;
+  for (const PersonSpec& p : scenario.people)
+    if (p.kind == PersonKind::static_person) planning.obstacles.push_back(CircleObstacle{p.start, p.radius_m});
+  return planning;
+}
+
 }  // namespace sfgm

@@ -29,6 +29,11 @@ struct Path {
 std::optional<Path> plan_path(const Scenario& scenario, const Vec2& from, const Vec2& to,
                               const PlannerConfig& config = {});
 
+// People who stand for the whole episode (kind static) are planned round like a cabinet: the
+// scenario with each of them added as a circular obstacle, for planning only.
+bool has_standing_people(const Scenario& scenario);
+Scenario with_standing_people(const Scenario& scenario);
+
 // Follows a path: the point `lookahead_m` further along the path than the closest point to
 // `position`, searching forward from the last progress so the follower never skips back.
 class PathFollower {

@@ -39,6 +39,32 @@ TEST(EditorValidation, WallAcrossTheRoomMakesTheGoalUnreachable) {
   EXPECT_TRUE(validate_for_editing(s).goal_reachable);
 }
 
+TEST(EditorValidation, ThePathGoesRoundAStandingPersonAndWarnsWhenHeClosesTheWay) {
+  // A standing person on the straight line start -> goal: the path is planned round him as the
+  // episode plans it (before, the editor's path ran through him and it said "No problems").
+  Scenario s = make_template(Template::empty_room);  // start (2.5, 4), goal (8.5, 4)
+  PersonSpec p;
+  p.name = "standing";
+  p.kind = PersonKind::static_person;
+  p.start = {5.5, 4.0};
+  s.people.push_back(p);
+  ValidationReport r = validate_for_editing(s);
+  ASSERT_TRUE(r.path);
+  EXPECT_GT(r.path->length_m(), 6.05);
+  EXPECT_TRUE(r.people_on_path.empty());
+  EXPECT_TRUE(r.warnings.empty());
+  // A wall across the room with one gap, and him in the gap: the only way runs through him.
+  s.obstacles.emplace_back(WallObstacle{{{5.5, 0}, {5.5, 3.4}}, false});
+  s.obstacles.emplace_back(WallObstacle{{{5.5, 4.6}, {5.5, 8}}, false});
+  r = validate_for_editing(s);
+  EXPECT_TRUE(r.ok());  // `sfgm validate` accepts it
+  ASSERT_TRUE(r.path);
+  ASSERT_EQ(r.people_on_path, std::vector<std::size_t>{0});
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].location, "/people/0");
+  EXPECT_NE(r.warnings[0].message.find("standing stands on the robot's only way"), std::string::npos);
+}
+
 TEST(EditorValidation, StartInsideObstacleAndRouteThroughWallAndOverlappingPeopleAreFlagged) {
   Scenario s = make_template(Template::empty_room);
   s.obstacles.emplace_back(CircleObstacle{{2.5, 4.0}, 0.5});  // on the robot start: index 4

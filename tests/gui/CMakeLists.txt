@@ -316,3 +316,9 @@ sfgm_gui_test(gui_route_one_waypoint_loop
 sfgm_gui_script(edit_leave_field.script ${GUI_OUT}/edit_leave_field.script LEAVE_OUT ${GUI_OUT})
 sfgm_gui_test(gui_edit_leave_text_field
   "rm -f ${GUI_OUT}/leave_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_leave_field.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/leave_left.json /editor/people=[] '/editor/description=\"A T-junction office\"' && ${CHECK} info ${GUI_OUT}/leave_outside.json /editor/people=[] '/notice~outside the bounds' && ${CHECK} info ${GUI_OUT}/leave_undone.json /editor/people=[] '/editor/description=\"A T-junction office\"'")
+
+# A standing person on the straight way to the goal: the editor's path goes round him, as the
+# episode plans it (before, it ran through him with "No problems").
+sfgm_gui_script(edit_standing_person.script ${GUI_OUT}/edit_standing_person.script STANDING_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_standing_person
+  "rm -f ${GUI_OUT}/standing_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_standing_person.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/standing_round.json '/editor/people/0/waypoints=0' '/editor/path_length_m>6.05' /editor/people_on_path=[] /editor/issues=[]")
