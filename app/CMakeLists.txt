@@ -13,6 +13,8 @@ if(SFGM_UNITY)
 endif()
 install(TARGETS sfgm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The studio's headless part (no GL, GLFW or ImGui): built, and unit-tested, without the GUI too.
+add_subdirectory(studio/core)
 if(SFGM_BUILD_GUI)
   add_subdirectory(studio)
 endif()

@@ -2,7 +2,7 @@
 # OpenGL 3 backends, compiled into Debian's libimgui.a), GLFW, stb and cgif.
 file(GLOB SFGM_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sfgm-studio ${SFGM_STUDIO_SOURCES})
-target_link_libraries(sfgm-studio PRIVATE sfgm_core sfgm_render sfgm_editor PkgConfig::IMGUI PkgConfig::STB
+target_link_libraries(sfgm-studio PRIVATE sfgm_studio_core sfgm_core sfgm_render sfgm_editor PkgConfig::IMGUI PkgConfig::STB
                       PkgConfig::CGIF glfw OpenGL::GL CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 # ImGui's headers are third-party: keep their warnings out of ours.
 get_target_property(SFGM_IMGUI_INCLUDES PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studio/key_queue.hpp"
+#include "app/studio/core/key_queue.hpp"
 
 namespace sfgm::studio {
 

@@ -11,8 +11,8 @@
 
 #include "app/studio/action_table.hpp"
 #include "app/studio/file_dialog.hpp"
-#include "app/studio/key_queue.hpp"
-#include "app/studio/studio_state.hpp"
+#include "app/studio/core/key_queue.hpp"
+#include "app/studio/core/studio_state.hpp"
 #include "core/draw/debug_draw.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "editor/autosave.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/studio/plot_axes.hpp"
+#include "app/studio/core/plot_axes.hpp"
 
 namespace sfgm::studio {
 namespace {

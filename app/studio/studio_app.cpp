@@ -17,6 +17,8 @@
 #include <variant>
 
 #include "app/studio/export.hpp"
+#include "app/studio/input_script_glfw.hpp"
+#include "app/studio/key_queue_glfw.hpp"
 #include "app/studio/ui_theme.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/io/scenario_io.hpp"
@@ -44,7 +46,7 @@ struct Studio::Window {
       throw std::runtime_error("cannot create a window with an OpenGL 3.3 core context");
     }
     glfwMakeContextCurrent(handle);
-    keys.install(handle);  // before ImGui's backend, which chains its key callback to it
+    install_key_queue(handle, keys);  // before ImGui's backend, which chains its key callback to it
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // panel state lives in our settings file
@@ -245,7 +247,7 @@ double Studio::begin_frame() {
     now.training_playing =
         !training_.playing_acked && view_.source == ViewSource::episode && view_.episode == training_.playing_episode;
     now.training_ended = training_.phase_seen == TrainingPhase::finished && training_.recordings_listed;
-    input_script_->apply(glfw_, camera_, actions_, now);
+    apply_input_script(*input_script_, glfw_, camera_, actions_, now);
   }
   ImGui::NewFrame();
   layout_viewport();

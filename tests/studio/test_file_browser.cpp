@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studio/file_browser.hpp"
+#include "app/studio/core/file_browser.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -1,8 +1,8 @@
-// The studio's clock (app/studio/frame_clock.hpp): a fixed step ignores how long the frames took,
+// The studio's clock (app/studio/core/frame_clock.hpp): a fixed step ignores how long the frames took,
 // the wall clock follows them.
 #include <gtest/gtest.h>
 
-#include "app/studio/frame_clock.hpp"
+#include "app/studio/core/frame_clock.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -3,7 +3,7 @@
 // never ends up over another box.
 #include <gtest/gtest.h>
 
-#include "app/studio/label_placer.hpp"
+#include "app/studio/core/label_placer.hpp"
 
 namespace sfgm::studio {
 namespace {

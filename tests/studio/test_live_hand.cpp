@@ -2,7 +2,7 @@
 // ran with, so branching at an earlier frame re-simulates the drag and gives the very frames.
 #include <gtest/gtest.h>
 
-#include "app/studio/live_simulation.hpp"
+#include "app/studio/core/live_simulation.hpp"
 #include "core/base/source_dir.hpp"
 #include "core/io/scenario_io.hpp"
 

@@ -1,7 +1,7 @@
 // Plot ticks and the moving average, on hand-computed values.
 #include <gtest/gtest.h>
 
-#include "app/studio/plot_axes.hpp"
+#include "app/studio/core/plot_axes.hpp"
 
 namespace sfgm::studio {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/studio/replay.hpp"
+#include "app/studio/core/replay.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "app/studio/ghost_runs.hpp"
+#include "app/studio/core/ghost_runs.hpp"
 
 #include <algorithm>
 

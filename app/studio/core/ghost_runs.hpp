@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studio/live_simulation.hpp"
+#include "app/studio/core/live_simulation.hpp"
 #include "core/draw/debug_draw.hpp"
 #include "core/sim/robot_spec.hpp"
 

@@ -1,4 +1,4 @@
-#include "app/studio/step_controller.hpp"
+#include "app/studio/core/step_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

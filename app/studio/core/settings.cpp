@@ -1,4 +1,4 @@
-#include "app/studio/settings.hpp"
+#include "app/studio/core/settings.hpp"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "app/studio/label_placer.hpp"
+#include "app/studio/core/label_placer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/studio/scene_layer_names.hpp"
+#include "app/studio/core/scene_layer_names.hpp"
 
 namespace sfgm::studio {
 

@@ -1,4 +1,4 @@
-#include "app/studio/global_path_cache.hpp"
+#include "app/studio/core/global_path_cache.hpp"
 
 #include "core/sim/path_planner.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studio/scene_layer_names.hpp"
+#include "app/studio/core/scene_layer_names.hpp"
 #include "core/draw/scene_draw.hpp"
 
 namespace sfgm::studio {

@@ -1,28 +1,8 @@
-#include "app/studio/key_queue.hpp"
-
-#include <GLFW/glfw3.h>
+#include "app/studio/core/key_queue.hpp"
 
 #include <algorithm>
 
 namespace sfgm::studio {
-
-void KeyQueue::install(GLFWwindow* window) {
-  glfwSetWindowUserPointer(window, this);
-  glfwSetKeyCallback(window, &KeyQueue::on_key);
-}
-
-void KeyQueue::on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
-  if (action == GLFW_RELEASE) return;
-  auto* queue = static_cast<KeyQueue*>(glfwGetWindowUserPointer(window));
-  if (queue == nullptr) return;
-  KeyPress p;
-  p.key = key;
-  p.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-  p.shift = (mods & GLFW_MOD_SHIFT) != 0;
-  p.alt = (mods & GLFW_MOD_ALT) != 0;
-  p.repeat = action == GLFW_REPEAT;
-  queue->presses_.push_back(p);
-}
 
 std::vector<KeyPress> KeyQueue::take() {
   std::vector<KeyPress> out;

@@ -1,4 +1,4 @@
-#include "app/studio/plot_axes.hpp"
+#include "app/studio/core/plot_axes.hpp"
 
 #include <algorithm>
 #include <cmath>

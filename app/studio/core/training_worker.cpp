@@ -1,4 +1,4 @@
-#include "app/studio/training_worker.hpp"
+#include "app/studio/core/training_worker.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "app/studio/file_browser.hpp"
+#include "app/studio/core/file_browser.hpp"
 
 #include <algorithm>
 #include <cctype>

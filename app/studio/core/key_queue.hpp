@@ -2,10 +2,9 @@
 // Every key press since the last frame, in order. ImGui 1.86 keeps only whether a key is down
 // when the frame starts, so a tap whose press and release both land between two frames is
 // lost to ImGui::IsKeyPressed (five instant taps gave three steps). The queue is filled by a
-// GLFW key callback installed before ImGui's backend, which chains to it.
+// GLFW key callback installed before ImGui's backend, which chains to it (key_queue_glfw.hpp).
+// Key codes are GLFW's (key_codes.hpp names the ones the studio's scripts use).
 #include <vector>
-
-struct GLFWwindow;
 
 namespace sfgm::studio {
 
@@ -17,14 +16,11 @@ struct KeyPress {
 
 class KeyQueue {
  public:
-  // Installs the callback on `window` (call before ImGui_ImplGlfw_InitForOpenGL, which then
-  // chains to it) and keeps this queue as the window's user pointer.
-  void install(GLFWwindow* window);
+  void push(const KeyPress& press) { presses_.push_back(press); }
   // The presses since the last call (the queue is emptied).
   std::vector<KeyPress> take();
 
  private:
-  static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
   std::vector<KeyPress> presses_;
 };
 

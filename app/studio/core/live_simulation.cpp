@@ -1,4 +1,4 @@
-#include "app/studio/live_simulation.hpp"
+#include "app/studio/core/live_simulation.hpp"
 
 #include <algorithm>
 

@@ -1,8 +1,9 @@
 #pragma once
 // --input-script FILE: replays timed mouse and key events through the same path as real
-// input, for tests and demos. Keys and characters go through the GLFW callbacks that
-// imgui_impl_glfw installed; the mouse position and buttons are set on ImGuiIO between the
-// backend's NewFrame and ImGui::NewFrame (ImGui 1.86 reads them from GLFW there). One
+// input, for tests and demos. This part reads the script and says, frame by frame, which step
+// is due (input_script_glfw.hpp performs it: keys and characters go through the GLFW callbacks
+// that imgui_impl_glfw installed; the mouse position and buttons are set on ImGuiIO between the
+// backend's NewFrame and ImGui::NewFrame, as ImGui 1.86 reads them from GLFW there). One
 // step per frame. Lines (world coordinates in metres, converted with the camera):
 //   move X Y | down | up | click X Y | dblclick X Y | drag X1 Y1 X2 Y2
 //   move_px X Y                       screen pixels
@@ -34,10 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "app/studio/studio_state.hpp"
-#include "render/camera.hpp"
-
-struct GLFWwindow;
+#include "app/studio/core/studio_state.hpp"
 
 namespace sfgm::studio {
 
@@ -51,59 +49,75 @@ struct ScriptConditions {
   bool training_ended = false;        // a training ran, ended, and its kept episodes are in the list
 };
 
+// One step of a script; a line may give several (`click`: move, down, up).
+struct ScriptStep {
+  enum class Type {
+    move_world,
+    move_px,
+    down,
+    up,
+    key_down,
+    key_up,
+    key_tap,
+    text,
+    wait,
+    sleep,
+    screenshot,
+    info,
+    export_replay,
+    wait_export,
+    wait_training_frame,
+    wait_training_playing,
+    wait_training_end,
+    menu_item,
+    quit,
+    close,
+    crash
+  };
+  Type type = Type::wait;
+  double x = 0, y = 0;
+  int key = 0;  // GLFW's code (key_codes.hpp)
+  bool ctrl = false, shift = false;
+  int frames = 0;
+  std::string text;  // typed text, a path, a menu item; a wait_* step's own name
+  int line = 0;      // in the script file, for messages
+};
+
+// The mouse as the script has set it (screen pixels); `scripted`: the script moves it.
+struct ScriptMouse {
+  float x = 0, y = 0;
+  bool down = false;
+  bool scripted = false;
+};
+
 class InputScript {
  public:
-  // Throws std::runtime_error. `wait_limit_s`: wall seconds a wait_* step may wait.
+  // Throws std::runtime_error naming the file and line. `wait_limit_s`: wall seconds a wait_*
+  // step may wait.
   static InputScript load(const std::filesystem::path& file, double wait_limit_s = 200.0);
-  // Before ImGui::NewFrame, after the backend's NewFrame.
-  void apply(GLFWwindow* window, const render::Camera& camera, Actions& actions, const ScriptConditions& now);
+  // Once per frame: the step due this frame, or null (waiting, sleeping, held, finished).
+  // The steps that ask the studio for something (export, menu, info, screenshot, quit) are done
+  // here on `actions`, the mouse's buttons and pixel moves on mouse(); the caller performs the
+  // returned step's own input (world moves, keys, text, close, crash).
+  const ScriptStep* advance(const ScriptConditions& now, Actions& actions);
+  ScriptMouse& mouse() { return mouse_; }
+  const std::vector<ScriptStep>& steps() const { return steps_; }
   bool finished() const { return next_ >= steps_.size(); }
 
  private:
-  struct Step {
-    enum class Type {
-      move_world,
-      move_px,
-      down,
-      up,
-      key_down,
-      key_up,
-      key_tap,
-      text,
-      wait,
-      sleep,
-      screenshot,
-      info,
-      export_replay,
-      wait_export,
-      wait_training_frame,
-      wait_training_playing,
-      wait_training_end,
-      menu_item,
-      quit,
-      close,
-      crash
-    };
-    Type type = Type::wait;
-    double x = 0, y = 0;
-    int key = 0;
-    bool ctrl = false, shift = false;
-    int frames = 0;
-    std::string text;  // typed text, a path, a menu item; a wait_* step's own name
-    int line = 0;      // in the script file, for messages
-  };
-  bool holds(const ScriptConditions& now) const;  // the next step waits for something not there yet
-  void check_wait_limit();                        // throws once the waiting step has waited too long
+  void parse_line(const std::string& line, int number);
+  bool holds(const ScriptConditions& now) const;                   // the next step waits for something not there yet
+  void check_wait_limit();                                         // throws once the waiting step has waited too long
+  void take(const ScriptStep& s, double now_s, Actions& actions);  // what the script itself does
 
-  std::vector<Step> steps_;
+  std::vector<ScriptStep> steps_;
   std::string file_;
   double wait_limit_s_ = 200.0;
   std::optional<std::chrono::steady_clock::time_point> waiting_since_;  // of the wait_* step that holds
   std::size_t next_ = 0;
   int waiting_ = 0;
   double sleep_until_s_ = 0.0;
-  bool mouse_scripted_ = false, button_down_ = false;
-  float mouse_x_ = 0, mouse_y_ = 0;
+  ScriptMouse mouse_;
 };
 
 }  // namespace sfgm::studio

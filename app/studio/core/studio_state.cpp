@@ -1,4 +1,4 @@
-#include "app/studio/studio_state.hpp"
+#include "app/studio/core/studio_state.hpp"
 
 #include <algorithm>
 
