@@ -10,15 +10,15 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
-#include "app/studio/file_dialog.hpp"
 #include "app/studio/core/label_placer.hpp"
 #include "app/studio/core/live_simulation.hpp"
-#include "app/studio/plot_widget.hpp"
 #include "app/studio/core/replay.hpp"
 #include "app/studio/core/settings.hpp"
 #include "app/studio/core/step_controller.hpp"
 #include "app/studio/core/studio_state.hpp"
 #include "app/studio/core/training_worker.hpp"
+#include "app/studio/file_dialog.hpp"
+#include "app/studio/plot_widget.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "render/camera.hpp"
 
@@ -53,7 +53,15 @@ struct PathPrompt {
 // OK, sets the matching request in `actions` (an absolute path).
 void open_path_prompt(PathPrompt& prompt, PathPrompt::Kind kind, const char* initial);
 void draw_path_prompt(PathPrompt& prompt, Actions& actions, const std::vector<std::string>& recent);
-void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions);
+// What the Simulation panel says of the live episode at the frame shown (`cursor`), which is
+// before the head after stepping back: the status and time there, and the head's time.
+struct LiveFrameText {
+  std::string status;  // "seed 1   running"
+  std::string time;    // "t = 2.0 s of 60 s" (+ "   (head 4.0 s)" when stepped back)
+};
+LiveFrameText live_frame_text(const LiveSimulation& live, std::size_t cursor);
+void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions,
+                           std::size_t cursor);
 void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
 // The reward terms of the step into the frame shown and of the step from it (null: none).

@@ -1,6 +1,7 @@
 // Simulation controls, layers with their legend, the session's episode list, the timeline.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/studio/panels.hpp"
@@ -30,7 +31,26 @@ void layer_row(const char* label, const char* key, bool& on, const Color& color)
 
 }  // namespace
 
-void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions) {
+LiveFrameText live_frame_text(const LiveSimulation& live, std::size_t cursor) {
+  const std::size_t shown = std::min(cursor, live.frame_count() - 1);
+  const bool at_head = shown + 1 >= live.frame_count();
+  // Before the head the episode had not ended yet, whatever became of it later.
+  const char* status = at_head ? status_name(live.status()) : status_name(EpisodeStatus::running);
+  char buf[160];
+  LiveFrameText out;
+  std::snprintf(buf, sizeof buf, "seed %llu   %s", static_cast<unsigned long long>(live.seed()), status);
+  out.status = buf;
+  std::snprintf(buf, sizeof buf, "t = %.1f s of %.0f s", live.frame(shown).time_s, live.scenario().time_limit_s);
+  out.time = buf;
+  if (!at_head) {
+    std::snprintf(buf, sizeof buf, "   (head %.1f s)", live.episode().world().time_s());
+    out.time += buf;
+  }
+  return out;
+}
+
+void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions,
+                           std::size_t cursor) {
   const float w = ImGui::GetContentRegionAvail().x;
   const float bw = (w - 3 * ImGui::GetStyle().ItemSpacing.x) / 4.0f;
   if (ImGui::Button(steps.paused() ? "Play" : "Pause", ImVec2(bw, 0))) steps.toggle();
@@ -47,8 +67,10 @@ void draw_simulation_panel(StepController& steps, const LiveSimulation& live, co
     steps.set_speed(speed);
   ImGui::SameLine();
   if (ImGui::Button("New seed")) actions.request(Command::new_seed);
-  ImGui::Text("seed %llu   %s", static_cast<unsigned long long>(live.seed()), status_name(live.status()));
-  ImGui::Text("t = %.1f s of %.0f s", live.episode().world().time_s(), live.scenario().time_limit_s);
+  const LiveFrameText text = live_frame_text(live, cursor);
+  ImGui::TextUnformatted(text.status.c_str());
+  ImGui::TextUnformatted(text.time.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the frame shown; stepped back, the head is where the live episode is");
   ImGui::TextDisabled("parameters: %s", policy.name.c_str());
 }
 

@@ -15,21 +15,21 @@
 
 #include "app/studio/action_table.hpp"
 #include "app/studio/automation.hpp"
-#include "app/studio/edit_mode.hpp"
-#include "app/studio/export_job.hpp"
 #include "app/studio/core/frame_clock.hpp"
 #include "app/studio/core/ghost_runs.hpp"
 #include "app/studio/core/global_path_cache.hpp"
 #include "app/studio/core/input_script.hpp"
 #include "app/studio/core/key_queue.hpp"
 #include "app/studio/core/live_simulation.hpp"
-#include "app/studio/panels.hpp"
 #include "app/studio/core/replay.hpp"
 #include "app/studio/core/settings.hpp"
 #include "app/studio/core/step_controller.hpp"
-#include "app/studio/studio_options.hpp"
 #include "app/studio/core/studio_state.hpp"
 #include "app/studio/core/training_worker.hpp"
+#include "app/studio/edit_mode.hpp"
+#include "app/studio/export_job.hpp"
+#include "app/studio/panels.hpp"
+#include "app/studio/studio_options.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "editor/autosave_slot.hpp"
 #include "render/batch_renderer.hpp"
@@ -121,6 +121,10 @@ class Studio {
   std::vector<GhostSource> ghost_sources();  // every source but the live one's
   void refresh_ghosts();                     // after the live source changed
   void draw_compare_panel();
+  // The live episode's frame shown (the head unless the live view stepped back), and the frames
+  // Compare counts: up to that frame when stepped back (for the ghosts too), else all.
+  std::size_t live_cursor() const;
+  std::size_t compare_end() const;
   nlohmann::json ghosts_info() const;
   nlohmann::json compare_info() const;
   std::vector<std::pair<std::string, std::string>> best_;  // Compare: each row's best source (--info)

@@ -47,6 +47,8 @@ void outcome_row(const std::vector<EpisodeMetrics>& m) {
   }
 }
 
+constexpr std::size_t kWholeEpisode = static_cast<std::size_t>(-1);
+
 double reward_sum(const Trajectory& t) {
   double sum = 0.0;
   for (const Frame& f : t.frames) sum += f.reward.total();
@@ -117,8 +119,20 @@ void Studio::draw_compare_panel() {
     return;
   }
   ImGui::TextDisabled("live: %s", live_->source_name().c_str());
-  std::vector<Column> columns{{"live", &live_->trajectory(), palette_.robot}};
-  for (const GhostRun& g : ghosts_.runs()) columns.push_back({g.source.name, &g.sim->trajectory(), g.source.colour});
+  // Stepped back, every column is cut at the frame shown: the table describes that frame, not
+  // the live head (nor the ghosts' ends).
+  const std::size_t end = compare_end();
+  std::vector<Trajectory> prefixes;
+  prefixes.reserve(ghosts_.runs().size() + 1);
+  auto cut = [&](const Trajectory& t) -> const Trajectory* {
+    if (end >= t.frames.size()) return &t;
+    prefixes.push_back(trajectory_prefix(t, end));
+    return &prefixes.back();
+  };
+  if (end != kWholeEpisode) ImGui::TextDisabled("up to frame %zu (the frame shown)", end - 1);
+  std::vector<Column> columns{{"live", cut(live_->trajectory()), palette_.robot}};
+  for (const GhostRun& g : ghosts_.runs())
+    columns.push_back({g.source.name, cut(g.sim->trajectory()), g.source.colour});
   std::vector<EpisodeMetrics> m;
   for (const Column& c : columns) m.push_back(compute_metrics(*c.t));
   const int n = static_cast<int>(columns.size());
@@ -189,6 +203,15 @@ void Studio::draw_compare_panel() {
       "to centre; a drag on the live episode holds the ghosts' person too.");
   ImGui::PopStyleColor();
   if (ImGui::Button("Stop side by side (G)")) toggle_ghosts();
+}
+
+std::size_t Studio::live_cursor() const {
+  const std::size_t head = live_->frame_count() - 1;
+  return view_.source == ViewSource::live ? std::min(view_.cursor, head) : head;
+}
+
+std::size_t Studio::compare_end() const {
+  return live_cursor() + 1 < live_->frame_count() ? live_cursor() + 1 : kWholeEpisode;
 }
 
 nlohmann::json Studio::compare_info() const {

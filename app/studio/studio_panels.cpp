@@ -71,7 +71,7 @@ void Studio::frame_panels() {
       else
         edit_->draw_mode_switch();
       if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_, live_cursor());
       if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
         draw_layers_panel(settings_.layers, settings_, palette_);
       if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
@@ -252,7 +252,8 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
       ImGui::TextDisabled("%s", kLeft[compact_left_][1]);
       ImGui::Separator();
       if (editing) edit_->draw_left_panel(camera_);
-      if (!editing && compact_left_ == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+      if (!editing && compact_left_ == 0)
+        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_, live_cursor());
       if (!editing && compact_left_ == 1) draw_layers_panel(settings_.layers, settings_, palette_);
       if (!editing && compact_left_ == 2) draw_episode_list(episodes_, view_, !live_->done());
     }

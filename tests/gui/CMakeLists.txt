@@ -322,3 +322,10 @@ sfgm_gui_test(gui_edit_leave_text_field
 sfgm_gui_script(edit_standing_person.script ${GUI_OUT}/edit_standing_person.script STANDING_OUT ${GUI_OUT})
 sfgm_gui_test(gui_edit_standing_person
   "rm -f ${GUI_OUT}/standing_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_standing_person.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/standing_round.json '/editor/people/0/waypoints=0' '/editor/path_length_m>6.05' /editor/people_on_path=[] /editor/issues=[]")
+
+# Stepping back after a drag: Compare counts every source up to the frame shown, and the
+# Simulation panel gives that frame's time and status beside the head's time (before, both
+# described the live head).
+sfgm_gui_script(back_after_drag.script ${GUI_OUT}/back_after_drag.script BACK_OUT ${GUI_OUT})
+sfgm_gui_test(gui_back_after_drag
+  "rm -f ${GUI_OUT}/back_after_drag.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/back_after_drag.script && ${CHECK} info ${GUI_OUT}/back_after_drag.json '/perturbed_steps>3' /source=\\\"live\\\" '/cursor>4' '/compare_frames>@/cursor' '/compare_frames<@/frame_count' '/simulation_panel/time~(head ' '/simulation_panel/status~running'")
