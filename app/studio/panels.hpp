@@ -72,6 +72,9 @@ struct ShownReward {
 void draw_inspector(const Frame& frame, const ShownReward& reward, const MetricsCache& metrics,
                     const std::string& source_label);
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
+// The state codes of Table I and Fig. 3 (p0..p3, b, f, h, s, d) and what each means: the F1
+// help's rows (the Inspector shows the same key on hover of its state rows).
+std::vector<HelpRow> state_code_help();
 // What each plot drew (its labels), by title, for --info.
 using PlotsDrawn = std::map<std::string, PlotDrawn>;
 // `kept_episodes` draws the kept episodes' list under the progress, before the plots.

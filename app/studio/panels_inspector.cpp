@@ -42,6 +42,21 @@ void row_text(const char* name, const std::string& value, const char* key = null
   if (key != nullptr && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key);
 }
 
+bool begin_table(const char* id) {
+  return ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp);
+}
+
+ImU32 heat(float t) {
+  // Dark blue (low) -> teal -> yellow (high).
+  t = std::clamp(t, 0.0f, 1.0f);
+  const float r = std::clamp(1.6f * t - 0.4f, 0.0f, 1.0f);
+  const float g = std::clamp(0.15f + 0.8f * t, 0.0f, 1.0f);
+  const float b = std::clamp(0.55f - 0.45f * t, 0.0f, 1.0f);
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, 1.0f));
+}
+
+}  // namespace
+
 // What each state code means (core/model/state.cpp, Fig. 3 and Table I), for the hover key.
 constexpr const char* kPartnerZoneKey =
     "p: where the partner is (Fig. 3b)\n"
@@ -66,20 +81,20 @@ constexpr const char* kDynamicKey =
     "d: the zones with a person in them (Fig. 3f, Table I)\n"
     "d0 left, d1 front-left, d4 front, d2 front-right, d3 right";
 
-bool begin_table(const char* id) {
-  return ImGui::BeginTable(id, 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp);
+std::vector<HelpRow> state_code_help() {
+  // The same key the Inspector's state rows show on hover, one row per feature, for the F1 help.
+  const std::pair<const char*, const char*> keys[] = {{"p0..p3", kPartnerZoneKey}, {"b0..b2", kMovementKey},
+                                                      {"f0..f3", kHeadKey},        {"h0..h2", kHeadingKey},
+                                                      {"s0..s4", kStaticKey},      {"d0..d4", kDynamicKey}};
+  std::vector<HelpRow> rows;
+  for (const auto& [codes, key] : keys) {
+    std::string what = key;
+    for (char& c : what)
+      if (c == '\n') c = ';';
+    rows.push_back({std::string("state ") + codes, what});
+  }
+  return rows;
 }
-
-ImU32 heat(float t) {
-  // Dark blue (low) -> teal -> yellow (high).
-  t = std::clamp(t, 0.0f, 1.0f);
-  const float r = std::clamp(1.6f * t - 0.4f, 0.0f, 1.0f);
-  const float g = std::clamp(0.15f + 0.8f * t, 0.0f, 1.0f);
-  const float b = std::clamp(0.55f - 0.45f * t, 0.0f, 1.0f);
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, 1.0f));
-}
-
-}  // namespace
 
 void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCache& metrics,
                     const std::string& source_label) {
@@ -87,6 +102,7 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
   ImGui::Text("frame %d   t = %.2f s", f.index, f.time_s);
   if (ImGui::CollapsingHeader("State (eq. 16-17)", ImGuiTreeNodeFlags_DefaultOpen)) {
     const StateFeatures s = decode_state(f.state_index);
+    ImGui::TextDisabled("hover a row for the key of its codes (also in F1)");
     char b[16];
     if (begin_table("state")) {
       row("state index x", "%.0f", f.state_index);

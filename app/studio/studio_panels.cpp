@@ -33,6 +33,12 @@ std::vector<HelpRow> mouse_help() {
           {"Esc", "close the open menu, the file browser or this help"}};
 }
 
+std::vector<HelpRow> simulate_help() {
+  std::vector<HelpRow> rows = mouse_help();
+  for (HelpRow& r : state_code_help()) rows.push_back(std::move(r));
+  return rows;
+}
+
 }  // namespace
 
 void Studio::frame_panels() {
@@ -51,7 +57,7 @@ void Studio::frame_panels() {
   if (!was_open.empty() && open_menu_.empty() && !dialog_opening) ImGui::SetWindowFocus(nullptr);
   draw_path_prompt(prompt_, actions_, settings_.recent_files);
   help_rows_shown_ = actions_.show_help
-                         ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
+                         ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : simulate_help())
                          : std::vector<HelpRow>{};
   draw_help_windows(actions_, help_rows_shown_, edit_->active());
   edit_->draw_modals();

@@ -329,3 +329,8 @@ sfgm_gui_test(gui_edit_standing_person
 sfgm_gui_script(back_after_drag.script ${GUI_OUT}/back_after_drag.script BACK_OUT ${GUI_OUT})
 sfgm_gui_test(gui_back_after_drag
   "rm -f ${GUI_OUT}/back_after_drag.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/back_after_drag.script && ${CHECK} info ${GUI_OUT}/back_after_drag.json '/perturbed_steps>3' /source=\\\"live\\\" '/cursor>4' '/compare_frames>@/cursor' '/compare_frames<@/frame_count' '/simulation_panel/time~(head ' '/simulation_panel/status~running'")
+
+# The state codes (p0..p3, b0.., f0.., h0.., s0..s4, d0..d4) have a key: the F1 help lists what
+# each means (the Inspector's state rows show the same key on hover); before, nothing said it.
+sfgm_gui_test(gui_state_code_key
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/state_key.png --info ${GUI_OUT}/state_key.json && ${CHECK} info ${GUI_OUT}/state_key.json 'help:state b0..b2=b0 towards the robot' 'help:state f0..f3=f0 at the robot' 'help:state h0..h2=h0 within the tolerance' 'help:state s0..s4=s1 front-left' 'help:state d0..d4=d2 front-right' 'help:state p0..p3=p1 in the comfort band'")
