@@ -54,6 +54,11 @@ endif()
 add_test(NAME installed_copy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/installed.sh ${CMAKE_BINARY_DIR} ${SFGM_RUN_UNDER_X})
 set_tests_properties(installed_copy PROPERTIES TIMEOUT 300)
 
+# Behaviour checks: drawn scenarios with what the shipped policy and the fixed mid levels must do
+# there (scenarios/behaviour, docs/SCENARIO.md "Behaviour checks").
+add_test(NAME behaviour_t_junction_office
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/behaviour/t_junction_office.sh $<TARGET_FILE:sfgm> ${PROJECT_SOURCE_DIR})
+
 # No header outside core/sim reaches Box2D.
 add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_free_headers.sh ${CMAKE_CXX_COMPILER}
                                          ${PROJECT_SOURCE_DIR})
