@@ -4,7 +4,7 @@
 # drives it, and tests/editor unit-tests it.
 add_library(sfgm_editor STATIC undo_stack.cpp scene_items.cpp editor_session.cpp tools.cpp tidy_lengths.cpp validation.cpp autosave.cpp
                                autosave_slot.cpp
-                               templates.cpp edit_draw.cpp behaviour_fields.cpp)
+                               templates.cpp edit_draw.cpp behaviour_fields.cpp file_name.cpp)
 target_include_directories(sfgm_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sfgm_editor PUBLIC sfgm_core)
 sfgm_precompile(sfgm_editor ${SFGM_PCH_STD} <Eigen/Core> <nlohmann/json.hpp>)

@@ -1,5 +1,7 @@
 #include "editor/templates.hpp"
 
+#include <algorithm>
+
 namespace sfgm::editor {
 namespace {
 
@@ -65,7 +67,7 @@ const char* template_description(Template t) {
   return "";
 }
 
-Scenario make_template(Template t) {
+Scenario make_template(Template t, const std::optional<Bounds>& sized_as) {
   // The template gives the layout only: the new scenario is "untitled" with no description
   // (the dialog's text describes the template, not the user's scenario), and its LRF noise
   // and partner placement are those of the shipped scenarios.
@@ -77,11 +79,13 @@ Scenario make_template(Template t) {
   s.partner.radius_m = 0.25;
   s.partner.max_speed_mps = 0.75;
   switch (t) {
-    case Template::blank:
-      s.bounds = {{0.0, 0.0}, {10.0, 8.0}};
-      s.robot_start = {{2.5, 4.0}, 0.0};
-      s.goal = {{8.5, 4.0}, 0.5};
+    case Template::blank: {
+      s.bounds = sized_as ? *sized_as : Bounds{{0.0, 0.0}, {10.0, 8.0}};
+      const Vec2 size = s.bounds.max - s.bounds.min, lo = s.bounds.min;
+      s.robot_start = {{lo.x() + 0.25 * size.x(), lo.y() + 0.5 * size.y()}, 0.0};
+      s.goal = {{lo.x() + 0.85 * size.x(), lo.y() + 0.5 * size.y()}, 0.5};
       break;
+    }
     case Template::empty_room:
       s.bounds = {{0.0, 0.0}, {10.0, 8.0}};
       add_room_walls(s);
@@ -110,6 +114,9 @@ Scenario make_template(Template t) {
       break;
   }
   s.partner.start = s.robot_start.position - kPartnerBehind_m * unit_from_angle(s.robot_start.heading_rad);
+  // A blank world under 7.2 m wide has no room 1.8 m behind the robot: the partner stands at
+  // the near edge instead.
+  s.partner.start.x() = std::max(s.partner.start.x(), s.bounds.min.x() + 0.4);
   return s;
 }
 

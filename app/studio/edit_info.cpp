@@ -26,7 +26,8 @@ nlohmann::json EditMode::info() const {
           {"issues", issues},
           {"goal_reachable", session_.validation().goal_reachable},
           {"can_undo", session_.can_undo()},
-          {"dirty", session_.dirty()}};
+          {"dirty", session_.dirty()},
+          {"save_as", save_as_ ? file_dialog_info(*save_as_) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace sfgm::studio

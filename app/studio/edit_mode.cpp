@@ -9,6 +9,7 @@
 
 #include "core/io/scenario_io.hpp"
 #include "editor/edit_draw.hpp"
+#include "editor/file_name.hpp"
 #include "render/grid.hpp"
 
 namespace sfgm::studio {
@@ -197,8 +198,9 @@ void EditMode::request_save_as() {
 }
 
 void EditMode::open_save_as(const std::string& path) {
-  // In the scenario's directory, its name typed in (an untitled one: scenario.json here).
-  const std::filesystem::path p = path.empty() ? std::filesystem::path("scenario.json") : std::filesystem::path(path);
+  // In the scenario's directory with its file name typed in; one without a file: its name
+  // made a file name ("untitled.json", "T_junction_office.json"), in the working directory.
+  const std::filesystem::path p = editor::proposed_scenario_file(session_.scenario(), path);
   save_as_ = make_file_dialog(FileKind::scenario, FileBrowser::Purpose::save, "Save scenario as", p.parent_path(),
                               p.filename().string());
 }

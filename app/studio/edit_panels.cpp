@@ -265,12 +265,18 @@ void EditMode::draw_modals() {
     for (editor::Template t : editor::all_templates()) {
       ImGui::RadioButton(editor::template_name(t), &choice, static_cast<int>(t));
       ImGui::SameLine(130.0f * ImGui::GetFontSize() / 14.0f);
-      ImGui::TextDisabled("%s", editor::template_description(t));
+      if (t == editor::Template::blank) {  // sized as the scenario open last
+        const Vec2 size = session_.scenario().bounds.max - session_.scenario().bounds.min;
+        ImGui::TextDisabled("%.1f m x %.1f m of open ground (the size of \"%s\"): the robot, its partner and the goal.",
+                            size.x(), size.y(), session_.scenario().name.c_str());
+      } else {
+        ImGui::TextDisabled("%s", editor::template_description(t));
+      }
     }
     pending_template_ = static_cast<editor::Template>(choice);
     const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter));
     if (ImGui::Button("Create", ImVec2(110, 0)) || enter) {
-      session_.open(editor::make_template(pending_template_), "");
+      session_.open(editor::make_template(pending_template_, session_.scenario().bounds), "");
       rebuild_ = Rebuild{session_.scenario(), "", true};
       active_ = true;
       ImGui::CloseCurrentPopup();

@@ -8,6 +8,7 @@
 #include "app/studio/studio_app.hpp"
 #include "core/base/source_dir.hpp"
 #include "core/io/policy_io.hpp"
+#include "editor/file_name.hpp"
 
 namespace sfgm::studio {
 namespace {
@@ -63,7 +64,8 @@ void Studio::build_actions() {
               if (edit_->active())
                 edit_->request_save_as();
               else
-                open_path_prompt(prompt_, P::save_as, "scenario.json");
+                open_path_prompt(prompt_, P::save_as,
+                                 editor::proposed_scenario_file(live_->scenario(), scenario_path_).c_str());
             }));
   t.add(act("Export screenshot (PNG)...", "", {}, Menu::file, Modes::both, false, true, nullptr, nullptr,
             [this] { open_path_prompt(prompt_, P::export_png, "sfgm-studio.png"); }));

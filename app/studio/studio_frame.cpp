@@ -15,6 +15,7 @@
 #include "core/io/policy_io.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "editor/file_name.hpp"
 #include "render/framebuffer_capture.hpp"
 #include "render/grid.hpp"
 
@@ -103,7 +104,8 @@ void Studio::frame_actions() {
   take(a.save_path, [this](const std::string& requested) {
     const std::string path = requested.empty() ? scenario_path_ : requested;
     if (path.empty()) {
-      open_path_prompt(prompt_, PathPrompt::Kind::save_as, "scenario.json");
+      open_path_prompt(prompt_, PathPrompt::Kind::save_as,
+                       editor::proposed_scenario_file(live_->scenario(), "").c_str());
       return;
     }
     try {

@@ -23,6 +23,23 @@ TEST(EditorTemplates, EveryTemplateIsValidAndReachable) {
   }
 }
 
+TEST(EditorTemplates, BlankTakesTheSizeOfTheScenarioOpenLast) {
+  // 10.7 x 9.6 m from (1, 2), as test_outdoor's bounds shifted: the robot a quarter in, the goal
+  // 15 % from the far side, at mid height; still valid and reachable.
+  const Bounds last{{1.0, 2.0}, {11.7, 11.6}};
+  const Scenario s = make_template(Template::blank, last);
+  EXPECT_EQ(s.bounds.min, last.min);
+  EXPECT_EQ(s.bounds.max, last.max);
+  EXPECT_NEAR(s.robot_start.position.x(), 1.0 + 0.25 * 10.7, 1e-12);
+  EXPECT_NEAR(s.robot_start.position.y(), 6.8, 1e-12);
+  EXPECT_NEAR(s.goal.position.x(), 1.0 + 0.85 * 10.7, 1e-12);
+  const ValidationReport r = validate_for_editing(s);
+  EXPECT_TRUE(r.ok()) << (r.issues.empty() ? "" : r.issues[0].message);
+  EXPECT_TRUE(r.goal_reachable);
+  // The other templates keep their own size.
+  EXPECT_EQ(make_template(Template::corridor, last).bounds.max, Vec2(20.0, 3.0));
+}
+
 TEST(EditorValidation, WallAcrossTheRoomMakesTheGoalUnreachable) {
   Scenario s = make_template(Template::empty_room);  // 10 x 8, start (2.5, 4), goal (8.5, 4)
   s.obstacles.emplace_back(WallObstacle{{{5, 0}, {5, 8}}, false});

@@ -334,3 +334,9 @@ sfgm_gui_test(gui_back_after_drag
 # each means (the Inspector's state rows show the same key on hover); before, nothing said it.
 sfgm_gui_test(gui_state_code_key
   "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/state_key.png --info ${GUI_OUT}/state_key.json && ${CHECK} info ${GUI_OUT}/state_key.json 'help:state b0..b2=b0 towards the robot' 'help:state f0..f3=f0 at the robot' 'help:state h0..h2=h0 within the tolerance' 'help:state s0..s4=s1 front-left' 'help:state d0..d4=d2 front-right' 'help:state p0..p3=p1 in the comfort band'")
+
+# New takes the blank template at the size of the scenario open last (before, always 10 x 8 m);
+# Save as proposes the scenario's name as its file name (before, "scenario.json" for any new one).
+sfgm_gui_script(editor_new_named.script ${GUI_OUT}/editor_new_named.script NAMED_OUT ${GUI_OUT})
+sfgm_gui_test(gui_editor_new_sized_and_named
+  "rm -f ${GUI_OUT}/new_named.json T_junction_office.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/editor_new_named.script && ${CHECK} info ${GUI_OUT}/new_named.json '/editor/save_as/typed=\"T_junction_office.json\"' '/editor/name=\"T junction (office)\"' && ${CHECK} info T_junction_office.json /bounds/max/0=10.7 /bounds/max/1=9.6 '/name=\"T junction (office)\"' && ${SFGM_CLI} validate T_junction_office.json")

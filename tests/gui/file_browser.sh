@@ -14,7 +14,7 @@ cd "$OUT"
 "$CHECK" info browse_open.json "/file_dialog/directory=\"$OUT\"" '/file_dialog/entries=["sub/","b.json","c.jsonl"]'
 "$CHECK" info browse_sub.json "/file_dialog/directory=\"$OUT/sub\"" '/file_dialog/entries=["deeper/","indoor.json"]'
 "$CHECK" info browse_opened.json /file_dialog=null /title~indoor.json /live_scenario~indoor
-"$CHECK" info browse_save.json "/file_dialog/directory=\"$OUT/sub\"" '/file_dialog/typed="scenario.json"' \
+"$CHECK" info browse_save.json "/file_dialog/directory=\"$OUT/sub\"" '/file_dialog/typed="indoor.json"' \
   '/file_dialog/entries=["deeper/","indoor.json"]'
 "$CHECK" info browse_deeper.json "/file_dialog/directory=\"$OUT/sub/deeper\"" '/file_dialog/typed=""'
 "$CHECK" info browse_saved.json /file_dialog=null
