@@ -162,6 +162,10 @@ void Studio::build_actions() {
             nullptr, [this] { show_episode(+1); }));
   t.add(act("Jump to the first collision", "C", {K{GLFW_KEY_C}}, Menu::simulation, Modes::simulate, false, false,
             in_live, nullptr, cmd(Command::jump_collision)));
+  t.add(act("Loop playback", "O", {K{GLFW_KEY_O}}, Menu::simulation, Modes::simulate, false, false, nullptr,
+            is_on(settings_.loop_playback), toggle(settings_.loop_playback)));
+  t.add(act("Pause on collision", "Shift+C", {K{GLFW_KEY_C, false, true}}, Menu::simulation, Modes::simulate, false,
+            false, nullptr, is_on(settings_.pause_on_collision), toggle(settings_.pause_on_collision)));
   t.add(act("Jump to the largest heading change", "H", {K{GLFW_KEY_H}}, Menu::simulation, Modes::simulate, false, false,
             in_live, nullptr, cmd(Command::jump_heading)));
 

@@ -103,7 +103,8 @@ class Studio {
   void frame_input();    // keys (through the action table) and viewport mouse
   void frame_actions();  // queued actions, at a safe point
   void frame_advance(double dt_s);
-  void frame_training();  // pull the worker's summaries and live frame
+  bool stop_at_collision();  // pause on collision (settings): true when it paused at the frame shown
+  void frame_training();     // pull the worker's summaries and live frame
   void frame_panels();
   // --bench-profile: adds the time since the last phase ended to `phase` (after glFinish for
   // a GPU phase); nothing otherwise.

@@ -139,6 +139,15 @@ void Studio::frame_actions() {
   take(a.save_policy, [this](const std::string& path) { save_trained_policy(path); });
 }
 
+bool Studio::stop_at_collision() {
+  // Pause on collision: playing stops at the first frame it reaches that records one.
+  if (!settings_.pause_on_collision || shown().frame->collisions.empty()) return false;
+  steps_.pause();
+  view_.follow_head = false;
+  notify("paused on a collision at frame " + std::to_string(view_.cursor));
+  return true;
+}
+
 void Studio::frame_advance(double dt_s) {
   const double period = view_.source == ViewSource::episode && view_.episode < episodes_.size()
                             ? episodes_[view_.episode].recording->trajectory.decision_period_s
@@ -149,6 +158,13 @@ void Studio::frame_advance(double dt_s) {
     const std::size_t head = shown().frame_count - 1;
     if (view_.cursor < head) {
       ++view_.cursor;  // replaying what is recorded
+      if (stop_at_collision()) break;
+      continue;
+    }
+    const bool ended = view_.source == ViewSource::episode || live_->done();
+    if (ended && settings_.loop_playback && head > 0) {  // loop playback: again from the first frame
+      view_.cursor = 0;
+      view_.follow_head = false;
       continue;
     }
     if (view_.source == ViewSource::episode) {
@@ -169,6 +185,7 @@ void Studio::frame_advance(double dt_s) {
     live_->step();
     view_.cursor = live_->frame_count() - 1;
     if (live_->done()) archive_live_episode();
+    if (stop_at_collision()) break;
   }
   if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
     view_.cursor = live_->frame_count() - 1;

@@ -241,6 +241,8 @@ nlohmann::json Studio::info() const {
           {"training_run", training_.run},
           {"driving", policies_.in_use.name},
           {"follow_robot", settings_.follow_robot},
+          {"loop_playback", settings_.loop_playback},
+          {"pause_on_collision", settings_.pause_on_collision},
           {"q_source", training_.active() ? std::string("training in progress") : shown_learner().second},
           {"unsaved_prompt", ask_unsaved_ == UnsavedAsk::quit           ? "quit"
                              : ask_unsaved_ == UnsavedAsk::new_training ? "new_training"

@@ -340,3 +340,11 @@ sfgm_gui_test(gui_state_code_key
 sfgm_gui_script(editor_new_named.script ${GUI_OUT}/editor_new_named.script NAMED_OUT ${GUI_OUT})
 sfgm_gui_test(gui_editor_new_sized_and_named
   "rm -f ${GUI_OUT}/new_named.json T_junction_office.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/editor_new_named.script && ${CHECK} info ${GUI_OUT}/new_named.json '/editor/save_as/typed=\"T_junction_office.json\"' '/editor/name=\"T junction (office)\"' && ${CHECK} info T_junction_office.json /bounds/max/0=10.7 /bounds/max/1=9.6 '/name=\"T junction (office)\"' && ${SFGM_CLI} validate T_junction_office.json")
+
+# Loop playback (O) plays an episode again from its first frame at its end (before, it paused
+# there); pause on collision (Shift+C) stops playing at a frame with a collision, looping or not.
+foreach(run loop_collision loop_only)
+  sfgm_gui_script(${run}.script ${GUI_OUT}/${run}.script LOOP_OUT ${GUI_OUT})
+endforeach()
+sfgm_gui_test(gui_loop_and_pause_on_collision
+  "rm -f ${GUI_OUT}/loop_*.json && ${SFGM_CLI} run ${SCENARIOS}/behaviour/t_junction_office.json --seed 16586202979074146734 --record ${GUI_OUT}/collision.jsonl >/dev/null && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_only.script && ${CHECK} info ${GUI_OUT}/loop_only.json /loop_playback=true /paused=false '/cursor<100' && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_collision.script && ${CHECK} info ${GUI_OUT}/loop_collision.json /pause_on_collision=true /paused=true '/cursor>100' '/cursor<142'")

@@ -61,6 +61,8 @@ StudioSettings load_settings(const std::filesystem::path& file) {
     s.show_timeline = j.value("show_timeline", s.show_timeline);
     s.show_legend = j.value("show_legend", s.show_legend);
     s.follow_robot = j.value("follow_robot", s.follow_robot);
+    s.loop_playback = j.value("loop_playback", s.loop_playback);
+    s.pause_on_collision = j.value("pause_on_collision", s.pause_on_collision);
     s.vsync = j.value("vsync", s.vsync);
     s.speed = std::clamp(j.value("speed", s.speed), 0.1, 64.0);
     s.force_scale_m_per_N = std::clamp(j.value("force_scale_m_per_N", s.force_scale_m_per_N), 1e-4, 1.0);
@@ -89,6 +91,8 @@ std::string settings_text(const StudioSettings& s) {
                             {"show_timeline", s.show_timeline},
                             {"show_legend", s.show_legend},
                             {"follow_robot", s.follow_robot},
+                            {"loop_playback", s.loop_playback},
+                            {"pause_on_collision", s.pause_on_collision},
                             {"vsync", s.vsync},
                             {"speed", s.speed},
                             {"force_scale_m_per_N", s.force_scale_m_per_N},

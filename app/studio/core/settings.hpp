@@ -17,7 +17,9 @@ struct StudioSettings {
   bool show_right_panel = true;
   bool show_timeline = true;
   bool show_legend = true;
-  bool follow_robot = false;  // the camera keeps the shown robot at the viewport's centre (V)
+  bool follow_robot = false;        // the camera keeps the shown robot at the viewport's centre (V)
+  bool loop_playback = false;       // at an episode's last frame playing goes on from its first (O)
+  bool pause_on_collision = false;  // playing stops at a frame with a collision (Shift+C)
   bool vsync = true;
   double speed = 1.0;                  // multiple of real time
   double force_scale_m_per_N = 0.005;  // 1 m per 200 N (F^g_max of Table II), linear lengths
