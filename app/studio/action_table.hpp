@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/core/frame_report.hpp"
 #include "app/studio/core/key_queue.hpp"
 
 namespace sfgm::studio {
@@ -35,11 +36,6 @@ struct StudioAction {
   std::function<void()> run;
   std::function<void()> submenu;  // set: drawn as a submenu instead of an item
   bool available() const { return !enabled || enabled(); }
-};
-
-// A line of the help that is not an action (mouse gestures, the editor's keys).
-struct HelpRow {
-  std::string keys, what;
 };
 
 class ActionTable {

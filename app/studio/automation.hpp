@@ -6,9 +6,11 @@
 #include <array>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/studio/core/input_script.hpp"
 #include "app/studio/studio_options.hpp"
 #include "render/framebuffer_capture.hpp"
 
@@ -53,6 +55,8 @@ class Automation {
   void add_phase(BenchPhase phase, double ms) { phase_ms_[static_cast<std::size_t>(phase)] += ms; }
   void scene_shown(bool from_cache) { ++(from_cache ? scenes_copied_ : scenes_drawn_); }
   void print_bench(const BenchFrameStats& stats, int frames) const;
+  // The --input-script replay, when one was given.
+  std::optional<InputScript>& script() { return script_; }
 
  private:
   StudioOptions options_;
@@ -62,6 +66,7 @@ class Automation {
   int scenes_drawn_ = 0, scenes_copied_ = 0;
   double first_frame_ms_ = -1.0;
   bool failed_ = false;
+  std::optional<InputScript> script_;
 };
 
 }  // namespace sfgm::studio

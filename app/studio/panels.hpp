@@ -10,15 +10,16 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
-#include "app/studio/file_dialog.hpp"
+#include "app/studio/core/frame_report.hpp"
 #include "app/studio/core/label_placer.hpp"
 #include "app/studio/core/live_simulation.hpp"
-#include "app/studio/plot_widget.hpp"
 #include "app/studio/core/replay.hpp"
 #include "app/studio/core/settings.hpp"
 #include "app/studio/core/step_controller.hpp"
 #include "app/studio/core/studio_state.hpp"
 #include "app/studio/core/training_worker.hpp"
+#include "app/studio/file_dialog.hpp"
+#include "app/studio/plot_widget.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "render/camera.hpp"
 
@@ -56,16 +57,9 @@ void draw_path_prompt(PathPrompt& prompt, Actions& actions, const std::vector<st
 void draw_simulation_panel(StepController& steps, const LiveSimulation& live, const Method& policy, Actions& actions);
 void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
-// The reward terms of the step into the frame shown and of the step from it (null: none).
-struct ShownReward {
-  const RewardTerms* into = nullptr;
-  const RewardTerms* from = nullptr;
-};
 void draw_inspector(const Frame& frame, const ShownReward& reward, const MetricsCache& metrics,
                     const std::string& source_label);
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
-// What each plot drew (its labels), by title, for --info.
-using PlotsDrawn = std::map<std::string, PlotDrawn>;
 // `kept_episodes` draws the kept episodes' list under the progress, before the plots.
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
                          std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/core/plot_axes.hpp"
 #include "core/draw/debug_draw.hpp"
 
 namespace sfgm::studio {
@@ -26,16 +27,7 @@ struct PlotStyle {
   Color colour{0.55f, 0.75f, 1.0f, 1.0f};
 };
 
-// What was drawn, for --info and tests.
-struct PlotDrawn {
-  std::size_t points = 0;
-  std::array<double, 2> y_range{};  // the y axis's bottom and top
-  std::array<float, 4> area_px{};   // the curves' rectangle: x0, y0, x1, y1
-  std::array<float, 4> title_px{};  // the title line's box, above the curves
-  std::vector<std::string> y_labels;
-  std::vector<std::string> x_labels;
-};
-
+// What was drawn (PlotDrawn, core/plot_axes.hpp), for --info and tests.
 PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const PlotStyle& style);
 
 }  // namespace sfgm::studio

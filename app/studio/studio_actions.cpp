@@ -45,7 +45,7 @@ void Studio::build_actions() {
 
   // File
   t.add(act("Open...", "Ctrl+O", {K{GLFW_KEY_O, true}}, Menu::file, Modes::both, false, false, nullptr, nullptr,
-            [this] { open_path_prompt(prompt_, P::open, ""); }));
+            [this] { open_path_prompt(dialogs_.path, P::open, ""); }));
   {
     StudioAction recent = act(
         "Open recent", "", {}, Menu::file, Modes::both, false, false,
@@ -63,16 +63,16 @@ void Studio::build_actions() {
               if (edit_->active())
                 edit_->request_save_as();
               else
-                open_path_prompt(prompt_, P::save_as, "scenario.json");
+                open_path_prompt(dialogs_.path, P::save_as, "scenario.json");
             }));
   t.add(act("Export screenshot (PNG)...", "", {}, Menu::file, Modes::both, false, true, nullptr, nullptr,
-            [this] { open_path_prompt(prompt_, P::export_png, "sfgm-studio.png"); }));
+            [this] { open_path_prompt(dialogs_.path, P::export_png, "sfgm-studio.png"); }));
   t.add(act("Screenshot to sfgm-studio.png", "F12", {K{GLFW_KEY_F12}}, Menu::none, Modes::both, false, false, nullptr,
             nullptr, [this] { actions_.export_png = std::string("sfgm-studio.png"); }));
   t.add(act("Export replay (GIF, MP4)...", "", {}, Menu::file, Modes::simulate, false, false, simulating, nullptr,
-            [this] { open_path_prompt(prompt_, P::export_gif, "replay.gif"); }));
+            [this] { open_path_prompt(dialogs_.path, P::export_gif, "replay.gif"); }));
   t.add(act("Export trajectory (CSV, .jsonl)...", "", {}, Menu::file, Modes::simulate, false, false, simulating,
-            nullptr, [this] { open_path_prompt(prompt_, P::export_csv, "trajectory.csv"); }));
+            nullptr, [this] { open_path_prompt(dialogs_.path, P::export_csv, "trajectory.csv"); }));
   t.add(act("Quit", "Ctrl+Q", {K{GLFW_KEY_Q, true}}, Menu::file, Modes::both, false, true, nullptr, nullptr,
             [this] { actions_.quit = true; }));
 
@@ -184,10 +184,10 @@ void Studio::build_actions() {
   t.add(act("Load policy...", "", {}, Menu::training, Modes::simulate, false, true, nullptr, nullptr, [this] {
     // The shipped policy's directory, wherever the studio was started from.
     const std::string shipped = (sfgm::data_dir() / "assets" / "ql-sfgm.policy").string();
-    open_path_prompt(prompt_, P::load_policy, shipped.c_str());
+    open_path_prompt(dialogs_.path, P::load_policy, shipped.c_str());
   }));
   t.add(act("Save policy...", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
-            [this] { open_path_prompt(prompt_, P::save_policy, "studio.policy"); }));
+            [this] { open_path_prompt(dialogs_.path, P::save_policy, "studio.policy"); }));
   t.add(act("Drive with the trained policy", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
             cmd(Command::use_trained_policy)));
   t.add(act("Drive with the fixed parameters", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
@@ -228,7 +228,7 @@ void Studio::run_command(Command c) {
     case Command::new_seed:
       archive_live_episode();
       live_->reset(c == Command::new_seed ? live_->seed() + 1 : live_->seed());
-      live_archived_ = false;
+      session_.live_archived = false;
       view_ = ViewState{};
       break;
     case Command::first_frame:
@@ -302,8 +302,8 @@ void Studio::run_command(Command c) {
 void Studio::show_episode(int step) {
   // Walks the episode list (the live episode sits before the first), as the left panel's
   // list does by clicking; a replay starts at its first frame, paused.
-  if (episodes_.empty()) return;
-  const bool in_list = view_.source == ViewSource::episode && view_.episode < episodes_.size();
+  if (session_.episodes.empty()) return;
+  const bool in_list = view_.source == ViewSource::episode && view_.episode < session_.episodes.size();
   if (step < 0 && in_list && view_.episode == 0) {
     view_ = ViewState{};
     view_.cursor = live_->frame_count() - 1;
@@ -311,7 +311,7 @@ void Studio::show_episode(int step) {
   }
   std::size_t next = 0;
   if (in_list)
-    next = step < 0 ? view_.episode - 1 : std::min(view_.episode + 1, episodes_.size() - 1);
+    next = step < 0 ? view_.episode - 1 : std::min(view_.episode + 1, session_.episodes.size() - 1);
   else if (step < 0)
     return;
   view_.source = ViewSource::episode;

@@ -26,76 +26,34 @@
 
 namespace sfgm::studio {
 
-struct Studio::Window {
-  GLFWwindow* handle = nullptr;
-  bool imgui_glfw = false, imgui_gl = false;
-
-  Window(int width, int height, bool visible, KeyQueue& keys) {
-    glfwSetErrorCallback(
-        [](int code, const char* text) { std::cerr << "GLFW error " << code << ": " << text << "\n"; });
-    if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is DISPLAY set? try xvfb-run)");
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    handle = glfwCreateWindow(width, height, "SFGM Studio", nullptr, nullptr);
-    if (handle == nullptr) {
-      glfwTerminate();
-      throw std::runtime_error("cannot create a window with an OpenGL 3.3 core context");
-    }
-    glfwMakeContextCurrent(handle);
-    install_key_queue(handle, keys);  // before ImGui's backend, which chains its key callback to it
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // panel state lives in our settings file
-    imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(handle, true);
-    imgui_gl = ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
-  ~Window() {
-    if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
-    if (imgui_glfw) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-    glfwDestroyWindow(handle);
-    glfwTerminate();
-  }
-  Window(const Window&) = delete;
-  Window& operator=(const Window&) = delete;
-};
-
 Studio::Studio(StudioOptions options)
-    : options_(std::move(options)),
-      automation_(options_),
-      clock_(frame_step_s(options_)),
-      start_time_(std::chrono::steady_clock::now()) {
+    : options_(std::move(options)), automation_(options_), timing_(frame_step_s(options_)) {
   if (!options_.no_settings) settings_ = load_settings(settings_file());
   int width = settings_.window_width, height = settings_.window_height;
   if (automation_.automated()) width = 1280, height = 720;
   if (options_.window_width > 0) width = options_.window_width;
   if (options_.window_height > 0) height = options_.window_height;
-  window_ = std::make_unique<Window>(width, height, true, keys_);
-  glfw_ = window_->handle;
+  window_ = std::make_unique<StudioWindow>(width, height, true);
   float xs = 1.0f, ys = 1.0f;
   glfwGetWindowContentScale(window_->handle, &xs, &ys);
-  ui_scale_ = std::clamp(std::max(xs, ys), 1.0f, 4.0f);  // HiDPI scale from the monitor
-  apply_style(ui_scale_);
-  load_font(ui_scale_);
-  renderer_ = std::make_unique<render::BatchRenderer>();
+  panels_.ui_scale = std::clamp(std::max(xs, ys), 1.0f, 4.0f);  // HiDPI scale from the monitor
+  apply_style(panels_.ui_scale);
+  load_font(panels_.ui_scale);
+  scene_.renderer = std::make_unique<render::BatchRenderer>();
   steps_.set_speed(settings_.speed);
 
   const std::string path = options_.scenario_path.empty() ? default_scenario_path() : options_.scenario_path;
   Scenario scenario = load_scenario(path);  // a bad scenario on the command line is fatal
   live_ = std::make_unique<LiveSimulation>(scenario, options_.seed_given ? options_.seed : scenario.seed,
                                            fixed_mid_levels());
-  scenario_path_ = path;
+  session_.scenario_path = path;
   if (!options_.scenario_path.empty()) settings_.add_recent(path);
   if (!options_.policy_path.empty() && !load_policy_file(options_.policy_path))
     throw std::runtime_error("cannot load the policy " + options_.policy_path);
   if (!options_.replay_path.empty()) {
     if (!open_file(options_.replay_path)) throw std::runtime_error("cannot replay " + options_.replay_path);
     if (options_.replay_frame) {
-      const auto& frames = episodes_.back().recording->trajectory.frames;
+      const auto& frames = session_.episodes.back().recording->trajectory.frames;
       view_.cursor = std::min<std::size_t>(static_cast<std::size_t>(*options_.replay_frame),
                                            frames.empty() ? 0 : frames.size() - 1);
     }
@@ -104,7 +62,7 @@ Studio::Studio(StudioOptions options)
     settings_.layers.set_all(true);  // --layers can then take some away, to measure them
     settings_.agent_labels = true;   // every agent and zone named, as the labels cost too
     settings_.force_labels = true;
-    auto_restart_ = true;
+    session_.auto_restart = true;
   }
   if (options_.ghosts || automation_.bench()) toggle_ghosts();  // the bench measures them too
   if (!options_.layers.empty()) apply_layer_spec(options_.layers);
@@ -114,28 +72,29 @@ Studio::Studio(StudioOptions options)
     training_.inputs.view_live = true;
     actions_.request(Command::start_training);
   }
-  select_tab_ = options_.tab;
+  panels_.select_tab = options_.tab;
   EditModeConfig edit_config;
   edit_config.autosave_period_s = options_.autosave_period_s;
   edit_config.autosave = !options_.no_settings || options_.autosave_given;
   // Only a studio that autosaves takes (and locks) a slot: --no-settings touches nothing.
-  if (edit_config.autosave) autosave_slot_ = std::make_unique<editor::AutosaveSlot>(settings_directory());
-  edit_config.autosave_file = autosave_slot_ ? autosave_slot_->file() : settings_directory() / "autosave.json";
+  if (edit_config.autosave) session_.autosave_slot = std::make_unique<editor::AutosaveSlot>(settings_directory());
+  edit_config.autosave_file =
+      session_.autosave_slot ? session_.autosave_slot->file() : settings_directory() / "autosave.json";
   edit_ = std::make_unique<EditMode>(edit_config);
-  edit_->start(live_->scenario(), scenario_path_, options_.edit);
+  edit_->start(live_->scenario(), session_.scenario_path, options_.edit);
   if (!options_.input_script_path.empty())
-    input_script_ = InputScript::load(options_.input_script_path, options_.script_wait_limit_s);
+    automation_.script() = InputScript::load(options_.input_script_path, options_.script_wait_limit_s);
   build_actions();
   layout_viewport();
   actions_.fit = true;
-  vsync_ = !settings_.vsync;  // forces the first glfwSwapInterval call
-  saved_settings_text_ = settings_text(settings_);
-  last_frame_start_ = std::chrono::steady_clock::now();
+  timing_.vsync = !settings_.vsync;  // forces the first glfwSwapInterval call
+  settings_saved_.text = settings_text(settings_);
+  timing_.last_frame_start = std::chrono::steady_clock::now();
 }
 
 Studio::~Studio() {
   training_.worker.stop();
-  renderer_.reset();
+  scene_.renderer.reset();
 }
 
 void Studio::apply_layer_spec(const std::string& spec) {
@@ -175,8 +134,8 @@ int Studio::run() {
     const double dt = begin_frame();
     frame_input();
     frame_actions();
-    phase_start_ = std::chrono::steady_clock::now();
-    frame_advance(frame_ == 0 ? 0.0 : dt);
+    timing_.phase_start = std::chrono::steady_clock::now();
+    frame_advance(timing_.frame == 0 ? 0.0 : dt);
     frame_training();
     phase_done(BenchPhase::simulate, false);
     frame_panels();
@@ -186,7 +145,7 @@ int Studio::run() {
     end_frame();
     if (stop) break;
     // Wall time: a training runs at the machine's speed, whatever the studio's clock says.
-    if (automation_.training_overdue(std::chrono::duration<double>(frame_start_ - start_time_).count())) {
+    if (automation_.training_overdue(std::chrono::duration<double>(timing_.frame_start - timing_.start_time).count())) {
       std::cerr << "sfgm-studio: training did not finish in 300 s\n";
       exit_code = 1;
       break;
@@ -198,12 +157,12 @@ int Studio::run() {
     stats.width = static_cast<int>(ImGui::GetIO().DisplaySize.x);
     stats.height = static_cast<int>(ImGui::GetIO().DisplaySize.y);
     stats.scenario = live_->scenario().name;
-    stats.scene_vertices = scene_stats_.vertices;
-    stats.scene_draw_calls = scene_stats_.draw_calls;
+    stats.scene_vertices = scene_.stats.vertices;
+    stats.scene_draw_calls = scene_.stats.draw_calls;
     const ImDrawData* ui = ImGui::GetDrawData();
     for (int i = 0; ui != nullptr && i < ui->CmdListsCount; ++i) stats.ui_draw_calls += ui->CmdLists[i]->CmdBuffer.Size;
     stats.ui_vertices = ui != nullptr ? ui->TotalVtxCount : 0;
-    automation_.print_bench(stats, frame_);
+    automation_.print_bench(stats, timing_.frame);
   }
   save_settings_if_changed(true);
   edit_->clean_exit();  // a clean exit leaves no autosave behind
@@ -211,43 +170,41 @@ int Studio::run() {
 }
 
 bool Studio::should_close() {
-  if (!glfwWindowShouldClose(glfw_)) return false;
+  if (!glfwWindowShouldClose(window_->handle)) return false;
   if (quit_allowed()) return true;
-  glfwSetWindowShouldClose(glfw_, GLFW_FALSE);  // unsaved edits or a training: it asks first
+  glfwSetWindowShouldClose(window_->handle, GLFW_FALSE);  // unsaved edits or a training: it asks first
   return false;
 }
 
 double Studio::begin_frame() {
   const bool want_vsync = settings_.vsync && !automation_.automated();
-  if (want_vsync != vsync_) {
-    vsync_ = want_vsync;
-    glfwSwapInterval(vsync_ ? 1 : 0);
+  if (want_vsync != timing_.vsync) {
+    timing_.vsync = want_vsync;
+    glfwSwapInterval(timing_.vsync ? 1 : 0);
   }
   glfwPollEvents();
-  frame_start_ = std::chrono::steady_clock::now();
-  const double wall_dt = std::chrono::duration<double>(frame_start_ - last_frame_start_).count();
-  last_frame_start_ = frame_start_;
-  if (wall_dt > 0) fps_ = fps_ * 0.95f + 0.05f / static_cast<float>(std::max(wall_dt, 1e-4));
+  timing_.frame_start = std::chrono::steady_clock::now();
+  const double wall_dt = std::chrono::duration<double>(timing_.frame_start - timing_.last_frame_start).count();
+  timing_.last_frame_start = timing_.frame_start;
+  if (wall_dt > 0) timing_.fps = timing_.fps * 0.95f + 0.05f / static_cast<float>(std::max(wall_dt, 1e-4));
   // What plays, sleeps and autosaves goes by the studio's clock; the fps above is the machine's.
-  const double dt = clock_.advance(wall_dt);
-  now_s_ = clock_.now_s();
+  const double dt = timing_.clock.advance(wall_dt);
+  timing_.now_s = timing_.clock.now_s();
   ImGui_ImplOpenGL3_NewFrame();
-  if (frame_ == 0) use_nearest_font_filtering();
+  if (timing_.frame == 0) use_nearest_font_filtering();
   ImGui_ImplGlfw_NewFrame();
   // ImGui's time (double-click interval, key repeat) by the same clock: the backend set it from
   // glfwGetTime.
-  if (clock_.fixed()) ImGui::GetIO().DeltaTime = static_cast<float>(clock_.step_s());
-  if (input_script_) {
+  if (timing_.clock.fixed()) ImGui::GetIO().DeltaTime = static_cast<float>(timing_.clock.step_s());
+  if (automation_.script()) {
     ScriptConditions now;
-    now.clock_s = now_s_;
+    now.clock_s = timing_.now_s;
     now.exporting = export_.has_value() || actions_.export_gif.has_value();
-    now.training_frame_shown =
-        view_.source == ViewSource::training && training_.has_frame &&
-        (training_.phase_seen == TrainingPhase::running || training_.phase_seen == TrainingPhase::paused);
+    now.training_frame_shown = view_.source == ViewSource::training && training_.frame_in_progress();
     now.training_playing =
         !training_.playing_acked && view_.source == ViewSource::episode && view_.episode == training_.playing_episode;
-    now.training_ended = training_.phase_seen == TrainingPhase::finished && training_.recordings_listed;
-    apply_input_script(*input_script_, glfw_, camera_, actions_, now);
+    now.training_ended = training_.ended_and_listed();
+    apply_input_script(*automation_.script(), window_->handle, camera_, actions_, now);
   }
   ImGui::NewFrame();
   layout_viewport();
@@ -257,7 +214,7 @@ double Studio::begin_frame() {
 void Studio::render_frame() {
   export_render_frames();  // offscreen, before the window's own frame
   int fb_w = 0, fb_h = 0;
-  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  glfwGetFramebufferSize(window_->handle, &fb_w, &fb_h);
   glViewport(0, 0, fb_w, fb_h);
   // The docked panels' background (they draw none: kPanelFlags), in ImGui's own rounding of
   // the colour to bytes; the viewport is then covered by the scene, cleared to its background.
@@ -268,11 +225,11 @@ void Studio::render_frame() {
   const ShownEpisode s = shown();
   if (edit_->active()) {
     int win_w = 1, win_h = 1;
-    glfwGetWindowSize(glfw_, &win_w, &win_h);
-    renderer_->begin(camera_);
-    edit_->draw_scene(*renderer_, camera_, palette_);
-    scene_stats_ = renderer_->flush_cached(
-        fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)), palette_.background);
+    glfwGetWindowSize(window_->handle, &win_w, &win_h);
+    scene_.renderer->begin(camera_);
+    edit_->draw_scene(*scene_.renderer, camera_, scene_.palette);
+    scene_.stats = scene_.renderer->flush_cached(
+        fb_w, fb_h, static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1)), scene_.palette.background);
   } else {
     draw_viewport_scene(*s.scenario, *s.frame, s.history, s.global_path);
   }
@@ -285,13 +242,13 @@ void Studio::phase_done(BenchPhase phase, bool gpu) {
   if (!automation_.profiling()) return;
   if (gpu) glFinish();
   const auto now = std::chrono::steady_clock::now();
-  automation_.add_phase(phase, std::chrono::duration<double, std::milli>(now - phase_start_).count());
-  phase_start_ = now;
+  automation_.add_phase(phase, std::chrono::duration<double, std::milli>(now - timing_.phase_start).count());
+  timing_.phase_start = now;
 }
 
 bool Studio::frame_automation() {
   int fb_w = 0, fb_h = 0;
-  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
+  glfwGetFramebufferSize(window_->handle, &fb_w, &fb_h);
   // A training started by --train-episodes holds the screenshot until it is done: as this
   // frame saw it (finished, so its kept episodes are listed), not as the worker is by now.
   const bool training_busy =
@@ -299,7 +256,7 @@ bool Studio::frame_automation() {
       (training_.phase_seen != TrainingPhase::finished ||
        training_.plots.summaries.size() < static_cast<std::size_t>(automation_.train_episodes()));
   // So does a replay export (the screenshot shows it done).
-  const bool last = automation_.is_last_frame(frame_, training_busy || export_.has_value());
+  const bool last = automation_.is_last_frame(timing_.frame, training_busy || export_.has_value());
   // Read from the back buffer before the swap.
   if (last && automation_.screenshot()) automation_.write_outputs(render::capture_back_buffer(fb_w, fb_h), info());
   if (actions_.write_info) {
@@ -316,29 +273,29 @@ bool Studio::frame_automation() {
 }
 
 void Studio::end_frame() {
-  phase_start_ = std::chrono::steady_clock::now();
-  glfwSwapBuffers(glfw_);
+  timing_.phase_start = std::chrono::steady_clock::now();
+  glfwSwapBuffers(window_->handle);
   phase_done(BenchPhase::swap, true);
   const auto end = std::chrono::steady_clock::now();
-  automation_.frame_done(frame_, std::chrono::duration<double, std::milli>(end - frame_start_).count(),
-                         std::chrono::duration<double, std::milli>(end - start_time_).count());
-  ++frame_;
-  if (now_s_ - settings_checked_s_ >= 1.0) {
+  automation_.frame_done(timing_.frame, std::chrono::duration<double, std::milli>(end - timing_.frame_start).count(),
+                         std::chrono::duration<double, std::milli>(end - timing_.start_time).count());
+  ++timing_.frame;
+  if (timing_.now_s - settings_saved_.checked_s >= 1.0) {
     // Saved as soon as they change (checked once a second), so a crash or a kill loses at
     // most a second of layout and layer choices, not the whole session's.
-    settings_checked_s_ = now_s_;
+    settings_saved_.checked_s = timing_.now_s;
     save_settings_if_changed(false);
   }
 }
 
 void Studio::save_settings_if_changed(bool force) {
   if (!automation_.persists_settings()) return;
-  glfwGetWindowSize(glfw_, &settings_.window_width, &settings_.window_height);
+  glfwGetWindowSize(window_->handle, &settings_.window_width, &settings_.window_height);
   settings_.speed = steps_.speed();  // the step controller owns the speed; the file keeps a copy
   std::string text = settings_text(settings_);
-  if (!force && text == saved_settings_text_) return;
+  if (!force && text == settings_saved_.text) return;
   save_settings(settings_, settings_file());
-  saved_settings_text_ = std::move(text);
+  settings_saved_.text = std::move(text);
 }
 
 }  // namespace sfgm::studio

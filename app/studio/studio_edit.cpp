@@ -8,7 +8,7 @@
 namespace sfgm::studio {
 
 void Studio::frame_edit_mode() {
-  if (auto rebuild = edit_->actions(actions_, now_s_)) {
+  if (auto rebuild = edit_->actions(actions_, timing_.now_s)) {
     const bool keep_camera = !rebuild->fit;
     try {
       open_scenario(std::move(rebuild->scenario), rebuild->path);
@@ -21,11 +21,11 @@ void Studio::frame_edit_mode() {
   for (const std::string& text : edit_->take_notices()) notify(text);
   if (edit_->active()) steps_.pause();
   std::string title = edit_->title();
-  if (!edit_->active() && view_.source == ViewSource::episode && view_.episode < episodes_.size())
-    title = "SFGM Studio - replay " + episodes_[view_.episode].label;
-  if (title != window_title_) {
-    glfwSetWindowTitle(glfw_, title.c_str());
-    window_title_ = title;
+  if (!edit_->active() && view_.source == ViewSource::episode && view_.episode < session_.episodes.size())
+    title = "SFGM Studio - replay " + session_.episodes[view_.episode].label;
+  if (title != report_.title) {
+    glfwSetWindowTitle(window_->handle, title.c_str());
+    report_.title = title;
   }
 }
 

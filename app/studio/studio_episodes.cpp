@@ -44,8 +44,8 @@ void Studio::open_scenario(Scenario scenario, const std::string& path) {
   const std::uint64_t seed = scenario.seed;
   live_ = std::make_unique<LiveSimulation>(std::move(scenario), seed, source);
   live_->set_source(source, policies_.in_use.name);
-  live_archived_ = false;
-  scenario_path_ = path;
+  session_.live_archived = false;
+  session_.scenario_path = path;
   view_ = ViewState{};
   actions_.fit = true;
 }
@@ -59,21 +59,21 @@ bool Studio::open_file(const std::string& path) {
       Scenario scenario = recording->scenario;
       open_scenario(std::move(scenario), "");
       live_->reset(recording->trajectory.seed);
-      replay_name_ = std::filesystem::path(path).filename().string();
+      session_.replay_name = std::filesystem::path(path).filename().string();
       if (edit_ && !edit_->session().dirty()) edit_->session().open(recording->scenario, "");
       SessionEpisode e;
-      e.label = replay_name_ + ": " + status_name(recording->trajectory.status);
+      e.label = session_.replay_name + ": " + status_name(recording->trajectory.status);
       e.recording = recording;
-      episodes_.push_back(std::move(e));
+      session_.episodes.push_back(std::move(e));
       view_.source = ViewSource::episode;
-      view_.episode = episodes_.size() - 1;
+      view_.episode = session_.episodes.size() - 1;
       view_.cursor = 0;
       view_.follow_head = false;
       steps_.pause();
       actions_.fit = true;
     } else {
       open_scenario(load_scenario(path), path);
-      replay_name_.clear();
+      session_.replay_name.clear();
     }
     settings_.add_recent(path);
     return true;
@@ -84,7 +84,7 @@ bool Studio::open_file(const std::string& path) {
 }
 
 void Studio::archive_live_episode() {
-  if (live_ == nullptr || live_archived_ || live_->trajectory().frames.empty()) return;
+  if (live_ == nullptr || session_.live_archived || live_->trajectory().frames.empty()) return;
   auto recording = std::make_shared<RecordedEpisode>();
   recording->scenario = live_->scenario();
   recording->trajectory = live_->trajectory();
@@ -92,15 +92,15 @@ void Studio::archive_live_episode() {
   e.label =
       "live " + live_->scenario().name + " seed " + std::to_string(live_->seed()) + ": " + status_name(live_->status());
   e.recording = recording;
-  episodes_.push_back(std::move(e));
-  live_archived_ = true;
+  session_.episodes.push_back(std::move(e));
+  session_.live_archived = true;
 }
 
 Studio::ShownEpisode Studio::shown() const {
   ShownEpisode s;
-  if (view_.source == ViewSource::episode && view_.episode < episodes_.size() &&
-      !episodes_[view_.episode].recording->trajectory.frames.empty()) {
-    const RecordedEpisode& r = *episodes_[view_.episode].recording;
+  if (view_.source == ViewSource::episode && view_.episode < session_.episodes.size() &&
+      !session_.episodes[view_.episode].recording->trajectory.frames.empty()) {
+    const RecordedEpisode& r = *session_.episodes[view_.episode].recording;
     s.scenario = &r.scenario;
     s.trajectory = &r.trajectory;
     s.frame_count = r.trajectory.frames.size();
@@ -108,8 +108,8 @@ Studio::ShownEpisode Studio::shown() const {
     s.frame = &r.trajectory.frames[i];
     s.history = {&r.trajectory.frames, i + 1};
     if (i > 0) s.previous = &r.trajectory.frames[i - 1];
-    s.global_path = &path_cache_.path_for(r.scenario);
-    s.label = episodes_[view_.episode].label;
+    s.global_path = &session_.path_cache.path_for(r.scenario);
+    s.label = session_.episodes[view_.episode].label;
     return s;
   }
   if (view_.source == ViewSource::training && training_.has_frame &&
@@ -118,7 +118,7 @@ Studio::ShownEpisode Studio::shown() const {
     s.frame = &training_.frame.frame;
     s.frame_count = static_cast<std::size_t>(std::max(training_.frame.frame.index, 0)) + 1;
     s.history = {&training_.trail, training_.trail.size()};
-    s.global_path = &path_cache_.path_for(*s.scenario);
+    s.global_path = &session_.path_cache.path_for(*s.scenario);
     s.label = "training episode " + std::to_string(training_.frame.episode + 1) + " (live)";
     return s;
   }
@@ -157,16 +157,16 @@ bool Studio::load_policy_file(const std::string& path) {
 
 void Studio::branch_here() {
   const std::size_t k = view_.cursor;
-  if (view_.source == ViewSource::episode && view_.episode < episodes_.size()) {
+  if (view_.source == ViewSource::episode && view_.episode < session_.episodes.size()) {
     // A replay: the live episode becomes the recorded one up to the frame shown, then goes
     // on with the parameter source now selected.
-    const RecordedEpisode& r = *episodes_[view_.episode].recording;
+    const RecordedEpisode& r = *session_.episodes[view_.episode].recording;
     if (k >= r.trajectory.frames.size()) return;
     archive_live_episode();
     live_ = std::make_unique<LiveSimulation>(r.scenario, r.trajectory.seed, current_source());
     live_->set_source(current_source(), policies_.in_use.name);
     live_->replay_decisions(r.trajectory.frames, k);
-    live_archived_ = false;
+    session_.live_archived = false;
     view_ = ViewState{};
     view_.cursor = live_->frame_count() - 1;
     notify("continuing the recording from frame " + std::to_string(k) + " with " + live_->source_name());
@@ -176,7 +176,7 @@ void Studio::branch_here() {
   if (view_.source == ViewSource::live && k < static_cast<std::size_t>(live_->episode().decisions())) {
     archive_live_episode();
     live_->branch_at(k);
-    live_archived_ = false;
+    session_.live_archived = false;
     view_.follow_head = true;
     notify("continuing from frame " + std::to_string(k) + " with " + live_->source_name());
   } else {

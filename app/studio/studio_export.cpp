@@ -36,8 +36,8 @@ void Studio::export_gif(const std::string& path) {
     return;
   }
   int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
-  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
-  glfwGetWindowSize(glfw_, &win_w, &win_h);
+  glfwGetFramebufferSize(window_->handle, &fb_w, &fb_h);
+  glfwGetWindowSize(window_->handle, &win_w, &win_h);
   const float scale = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
   const render::ScreenRect vp = camera_.viewport();
   ReplayExport e;
@@ -85,7 +85,7 @@ void Studio::export_render_frames() {
   while (e.job->wants_frame()) {
     const std::size_t i = e.job->next_frame() * e.stride;
     e.target->bind();
-    const Color& bg = palette_.background;
+    const Color& bg = scene_.palette.background;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     SceneView view = e.view;
@@ -93,7 +93,7 @@ void Studio::export_render_frames() {
     const Frame& frame = e.trajectory.frames[i];
     build_scene(e.camera, e.scenario, frame, {&e.trajectory.frames, i + 1}, e.layers, view, nullptr,
                 e.ghosts.empty() ? nullptr : &e.ghosts);
-    renderer_->flush(e.target->width(), e.target->height(), e.fb_scale);
+    scene_.renderer->flush(e.target->width(), e.target->height(), e.fb_scale);
     draw_export_overlays(e, frame, view);
     e.job->submit(e.target->read());
     drew = true;
@@ -122,7 +122,7 @@ void Studio::draw_export_overlays(const ReplayExport& e, const Frame& frame, con
 }
 
 void Studio::draw_export_progress() {
-  export_cancel_px_ = {};
+  report_.export_cancel_px = {};
   if (!export_) return;
   const ExportProgress p = export_->job->progress();
   const render::ScreenRect& vp = camera_.viewport();
@@ -139,7 +139,7 @@ void Studio::draw_export_progress() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(-FLT_MIN, 0.0f))) export_->job->cancel();
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    export_cancel_px_ = {a.x, a.y, b.x, b.y};
+    report_.export_cancel_px = {a.x, a.y, b.x, b.y};
   }
   ImGui::End();
 }

@@ -20,25 +20,25 @@
 
 namespace sfgm::studio {
 void Studio::notify(const std::string& message) {
-  notice_ = message;
-  notice_until_s_ = now_s_ + 5.0;
+  panels_.notice = message;
+  panels_.notice_until_s = timing_.now_s + 5.0;
   std::cerr << "sfgm-studio: " << message << "\n";
 }
 
 void Studio::frame_input() {
   const ImGuiIO& io = ImGui::GetIO();
   // Every press since the last frame (short taps included), unless a text field has focus.
-  std::vector<KeyPress> presses = keys_.take();
-  if (!open_menu_.empty()) {
+  std::vector<KeyPress> presses = window_->keys.take();
+  if (!report_.menu_open.empty()) {
     // Esc closes the open menu (and does nothing else): taken from the queue, so a short tap counts.
     const auto esc =
         std::find_if(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == GLFW_KEY_ESCAPE; });
     if (esc != presses.end()) {
-      escape_closes_menu_ = true;
+      panels_.escape_closes_menu = true;
       presses.erase(esc);
     }
   }
-  if (open_menu_.empty() && !prompt_.dialog && actions_.show_help) {
+  if (report_.menu_open.empty() && !dialogs_.path.dialog && actions_.show_help) {
     // Esc closes the F1 help (the file browser closes itself on Esc: its field has the keys).
     const auto esc =
         std::find_if(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == GLFW_KEY_ESCAPE; });
@@ -85,7 +85,7 @@ void Studio::frame_actions() {
     a.menu_item.reset();
   }
   if (a.quit) {
-    if (quit_allowed()) glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+    if (quit_allowed()) glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
     a.quit = false;
   }
   if (a.fit) {
@@ -101,14 +101,14 @@ void Studio::frame_actions() {
   };
   take(a.open_path, [this](const std::string& path) { open_file(path); });
   take(a.save_path, [this](const std::string& requested) {
-    const std::string path = requested.empty() ? scenario_path_ : requested;
+    const std::string path = requested.empty() ? session_.scenario_path : requested;
     if (path.empty()) {
-      open_path_prompt(prompt_, PathPrompt::Kind::save_as, "scenario.json");
+      open_path_prompt(dialogs_.path, PathPrompt::Kind::save_as, "scenario.json");
       return;
     }
     try {
       save_scenario(live_->scenario(), path);
-      scenario_path_ = path;
+      session_.scenario_path = path;
       settings_.add_recent(path);
       notify("saved " + path);
     } catch (const std::exception& e) {
@@ -138,8 +138,8 @@ void Studio::frame_actions() {
 }
 
 void Studio::frame_advance(double dt_s) {
-  const double period = view_.source == ViewSource::episode && view_.episode < episodes_.size()
-                            ? episodes_[view_.episode].recording->trajectory.decision_period_s
+  const double period = view_.source == ViewSource::episode && view_.episode < session_.episodes.size()
+                            ? session_.episodes[view_.episode].recording->trajectory.decision_period_s
                             : live_->episode().config().decision_period_s;
   const int due = steps_.decisions_due(dt_s, period > 0 ? period : 0.1);
   if (view_.source == ViewSource::training) return;
@@ -155,12 +155,12 @@ void Studio::frame_advance(double dt_s) {
     }
     if (live_->done()) {
       archive_live_episode();
-      if (!auto_restart_) {
+      if (!session_.auto_restart) {
         steps_.pause();
         break;
       }
       live_->reset(live_->seed() + 1);
-      live_archived_ = false;
+      session_.live_archived = false;
       view_.cursor = 0;
       continue;
     }

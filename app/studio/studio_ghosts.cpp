@@ -117,7 +117,7 @@ void Studio::draw_compare_panel() {
     return;
   }
   ImGui::TextDisabled("live: %s", live_->source_name().c_str());
-  std::vector<Column> columns{{"live", &live_->trajectory(), palette_.robot}};
+  std::vector<Column> columns{{"live", &live_->trajectory(), scene_.palette.robot}};
   for (const GhostRun& g : ghosts_.runs()) columns.push_back({g.source.name, &g.sim->trajectory(), g.source.colour});
   std::vector<EpisodeMetrics> m;
   for (const Column& c : columns) m.push_back(compute_metrics(*c.t));
@@ -158,9 +158,9 @@ void Studio::draw_compare_panel() {
         ImGui::TextDisabled("-");
       }
     }
-    best_.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
+    report_.compare_best.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
   };
-  best_.clear();
+  report_.compare_best.clear();
   outcome_row(m);
   row("time (s)", "%.1f", -1, [&](std::size_t i) { return m[i].time_s; });
   row("path (m)", "%.2f", -1, [&](std::size_t i) { return m[i].path_length_m; });
@@ -189,28 +189,6 @@ void Studio::draw_compare_panel() {
       "to centre; a drag on the live episode holds the ghosts' person too.");
   ImGui::PopStyleColor();
   if (ImGui::Button("Stop side by side (G)")) toggle_ghosts();
-}
-
-nlohmann::json Studio::compare_info() const {
-  nlohmann::json out = nlohmann::json::object();  // each row's best source ("" none), as drawn
-  for (const auto& [row, source] : best_) out[row] = source;
-  return out;
-}
-
-nlohmann::json Studio::ghosts_info() const {
-  nlohmann::json out = nlohmann::json::array();
-  for (const GhostRun& g : ghosts_.runs()) {
-    const std::size_t n = g.sim->frame_count();
-    const Frame& f = g.sim->frame(std::min(view_.cursor, n - 1));
-    const Color& c = g.source.colour;
-    out.push_back({{"source", g.source.name},
-                   {"colour", {c.r, c.g, c.b}},
-                   {"frames", g.sim->trajectory().frames.size()},
-                   {"status", status_name(g.sim->status())},
-                   {"frame_index", f.index},
-                   {"robot", {f.robot.position.x(), f.robot.position.y(), f.robot.heading_rad}}});
-  }
-  return out;
 }
 
 }  // namespace sfgm::studio

@@ -72,9 +72,9 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
                                               options.agent_labels, zone_labels != nullptr ? *zone_labels : shown);
     if (agent.empty()) agent = zone;
   }
-  if (layers.forces && options.force_labels) draw_force_labels(list, placer, camera, arrows, palette_);
+  if (layers.forces && options.force_labels) draw_force_labels(list, placer, camera, arrows, scene_.palette);
   if (layers.people_forces && options.force_labels)
-    draw_people_force_labels(list, placer, camera, person_arrows, palette_);
+    draw_people_force_labels(list, placer, camera, person_arrows, scene_.palette);
   if (hovered != nullptr) *hovered = agent;
   if (label_boxes != nullptr) *label_boxes = placer.placed();
   if (!options.legend) return;
@@ -85,12 +85,12 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
     std::snprintf(note, sizeof note, "arrows: 1 m = %.0f N", 1.0 / options.force_scale_m_per_N);
   std::string text = note;
   if (options.drive_as_velocity) text += ", F_g F_guide in m/s";
-  draw_legend(list, camera, layers, palette_, text, options.ghosts);
+  draw_legend(list, camera, layers, scene_.palette, text, options.ghosts);
 }
 
 void Studio::begin_viewport_overlay() {
-  if (!viewport_overlay_) viewport_overlay_ = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
-  ImDrawList& list = *viewport_overlay_;
+  if (!scene_.overlay) scene_.overlay = std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData());
+  ImDrawList& list = *scene_.overlay;
   list._ResetForNewFrame();
   list.PushTextureID(ImGui::GetIO().Fonts->TexID);
   const render::ScreenRect& vp = camera_.viewport();
@@ -99,10 +99,10 @@ void Studio::begin_viewport_overlay() {
 
 const std::vector<unsigned char>& Studio::viewport_overlay_key() {
   // Everything the list would draw: vertices, indices and each command's clip and range.
-  std::vector<unsigned char>& key = viewport_overlay_key_;
+  std::vector<unsigned char>& key = scene_.overlay_key;
   key.clear();
-  if (!viewport_overlay_) return key;
-  const ImDrawList& list = *viewport_overlay_;
+  if (!scene_.overlay) return key;
+  const ImDrawList& list = *scene_.overlay;
   auto append = [&key](const void* data, std::size_t bytes) {
     const auto* p = static_cast<const unsigned char*>(data);
     key.insert(key.end(), p, p + bytes);

@@ -36,24 +36,24 @@ std::vector<HelpRow> mouse_help() {
 }  // namespace
 
 void Studio::frame_panels() {
-  plots_drawn_.clear();
+  report_.plots.clear();
   if (settings_.follow_robot && !edit_->active())  // the camera on the robot shown, at its zoom
     camera_.set(shown().frame->robot.position, camera_.pixels_per_m());
   const TrainingPhase phase = training_.worker.phase();
-  const std::string was_open = open_menu_;
-  open_menu_ = table_.draw_menu_bar(edit_->active(), escape_closes_menu_);
-  escape_closes_menu_ = false;
+  const std::string was_open = report_.menu_open;
+  report_.menu_open = table_.draw_menu_bar(edit_->active(), panels_.escape_closes_menu);
+  panels_.escape_closes_menu = false;
   // A menu just closed (Esc, an item, a click elsewhere): ImGui 1.86 keeps keyboard
   // navigation on the menu bar, so the next hover reopens a menu and the click meant to open
   // it closes it again. Dropping the focus ends that state; the next click opens a menu.
   // (Not when the item just opened a file browser: its path field has the keyboard.)
-  const bool dialog_opening = prompt_.dialog && prompt_.dialog->just_opened;
-  if (!was_open.empty() && open_menu_.empty() && !dialog_opening) ImGui::SetWindowFocus(nullptr);
-  draw_path_prompt(prompt_, actions_, settings_.recent_files);
-  help_rows_shown_ = actions_.show_help
-                         ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
-                         : std::vector<HelpRow>{};
-  draw_help_windows(actions_, help_rows_shown_, edit_->active());
+  const bool dialog_opening = dialogs_.path.dialog && dialogs_.path.dialog->just_opened;
+  if (!was_open.empty() && report_.menu_open.empty() && !dialog_opening) ImGui::SetWindowFocus(nullptr);
+  draw_path_prompt(dialogs_.path, actions_, settings_.recent_files);
+  report_.help_rows = actions_.show_help
+                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
+                          : std::vector<HelpRow>{};
+  draw_help_windows(actions_, report_.help_rows, edit_->active());
   edit_->draw_modals();
   draw_quit_prompt();
   const ImGuiIO& io = ImGui::GetIO();
@@ -73,9 +73,9 @@ void Studio::frame_panels() {
       if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
         draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
       if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_layers_panel(settings_.layers, settings_, palette_);
+        draw_layers_panel(settings_.layers, settings_, scene_.palette);
       if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_episode_list(episodes_, view_, !live_->done());
+        draw_episode_list(session_.episodes, view_, !live_->done());
     }
     ImGui::End();
   }
@@ -112,17 +112,17 @@ void Studio::frame_panels() {
   } else {
     const bool over_viewport = !io.WantCaptureMouse;
     const ImVec2 mouse = over_viewport ? io.MousePos : ImVec2(-1e6f, -1e6f);
-    zone_labels_.clear();
+    report_.zone_labels.clear();
     begin_viewport_overlay();
     OverlayOptions options = overlay_options();
     options.banner_px = outcome_banner_px(s);
-    if (drag_) options.drag_name = drag_->name;
+    options.drag_name = drag_.name();
     if (!options.ghosts.empty())
       for (const GhostRun& g : ghosts_.runs())
         options.ghost_robots.push_back(
             {g.source.name, g.sim->frame(std::min(view_.cursor, g.sim->frame_count() - 1)).robot});
-    draw_scene_overlays(viewport_overlay_.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
-                        options, &zone_labels_, &hovered_, &label_boxes_);
+    draw_scene_overlays(scene_.overlay.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
+                        options, &report_.zone_labels, &report_.hovered, &report_.label_boxes);
   }
   const bool watching_training =
       view_.source == ViewSource::training &&
@@ -133,13 +133,13 @@ void Studio::frame_panels() {
                 watching_training ? "training"
                 : steps_.paused() ? "paused"
                                   : "playing",
-                steps_.speed(), static_cast<double>(fps_));
+                steps_.speed(), static_cast<double>(timing_.fps));
   if (edit_->active()) {
     edit_->draw_overlay(overlay, camera_);
     std::snprintf(status, sizeof status, "EDIT  %s  |  E: back to simulate", edit_->status_text().c_str());
   }
-  status_line_ = status;
-  draw_viewport_status(overlay, camera_, now_s_ < notice_until_s_ ? notice_ : status_line_);
+  report_.status_line = status;
+  draw_viewport_status(overlay, camera_, timing_.now_s < panels_.notice_until_s ? panels_.notice : report_.status_line);
   overlay->PopClipRect();
   if (!edit_->active()) draw_outcome_banner(s);
   draw_export_progress();
@@ -148,7 +148,7 @@ void Studio::frame_panels() {
 void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
   if (ImGui::BeginTabBar("tabs")) {
     auto tab_flags = [this](const char* name) {
-      return select_tab_ == name ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+      return panels_.select_tab == name ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
     };
     if (ImGui::BeginTabItem("Inspector", nullptr, tab_flags("inspector"))) {
       if (s.trajectory != nullptr && ImGui::IsWindowAppearing()) metrics_.valid = false;
@@ -157,12 +157,13 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
                          metrics_.end != end;
       // Metrics need a path: at least two recorded frames.
       if (stale && end < 2) metrics_.valid = false;
-      if (s.trajectory != nullptr && end >= 2 && stale && (steps_.paused() || now_s_ - metrics_.computed_at_s > 0.5)) {
+      if (s.trajectory != nullptr && end >= 2 && stale &&
+          (steps_.paused() || timing_.now_s - metrics_.computed_at_s > 0.5)) {
         metrics_.metrics = compute_metrics(trajectory_prefix(*s.trajectory, end));
         metrics_.source = view_.source;
         metrics_.episode = view_.episode;
         metrics_.end = end;
-        metrics_.computed_at_s = now_s_;
+        metrics_.computed_at_s = timing_.now_s;
         metrics_.valid = true;
       }
       draw_inspector(*s.frame, shown_reward(s), metrics_, s.label);
@@ -172,10 +173,11 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
       draw_qvalues(q_view(), *s.frame, training_.want_coverage);
       ImGui::EndTabItem();
     }
-    force_plot_frames_ = -1;
+    report_.force_plot_frames = -1;
     if (ImGui::BeginTabItem("Forces", nullptr, tab_flags("forces"))) {
-      force_plot_frames_ = draw_force_panel(s.trajectory, s.trajectory != nullptr ? s.trajectory->frames.size() : 0,
-                                            view_.cursor, palette_, plots_drawn_);
+      report_.force_plot_frames =
+          draw_force_panel(s.trajectory, s.trajectory != nullptr ? s.trajectory->frames.size() : 0, view_.cursor,
+                           scene_.palette, report_.plots);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Compare", nullptr, tab_flags("compare"))) {
@@ -187,17 +189,17 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
       int picked = -1;
       draw_training_panel(
           training_.inputs, training_.plots, phase, training_.worker.target_episodes(),
-          training_.worker.finished_trainer() != nullptr, actions_, plots_drawn_,
+          training_.worker.finished_trainer() != nullptr, actions_, report_.plots,
           [&] { picked = draw_kept_training_episodes(kept, training_.worker.recordings_bytes(), training_.active()); });
       if (picked >= 0) play_kept_training_episode(*kept[static_cast<std::size_t>(picked)]);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
-    select_tab_.clear();
+    panels_.select_tab.clear();
   }
 }
 
-bool Studio::compact_panels() const { return ImGui::GetIO().DisplaySize.x < 1000.0f * ui_scale_; }
+bool Studio::compact_panels() const { return ImGui::GetIO().DisplaySize.x < 1000.0f * panels_.ui_scale; }
 
 float Studio::compact_strip_width() const { return ImGui::GetFrameHeight() * 1.5f + 8.0f; }
 
@@ -219,8 +221,8 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
   const Items& kLeft = editing ? kEditLeft : kSimulateLeft;
   const Items& kRight = editing ? kEditRight : kSimulateRight;
   // A mode switch keeps what was open only where the other mode has it.
-  if (compact_left_ >= static_cast<int>(kLeft.size())) compact_left_ = -1;
-  if (compact_right_ >= static_cast<int>(kRight.size())) compact_right_ = -1;
+  if (panels_.compact_left >= static_cast<int>(kLeft.size())) panels_.compact_left = -1;
+  if (panels_.compact_right >= static_cast<int>(kRight.size())) panels_.compact_right = -1;
   auto icons = [&](const char* id, float x, const Items& items, int& open, bool right) {
     ImGui::SetNextWindowPos(ImVec2(x, vp.y));
     ImGui::SetNextWindowSize(ImVec2(strip, vp.height));
@@ -231,7 +233,7 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
         if (ImGui::Button(items[i][0], button)) {
           open = on ? -1 : i;
-          if (right && !on && !editing) select_tab_ = items[i][1];
+          if (right && !on && !editing) panels_.select_tab = items[i][1];
         }
         if (on) ImGui::PopStyleColor();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", items[i][1]);
@@ -240,27 +242,27 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
     ImGui::End();
     ImGui::PopStyleVar();
   };
-  if (settings_.show_left_panel) icons("##left_icons", 0.0f, kLeft, compact_left_, false);
-  if (settings_.show_right_panel) icons("##right_icons", vp.x + vp.width, kRight, compact_right_, true);
+  if (settings_.show_left_panel) icons("##left_icons", 0.0f, kLeft, panels_.compact_left, false);
+  if (settings_.show_right_panel) icons("##right_icons", vp.x + vp.width, kRight, panels_.compact_right, true);
   constexpr ImGuiWindowFlags kPop = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar;
-  compact_open_.clear();
-  if (settings_.show_left_panel && compact_left_ >= 0) {
+  report_.compact_open.clear();
+  if (settings_.show_left_panel && panels_.compact_left >= 0) {
     ImGui::SetNextWindowPos(ImVec2(vp.x, vp.y));
-    ImGui::SetNextWindowSize(ImVec2(std::min(300.0f * ui_scale_, vp.width * 0.85f), vp.height));
+    ImGui::SetNextWindowSize(ImVec2(std::min(300.0f * panels_.ui_scale, vp.width * 0.85f), vp.height));
     if (ImGui::Begin("##left_open", nullptr, kPop)) {
-      ImGui::TextDisabled("%s", kLeft[compact_left_][1]);
+      ImGui::TextDisabled("%s", kLeft[panels_.compact_left][1]);
       ImGui::Separator();
       if (editing) edit_->draw_left_panel(camera_);
-      if (!editing && compact_left_ == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
-      if (!editing && compact_left_ == 1) draw_layers_panel(settings_.layers, settings_, palette_);
-      if (!editing && compact_left_ == 2) draw_episode_list(episodes_, view_, !live_->done());
+      if (!editing && panels_.compact_left == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+      if (!editing && panels_.compact_left == 1) draw_layers_panel(settings_.layers, settings_, scene_.palette);
+      if (!editing && panels_.compact_left == 2) draw_episode_list(session_.episodes, view_, !live_->done());
     }
     ImGui::End();
-    compact_open_ = std::string("left:") + kLeft[compact_left_][1];
+    report_.compact_open = std::string("left:") + kLeft[panels_.compact_left][1];
   }
-  if (settings_.show_right_panel && compact_right_ >= 0) {
-    const float w = std::min(370.0f * ui_scale_, vp.width * 0.85f);
+  if (settings_.show_right_panel && panels_.compact_right >= 0) {
+    const float w = std::min(370.0f * panels_.ui_scale, vp.width * 0.85f);
     ImGui::SetNextWindowPos(ImVec2(vp.x + vp.width - w, vp.y));
     ImGui::SetNextWindowSize(ImVec2(w, vp.height));
     if (ImGui::Begin("##right_open", nullptr, kPop)) {
@@ -270,7 +272,7 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
         draw_right_tabs(s, phase);
     }
     ImGui::End();
-    compact_open_ = std::string("right:") + kRight[compact_right_][1];
+    report_.compact_open = std::string("right:") + kRight[panels_.compact_right][1];
   }
 }
 
@@ -297,10 +299,10 @@ std::array<float, 4> Studio::outcome_banner_px(const ShownEpisode& s) const {
 
 void Studio::draw_outcome_banner(const ShownEpisode& s) {
   // At the end of a finished episode: what happened, with a jump to the cause.
-  outcome_.clear();
+  report_.outcome.clear();
   const std::array<float, 4> box = outcome_banner_px(s);
   if (box[2] <= box[0]) return;
-  outcome_ = outcome_text(*s.trajectory, *s.scenario);
+  report_.outcome = outcome_text(*s.trajectory, *s.scenario);
   ImGui::SetNextWindowPos(ImVec2(box[0], box[1]), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.88f);
   const bool good = s.trajectory->status == EpisodeStatus::success;
@@ -310,7 +312,7 @@ void Studio::draw_outcome_banner(const ShownEpisode& s) {
                    ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                        ImGuiWindowFlags_NoNav)) {
-    ImGui::TextUnformatted(outcome_.c_str());
+    ImGui::TextUnformatted(report_.outcome.c_str());
     if (s.trajectory->status == EpisodeStatus::collision) {
       ImGui::SameLine();
       if (ImGui::SmallButton("jump to it (C)")) actions_.request(Command::jump_collision);

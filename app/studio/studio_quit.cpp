@@ -14,15 +14,15 @@ namespace sfgm::studio {
 bool Studio::quit_allowed() {
   if (!edit_->quit_allowed()) return false;
   const bool has_learning = training_.unsaved && training_.plots.summaries.size() > 0;
-  if (!has_learning || training_quit_confirmed_) return true;
-  ask_unsaved_ = UnsavedAsk::quit;
+  if (!has_learning || dialogs_.training_quit_confirmed) return true;
+  dialogs_.unsaved = UnsavedAsk::quit;
   return false;
 }
 
 void Studio::request_training_start() {
   // A finished training's policy not saved yet: the new one would replace it, so ask first.
   if (training_.unsaved && !training_.plots.summaries.empty() && !training_.active()) {
-    ask_unsaved_ = UnsavedAsk::new_training;
+    dialogs_.unsaved = UnsavedAsk::new_training;
     return;
   }
   start_training();
@@ -30,11 +30,11 @@ void Studio::request_training_start() {
 
 void Studio::draw_quit_prompt() {
   static constexpr const char* kTitle = "Unsaved training";
-  if (ask_unsaved_ != UnsavedAsk::none && !ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
-  const bool quitting = ask_unsaved_ == UnsavedAsk::quit;
+  if (dialogs_.unsaved != UnsavedAsk::none && !ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  const bool quitting = dialogs_.unsaved == UnsavedAsk::quit;
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  std::array<char, 512>& path = quit_policy_path_;
+  std::array<char, 512>& path = dialogs_.quit_policy_path;
   if (ImGui::IsWindowAppearing()) std::snprintf(path.data(), path.size(), "%s", "studio.policy");
   const std::size_t episodes = training_.plots.summaries.size();
   ImGui::Text("The policy trained in this session (%zu episode%s) has not been saved.", episodes,
@@ -44,15 +44,15 @@ void Studio::draw_quit_prompt() {
   ImGui::SetNextItemWidth(360);
   ImGui::InputText("file", path.data(), path.size());
   auto close = [this] {
-    ask_unsaved_ = UnsavedAsk::none;
+    dialogs_.unsaved = UnsavedAsk::none;
     ImGui::CloseCurrentPopup();
   };
   if (ImGui::Button(quitting ? "Save and quit" : "Save and start", ImVec2(130, 0))) {
     training_.worker.stop();  // the learner as far as it got
     if (save_trained_policy(path.data())) {
       if (quitting) {
-        training_quit_confirmed_ = true;
-        glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+        dialogs_.training_quit_confirmed = true;
+        glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
       } else {
         start_training();
       }
@@ -62,8 +62,8 @@ void Studio::draw_quit_prompt() {
   ImGui::SameLine();
   if (ImGui::Button(quitting ? "Discard" : "Discard and start", ImVec2(quitting ? 110 : 150, 0))) {
     if (quitting) {
-      training_quit_confirmed_ = true;
-      glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+      dialogs_.training_quit_confirmed = true;
+      glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
     } else {
       start_training();
     }

@@ -32,8 +32,10 @@ void Studio::layout_viewport() {
   const float menu = ImGui::GetFrameHeight();
   const float w = std::max(io.DisplaySize.x, 1.0f), h = std::max(io.DisplaySize.y, 1.0f);
   const bool compact = compact_panels();
-  const float left = !settings_.show_left_panel ? 0.0f : compact ? compact_strip_width() : left_width(ui_scale_);
-  const float right = !settings_.show_right_panel ? 0.0f : compact ? compact_strip_width() : right_width(ui_scale_);
+  const float left = !settings_.show_left_panel ? 0.0f : compact ? compact_strip_width() : left_width(panels_.ui_scale);
+  const float right = !settings_.show_right_panel ? 0.0f
+                      : compact                   ? compact_strip_width()
+                                                  : right_width(panels_.ui_scale);
   const float bottom = settings_.show_timeline ? timeline_height() : 0.0f;
   camera_.set_viewport({left, menu, std::max(w - left - right, 16.0f), std::max(h - menu - bottom, 16.0f)});
 }
@@ -66,8 +68,8 @@ SceneView Studio::scene_view() const {
 void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, SceneHistory history,
                                  const std::vector<Vec2>* global_path) {
   int fb_w = 0, fb_h = 0, win_w = 1, win_h = 1;
-  glfwGetFramebufferSize(glfw_, &fb_w, &fb_h);
-  glfwGetWindowSize(glfw_, &win_w, &win_h);
+  glfwGetFramebufferSize(window_->handle, &fb_w, &fb_h);
+  glfwGetWindowSize(window_->handle, &win_w, &win_h);
   SceneView view = scene_view();
   view.global_path = global_path;
   const bool ghosts = ghosts_.active() && view_.source == ViewSource::live;
@@ -76,28 +78,29 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   // Drawn only when the batch changed (a decision, the camera, a layer); else the last one is copied.
   const float scale = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
   render::CachedExtra labels;
-  if (viewport_overlay_) {
+  if (scene_.overlay) {
     labels.key = &viewport_overlay_key();
     labels.draw = [this, win_w, win_h, scale] {
-      render_draw_list(*viewport_overlay_, ImVec2(static_cast<float>(win_w), static_cast<float>(win_h)), scale);
+      render_draw_list(*scene_.overlay, ImVec2(static_cast<float>(win_w), static_cast<float>(win_h)), scale);
     };
   }
-  scene_stats_ = renderer_->flush_cached(fb_w, fb_h, scale, palette_.background, labels);
-  automation_.scene_shown(scene_stats_.from_cache);
+  scene_.stats = scene_.renderer->flush_cached(fb_w, fb_h, scale, scene_.palette.background, labels);
+  automation_.scene_shown(scene_.stats.from_cache);
   phase_done(BenchPhase::scene_raster, true);
 }
 
 void Studio::build_scene(const render::Camera& camera, const Scenario& scenario, const Frame& frame,
                          SceneHistory history, const SceneLayers& layers, const SceneView& view,
                          const GhostRuns* ghosts, const std::vector<GhostCopy>* ghost_copies) {
-  renderer_->begin(camera);
-  render::draw_metric_grid(*renderer_, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+  scene_.renderer->begin(camera);
+  render::draw_metric_grid(*scene_.renderer, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
                            {0.30f, 0.31f, 0.34f, 1.0f});
-  draw_scene(*renderer_, scenario, frame, layers, view, palette_, history);
+  draw_scene(*scene_.renderer, scenario, frame, layers, view, scene_.palette, history);
   if (ghosts != nullptr)
-    draw_ghosts(*renderer_, *ghosts, static_cast<std::size_t>(frame.index), view.robot_body, view.metres_per_pixel);
+    draw_ghosts(*scene_.renderer, *ghosts, static_cast<std::size_t>(frame.index), view.robot_body,
+                view.metres_per_pixel);
   if (ghost_copies != nullptr)
-    draw_ghosts(*renderer_, *ghost_copies, static_cast<std::size_t>(frame.index), view.robot_body,
+    draw_ghosts(*scene_.renderer, *ghost_copies, static_cast<std::size_t>(frame.index), view.robot_body,
                 view.metres_per_pixel);
 }
 

@@ -16,11 +16,6 @@
 #include "render/grid.hpp"
 
 namespace sfgm::studio {
-bool Studio::TrainingView::active() const {
-  const TrainingPhase phase = worker.phase();
-  return phase == TrainingPhase::running || phase == TrainingPhase::paused;
-}
-
 void Studio::start_training() {
   TrainingRequest r;
   const TrainingInputs& in = training_.inputs;
@@ -55,7 +50,7 @@ void Studio::start_training() {
   training_.playing_serial = 0;
   training_.playing_acked = true;
   training_.unsaved = true;
-  training_quit_confirmed_ = false;
+  dialogs_.training_quit_confirmed = false;
   if (in.view_live) view_.source = ViewSource::training;
 }
 
@@ -112,9 +107,9 @@ std::size_t Studio::list_training_episode(const TrainingRecording& r, std::size_
   e.label = "training ep " + std::to_string(r.summary.episode + 1) + " " + run + r.summary.scenario + ": " +
             status_name(r.summary.status);
   e.recording = recording;
-  episodes_.push_back(std::move(e));
-  training_.listed[r.summary.episode] = episodes_.size() - 1;
-  return episodes_.size() - 1;
+  session_.episodes.push_back(std::move(e));
+  training_.listed[r.summary.episode] = session_.episodes.size() - 1;
+  return session_.episodes.size() - 1;
 }
 
 void Studio::watch_whole_training_episodes() {
@@ -131,7 +126,7 @@ void Studio::watch_whole_training_episodes() {
   }
   if (training_.playing_acked) return;
   const bool watching = view_.source == ViewSource::episode && view_.episode == training_.playing_episode;
-  const std::size_t frames = episodes_[training_.playing_episode].recording->trajectory.frames.size();
+  const std::size_t frames = session_.episodes[training_.playing_episode].recording->trajectory.frames.size();
   // Its last frame reached (or the user looks at something else): the training goes on.
   if (!watching || view_.cursor + 1 >= frames) {
     training_.worker.played(training_.playing_serial);

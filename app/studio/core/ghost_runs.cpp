@@ -109,4 +109,20 @@ std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts) {
   return out;
 }
 
+nlohmann::json ghosts_json(const GhostRuns& ghosts, std::size_t cursor) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GhostRun& g : ghosts.runs()) {
+    const std::size_t n = g.sim->frame_count();
+    const Frame& f = g.sim->frame(std::min(cursor, n - 1));
+    const Color& c = g.source.colour;
+    out.push_back({{"source", g.source.name},
+                   {"colour", {c.r, c.g, c.b}},
+                   {"frames", g.sim->trajectory().frames.size()},
+                   {"status", status_name(g.sim->status())},
+                   {"frame_index", f.index},
+                   {"robot", {f.robot.position.x(), f.robot.position.y(), f.robot.heading_rad}}});
+  }
+  return out;
+}
+
 }  // namespace sfgm::studio

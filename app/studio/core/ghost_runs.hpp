@@ -6,6 +6,7 @@
 // trial stays the same one. No GL here.
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,8 @@ class GhostRuns {
   std::size_t live_frames_ = 0;
   bool stale_ = true;
 };
+
+// The ghosts at the replay cursor, for --info: source, colour, frames, status, frame shown, robot.
+nlohmann::json ghosts_json(const GhostRuns& ghosts, std::size_t cursor);
 
 }  // namespace sfgm::studio

@@ -1,10 +1,22 @@
 #pragma once
 // The arithmetic of the studio's plots, without ImGui (unit-tested in tests/studio): tick
 // positions at 1-2-5 steps, their labels and a trailing moving average.
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace sfgm::studio {
+
+// What a plot drew (its labels and boxes), for --info.
+struct PlotDrawn {
+  std::size_t points = 0;
+  std::array<double, 2> y_range{};  // the y axis's bottom and top
+  std::array<float, 4> area_px{};   // the curves' rectangle: x0, y0, x1, y1
+  std::array<float, 4> title_px{};  // the title line's box, above the curves
+  std::vector<std::string> y_labels;
+  std::vector<std::string> x_labels;
+};
 
 // Ticks at a 1, 2 or 5 x 10^k step covering [lo, hi] with at most `max_ticks` inside it; the
 // first at or above lo, the last at or below hi. lo == hi gives that single value.

@@ -11,6 +11,13 @@
 
 namespace sfgm::studio {
 
+// The settings as the file holds them (settings_text), and when they were compared last:
+// they are saved as soon as they change, checked once a second.
+struct SettingsSaved {
+  std::string text;
+  double checked_s = 0.0;
+};
+
 struct StudioSettings {
   int window_width = 1280, window_height = 720;
   bool show_left_panel = true;
