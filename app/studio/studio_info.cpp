@@ -40,6 +40,7 @@ void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {
   r.live_scenario = live_->scenario().name;
   r.live_seed = live_->seed();
   r.editor_scenario = edit_->session().scenario().name;
+  r.editor = edit_->info();
   r.edit_mode = edit_->active();
   r.paused = steps_.paused();
   r.speed = steps_.speed();

@@ -176,6 +176,7 @@ void add_studio(const FrameReport& r, json& out) {
   out["live_scenario"] = r.live_scenario;
   out["live_seed"] = r.live_seed;
   out["editor_scenario"] = r.editor_scenario;
+  out["editor"] = r.editor;
   out["edit_mode"] = r.edit_mode;
   out["paused"] = r.paused;
   out["speed"] = r.speed;

@@ -77,6 +77,7 @@ struct FrameReport {
   std::size_t cursor = 0, episode = 0, frame_count = 0;
   const TrainingPlots* training = nullptr;
   std::string live_scenario, editor_scenario;
+  nlohmann::json editor;  // what the editor holds (EditMode::info)
   std::uint64_t live_seed = 0;
   bool edit_mode = false, paused = true;
   double speed = 1.0;
