@@ -2,6 +2,13 @@
 # OpenGL 3 backends, compiled into Debian's libimgui.a), GLFW, stb and cgif.
 file(GLOB SFGM_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sfgm-studio ${SFGM_STUDIO_SOURCES})
+# C++20 for the studio's own files: the action table's rows are designated initialisers
+# (studio_actions.cpp), which name each field they set instead of ten positional arguments.
+set_target_properties(sfgm-studio PROPERTIES CXX_STANDARD 20)
+# A designated initialiser leaves the fields it does not name at their defaults on purpose;
+# GCC 12 still warns of them as if they were forgotten positional ones (GCC 13 no longer does).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/studio_actions.cpp PROPERTIES COMPILE_OPTIONS
+                            -Wno-missing-field-initializers)
 target_link_libraries(sfgm-studio PRIVATE sfgm_studio_core sfgm_core sfgm_render sfgm_editor PkgConfig::IMGUI PkgConfig::STB
                       PkgConfig::CGIF glfw OpenGL::GL CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 # ImGui's headers are third-party: keep their warnings out of ours.

@@ -20,7 +20,11 @@ const char* segment_name(const char* prefix, int segment, char* buffer, std::siz
 std::string zones_name(const char* prefix, const std::vector<int>& zones) {
   if (zones.empty()) return "none";
   std::string s;
-  for (int z : zones) s += (s.empty() ? "" : "+") + std::string(prefix) + std::to_string(z);
+  for (int z : zones) {
+    if (!s.empty()) s += '+';
+    s += prefix;
+    s += std::to_string(z);
+  }
   return s;
 }
 
@@ -81,10 +85,10 @@ ImU32 heat(float t) {
 
 }  // namespace
 
-void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCache& metrics,
-                    const std::string& source_label) {
-  ImGui::TextDisabled("%s", source_label.c_str());
-  ImGui::Text("frame %d   t = %.2f s", f.index, f.time_s);
+namespace {
+
+// The state x of eq. 16-17 and its segments (Table I).
+void inspect_state(const Frame& f) {
   if (ImGui::CollapsingHeader("State (eq. 16-17)", ImGuiTreeNodeFlags_DefaultOpen)) {
     const StateFeatures s = decode_state(f.state_index);
     char b[16];
@@ -99,6 +103,10 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
       ImGui::EndTable();
     }
   }
+}
+
+// The parameters in force and the levels chosen.
+void inspect_parameters(const Frame& f) {
   if (ImGui::CollapsingHeader("Parameters in force", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::BeginTable("params", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
       for (std::size_t i = 0; i < kParameterCount; ++i) {
@@ -116,6 +124,10 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
       ImGui::EndTable();
     }
   }
+}
+
+// Each force term of eq. 1-15 and the partner features.
+void inspect_forces(const Frame& f) {
   if (ImGui::CollapsingHeader("Forces (eq. 1-15)", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (begin_table("forces")) {
       for (std::size_t i = 0; i < kForceTermCount; ++i) {
@@ -134,6 +146,10 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
       ImGui::EndTable();
     }
   }
+}
+
+// The reward terms of eq. 19-20 of the steps into and from the frame.
+void inspect_reward(const ShownReward& reward) {
   if (ImGui::CollapsingHeader("Reward (eq. 19-20)", ImGuiTreeNodeFlags_DefaultOpen)) {
     // A frame's reward rates the step from it to the next; the step into the frame shown is
     // the previous frame's. The live head has not stepped yet: only the step into it exists.
@@ -176,6 +192,10 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
       ImGui::EndTable();
     }
   }
+}
+
+// The episode's metrics up to the frame.
+void inspect_metrics(const MetricsCache& metrics) {
   if (ImGui::CollapsingHeader("Metrics so far") && metrics.valid) {
     const EpisodeMetrics& m = metrics.metrics;
     if (begin_table("metrics")) {
@@ -192,6 +212,48 @@ void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCach
       ImGui::EndTable();
     }
   }
+}
+
+// Visits summed per (static code x5, dynamic code x6): 12 x 12 cells over 43,200 states, the
+// current state's cell outlined.
+void draw_state_coverage(const QView& q, ImDrawList* list) {
+  std::array<double, 144> sums{};
+  std::size_t visited = 0;
+  for (std::uint32_t x = 0; x < kStateCount; ++x) {
+    const std::uint32_t n = (*q.coverage)[x];
+    if (n == 0) continue;
+    ++visited;
+    sums[(x / 3600) * 12 + (x % 3600) / 300] += n;
+  }
+  ImGui::Text("%zu of %u states visited", visited, kStateCount);
+  const double top = std::max(1.0, *std::max_element(sums.begin(), sums.end()));
+  const float size = std::min(ImGui::GetContentRegionAvail().x / 12.0f, 18.0f);
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  const std::uint32_t cur_d = q.state / 3600, cur_s = (q.state % 3600) / 300;
+  for (int d = 0; d < 12; ++d)
+    for (int s = 0; s < 12; ++s) {
+      const double v = sums[static_cast<std::size_t>(d * 12 + s)];
+      const ImVec2 a0(o.x + s * size, o.y + d * size), a1(a0.x + size - 1, a0.y + size - 1);
+      list->AddRectFilled(
+          a0, a1, v > 0 ? heat(static_cast<float>(std::log1p(v) / std::log1p(top))) : IM_COL32(40, 42, 48, 255));
+      if (static_cast<std::uint32_t>(d) == cur_d && static_cast<std::uint32_t>(s) == cur_s)
+        list->AddRect(a0, a1, IM_COL32(255, 90, 40, 255), 0, 0, 2.0f);
+    }
+  ImGui::Dummy(ImVec2(12 * size, 12 * size));
+  ImGui::TextDisabled("rows: dynamic code x6/3600, columns: static code x5/300");
+}
+
+}  // namespace
+
+void draw_inspector(const Frame& f, const ShownReward& reward, const MetricsCache& metrics,
+                    const std::string& source_label) {
+  ImGui::TextDisabled("%s", source_label.c_str());
+  ImGui::Text("frame %d   t = %.2f s", f.index, f.time_s);
+  inspect_state(f);
+  inspect_parameters(f);
+  inspect_forces(f);
+  inspect_reward(reward);
+  inspect_metrics(metrics);
 }
 
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
@@ -271,33 +333,7 @@ void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage) {
     ImGui::PopID();
   }
   want_coverage = ImGui::CollapsingHeader("State coverage");
-  if (want_coverage && q.coverage != nullptr && q.coverage->size() == kStateCount) {
-    // Visits summed per (static code x5, dynamic code x6): 12 x 12 cells over 43,200 states.
-    std::array<double, 144> sums{};
-    std::size_t visited = 0;
-    for (std::uint32_t x = 0; x < kStateCount; ++x) {
-      const std::uint32_t n = (*q.coverage)[x];
-      if (n == 0) continue;
-      ++visited;
-      sums[(x / 3600) * 12 + (x % 3600) / 300] += n;
-    }
-    ImGui::Text("%zu of %u states visited", visited, kStateCount);
-    const double top = std::max(1.0, *std::max_element(sums.begin(), sums.end()));
-    const float size = std::min(ImGui::GetContentRegionAvail().x / 12.0f, 18.0f);
-    const ImVec2 o = ImGui::GetCursorScreenPos();
-    const std::uint32_t cur_d = q.state / 3600, cur_s = (q.state % 3600) / 300;
-    for (int d = 0; d < 12; ++d)
-      for (int s = 0; s < 12; ++s) {
-        const double v = sums[static_cast<std::size_t>(d * 12 + s)];
-        const ImVec2 a0(o.x + s * size, o.y + d * size), a1(a0.x + size - 1, a0.y + size - 1);
-        list->AddRectFilled(
-            a0, a1, v > 0 ? heat(static_cast<float>(std::log1p(v) / std::log1p(top))) : IM_COL32(40, 42, 48, 255));
-        if (static_cast<std::uint32_t>(d) == cur_d && static_cast<std::uint32_t>(s) == cur_s)
-          list->AddRect(a0, a1, IM_COL32(255, 90, 40, 255), 0, 0, 2.0f);
-      }
-    ImGui::Dummy(ImVec2(12 * size, 12 * size));
-    ImGui::TextDisabled("rows: dynamic code x6/3600, columns: static code x5/300");
-  }
+  if (want_coverage && q.coverage != nullptr && q.coverage->size() == kStateCount) draw_state_coverage(q, list);
 }
 
 }  // namespace sfgm::studio

@@ -16,6 +16,47 @@ ImU32 colour_of(const Color& c, float alpha) {
                   static_cast<int>(alpha * 255));
 }
 
+// The title and the last value (or the marked one), at `at`; returns its box.
+std::array<float, 4> draw_title(ImDrawList* list, const std::vector<float>& values, const std::vector<float>& average,
+                                const PlotStyle& style, ImVec2 at) {
+  const std::size_t n = values.size();
+  const std::size_t shown = style.marker >= 0 ? std::min(static_cast<std::size_t>(style.marker), n - 1) : n - 1;
+  char value[48];
+  std::snprintf(value, sizeof value, style.value_format.c_str(), static_cast<double>(values[shown]));
+  std::string head = style.title + "  " + value;
+  if (!average.empty()) {
+    char avg[48];
+    std::snprintf(avg, sizeof avg, style.value_format.c_str(), static_cast<double>(average[shown]));
+    head += "  (mean of " + std::to_string(style.moving_average) + ": " + avg + ")";
+  }
+  const ImVec2 head_size = ImGui::CalcTextSize(head.c_str());
+  list->AddText(at, colour_of(style.colour, 1.0f), head.c_str());
+  return {at.x, at.y, at.x + head_size.x, at.y + head_size.y};
+}
+
+// Under the mouse: a line at the nearest point and its value (and mean) as a tooltip.
+void draw_hover_tip(ImDrawList* list, const std::vector<float>& values, const std::vector<float>& average,
+                    const PlotStyle& style, ImVec2 p0, ImVec2 p1) {
+  const std::size_t n = values.size();
+  auto sx = [&](double i) {
+    return n > 1 ? p0.x + (p1.x - p0.x) * static_cast<float>(i / static_cast<double>(n - 1)) : 0.5f * (p0.x + p1.x);
+  };
+  const float mx = ImGui::GetIO().MousePos.x;
+  const double f = std::clamp(static_cast<double>((mx - p0.x) / std::max(p1.x - p0.x, 1.0f)), 0.0, 1.0);
+  const auto i = static_cast<std::size_t>(std::lround(f * static_cast<double>(n - 1)));
+  list->AddLine(ImVec2(sx(static_cast<double>(i)), p0.y), ImVec2(sx(static_cast<double>(i)), p1.y),
+                IM_COL32(255, 255, 255, 90));
+  char tip[48];
+  std::snprintf(tip, sizeof tip, style.value_format.c_str(), static_cast<double>(values[i]));
+  std::string line = style.x_unit + " " + tick_label(style.x_first + style.x_step * static_cast<double>(i), 1.0) +
+                     ": " + style.title + " " + tip;
+  if (!average.empty()) {
+    std::snprintf(tip, sizeof tip, style.value_format.c_str(), static_cast<double>(average[i]));
+    line += "  (mean " + std::string(tip) + ")";
+  }
+  ImGui::SetTooltip("%s", line.c_str());
+}
+
 }  // namespace
 
 PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const PlotStyle& style) {
@@ -35,21 +76,8 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
   const std::vector<float> average =
       style.moving_average > 1 ? moving_average(values, style.moving_average) : std::vector<float>{};
 
-  // Y range from the data (and 0 or 0..1 when asked), with a little head room.
-  auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  double lo = *lo_it, hi = *hi_it;
-  if (style.y_from_zero) lo = std::min(lo, 0.0);
-  if (style.y_unit_interval) {  // 0..1 with room, so a rate of 1.00 is not on the top border
-    lo = -0.05;
-    hi = 1.05;
-  }
-  if (hi - lo < 1e-9) {
-    hi += 0.5 + std::abs(hi) * 0.05;
-    lo -= style.y_from_zero ? 0.0 : 0.5 + std::abs(lo) * 0.05;
-  } else if (!style.y_unit_interval) {
-    hi += (hi - lo) * 0.05;
-    if (!style.y_from_zero || lo < 0.0) lo -= (hi - lo) * 0.05;
-  }
+  const std::array<double, 2> y_range = plot_y_range(values, style.y_from_zero, style.y_unit_interval);
+  const double lo = y_range[0], hi = y_range[1];
   // As many ticks as fit, and at least two (a 1-2-5 step rounded up over a low plot could
   // leave only the "0" tick).
   std::vector<double> y_ticks;
@@ -118,36 +146,8 @@ PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const Plot
   }
   list->PopClipRect();
 
-  // Title and the last value (or the marked one), top left.
-  const std::size_t shown = style.marker >= 0 ? std::min(static_cast<std::size_t>(style.marker), n - 1) : n - 1;
-  char value[48];
-  std::snprintf(value, sizeof value, style.value_format.c_str(), static_cast<double>(values[shown]));
-  std::string head = style.title + "  " + value;
-  if (!average.empty()) {
-    char avg[48];
-    std::snprintf(avg, sizeof avg, style.value_format.c_str(), static_cast<double>(average[shown]));
-    head += "  (mean of " + std::to_string(style.moving_average) + ": " + avg + ")";
-  }
-  const ImVec2 head_size = ImGui::CalcTextSize(head.c_str());
-  list->AddText(ImVec2(p0.x, origin.y), colour_of(style.colour, 1.0f), head.c_str());
-  drawn.title_px = {p0.x, origin.y, p0.x + head_size.x, origin.y + head_size.y};
-
-  if (hovered && n > 0) {
-    const float mx = ImGui::GetIO().MousePos.x;
-    const double f = std::clamp(static_cast<double>((mx - p0.x) / std::max(p1.x - p0.x, 1.0f)), 0.0, 1.0);
-    const auto i = static_cast<std::size_t>(std::lround(f * static_cast<double>(n - 1)));
-    list->AddLine(ImVec2(sx(static_cast<double>(i)), p0.y), ImVec2(sx(static_cast<double>(i)), p1.y),
-                  IM_COL32(255, 255, 255, 90));
-    char tip[48];
-    std::snprintf(tip, sizeof tip, style.value_format.c_str(), static_cast<double>(values[i]));
-    std::string line = style.x_unit + " " + tick_label(style.x_first + style.x_step * static_cast<double>(i), 1.0) +
-                       ": " + style.title + " " + tip;
-    if (!average.empty()) {
-      std::snprintf(tip, sizeof tip, style.value_format.c_str(), static_cast<double>(average[i]));
-      line += "  (mean " + std::string(tip) + ")";
-    }
-    ImGui::SetTooltip("%s", line.c_str());
-  }
+  drawn.title_px = draw_title(list, values, average, style, ImVec2(p0.x, origin.y));
+  if (hovered) draw_hover_tip(list, values, average, style, p0, p1);
   return drawn;
 }
 

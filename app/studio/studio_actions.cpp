@@ -1,5 +1,6 @@
 // The studio's commands as one table (action_table.hpp): the keys, the menu bar and the F1
-// help are generated from it. Each entry: name, shortcut, keys, menu, enabled-when, run.
+// help are generated from it. Each entry names what it sets of a StudioAction (name,
+// shortcut, keys, menu, modes, enabled-when, checked-when, run); the rest keeps its default.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -12,74 +13,115 @@
 namespace sfgm::studio {
 namespace {
 
-StudioAction act(std::string name, std::string shortcut, std::vector<KeyChord> keys, Menu menu, Modes modes,
-                 bool repeat, bool separator_before, std::function<bool()> enabled, std::function<bool()> checked,
-                 std::function<void()> run) {
-  StudioAction a;
-  a.name = std::move(name);
-  a.shortcut = std::move(shortcut);
-  a.keys = std::move(keys);
-  a.menu = menu;
-  a.modes = modes;
-  a.repeat = repeat;
-  a.separator_before = separator_before;
-  a.enabled = std::move(enabled);
-  a.checked = std::move(checked);
-  a.run = std::move(run);
-  return a;
+using K = KeyChord;
+using P = PathPrompt::Kind;
+
+std::function<void()> toggle(bool& flag) {
+  return [&flag] { flag = !flag; };
+}
+std::function<bool()> is_on(const bool& flag) {
+  return [&flag] { return flag; };
 }
 
 }  // namespace
 
+std::function<void()> Studio::command(Command c) {
+  return [this, c] { run_command(c); };
+}
+
+bool Studio::simulating() const { return !edit_->active(); }
+
+bool Studio::in_live() const { return !edit_->active() && view_.source != ViewSource::training; }
+
 void Studio::build_actions() {
-  using K = KeyChord;
-  const auto simulating = [this] { return !edit_->active(); };
-  const auto in_live = [this] { return !edit_->active() && view_.source != ViewSource::training; };
-  const auto training_on = [this] { return training_.active(); };
-  const auto training_off = [this] { return !training_.active(); };
-  auto cmd = [this](Command c) { return [this, c] { run_command(c); }; };
-  auto toggle = [](bool& flag) { return [&flag] { flag = !flag; }; };
-  auto is_on = [](const bool& flag) { return [&flag] { return flag; }; };
+  add_file_actions();
+  add_view_actions();
+  add_layer_actions();
+  add_panel_actions();
+  add_simulation_actions();
+  add_episode_actions();
+  add_training_actions();
+  add_help_actions();
+}
+
+void Studio::add_file_actions() {
   ActionTable& t = table_;
-  using P = PathPrompt::Kind;
+  t.add(StudioAction{.name = "Open...",
+                     .shortcut = "Ctrl+O",
+                     .keys = {K{GLFW_KEY_O, true}},
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .run = [this] { open_path_prompt(dialogs_.path, P::open, ""); }});
+  t.add(StudioAction{.name = "Open recent",
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .enabled = [this] { return !settings_.recent_files.empty(); },
+                     .submenu =
+                         [this] {
+                           for (const std::string& path : settings_.recent_files)
+                             if (ImGui::MenuItem(path.c_str())) actions_.open_path = path;
+                         }});
+  t.add(StudioAction{.name = "Save",
+                     .shortcut = "Ctrl+S",
+                     .keys = {K{GLFW_KEY_S, true}},
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .run = [this] { actions_.save_path = std::string(); }});
+  t.add(StudioAction{.name = "Save as...",
+                     .shortcut = "Ctrl+Shift+S",
+                     .keys = {K{GLFW_KEY_S, true, true}},
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .run = [this] {
+                       if (edit_->active())
+                         edit_->request_save_as();
+                       else
+                         open_path_prompt(dialogs_.path, P::save_as, "scenario.json");
+                     }});
+  t.add(StudioAction{.name = "Export screenshot (PNG)...",
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .separator_before = true,
+                     .run = [this] { open_path_prompt(dialogs_.path, P::export_png, "sfgm-studio.png"); }});
+  t.add(StudioAction{.name = "Screenshot to sfgm-studio.png",
+                     .shortcut = "F12",
+                     .keys = {K{GLFW_KEY_F12}},
+                     .menu = Menu::none,
+                     .modes = Modes::both,
+                     .run = [this] { actions_.export_png = std::string("sfgm-studio.png"); }});
+  t.add(StudioAction{.name = "Export replay (GIF, MP4)...",
+                     .menu = Menu::file,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return simulating(); },
+                     .run = [this] { open_path_prompt(dialogs_.path, P::export_gif, "replay.gif"); }});
+  t.add(StudioAction{.name = "Export trajectory (CSV, .jsonl)...",
+                     .menu = Menu::file,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return simulating(); },
+                     .run = [this] { open_path_prompt(dialogs_.path, P::export_csv, "trajectory.csv"); }});
+  t.add(StudioAction{.name = "Quit",
+                     .shortcut = "Ctrl+Q",
+                     .keys = {K{GLFW_KEY_Q, true}},
+                     .menu = Menu::file,
+                     .modes = Modes::both,
+                     .separator_before = true,
+                     .run = [this] { actions_.quit = true; }});
+}
 
-  // File
-  t.add(act("Open...", "Ctrl+O", {K{GLFW_KEY_O, true}}, Menu::file, Modes::both, false, false, nullptr, nullptr,
-            [this] { open_path_prompt(dialogs_.path, P::open, ""); }));
-  {
-    StudioAction recent = act(
-        "Open recent", "", {}, Menu::file, Modes::both, false, false,
-        [this] { return !settings_.recent_files.empty(); }, nullptr, nullptr);
-    recent.submenu = [this] {
-      for (const std::string& path : settings_.recent_files)
-        if (ImGui::MenuItem(path.c_str())) actions_.open_path = path;
-    };
-    t.add(std::move(recent));
-  }
-  t.add(act("Save", "Ctrl+S", {K{GLFW_KEY_S, true}}, Menu::file, Modes::both, false, false, nullptr, nullptr,
-            [this] { actions_.save_path = std::string(); }));
-  t.add(act("Save as...", "Ctrl+Shift+S", {K{GLFW_KEY_S, true, true}}, Menu::file, Modes::both, false, false, nullptr,
-            nullptr, [this] {
-              if (edit_->active())
-                edit_->request_save_as();
-              else
-                open_path_prompt(dialogs_.path, P::save_as, "scenario.json");
-            }));
-  t.add(act("Export screenshot (PNG)...", "", {}, Menu::file, Modes::both, false, true, nullptr, nullptr,
-            [this] { open_path_prompt(dialogs_.path, P::export_png, "sfgm-studio.png"); }));
-  t.add(act("Screenshot to sfgm-studio.png", "F12", {K{GLFW_KEY_F12}}, Menu::none, Modes::both, false, false, nullptr,
-            nullptr, [this] { actions_.export_png = std::string("sfgm-studio.png"); }));
-  t.add(act("Export replay (GIF, MP4)...", "", {}, Menu::file, Modes::simulate, false, false, simulating, nullptr,
-            [this] { open_path_prompt(dialogs_.path, P::export_gif, "replay.gif"); }));
-  t.add(act("Export trajectory (CSV, .jsonl)...", "", {}, Menu::file, Modes::simulate, false, false, simulating,
-            nullptr, [this] { open_path_prompt(dialogs_.path, P::export_csv, "trajectory.csv"); }));
-  t.add(act("Quit", "Ctrl+Q", {K{GLFW_KEY_Q, true}}, Menu::file, Modes::both, false, true, nullptr, nullptr,
-            [this] { actions_.quit = true; }));
+void Studio::add_view_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "Edit the scenario",
+                     .shortcut = "E",
+                     .keys = {K{GLFW_KEY_E}},
+                     .menu = Menu::view,
+                     .modes = Modes::both,
+                     .checked = [this] { return edit_->active(); },
+                     .run = [this] { edit_->set_active(!edit_->active()); }});
+}
 
-  // View
-  t.add(act(
-      "Edit the scenario", "E", {K{GLFW_KEY_E}}, Menu::view, Modes::both, false, false, nullptr,
-      [this] { return edit_->active(); }, [this] { edit_->set_active(!edit_->active()); }));
+// The layers' toggles: the keys 1-9 for the ones drawn over the scene, menu entries for all.
+void Studio::add_layer_actions() {
+  ActionTable& t = table_;
   SceneLayers& l = settings_.layers;
   struct LayerKey {
     const char* name;
@@ -107,97 +149,265 @@ void Studio::build_actions() {
       keys.push_back(K{k.key});
       shortcut = std::string(1, static_cast<char>('1' + (k.key - GLFW_KEY_1)));
     }
-    t.add(act(k.name, shortcut, keys, Menu::view, Modes::simulate, false, first, nullptr, is_on(*k.on), toggle(*k.on)));
+    t.add(StudioAction{.name = k.name,
+                       .shortcut = shortcut,
+                       .keys = keys,
+                       .menu = Menu::view,
+                       .modes = Modes::simulate,
+                       .separator_before = first,
+                       .checked = is_on(*k.on),
+                       .run = toggle(*k.on)});
     first = false;
   }
-  t.add(act("All layers on", "0", {K{GLFW_KEY_0}}, Menu::view, Modes::simulate, false, false, nullptr, nullptr,
-            [&l] { l.set_all(true); }));
-  t.add(act("Legend", "L", {K{GLFW_KEY_L}}, Menu::view, Modes::simulate, false, true, nullptr,
-            is_on(settings_.show_legend), toggle(settings_.show_legend)));
-  t.add(act("Left panel", "Ctrl+1", {K{GLFW_KEY_1, true}}, Menu::view, Modes::both, false, false, nullptr,
-            is_on(settings_.show_left_panel), toggle(settings_.show_left_panel)));
-  t.add(act("Right panel", "Ctrl+2", {K{GLFW_KEY_2, true}}, Menu::view, Modes::both, false, false, nullptr,
-            is_on(settings_.show_right_panel), toggle(settings_.show_right_panel)));
-  t.add(act("Timeline", "Ctrl+3", {K{GLFW_KEY_3, true}}, Menu::view, Modes::both, false, false, nullptr,
-            is_on(settings_.show_timeline), toggle(settings_.show_timeline)));
-  t.add(act("Fit to scenario", "F", {K{GLFW_KEY_F}}, Menu::view, Modes::simulate, false, false, nullptr, nullptr,
-            [this] { actions_.fit = true; }));
-  t.add(act("Camera follows the robot", "V", {K{GLFW_KEY_V}}, Menu::view, Modes::simulate, false, false, nullptr,
-            is_on(settings_.follow_robot), toggle(settings_.follow_robot)));
-  t.add(act("Reset layers to their defaults", "", {}, Menu::view, Modes::simulate, false, false, nullptr, nullptr,
-            [this] {
-              settings_.layers = SceneLayers{};
-              notify("layers reset to their defaults");
-            }));
-  t.add(act("Vertical sync", "", {}, Menu::view, Modes::simulate, false, false, nullptr, is_on(settings_.vsync),
-            toggle(settings_.vsync)));
+  t.add(StudioAction{.name = "All layers on",
+                     .shortcut = "0",
+                     .keys = {K{GLFW_KEY_0}},
+                     .menu = Menu::view,
+                     .modes = Modes::simulate,
+                     .run = [&l] { l.set_all(true); }});
+}
 
-  // Simulation
-  t.add(act(
-      "Play / pause", "Space", {K{GLFW_KEY_SPACE}}, Menu::simulation, Modes::simulate, false, false, simulating,
-      [this] { return !steps_.paused(); }, cmd(Command::play_pause)));
-  t.add(act("Step one decision", "Right", {K{GLFW_KEY_RIGHT}}, Menu::simulation, Modes::simulate, true, false, in_live,
-            nullptr, cmd(Command::step_forward)));
-  t.add(act("Step back one frame", "Left", {K{GLFW_KEY_LEFT}}, Menu::simulation, Modes::simulate, true, false, in_live,
-            nullptr, cmd(Command::step_back)));
-  t.add(act("Continue from this frame", "B", {K{GLFW_KEY_B}}, Menu::simulation, Modes::simulate, false, false, in_live,
-            nullptr, cmd(Command::branch)));
-  t.add(act("Faster (x2)", "+", {K{GLFW_KEY_EQUAL}, K{GLFW_KEY_KP_ADD}}, Menu::simulation, Modes::simulate, true, false,
-            simulating, nullptr, cmd(Command::faster)));
-  t.add(act("Slower (x0.5)", "-", {K{GLFW_KEY_MINUS}, K{GLFW_KEY_KP_SUBTRACT}}, Menu::simulation, Modes::simulate, true,
-            false, simulating, nullptr, cmd(Command::slower)));
-  t.add(act("Reset the episode", "R", {K{GLFW_KEY_R}}, Menu::simulation, Modes::simulate, false, true, simulating,
-            nullptr, cmd(Command::reset)));
-  t.add(act("New seed", "N", {K{GLFW_KEY_N}}, Menu::simulation, Modes::simulate, false, false, simulating, nullptr,
-            cmd(Command::new_seed)));
-  t.add(act("First frame", "Home", {K{GLFW_KEY_HOME}}, Menu::simulation, Modes::simulate, false, true, in_live, nullptr,
-            cmd(Command::first_frame)));
-  t.add(act("Last frame", "End", {K{GLFW_KEY_END}}, Menu::simulation, Modes::simulate, false, false, in_live, nullptr,
-            cmd(Command::last_frame)));
-  t.add(act("Previous episode", "[", {K{GLFW_KEY_LEFT_BRACKET}}, Menu::simulation, Modes::simulate, false, true,
-            nullptr, nullptr, [this] { show_episode(-1); }));
-  t.add(act("Next episode", "]", {K{GLFW_KEY_RIGHT_BRACKET}}, Menu::simulation, Modes::simulate, false, false, nullptr,
-            nullptr, [this] { show_episode(+1); }));
-  t.add(act("Jump to the first collision", "C", {K{GLFW_KEY_C}}, Menu::simulation, Modes::simulate, false, false,
-            in_live, nullptr, cmd(Command::jump_collision)));
-  t.add(act("Jump to the largest heading change", "H", {K{GLFW_KEY_H}}, Menu::simulation, Modes::simulate, false, false,
-            in_live, nullptr, cmd(Command::jump_heading)));
+void Studio::add_panel_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "Legend",
+                     .shortcut = "L",
+                     .keys = {K{GLFW_KEY_L}},
+                     .menu = Menu::view,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .checked = is_on(settings_.show_legend),
+                     .run = toggle(settings_.show_legend)});
+  t.add(StudioAction{.name = "Left panel",
+                     .shortcut = "Ctrl+1",
+                     .keys = {K{GLFW_KEY_1, true}},
+                     .menu = Menu::view,
+                     .modes = Modes::both,
+                     .checked = is_on(settings_.show_left_panel),
+                     .run = toggle(settings_.show_left_panel)});
+  t.add(StudioAction{.name = "Right panel",
+                     .shortcut = "Ctrl+2",
+                     .keys = {K{GLFW_KEY_2, true}},
+                     .menu = Menu::view,
+                     .modes = Modes::both,
+                     .checked = is_on(settings_.show_right_panel),
+                     .run = toggle(settings_.show_right_panel)});
+  t.add(StudioAction{.name = "Timeline",
+                     .shortcut = "Ctrl+3",
+                     .keys = {K{GLFW_KEY_3, true}},
+                     .menu = Menu::view,
+                     .modes = Modes::both,
+                     .checked = is_on(settings_.show_timeline),
+                     .run = toggle(settings_.show_timeline)});
+  t.add(StudioAction{.name = "Fit to scenario",
+                     .shortcut = "F",
+                     .keys = {K{GLFW_KEY_F}},
+                     .menu = Menu::view,
+                     .modes = Modes::simulate,
+                     .run = [this] { actions_.fit = true; }});
+  t.add(StudioAction{.name = "Camera follows the robot",
+                     .shortcut = "V",
+                     .keys = {K{GLFW_KEY_V}},
+                     .menu = Menu::view,
+                     .modes = Modes::simulate,
+                     .checked = is_on(settings_.follow_robot),
+                     .run = toggle(settings_.follow_robot)});
+  t.add(StudioAction{
+      .name = "Reset layers to their defaults", .menu = Menu::view, .modes = Modes::simulate, .run = [this] {
+        settings_.layers = SceneLayers{};
+        notify("layers reset to their defaults");
+      }});
+  t.add(StudioAction{.name = "Vertical sync",
+                     .menu = Menu::view,
+                     .modes = Modes::simulate,
+                     .checked = is_on(settings_.vsync),
+                     .run = toggle(settings_.vsync)});
+}
 
-  t.add(act(
-      "Side by side: the other parameter sources as ghosts", "G", {K{GLFW_KEY_G}}, Menu::simulation, Modes::simulate,
-      false, true, nullptr, [this] { return ghosts_.active(); }, [this] { toggle_ghosts(); }));
+void Studio::add_simulation_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "Play / pause",
+                     .shortcut = "Space",
+                     .keys = {K{GLFW_KEY_SPACE}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return simulating(); },
+                     .checked = [this] { return !steps_.paused(); },
+                     .run = command(Command::play_pause)});
+  t.add(StudioAction{.name = "Step one decision",
+                     .shortcut = "Right",
+                     .keys = {K{GLFW_KEY_RIGHT}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .repeat = true,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::step_forward)});
+  t.add(StudioAction{.name = "Step back one frame",
+                     .shortcut = "Left",
+                     .keys = {K{GLFW_KEY_LEFT}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .repeat = true,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::step_back)});
+  t.add(StudioAction{.name = "Continue from this frame",
+                     .shortcut = "B",
+                     .keys = {K{GLFW_KEY_B}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::branch)});
+  t.add(StudioAction{.name = "Faster (x2)",
+                     .shortcut = "+",
+                     .keys = {K{GLFW_KEY_EQUAL}, K{GLFW_KEY_KP_ADD}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .repeat = true,
+                     .enabled = [this] { return simulating(); },
+                     .run = command(Command::faster)});
+  t.add(StudioAction{.name = "Slower (x0.5)",
+                     .shortcut = "-",
+                     .keys = {K{GLFW_KEY_MINUS}, K{GLFW_KEY_KP_SUBTRACT}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .repeat = true,
+                     .enabled = [this] { return simulating(); },
+                     .run = command(Command::slower)});
+  t.add(StudioAction{.name = "Reset the episode",
+                     .shortcut = "R",
+                     .keys = {K{GLFW_KEY_R}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .enabled = [this] { return simulating(); },
+                     .run = command(Command::reset)});
+  t.add(StudioAction{.name = "New seed",
+                     .shortcut = "N",
+                     .keys = {K{GLFW_KEY_N}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return simulating(); },
+                     .run = command(Command::new_seed)});
+}
 
-  t.add(act("Switch between the policy and the fixed parameters", "P", {K{GLFW_KEY_P}}, Menu::simulation,
-            Modes::simulate, false, false, simulating, nullptr, cmd(Command::toggle_policy)));
+// The Simulation menu's second part: moving through the episode and the episodes, comparing.
+void Studio::add_episode_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "First frame",
+                     .shortcut = "Home",
+                     .keys = {K{GLFW_KEY_HOME}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::first_frame)});
+  t.add(StudioAction{.name = "Last frame",
+                     .shortcut = "End",
+                     .keys = {K{GLFW_KEY_END}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::last_frame)});
+  t.add(StudioAction{.name = "Previous episode",
+                     .shortcut = "[",
+                     .keys = {K{GLFW_KEY_LEFT_BRACKET}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .run = [this] { show_episode(-1); }});
+  t.add(StudioAction{.name = "Next episode",
+                     .shortcut = "]",
+                     .keys = {K{GLFW_KEY_RIGHT_BRACKET}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .run = [this] { show_episode(+1); }});
+  t.add(StudioAction{.name = "Jump to the first collision",
+                     .shortcut = "C",
+                     .keys = {K{GLFW_KEY_C}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::jump_collision)});
+  t.add(StudioAction{.name = "Jump to the largest heading change",
+                     .shortcut = "H",
+                     .keys = {K{GLFW_KEY_H}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return in_live(); },
+                     .run = command(Command::jump_heading)});
 
-  // Training
-  t.add(act("Start", "", {}, Menu::training, Modes::simulate, false, false, training_off, nullptr,
-            cmd(Command::start_training)));
-  t.add(act(
-      "Pause", "", {}, Menu::training, Modes::simulate, false, false,
-      [this] { return training_.worker.phase() == TrainingPhase::running; }, nullptr, cmd(Command::pause_training)));
-  t.add(act(
-      "Resume", "", {}, Menu::training, Modes::simulate, false, false,
-      [this] { return training_.worker.phase() == TrainingPhase::paused; }, nullptr, cmd(Command::resume_training)));
-  t.add(act("Stop", "", {}, Menu::training, Modes::simulate, false, false, training_on, nullptr,
-            cmd(Command::stop_training)));
-  t.add(act("Load policy...", "", {}, Menu::training, Modes::simulate, false, true, nullptr, nullptr, [this] {
-    // The shipped policy's directory, wherever the studio was started from.
-    const std::string shipped = (sfgm::data_dir() / "assets" / "ql-sfgm.policy").string();
-    open_path_prompt(dialogs_.path, P::load_policy, shipped.c_str());
-  }));
-  t.add(act("Save policy...", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
-            [this] { open_path_prompt(dialogs_.path, P::save_policy, "studio.policy"); }));
-  t.add(act("Drive with the trained policy", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
-            cmd(Command::use_trained_policy)));
-  t.add(act("Drive with the fixed parameters", "", {}, Menu::training, Modes::simulate, false, false, nullptr, nullptr,
-            cmd(Command::use_fixed_parameters)));
+  t.add(StudioAction{.name = "Side by side: the other parameter sources as ghosts",
+                     .shortcut = "G",
+                     .keys = {K{GLFW_KEY_G}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .checked = [this] { return ghosts_.active(); },
+                     .run = [this] { toggle_ghosts(); }});
 
-  // Help
-  t.add(act("Keyboard shortcuts", "F1", {K{GLFW_KEY_F1}}, Menu::help, Modes::both, false, false, nullptr,
-            is_on(actions_.show_help), toggle(actions_.show_help)));
-  t.add(act("About", "", {}, Menu::help, Modes::both, false, false, nullptr, nullptr,
-            [this] { actions_.show_about = true; }));
+  t.add(StudioAction{.name = "Switch between the policy and the fixed parameters",
+                     .shortcut = "P",
+                     .keys = {K{GLFW_KEY_P}},
+                     .menu = Menu::simulation,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return simulating(); },
+                     .run = command(Command::toggle_policy)});
+}
+
+void Studio::add_training_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "Start",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return !training_.active(); },
+                     .run = command(Command::start_training)});
+  t.add(StudioAction{.name = "Pause",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return training_.worker.phase() == TrainingPhase::running; },
+                     .run = command(Command::pause_training)});
+  t.add(StudioAction{.name = "Resume",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return training_.worker.phase() == TrainingPhase::paused; },
+                     .run = command(Command::resume_training)});
+  t.add(StudioAction{.name = "Stop",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .enabled = [this] { return training_.active(); },
+                     .run = command(Command::stop_training)});
+  t.add(StudioAction{.name = "Load policy...",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .separator_before = true,
+                     .run = [this] {
+                       // The shipped policy's directory, wherever the studio was started from.
+                       const std::string shipped = (sfgm::data_dir() / "assets" / "ql-sfgm.policy").string();
+                       open_path_prompt(dialogs_.path, P::load_policy, shipped.c_str());
+                     }});
+  t.add(StudioAction{.name = "Save policy...", .menu = Menu::training, .modes = Modes::simulate, .run = [this] {
+                       open_path_prompt(dialogs_.path, P::save_policy, "studio.policy");
+                     }});
+  t.add(StudioAction{.name = "Drive with the trained policy",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .run = command(Command::use_trained_policy)});
+  t.add(StudioAction{.name = "Drive with the fixed parameters",
+                     .menu = Menu::training,
+                     .modes = Modes::simulate,
+                     .run = command(Command::use_fixed_parameters)});
+}
+
+void Studio::add_help_actions() {
+  ActionTable& t = table_;
+  t.add(StudioAction{.name = "Keyboard shortcuts",
+                     .shortcut = "F1",
+                     .keys = {K{GLFW_KEY_F1}},
+                     .menu = Menu::help,
+                     .modes = Modes::both,
+                     .checked = is_on(actions_.show_help),
+                     .run = toggle(actions_.show_help)});
+  t.add(StudioAction{
+      .name = "About", .menu = Menu::help, .modes = Modes::both, .run = [this] { actions_.show_about = true; }});
 }
 
 void Studio::run_command(Command c) {

@@ -7,6 +7,7 @@
 // read; the automation flags are their own unit (automation.hpp).
 #include <array>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -83,6 +84,8 @@ class Studio {
   void frame_advance(double dt_s);
   void frame_training();  // pull the worker's summaries and live frame
   void frame_panels();
+  void draw_docked_panels(const ShownEpisode& s, TrainingPhase phase);
+  void draw_viewport_overlays(const ShownEpisode& s);
   // --bench-profile: adds the time since the last phase ended to `phase` (after glFinish for
   // a GPU phase); nothing otherwise.
   void phase_done(BenchPhase phase, bool gpu);
@@ -99,8 +102,19 @@ class Studio {
   void refresh_ghosts();                     // after the live source changed
   void draw_compare_panel();
 
-  // The action table (studio_actions.cpp).
+  // The action table (studio_actions.cpp), built a menu at a time in the menus' order.
   void build_actions();
+  void add_file_actions();
+  void add_view_actions();
+  void add_layer_actions();
+  void add_panel_actions();
+  void add_simulation_actions();
+  void add_episode_actions();
+  void add_training_actions();
+  void add_help_actions();
+  std::function<void()> command(Command c);  // an action that runs `c`
+  bool simulating() const;                   // not in edit mode
+  bool in_live() const;                      // simulating, and not showing the training
   void run_command(Command c);
 
   bool open_file(const std::string& path);

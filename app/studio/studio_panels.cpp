@@ -56,10 +56,17 @@ void Studio::frame_panels() {
   draw_help_windows(actions_, report_.help_rows, edit_->active());
   edit_->draw_modals();
   draw_quit_prompt();
+  const ShownEpisode s = shown();
+  draw_docked_panels(s, phase);
+  draw_viewport_overlays(s);
+  if (!edit_->active()) draw_outcome_banner(s);
+  draw_export_progress();
+}
+
+// The left and right panels and the timeline, docked round the viewport (or the icon strips).
+void Studio::draw_docked_panels(const ShownEpisode& s, TrainingPhase phase) {
   const ImGuiIO& io = ImGui::GetIO();
   const render::ScreenRect& vp = camera_.viewport();
-  const ShownEpisode s = shown();
-
   const bool compact = compact_panels();
   if (compact) draw_compact_strips(s, phase);
   if (settings_.show_left_panel && !compact) {
@@ -104,7 +111,12 @@ void Studio::frame_panels() {
     }
     ImGui::End();
   }
+}
 
+// The viewport's overlays (labels, legend, the edit mode's), the status line and the notice.
+void Studio::draw_viewport_overlays(const ShownEpisode& s) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const render::ScreenRect& vp = camera_.viewport();
   ImDrawList* overlay = ImGui::GetBackgroundDrawList();
   overlay->PushClipRect(ImVec2(vp.x, vp.y), ImVec2(vp.x + vp.width, vp.y + vp.height), true);
   if (edit_->active()) {
@@ -141,8 +153,6 @@ void Studio::frame_panels() {
   report_.status_line = status;
   draw_viewport_status(overlay, camera_, timing_.now_s < panels_.notice_until_s ? panels_.notice : report_.status_line);
   overlay->PopClipRect();
-  if (!edit_->active()) draw_outcome_banner(s);
-  draw_export_progress();
 }
 
 void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {

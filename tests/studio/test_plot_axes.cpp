@@ -34,5 +34,24 @@ TEST(PlotAxes, MovingAverageOverTheLastWindow) {
   EXPECT_TRUE(moving_average({}, 5).empty());
 }
 
+TEST(PlotAxes, YRangeHasHeadRoomAndItsFloors) {
+  // 2..12: span 10, top 12.5, then the bottom 2 - 0.05 * 10.5.
+  const std::array<double, 2> r = plot_y_range({2.0f, 12.0f, 7.0f}, false, false);
+  EXPECT_DOUBLE_EQ(r[1], 12.5);
+  EXPECT_DOUBLE_EQ(r[0], 2.0 - 0.525);
+  // From zero: 0..10 has head room above only.
+  const std::array<double, 2> z = plot_y_range({4.0f, 10.0f}, true, false);
+  EXPECT_DOUBLE_EQ(z[0], 0.0);
+  EXPECT_DOUBLE_EQ(z[1], 10.5);
+  // A rate: always -0.05..1.05.
+  const std::array<double, 2> u = plot_y_range({0.5f, 1.0f}, false, true);
+  EXPECT_DOUBLE_EQ(u[0], -0.05);
+  EXPECT_DOUBLE_EQ(u[1], 1.05);
+  // Flat at 4: half a unit and 5 % either side.
+  const std::array<double, 2> f = plot_y_range({4.0f, 4.0f}, false, false);
+  EXPECT_DOUBLE_EQ(f[1], 4.0 + 0.5 + 0.2);
+  EXPECT_DOUBLE_EQ(f[0], 4.0 - 0.5 - 0.2);
+}
+
 }  // namespace
 }  // namespace sfgm::studio

@@ -46,4 +46,22 @@ std::vector<float> moving_average(const std::vector<float>& values, int window) 
   return out;
 }
 
+std::array<double, 2> plot_y_range(const std::vector<float>& values, bool from_zero, bool unit_interval) {
+  auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  double lo = *lo_it, hi = *hi_it;
+  if (from_zero) lo = std::min(lo, 0.0);
+  if (unit_interval) {
+    lo = -0.05;
+    hi = 1.05;
+  }
+  if (hi - lo < 1e-9) {
+    hi += 0.5 + std::abs(hi) * 0.05;
+    lo -= from_zero ? 0.0 : 0.5 + std::abs(lo) * 0.05;
+  } else if (!unit_interval) {
+    hi += (hi - lo) * 0.05;
+    if (!from_zero || lo < 0.0) lo -= (hi - lo) * 0.05;
+  }
+  return {lo, hi};
+}
+
 }  // namespace sfgm::studio

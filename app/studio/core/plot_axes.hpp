@@ -27,4 +27,9 @@ std::string tick_label(double value, double step);
 // Element i is the mean of values[max(0, i - window + 1) .. i].
 std::vector<float> moving_average(const std::vector<float>& values, int window);
 
+// The y axis's bottom and top for `values` (not empty): their range with 5 % head room, from
+// 0 when `from_zero` (unless below it), -0.05..1.05 when `unit_interval` (so a rate of 1.00 is
+// not on the top border); a flat series gets half a unit either side.
+std::array<double, 2> plot_y_range(const std::vector<float>& values, bool from_zero, bool unit_interval);
+
 }  // namespace sfgm::studio
