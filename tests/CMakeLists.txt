@@ -61,6 +61,9 @@ add_test(NAME box2d_free_headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/box2d_f
 # The layers of core: no folder of core includes one above it (docs/ARCHITECTURE.md).
 add_test(NAME core_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/core_layers.sh ${PROJECT_SOURCE_DIR})
 
+# The studio's headless library includes no GL, GLFW or ImGui (docs/ARCHITECTURE.md).
+add_test(NAME studio_core_headless COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/studio_core_headless.sh ${PROJECT_SOURCE_DIR})
+
 # The Python module (app/python), with pytest, against Debian's python3 the module was built for.
 if(SFGM_PYTHON)
   foreach(suite env sweep)
