@@ -121,6 +121,109 @@ void partner_behaviour_fields(Fields& f, PartnerBehaviourSpec& b) {
   if (ImGui::Checkbox("##row", &b.right_of_way)) f.now();
 }
 
+// A shape's own fields: centre, size, angle, radius, vertices.
+void obstacle_fields(Fields& f, Obstacle& o, std::size_t index, editor::EditorSession& s) {
+  if (auto* box = std::get_if<BoxObstacle>(&o)) {
+    row("rectangle");
+    ImGui::Text("obstacle %zu", index);
+    row("centre");
+    f.point("##c", box->center);
+    Vec2 size = 2.0 * box->half_extents_m;
+    row("size");
+    f.point("##s", size);
+    box->half_extents_m = 0.5 * size.cwiseAbs();
+    row("angle deg");
+    f.angle_deg("##a", box->angle_rad);
+  } else if (auto* circle = std::get_if<CircleObstacle>(&o)) {
+    row("circle");
+    ImGui::Text("obstacle %zu", index);
+    row("centre");
+    f.point("##c", circle->center);
+    row("radius m");
+    f.number("##r", circle->radius_m);
+  } else if (auto* polygon = std::get_if<PolygonObstacle>(&o)) {
+    row("polygon");
+    ImGui::Text("obstacle %zu, %zu vertices", index, polygon->vertices.size());
+    vertex_list(f, polygon->vertices, 3, s);
+  } else if (auto* wall = std::get_if<WallObstacle>(&o)) {
+    row("wall");
+    ImGui::Text("obstacle %zu, %zu points", index, wall->points.size());
+    row("closed");
+    if (ImGui::Checkbox("##closed", &wall->closed)) f.now();
+    vertex_list(f, wall->points, 2, s);
+  }
+}
+
+// A route's waypoints, each with its remove button, and "+ waypoint".
+void waypoint_rows(PersonSpec& p, const ItemRef& item, editor::EditorSession& s) {
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
+    ImGui::PushID(static_cast<int>(k));
+    char name[48];
+    std::snprintf(name, sizeof name, "%swaypoint %zu", item.kind == ItemKind::waypoint && item.sub == k ? "> " : "", k);
+    row(name);
+    const float w = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemSpacing.x;
+    double xy[2] = {p.waypoints[k].x(), p.waypoints[k].y()};
+    ImGui::SetNextItemWidth(w);
+    if (ImGui::InputScalarN("##w", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
+      p.waypoints[k] = Vec2(xy[0], xy[1]);
+    if (ImGui::IsItemDeactivatedAfterEdit()) s.commit();
+    ImGui::SameLine();
+    const bool remove = ImGui::Button("x", ImVec2(ImGui::GetFrameHeight(), 0)) && p.waypoints.size() > 1;
+    ImGui::PopID();
+    if (remove) {
+      p.waypoints.erase(p.waypoints.begin() + static_cast<std::ptrdiff_t>(k));
+      editor::keep_single_waypoint_loop(p);
+      s.commit();
+      break;
+    }
+  }
+  row("");
+  if (ImGui::SmallButton("+ waypoint")) {
+    p.waypoints.push_back((p.waypoints.empty() ? p.start : p.waypoints.back()) + Vec2(1.0, 0.0));
+    s.commit();
+  }
+}
+
+// A person's name, kind, start, size, speed, reactions and route.
+void person_fields(Fields& f, PersonSpec& p, const ItemRef& item, editor::EditorSession& s) {
+  row("person");
+  f.text("##name", p.name);
+  row("kind");
+  int kind = static_cast<int>(p.kind);
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  if (ImGui::Combo("##kind", &kind, "static\0route\0free\0")) {
+    p.kind = static_cast<PersonKind>(kind);
+    if (p.kind != PersonKind::route) {
+      p.waypoints.clear();
+      p.loop = false;
+    } else if (p.waypoints.empty()) {
+      p.waypoints.push_back(p.start + Vec2(2.0, 0.0));
+    }
+    f.now();
+  }
+  row("start");
+  f.point("##start", p.start);
+  row("radius m");
+  f.number("##radius", p.radius_m);
+  if (p.kind != PersonKind::static_person) {
+    row("speed m/s");
+    f.number("##speed", p.speed_mps);
+  }
+  person_flags(f, p);  // format 3
+  if (p.kind == PersonKind::route) {
+    row("loop");
+    if (ImGui::Checkbox("##loop", &p.loop)) {
+      editor::keep_single_waypoint_loop(p);  // one waypoint: the way back to the start is added
+      f.now();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "walk from the last waypoint back to the first, for ever; with one waypoint, back and\n"
+          "forth between the start and it (the start is added as the way back)");
+    waypoint_rows(p, item, s);
+  }
+}
+
 }  // namespace
 
 void draw_edit_properties(editor::EditorSession& s) {
@@ -144,103 +247,12 @@ void draw_edit_properties(editor::EditorSession& s) {
   }
   switch (item.kind) {
     case ItemKind::obstacle: {
-      Obstacle& o = sc.obstacles[item.index];
-      if (auto* box = std::get_if<BoxObstacle>(&o)) {
-        row("rectangle");
-        ImGui::Text("obstacle %zu", item.index);
-        row("centre");
-        f.point("##c", box->center);
-        Vec2 size = 2.0 * box->half_extents_m;
-        row("size");
-        f.point("##s", size);
-        box->half_extents_m = 0.5 * size.cwiseAbs();
-        row("angle deg");
-        f.angle_deg("##a", box->angle_rad);
-      } else if (auto* circle = std::get_if<CircleObstacle>(&o)) {
-        row("circle");
-        ImGui::Text("obstacle %zu", item.index);
-        row("centre");
-        f.point("##c", circle->center);
-        row("radius m");
-        f.number("##r", circle->radius_m);
-      } else if (auto* polygon = std::get_if<PolygonObstacle>(&o)) {
-        row("polygon");
-        ImGui::Text("obstacle %zu, %zu vertices", item.index, polygon->vertices.size());
-        vertex_list(f, polygon->vertices, 3, s);
-      } else if (auto* wall = std::get_if<WallObstacle>(&o)) {
-        row("wall");
-        ImGui::Text("obstacle %zu, %zu points", item.index, wall->points.size());
-        row("closed");
-        if (ImGui::Checkbox("##closed", &wall->closed)) f.now();
-        vertex_list(f, wall->points, 2, s);
-      }
+      obstacle_fields(f, sc.obstacles[item.index], item.index, s);
       break;
     }
     case ItemKind::person:
     case ItemKind::waypoint: {
-      PersonSpec& p = sc.people[item.index];
-      row("person");
-      f.text("##name", p.name);
-      row("kind");
-      int kind = static_cast<int>(p.kind);
-      ImGui::SetNextItemWidth(-FLT_MIN);
-      if (ImGui::Combo("##kind", &kind, "static\0route\0free\0")) {
-        p.kind = static_cast<PersonKind>(kind);
-        if (p.kind != PersonKind::route) {
-          p.waypoints.clear();
-          p.loop = false;
-        } else if (p.waypoints.empty()) {
-          p.waypoints.push_back(p.start + Vec2(2.0, 0.0));
-        }
-        f.now();
-      }
-      row("start");
-      f.point("##start", p.start);
-      row("radius m");
-      f.number("##radius", p.radius_m);
-      if (p.kind != PersonKind::static_person) {
-        row("speed m/s");
-        f.number("##speed", p.speed_mps);
-      }
-      person_flags(f, p);  // format 3
-      if (p.kind == PersonKind::route) {
-        row("loop");
-        if (ImGui::Checkbox("##loop", &p.loop)) {
-          editor::keep_single_waypoint_loop(p);  // one waypoint: the way back to the start is added
-          f.now();
-        }
-        if (ImGui::IsItemHovered())
-          ImGui::SetTooltip(
-              "walk from the last waypoint back to the first, for ever; with one waypoint, back and\n"
-              "forth between the start and it (the start is added as the way back)");
-        for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
-          ImGui::PushID(static_cast<int>(k));
-          char name[48];
-          std::snprintf(name, sizeof name, "%swaypoint %zu",
-                        item.kind == ItemKind::waypoint && item.sub == k ? "> " : "", k);
-          row(name);
-          const float w = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemSpacing.x;
-          double xy[2] = {p.waypoints[k].x(), p.waypoints[k].y()};
-          ImGui::SetNextItemWidth(w);
-          if (ImGui::InputScalarN("##w", ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.3f"))
-            p.waypoints[k] = Vec2(xy[0], xy[1]);
-          if (ImGui::IsItemDeactivatedAfterEdit()) s.commit();
-          ImGui::SameLine();
-          const bool remove = ImGui::Button("x", ImVec2(ImGui::GetFrameHeight(), 0)) && p.waypoints.size() > 1;
-          ImGui::PopID();
-          if (remove) {
-            p.waypoints.erase(p.waypoints.begin() + static_cast<std::ptrdiff_t>(k));
-            editor::keep_single_waypoint_loop(p);
-            s.commit();
-            break;
-          }
-        }
-        row("");
-        if (ImGui::SmallButton("+ waypoint")) {
-          p.waypoints.push_back((p.waypoints.empty() ? p.start : p.waypoints.back()) + Vec2(1.0, 0.0));
-          s.commit();
-        }
-      }
+      person_fields(f, sc.people[item.index], item, s);
       break;
     }
     case ItemKind::robot:
