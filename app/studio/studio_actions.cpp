@@ -9,6 +9,7 @@
 #include "app/studio/studio_app.hpp"
 #include "core/base/source_dir.hpp"
 #include "core/io/policy_io.hpp"
+#include "editor/file_name.hpp"
 
 namespace sfgm::studio {
 namespace {
@@ -76,7 +77,9 @@ void Studio::add_file_actions() {
                        if (edit_->active())
                          edit_->request_save_as();
                        else
-                         open_path_prompt(dialogs_.path, P::save_as, "scenario.json");
+                         open_path_prompt(
+                             dialogs_.path, P::save_as,
+                             editor::proposed_scenario_file(live_->scenario(), session_.scenario_path).c_str());
                      }});
   t.add(StudioAction{.name = "Export screenshot (PNG)...",
                      .menu = Menu::file,

@@ -101,6 +101,10 @@ class Studio {
   std::vector<GhostSource> ghost_sources();  // every source but the live one's
   void refresh_ghosts();                     // after the live source changed
   void draw_compare_panel();
+  // The live episode's frame shown (the head unless the live view stepped back), and the frames
+  // Compare counts: up to that frame when stepped back (for the ghosts too), else all.
+  std::size_t live_cursor() const;
+  std::size_t compare_end() const;
 
   // The action table (studio_actions.cpp), built a menu at a time in the menus' order.
   void build_actions();

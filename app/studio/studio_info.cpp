@@ -55,6 +55,10 @@ void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {
                     {"total", p.total}};
   }
   r.ghosts = ghosts_json(ghosts_, view_.cursor);
+  r.compare_frames =
+      compare_end() == static_cast<std::size_t>(-1) ? nlohmann::json("all") : nlohmann::json(compare_end());
+  const LiveFrameText live_text = live_frame_text(*live_, live_cursor());
+  r.simulation_panel = {{"status", live_text.status}, {"time", live_text.time}};
   r.compact_panels = compact_panels();
   r.drag = drag_.name();
   r.perturbed_steps = live_->perturbed_steps();

@@ -33,6 +33,12 @@ std::vector<HelpRow> mouse_help() {
           {"Esc", "close the open menu, the file browser or this help"}};
 }
 
+std::vector<HelpRow> simulate_help() {
+  std::vector<HelpRow> rows = mouse_help();
+  for (HelpRow& r : state_code_help()) rows.push_back(std::move(r));
+  return rows;
+}
+
 }  // namespace
 
 void Studio::frame_panels() {
@@ -51,7 +57,7 @@ void Studio::frame_panels() {
   if (!was_open.empty() && report_.menu_open.empty() && !dialog_opening) ImGui::SetWindowFocus(nullptr);
   draw_path_prompt(dialogs_.path, actions_, settings_.recent_files);
   report_.help_rows = actions_.show_help
-                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : mouse_help())
+                          ? table_.help_rows(edit_->active(), edit_->active() ? EditMode::key_help() : simulate_help())
                           : std::vector<HelpRow>{};
   draw_help_windows(actions_, report_.help_rows, edit_->active());
   edit_->draw_modals();
@@ -78,7 +84,7 @@ void Studio::draw_docked_panels(const ShownEpisode& s, TrainingPhase phase) {
       else
         edit_->draw_mode_switch();
       if (!edit_->active() && ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen))
-        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_, live_cursor());
       if (!edit_->active() && ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen))
         draw_layers_panel(settings_.layers, settings_, scene_.palette);
       if (!edit_->active() && ImGui::CollapsingHeader("Episodes", ImGuiTreeNodeFlags_DefaultOpen))
@@ -264,7 +270,8 @@ void Studio::draw_compact_strips(const ShownEpisode& s, TrainingPhase phase) {
       ImGui::TextDisabled("%s", kLeft[panels_.compact_left][1]);
       ImGui::Separator();
       if (editing) edit_->draw_left_panel(camera_);
-      if (!editing && panels_.compact_left == 0) draw_simulation_panel(steps_, *live_, policies_.in_use, actions_);
+      if (!editing && panels_.compact_left == 0)
+        draw_simulation_panel(steps_, *live_, policies_.in_use, actions_, live_cursor());
       if (!editing && panels_.compact_left == 1) draw_layers_panel(settings_.layers, settings_, scene_.palette);
       if (!editing && panels_.compact_left == 2) draw_episode_list(session_.episodes, view_, !live_->done());
     }

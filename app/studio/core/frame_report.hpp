@@ -85,6 +85,8 @@ struct FrameReport {
   nlohmann::json file_dialog;                       // the file browser (null: closed)
   nlohmann::json export_job;                        // the replay export running (null: none)
   nlohmann::json ghosts = nlohmann::json::array();  // the side-by-side ghosts
+  nlohmann::json compare_frames;                    // the frames Compare counts ("all", or up to the frame shown)
+  nlohmann::json simulation_panel;                  // what the Simulation panel says of the live frame shown
   bool compact_panels = false;
   std::string drag;  // the agent held by drag to perturb
   std::size_t perturbed_steps = 0;
