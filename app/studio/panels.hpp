@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
+#include "app/studio/core/frame_report.hpp"
 #include "app/studio/core/label_placer.hpp"
 #include "app/studio/core/live_simulation.hpp"
 #include "app/studio/core/replay.hpp"
@@ -64,19 +65,12 @@ void draw_simulation_panel(StepController& steps, const LiveSimulation& live, co
                            std::size_t cursor);
 void draw_layers_panel(SceneLayers& layers, StudioSettings& settings, const ScenePalette& palette);
 void draw_episode_list(const std::vector<SessionEpisode>& episodes, ViewState& view, bool live_running);
-// The reward terms of the step into the frame shown and of the step from it (null: none).
-struct ShownReward {
-  const RewardTerms* into = nullptr;
-  const RewardTerms* from = nullptr;
-};
 void draw_inspector(const Frame& frame, const ShownReward& reward, const MetricsCache& metrics,
                     const std::string& source_label);
 void draw_qvalues(const QView& q, const Frame& frame, bool& want_coverage);
 // The state codes of Table I and Fig. 3 (p0..p3, b, f, h, s, d) and what each means: the F1
 // help's rows (the Inspector shows the same key on hover of its state rows).
 std::vector<HelpRow> state_code_help();
-// What each plot drew (its labels), by title, for --info.
-using PlotsDrawn = std::map<std::string, PlotDrawn>;
 // `kept_episodes` draws the kept episodes' list under the progress, before the plots.
 void draw_training_panel(TrainingInputs& inputs, const TrainingPlots& plots, TrainingPhase phase,
                          std::int64_t target_episodes, bool has_trained, Actions& actions, PlotsDrawn& drawn,

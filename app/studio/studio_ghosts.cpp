@@ -130,7 +130,7 @@ void Studio::draw_compare_panel() {
     return &prefixes.back();
   };
   if (end != kWholeEpisode) ImGui::TextDisabled("up to frame %zu (the frame shown)", end - 1);
-  std::vector<Column> columns{{"live", cut(live_->trajectory()), palette_.robot}};
+  std::vector<Column> columns{{"live", cut(live_->trajectory()), scene_.palette.robot}};
   for (const GhostRun& g : ghosts_.runs())
     columns.push_back({g.source.name, cut(g.sim->trajectory()), g.source.colour});
   std::vector<EpisodeMetrics> m;
@@ -172,9 +172,9 @@ void Studio::draw_compare_panel() {
         ImGui::TextDisabled("-");
       }
     }
-    best_.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
+    report_.compare_best.emplace_back(label, best < columns.size() ? columns[best].name : std::string());
   };
-  best_.clear();
+  report_.compare_best.clear();
   outcome_row(m);
   row("time (s)", "%.1f", -1, [&](std::size_t i) { return m[i].time_s; });
   row("path (m)", "%.2f", -1, [&](std::size_t i) { return m[i].path_length_m; });
@@ -212,28 +212,6 @@ std::size_t Studio::live_cursor() const {
 
 std::size_t Studio::compare_end() const {
   return live_cursor() + 1 < live_->frame_count() ? live_cursor() + 1 : kWholeEpisode;
-}
-
-nlohmann::json Studio::compare_info() const {
-  nlohmann::json out = nlohmann::json::object();  // each row's best source ("" none), as drawn
-  for (const auto& [row, source] : best_) out[row] = source;
-  return out;
-}
-
-nlohmann::json Studio::ghosts_info() const {
-  nlohmann::json out = nlohmann::json::array();
-  for (const GhostRun& g : ghosts_.runs()) {
-    const std::size_t n = g.sim->frame_count();
-    const Frame& f = g.sim->frame(std::min(view_.cursor, n - 1));
-    const Color& c = g.source.colour;
-    out.push_back({{"source", g.source.name},
-                   {"colour", {c.r, c.g, c.b}},
-                   {"frames", g.sim->trajectory().frames.size()},
-                   {"status", status_name(g.sim->status())},
-                   {"frame_index", f.index},
-                   {"robot", {f.robot.position.x(), f.robot.position.y(), f.robot.heading_rad}}});
-  }
-  return out;
 }
 
 }  // namespace sfgm::studio
