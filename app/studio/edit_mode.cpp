@@ -136,6 +136,7 @@ std::vector<HelpRow> EditMode::key_help() {
   for (const EditKey& k : kEditKeys)
     if (k.keys[0] != '\0') rows.push_back({k.keys, k.what});
   rows.push_back({"Ctrl+N", "new scenario from a template"});
+  rows.push_back({"Grid", "the metric grid under the drawing (1-2-5 m steps; snap: Ctrl+G)"});
   rows.push_back({"Left drag", "draw with the tool, move with select"});
   rows.push_back({"Wheel / middle or right drag", "zoom / pan"});
   return rows;
@@ -301,6 +302,10 @@ void EditMode::clean_exit() {
 }
 
 void EditMode::draw_scene(DebugDraw& draw, const render::Camera& camera, const ScenePalette& palette) const {
+  // The metric grid of simulate mode under the drawing (1-2-5 steps, every fifth line brighter,
+  // the axes brightest), so lengths read off the picture while drawing.
+  render::draw_metric_grid(draw, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+                           {0.30f, 0.31f, 0.34f, 1.0f});
   editor::EditView view;
   view.metres_per_pixel = 1.0 / camera.pixels_per_m();
   view.cursor_inside = cursor_inside_ && !ImGui::GetIO().WantCaptureMouse;

@@ -348,3 +348,9 @@ foreach(run loop_collision loop_only)
 endforeach()
 sfgm_gui_test(gui_loop_and_pause_on_collision
   "rm -f ${GUI_OUT}/loop_*.json && ${SFGM_CLI} run ${SCENARIOS}/behaviour/t_junction_office.json --seed 16586202979074146734 --record ${GUI_OUT}/collision.jsonl >/dev/null && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_only.script && ${CHECK} info ${GUI_OUT}/loop_only.json /loop_playback=true /paused=false '/cursor<100' && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_collision.script && ${CHECK} info ${GUI_OUT}/loop_collision.json /pause_on_collision=true /paused=true '/cursor>100' '/cursor<142'")
+
+# Edit mode draws the metric grid of simulate mode under the drawing (before, none): on the blank
+# template the 1 m line x = 2 m is drawn at (2, 7.5), and the point (2.5, 7.5) between lines is not.
+sfgm_gui_script(edit_grid.script ${GUI_OUT}/edit_grid.script GRID_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_grid
+  "rm -f ${GUI_OUT}/edit_grid.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_grid.script || test $? -eq 70; } && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.0 7.5 drawn && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.5 7.5 background")
