@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
-#include "app/studio/file_dialog.hpp"
 #include "app/studio/core/key_queue.hpp"
 #include "app/studio/core/studio_state.hpp"
+#include "app/studio/file_dialog.hpp"
 #include "core/draw/debug_draw.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "editor/autosave.hpp"
@@ -22,6 +22,7 @@
 #include "render/camera.hpp"
 
 struct ImDrawList;
+struct ImVec2;
 
 namespace sfgm::studio {
 
@@ -78,6 +79,9 @@ class EditMode {
   nlohmann::json info() const;
 
  private:
+  void draw_recovery_modal(ImVec2 center);
+  void draw_unsaved_modal(ImVec2 center);
+  void draw_templates_modal(ImVec2 center);
   enum class Pending { none, quit, open, new_scenario };
   void open_path(const std::string& path);
   bool save_to(const std::string& path);

@@ -196,6 +196,22 @@ void EditMode::draw_modals() {
   open(open_unsaved_, "Unsaved changes");
   open(open_templates_, "New scenario");
 
+  draw_recovery_modal(center);
+  draw_unsaved_modal(center);
+  draw_templates_modal(center);
+
+  if (save_as_) {
+    bool closed = false;
+    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(*save_as_, {}, closed)) {
+      const std::string path = chosen->string();
+      if (save_to(path)) rebuild_ = Rebuild{session_.scenario(), path, false};
+    }
+    if (closed) save_as_.reset();
+  }
+}
+
+// After a crash: restore the autosave (unsaved, one undo away from its file) or discard it.
+void EditMode::draw_recovery_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The studio did not exit cleanly; an autosave of the edited scenario is left:");
@@ -233,7 +249,10 @@ void EditMode::draw_modals() {
     }
     ImGui::EndPopup();
   }
+}
 
+// Unsaved edits before quitting, opening or a new scenario: save, discard or cancel.
+void EditMode::draw_unsaved_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("\"%s\" has unsaved changes.", session_.scenario().name.c_str());
@@ -257,7 +276,10 @@ void EditMode::draw_modals() {
     }
     ImGui::EndPopup();
   }
+}
 
+// File > New: a template, the blank one sized as the scenario open last.
+void EditMode::draw_templates_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("New scenario", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("Start from a template (Enter takes the highlighted one):");
@@ -284,15 +306,6 @@ void EditMode::draw_modals() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(110, 0))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-  }
-
-  if (save_as_) {
-    bool closed = false;
-    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(*save_as_, {}, closed)) {
-      const std::string path = chosen->string();
-      if (save_to(path)) rebuild_ = Rebuild{session_.scenario(), path, false};
-    }
-    if (closed) save_as_.reset();
   }
 }
 
