@@ -82,7 +82,8 @@ class Studio {
   void frame_input();    // keys (through the action table) and viewport mouse
   void frame_actions();  // queued actions, at a safe point
   void frame_advance(double dt_s);
-  void frame_training();  // pull the worker's summaries and live frame
+  bool stop_at_collision();  // pause on collision (settings): true when it paused at the frame shown
+  void frame_training();     // pull the worker's summaries and live frame
   void frame_panels();
   void draw_docked_panels(const ShownEpisode& s, TrainingPhase phase);
   void draw_viewport_overlays(const ShownEpisode& s);

@@ -64,6 +64,8 @@ void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {
   r.perturbed_steps = live_->perturbed_steps();
   r.notice = timing_.now_s < panels_.notice_until_s ? panels_.notice : std::string();
   r.follow_robot = settings_.follow_robot;
+  r.loop_playback = settings_.loop_playback;
+  r.pause_on_collision = settings_.pause_on_collision;
   r.unsaved_prompt = dialogs_.unsaved == UnsavedAsk::quit           ? "quit"
                      : dialogs_.unsaved == UnsavedAsk::new_training ? "new_training"
                                                                     : "";

@@ -194,6 +194,8 @@ void add_studio(const FrameReport& r, json& out) {
   out["perturbed_steps"] = r.perturbed_steps;
   out["notice"] = r.notice;
   out["follow_robot"] = r.follow_robot;
+  out["loop_playback"] = r.loop_playback;
+  out["pause_on_collision"] = r.pause_on_collision;
   out["unsaved_prompt"] = r.unsaved_prompt;
 }
 

@@ -95,6 +95,7 @@ struct FrameReport {
   int training_run = 0;
   std::string driving;  // who decides the live episode
   bool follow_robot = false;
+  bool loop_playback = false, pause_on_collision = false;
   std::string q_source;
   std::string unsaved_prompt;  // "quit", "new_training" or ""
   std::size_t training_kept = 0, training_kept_bytes = 0;
