@@ -98,6 +98,14 @@ Vec2 EditorSession::selection_pivot() const {
 
 void EditorSession::pointer_down(const Vec2& world, Modifiers m, double tol) {
   const Vec2 p = snap.apply(world);
+  refusal_.clear();
+  const bool places_agent =
+      tool_ == Tool::robot || tool_ == Tool::goal || tool_ == Tool::partner || tool_ == Tool::person;
+  const Bounds& b = working_.bounds;
+  if (places_agent && (p.x() < b.min.x() || p.y() < b.min.y() || p.x() > b.max.x() || p.y() > b.max.y())) {
+    refusal_ = std::string(tool_name(tool_)) + ": outside the bounds, nothing placed";
+    return;
+  }
   cursor_ = p;
   press_ = p;
   switch (tool_) {
@@ -281,7 +289,8 @@ void EditorSession::finish_vertices(bool closed) {
     person.waypoints.assign(v.begin() + 1, v.end());
     person.kind = person.waypoints.empty() ? PersonKind::static_person : PersonKind::route;
     person.speed_mps = person_speed_mps;
-    person.loop = person_loop && person.waypoints.size() >= 2;
+    person.loop = person_loop && !person.waypoints.empty();
+    keep_single_waypoint_loop(person);  // one waypoint: back and forth, not a loop silently dropped
     working_.people.push_back(person);
     if (commit()) selection = {ItemRef{ItemKind::person, working_.people.size() - 1, 0}};
   }

@@ -9,6 +9,7 @@
 
 #include "core/io/scenario_io.hpp"
 #include "editor/edit_draw.hpp"
+#include "editor/file_name.hpp"
 #include "render/grid.hpp"
 
 namespace sfgm::studio {
@@ -135,6 +136,7 @@ std::vector<HelpRow> EditMode::key_help() {
   for (const EditKey& k : kEditKeys)
     if (k.keys[0] != '\0') rows.push_back({k.keys, k.what});
   rows.push_back({"Ctrl+N", "new scenario from a template"});
+  rows.push_back({"Grid", "the metric grid under the drawing (1-2-5 m steps; snap: Ctrl+G)"});
   rows.push_back({"Left drag", "draw with the tool, move with select"});
   rows.push_back({"Wheel / middle or right drag", "zoom / pan"});
   return rows;
@@ -166,8 +168,13 @@ void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presse
   const Vec2 world = camera.screen_to_world({m.x, m.y});
   cursor_world_ = world;
   const double tolerance_m = 6.0 / camera.pixels_per_m();
-  if (!io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  // A click that ends the typing in a text field only leaves the field (which then commits
+  // its text as an undo step of its own); it draws nothing. io.WantTextInput still holds the
+  // last frame's field.
+  const bool leaving_text_field = io.WantTextInput;
+  if (!io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !leaving_text_field) {
     s.pointer_down(world, {io.KeyShift, io.KeyCtrl}, tolerance_m);
+    if (!s.refusal().empty()) notice(s.refusal());
     if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) s.double_click(world);
     pressed_in_viewport_ = true;
   } else if (pressed_in_viewport_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -192,8 +199,9 @@ void EditMode::request_save_as() {
 }
 
 void EditMode::open_save_as(const std::string& path) {
-  // In the scenario's directory, its name typed in (an untitled one: scenario.json here).
-  const std::filesystem::path p = path.empty() ? std::filesystem::path("scenario.json") : std::filesystem::path(path);
+  // In the scenario's directory with its file name typed in; one without a file: its name
+  // made a file name ("untitled.json", "T_junction_office.json"), in the working directory.
+  const std::filesystem::path p = editor::proposed_scenario_file(session_.scenario(), path);
   save_as_ = make_file_dialog(FileKind::scenario, FileBrowser::Purpose::save, "Save scenario as", p.parent_path(),
                               p.filename().string());
 }
@@ -294,6 +302,10 @@ void EditMode::clean_exit() {
 }
 
 void EditMode::draw_scene(DebugDraw& draw, const render::Camera& camera, const ScenePalette& palette) const {
+  // The metric grid of simulate mode under the drawing (1-2-5 steps, every fifth line brighter,
+  // the axes brightest), so lengths read off the picture while drawing.
+  render::draw_metric_grid(draw, camera, {0.16f, 0.17f, 0.185f, 1.0f}, {0.21f, 0.22f, 0.24f, 1.0f},
+                           {0.30f, 0.31f, 0.34f, 1.0f});
   editor::EditView view;
   view.metres_per_pixel = 1.0 / camera.pixels_per_m();
   view.cursor_inside = cursor_inside_ && !ImGui::GetIO().WantCaptureMouse;

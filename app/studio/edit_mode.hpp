@@ -5,14 +5,15 @@
 // after a crash, new from a template, save as), takes over the studio's scenario open /
 // save / quit requests and keeps the autosave. The editing logic itself is in editor/.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/studio/action_table.hpp"
+#include "app/studio/core/key_queue.hpp"
+#include "app/studio/core/studio_state.hpp"
 #include "app/studio/file_dialog.hpp"
-#include "app/studio/key_queue.hpp"
-#include "app/studio/studio_state.hpp"
 #include "core/draw/debug_draw.hpp"
 #include "core/draw/scene_draw.hpp"
 #include "editor/autosave.hpp"
@@ -21,6 +22,7 @@
 #include "render/camera.hpp"
 
 struct ImDrawList;
+struct ImVec2;
 
 namespace sfgm::studio {
 
@@ -72,8 +74,14 @@ class EditMode {
   std::string title() const;        // "SFGM Studio - name.json *"
   std::string status_text() const;  // "name.json * | Polygon"
   std::vector<std::string> take_notices();
+  // What the editor holds, for --info (edit_info.cpp): the scenario's name, description and
+  // people, the validation's problems, the undo state.
+  nlohmann::json info() const;
 
  private:
+  void draw_recovery_modal(ImVec2 center);
+  void draw_unsaved_modal(ImVec2 center);
+  void draw_templates_modal(ImVec2 center);
   enum class Pending { none, quit, open, new_scenario };
   void open_path(const std::string& path);
   bool save_to(const std::string& path);

@@ -104,11 +104,28 @@ ToolbarRequests draw_edit_toolbar(editor::EditorSession& s, int& snap_choice) {
   return requests;
 }
 
+// Warnings: accepted by `sfgm validate`, worth knowing (a standing person on the only way).
+void draw_edit_warnings(editor::EditorSession& session) {
+  const editor::ValidationReport& r = session.validation();
+  for (std::size_t i = 0; i < r.warnings.size(); ++i) {
+    const editor::EditIssue& w = r.warnings[i];
+    ImGui::PushID(static_cast<int>(1000 + i));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.82f, 0.35f, 1.0f));
+    ImGui::Bullet();
+    ImGui::TextWrapped("warning %s: %s", w.location.c_str(), w.message.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked() && w.item && editor::item_exists(session.scenario(), *w.item))
+      session.selection = {*w.item};
+    ImGui::PopID();
+  }
+}
+
 void draw_edit_validation(editor::EditorSession& session) {
   const editor::ValidationReport& r = session.validation();
   if (r.ok()) {
     ImGui::TextColored(ImVec4(0.35f, 0.86f, 0.45f, 1.0f), "No problems: `sfgm validate` accepts it.");
     if (r.path) ImGui::TextDisabled("path start -> goal %.1f m (dashed green)", r.path->length_m());
+    draw_edit_warnings(session);
     return;
   }
   ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.40f, 1.0f), "%zu problem(s), flagged red in the viewport:", r.issues.size());
@@ -122,6 +139,7 @@ void draw_edit_validation(editor::EditorSession& session) {
       session.selection = {*issue.item};
     ImGui::PopID();
   }
+  draw_edit_warnings(session);
 }
 
 void EditMode::draw_left_panel(const render::Camera& /*camera*/) {
@@ -178,6 +196,22 @@ void EditMode::draw_modals() {
   open(open_unsaved_, "Unsaved changes");
   open(open_templates_, "New scenario");
 
+  draw_recovery_modal(center);
+  draw_unsaved_modal(center);
+  draw_templates_modal(center);
+
+  if (save_as_) {
+    bool closed = false;
+    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(*save_as_, {}, closed)) {
+      const std::string path = chosen->string();
+      if (save_to(path)) rebuild_ = Rebuild{session_.scenario(), path, false};
+    }
+    if (closed) save_as_.reset();
+  }
+}
+
+// After a crash: restore the autosave (unsaved, one undo away from its file) or discard it.
+void EditMode::draw_recovery_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The studio did not exit cleanly; an autosave of the edited scenario is left:");
@@ -215,7 +249,10 @@ void EditMode::draw_modals() {
     }
     ImGui::EndPopup();
   }
+}
 
+// Unsaved edits before quitting, opening or a new scenario: save, discard or cancel.
+void EditMode::draw_unsaved_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("\"%s\" has unsaved changes.", session_.scenario().name.c_str());
@@ -239,7 +276,10 @@ void EditMode::draw_modals() {
     }
     ImGui::EndPopup();
   }
+}
 
+// File > New: a template, the blank one sized as the scenario open last.
+void EditMode::draw_templates_modal(ImVec2 center) {
   ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("New scenario", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("Start from a template (Enter takes the highlighted one):");
@@ -247,12 +287,18 @@ void EditMode::draw_modals() {
     for (editor::Template t : editor::all_templates()) {
       ImGui::RadioButton(editor::template_name(t), &choice, static_cast<int>(t));
       ImGui::SameLine(130.0f * ImGui::GetFontSize() / 14.0f);
-      ImGui::TextDisabled("%s", editor::template_description(t));
+      if (t == editor::Template::blank) {  // sized as the scenario open last
+        const Vec2 size = session_.scenario().bounds.max - session_.scenario().bounds.min;
+        ImGui::TextDisabled("%.1f m x %.1f m of open ground (the size of \"%s\"): the robot, its partner and the goal.",
+                            size.x(), size.y(), session_.scenario().name.c_str());
+      } else {
+        ImGui::TextDisabled("%s", editor::template_description(t));
+      }
     }
     pending_template_ = static_cast<editor::Template>(choice);
     const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter));
     if (ImGui::Button("Create", ImVec2(110, 0)) || enter) {
-      session_.open(editor::make_template(pending_template_), "");
+      session_.open(editor::make_template(pending_template_, session_.scenario().bounds), "");
       rebuild_ = Rebuild{session_.scenario(), "", true};
       active_ = true;
       ImGui::CloseCurrentPopup();
@@ -260,15 +306,6 @@ void EditMode::draw_modals() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(110, 0))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-  }
-
-  if (save_as_) {
-    bool closed = false;
-    if (const std::optional<std::filesystem::path> chosen = draw_file_dialog(*save_as_, {}, closed)) {
-      const std::string path = chosen->string();
-      if (save_to(path)) rebuild_ = Rebuild{session_.scenario(), path, false};
-    }
-    if (closed) save_as_.reset();
   }
 }
 

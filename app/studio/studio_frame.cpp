@@ -15,30 +15,31 @@
 #include "core/io/policy_io.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/io/trajectory_io.hpp"
+#include "editor/file_name.hpp"
 #include "render/framebuffer_capture.hpp"
 #include "render/grid.hpp"
 
 namespace sfgm::studio {
 void Studio::notify(const std::string& message) {
-  notice_ = message;
-  notice_until_s_ = now_s_ + 5.0;
+  panels_.notice = message;
+  panels_.notice_until_s = timing_.now_s + 5.0;
   std::cerr << "sfgm-studio: " << message << "\n";
 }
 
 void Studio::frame_input() {
   const ImGuiIO& io = ImGui::GetIO();
   // Every press since the last frame (short taps included), unless a text field has focus.
-  std::vector<KeyPress> presses = keys_.take();
-  if (!open_menu_.empty()) {
+  std::vector<KeyPress> presses = window_->keys.take();
+  if (!report_.menu_open.empty()) {
     // Esc closes the open menu (and does nothing else): taken from the queue, so a short tap counts.
     const auto esc =
         std::find_if(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == GLFW_KEY_ESCAPE; });
     if (esc != presses.end()) {
-      escape_closes_menu_ = true;
+      panels_.escape_closes_menu = true;
       presses.erase(esc);
     }
   }
-  if (open_menu_.empty() && !prompt_.dialog && actions_.show_help) {
+  if (report_.menu_open.empty() && !dialogs_.path.dialog && actions_.show_help) {
     // Esc closes the F1 help (the file browser closes itself on Esc: its field has the keys).
     const auto esc =
         std::find_if(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == GLFW_KEY_ESCAPE; });
@@ -85,7 +86,7 @@ void Studio::frame_actions() {
     a.menu_item.reset();
   }
   if (a.quit) {
-    if (quit_allowed()) glfwSetWindowShouldClose(glfw_, GLFW_TRUE);
+    if (quit_allowed()) glfwSetWindowShouldClose(window_->handle, GLFW_TRUE);
     a.quit = false;
   }
   if (a.fit) {
@@ -101,14 +102,15 @@ void Studio::frame_actions() {
   };
   take(a.open_path, [this](const std::string& path) { open_file(path); });
   take(a.save_path, [this](const std::string& requested) {
-    const std::string path = requested.empty() ? scenario_path_ : requested;
+    const std::string path = requested.empty() ? session_.scenario_path : requested;
     if (path.empty()) {
-      open_path_prompt(prompt_, PathPrompt::Kind::save_as, "scenario.json");
+      open_path_prompt(dialogs_.path, PathPrompt::Kind::save_as,
+                       editor::proposed_scenario_file(live_->scenario(), "").c_str());
       return;
     }
     try {
       save_scenario(live_->scenario(), path);
-      scenario_path_ = path;
+      session_.scenario_path = path;
       settings_.add_recent(path);
       notify("saved " + path);
     } catch (const std::exception& e) {
@@ -137,9 +139,18 @@ void Studio::frame_actions() {
   take(a.save_policy, [this](const std::string& path) { save_trained_policy(path); });
 }
 
+bool Studio::stop_at_collision() {
+  // Pause on collision: playing stops at the first frame it reaches that records one.
+  if (!settings_.pause_on_collision || shown().frame->collisions.empty()) return false;
+  steps_.pause();
+  view_.follow_head = false;
+  notify("paused on a collision at frame " + std::to_string(view_.cursor));
+  return true;
+}
+
 void Studio::frame_advance(double dt_s) {
-  const double period = view_.source == ViewSource::episode && view_.episode < episodes_.size()
-                            ? episodes_[view_.episode].recording->trajectory.decision_period_s
+  const double period = view_.source == ViewSource::episode && view_.episode < session_.episodes.size()
+                            ? session_.episodes[view_.episode].recording->trajectory.decision_period_s
                             : live_->episode().config().decision_period_s;
   const int due = steps_.decisions_due(dt_s, period > 0 ? period : 0.1);
   if (view_.source == ViewSource::training) return;
@@ -147,6 +158,13 @@ void Studio::frame_advance(double dt_s) {
     const std::size_t head = shown().frame_count - 1;
     if (view_.cursor < head) {
       ++view_.cursor;  // replaying what is recorded
+      if (stop_at_collision()) break;
+      continue;
+    }
+    const bool ended = view_.source == ViewSource::episode || live_->done();
+    if (ended && settings_.loop_playback && head > 0) {  // loop playback: again from the first frame
+      view_.cursor = 0;
+      view_.follow_head = false;
       continue;
     }
     if (view_.source == ViewSource::episode) {
@@ -155,18 +173,19 @@ void Studio::frame_advance(double dt_s) {
     }
     if (live_->done()) {
       archive_live_episode();
-      if (!auto_restart_) {
+      if (!session_.auto_restart) {
         steps_.pause();
         break;
       }
       live_->reset(live_->seed() + 1);
-      live_archived_ = false;
+      session_.live_archived = false;
       view_.cursor = 0;
       continue;
     }
     live_->step();
     view_.cursor = live_->frame_count() - 1;
     if (live_->done()) archive_live_episode();
+    if (stop_at_collision()) break;
   }
   if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
     view_.cursor = live_->frame_count() - 1;

@@ -26,20 +26,6 @@ double trail_distance(const std::deque<Vec2>& trail, const Vec2& partner, const 
   return total;
 }
 
-bool has_standing_people(const Scenario& scenario) {
-  for (const PersonSpec& p : scenario.people)
-    if (p.kind == PersonKind::static_person) return true;
-  return false;
-}
-
-// The scenario with every static person added as a circular obstacle, for planning only.
-Scenario with_standing_people(const Scenario& scenario) {
-  Scenario planning = scenario;
-  for (const PersonSpec& p : scenario.people)
-    if (p.kind == PersonKind::static_person) planning.obstacles.push_back(CircleObstacle{p.start, p.radius_m});
-  return planning;
-}
-
 }  // namespace
 
 Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig config)

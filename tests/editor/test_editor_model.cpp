@@ -23,6 +23,23 @@ TEST(EditorTemplates, EveryTemplateIsValidAndReachable) {
   }
 }
 
+TEST(EditorTemplates, BlankTakesTheSizeOfTheScenarioOpenLast) {
+  // 10.7 x 9.6 m from (1, 2), as test_outdoor's bounds shifted: the robot a quarter in, the goal
+  // 15 % from the far side, at mid height; still valid and reachable.
+  const Bounds last{{1.0, 2.0}, {11.7, 11.6}};
+  const Scenario s = make_template(Template::blank, last);
+  EXPECT_EQ(s.bounds.min, last.min);
+  EXPECT_EQ(s.bounds.max, last.max);
+  EXPECT_NEAR(s.robot_start.position.x(), 1.0 + 0.25 * 10.7, 1e-12);
+  EXPECT_NEAR(s.robot_start.position.y(), 6.8, 1e-12);
+  EXPECT_NEAR(s.goal.position.x(), 1.0 + 0.85 * 10.7, 1e-12);
+  const ValidationReport r = validate_for_editing(s);
+  EXPECT_TRUE(r.ok()) << (r.issues.empty() ? "" : r.issues[0].message);
+  EXPECT_TRUE(r.goal_reachable);
+  // The other templates keep their own size.
+  EXPECT_EQ(make_template(Template::corridor, last).bounds.max, Vec2(20.0, 3.0));
+}
+
 TEST(EditorValidation, WallAcrossTheRoomMakesTheGoalUnreachable) {
   Scenario s = make_template(Template::empty_room);  // 10 x 8, start (2.5, 4), goal (8.5, 4)
   s.obstacles.emplace_back(WallObstacle{{{5, 0}, {5, 8}}, false});
@@ -37,6 +54,32 @@ TEST(EditorValidation, WallAcrossTheRoomMakesTheGoalUnreachable) {
   EXPECT_FALSE(validate_for_editing(s).goal_reachable);
   s.obstacles.back() = WallObstacle{{{5, 0}, {5, 6.8}}, false};
   EXPECT_TRUE(validate_for_editing(s).goal_reachable);
+}
+
+TEST(EditorValidation, ThePathGoesRoundAStandingPersonAndWarnsWhenHeClosesTheWay) {
+  // A standing person on the straight line start -> goal: the path is planned round him as the
+  // episode plans it (before, the editor's path ran through him and it said "No problems").
+  Scenario s = make_template(Template::empty_room);  // start (2.5, 4), goal (8.5, 4)
+  PersonSpec p;
+  p.name = "standing";
+  p.kind = PersonKind::static_person;
+  p.start = {5.5, 4.0};
+  s.people.push_back(p);
+  ValidationReport r = validate_for_editing(s);
+  ASSERT_TRUE(r.path);
+  EXPECT_GT(r.path->length_m(), 6.05);
+  EXPECT_TRUE(r.people_on_path.empty());
+  EXPECT_TRUE(r.warnings.empty());
+  // A wall across the room with one gap, and him in the gap: the only way runs through him.
+  s.obstacles.emplace_back(WallObstacle{{{5.5, 0}, {5.5, 3.4}}, false});
+  s.obstacles.emplace_back(WallObstacle{{{5.5, 4.6}, {5.5, 8}}, false});
+  r = validate_for_editing(s);
+  EXPECT_TRUE(r.ok());  // `sfgm validate` accepts it
+  ASSERT_TRUE(r.path);
+  ASSERT_EQ(r.people_on_path, std::vector<std::size_t>{0});
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].location, "/people/0");
+  EXPECT_NE(r.warnings[0].message.find("standing stands on the robot's only way"), std::string::npos);
 }
 
 TEST(EditorValidation, StartInsideObstacleAndRouteThroughWallAndOverlappingPeopleAreFlagged) {

@@ -303,3 +303,54 @@ sfgm_gui_test(gui_viewer_keys
 # line once its wall-time limit is spent, instead of running into the test's timeout.
 sfgm_gui_test(gui_script_wait_limit
   "if ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --script-wait-limit 1 --input-script ${CMAKE_CURRENT_SOURCE_DIR}/wait_limit.script >${GUI_OUT}/wait_limit.log 2>&1; then echo 'the studio ended its script normally'; exit 1; fi && grep 'wait_limit.script:2: wait_training_end still waiting after 1 s' ${GUI_OUT}/wait_limit.log")
+
+# A route of one waypoint drawn with "loop" ticked keeps its loop, as a walk back and forth: the
+# start is written as the way back (before, the loop was silently dropped from the file).
+sfgm_gui_script(route_one_waypoint.script ${GUI_OUT}/route_one_waypoint.script ROUTE_OUT ${GUI_OUT}/route_one.json)
+sfgm_gui_test(gui_route_one_waypoint_loop
+  "rm -f ${GUI_OUT}/route_one.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/route_one_waypoint.script && ${CHECK} info ${GUI_OUT}/route_one.json /people/0/loop=true /people/0/waypoints/0/0=6 /people/0/waypoints/1/0=3 /people/0/waypoints/1/1=6 && ${SFGM_CLI} validate ${GUI_OUT}/route_one.json")
+
+# A click in the viewport that leaves a text field only leaves it (before, it also placed a person,
+# outside the bounds, and one undo took the description typed before with it); the person tool
+# places nobody outside the bounds.
+sfgm_gui_script(edit_leave_field.script ${GUI_OUT}/edit_leave_field.script LEAVE_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_leave_text_field
+  "rm -f ${GUI_OUT}/leave_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_leave_field.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/leave_left.json /editor/people=[] '/editor/description=\"A T-junction office\"' && ${CHECK} info ${GUI_OUT}/leave_outside.json /editor/people=[] '/notice~outside the bounds' && ${CHECK} info ${GUI_OUT}/leave_undone.json /editor/people=[] '/editor/description=\"A T-junction office\"'")
+
+# A standing person on the straight way to the goal: the editor's path goes round him, as the
+# episode plans it (before, it ran through him with "No problems").
+sfgm_gui_script(edit_standing_person.script ${GUI_OUT}/edit_standing_person.script STANDING_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_standing_person
+  "rm -f ${GUI_OUT}/standing_*.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_standing_person.script || test $? -eq 70; } && ${CHECK} info ${GUI_OUT}/standing_round.json '/editor/people/0/waypoints=0' '/editor/path_length_m>6.05' /editor/people_on_path=[] /editor/issues=[]")
+
+# Stepping back after a drag: Compare counts every source up to the frame shown, and the
+# Simulation panel gives that frame's time and status beside the head's time (before, both
+# described the live head).
+sfgm_gui_script(back_after_drag.script ${GUI_OUT}/back_after_drag.script BACK_OUT ${GUI_OUT})
+sfgm_gui_test(gui_back_after_drag
+  "rm -f ${GUI_OUT}/back_after_drag.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/back_after_drag.script && ${CHECK} info ${GUI_OUT}/back_after_drag.json '/perturbed_steps>3' /source=\\\"live\\\" '/cursor>4' '/compare_frames>@/cursor' '/compare_frames<@/frame_count' '/simulation_panel/time~(head ' '/simulation_panel/status~running'")
+
+# The state codes (p0..p3, b0.., f0.., h0.., s0..s4, d0..d4) have a key: the F1 help lists what
+# each means (the Inspector's state rows show the same key on hover); before, nothing said it.
+sfgm_gui_test(gui_state_code_key
+  "${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${ED}/help_keys.script --frames 12 --screenshot ${GUI_OUT}/state_key.png --info ${GUI_OUT}/state_key.json && ${CHECK} info ${GUI_OUT}/state_key.json 'help:state b0..b2=b0 towards the robot' 'help:state f0..f3=f0 at the robot' 'help:state h0..h2=h0 within the tolerance' 'help:state s0..s4=s1 front-left' 'help:state d0..d4=d2 front-right' 'help:state p0..p3=p1 in the comfort band'")
+
+# New takes the blank template at the size of the scenario open last (before, always 10 x 8 m);
+# Save as proposes the scenario's name as its file name (before, "scenario.json" for any new one).
+sfgm_gui_script(editor_new_named.script ${GUI_OUT}/editor_new_named.script NAMED_OUT ${GUI_OUT})
+sfgm_gui_test(gui_editor_new_sized_and_named
+  "rm -f ${GUI_OUT}/new_named.json T_junction_office.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/editor_new_named.script && ${CHECK} info ${GUI_OUT}/new_named.json '/editor/save_as/typed=\"T_junction_office.json\"' '/editor/name=\"T junction (office)\"' && ${CHECK} info T_junction_office.json /bounds/max/0=10.7 /bounds/max/1=9.6 '/name=\"T junction (office)\"' && ${SFGM_CLI} validate T_junction_office.json")
+
+# Loop playback (O) plays an episode again from its first frame at its end (before, it paused
+# there); pause on collision (Shift+C) stops playing at a frame with a collision, looping or not.
+foreach(run loop_collision loop_only)
+  sfgm_gui_script(${run}.script ${GUI_OUT}/${run}.script LOOP_OUT ${GUI_OUT})
+endforeach()
+sfgm_gui_test(gui_loop_and_pause_on_collision
+  "rm -f ${GUI_OUT}/loop_*.json && ${SFGM_CLI} run ${SCENARIOS}/behaviour/t_junction_office.json --seed 16586202979074146734 --record ${GUI_OUT}/collision.jsonl >/dev/null && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_only.script && ${CHECK} info ${GUI_OUT}/loop_only.json /loop_playback=true /paused=false '/cursor<100' && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_collision.script && ${CHECK} info ${GUI_OUT}/loop_collision.json /pause_on_collision=true /paused=true '/cursor>100' '/cursor<142'")
+
+# Edit mode draws the metric grid of simulate mode under the drawing (before, none): on the blank
+# template the 1 m line x = 2 m is drawn at (2, 7.5), and the point (2.5, 7.5) between lines is not.
+sfgm_gui_script(edit_grid.script ${GUI_OUT}/edit_grid.script GRID_OUT ${GUI_OUT})
+sfgm_gui_test(gui_edit_grid
+  "rm -f ${GUI_OUT}/edit_grid.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_grid.script || test $? -eq 70; } && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.0 7.5 drawn && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.5 7.5 background")

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "app/studio/label_placer.hpp"
+#include "app/studio/core/label_placer.hpp"
 
 namespace sfgm::studio {
 namespace {
