@@ -4,6 +4,7 @@
 
 #include "core/base/mt19937_64.hpp"
 #include "core/sim/pedestrians.hpp"
+#include "core/sim/replayed_crowd.hpp"
 #include "core/sim/world.hpp"
 
 namespace sfgm {
@@ -17,10 +18,13 @@ std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_
   World world(scenario);
   world.remove_robot_and_partner();
   Crowd crowd(scenario);
+  // The recorded people walk as recorded here too (they come after the crowd in the world).
+  ReplayedCrowd replayed(scenario);
+  replayed.place(world);
   // The trial's seed: in the episode the partner and the LRF noise draw from this engine too,
   // so free walkers draw other goals here; route walkers draw nothing (docs/RECORDING.md).
   Mt19937_64 rng(seed);
-  const int count = world.person_count();
+  const int count = world.replayed_begin();  // the crowd's own people, scenario.people
   auto all_arrived = [&] {
     for (int i = 0; i < count; ++i)
       if (is_route_walker(scenario.people[static_cast<std::size_t>(i)]) && std::isinf(crowd.route_end_time_s(i)))
@@ -35,7 +39,9 @@ std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_
       else
         world.command_person(i, velocities[static_cast<std::size_t>(i)]);
     }
+    replayed.command(world, physics_step_s);
     world.step(physics_step_s);
+    replayed.take_contacts(world);
     if (progress) progress(world.time_s());
   }
   std::vector<double> out(static_cast<std::size_t>(count));

@@ -10,7 +10,8 @@
 
 namespace sfgm {
 
-// Each person's Crowd::route_end_time_s in that run (+infinity when not reached), stepped at
+// Each person's (scenario.people's; the replayed people of crowd_tracks walk as recorded and
+// have no entry) Crowd::route_end_time_s in that run (+infinity when not reached), stepped at
 // `physics_step_s` until `until_s` or until every route walker has reached his route's end.
 // `progress`, when given, is called with the simulated time after each step.
 std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,

@@ -99,9 +99,18 @@ Vec2 NarrowPassages::waiting_point(const NarrowStretch& stretch, const SightLine
   const Vec2 t = tangents_[std::min(i, samples_.size() - 1)];
   const Vec2 right(t.y(), -t.x());
   const double reach = kWaitAside_m + kWaitClearance_m;
+  // Clear all round, not only across the path: a point by a corner would trap the robot there.
+  auto clear_all_round = [&](const Vec2& q) {
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * 0.7853981633974483;  // every 45 degrees
+      if (sight.free_distance(q, Vec2(std::cos(a), std::sin(a)), kWaitClearance_m) < kWaitClearance_m) return false;
+    }
+    return sight.clear(p, q);
+  };
   for (const Vec2& side : {right, Vec2(-right)}) {
-    const double room = sight.free_distance(p, side, reach) - kWaitClearance_m;
-    if (room >= 0.5 * kWaitAside_m) return p + side * std::min(room, kWaitAside_m);
+    const double room = std::min(sight.free_distance(p, side, reach) - kWaitClearance_m, kWaitAside_m);
+    for (double aside = room; aside >= 0.5 * kWaitAside_m; aside -= 0.25 * kWaitAside_m)
+      if (clear_all_round(p + side * aside)) return p + side * aside;
   }
   return p;  // no room aside: it waits on the path
 }

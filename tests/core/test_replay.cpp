@@ -10,6 +10,7 @@
 #include "core/io/tracks/track_set.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "core/model/parameters.hpp"
+#include "core/sim/crowd_alone.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/replayed_crowd.hpp"
 #include "tests/support/scenarios.hpp"
@@ -181,6 +182,24 @@ TEST(Replay, TheRobotSensesAndAvoidsReplayedPeopleAndTheReplayIsDeterministic) {
   EXPECT_NEAR((o.force_inputs.closest_person->position - Vec2(8.0, 3.2)).norm(), 0.0, 0.6);
   const Trajectory a = run(s, 150), b = run(s, 150);
   EXPECT_EQ(trajectory_hash(a), trajectory_hash(b));
+}
+
+TEST(Replay, ThePeopleAloneRunReplaysTheRecordedPeopleBesideTheCrowd) {
+  // ped_extra_time_s's rerun without the robot and the partner: one entry per person of the
+  // scenario's own crowd (it once read past scenario.people for the replayed ones and
+  // crashed), and the replayed people are where the recording puts them.
+  const test::TempFolder folder("replay_alone");
+  folder.write("hotel_obsmat.txt", hotel_rows());
+  Scenario s = load_scenario(folder.write("s.json", scenario_text_with(kEntry)));
+  PersonSpec walker;
+  walker.name = "w";
+  walker.kind = PersonKind::route;
+  walker.start = {1.0, 3.0};
+  walker.waypoints = {{3.0, 3.0}};
+  s.people.push_back(walker);
+  const std::vector<double> ends = route_end_times_alone(s, 3, 20.0);
+  ASSERT_EQ(ends.size(), s.people.size());
+  EXPECT_NEAR(ends.back(), 2.0, 0.5);  // 2 m at 1 m/s, plus the start from rest
 }
 
 TEST(Replay, PauseOnCollideStopsOneAfterAContact) {

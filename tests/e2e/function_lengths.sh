@@ -8,19 +8,8 @@ set -euo pipefail
 cd "$1"
 limit=100
 
-# Known exceptions, as FILE:FUNCTION. The studio's long panel and action functions predate the
-# rule; splitting the Studio class removes them, and each entry goes with its function.
-exceptions=(
-  app/studio/studio_info.cpp:info
-  app/studio/studio_actions.cpp:build_actions
-  app/studio/input_script.cpp:load
-  app/studio/edit_properties.cpp:draw_edit_properties
-  app/studio/plot_widget.cpp:draw_plot
-  app/studio/panels_inspector.cpp:draw_inspector
-  app/studio/panels_inspector.cpp:draw_qvalues
-  app/studio/studio_panels.cpp:frame_panels
-  app/studio/edit_panels.cpp:draw_modals
-)
+# Known exceptions, as FILE:FUNCTION (none today; an entry needs its reason beside it).
+exceptions=()
 
 ctags=$(command -v ctags-universal || command -v ctags || true)
 if [[ -z $ctags ]] || ! "$ctags" --version 2>/dev/null | grep -q "Universal Ctags"; then
