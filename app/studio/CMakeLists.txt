@@ -10,10 +10,10 @@ set_target_properties(sfgm-studio PROPERTIES CXX_STANDARD 20)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/studio_actions.cpp PROPERTIES COMPILE_OPTIONS
                             -Wno-missing-field-initializers)
 # GCC 12 in C++20 mode reports std::string moves inlined from the precompiled header as
-# out-of-bounds copies (-Warray-bounds, -Wstringop-overflow, -Wrestrict: known false positives of
+# out-of-bounds copies (-Warray-bounds, -Wstringop-overflow and -overread, -Wrestrict: known false positives of
 # that release, e.g. a notice("...") in edit_panels.cpp); CI builds with warnings as errors.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(sfgm-studio PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+  target_compile_options(sfgm-studio PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread -Wno-restrict)
 endif()
 target_link_libraries(sfgm-studio PRIVATE sfgm_studio_core sfgm_core sfgm_render sfgm_editor PkgConfig::IMGUI PkgConfig::STB
                       PkgConfig::CGIF glfw OpenGL::GL CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
