@@ -45,6 +45,13 @@ TEST(DragController, HoldsWhileDownAndRestoresThePause) {
   drag.frame(mouse, false, 0, live, steps);  // not the live head: nothing
   EXPECT_FALSE(drag.active());
   drag.frame(mouse, true, 0, live, steps);
+  // Pressed on P1 but not moved yet: a click so far, the episode untouched.
+  EXPECT_FALSE(drag.active());
+  EXPECT_TRUE(steps.paused());
+  EXPECT_FALSE(live.hand().has_value());
+  mouse.clicked = false;
+  mouse.moved_px = kClickSlopPx + 1.0;  // now a drag
+  drag.frame(mouse, true, 0, live, steps);
   ASSERT_TRUE(drag.active());
   EXPECT_FALSE(drag.name().empty());
   EXPECT_FALSE(steps.paused());  // played while held
@@ -60,6 +67,27 @@ TEST(DragController, HoldsWhileDownAndRestoresThePause) {
   EXPECT_TRUE(drag.name().empty());
   EXPECT_FALSE(live.hand().has_value());
   EXPECT_TRUE(steps.paused());  // paused again on release
+}
+
+TEST(DragController, AClickInPlaceTakesNoAgent) {
+  const Scenario s = load_scenario(data_dir() / "scenarios" / "test_outdoor.json");
+  LiveSimulation live(s, 5, fixed_mid_levels());
+  StepController steps;  // paused
+  DragController drag;
+  DragMouse mouse;
+  mouse.world_m = live.frame(0).people[0].position;
+  mouse.down = mouse.clicked = mouse.in_viewport = true;
+  mouse.pixels_per_m = 40.0;
+  drag.frame(mouse, true, 0, live, steps);
+  mouse.clicked = false;
+  mouse.moved_px = kClickSlopPx;  // within the slop
+  drag.frame(mouse, true, 0, live, steps);
+  mouse.down = false;  // released: a click
+  drag.frame(mouse, true, 0, live, steps);
+  EXPECT_FALSE(drag.active());
+  EXPECT_TRUE(steps.paused());
+  EXPECT_EQ(live.perturbed_steps(), 0u);
+  EXPECT_FALSE(live.hand().has_value());
 }
 
 }  // namespace

@@ -47,14 +47,23 @@ void DragController::frame(const DragMouse& mouse, bool live_head, std::size_t c
     held_.reset();
     return;
   }
+  if (pressed_) {
+    // Released in place (a click), or the head moved on: no drag.
+    if (!mouse.down || !live_head) {
+      pressed_.reset();
+      return;
+    }
+    if (mouse.moved_px <= kClickSlopPx) return;
+    held_ = Held{*pressed_, steps.paused()};
+    pressed_.reset();
+    if (held_->resume_paused) steps.play();
+    live.set_hand(hand_of(held_->pick, mouse.world_m));
+    return;
+  }
   if (!mouse.in_viewport || !live_head || !mouse.clicked) return;
   // The agent under the mouse: the nearest within its disc plus a few pixels.
   const double reach_m = 0.35 + 6.0 / mouse.pixels_per_m;
-  std::optional<DragPick> picked = pick_drag_agent(live.frame(cursor), live.scenario(), mouse.world_m, reach_m);
-  if (!picked) return;
-  held_ = Held{*picked, steps.paused()};
-  if (held_->resume_paused) steps.play();
-  live.set_hand(hand_of(held_->pick, mouse.world_m));
+  pressed_ = pick_drag_agent(live.frame(cursor), live.scenario(), mouse.world_m, reach_m);
 }
 
 const std::string& DragController::name() const {

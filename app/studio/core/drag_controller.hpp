@@ -2,11 +2,14 @@
 // Drag to perturb: in the live episode, a left drag on a person or the partner holds it with
 // a hand (core/sim/episode.hpp, like the Box2D testbed's mouse joint) while the episode runs;
 // the robot senses and reacts to where it is pulled, and every frame records it as usual.
-// A drag on a paused episode plays it while the button is held. The mouse comes in as world
-// coordinates and button states (studio_drag.cpp reads them from ImGui).
+// A drag on a paused episode plays it while the button is held. The hold starts once the mouse
+// has moved more than kClickSlopPx from the press: a press and release in place is a click
+// (it pins the agent in the Inspector, agent_pin.hpp) and leaves the episode as it was. The
+// mouse comes in as world coordinates and button states (studio_drag.cpp reads them from ImGui).
 #include <optional>
 #include <string>
 
+#include "app/studio/core/agent_pin.hpp"
 #include "app/studio/core/live_simulation.hpp"
 #include "app/studio/core/step_controller.hpp"
 
@@ -19,6 +22,7 @@ struct DragMouse {
   bool clicked = false;      // and was pressed this frame
   bool in_viewport = false;  // over the scene, not a panel
   double pixels_per_m = 1.0;
+  double moved_px = 0.0;  // the farthest the mouse went from the press (screen pixels)
 };
 
 // The agent a press at `mouse_m` takes: the nearest whose centre is within `reach_m`.
@@ -44,6 +48,7 @@ class DragController {
     bool resume_paused = false;  // the episode was paused: pause it again on release
   };
   std::optional<Held> held_;
+  std::optional<DragPick> pressed_;  // pressed on an agent, not moved beyond the click's slop yet
 };
 
 }  // namespace sfgm::studio

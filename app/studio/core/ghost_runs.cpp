@@ -21,6 +21,13 @@ void GhostRuns::set_sources(std::vector<GhostSource> sources) {
 
 void GhostRuns::clear() { set_sources({}); }
 
+void GhostRuns::set_shown(const std::string& source_name, bool shown) {
+  if (shown)
+    hidden_.erase(source_name);
+  else
+    hidden_.insert(source_name);
+}
+
 void GhostRuns::restart(const LiveSimulation& live) {
   runs_.clear();
   for (const GhostSource& s : sources_) {
@@ -77,6 +84,7 @@ void draw_ghost(DebugDraw& draw, FrameAt frame_at, std::size_t count, std::size_
 void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel) {
   for (const GhostRun& g : ghosts.runs()) {
+    if (!ghosts.shown(g.source.name)) continue;
     const LiveSimulation& sim = *g.sim;
     draw_ghost(
         draw, [&sim](std::size_t i) -> const Frame& { return sim.frame(i); }, sim.frame_count(), frame, g.source.colour,
@@ -97,6 +105,7 @@ void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::siz
 std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts) {
   std::vector<GhostCopy> out;
   for (const GhostRun& g : ghosts.runs()) {
+    if (!ghosts.shown(g.source.name)) continue;
     GhostCopy copy{{}, g.source.colour, g.source.name};
     copy.frames.reserve(g.sim->frame_count());
     for (std::size_t i = 0; i < g.sim->frame_count(); ++i) {
@@ -117,6 +126,7 @@ nlohmann::json ghosts_json(const GhostRuns& ghosts, std::size_t cursor) {
     const Color& c = g.source.colour;
     out.push_back({{"source", g.source.name},
                    {"colour", {c.r, c.g, c.b}},
+                   {"shown", ghosts.shown(g.source.name)},
                    {"frames", g.sim->trajectory().frames.size()},
                    {"status", status_name(g.sim->status())},
                    {"frame_index", f.index},

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ struct GhostRun {
 };
 
 // The ghosts' robots (footprint, trail) and partners at frame `frame` of each (its last when
-// shorter), translucent in each ghost's colour.
+// shorter), translucent in each ghost's colour; the hidden ones are not drawn.
 void draw_ghosts(DebugDraw& draw, const GhostRuns& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel);
 
@@ -48,7 +49,7 @@ struct GhostCopy {
 };
 void draw_ghosts(DebugDraw& draw, const std::vector<GhostCopy>& ghosts, std::size_t frame, const RobotSpec& body,
                  double metres_per_pixel);
-std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts);
+std::vector<GhostCopy> copy_ghosts(const GhostRuns& ghosts);  // the shown ones
 
 class GhostRuns {
  public:
@@ -60,6 +61,10 @@ class GhostRuns {
   // to their own end, so their metrics are whole.
   void follow(const LiveSimulation& live);
   const std::vector<GhostRun>& runs() const { return runs_; }
+  // Shown or hidden one source at a time, by its name (so a source hidden stays hidden when
+  // the ghosts restart or come back); a hidden ghost still runs, so Compare keeps its column.
+  void set_shown(const std::string& source_name, bool shown);
+  bool shown(const std::string& source_name) const { return hidden_.count(source_name) == 0; }
 
  private:
   void restart(const LiveSimulation& live);
@@ -70,9 +75,11 @@ class GhostRuns {
   std::string scenario_name_;
   std::size_t live_frames_ = 0;
   bool stale_ = true;
+  std::set<std::string> hidden_;
 };
 
-// The ghosts at the replay cursor, for --info: source, colour, frames, status, frame shown, robot.
+// The ghosts at the replay cursor, for --info: source, colour, shown, frames, status, frame
+// shown, robot.
 nlohmann::json ghosts_json(const GhostRuns& ghosts, std::size_t cursor);
 
 }  // namespace sfgm::studio
