@@ -3,11 +3,12 @@
 file(GLOB SFGM_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sfgm-studio ${SFGM_STUDIO_SOURCES})
 # C++20 for the studio's own files: the action table's rows are designated initialisers
-# (studio_actions.cpp), which name each field they set instead of ten positional arguments.
+# (studio_actions.cpp, studio_tools.cpp), which name each field they set instead of ten positional arguments.
 set_target_properties(sfgm-studio PROPERTIES CXX_STANDARD 20)
 # A designated initialiser leaves the fields it does not name at their defaults on purpose;
 # GCC 12 still warns of them as if they were forgotten positional ones (GCC 13 no longer does).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/studio_actions.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/studio_actions.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio_tools.cpp
+                            PROPERTIES COMPILE_OPTIONS
                             -Wno-missing-field-initializers)
 # GCC 12 in C++20 mode reports std::string moves inlined from the precompiled header as
 # out-of-bounds copies (-Warray-bounds, -Wstringop-overflow and -overread, -Wrestrict: known false positives of

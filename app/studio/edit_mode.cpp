@@ -142,7 +142,7 @@ std::vector<HelpRow> EditMode::key_help() {
   return rows;
 }
 
-void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presses) {
+void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presses, bool mouse) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!active_) return;
 
@@ -172,7 +172,10 @@ void EditMode::input(render::Camera& camera, const std::vector<KeyPress>& presse
   // its text as an undo step of its own); it draws nothing. io.WantTextInput still holds the
   // last frame's field.
   const bool leaving_text_field = io.WantTextInput;
-  if (!io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !leaving_text_field) {
+  if (!mouse && !pressed_in_viewport_) {
+    // the ruler measures: the tools see no press
+  } else if (mouse && !io.WantCaptureMouse && cursor_inside_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
+             !leaving_text_field) {
     s.pointer_down(world, {io.KeyShift, io.KeyCtrl}, tolerance_m);
     if (!s.refusal().empty()) notice(s.refusal());
     if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) s.double_click(world);

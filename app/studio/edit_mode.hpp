@@ -45,7 +45,8 @@ class EditMode {
 
   // Every frame, after ImGui::NewFrame: the edit shortcuts among this frame's key presses
   // (those no text field took) and the viewport's left mouse.
-  void input(render::Camera& camera, const std::vector<KeyPress>& presses);
+  // `mouse`: the viewport's left button is the editor's (false while the ruler has it).
+  void input(render::Camera& camera, const std::vector<KeyPress>& presses, bool mouse = true);
   // The keys of edit mode, as the F1 help lists them (the same table dispatches them).
   static std::vector<HelpRow> key_help();
   // Edit mode's own Save as (a scenario without a path, or Ctrl+Shift+S).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/studio/action_table.hpp"
+#include "app/studio/core/frame_jump.hpp"
 #include "app/studio/core/frame_report.hpp"
 #include "app/studio/core/label_placer.hpp"
 #include "app/studio/core/live_simulation.hpp"
@@ -82,8 +83,9 @@ int draw_kept_training_episodes(const std::vector<std::shared_ptr<const Training
 // "   track time 212.3 s of [200, 260]" for a scenario with recorded crowds (format 3): the
 // window the timeline plays; "" without.
 std::string replay_window_text(const Scenario& scenario, double time_s);
+// `jump`: the field of the typed frame or time (Ctrl+J focuses it; Enter asks actions.jump_to).
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
-                   StepController& steps, Actions& actions, const std::string& label);
+                   StepController& steps, Actions& actions, FrameJumpField& jump, const std::string& label);
 // The F1 help lists `rows` (from the action table, so it always matches the keys).
 void draw_help_windows(Actions& actions, const std::vector<HelpRow>& rows, bool edit_mode);
 

@@ -149,8 +149,31 @@ std::string replay_window_text(const Scenario& scenario, double time_s) {
   return text;
 }
 
+namespace {
+
+// The typed jump: a frame number or a time, Enter to go; a refusal in red until the next edit.
+void draw_jump_field(FrameJumpField& jump, Actions& actions) {
+  if (jump.focus) {
+    ImGui::SetKeyboardFocusHere();
+    jump.focus = false;
+  }
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.5f);
+  if (ImGui::InputTextWithHint("##jump", "frame, 12.5s", jump.typed.data(), jump.typed.size(),
+                               ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
+    actions.jump_to = std::string(jump.typed.data());
+  if (ImGui::IsItemEdited()) jump.error.clear();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Jump to a frame (Ctrl+J): a frame number (123) or a time (12.5s), then Enter");
+  if (!jump.error.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", jump.error.c_str());
+  }
+}
+
+}  // namespace
+
 void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* trajectory, double time_s,
-                   StepController& steps, Actions& actions, const std::string& label) {
+                   StepController& steps, Actions& actions, FrameJumpField& jump, const std::string& label) {
   const int last = frame_count > 0 ? static_cast<int>(frame_count) - 1 : 0;
   int cursor = static_cast<int>(view.cursor);
   if (ImGui::Button("|<")) {
@@ -173,7 +196,11 @@ void draw_timeline(ViewState& view, std::size_t frame_count, const Trajectory* t
   ImGui::SameLine();
   if (ImGui::Button("Largest turn")) actions.request(Command::jump_heading);
   ImGui::SameLine();
-  ImGui::Text("frame %d / %d   t = %.2f s   %s", cursor, last, time_s, label.c_str());
+  draw_jump_field(jump, actions);
+  if (jump.error.empty()) {
+    ImGui::SameLine();
+    ImGui::Text("frame %d / %d   t = %.2f s   %s", cursor, last, time_s, label.c_str());
+  }
 
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderInt("##scrub", &cursor, 0, last, "frame %d")) {

@@ -41,6 +41,7 @@ void Studio::build_actions() {
   add_panel_actions();
   add_simulation_actions();
   add_episode_actions();
+  add_tool_actions();
   add_training_actions();
   add_help_actions();
 }

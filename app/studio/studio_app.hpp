@@ -97,6 +97,13 @@ class Studio {
   // Drag to perturb (studio_drag.cpp): a left drag on a person or the partner of the live
   // episode holds it with a hand while the episode runs.
   void frame_drag(bool mouse_in_viewport);
+  // The viewer's tools (studio_tools.cpp): a click pins an agent, the ruler measures, a typed
+  // frame or time is jumped to; their overlays (the pinned agent's ring, the measure).
+  void frame_tools(bool mouse_in_viewport);
+  void draw_tool_overlays(ImDrawList* list, const ShownEpisode& s) const;
+  void jump_to(const std::string& typed);
+  void add_tool_actions();
+  bool draw_pinned_section(const ShownEpisode& s);  // the Inspector's pinned agent; false: unpinned
   // Side by side (studio_ghosts.cpp).
   void toggle_ghosts();
   std::vector<GhostSource> ghost_sources();  // every source but the live one's
@@ -208,6 +215,7 @@ class Studio {
   Dialogs dialogs_;
   std::optional<ReplayExport> export_;
   DragController drag_;
+  ViewerTools tools_;  // the pinned agent, the ruler, the frame jump
   GhostRuns ghosts_;
   Policies policies_;
   TrainingView training_;

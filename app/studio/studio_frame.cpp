@@ -53,10 +53,12 @@ void Studio::frame_input() {
   // studio's actions whose keys work in the current mode.
   const bool editing = edit_->active();
   table_.dispatch(presses, editing);
+  // The ruler, while on, has the viewport's left button (no drag, pin or editor tool).
+  const bool measuring = tools_.ruler.active();
   if (editing && edit_->active())
-    edit_->input(camera_, presses);
+    edit_->input(camera_, presses, !measuring);
   else if (edit_->active())
-    edit_->input(camera_, {});
+    edit_->input(camera_, {}, !measuring);
   // The viewport gets only what ImGui does not want.
   const render::ScreenRect& vp = camera_.viewport();
   const ImVec2 m = io.MousePos;
@@ -67,7 +69,8 @@ void Studio::frame_input() {
   if (!io.WantCaptureMouse &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)))
     camera_.pan_pixels(io.MouseDelta.x, io.MouseDelta.y);
-  frame_drag(!io.WantCaptureMouse && inside);
+  frame_tools(!io.WantCaptureMouse && inside);
+  frame_drag(!io.WantCaptureMouse && inside && !tools_.ruler.active());
 }
 
 void Studio::frame_actions() {
@@ -133,6 +136,7 @@ void Studio::frame_actions() {
     }
   });
   take(a.export_gif, [this](const std::string& path) { export_gif(path); });
+  take(a.jump_to, [this](const std::string& typed) { jump_to(typed); });
   take(a.load_policy, [this](const std::string& path) {
     if (load_policy_file(path)) notify("loaded " + path);
   });

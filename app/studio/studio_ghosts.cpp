@@ -55,6 +55,22 @@ double reward_sum(const Trajectory& t) {
   return sum;
 }
 
+// Each ghost shown or hidden by its source (also Shift+1..3 and the Simulation menu); a hidden
+// one keeps running, so its column stays.
+void draw_ghost_checkboxes(GhostRuns& ghosts) {
+  const char* sources[] = {kGhostMidLevels, kGhostPolicy, kGhostTuned};
+  for (const GhostRun& g : ghosts.runs()) {
+    bool on = ghosts.shown(g.source.name);
+    const Color& c = g.source.colour;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.r, c.g, c.b, 1.0f));
+    if (ImGui::Checkbox(("show " + g.source.name + "##ghost").c_str(), &on)) ghosts.set_shown(g.source.name, on);
+    ImGui::PopStyleColor();
+    for (int k = 0; k < 3; ++k)
+      if (ImGui::IsItemHovered() && g.source.name == sources[k])
+        ImGui::SetTooltip("the ghost drawn in the viewport and named in the legend (Shift+%d)", k + 1);
+  }
+}
+
 }  // namespace
 
 std::vector<GhostSource> Studio::ghost_sources() {
@@ -119,6 +135,7 @@ void Studio::draw_compare_panel() {
     return;
   }
   ImGui::TextDisabled("live: %s", live_->source_name().c_str());
+  draw_ghost_checkboxes(ghosts_);
   // Stepped back, every column is cut at the frame shown: the table describes that frame, not
   // the live head (nor the ghosts' ends).
   const std::size_t end = compare_end();

@@ -61,6 +61,10 @@ void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {
   r.simulation_panel = {{"status", live_text.status}, {"time", live_text.time}};
   r.compact_panels = compact_panels();
   r.drag = drag_.name();
+  r.pinned = tools_.pin ? pinned_json(pinned_values(*s.frame, *s.scenario, *tools_.pin), *s.frame, *tools_.pin)
+                        : nlohmann::json(nullptr);
+  r.ruler = ruler_json(tools_.ruler);
+  r.jump = {{"typed", std::string(tools_.jump.typed.data())}, {"error", tools_.jump.error}};
   r.perturbed_steps = live_->perturbed_steps();
   r.notice = timing_.now_s < panels_.notice_until_s ? panels_.notice : std::string();
   r.follow_robot = settings_.follow_robot;

@@ -22,7 +22,8 @@ OverlayOptions Studio::overlay_options() const {
   o.force_scale_m_per_N = settings_.force_scale_m_per_N;
   // The ghosts are drawn over the live episode only: named in the legend by their source.
   if (ghosts_.active() && view_.source == ViewSource::live)
-    for (const GhostRun& g : ghosts_.runs()) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
+    for (const GhostRun& g : ghosts_.runs())
+      if (ghosts_.shown(g.source.name)) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
   return o;
 }
 

@@ -30,6 +30,9 @@ std::vector<HelpRow> mouse_help() {
   return {{"Wheel", "zoom about the cursor"},
           {"Middle / right drag", "pan"},
           {"Left drag on a person or the partner", "drag to perturb: hold it while the live episode runs"},
+          {"Click on the robot, the partner or a person",
+           "pin it in the Inspector (its live values); a click on empty floor or Esc unpins"},
+          {"Left drag with the ruler on (M)", "measure a distance (m) and its angle; Esc leaves the ruler"},
           {"Esc", "close the open menu, the file browser or this help"}};
 }
 
@@ -112,7 +115,7 @@ void Studio::draw_docked_panels(const ShownEpisode& s, TrainingPhase phase) {
       if (edit_->active())
         edit_->draw_status_bar(camera_);
       else
-        draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_,
+        draw_timeline(view_, s.frame_count, s.trajectory, s.frame->time_s, steps_, actions_, tools_.jump,
                       s.label + replay_window_text(*s.scenario, s.frame->time_s));
     }
     ImGui::End();
@@ -137,8 +140,9 @@ void Studio::draw_viewport_overlays(const ShownEpisode& s) {
     options.drag_name = drag_.name();
     if (!options.ghosts.empty())
       for (const GhostRun& g : ghosts_.runs())
-        options.ghost_robots.push_back(
-            {g.source.name, g.sim->frame(std::min(view_.cursor, g.sim->frame_count() - 1)).robot});
+        if (ghosts_.shown(g.source.name))
+          options.ghost_robots.push_back(
+              {g.source.name, g.sim->frame(std::min(view_.cursor, g.sim->frame_count() - 1)).robot});
     draw_scene_overlays(scene_.overlay.get(), camera_, *s.scenario, *s.frame, settings_.layers, scene_view(), mouse,
                         options, &report_.zone_labels, &report_.hovered, &report_.label_boxes);
   }
@@ -156,6 +160,7 @@ void Studio::draw_viewport_overlays(const ShownEpisode& s) {
     edit_->draw_overlay(overlay, camera_);
     std::snprintf(status, sizeof status, "EDIT  %s  |  E: back to simulate", edit_->status_text().c_str());
   }
+  draw_tool_overlays(overlay, s);
   report_.status_line = status;
   draw_viewport_status(overlay, camera_, timing_.now_s < panels_.notice_until_s ? panels_.notice : report_.status_line);
   overlay->PopClipRect();
@@ -182,6 +187,7 @@ void Studio::draw_right_tabs(const ShownEpisode& s, TrainingPhase phase) {
         metrics_.computed_at_s = timing_.now_s;
         metrics_.valid = true;
       }
+      if (tools_.pin) draw_pinned_section(s);
       draw_inspector(*s.frame, shown_reward(s), metrics_, s.label);
       ImGui::EndTabItem();
     }

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/core/agent_pin.hpp"
+#include "app/studio/core/frame_jump.hpp"
 #include "app/studio/core/global_path_cache.hpp"
 #include "app/studio/core/replay.hpp"
+#include "app/studio/core/ruler.hpp"
 #include "app/studio/panels.hpp"
 #include "editor/autosave_slot.hpp"
 #include "render/batch_renderer.hpp"
@@ -64,6 +67,15 @@ struct PanelState {
   bool escape_closes_menu = false;
   std::string notice;
   double notice_until_s = 0.0;
+};
+
+// The viewer's tools: the agent pinned in the Inspector (a click on it), the ruler, the typed
+// frame jump of the timeline.
+struct ViewerTools {
+  std::optional<AgentPin> pin;
+  ViewportClick click;
+  Ruler ruler;
+  FrameJumpField jump;
 };
 
 }  // namespace sfgm::studio

@@ -174,7 +174,7 @@ sfgm_gui_test(gui_export_cancel
 # episode plays, the steps taken meanwhile are recorded with it, and release pauses again.
 sfgm_gui_script(drag_person.script ${GUI_OUT}/drag_person.script DRAG_OUT ${GUI_OUT})
 sfgm_gui_test(gui_drag_person
-  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
+  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true /pinned=null && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
 
 # Side by side: with the policy driving, G adds the fixed mid levels and the tuned levels as
 # ghosts, stepped with the live episode; the mid-level ghost is exactly the live episode of a
@@ -354,3 +354,32 @@ sfgm_gui_test(gui_loop_and_pause_on_collision
 sfgm_gui_script(edit_grid.script ${GUI_OUT}/edit_grid.script GRID_OUT ${GUI_OUT})
 sfgm_gui_test(gui_edit_grid
   "rm -f ${GUI_OUT}/edit_grid.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_grid.script || test $? -eq 70; } && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.0 7.5 drawn && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.5 7.5 background")
+
+# Click an agent to pin it in the Inspector: a click in place on P1 pins it without playing the
+# paused episode; the pinned values are P1's at the frame shown after five steps; a click on
+# empty floor unpins; the robot pinned on the first frame has its forces; Esc unpins (before,
+# a click did nothing but start a drag).
+sfgm_gui_script(pin_agent.script ${GUI_OUT}/pin_agent.script PIN_OUT ${GUI_OUT})
+sfgm_gui_test(gui_pin_agent
+  "rm -f ${GUI_OUT}/pin_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/pin_agent.script && ${CHECK} info ${GUI_OUT}/pin_person.json /pinned/name=\\\"P1\\\" /pinned/kind=\\\"person\\\" /pinned/position_m=@/people_m/0 /paused=true /cursor=0 /perturbed_steps=0 /drag=\\\"\\\" && ${CHECK} info ${GUI_OUT}/pin_stepped.json /pinned/name=\\\"P1\\\" /pinned/frame_index=5 /frame_index=5 /pinned/position_m=@/people_m/0 '/pinned/speed_mps>0' && ${CHECK} info ${GUI_OUT}/pin_floor.json /pinned=null && ${CHECK} info ${GUI_OUT}/pin_robot.json /pinned/kind=\\\"robot\\\" /pinned/frame_index=0 '/pinned/forces/F_guide/0>-1e9' '/notice~pinned robot' && ${CHECK} info ${GUI_OUT}/pin_esc.json /pinned=null 'help:Click on the robot, the partner or a person=pin it in the Inspector'")
+
+# Ghosts shown or hidden one source at a time: Shift+2 hides the policy's ghost (it leaves the
+# legend and its robot is no longer drawn), the Simulation menu's entry the tuned one; both keep
+# running for Compare (before, every ghost or none).
+sfgm_gui_script(ghosts_shown.script ${GUI_OUT}/ghosts_shown.script GSHOWN_OUT ${GUI_OUT})
+sfgm_gui_test(gui_ghosts_shown
+  "rm -f ${GUI_OUT}/ghosts_all.json ${GUI_OUT}/ghosts_no_policy.json ${GUI_OUT}/ghosts_none.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --tab compare --input-script ${GUI_OUT}/ghosts_shown.script && ${CHECK} info ${GUI_OUT}/ghosts_all.json /ghosts/0/source=\\\"policy\\\" /ghosts/0/shown=true '/legend~ghost: policy' '/legend~ghost: tuned fixed' && ${CHECK} info ${GUI_OUT}/ghosts_no_policy.json /ghosts/0/shown=false /ghosts/1/shown=true '/legend!~ghost: policy' '/legend~ghost: tuned fixed' /ghosts/0/frame_index=20 && ${CHECK} ghost_drawn ${GUI_OUT}/ghosts_all.png ${GUI_OUT}/ghosts_all.json 0 drawn && ${CHECK} ghost_drawn ${GUI_OUT}/ghosts_no_policy.png ${GUI_OUT}/ghosts_no_policy.json 0 absent && ${CHECK} ghost_drawn ${GUI_OUT}/ghosts_no_policy.png ${GUI_OUT}/ghosts_no_policy.json 1 drawn && ${CHECK} info ${GUI_OUT}/ghosts_none.json /ghosts/1/shown=false '/legend!~ghost:' 'help:Shift+2=Show the ghost: policy'")
+
+# The ruler (M): a drag from (4, 2.6) to (5, 6) measures 3.54 m at 73.6 deg and neither pins nor
+# drags P1, where it starts; in edit mode a drag measures and the editor draws nothing; Esc
+# leaves it (before, no measure tool).
+sfgm_gui_script(ruler.script ${GUI_OUT}/ruler.script RULER_OUT ${GUI_OUT})
+sfgm_gui_test(gui_ruler
+  "rm -f ${GUI_OUT}/ruler_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/ruler.script && ${CHECK} info ${GUI_OUT}/ruler_dragging.json /ruler/dragging=true /drag=\\\"\\\" && ${CHECK} info ${GUI_OUT}/ruler_sim.json /ruler/dragging=false '/ruler/length_m>3.50' '/ruler/length_m<3.58' '/ruler/angle_deg>73.0' '/ruler/angle_deg<74.2' /pinned=null /perturbed_steps=0 /paused=true && ${CHECK} info ${GUI_OUT}/ruler_edit.json /edit_mode=true '/ruler/length_m>2.95' '/ruler/length_m<3.05' '/ruler/angle_deg>89.0' '/ruler/angle_deg<91.0' /editor/dirty=false && ${CHECK} info ${GUI_OUT}/ruler_off.json /ruler=null help:M=Ruler")
+
+# Jump to a typed frame or time (Ctrl+J, the timeline's field): "12" shows frame 12, "1.55s" frame
+# 16 (the first at or after 1.55 s); "999" and "abc" are refused with a message naming the
+# episode's range and the frame stays (before, only the scrubber).
+sfgm_gui_script(jump.script ${GUI_OUT}/jump.script JUMP_OUT ${GUI_OUT})
+sfgm_gui_test(gui_jump
+  "rm -f ${GUI_OUT}/jump_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/jump.script && ${CHECK} info ${GUI_OUT}/jump_frame.json /cursor=12 /frame_index=12 /jump/error=\\\"\\\" && ${CHECK} info ${GUI_OUT}/jump_time.json /cursor=16 /frame_index=16 && ${CHECK} info ${GUI_OUT}/jump_range.json /cursor=16 '/jump/error~frame 999 is outside this episode (frames 0-' '/notice~jump:' && ${CHECK} info ${GUI_OUT}/jump_invalid.json /cursor=16 '/jump/error~neither a frame number (123) nor a time (12.5s)' 'help:Ctrl+J=Jump to a frame or time'")

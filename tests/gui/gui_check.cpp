@@ -21,6 +21,10 @@
 //   gui_check timeline INFO.json                     the timeline is sane: the frame shown is the
 //                                                    cursor's, and the last of frame_count
 //   gui_check ghost_is_live A.json G B.json          ghost G of A is at B's live frame, pose alike
+//   gui_check ghost_drawn SHOT.png INFO.json G drawn|absent
+//                                                    ghost G's robot outline colour (its colour at
+//                                                    0.85 over the background, within 40) has at
+//                                                    least 20 pixels within its footprint, or fewer
 //   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
 //                                                    among them one of each KIND (zone, force, ...)
 //   gui_check labels_clear INFO.json                 no viewport label covers an agent's disc (robot,
@@ -477,6 +481,29 @@ int check_world_pixel(const std::string& png, const std::string& info_path, doub
   return failures == 0 ? 0 : 1;
 }
 
+int check_ghost_drawn(const std::string& png, const std::string& info_path, std::size_t g, bool drawn) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& cam = info.at("camera");
+  const nlohmann::json& ghost = info.at("ghosts").at(g);
+  const double ppm = cam.at("pixels_per_m").get<double>();
+  const double px = cam["viewport"][0].get<double>() + 0.5 * cam["viewport"][2].get<double>() +
+                    (ghost["robot"][0].get<double>() - cam["center"][0].get<double>()) * ppm;
+  const double py = cam["viewport"][1].get<double>() + 0.5 * cam["viewport"][3].get<double>() -
+                    (ghost["robot"][1].get<double>() - cam["center"][1].get<double>()) * ppm;
+  const nlohmann::json& bg = info.at("palette").at("background");
+  std::array<int, 3> outline{};
+  for (int k = 0; k < 3; ++k)
+    outline[static_cast<std::size_t>(k)] =
+        static_cast<int>(std::lround((0.85 * ghost["colour"][k].get<double>() + 0.15 * bg[k].get<double>()) * 255.0));
+  const int n = count_around(image, px, py, static_cast<int>(std::ceil(0.3 * ppm)) + 2,
+                             [&](const unsigned char* p) { return near(p, outline, 40); });
+  expect(drawn ? n >= 20 : n < 20, "ghost " + ghost["source"].get<std::string>() + ": " + std::to_string(n) +
+                                       " pixels of its outline colour round its robot (" +
+                                       (drawn ? "drawn" : "absent") + " expected)");
+  return failures == 0 ? 0 : 1;
+}
+
 int check_labels_clear(const std::string& info_path) {
   const nlohmann::json info = load_json(info_path);
   const nlohmann::json& cam = info.at("camera");
@@ -570,6 +597,7 @@ int main(int argc, char** argv) {
     if (a.size() == 6 && a[0] == "world_pixel")
       return check_world_pixel(a[1], a[2], std::stod(a[3]), std::stod(a[4]), a[5] == "background");
     if (a.size() == 2 && a[0] == "labels_clear") return check_labels_clear(a[1]);
+    if (a.size() == 5 && a[0] == "ghost_drawn") return check_ghost_drawn(a[1], a[2], std::stoul(a[3]), a[4] == "drawn");
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {
     std::cerr << "gui_check: " << e.what() << "\n";

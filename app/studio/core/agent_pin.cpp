@@ -98,7 +98,7 @@ nlohmann::json pinned_json(const PinnedValues& v, const Frame& frame, const Agen
   out["position_m"] = {a.position.x(), a.position.y()};
   out["velocity_mps"] = {a.velocity.x(), a.velocity.y()};
   out["speed_mps"] = a.velocity.norm();
-  out["heading_deg"] = a.heading_rad * 180.0 / 3.14159265358979323846;
+  out["heading_deg"] = a.heading_rad * 180.0 / kPi;
   out["track_id"] = v.track_id ? nlohmann::json(*v.track_id) : nlohmann::json(nullptr);
   nlohmann::json forces = nlohmann::json::object();
   for (const PinnedForce& f : v.forces) forces[f.name] = {f.value.x(), f.value.y()};

@@ -191,6 +191,9 @@ void add_studio(const FrameReport& r, json& out) {
   out["simulation_panel"] = r.simulation_panel;
   out["compact_panels"] = r.compact_panels;
   out["drag"] = r.drag;
+  out["pinned"] = r.pinned;
+  out["ruler"] = r.ruler;
+  out["jump"] = r.jump;
   out["perturbed_steps"] = r.perturbed_steps;
   out["notice"] = r.notice;
   out["follow_robot"] = r.follow_robot;

@@ -88,7 +88,10 @@ struct FrameReport {
   nlohmann::json compare_frames;                    // the frames Compare counts ("all", or up to the frame shown)
   nlohmann::json simulation_panel;                  // what the Simulation panel says of the live frame shown
   bool compact_panels = false;
-  std::string drag;  // the agent held by drag to perturb
+  std::string drag;       // the agent held by drag to perturb
+  nlohmann::json pinned;  // the agent pinned in the Inspector (agent_pin.hpp's pinned_json; null: none)
+  nlohmann::json ruler;   // the ruler (ruler_json; null: off)
+  nlohmann::json jump;    // the timeline's jump field: typed, error
   std::size_t perturbed_steps = 0;
   std::string notice;
   std::string training_phase;

@@ -6,7 +6,7 @@ namespace sfgm::studio {
 
 double Measure::angle_deg() const {
   const Vec2 d = to - from;
-  return std::atan2(d.y(), d.x()) * 180.0 / 3.14159265358979323846;
+  return std::atan2(d.y(), d.x()) * 180.0 / kPi;
 }
 
 void Ruler::set_active(bool on) {

@@ -80,6 +80,7 @@ struct Actions {
   std::optional<std::string> write_info;  // --info's JSON now (input scripts: `info PATH`)
   std::optional<std::string> menu_item;   // "Menu/Item": run as a click on it (input scripts: `menu`)
   std::optional<std::string> load_policy, save_policy;
+  std::optional<std::string> jump_to;  // the timeline's typed frame or time (Enter)
   bool fit = false, quit = false;
   bool show_help = false, show_about = false;
   void request(Command c) { commands.push_back(c); }
