@@ -123,6 +123,7 @@ void Studio::draw_export_overlays(const ReplayExport& e, const Frame& frame, con
 
 void Studio::draw_export_progress() {
   report_.export_cancel_px = {};
+  report_.export_box_px = {};
   if (!export_) return;
   const ExportProgress p = export_->job->progress();
   const render::ScreenRect& vp = camera_.viewport();
@@ -140,6 +141,8 @@ void Studio::draw_export_progress() {
     if (ImGui::Button("Cancel", ImVec2(-FLT_MIN, 0.0f))) export_->job->cancel();
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     report_.export_cancel_px = {a.x, a.y, b.x, b.y};
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    report_.export_box_px = {at.x, at.y, at.x + size.x, at.y + size.y};
   }
   ImGui::End();
 }

@@ -383,3 +383,17 @@ sfgm_gui_test(gui_ruler
 sfgm_gui_script(jump.script ${GUI_OUT}/jump.script JUMP_OUT ${GUI_OUT})
 sfgm_gui_test(gui_jump
   "rm -f ${GUI_OUT}/jump_*.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/jump.script && ${CHECK} info ${GUI_OUT}/jump_frame.json /cursor=12 /frame_index=12 /jump/error=\\\"\\\" && ${CHECK} info ${GUI_OUT}/jump_time.json /cursor=16 /frame_index=16 && ${CHECK} info ${GUI_OUT}/jump_range.json /cursor=16 '/jump/error~frame 999 is outside this episode (frames 0-' '/notice~jump:' && ${CHECK} info ${GUI_OUT}/jump_invalid.json /cursor=16 '/jump/error~neither a frame number (123) nor a time (12.5s)' 'help:Ctrl+J=Jump to a frame or time'")
+
+# The export's progress box does not cover the outcome banner: during an export of a finished
+# replay shown at its last frame, the banner sits wholly below the box (before, the box covered
+# it; the banner goes under the box while one runs).
+sfgm_gui_script(export_banner.script ${GUI_OUT}/export_banner.script BANNER_OUT ${GUI_OUT})
+sfgm_gui_test(gui_export_clear_of_banner
+  "rm -f ${GUI_OUT}/banner.mp4 ${GUI_OUT}/banner_export.json && ${CHECK} record ${SCENARIOS}/test_indoor.json ${GUI_OUT}/banner.jsonl 5 && ${X} ${STUDIO} --no-settings --width 900 --height 600 --replay ${GUI_OUT}/banner.jsonl --input-script ${GUI_OUT}/export_banner.script && ${CHECK} info ${GUI_OUT}/banner_export.json '/outcome~ at ' '/export/submitted>0' '/outcome_px/1>@/export/box_px/3' '/export/box_px/2>@/outcome_px/0'")
+
+# A ghost is named on hover by its source (before, no legend entry, label or hover text told the
+# ghosts apart), and a hidden one is not: a first run finds the policy ghost's robot after 120
+# steps of test_narrow, a second (the same trial) hovers it, then hides it with Shift+2.
+sfgm_gui_script(ghost_hover.script ${GUI_OUT}/ghost_hover.script HOVER_OUT ${GUI_OUT})
+sfgm_gui_test(gui_ghost_hover
+  "rm -f ${GUI_OUT}/ghost_where.json ${GUI_OUT}/ghost_hovered.json ${GUI_OUT}/ghost_hidden.json && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover.script && P=$(${CHECK} ghost_world ${GUI_OUT}/ghost_where.json 0) && printf 'wait 3\\nkey G\\nwait 3\\ntap RIGHT 60\\nwait 5\\ntap RIGHT 60\\nwait 5\\nmove %s\\nwait 3\\ninfo ${GUI_OUT}/ghost_hovered.json\\nkey 2 shift\\nwait 3\\ninfo ${GUI_OUT}/ghost_hidden.json\\nquit\\n' \"$P\" > ${GUI_OUT}/ghost_hover2.script && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover2.script && ${CHECK} info ${GUI_OUT}/ghost_where.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} info ${GUI_OUT}/ghost_hovered.json '/hovered=\"ghost: policy\"' && ${CHECK} info ${GUI_OUT}/ghost_hidden.json /ghosts/0/shown=false '/hovered!~ghost'")

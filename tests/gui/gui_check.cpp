@@ -25,6 +25,8 @@
 //                                                    ghost G's robot outline colour (its colour at
 //                                                    0.85 over the background, within 40) has at
 //                                                    least 20 pixels within its footprint, or fewer
+//   gui_check ghost_world INFO.json G                prints ghost G's robot position "X Y" (m), for a
+//                                                    script that moves the mouse there
 //   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
 //                                                    among them one of each KIND (zone, force, ...)
 //   gui_check labels_clear INFO.json                 no viewport label covers an agent's disc (robot,
@@ -597,6 +599,12 @@ int main(int argc, char** argv) {
     if (a.size() == 6 && a[0] == "world_pixel")
       return check_world_pixel(a[1], a[2], std::stod(a[3]), std::stod(a[4]), a[5] == "background");
     if (a.size() == 2 && a[0] == "labels_clear") return check_labels_clear(a[1]);
+    if (a.size() == 3 && a[0] == "ghost_world") {
+      const nlohmann::json info = load_json(a[1]);
+      const nlohmann::json& robot = info.at("ghosts").at(std::stoul(a[2])).at("robot");
+      std::cout << robot[0].get<double>() << " " << robot[1].get<double>() << "\n";
+      return 0;
+    }
     if (a.size() == 5 && a[0] == "ghost_drawn") return check_ghost_drawn(a[1], a[2], std::stoul(a[3]), a[4] == "drawn");
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {

@@ -143,7 +143,10 @@ void add_drawn(const FrameReport& r, json& out) {
   out["compact_open"] = r.compact_open;
   out["title"] = r.title;
   json exporting = r.export_job;
-  if (exporting.is_object()) exporting["cancel_px"] = r.export_cancel_px;
+  if (exporting.is_object()) {
+    exporting["cancel_px"] = r.export_cancel_px;
+    exporting["box_px"] = r.export_box_px;
+  }
   out["export"] = exporting;
 }
 

@@ -52,6 +52,7 @@ struct FrameReport {
   std::vector<HelpRow> help_rows;           // the F1 help's rows
   int force_plot_frames = -1;               // frames in the force panel's plots (-1: not shown)
   std::array<float, 4> export_cancel_px{};  // the replay export's Cancel button
+  std::array<float, 4> export_box_px{};     // the replay export's progress box
   std::vector<std::pair<std::string, std::string>> compare_best;  // Compare: each row's best source
 
   // Set when a report is written: the frame shown and where it is on the screen.
