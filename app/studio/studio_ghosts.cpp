@@ -21,16 +21,20 @@ struct Column {
   Color colour;
 };
 
-void header_row(const std::vector<Column>& columns) {
+void header_row(const std::vector<Column>& columns, std::vector<FrameReport::HeaderDrawn>& drawn) {
+  drawn.clear();
   ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
   ImGui::TableNextColumn();
   ImGui::TextUnformatted("metric");
   for (const Column& c : columns) {
     // Wrapped in its column: a source's whole name, never cut.
     ImGui::TableNextColumn();
+    const float cell_w = ImGui::GetContentRegionAvail().x;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(c.colour.r, c.colour.g, c.colour.b, 1.0f));
     ImGui::TextWrapped("%s", c.name.c_str());
     ImGui::PopStyleColor();
+    drawn.push_back({c.name, ImGui::CalcTextSize(c.name.c_str()).x, cell_w, ImGui::GetItemRectSize().y,
+                     ImGui::GetTextLineHeight()});
   }
 }
 
@@ -156,7 +160,7 @@ void Studio::draw_compare_panel() {
   if (!ImGui::BeginTable("compare", n + 1, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
   ImGui::TableSetupColumn("metric", ImGuiTableColumnFlags_WidthStretch, 1.3f);
   for (const Column& c : columns) ImGui::TableSetupColumn(c.name.c_str(), ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  header_row(columns);
+  header_row(columns, report_.compare_headers);
   // One row: each column's value; the best one (by `better`: +1 more is better, -1 less is,
   // 0 no order) is drawn green with a star (each of them on a tie) when the columns differ.
   auto row = [&](const char* label, const char* format, int better, auto&& value, const char* tip = nullptr) {

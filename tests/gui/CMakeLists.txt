@@ -190,9 +190,11 @@ sfgm_gui_test(gui_ghosts
 # the ghosts are the policy and the tuned levels (not a mid-level copy of the live run); each is
 # named in the legend by its source, and its colour is its source's in both runs (before, the
 # colour followed the slot: blue was the mid levels in one run and the policy in the other).
+# The Compare header names each source whole: "fixed (mid levels)", wider than its column,
+# is wrapped over its lines (before, cut to "fixed (mid lev").
 sfgm_gui_script(ghosts_drive.script ${GUI_OUT}/ghosts_drive.script GHOSTS_DRIVE ${GUI_OUT}/ghosts_drive)
 sfgm_gui_test(gui_ghosts_follow_driver
-  "rm -f ${GUI_OUT}/ghosts_drive_before.json ${GUI_OUT}/ghosts_drive_after.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/ghosts_drive.script && ${CHECK} info ${GUI_OUT}/ghosts_drive_before.json /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" '/legend~ghost: fixed (mid levels)' '/legend~ghost: tuned fixed' /ghosts/0/colour/0=1 && ${CHECK} info ${GUI_OUT}/ghosts_drive_after.json /ghosts/0/source=\\\"policy\\\" /ghosts/1/source=\\\"tuned\\ fixed\\\" '/legend~ghost: policy' '/legend!~ghost: fixed' /ghosts/0/colour/1=0.75 /ghosts/1/colour/0=0.75 '/compare_best/reward sum~'")
+  "rm -f ${GUI_OUT}/ghosts_drive_before.json ${GUI_OUT}/ghosts_drive_after.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --policy ${POLICY} --tab compare --input-script ${GUI_OUT}/ghosts_drive.script && ${CHECK} info ${GUI_OUT}/ghosts_drive_before.json /ghosts/0/source=\\\"fixed\\ \\(mid\\ levels\\)\\\" '/legend~ghost: fixed (mid levels)' '/legend~ghost: tuned fixed' /ghosts/0/colour/0=1 '/compare_headers/1/name=\"fixed (mid levels)\"' '/compare_headers/1/text_w>@/compare_headers/1/cell_w' && ${CHECK} headers_whole ${GUI_OUT}/ghosts_drive_before.json 3 && ${CHECK} info ${GUI_OUT}/ghosts_drive_after.json /ghosts/0/source=\\\"policy\\\" /ghosts/1/source=\\\"tuned\\ fixed\\\" '/legend~ghost: policy' '/legend!~ghost: fixed' /ghosts/0/colour/1=0.75 /ghosts/1/colour/0=0.75 '/compare_best/reward sum~'")
 
 # Plots with axes: a 60-episode training draws the return (with its moving average), the
 # success rate and the greedy policy's validation success (after episodes 25 and 50), with

@@ -27,6 +27,9 @@
 //                                                    least 20 pixels within its footprint, or fewer
 //   gui_check ghost_world INFO.json G                prints ghost G's robot position "X Y" (m), for a
 //                                                    script that moves the mouse there
+//   gui_check headers_whole INFO.json N              Compare drew N column headers, each whole: a
+//                                                    name wider than its cell took as many lines
+//                                                    as its width needs (wrapped, not cut)
 //   gui_check labels_apart INFO.json MIN [KIND...]   at least MIN viewport labels, no two overlapping,
 //                                                    among them one of each KIND (zone, force, ...)
 //   gui_check labels_clear INFO.json                 no viewport label covers an agent's disc (robot,
@@ -506,6 +509,18 @@ int check_ghost_drawn(const std::string& png, const std::string& info_path, std:
   return failures == 0 ? 0 : 1;
 }
 
+int check_headers_whole(const std::string& info_path, std::size_t count) {
+  const nlohmann::json headers = load_json(info_path).at("compare_headers");
+  expect(headers.size() == count, "Compare drew " + std::to_string(headers.size()) + " headers");
+  for (const nlohmann::json& h : headers) {
+    const double lines = std::ceil(h["text_w"].get<double>() / std::max(1.0, h["cell_w"].get<double>()));
+    const bool whole = h["height"].get<double>() >= lines * h["line_h"].get<double>() - 0.5;
+    expect(whole,
+           "header " + h["name"].get<std::string>() + ": " + h.dump() + " needs " + std::to_string(lines) + " line(s)");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
 int check_labels_clear(const std::string& info_path) {
   const nlohmann::json info = load_json(info_path);
   const nlohmann::json& cam = info.at("camera");
@@ -605,6 +620,7 @@ int main(int argc, char** argv) {
       std::cout << robot[0].get<double>() << " " << robot[1].get<double>() << "\n";
       return 0;
     }
+    if (a.size() == 3 && a[0] == "headers_whole") return check_headers_whole(a[1], std::stoul(a[2]));
     if (a.size() == 5 && a[0] == "ghost_drawn") return check_ghost_drawn(a[1], a[2], std::stoul(a[3]), a[4] == "drawn");
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});
   } catch (const std::exception& e) {

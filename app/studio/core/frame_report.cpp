@@ -134,6 +134,11 @@ void add_drawn(const FrameReport& r, json& out) {
   out["help_rows"] = help;
   out["plots"] = plots;
   out["compare_best"] = best;
+  json headers = json::array();
+  for (const FrameReport::HeaderDrawn& h : r.compare_headers)
+    headers.push_back(
+        {{"name", h.name}, {"text_w", h.text_w}, {"cell_w", h.cell_w}, {"height", h.height}, {"line_h", h.line_h}});
+  out["compare_headers"] = headers;
   out["hovered"] = r.hovered;
   out["menu_open"] = r.menu_open;
   out["status_line"] = r.status_line;

@@ -54,6 +54,13 @@ struct FrameReport {
   std::array<float, 4> export_cancel_px{};  // the replay export's Cancel button
   std::array<float, 4> export_box_px{};     // the replay export's progress box
   std::vector<std::pair<std::string, std::string>> compare_best;  // Compare: each row's best source
+  // Compare's column headers as laid out: the source's name, its whole text's width, its
+  // cell's width and the height it took (pixels), so a test sees whether a name was cut.
+  struct HeaderDrawn {
+    std::string name;
+    float text_w = 0, cell_w = 0, height = 0, line_h = 0;
+  };
+  std::vector<HeaderDrawn> compare_headers;
 
   // Set when a report is written: the frame shown and where it is on the screen.
   const Scenario* scenario = nullptr;
