@@ -172,9 +172,12 @@ sfgm_gui_test(gui_export_cancel
 
 # Drag to perturb through synthetic mouse input: a person held follows the mouse while the
 # episode plays, the steps taken meanwhile are recorded with it, and release pauses again.
+# While held, the drag label ("dragging P1") and the hover label of P1 under the mouse are two
+# agent labels apart from each other and off every agent's disc (before, the drag label was
+# drawn over the hover label and over the person); a drag pins nothing.
 sfgm_gui_script(drag_person.script ${GUI_OUT}/drag_person.script DRAG_OUT ${GUI_OUT})
 sfgm_gui_test(gui_drag_person
-  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true /pinned=null && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
+  "rm -f ${GUI_OUT}/drag_held.json ${GUI_OUT}/drag_released.json ${GUI_OUT}/drag_back.json && ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --input-script ${GUI_OUT}/drag_person.script && ${CHECK} info ${GUI_OUT}/drag_held.json /drag=\\\"P1\\\" /paused=false '/perturbed_steps>3' '/people_m/0/0>5.2' '/people_m/0/0<5.8' '/people_m/0/1>5.1' '/people_m/0/1<5.7' && ${CHECK} labels_clear ${GUI_OUT}/drag_held.json && ${CHECK} labels_apart ${GUI_OUT}/drag_held.json 2 agent && ${CHECK} info ${GUI_OUT}/drag_released.json /drag=\\\"\\\" /paused=true /pinned=null && ${CHECK} info ${GUI_OUT}/drag_back.json /source=\\\"live\\\" '/people_m/0/0>5.1' '/people_m/0/1>5.0'")
 
 # Side by side: with the policy driving, G adds the fixed mid levels and the tuned levels as
 # ghosts, stepped with the live episode; the mid-level ghost is exactly the live episode of a
