@@ -52,7 +52,15 @@ struct FrameReport {
   std::vector<HelpRow> help_rows;           // the F1 help's rows
   int force_plot_frames = -1;               // frames in the force panel's plots (-1: not shown)
   std::array<float, 4> export_cancel_px{};  // the replay export's Cancel button
+  std::array<float, 4> export_box_px{};     // the replay export's progress box
   std::vector<std::pair<std::string, std::string>> compare_best;  // Compare: each row's best source
+  // Compare's column headers as laid out: the source's name, its whole text's width, its
+  // cell's width and the height it took (pixels), so a test sees whether a name was cut.
+  struct HeaderDrawn {
+    std::string name;
+    float text_w = 0, cell_w = 0, height = 0, line_h = 0;
+  };
+  std::vector<HeaderDrawn> compare_headers;
 
   // Set when a report is written: the frame shown and where it is on the screen.
   const Scenario* scenario = nullptr;
@@ -88,7 +96,10 @@ struct FrameReport {
   nlohmann::json compare_frames;                    // the frames Compare counts ("all", or up to the frame shown)
   nlohmann::json simulation_panel;                  // what the Simulation panel says of the live frame shown
   bool compact_panels = false;
-  std::string drag;  // the agent held by drag to perturb
+  std::string drag;       // the agent held by drag to perturb
+  nlohmann::json pinned;  // the agent pinned in the Inspector (agent_pin.hpp's pinned_json; null: none)
+  nlohmann::json ruler;   // the ruler (ruler_json; null: off)
+  nlohmann::json jump;    // the timeline's jump field: typed, error
   std::size_t perturbed_steps = 0;
   std::string notice;
   std::string training_phase;
