@@ -37,7 +37,6 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
       replayed_(scenario_),
       lrf_(lrf_model(scenario_.lrf.preset)),
       scanner_(*world_, lrf_),
-      sight_lines_(scenario_.obstacles, scenario_.bounds),
       drive_(world_->robot_spec(), DriveConfig{config_.guard_motion, config_.guard_margin_m}) {
   partner_ = std::make_unique<Partner>(scenario_, rng_);
   // The global path goes round people who stand for the whole episode as round a cabinet
@@ -47,6 +46,7 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   // Without a shared cache, one of its own: e0's path and the measures' path share one grid.
   PlanCache own;
   PlanCache& plans = config_.plan_cache ? *config_.plan_cache : own;
+  sight_lines_ = plans.sight_lines(scenario_);
   auto plan_with = [&](const Scenario& map, const PlannerConfig& planner) {
     return plans.plan(map, start, goal, planner);
   };
@@ -59,7 +59,8 @@ Episode::Episode(const Scenario& scenario, std::uint64_t seed, EpisodeConfig con
   };
   std::optional<Path> path = plan(config_.planner);
   if (path) follower_ = PathFollower(std::move(*path), config_.path_lookahead_m);
-  if (!follower_.empty()) narrow_ = NarrowPassages(follower_.path(), sight_lines_, config_.pass_width_m);
+  if (!follower_.empty())
+    narrow_ = NarrowPassages(plans.narrow_passages(scenario_, follower_.path(), config_.pass_width_m));
   trajectory_.scenario_name = scenario_.name;
   trajectory_.seed = seed;
   trajectory_.decision_period_s = config_.decision_period_s;
@@ -167,10 +168,11 @@ void Episode::sense_guide_rules(Observation& o) {
   // Out of sight and farther than the wait distance along the trail he walks: the guide waits,
   // but not in a narrow passage or in its mouth, where it would block whoever comes out.
   const Vec2 partner_at = world_->partner().position;
-  o.partner_hidden =
-      config_.partner_sight_wait_m > 0.0 &&
-      trail_distance(partner_->robot_trail(), partner_at, robot.position) > config_.partner_sight_wait_m &&
-      !narrow_.in_or_at_exit() && !sight_lines_.clear(robot.position, partner_at);
+  // The cheap tests first: the trail's length sums every breadcrumb (the same answer in any
+  // order, all four being pure).
+  o.partner_hidden = config_.partner_sight_wait_m > 0.0 && !narrow_.in_or_at_exit() &&
+                     !sight_lines_->clear(robot.position, partner_at) &&
+                     trail_distance(partner_->robot_trail(), partner_at, robot.position) > config_.partner_sight_wait_m;
   if (entrance) {
     for (int i = 0; i < world_->person_count() && !o.giving_way; ++i) {
       if (!world_->person_present(i)) continue;
@@ -182,7 +184,7 @@ void Episode::sense_guide_rules(Observation& o) {
     }
     if (o.giving_way) {
       narrow_.note_wait(*entrance, config_.decision_period_s);
-      o.waiting_point = narrow_.waiting_point(*entrance, sight_lines_);
+      o.waiting_point = narrow_.waiting_point(*entrance, *sight_lines_);
       in.goal = o.waiting_point;  // e0 of eq. (1) aims aside, off the passage's mouth
     }
   }

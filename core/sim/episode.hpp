@@ -156,8 +156,8 @@ class Episode {
   ScanHits scan_hits_;
   StateInputs state_inputs_;  // sense()'s, refilled in place: its people keep their buffer
   PathFollower follower_;
-  SightLines sight_lines_;
-  NarrowPassages narrow_;
+  std::shared_ptr<const SightLines> sight_lines_;  // the plan cache's, shared with the scenario's other episodes
+  NarrowPassages narrow_;                          // its layout shared likewise
   RobotDrive drive_;
   Observation observation_;
   Observation previous_;  // during step(): the observation the decision acts on

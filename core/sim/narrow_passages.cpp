@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sfgm {
 namespace {
@@ -35,8 +36,9 @@ constexpr std::size_t kSearchAhead = 40, kSearchBack = 10;
 
 }  // namespace
 
-NarrowPassages::NarrowPassages(const Path& path, const SightLines& sight, double pass_width_m) {
-  if (pass_width_m <= 0.0 || path.points.size() < 2) return;
+NarrowPassageLayout measure_narrow_passages(const Path& path, const SightLines& sight, double pass_width_m) {
+  NarrowPassageLayout l;
+  if (pass_width_m <= 0.0 || path.points.size() < 2) return l;
   double arc = 0.0;
   for (std::size_t i = 1; i < path.points.size(); ++i) {
     const Vec2 a = path.points[i - 1], b = path.points[i];
@@ -46,32 +48,39 @@ NarrowPassages::NarrowPassages(const Path& path, const SightLines& sight, double
     const Vec2 left(-along.y(), along.x());
     for (double s = 0.0; s < length; s += kSpacing_m) {
       const Vec2 p = a + along * s;
-      samples_.push_back(p);
-      tangents_.push_back(along);
-      arc_m_.push_back(arc + s);
-      width_m_.push_back(sight.free_distance(p, left, pass_width_m) + sight.free_distance(p, -left, pass_width_m));
+      l.samples.push_back(p);
+      l.tangents.push_back(along);
+      l.arc_m.push_back(arc + s);
+      l.width_m.push_back(sight.free_distance(p, left, pass_width_m) + sight.free_distance(p, -left, pass_width_m));
     }
     arc += length;
   }
-  for (std::size_t i = 0; i < samples_.size(); ++i) {
-    if (width_m_[i] >= pass_width_m) continue;
-    if (!stretches_.empty() && arc_m_[i] - stretches_.back().to_m < kMergeGap_m)
-      stretches_.back().to_m = arc_m_[i];
+  for (std::size_t i = 0; i < l.samples.size(); ++i) {
+    if (l.width_m[i] >= pass_width_m) continue;
+    if (!l.stretches.empty() && l.arc_m[i] - l.stretches.back().to_m < kMergeGap_m)
+      l.stretches.back().to_m = l.arc_m[i];
     else
-      stretches_.push_back({arc_m_[i], arc_m_[i]});
+      l.stretches.push_back({l.arc_m[i], l.arc_m[i]});
   }
-  waited_s_.assign(stretches_.size(), 0.0);
+  return l;
 }
 
+NarrowPassages::NarrowPassages(const Path& path, const SightLines& sight, double pass_width_m)
+    : NarrowPassages(std::make_shared<const NarrowPassageLayout>(measure_narrow_passages(path, sight, pass_width_m))) {}
+
+NarrowPassages::NarrowPassages(std::shared_ptr<const NarrowPassageLayout> layout)
+    : layout_(std::move(layout)), waited_s_(layout_->stretches.size(), 0.0) {}
+
 void NarrowPassages::note_wait(const NarrowStretch& stretch, double dt_s) {
-  waited_s_[static_cast<std::size_t>(&stretch - stretches_.data())] += dt_s;
+  waited_s_[static_cast<std::size_t>(&stretch - layout_->stretches.data())] += dt_s;
 }
 
 std::size_t NarrowPassages::nearest_sample(const Vec2& p, std::size_t from, std::size_t to) const {
+  const NarrowPassageLayout& l = *layout_;
   std::size_t best = from;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = from; i < to; ++i) {
-    const double d = (samples_[i] - p).squaredNorm();
+    const double d = (l.samples[i] - p).squaredNorm();
     if (d < best_d) best_d = d, best = i;
   }
   return best;
@@ -79,24 +88,26 @@ std::size_t NarrowPassages::nearest_sample(const Vec2& p, std::size_t from, std:
 
 bool NarrowPassages::comes_the_other_way(const NarrowStretch& stretch, const AgentState& person,
                                          const Vec2& wants) const {
-  const auto first = std::lower_bound(arc_m_.begin(), arc_m_.end(), stretch.from_m) - arc_m_.begin();
-  const auto last = std::upper_bound(arc_m_.begin(), arc_m_.end(), stretch.to_m + kBeyondEnd_m) - arc_m_.begin();
+  const NarrowPassageLayout& l = *layout_;
+  const auto first = std::lower_bound(l.arc_m.begin(), l.arc_m.end(), stretch.from_m) - l.arc_m.begin();
+  const auto last = std::upper_bound(l.arc_m.begin(), l.arc_m.end(), stretch.to_m + kBeyondEnd_m) - l.arc_m.begin();
   if (first >= last) return false;
   const std::size_t i =
       nearest_sample(person.position, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
   // Inside: no farther from the path than the passage's half width and his own radius.
-  const double reach = 0.5 * width_m_[i] + person.radius_m;
-  if ((person.position - samples_[i]).norm() > reach) return false;
+  const double reach = 0.5 * l.width_m[i] + person.radius_m;
+  if ((person.position - l.samples[i]).norm() > reach) return false;
   // Held up by the robot, he slows down before it: his wish still counts.
-  return person.velocity.dot(tangents_[i]) < -kOncoming_mps || wants.dot(tangents_[i]) < -kWantsAgainst;
+  return person.velocity.dot(l.tangents[i]) < -kOncoming_mps || wants.dot(l.tangents[i]) < -kWantsAgainst;
 }
 
 Vec2 NarrowPassages::waiting_point(const NarrowStretch& stretch, const SightLines& sight) const {
-  const double at = std::min(arc_m_[progress_], stretch.from_m - kWaitBack_m);
+  const NarrowPassageLayout& l = *layout_;
+  const double at = std::min(l.arc_m[progress_], stretch.from_m - kWaitBack_m);
   const std::size_t i = static_cast<std::size_t>(
-      std::max<std::ptrdiff_t>(0, std::lower_bound(arc_m_.begin(), arc_m_.end(), at) - arc_m_.begin()));
-  const Vec2 p = samples_[std::min(i, samples_.size() - 1)];
-  const Vec2 t = tangents_[std::min(i, samples_.size() - 1)];
+      std::max<std::ptrdiff_t>(0, std::lower_bound(l.arc_m.begin(), l.arc_m.end(), at) - l.arc_m.begin()));
+  const Vec2 p = l.samples[std::min(i, l.samples.size() - 1)];
+  const Vec2 t = l.tangents[std::min(i, l.samples.size() - 1)];
   const Vec2 right(t.y(), -t.x());
   const double reach = kWaitAside_m + kWaitClearance_m;
   // Clear all round, not only across the path: a point by a corner would trap the robot there.
@@ -116,22 +127,24 @@ Vec2 NarrowPassages::waiting_point(const NarrowStretch& stretch, const SightLine
 }
 
 bool NarrowPassages::in_or_at_exit() const {
-  if (stretches_.empty()) return false;
-  const double here = arc_m_[progress_];
-  return std::any_of(stretches_.begin(), stretches_.end(),
+  const NarrowPassageLayout& l = *layout_;
+  if (l.stretches.empty()) return false;
+  const double here = l.arc_m[progress_];
+  return std::any_of(l.stretches.begin(), l.stretches.end(),
                      [&](const NarrowStretch& s) { return here >= s.from_m && here < s.to_m + kClearOfExit_m; });
 }
 
 const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
-  if (stretches_.empty()) return nullptr;
+  const NarrowPassageLayout& l = *layout_;
+  if (l.stretches.empty()) return nullptr;
   const std::size_t from = progress_ > kSearchBack ? progress_ - kSearchBack : 0;
-  progress_ = nearest_sample(robot, from, std::min(samples_.size(), progress_ + kSearchAhead));
-  const double here = arc_m_[progress_];
-  const auto next = std::find_if(stretches_.begin(), stretches_.end(), [&](const NarrowStretch& s) {
+  progress_ = nearest_sample(robot, from, std::min(l.samples.size(), progress_ + kSearchAhead));
+  const double here = l.arc_m[progress_];
+  const auto next = std::find_if(l.stretches.begin(), l.stretches.end(), [&](const NarrowStretch& s) {
     return s.to_m > here && s.to_m - s.from_m >= kMinCorridor_m &&
-           waited_s_[static_cast<std::size_t>(&s - stretches_.data())] < kGiveWayPatience_s;
+           waited_s_[static_cast<std::size_t>(&s - l.stretches.data())] < kGiveWayPatience_s;
   });
-  if (next == stretches_.end() || next->from_m <= here || next->from_m - here > kHold_m) return nullptr;
+  if (next == l.stretches.end() || next->from_m <= here || next->from_m - here > kHold_m) return nullptr;
   return &*next;
 }
 

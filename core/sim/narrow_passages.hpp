@@ -6,6 +6,7 @@
 // nobody comes the other way (docs/MODEL.md, "Giving way before a narrow passage": a rule the
 // paper does not have). It does not back out of a passage it is already in.
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "core/sim/agents.hpp"
@@ -21,13 +22,26 @@ struct NarrowStretch {
   double from_m = 0.0, to_m = 0.0;  // arc length along the path
 };
 
+// What depends only on the path and the map: the path's samples, their free widths and the
+// narrow stretches. Measured once per path (PlanCache shares it between the episodes of one
+// scenario); an episode's progress and waits are its own (NarrowPassages).
+struct NarrowPassageLayout {
+  std::vector<Vec2> samples, tangents;
+  std::vector<double> arc_m, width_m;
+  std::vector<NarrowStretch> stretches;
+};
+// pass_width_m <= 0: no passage is narrow (the rule is off).
+NarrowPassageLayout measure_narrow_passages(const Path& path, const SightLines& sight, double pass_width_m);
+
 class NarrowPassages {
  public:
-  NarrowPassages() = default;
-  // pass_width_m <= 0: no passage is narrow (the rule is off).
+  NarrowPassages() : NarrowPassages(std::make_shared<const NarrowPassageLayout>()) {}
+  // The path's own layout, measured here.
   NarrowPassages(const Path& path, const SightLines& sight, double pass_width_m);
+  // A layout measured before (shared, never changed).
+  explicit NarrowPassages(std::shared_ptr<const NarrowPassageLayout> layout);
 
-  const std::vector<NarrowStretch>& stretches() const { return stretches_; }
+  const std::vector<NarrowStretch>& stretches() const { return layout_->stretches; }
   // The narrow stretch whose entrance is within hold distance ahead of the robot at `robot`
   // (null when there is none, or the robot is inside one). Tracks the robot's progress along
   // the path: call it once per decision.
@@ -50,9 +64,7 @@ class NarrowPassages {
  private:
   std::size_t nearest_sample(const Vec2& p, std::size_t from, std::size_t to) const;
 
-  std::vector<Vec2> samples_, tangents_;
-  std::vector<double> arc_m_, width_m_;
-  std::vector<NarrowStretch> stretches_;
+  std::shared_ptr<const NarrowPassageLayout> layout_;
   std::vector<double> waited_s_;  // per stretch
   std::size_t progress_ = 0;
 };

@@ -107,15 +107,15 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-bool segments_cross(const Vec2& p, const Vec2& p2, const Vec2& q, const Vec2& q2) {
+}  // namespace
+
+double segment_crossing(const Vec2& p, const Vec2& p2, const Vec2& q, const Vec2& q2) {
   const Vec2 r = p2 - p, s = q2 - q;
   const double denom = cross(r, s);
-  if (std::abs(denom) < 1e-12) return false;  // parallel: a grazing sight line is clear
+  if (std::abs(denom) < 1e-12) return kNoCrossing;  // parallel: a grazing sight line is clear
   const double t = cross(q - p, s) / denom, u = cross(q - p, r) / denom;
-  return t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0;
+  return (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) ? t : kNoCrossing;
 }
-
-}  // namespace
 
 bool line_of_sight(const std::vector<Obstacle>& obstacles, const Vec2& a, const Vec2& b) {
   for (const Obstacle& o : obstacles) {
@@ -124,7 +124,7 @@ bool line_of_sight(const std::vector<Obstacle>& obstacles, const Vec2& a, const 
     const std::size_t n = outline.size();
     const std::size_t edges = obstacle_is_closed(o) ? n : n - 1;
     for (std::size_t k = 0; n >= 2 && k < edges; ++k)
-      if (segments_cross(a, b, outline[k], outline[(k + 1) % n])) return false;
+      if (segment_crossing(a, b, outline[k], outline[(k + 1) % n]) <= 1.0) return false;
   }
   return true;
 }

@@ -79,6 +79,39 @@ std::optional<Path> PlanCache::plan(const Scenario& scenario, const Vec2& from, 
                                    [&] { return plan_path(*grid(scenario, config.cell_m), from, to, config); });
 }
 
+std::shared_ptr<const SightLines> PlanCache::sight_lines(const Scenario& scenario) {
+  // map_key's cell size is the grid's; 0 marks the sight lines (their own map of entries anyway).
+  return once<std::shared_ptr<const SightLines>>(
+      mutex_, sights_, map_key(scenario, 0.0), kMaxSights, sights_built_,
+      [&] { return std::make_shared<const SightLines>(scenario.obstacles, scenario.bounds); });
+}
+
+std::shared_ptr<const NarrowPassageLayout> PlanCache::narrow_passages(const Scenario& scenario, const Path& path,
+                                                                      double pass_width_m) {
+  std::vector<std::uint64_t> key = map_key(scenario, 0.0);
+  add_number(key, pass_width_m);
+  key.push_back(path.points.size());
+  for (const Vec2& p : path.points) {
+    add_number(key, p.x());
+    add_number(key, p.y());
+  }
+  return once<std::shared_ptr<const NarrowPassageLayout>>(
+      mutex_, layouts_, std::move(key), kMaxLayouts, layouts_measured_, [&] {
+        return std::make_shared<const NarrowPassageLayout>(
+            measure_narrow_passages(path, *sight_lines(scenario), pass_width_m));
+      });
+}
+
+std::size_t PlanCache::sight_lines_built() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return sights_built_;
+}
+
+std::size_t PlanCache::layouts_measured() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return layouts_measured_;
+}
+
 std::size_t PlanCache::plans_made() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return made_;

@@ -13,17 +13,6 @@ namespace {
 constexpr double kMaxCells = 1'000'000.0;
 constexpr double kMinCell_m = 1.0;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Where the segment pq crosses the segment ab, as the fraction t of pq (none: nullopt-like 2).
-double crossing(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
-  const Vec2 r = q - p, s = b - a;
-  const double denom = cross(r, s);
-  if (std::abs(denom) < 1e-12) return 2.0;  // parallel: a grazing line is clear
-  const double t = cross(a - p, s) / denom, u = cross(a - p, r) / denom;
-  return (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) ? t : 2.0;
-}
-
 }  // namespace
 
 SightLines::SightLines(const std::vector<Obstacle>& obstacles, const Bounds& bounds) {
@@ -93,11 +82,11 @@ void SightLines::cells_along(const Vec2& a, const Vec2& b, Visit visit) const {
 }
 
 double SightLines::first_crossing(const Vec2& a, const Vec2& b, bool any) const {
-  double best = 2.0;
+  double best = kNoCrossing;
   cells_along(a, b, [&](std::size_t c) {
     for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
       const Edge& e = edges_[cell_edges_[k]];
-      best = std::min(best, crossing(a, b, e.from, e.to));
+      best = std::min(best, segment_crossing(a, b, e.from, e.to));
     }
     // An edge of this cell may cross ab in a later cell, behind a crossing of that cell's
     // own edges: the first crossing needs the whole walk; any crossing needs only one.

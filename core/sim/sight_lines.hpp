@@ -32,7 +32,7 @@ class SightLines {
   // stops early when visit returns false.
   template <class Visit>
   void cells_along(const Vec2& a, const Vec2& b, Visit visit) const;
-  // The segment ab's first crossing with an edge, as the fraction of ab (2 when none); with
+  // The segment ab's first crossing with an edge, as the fraction of ab (kNoCrossing when none); with
   // `any`, the first one found instead.
   double first_crossing(const Vec2& a, const Vec2& b, bool any) const;
 

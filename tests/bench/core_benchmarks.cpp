@@ -6,7 +6,10 @@
 #include "core/gen/crowd_plaza.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/sim/episode.hpp"
+#include "core/sim/narrow_passages.hpp"
 #include "core/sim/path_planner.hpp"
+#include "core/sim/plan_cache.hpp"
+#include "core/sim/sight_lines.hpp"
 
 namespace {
 
@@ -175,6 +178,31 @@ void BM_PlanPath(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sfgm::plan_path(s, s.robot_start.position, s.goal.position));
 }
 BENCHMARK(BM_PlanPath);
+
+// An episode's set-up on a plan cache that already holds the scenario's plans, sight lines and
+// narrow passages (every trial of an evaluation after the first), and what the set-up built
+// for itself before they were shared: the sight-line grid and the path's narrow passages
+// (0 test_narrow, 1 test_outdoor). Their ratio is the share of a trial's set-up saved.
+void BM_EpisodeSetUpSharedCache(benchmark::State& state) {
+  const sfgm::Scenario s = shipped(state.range(0) == 0 ? "test_narrow" : "test_outdoor");
+  sfgm::EpisodeConfig config;
+  config.plan_cache = std::make_shared<sfgm::PlanCache>();
+  std::uint64_t seed = 1;
+  const sfgm::Episode warm(s, seed, config);
+  for (auto _ : state) benchmark::DoNotOptimize(sfgm::Episode(s, ++seed, config).decisions());
+}
+BENCHMARK(BM_EpisodeSetUpSharedCache)->Arg(0)->Arg(1);
+
+void BM_GuideRulesMapsBuilt(benchmark::State& state) {
+  const sfgm::Scenario s = shipped(state.range(0) == 0 ? "test_narrow" : "test_outdoor");
+  const sfgm::Episode episode(s, 1);
+  for (auto _ : state) {
+    const sfgm::SightLines sight(s.obstacles, s.bounds);
+    benchmark::DoNotOptimize(
+        sfgm::measure_narrow_passages(episode.planned_path(), sight, episode.config().pass_width_m).stretches.size());
+  }
+}
+BENCHMARK(BM_GuideRulesMapsBuilt)->Arg(0)->Arg(1);
 
 }  // namespace
 

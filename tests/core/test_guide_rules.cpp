@@ -13,7 +13,9 @@
 #include "core/sim/narrow_passages.hpp"
 #include "core/sim/obstacle_geometry.hpp"
 #include "core/sim/path_planner.hpp"
+#include "core/sim/plan_cache.hpp"
 #include "core/sim/sight_lines.hpp"
+#include "core/sim/trajectory.hpp"
 
 namespace sfgm {
 namespace {
@@ -93,6 +95,17 @@ TEST(SightLines, AgreesWithTheObstaclesOwnLineOfSight) {
   EXPECT_GT(tested - blocked, 150);
 }
 
+TEST(SightLines, TheCrossingIsTheFractionAlongTheFirstSegment) {
+  // (0,0)-(4,0) meets the upright (1,-1)-(1,1) a quarter of the way along, and (4,-2)-(4,2)
+  // at its very end; it misses the upright at x = 5 and never crosses the parallel y = 0 line.
+  EXPECT_DOUBLE_EQ(segment_crossing({0.0, 0.0}, {4.0, 0.0}, {1.0, -1.0}, {1.0, 1.0}), 0.25);
+  EXPECT_DOUBLE_EQ(segment_crossing({0.0, 0.0}, {4.0, 0.0}, {4.0, -2.0}, {4.0, 2.0}), 1.0);
+  EXPECT_EQ(segment_crossing({0.0, 0.0}, {4.0, 0.0}, {5.0, -1.0}, {5.0, 1.0}), kNoCrossing);
+  EXPECT_EQ(segment_crossing({0.0, 0.0}, {4.0, 0.0}, {1.0, 0.0}, {3.0, 0.0}), kNoCrossing);
+  // Short of the upright's end: (0,0)-(4,0) against (2,0.5)-(2,3) does not cross.
+  EXPECT_EQ(segment_crossing({0.0, 0.0}, {4.0, 0.0}, {2.0, 0.5}, {2.0, 3.0}), kNoCrossing);
+}
+
 TEST(SightLines, AFreeRayStopsAtTheFirstWall) {
   // Walls at x = 3 and x = 5 across the ray from the origin along +x: it stops at 3; along -x
   // it meets nothing within 2 m; a 2.5 m ray along +x stops short of both.
@@ -118,6 +131,16 @@ TEST(NarrowPassages, TheCorridorIsTheOneNarrowStretchOfThePath) {
   EXPECT_NEAR(narrow.stretches()[0].from_m, 5.0, 0.15);
   EXPECT_NEAR(narrow.stretches()[0].to_m, 13.0, 0.15);
   EXPECT_TRUE(NarrowPassages(*path, sight, 1.2).stretches().empty());  // 1.3 m is wide for 1.2
+  // The plan cache's shared layout is the same measurement, made once for the path.
+  PlanCache cache;
+  const auto shared = cache.narrow_passages(s, *path, EpisodeConfig{}.pass_width_m);
+  ASSERT_EQ(shared->stretches.size(), 1u);
+  EXPECT_EQ(shared->stretches[0].from_m, narrow.stretches()[0].from_m);
+  EXPECT_EQ(shared->stretches[0].to_m, narrow.stretches()[0].to_m);
+  EXPECT_EQ(cache.narrow_passages(s, *path, EpisodeConfig{}.pass_width_m), shared);
+  EXPECT_NE(cache.narrow_passages(s, *path, 1.2), shared);
+  EXPECT_EQ(cache.layouts_measured(), 2u);
+  EXPECT_EQ(cache.sight_lines_built(), 1u);
 }
 
 // The walker's largest step back along his way (-x): how far he was pushed back.
@@ -147,6 +170,30 @@ TEST(GiveWayBeforeACorridor, TheRobotWaitsAsideInsteadOfHerdingTheWalkerBack) {
   EXPECT_GT(herded_m, 3.0);
   EXPECT_LT(back_m, 0.5);
   EXPECT_EQ(status_on, EpisodeStatus::success);
+}
+
+TEST(GiveWayBeforeACorridor, EpisodesSharingThePlanCacheGiveWayExactlyAsAlone) {
+  // The sight lines and the narrow passages come from the shared cache; an episode's waits at
+  // a passage are its own: the second episode on the cache waits as long as the first.
+  EpisodeConfig shared;
+  shared.plan_cache = std::make_shared<PlanCache>();
+  const Decision mid = Decision::of_levels(mid_levels());
+  auto run = [&](const EpisodeConfig& config, int* gave_way) {
+    Episode episode(corridor_meeting(), 11, config);
+    while (!episode.done()) {
+      episode.step(mid);
+      *gave_way += episode.observation().giving_way ? 1 : 0;
+    }
+    return trajectory_hash(episode.trajectory());
+  };
+  int alone_waits = 0, first_waits = 0, second_waits = 0;
+  const std::uint64_t alone = run(EpisodeConfig{}, &alone_waits);
+  EXPECT_EQ(run(shared, &first_waits), alone);
+  EXPECT_EQ(run(shared, &second_waits), alone);
+  EXPECT_GT(alone_waits, 0);
+  EXPECT_EQ(first_waits, alone_waits);
+  EXPECT_EQ(second_waits, alone_waits);
+  EXPECT_EQ(shared.plan_cache->layouts_measured(), 1u);
 }
 
 TEST(WaitForSight, ASlowPartnerIsNotLostAtTheUTurns) {

@@ -124,6 +124,9 @@ TEST(PlanCache, EpisodesOfOneScenarioPlanOnceAndRunTheSame) {
   // Two plans: e0's path and the measures' shortest path (docs/RECORDING.md, "Metrics").
   EXPECT_EQ(cached.plan_cache->plans_made(), 2u);
   EXPECT_EQ(cached.plan_cache->grids_built(), 1u);  // on one grid
+  // The guide rules' sight lines and narrow passages (of e0's path) are built once too.
+  EXPECT_EQ(cached.plan_cache->sight_lines_built(), 1u);
+  EXPECT_EQ(cached.plan_cache->layouts_measured(), 1u);
   // Another map (an obstacle moved by one bit's worth) is another plan, not the cached one.
   Scenario moved = s;
   ASSERT_FALSE(moved.obstacles.empty());
