@@ -2,6 +2,10 @@
 // `sfgm bench`, never in timed tests). Run: build/tests/sfgm_benchmarks
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <string>
+
 #include "core/base/source_dir.hpp"
 #include "core/gen/crowd_plaza.hpp"
 #include "core/io/scenario_io.hpp"
@@ -10,6 +14,7 @@
 #include "core/sim/path_planner.hpp"
 #include "core/sim/plan_cache.hpp"
 #include "core/sim/sight_lines.hpp"
+#include "core/sim/stage_profile.hpp"
 
 namespace {
 
@@ -178,6 +183,39 @@ void BM_PlanPath(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sfgm::plan_path(s, s.robot_start.position, s.goal.position));
 }
 BENCHMARK(BM_PlanPath);
+
+// A profiled decision of test_indoor, as `sfgm bench --profile` times it: the counters are each
+// stage's share of the loop's wall time and "other", what no stage claims (set-up, recording;
+// measured 0.08-0.17 of it on test_indoor). The stages are meant to cover the decision: other
+// well under half.
+void BM_ProfiledDecision(benchmark::State& state) {
+  const sfgm::Scenario s = shipped("test_indoor");
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  config.plan_cache = std::make_shared<sfgm::PlanCache>();
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
+  sfgm::StageProfile profile;
+  std::uint64_t seed = 1;
+  auto episode = std::make_unique<sfgm::Episode>(s, seed, config);
+  episode->set_profile(&profile);
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    if (episode->done()) {
+      episode = std::make_unique<sfgm::Episode>(s, ++seed, config);
+      episode->set_profile(&profile);
+    }
+    episode->step(d);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double staged_s = 0.0;
+  for (std::size_t i = 0; i < sfgm::kStageCount; ++i) {
+    state.counters[std::string(sfgm::stage_name(static_cast<sfgm::Stage>(i)))] = profile.seconds[i] / wall_s;
+    staged_s += profile.seconds[i];
+  }
+  state.counters["other"] = std::max(0.0, 1.0 - staged_s / wall_s);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ProfiledDecision);
 
 // An episode's set-up on a plan cache that already holds the scenario's plans, sight lines and
 // narrow passages (every trial of an evaluation after the first), and what the set-up built

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/base/source_dir.hpp"
 #include "core/io/atomic_file.hpp"
@@ -163,24 +164,49 @@ TEST(Cli, BenchPeopleSweepSavesItsPlazas) {
   std::filesystem::remove_all(dir);
 }
 
+// The profile is each stage's share of the run's wall time, with what no stage claims as
+// "other": every stage is there, in both outputs, and the shares add up to the whole (more only
+// if some time were counted by two stages). How much "other" takes is a speed figure, under
+// load as variable as the load: the benchmark reports it (BM_ProfiledDecision).
 TEST(Cli, BenchProfileSharesCoverTheDecision) {
+  const std::vector<std::string> stages = {"scan",  "pedestrians", "partner", "forces", "planner",
+                                           "guard", "state",       "physics", "other"};
   const Result r = run("bench --json --profile --seconds 0.1 " + scenario("test_indoor"));
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json profile = nlohmann::json::parse(r.out).at("test_indoor").at("profile");
+  EXPECT_EQ(profile.size(), stages.size()) << profile.dump();
   double sum = 0.0;
-  for (const char* stage :
-       {"scan", "pedestrians", "partner", "forces", "planner", "guard", "state", "physics", "other"}) {
+  for (const std::string& stage : stages) {
     ASSERT_TRUE(profile.contains(stage)) << stage;
-    sum += profile.at(stage).get<double>();
+    const double share = profile.at(stage).get<double>();
+    EXPECT_GE(share, 0.0) << stage;
+    EXPECT_LE(share, 1.0) << stage;
+    sum += share;
   }
-  // "other" is the wall time no stage claimed, floored at 0: the sum exceeds 1 only if some
-  // time is counted by two stages.
   EXPECT_NEAR(sum, 1.0, 1e-6);
-  // The stages cover the decision: what no stage claims (set-up, recording) is the smaller part
-  // (measured 0.08-0.17 on test_indoor).
-  EXPECT_LT(profile.at("other").get<double>(), 0.5);
+  // Timed at all: an episode scans and steps the physics every decision.
   EXPECT_GT(profile.at("scan").get<double>(), 0.0);
   EXPECT_GT(profile.at("physics").get<double>(), 0.0);
+
+  // The table prints each stage once as "<stage> <percent>%" with one decimal: the printed
+  // percentages add up to 100 within their rounding (half a tenth each).
+  const Result text = run("bench --profile --seconds 0.1 " + scenario("test_indoor"));
+  ASSERT_EQ(text.exit_code, 0) << text.out;
+  const std::size_t line_at = text.out.find("\n    ");
+  ASSERT_NE(line_at, std::string::npos) << text.out;
+  std::istringstream line(text.out.substr(line_at + 5, text.out.find('\n', line_at + 1) - line_at - 5));
+  std::vector<std::string> printed;
+  double percent_sum = 0.0;
+  for (std::string stage, percent; line >> stage >> percent;) {
+    ASSERT_EQ(percent.back(), '%') << percent;
+    printed.push_back(stage);
+    percent_sum += std::stod(percent.substr(0, percent.size() - 1));
+  }
+  std::vector<std::string> sorted = stages;
+  std::sort(sorted.begin(), sorted.end());
+  std::sort(printed.begin(), printed.end());
+  EXPECT_EQ(printed, sorted) << text.out;
+  EXPECT_NEAR(percent_sum, 100.0, 0.05 * static_cast<double>(stages.size()) + 1e-9) << text.out;
 }
 
 // Re-running the same command is harmless; another seed into the same folder would replace
