@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/io/scenario_io.hpp"
+#include "core/io/scenario_save_as.hpp"
 #include "editor/edit_draw.hpp"
 #include "editor/file_name.hpp"
 #include "render/grid.hpp"
@@ -251,12 +252,14 @@ void EditMode::open_path(const std::string& path) {
 bool EditMode::save_to(const std::string& path) {
   if (session_.busy()) session_.cancel();
   try {
-    save_scenario(session_.scenario(), path);  // atomic
+    // Atomic; into another folder, the track files the scenario replays are copied beside it
+    // first (or the save is refused): its crowd_tracks names are relative to its folder.
+    const auto copies = save_scenario_as(session_.scenario(), path, scenario_folder(session_.path()));
     session_.mark_saved(path);
     autosave_.remove();
     const std::size_t problems = session_.validation().issues.size();
-    notice(problems == 0 ? "saved " + path
-                         : "saved " + path + ", but it has " + std::to_string(problems) +
+    notice(problems == 0 ? "saved " + path + copied_note(copies)
+                         : "saved " + path + copied_note(copies) + ", but it has " + std::to_string(problems) +
                                " problem(s): `sfgm validate` will reject it (see Validation)");
     return true;
   } catch (const std::exception& e) {

@@ -14,6 +14,7 @@
 #include "core/base/source_dir.hpp"
 #include "core/io/policy_io.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/io/scenario_save_as.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "editor/file_name.hpp"
 #include "render/framebuffer_capture.hpp"
@@ -109,10 +110,11 @@ void Studio::frame_actions() {
       return;
     }
     try {
-      save_scenario(live_->scenario(), path);
+      // Into another folder, the track files the scenario replays are copied beside it.
+      const auto copies = save_scenario_as(live_->scenario(), path, scenario_folder(session_.scenario_path));
       session_.scenario_path = path;
       settings_.add_recent(path);
-      notify("saved " + path);
+      notify("saved " + path + copied_note(copies));
     } catch (const std::exception& e) {
       notify(e.what());
     }

@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "core/io/atomic_file.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/io/scenario_save_as.hpp"
 #include "core/io/tracks/track_set.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "core/model/parameters.hpp"
@@ -82,6 +84,71 @@ TEST(Replay, AVersion3ScenarioLoadsItsTracksFromItsFolder) {
   EXPECT_NE(saved.find("\"version\": 3"), std::string::npos);
   const Scenario again = load_scenario(folder.write("again.json", saved));
   EXPECT_EQ(scenario_text(again), saved);
+}
+
+// Saved as into another folder, a scenario takes its track file (and a ucy-vsp homography)
+// along, so the new file's crowd_tracks resolve; what cannot be made to resolve is refused with
+// nothing written.
+TEST(Replay, SavingIntoAnotherFolderCopiesTheTrackFileOrRefuses) {
+  const test::TempFolder from("replay_save_from"), to("replay_save_to");
+  from.write("hotel_obsmat.txt", hotel_rows());
+  const std::filesystem::path source = from.write("s.json", scenario_text_with(kEntry));
+  Scenario s = load_scenario(source);
+  const std::filesystem::path target = to.path() / "sub" / "copy.json";
+  std::filesystem::create_directories(target.parent_path());
+  const std::vector<TrackFileCopy> copies = save_scenario_as(s, target, from.path());
+  ASSERT_EQ(copies.size(), 1u);
+  EXPECT_EQ(copies[0].to, target.parent_path() / "hotel_obsmat.txt");
+  EXPECT_EQ(read_file(copies[0].to), hotel_rows());
+  const Scenario copy = load_scenario(target);  // resolves: the replay is the original's
+  ASSERT_TRUE(copy.crowd_tracks[0].replay);
+  EXPECT_EQ(copy.crowd_tracks[0].replay->size(), s.crowd_tracks[0].replay->size());
+  EXPECT_EQ(copied_note(copies), " (copied hotel_obsmat.txt beside it)");
+  // Again: the same bytes are there, nothing to copy; into its own folder, nothing either.
+  EXPECT_TRUE(save_scenario_as(s, target, from.path()).empty());
+  EXPECT_TRUE(save_scenario_as(s, source, from.path()).empty());
+
+  // Another file under that name in the new folder: refused, neither file written.
+  const test::TempFolder other("replay_save_other");
+  other.write("hotel_obsmat.txt", "1 2 3 4 5 6 7 8\n");
+  try {
+    save_scenario_as(s, other.path() / "x.json", from.path());
+    ADD_FAILURE() << "saved over another track file";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.json: /crowd_tracks/0/file: \"hotel_obsmat.txt\" is in "),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("nothing was saved"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(other.path() / "x.json"));
+  EXPECT_EQ(read_file(other.path() / "hotel_obsmat.txt"), "1 2 3 4 5 6 7 8\n");
+  // The source gone (or the old folder unknown): refused, nothing written.
+  const test::TempFolder empty("replay_save_empty");
+  EXPECT_THROW(save_scenario_as(s, empty.path() / "y.json", {}), FileError);
+  std::filesystem::remove(from.path() / "hotel_obsmat.txt");
+  EXPECT_THROW(save_scenario_as(s, empty.path() / "y.json", from.path()), FileError);
+  EXPECT_FALSE(std::filesystem::exists(empty.path() / "y.json"));
+  // A name leaving the folder cannot be copied beside it.
+  s.crowd_tracks[0].file = "../hotel_obsmat.txt";
+  EXPECT_THROW(save_scenario_as(s, empty.path() / "y.json", from.path()), FileError);
+  EXPECT_FALSE(std::filesystem::exists(empty.path() / "y.json"));
+}
+
+TEST(Replay, SavingAUcyScenarioCopiesItsHomographyToo) {
+  const test::TempFolder from("replay_save_vsp_from"), to("replay_save_vsp_to");
+  Scenario s = test::corridor();
+  CrowdTracks c;
+  c.file = "crowd.vsp";
+  c.format = TrackFormat::ucy_vsp;
+  c.homography = "H.txt";
+  s.crowd_tracks.push_back(c);
+  from.write("crowd.vsp", "1\n2 - Num of control points\n0 0 0 0\n10 0 25 0\n");
+  from.write("H.txt", "0.1 0 0\n0 0.1 0\n0 0 1\n");
+  const std::vector<TrackFileCopy> copies = save_scenario_as(s, to.path() / "u.json", from.path());
+  ASSERT_EQ(copies.size(), 2u);
+  EXPECT_EQ(read_file(to.path() / "crowd.vsp"), read_file(from.path() / "crowd.vsp"));
+  EXPECT_EQ(read_file(to.path() / "H.txt"), read_file(from.path() / "H.txt"));
+  EXPECT_TRUE(std::filesystem::exists(to.path() / "u.json"));
 }
 
 TEST(Replay, EntriesAreCheckedWithTheirLocation) {
