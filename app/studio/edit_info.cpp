@@ -17,12 +17,18 @@ nlohmann::json EditMode::info() const {
   for (const editor::EditIssue& w : session_.validation().warnings)
     warnings.push_back({{"pointer", w.location}, {"message", w.message}});
   const std::optional<Path>& path = session_.validation().path;
+  nlohmann::json tracks = nlohmann::json::array();
+  for (const CrowdTracks& c : s.crowd_tracks)
+    tracks.push_back({{"file", c.file}, {"replayed", c.replay ? c.replay->size() : 0}});
   return {{"name", s.name},
           {"warnings", warnings},
           {"people_on_path", session_.validation().people_on_path},
           {"path_length_m", path ? nlohmann::json(path->length_m()) : nlohmann::json(nullptr)},
           {"description", s.description},
           {"people", people},
+          {"robot_start", {s.robot_start.position.x(), s.robot_start.position.y()}},
+          {"goal", {s.goal.position.x(), s.goal.position.y()}},
+          {"crowd_tracks", tracks},
           {"issues", issues},
           {"goal_reachable", session_.validation().goal_reachable},
           {"can_undo", session_.can_undo()},

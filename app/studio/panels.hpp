@@ -110,7 +110,7 @@ struct OverlayOptions {
   double force_scale_m_per_N = 0.005;
   std::string drag_name;             // the agent held by drag to perturb ("" none): its label
   std::array<float, 4> banner_px{};  // the outcome banner's box (all 0: none); labels avoid it
-  std::vector<LegendEntry> ghosts;   // the side-by-side ghosts, named by their source
+  std::vector<LegendEntry> ghosts;   // the side-by-side ghosts, named by their source; the recorded people
   // The ghosts' robots at the frame shown, by source, for their hover labels.
   std::vector<std::pair<std::string, AgentState>> ghost_robots;
 };

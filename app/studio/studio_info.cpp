@@ -30,6 +30,7 @@ void Studio::fill_report_view(FrameReport& r, const ShownEpisode& s) const {
   if (!r.outcome.empty()) r.outcome_px = outcome_banner_px(s);
   r.reward = shown_reward(s);
   r.preview = s.preview;
+  if (!edit_->active()) r.timeline_label = s.label + replay_window_text(*s.scenario, s.frame->time_s);
 }
 
 void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {

@@ -23,6 +23,10 @@ OverlayOptions Studio::overlay_options() const {
   // The ghosts are drawn over the live episode only: named in the legend by their source.
   if (ghosts_.active() && view_.source == ViewSource::live)
     for (const GhostRun& g : ghosts_.runs()) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
+  // A recorded crowd's people have a colour of their own: the legend names it.
+  const ShownEpisode s = shown();
+  if (settings_.layers.people && s.scenario != nullptr && !s.scenario->crowd_tracks.empty())
+    o.ghosts.push_back({"recorded people", scene_.palette.replayed});
   return o;
 }
 

@@ -135,7 +135,7 @@ void Studio::draw_viewport_overlays(const ShownEpisode& s) {
     OverlayOptions options = overlay_options();
     options.banner_px = outcome_banner_px(s);
     options.drag_name = drag_.name();
-    if (!options.ghosts.empty())
+    if (ghosts_.active() && view_.source == ViewSource::live)
       for (const GhostRun& g : ghosts_.runs())
         options.ghost_robots.push_back(
             {g.source.name, g.sim->frame(std::min(view_.cursor, g.sim->frame_count() - 1)).robot});

@@ -66,7 +66,9 @@ struct ScenePalette {
   Color robot_outline{1.00f, 0.85f, 0.55f, 1.0f};
   Color partner{0.22f, 0.80f, 0.95f, 1.0f};
   Color person{0.74f, 0.58f, 0.96f, 1.0f};
-  Color replayed{0.96f, 0.62f, 0.26f, 1.0f};  // people of recorded crowds (scenario format 3)
+  // People of recorded crowds (scenario format 3): sand, apart from the robot's orange and the
+  // simulated people's lavender.
+  Color replayed{0.86f, 0.74f, 0.52f, 1.0f};
   Color goal{0.30f, 0.86f, 0.42f, 1.0f};
   Color lrf_ray{0.95f, 0.20f, 0.26f, 0.16f};
   Color lrf_hit_obstacle{1.00f, 0.28f, 0.32f, 1.0f};

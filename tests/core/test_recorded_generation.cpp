@@ -3,9 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "core/base/source_dir.hpp"
 #include "core/gen/recorded_episodes.hpp"
 #include "core/gen/scenario_generator.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/scenario_io.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/track_files.hpp"
@@ -82,6 +88,48 @@ TEST(RecordedGeneration, CliWritesScenariosBesideACopyOfTheTrackFile) {
       test::run_sfgm("generate recorded --tracks " + tracks.string() + " --format trajnet --frame-rate 25 --walls " +
                      tracks.string() + " --out " + out.string());
   EXPECT_EQ(bad.exit_code, 1) << bad.out;
+}
+
+// The section headings and table header rows of a report (what tables and measures it has).
+std::vector<std::string> report_layout(const std::string& md) {
+  std::vector<std::string> layout;
+  std::istringstream lines(md);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("#", 0) == 0 || line.rfind("| scenario", 0) == 0 || line.rfind("| family", 0) == 0 ||
+        line.rfind("| method", 0) == 0 || line.rfind("|---", 0) == 0)
+      layout.push_back(line);
+  return layout;
+}
+
+TEST(RecordedGeneration, EvaluateReportsTheRecordedFamilyWithTheGeneratedFamiliesTables) {
+  const test::TempFolder folder("recorded_evaluate");
+  const auto tracks = folder.write("flow.txt", flow_rows());
+  const auto recorded = folder.path() / "recorded", corridor = folder.path() / "corridor";
+  ASSERT_EQ(test::run_sfgm("generate recorded --tracks " + tracks.string() +
+                           " --format trajnet --frame-rate 25 --count 2 --seed 3 --out " + recorded.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(test::run_sfgm("generate corridor --count 2 --seed 3 --out " + corridor.string()).exit_code, 0);
+  const std::string policy = (source_dir() / "assets" / "ql-sfgm.policy").string();
+  auto evaluate = [&](const std::string& files, const std::string& out) {
+    const test::CliResult r = test::run_sfgm("evaluate " + files + " --policy " + policy +
+                                             " --trials 2 --no-random-levels --out " + (folder.path() / out).string());
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return std::make_pair(read_file(folder.path() / out / "report.md"), read_file(folder.path() / out / "families.md"));
+  };
+  const auto [recorded_md, recorded_families] =
+      evaluate((recorded / "recorded_000.json").string() + " " + (recorded / "recorded_001.json").string(), "r");
+  const auto [corridor_md, corridor_families] =
+      evaluate((corridor / "corridor_000.json").string() + " " + (corridor / "corridor_001.json").string(), "c");
+  // The recorded family's rows: 2 scenarios x 2 trials per method.
+  for (const char* row :
+       {"| recorded | ql-sfgm | 4 |", "| recorded | fixed-mid | 4 |", "| recorded | tuned-fixed | 4 |"})
+    EXPECT_NE(recorded_families.find(row), std::string::npos) << row << "\n" << recorded_families;
+  EXPECT_NE(corridor_families.find("| corridor | ql-sfgm | 4 |"), std::string::npos) << corridor_families;
+  // The same tables and measures as a generated family's report.
+  EXPECT_EQ(report_layout(recorded_md), report_layout(corridor_md)) << recorded_md << "\n----\n" << corridor_md;
+  EXPECT_EQ(report_layout(recorded_families), report_layout(corridor_families));
+  EXPECT_GT(report_layout(recorded_md).size(), 4u) << recorded_md;
 }
 
 }  // namespace

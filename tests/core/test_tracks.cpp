@@ -193,5 +193,25 @@ TEST(Tracks, CliSummaryHasExactlyTheKeys) {
   EXPECT_NE(bad.out.find("hotel.txt: line 1: has 8 fields, a TrajNet row has 4"), std::string::npos) << bad.out;
 }
 
+TEST(Tracks, CliReadsUcySplinesThroughTheirHomography) {
+  // One spline of 2 points, 1 px = 0.5 m: (10, 0) px at frame 0 and (20, 0) px at frame 50.
+  const test::TempFolder folder("tracks_cli_vsp");
+  const auto vsp = folder.write("crowd.vsp", "1 - Num of splines\n2 - Num of control points\n10 0 0 0\n20 0 50 0\n");
+  const auto h = folder.write("H.txt", "0.5 0 0\n0 0.5 0\n0 0 1\n");
+  const test::CliResult r = test::run_sfgm("tracks " + vsp.string() +
+                                           " --format ucy-vsp --frame-rate 25 --homography " + h.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["people"], 1);
+  EXPECT_DOUBLE_EQ(j["duration_s"].get<double>(), 2.0);  // 50 frames at 25 Hz
+  EXPECT_EQ(j["skipped_rows"], 0);
+  // Pixels to metres: x from 5 to 10 m, y 0.
+  EXPECT_EQ(j["bounds"]["min"], nlohmann::json::array({5.0, 0.0})) << j.dump();
+  EXPECT_EQ(j["bounds"]["max"], nlohmann::json::array({10.0, 0.0})) << j.dump();
+  const test::CliResult missing = test::run_sfgm("tracks " + vsp.string() + " --format ucy-vsp --frame-rate 25");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.out.find("homography"), std::string::npos) << missing.out;
+}
+
 }  // namespace
 }  // namespace sfgm

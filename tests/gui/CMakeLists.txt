@@ -354,3 +354,18 @@ sfgm_gui_test(gui_loop_and_pause_on_collision
 sfgm_gui_script(edit_grid.script ${GUI_OUT}/edit_grid.script GRID_OUT ${GUI_OUT})
 sfgm_gui_test(gui_edit_grid
   "rm -f ${GUI_OUT}/edit_grid.json && { ${X} ${STUDIO} ${SCENARIOS}/test_outdoor.json --no-settings --edit --input-script ${GUI_OUT}/edit_grid.script || test $? -eq 70; } && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.0 7.5 drawn && ${CHECK} world_pixel ${GUI_OUT}/edit_grid.png ${GUI_OUT}/edit_grid.json 2.5 7.5 background")
+
+# Recorded crowds (scenario format 3, bench_recorded_30): the replayed people are drawn in their
+# own colour, not the simulated people's; hovered, one is named by his track id; the timeline
+# shows the track time inside the window (5.4 s of [5, 65] four steps in) and after 2 s of play.
+sfgm_gui_script(recorded_play.script ${GUI_OUT}/recorded_play.script REC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_recorded_crowd
+  "rm -f ${GUI_OUT}/recorded_play.json && ${X} ${STUDIO} ${SCENARIOS}/bench/bench_recorded_30.json --no-settings --input-script ${ED}/recorded_hover.script --frames 10 --screenshot ${GUI_OUT}/recorded_hover.png --info ${GUI_OUT}/recorded_hover.json && ${CHECK} info ${GUI_OUT}/recorded_hover.json /frame_index=4 '/hovered=\"track 5 (recorded)\"' /track_ids/29=30 '/timeline_label~track time 5.4 s of [5, 65]' && ${X} ${STUDIO} ${SCENARIOS}/bench/bench_recorded_30.json --no-settings --layers -lrf,-forces --input-script ${GUI_OUT}/recorded_play.script && ${CHECK} info ${GUI_OUT}/recorded_play.json '/time_s>1.8' '/time_s<2.3' '/timeline_label~track time 7.' '/timeline_label~ s of [5, 65]' '/legend~recorded people' && ${CHECK} probe ${GUI_OUT}/recorded_play.png ${GUI_OUT}/recorded_play.json replayed 6 8 && ${CHECK} probe ${GUI_OUT}/recorded_play.png ${GUI_OUT}/recorded_play.json replayed_as_person 6 8 absent")
+
+# The editor opens a format 3 scenario with its tracks drawn, moves the robot's start and the
+# goal, and saves it as into another folder: the track file is copied beside it, so the saved
+# scenario loads (`sfgm validate`) with the start and goal moved.
+set(REC_SRC ${GUI_OUT}/recorded_src)
+sfgm_gui_script(recorded_edit.script ${GUI_OUT}/recorded_edit.script REC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_editor_recorded
+  "rm -rf ${REC_SRC} ${GUI_OUT}/recorded_dst ${GUI_OUT}/editor_recorded*.json && mkdir -p ${REC_SRC} ${GUI_OUT}/recorded_dst && cp ${SCENARIOS}/bench/bench_recorded_30.json ${SCENARIOS}/bench/crowd30_trajnet.txt ${REC_SRC}/ && ${X} ${STUDIO} ${REC_SRC}/bench_recorded_30.json --no-settings --edit --input-script ${GUI_OUT}/recorded_edit.script && ${CHECK} info ${GUI_OUT}/editor_recorded.json /edit_mode=true /editor/crowd_tracks/0/replayed=30 '/editor/crowd_tracks/0/file=\"crowd30_trajnet.txt\"' && ${CHECK} probe ${GUI_OUT}/editor_recorded.png ${GUI_OUT}/editor_recorded.json replayed_track 6 8 && ${CHECK} info ${GUI_OUT}/editor_recorded_moved.json /editor/robot_start=[4,7] /editor/goal=[15,5] /editor/dirty=true && ${CHECK} info ${GUI_OUT}/editor_recorded_saved.json /editor/dirty=false '/notice~copied crowd30_trajnet.txt beside it' && cmp ${REC_SRC}/crowd30_trajnet.txt ${GUI_OUT}/recorded_dst/crowd30_trajnet.txt && ${SFGM_CLI} validate ${GUI_OUT}/recorded_dst/moved.json && ${CHECK} info ${GUI_OUT}/recorded_dst/moved.json /robot/start=[4,7] /goal/position=[15,5] /crowd_tracks/0/file=\\\"crowd30_trajnet.txt\\\"")

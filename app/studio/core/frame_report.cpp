@@ -1,5 +1,6 @@
 #include "app/studio/core/frame_report.hpp"
 
+#include <algorithm>
 #include <variant>
 
 namespace sfgm::studio {
@@ -8,6 +9,27 @@ namespace {
 using json = nlohmann::json;
 
 json color_json(const Color& c) { return json::array({c.r, c.g, c.b, c.a}); }
+
+// The replayed people (recorded crowds, the last track_ids.size() people): the first one in the
+// scene in their own colour and, at the same point, the simulated people's colour (which must
+// not be there); the first track's first point, where the tracks are drawn.
+template <class Probe>
+void add_replayed_probes(const FrameReport& r, const Probe& probe, json& probes) {
+  const Frame& f = *r.frame;
+  const std::size_t first = f.people.size() - std::min(f.people.size(), f.track_ids.size());
+  for (std::size_t i = first; i < f.people.size(); ++i) {
+    const Vec2& at = f.people[i].position;
+    if (at.x() > r.scenario->bounds.max.x() + 500.0) continue;  // parked out of the scene
+    probes["replayed"] = probe(at, r.palette.replayed);
+    probes["replayed_as_person"] = probe(at, r.palette.person);
+    break;
+  }
+  for (const CrowdTracks& c : r.scenario->crowd_tracks)
+    if (c.replay && !c.replay->empty() && !c.replay->front().position.empty()) {
+      probes["replayed_track"] = probe(c.replay->front().position.front(), r.palette.replayed);
+      break;
+    }
+}
 
 // Screen points where a layer's colour must be, for the tests' pixel checks.
 json probes_json(const FrameReport& r) {
@@ -34,6 +56,7 @@ json probes_json(const FrameReport& r) {
     probes["person_force"] = probe(longest->from + (2.0 / 3.0) * (longest->tip - longest->from),
                                    r.palette.people_forces[static_cast<std::size_t>(longest->term)]);
   if (f.hand) probes["hand"] = probe(f.hand->target_m, r.palette.hand);  // the dot where the agent is pulled
+  add_replayed_probes(r, probe, probes);
   for (const Obstacle& o : r.scenario->obstacles)
     if (const auto* wall = std::get_if<WallObstacle>(&o); wall != nullptr && wall->points.size() > 1) {
       probes["wall"] = probe(0.5 * (wall->points[0] + wall->points[1]), r.palette.wall);
@@ -79,6 +102,7 @@ void add_agents(const FrameReport& r, json& out) {
   out["robot_px"] = {px.x(), px.y()};
   out["partner_m"] = {f.partner.position.x(), f.partner.position.y()};
   out["people_m"] = people_m;
+  out["track_ids"] = f.track_ids;  // the replayed people's file ids, after the crowd in people_m
   out["agent_radii_m"] = {{"robot", f.robot.radius_m}, {"partner", f.partner.radius_m}, {"people", people_r}};
   out["scan_beams"] = f.scan.ranges_m.size();
   out["people_forces_frames"] = f.people_forces.size();
@@ -102,10 +126,10 @@ void add_view(const FrameReport& r, json& out) {
   out["layers"] = {
       {"forces", l.forces},     {"lrf", l.lrf},       {"proxemics", l.proxemics}, {"ellipse", l.interaction_ellipse},
       {"zones", l.state_zones}, {"trails", l.trails}, {"path", l.path},           {"people_forces", l.people_forces}};
-  out["palette"] = {{"background", color_json(r.palette.background)},
-                    {"robot", color_json(r.palette.robot)},
-                    {"lrf_ray", color_json(r.palette.lrf_ray)},
-                    {"lrf_hit", color_json(r.palette.lrf_hit_obstacle)}};
+  out["palette"] = {
+      {"background", color_json(r.palette.background)}, {"robot", color_json(r.palette.robot)},
+      {"lrf_ray", color_json(r.palette.lrf_ray)},       {"lrf_hit", color_json(r.palette.lrf_hit_obstacle)},
+      {"person", color_json(r.palette.person)},         {"replayed", color_json(r.palette.replayed)}};
   out["legend_px"] = r.legend_px ? json(*r.legend_px) : json(nullptr);
   out["legend"] = r.legend;
   out["global_path_points"] = r.global_path != nullptr ? r.global_path->size() : 0;
@@ -135,6 +159,7 @@ void add_drawn(const FrameReport& r, json& out) {
   out["plots"] = plots;
   out["compare_best"] = best;
   out["hovered"] = r.hovered;
+  out["timeline_label"] = r.timeline_label;
   out["menu_open"] = r.menu_open;
   out["status_line"] = r.status_line;
   out["force_plot_frames"] = r.force_plot_frames;

@@ -41,6 +41,7 @@ struct ShownReward {
 struct FrameReport {
   // Noted while the frame is drawn.
   std::string hovered;                      // the agent or zone under the mouse
+  std::string timeline_label;               // the timeline's text (a recorded crowd's window)
   std::string menu_open;                    // the menu open this frame
   std::string status_line;                  // the viewport's status line
   std::string outcome;                      // the outcome banner shown
