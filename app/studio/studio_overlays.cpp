@@ -24,6 +24,10 @@ OverlayOptions Studio::overlay_options() const {
   if (ghosts_.active() && view_.source == ViewSource::live)
     for (const GhostRun& g : ghosts_.runs())
       if (ghosts_.shown(g.source.name)) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
+  // A recorded crowd's people have a colour of their own: the legend names it.
+  const ShownEpisode s = shown();
+  if (settings_.layers.people && s.scenario != nullptr && !s.scenario->crowd_tracks.empty())
+    o.ghosts.push_back({"recorded people", scene_.palette.replayed});
   return o;
 }
 

@@ -402,3 +402,24 @@ sfgm_gui_test(gui_export_clear_of_banner
 sfgm_gui_script(ghost_hover.script ${GUI_OUT}/ghost_hover.script HOVER_OUT ${GUI_OUT})
 sfgm_gui_test(gui_ghost_hover
   "rm -f ${GUI_OUT}/ghost_where.json ${GUI_OUT}/ghost_hovered.json ${GUI_OUT}/ghost_hidden.json && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover.script && P=$(${CHECK} ghost_world ${GUI_OUT}/ghost_where.json 0) && printf 'wait 3\\nkey G\\nwait 3\\ntap RIGHT 60\\nwait 5\\ntap RIGHT 60\\nwait 5\\nmove %s\\nwait 3\\ninfo ${GUI_OUT}/ghost_hovered.json\\nkey 2 shift\\nwait 3\\ninfo ${GUI_OUT}/ghost_hidden.json\\nquit\\n' \"$P\" > ${GUI_OUT}/ghost_hover2.script && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover2.script && ${CHECK} info ${GUI_OUT}/ghost_where.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} info ${GUI_OUT}/ghost_hovered.json '/hovered=\"ghost: policy\"' && ${CHECK} info ${GUI_OUT}/ghost_hidden.json /ghosts/0/shown=false '/hovered!~ghost'")
+
+# Recorded crowds (scenario format 3, bench_recorded_30): the replayed people are drawn in their
+# own colour, not the simulated people's; hovered, one is named by his track id; the timeline
+# shows the track time inside the window (5.4 s of [5, 65] four steps in) and after 2 s of play.
+sfgm_gui_script(recorded_play.script ${GUI_OUT}/recorded_play.script REC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_recorded_crowd
+  "rm -f ${GUI_OUT}/recorded_play.json && ${X} ${STUDIO} ${SCENARIOS}/bench/bench_recorded_30.json --no-settings --input-script ${ED}/recorded_hover.script --frames 10 --screenshot ${GUI_OUT}/recorded_hover.png --info ${GUI_OUT}/recorded_hover.json && ${CHECK} info ${GUI_OUT}/recorded_hover.json /frame_index=4 '/hovered=\"track 5 (recorded)\"' /track_ids/29=30 '/timeline_label~track time 5.4 s of [5, 65]' && ${X} ${STUDIO} ${SCENARIOS}/bench/bench_recorded_30.json --no-settings --layers -lrf,-forces --input-script ${GUI_OUT}/recorded_play.script && ${CHECK} info ${GUI_OUT}/recorded_play.json '/time_s>1.8' '/time_s<2.3' '/timeline_label~track time 7.' '/timeline_label~ s of [5, 65]' '/legend~recorded people' && ${CHECK} probe ${GUI_OUT}/recorded_play.png ${GUI_OUT}/recorded_play.json replayed 6 8 && ${CHECK} probe ${GUI_OUT}/recorded_play.png ${GUI_OUT}/recorded_play.json replayed_as_person 6 8 absent")
+
+# The editor opens a format 3 scenario with its tracks drawn, moves the robot's start and the
+# goal, and saves it as into another folder: the track file is copied beside it, so the saved
+# scenario loads (`sfgm validate`) with the start and goal moved.
+set(REC_SRC ${GUI_OUT}/recorded_src)
+sfgm_gui_script(recorded_edit.script ${GUI_OUT}/recorded_edit.script REC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_editor_recorded
+  "rm -rf ${REC_SRC} ${GUI_OUT}/recorded_dst ${GUI_OUT}/editor_recorded*.json && mkdir -p ${REC_SRC} ${GUI_OUT}/recorded_dst && cp ${SCENARIOS}/bench/bench_recorded_30.json ${SCENARIOS}/bench/crowd30_trajnet.txt ${REC_SRC}/ && ${X} ${STUDIO} ${REC_SRC}/bench_recorded_30.json --no-settings --edit --input-script ${GUI_OUT}/recorded_edit.script && ${CHECK} info ${GUI_OUT}/editor_recorded.json /edit_mode=true /editor/crowd_tracks/0/replayed=30 '/editor/crowd_tracks/0/file=\"crowd30_trajnet.txt\"' && ${CHECK} probe ${GUI_OUT}/editor_recorded.png ${GUI_OUT}/editor_recorded.json replayed_track 6 8 && ${CHECK} info ${GUI_OUT}/editor_recorded_moved.json /editor/robot_start=[4,7] /editor/goal=[15,5] /editor/dirty=true && ${CHECK} info ${GUI_OUT}/editor_recorded_saved.json /editor/dirty=false '/notice~copied crowd30_trajnet.txt beside it' && cmp ${REC_SRC}/crowd30_trajnet.txt ${GUI_OUT}/recorded_dst/crowd30_trajnet.txt && ${SFGM_CLI} validate ${GUI_OUT}/recorded_dst/moved.json && ${CHECK} info ${GUI_OUT}/recorded_dst/moved.json /robot/start=[4,7] /goal/position=[15,5] /crowd_tracks/0/file=\\\"crowd30_trajnet.txt\\\"")
+
+# Simulate mode's Save as (its own save path) copies the track file beside the new file too.
+set(REC_SIM_SRC ${GUI_OUT}/recorded_sim_src)
+sfgm_gui_script(recorded_save_as.script ${GUI_OUT}/recorded_save_as.script REC_OUT ${GUI_OUT})
+sfgm_gui_test(gui_recorded_save_as
+  "rm -rf ${REC_SIM_SRC} ${GUI_OUT}/recorded_sim_dst ${GUI_OUT}/recorded_save_as.json && mkdir -p ${REC_SIM_SRC} ${GUI_OUT}/recorded_sim_dst && cp ${SCENARIOS}/bench/bench_recorded_30.json ${SCENARIOS}/bench/crowd30_trajnet.txt ${REC_SIM_SRC}/ && ${X} ${STUDIO} ${REC_SIM_SRC}/bench_recorded_30.json --no-settings --input-script ${GUI_OUT}/recorded_save_as.script && ${CHECK} info ${GUI_OUT}/recorded_save_as.json '/notice~copied crowd30_trajnet.txt beside it' /edit_mode=false && cmp ${REC_SIM_SRC}/crowd30_trajnet.txt ${GUI_OUT}/recorded_sim_dst/crowd30_trajnet.txt && ${SFGM_CLI} validate ${GUI_OUT}/recorded_sim_dst/copy.json")
