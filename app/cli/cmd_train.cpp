@@ -62,6 +62,10 @@ void add_learning_options(CLI::App* cmd, const std::shared_ptr<TrainOptions>& o)
                   "Leave the fallback level only where it is trusted and another trusted action's Q beats it by more "
                   "than M (default: off, plain trusted argmax)")
       ->check(number_in(0.0, 1e6));
+  cmd->add_option("--state-extras", o->state_extras,
+                  "State features beyond Table I, comma-separated: passage-width (the narrowest free width within "
+                  "3 m ahead on the path: < 1.7 m, < 3 m, wide) and turn-ahead (the path's turn within 3 m: "
+                  "< 20 deg, < 60 deg, sharper); each multiplies the states by 3 (default: none, Table I)");
 }
 
 // The tuned baseline, progress, validation and the reward's deviations from the paper.

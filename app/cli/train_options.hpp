@@ -39,6 +39,7 @@ struct TrainOptions {
   std::uint32_t trusted_updates = QLearningConfig{}.trusted_updates;
   std::string fallback = "mid";  // what untrusted states play: mid levels or the tuned set
   double correction_margin = QLearningConfig{}.correction_margin;
+  std::string state_extras;  // --state-extras: passage-width, turn-ahead (comma-separated)
   double turn_weight = TrainingConfig{}.turn_weight;
   double turn_credit = TrainingConfig{}.turn_credit.weight;
   double turn_credit_horizon_s = TrainingConfig{}.turn_credit.horizon_s;

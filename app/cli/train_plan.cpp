@@ -61,6 +61,11 @@ TrainingConfig training_config(const TrainOptions& o) {
   config.q.sample_average_start = o.sample_average_start;
   config.q.trusted_updates = o.trusted_updates;
   config.q.correction_margin = o.correction_margin;
+  std::string bad;
+  const std::optional<StateExtras> extras = parse_state_extras(o.state_extras, &bad);
+  if (!extras)
+    throw std::runtime_error("--state-extras: unknown state feature '" + bad + "' (passage-width, turn-ahead)");
+  config.q.state_extras = *extras;
   if (o.fallback != "mid" && o.fallback != "tuned") throw std::runtime_error("--fallback must be mid or tuned");
   if (o.fallback == "tuned" && config.q.layout == ActionLayout::joint)
     throw std::runtime_error("--fallback tuned needs the per-parameter layout (a joint action sets all 12 alike)");
@@ -156,6 +161,9 @@ void plan_resume(const TrainOptions& o, std::vector<Scenario> scenarios, Trainin
   if (o.layout_given && policy.config.q.layout != plan.config.q.layout)
     throw FileError(o.out, "trained with layout " + std::string(layout_name(policy.config.q.layout)) + ", --layout " +
                                o.layout + " given");
+  if (!o.state_extras.empty() && policy.config.q.state_extras != plan.config.q.state_extras)
+    throw FileError(o.out, "trained with state extras '" + state_extras_text(policy.config.q.state_extras) +
+                               "', --state-extras " + o.state_extras + " given");
   plan.tuned = policy.tuned_baseline;
   plan.resumed.emplace(resume_trainer(std::move(policy), std::move(scenarios), o.out));
 }

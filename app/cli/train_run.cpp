@@ -172,7 +172,8 @@ void print_summary(const TrainOptions& o, const Trainer& trainer, std::int64_t f
   std::cout << "trained   " << trainer.episodes_done() << " episodes (" << trainer.episodes_done() - first
             << " this run) in " << train_s << " s wall\n"
             << "layout    " << layout_name(trainer.config().q.layout) << ", seed " << trainer.seed() << "\n"
-            << "visited   " << trainer.learner().tables().visited_state_count() << " of " << kStateCount << " states\n"
+            << "visited   " << trainer.learner().tables().visited_state_count() << " of "
+            << trainer.learner().tables().state_count() << " states\n"
             << "last 100  success " << 100.0 * w.success << " %, mean return " << w.mean_return << "\n"
             << "memory    " << max_rss_mib() << " MiB max resident\n"
             << "wrote     " << o.out << ", " << o.out << ".curve.csv, " << o.out << ".curve.svg\n";

@@ -196,13 +196,15 @@ QView Studio::q_view() {
   q.source = source;
   q.table_count = t.table_count();
   q.layout = t.layout();
+  // A policy trained with --state-extras keeps a row per situation ahead as well.
+  const std::uint32_t row = learner->table_state(state, s.frame->ahead);
   for (int i = 0; i < q.table_count; ++i) {
-    q.rows[static_cast<std::size_t>(i)] = t.row(i, state);
-    q.counts[static_cast<std::size_t>(i)] = t.update_counts(i, state);
+    q.rows[static_cast<std::size_t>(i)] = t.row(i, row);
+    q.counts[static_cast<std::size_t>(i)] = t.update_counts(i, row);
   }
   q.trusted_updates = learner->config().trusted_updates;
   q.state = state;
-  q.visits = t.visits(state);
+  q.visits = t.visits(row);
   // The coverage counted is the driving policy's (or, with none, the finished training's).
   q.coverage = policies_.in_use.learner && learner != policies_.in_use.learner ? nullptr : &policies_.coverage;
   return q;

@@ -38,13 +38,14 @@ Json config_to_json(const TrainingConfig& c) {
             {"hold_while_state_unchanged", c.hold_while_state_unchanged},
             {"reward", c.guide_reward ? "guide" : "paper"},
             {"parameter_blend_time_s", c.parameter_blend_time_s},
-            {"states", kStateCount},
+            {"states", state_count(c.q.state_extras)},
             {"actions", kActionCount},
             {"parameters", kParameterCount}};
   // Only when not the mid levels, so that a policy trained without --fallback tuned is the
   // same file as before the option existed.
   if (c.q.fallback_levels != mid_levels()) j["fallback_levels"] = levels_to_json(c.q.fallback_levels);
   if (c.q.correction_margin >= 0.0) j["correction_margin"] = c.q.correction_margin;
+  if (c.q.state_extras.any()) j["state_extras"] = state_extras_text(c.q.state_extras);
   if (c.turn_weight != 1.0) j["turn_weight"] = c.turn_weight;
   if (c.heading_step_weight > 0.0) j["heading_step_weight"] = c.heading_step_weight;
   if (c.turn_credit.weight > 0.0) {  // only when on: a policy trained without it is the same file as before
@@ -61,7 +62,8 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
                  "sample_average_start", "trusted_updates", "scenario_order", "hold_while_state_unchanged", "reward",
                  "states", "actions", "parameters"},
                 {"parameter_blend_time_s", "fallback_levels", "correction_margin", "turn_weight", "turn_credit",
-                 "turn_credit_horizon_s", "heading_step_weight"}))  // optional: absent in older files (and for mid)
+                 "turn_credit_horizon_s", "heading_step_weight",
+                 "state_extras"}))  // optional: absent in older files (and for mid)
     return c;
   if (const auto layout = r.choice(j, at, "layout", {"per-parameter", "joint"}))
     c.q.layout = *layout == 0 ? ActionLayout::per_parameter : ActionLayout::joint;
@@ -92,6 +94,15 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
     c.turn_credit.horizon_s = r.number_in(j, at, "turn_credit_horizon_s", 0.0, 1e3).value_or(c.turn_credit.horizon_s);
   if (j.contains("correction_margin"))
     c.q.correction_margin = r.number_in(j, at, "correction_margin", 0.0, kMaxAbsInitialQ).value_or(-1.0);
+  if (j.contains("state_extras")) {
+    std::string bad;
+    const std::optional<std::string> text = r.string(j, at, "state_extras");
+    const std::optional<StateExtras> extras = text ? parse_state_extras(*text, &bad) : std::nullopt;
+    if (extras)
+      c.q.state_extras = *extras;
+    else if (text)
+      r.error(at / "state_extras", "unknown state extra \"" + bad + "\" (passage-width, turn-ahead)");
+  }
   if (c.q.layout == ActionLayout::joint && c.q.fallback_levels != mid_levels())
     r.error(at / "fallback_levels", "the joint layout falls back to the mid levels only");
   const auto space = [&](const char* key, std::int64_t expected) {
@@ -100,7 +111,7 @@ TrainingConfig config_from_json(JsonReader& r, const Json& j, const Pointer& at)
       r.error(at / key, "made for a different state/action space: " + describe_json(*v) + ", this build has " +
                             std::to_string(expected));
   };
-  space("states", kStateCount);
+  space("states", state_count(c.q.state_extras));
   space("actions", kActionCount);
   space("parameters", static_cast<std::int64_t>(kParameterCount));
   return c;
@@ -263,7 +274,8 @@ PolicyHeader read_policy_header(const std::string& text, const std::string& sour
                                  std::to_string(h.history.size()));
   if (j.contains("tuned_baseline"))
     h.tuned_baseline = tuned_from_json(r, j.at("tuned_baseline"), at / "tuned_baseline");
-  h.visited_states = static_cast<std::size_t>(r.integer(j, at, "visited_states", 0, kStateCount).value_or(0));
+  h.visited_states =
+      static_cast<std::size_t>(r.integer(j, at, "visited_states", 0, state_count(h.config.q.state_extras)).value_or(0));
   h.tables = static_cast<int>(r.integer(j, at, "tables", 1, static_cast<std::int64_t>(kParameterCount)).value_or(1));
   r.throw_if_any();
   return h;

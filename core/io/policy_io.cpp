@@ -135,7 +135,7 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
   if (header.tables != t.table_count())
     fail(source, "table count " + std::to_string(header.tables) + " does not fit layout " +
                      std::string(layout_name(header.config.q.layout)));
-  // visited_states <= kStateCount (checked with the header), so the product cannot wrap.
+  // visited_states <= the state count (checked with the header), so the product cannot wrap.
   const std::size_t states = header.visited_states;
   if (states * record_bytes(t.table_count()) != static_cast<std::size_t>(payload_size))
     fail(source,
@@ -145,7 +145,7 @@ Policy parse_policy(const std::string& bytes, const std::string& source) {
   for (std::size_t i = 0; i < states; ++i) {
     const auto x = take<std::uint32_t>(cursor);
     const auto visits = take<std::uint32_t>(cursor);
-    if (x >= kStateCount || static_cast<long long>(x) <= previous || visits == 0)
+    if (x >= t.state_count() || static_cast<long long>(x) <= previous || visits == 0)
       fail(source, "corrupt payload: bad state record " + std::to_string(i));
     previous = x;
     t.set_visits(x, visits);

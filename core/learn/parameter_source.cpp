@@ -8,11 +8,12 @@ GreedyPolicySource::GreedyPolicySource(std::shared_ptr<const QLearner> learner)
     : owned_(std::move(learner)), learner_(owned_.get()) {}
 
 Decision GreedyPolicySource::decide(const Observation& observation) {
-  return Decision::of_levels(levels_of(learner_->greedy(observation.state.index), learner_->config().layout));
+  return Decision::of_levels(levels_of(
+      learner_->greedy(learner_->table_state(observation.state.index, observation.ahead)), learner_->config().layout));
 }
 
 Decision ExploringSource::decide(const Observation& observation) {
-  last_action_ = learner_->select(observation.state.index, epsilon_, rng_);
+  last_action_ = learner_->select(learner_->table_state(observation.state.index, observation.ahead), epsilon_, rng_);
   return Decision::of_levels(levels_of(last_action_, learner_->config().layout));
 }
 

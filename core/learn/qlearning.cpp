@@ -95,13 +95,14 @@ ParameterLevels levels_of(const Action& action, ActionLayout layout) {
   return levels;
 }
 
-QTables::QTables(ActionLayout layout, float initial_q)
+QTables::QTables(ActionLayout layout, float initial_q, std::uint32_t state_count)
     : layout_(layout),
       table_count_(layout == ActionLayout::joint ? 1 : static_cast<int>(kParameterCount)),
+      state_count_(state_count),
       initial_q_(initial_q),
-      values_(static_cast<std::size_t>(table_count_) * kStateCount * kActionCount, initial_q),
+      values_(static_cast<std::size_t>(table_count_) * state_count * kActionCount, initial_q),
       counts_(values_.size(), std::uint8_t{0}),
-      visits_(kStateCount, 0u) {}
+      visits_(state_count, 0u) {}
 
 QRow QTables::row(int table, std::uint32_t state) const {
   QRow r;
@@ -127,17 +128,18 @@ std::size_t QTables::visited_state_count() const {
 
 std::vector<std::uint32_t> QTables::visited_states() const {
   std::vector<std::uint32_t> states;
-  for (std::uint32_t x = 0; x < kStateCount; ++x)
+  for (std::uint32_t x = 0; x < state_count_; ++x)
     if (visits_[x] > 0) states.push_back(x);
   return states;
 }
 
 bool QTables::operator==(const QTables& o) const {
-  return layout_ == o.layout_ && initial_q_ == o.initial_q_ && values_ == o.values_ && counts_ == o.counts_ &&
-         visits_ == o.visits_;
+  return layout_ == o.layout_ && state_count_ == o.state_count_ && initial_q_ == o.initial_q_ && values_ == o.values_ &&
+         counts_ == o.counts_ && visits_ == o.visits_;
 }
 
-QLearner::QLearner(QLearningConfig config) : config_(config), tables_(config.layout, config.initial_q) {
+QLearner::QLearner(QLearningConfig config)
+    : config_(config), tables_(config.layout, config.initial_q, state_count(config.state_extras)) {
   for (int level : config_.fallback_levels)
     if (level < 1 || level > kLevelCount) throw std::invalid_argument("fallback level out of 1..25");
   if (config_.layout == ActionLayout::joint &&
@@ -188,7 +190,8 @@ void QLearner::update(std::uint32_t state, const Action& action, double reward, 
 
 void QLearner::update(std::uint32_t state, const Action& action, double reward, std::uint32_t next_state, bool terminal,
                       double bootstrap_discount) {
-  if (state >= kStateCount || next_state >= kStateCount) throw std::out_of_range("Q update: state index out of range");
+  if (state >= tables_.state_count() || next_state >= tables_.state_count())
+    throw std::out_of_range("Q update: state index out of range");
   for (int t = 0; t < tables_.table_count(); ++t) {
     const int a = action.index[static_cast<std::size_t>(t)];
     const double q = tables_.q(t, state, a);

@@ -13,6 +13,7 @@
 #include "core/base/field_count.hpp"
 #include "core/model/parameters.hpp"
 #include "core/model/state.hpp"
+#include "core/model/state_extras.hpp"
 
 namespace sfgm {
 
@@ -53,10 +54,13 @@ struct QLearningConfig {
   // argmax over 25 values averaged from a few noisy returns each picks lucky ones; a margin
   // over the fallback's own estimate asks for evidence before leaving it. Negative: off.
   double correction_margin = -1.0;
+  // State features beyond Table I (`--state-extras`, off by default; a deviation from the
+  // paper, docs/LEARNING.md "What the state cannot see"): each multiplies the tables by 3.
+  StateExtras state_extras;
   // Every field, in order: what == compares (field_count.hpp checks none is missing).
   auto members() const {
     return std::tie(layout, learning_rate, discount, epsilon_start, epsilon_decay, epsilon_min, initial_q,
-                    sample_average_start, trusted_updates, fallback_levels, correction_margin);
+                    sample_average_start, trusted_updates, fallback_levels, correction_margin, state_extras);
   }
   bool operator==(const QLearningConfig& o) const { return members() == o.members(); }
   bool operator!=(const QLearningConfig& o) const { return !(*this == o); }
@@ -99,11 +103,13 @@ struct Action {
 };
 ParameterLevels levels_of(const Action& action, ActionLayout layout);
 
-// Dense storage: 12 x 43200 x 25 x (4 B value + 1 B update count) = 65 MB for the default layout.
+// Dense storage: 12 x 43200 x 25 x (4 B value + 1 B update count) = 65 MB for the default layout
+// (times 3 per state extra switched on).
 class QTables {
  public:
-  QTables(ActionLayout layout, float initial_q);
+  QTables(ActionLayout layout, float initial_q, std::uint32_t state_count = kStateCount);
   int table_count() const { return table_count_; }
+  std::uint32_t state_count() const { return state_count_; }
   ActionLayout layout() const { return layout_; }
   float initial_q() const { return initial_q_; }
   QRow row(int table, std::uint32_t state) const;
@@ -132,10 +138,11 @@ class QTables {
 
  private:
   std::size_t offset(int table, std::uint32_t state) const {
-    return (static_cast<std::size_t>(table) * kStateCount + state) * kActionCount;
+    return (static_cast<std::size_t>(table) * state_count_ + state) * kActionCount;
   }
   ActionLayout layout_;
   int table_count_;
+  std::uint32_t state_count_;
   float initial_q_;
   std::vector<float> values_;
   std::vector<std::uint8_t> counts_;  // updates per entry, beside values_
@@ -153,6 +160,10 @@ class QLearner {
   // --trusted-updates/--correction-margin` changes to play the same tables under another rule.
   void set_selection_rule(std::uint32_t trusted_updates, double correction_margin);
 
+  // The index its tables use for an observation's state: Table I's, extended by the extras.
+  std::uint32_t table_state(std::uint32_t table_index, const SituationAhead& ahead) const {
+    return extended_state(table_index, ahead, config_.state_extras);
+  }
   Action greedy(std::uint32_t state) const;
   // Epsilon-greedy: one draw decides exploration for the whole decision; when exploring
   // every table samples its own eq. (18) distribution.

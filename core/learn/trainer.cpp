@@ -74,7 +74,7 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
   const double gamma = config_.q.discount;
   double discount = 1.0;
   ExploringSource source(learner_, s.epsilon, mix_seed(seed_, ue, static_cast<std::uint64_t>(SeedStream::exploration)));
-  std::uint32_t state = episode.observation().state.index;
+  std::uint32_t state = learner_.table_state(episode.observation().state.index, episode.observation().ahead);
   Decision decision = source.decide(episode.observation());
   Action action = source.last_action();
   double held_reward = 0.0;                // discounted reward earned since `action` was chosen
@@ -96,7 +96,7 @@ EpisodeSummary Trainer::run_episode(const FrameCallback& on_frame) {
       heading_before = heading_after;
     }
     const double r = step_reward(config_, frame.reward, heading_change_rad);
-    const std::uint32_t next = episode.observation().state.index;
+    const std::uint32_t next = learner_.table_state(episode.observation().state.index, episode.observation().ahead);
     held_reward += held_discount * r;
     held_discount *= gamma;
     discount *= gamma;

@@ -164,6 +164,7 @@ void Episode::sense_guide_rules(Observation& o) {
   ForceInputs& in = o.force_inputs;
   o.giving_way = false;
   const NarrowStretch* entrance = narrow_.entrance_ahead(robot.position);
+  o.ahead = {passage_bin(narrow_.width_ahead_m(kAheadLook_m)), turn_bin(narrow_.turn_ahead_rad(kAheadLook_m))};
   // Out of sight and farther than the wait distance along the trail he walks: the guide waits,
   // but not in a narrow passage or in its mouth, where it would block whoever comes out.
   const Vec2 partner_at = world_->partner().position;
@@ -364,6 +365,7 @@ void Episode::snapshot_into(Frame& frame, const Observation& o, const ForceBreak
   frame.parameters = parameters;
   frame.levels = levels;
   frame.state_index = o.state.index;
+  frame.ahead = o.ahead;
   frame.reward = RewardTerms{};
   if (config_.record_scans)
     frame.scan = o.scan;  // copy-assigned: into the frame's own buffers

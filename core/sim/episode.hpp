@@ -12,6 +12,7 @@
 #include "core/model/forces.hpp"
 #include "core/model/scan_hits.hpp"
 #include "core/model/state.hpp"
+#include "core/model/state_extras.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/narrow_passages.hpp"
 #include "core/sim/partner.hpp"
@@ -85,6 +86,9 @@ struct Observation {
   // and where it waits meanwhile (NarrowPassages::waiting_point; e0 aims there).
   bool giving_way = false;
   Vec2 waiting_point{0.0, 0.0};
+  // The passage width and the turn ahead on the global path, binned (state_extras.hpp): a
+  // policy trained with --state-extras reads them; nothing else does.
+  SituationAhead ahead;
 };
 
 class Episode {

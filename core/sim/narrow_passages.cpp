@@ -123,9 +123,11 @@ bool NarrowPassages::in_or_at_exit() const {
 }
 
 const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
-  if (stretches_.empty()) return nullptr;
+  if (samples_.empty()) return nullptr;
+  // Tracked with no stretch too: the situation ahead (width_ahead_m, turn_ahead_rad) reads it.
   const std::size_t from = progress_ > kSearchBack ? progress_ - kSearchBack : 0;
   progress_ = nearest_sample(robot, from, std::min(samples_.size(), progress_ + kSearchAhead));
+  if (stretches_.empty()) return nullptr;
   const double here = arc_m_[progress_];
   const auto next = std::find_if(stretches_.begin(), stretches_.end(), [&](const NarrowStretch& s) {
     return s.to_m > here && s.to_m - s.from_m >= kMinCorridor_m &&
@@ -133,6 +135,29 @@ const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
   });
   if (next == stretches_.end() || next->from_m <= here || next->from_m - here > kHold_m) return nullptr;
   return &*next;
+}
+
+std::size_t NarrowPassages::end_of_look(double ahead_m) const {
+  const double until = arc_m_[progress_] + ahead_m;
+  return static_cast<std::size_t>(
+      std::upper_bound(arc_m_.begin() + static_cast<std::ptrdiff_t>(progress_), arc_m_.end(), until) - arc_m_.begin());
+}
+
+double NarrowPassages::width_ahead_m(double ahead_m) const {
+  if (samples_.empty()) return std::numeric_limits<double>::infinity();
+  const std::size_t end = end_of_look(ahead_m);
+  return *std::min_element(width_m_.begin() + static_cast<std::ptrdiff_t>(progress_),
+                           width_m_.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+double NarrowPassages::turn_ahead_rad(double ahead_m) const {
+  if (samples_.empty()) return 0.0;
+  // The angle between unit tangents falls as their dot product rises: one acos for the lowest.
+  const Vec2 here = tangents_[progress_];
+  double lowest = 1.0;
+  for (std::size_t i = progress_ + 1, end = end_of_look(ahead_m); i < end; ++i)
+    lowest = std::min(lowest, here.dot(tangents_[i]));
+  return std::acos(std::max(-1.0, lowest));
 }
 
 }  // namespace sfgm

@@ -38,6 +38,11 @@ class NarrowPassages {
   // Whether the robot (at its progress of the last entrance_ahead()) is inside a narrow
   // stretch or within the clear-out distance past one's exit: no place to stand and wait in.
   bool in_or_at_exit() const;
+  // From the robot's progress of the last entrance_ahead(), over the next `ahead_m` of path:
+  // the narrowest free width across it (capped at twice the pass width; +inf without
+  // samples), and the largest change of the path's direction from its direction here (rad).
+  double width_ahead_m(double ahead_m) const;
+  double turn_ahead_rad(double ahead_m) const;
   // Whether `person` is inside `stretch` (or about to enter it from its far end) and walks
   // against the path, or stands there wanting to (`wants`: the unit direction to his goal,
   // zero when unknown): the robot at its entrance waits for him.
@@ -49,6 +54,7 @@ class NarrowPassages {
 
  private:
   std::size_t nearest_sample(const Vec2& p, std::size_t from, std::size_t to) const;
+  std::size_t end_of_look(double ahead_m) const;  // one past the last sample within ahead_m
 
   std::vector<Vec2> samples_, tangents_;
   std::vector<double> arc_m_, width_m_;

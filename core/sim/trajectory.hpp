@@ -10,6 +10,7 @@
 #include "core/model/lrf.hpp"
 #include "core/model/parameters.hpp"
 #include "core/model/reward.hpp"
+#include "core/model/state_extras.hpp"
 #include "core/sim/agents.hpp"
 #include "core/sim/partner.hpp"
 
@@ -37,6 +38,10 @@ struct Frame {
   SfgmParameters parameters;
   ParameterLevels levels{};
   std::uint32_t state_index = 0;
+  // The situation ahead on the path (Observation::ahead), which a policy trained with
+  // --state-extras adds to the index. Derived for display: not part of trajectory_hash and
+  // not written to recordings (a replayed file has the default).
+  SituationAhead ahead;
   RewardTerms reward;  // for the transition from this frame to the next
   LrfScan scan;
   std::vector<CollisionEvent> collisions;  // contacts that began since the previous frame

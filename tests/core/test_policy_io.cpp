@@ -152,6 +152,7 @@ TEST(PolicyIo, EveryComparedConfigurationFieldSurvivesTheFile) {
       [](TrainingConfig& c) { c.q.trusted_updates = 3; },
       [](TrainingConfig& c) { c.q.fallback_levels[4] = 20; },
       [](TrainingConfig& c) { c.q.correction_margin = 1.5; },
+      [](TrainingConfig& c) { c.q.state_extras.turn_ahead = true; },
   };
   const std::vector<Change> changes = {
       [](TrainingConfig& c) { c.q.learning_rate = 0.5; },  // q: each of its fields above
