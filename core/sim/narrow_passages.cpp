@@ -136,9 +136,11 @@ bool NarrowPassages::in_or_at_exit() const {
 
 const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
   const NarrowPassageLayout& l = *layout_;
-  if (l.stretches.empty()) return nullptr;
+  if (l.samples.empty()) return nullptr;
+  // Tracked with no stretch too: the situation ahead (width_ahead_m, turn_ahead_rad) reads it.
   const std::size_t from = progress_ > kSearchBack ? progress_ - kSearchBack : 0;
   progress_ = nearest_sample(robot, from, std::min(l.samples.size(), progress_ + kSearchAhead));
+  if (l.stretches.empty()) return nullptr;
   const double here = l.arc_m[progress_];
   const auto next = std::find_if(l.stretches.begin(), l.stretches.end(), [&](const NarrowStretch& s) {
     return s.to_m > here && s.to_m - s.from_m >= kMinCorridor_m &&
@@ -146,6 +148,32 @@ const NarrowStretch* NarrowPassages::entrance_ahead(const Vec2& robot) {
   });
   if (next == l.stretches.end() || next->from_m <= here || next->from_m - here > kHold_m) return nullptr;
   return &*next;
+}
+
+std::size_t NarrowPassages::end_of_look(double ahead_m) const {
+  const std::vector<double>& arc = layout_->arc_m;
+  const double until = arc[progress_] + ahead_m;
+  return static_cast<std::size_t>(
+      std::upper_bound(arc.begin() + static_cast<std::ptrdiff_t>(progress_), arc.end(), until) - arc.begin());
+}
+
+double NarrowPassages::width_ahead_m(double ahead_m) const {
+  const std::vector<double>& width = layout_->width_m;
+  if (width.empty()) return std::numeric_limits<double>::infinity();
+  const std::size_t end = end_of_look(ahead_m);
+  return *std::min_element(width.begin() + static_cast<std::ptrdiff_t>(progress_),
+                           width.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+double NarrowPassages::turn_ahead_rad(double ahead_m) const {
+  const std::vector<Vec2>& tangents = layout_->tangents;
+  if (tangents.empty()) return 0.0;
+  // The angle between unit tangents falls as their dot product rises: one acos for the lowest.
+  const Vec2 here = tangents[progress_];
+  double lowest = 1.0;
+  for (std::size_t i = progress_ + 1, end = end_of_look(ahead_m); i < end; ++i)
+    lowest = std::min(lowest, here.dot(tangents[i]));
+  return std::acos(std::max(-1.0, lowest));
 }
 
 }  // namespace sfgm
