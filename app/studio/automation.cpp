@@ -48,7 +48,34 @@ bool Automation::write_outputs(const render::RgbaImage& image, const nlohmann::j
 
 void Automation::frame_done(int frame, double frame_ms, double since_start_ms) {
   if (first_frame_ms_ < 0) first_frame_ms_ = since_start_ms;
-  if (bench() && frame > 0) frame_ms_.push_back(frame_ms);
+  if (bench() && frame > 0) {
+    frame_ms_.push_back(frame_ms);
+    const std::size_t kind = frame_copied_ ? 1 : 0;
+    frame_ms_by_kind_[kind].push_back(frame_ms);
+    for (std::size_t i = 0; i < kBenchPhaseCount; ++i) phase_ms_[kind][i] += frame_phase_ms_[i];
+  }
+  frame_phase_ms_.fill(0.0);
+  frame_copied_ = false;
+}
+
+void Automation::print_phases() const {
+  static const char* const kNames[kBenchPhaseCount] = {"simulate",     "ui_build",  "scene_build",
+                                                       "scene_raster", "ui_raster", "swap"};
+  std::printf("phase_ms (mean per frame after the first, GPU phases end with glFinish):");
+  for (std::size_t i = 0; i < kBenchPhaseCount; ++i)
+    std::printf(" %s %.2f", kNames[i], (phase_ms_[0][i] + phase_ms_[1][i]) / static_cast<double>(frame_ms_.size()));
+  std::printf("\n");
+  // The frames that drew the scene and those that copied it: what each kind costs, since the
+  // median is the kind most frames are.
+  static const char* const kKinds[2] = {"drawn", "copied"};
+  for (std::size_t kind = 0; kind < 2; ++kind) {
+    const std::vector<double>& ms = frame_ms_by_kind_[kind];
+    if (ms.empty()) continue;
+    std::printf("%s frames %zu: frame_ms p50 %.2f; phase_ms", kKinds[kind], ms.size(), percentile(ms, 0.5));
+    for (std::size_t i = 0; i < kBenchPhaseCount; ++i)
+      std::printf(" %s %.2f", kNames[i], phase_ms_[kind][i] / static_cast<double>(ms.size()));
+    std::printf("\n");
+  }
 }
 
 void Automation::print_bench(const BenchFrameStats& s, int frames) const {
@@ -63,14 +90,7 @@ void Automation::print_bench(const BenchFrameStats& s, int frames) const {
               s.scene_draw_calls, s.ui_vertices, s.ui_draw_calls);
   std::printf("scene drawn in %d frames, copied from the cache in %d (unchanged batch)\n", scenes_drawn_,
               scenes_copied_);
-  if (profiling() && frames > 0) {
-    static const char* const kNames[kBenchPhaseCount] = {"simulate",     "ui_build",  "scene_build",
-                                                         "scene_raster", "ui_raster", "swap"};
-    std::printf("phase_ms (mean per frame, GPU phases end with glFinish):");
-    for (std::size_t i = 0; i < kBenchPhaseCount; ++i)
-      std::printf(" %s %.2f", kNames[i], phase_ms_[i] / static_cast<double>(frames));
-    std::printf("\n");
-  }
+  if (profiling() && !frame_ms_.empty()) print_phases();
   const double median = percentile(frame_ms_, 0.5);
   std::printf("fps %.1f\n", median > 0 ? 1000.0 / median : 0.0);
   std::fflush(stdout);

@@ -52,17 +52,26 @@ class Automation {
 
   void frame_done(int frame, double frame_ms, double since_start_ms);
   bool profiling() const { return bench() && options_.bench_profile; }
-  void add_phase(BenchPhase phase, double ms) { phase_ms_[static_cast<std::size_t>(phase)] += ms; }
-  void scene_shown(bool from_cache) { ++(from_cache ? scenes_copied_ : scenes_drawn_); }
+  void add_phase(BenchPhase phase, double ms) { frame_phase_ms_[static_cast<std::size_t>(phase)] += ms; }
+  void scene_shown(bool from_cache) {
+    ++(from_cache ? scenes_copied_ : scenes_drawn_);
+    frame_copied_ = from_cache;
+  }
   void print_bench(const BenchFrameStats& stats, int frames) const;
   // The --input-script replay, when one was given.
   std::optional<InputScript>& script() { return script_; }
 
  private:
+  void print_phases() const;
   StudioOptions options_;
   int frame_limit_ = -1;
   std::vector<double> frame_ms_;
-  std::array<double, kBenchPhaseCount> phase_ms_{};
+  // --bench-profile: this frame's phases, then the sums over frames whose scene was drawn
+  // ([0]) and copied from the cache ([1]), with their frame times.
+  std::array<double, kBenchPhaseCount> frame_phase_ms_{};
+  std::array<std::array<double, kBenchPhaseCount>, 2> phase_ms_{};
+  std::array<std::vector<double>, 2> frame_ms_by_kind_;
+  bool frame_copied_ = false;
   int scenes_drawn_ = 0, scenes_copied_ = 0;
   double first_frame_ms_ = -1.0;
   bool failed_ = false;
