@@ -16,7 +16,8 @@ namespace sfgm::render {
 bool BatchRenderer::CacheKey::operator==(const CacheKey& o) const {
   return fb_width == o.fb_width && fb_height == o.fb_height && framebuffer_scale == o.framebuffer_scale &&
          std::equal(std::begin(viewport), std::end(viewport), std::begin(o.viewport)) &&
-         std::equal(std::begin(clip), std::end(clip), std::begin(o.clip)) && background == o.background;
+         std::equal(std::begin(clip), std::end(clip), std::begin(o.clip)) && background == o.background &&
+         half_line_m == o.half_line_m;
 }
 
 RenderStats BatchRenderer::flush_cached(int fb_width, int fb_height, float framebuffer_scale, const Color& background,
@@ -32,16 +33,21 @@ RenderStats BatchRenderer::flush_cached(int fb_width, int fb_height, float frame
   const auto clip = camera_.clip_from_world(static_cast<float>(fb_width) / s, static_cast<float>(fb_height) / s);
   std::copy(clip.begin(), clip.end(), std::begin(key.clip));
   key.background = pack_color(background);
+  key.half_line_m = half_line_m_;
   static const std::vector<unsigned char> kNoExtra;
   const std::vector<unsigned char>& extra_key = extra.key != nullptr ? *extra.key : kNoExtra;
-  const bool same = cache_ && key == cached_key_ && vertices_.size() == cached_vertices_.size() &&
-                    std::memcmp(vertices_.data(), cached_vertices_.data(), vertices_.size() * sizeof(Vertex)) == 0 &&
+  auto same_bytes = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
+  };
+  const bool same = cache_ && key == cached_key_ && same_bytes(vertices_, cached_vertices_) &&
+                    same_bytes(circles_, cached_circles_) && same_bytes(marks_, cached_marks_) &&
                     extra_key == cached_extra_;
   GLint window = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &window);
   RenderStats stats;
   if (same) {
     stats.vertices = vertices_.size();
+    stats.circles = circles_.size();
     stats.from_cache = true;
   } else {
     if (!cache_ || cache_->width() != fb_width || cache_->height() != fb_height)
@@ -54,6 +60,8 @@ RenderStats BatchRenderer::flush_cached(int fb_width, int fb_height, float frame
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(window));
     cached_key_ = key;
     cached_vertices_ = vertices_;
+    cached_circles_ = circles_;
+    cached_marks_ = marks_;
     cached_extra_ = extra_key;
   }
   // The viewport's rectangle in framebuffer pixels, from the bottom left (as the scissor).

@@ -94,9 +94,11 @@ BatchRenderer::BatchRenderer() : program_(std::make_unique<ShaderProgram>(kVerte
                         reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
   glBindVertexArray(0);
   vertices_.reserve(1 << 16);
+  create_circle_pipeline();
 }
 
 BatchRenderer::~BatchRenderer() {
+  destroy_circle_pipeline();
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
 }
@@ -104,7 +106,18 @@ BatchRenderer::~BatchRenderer() {
 void BatchRenderer::begin(const Camera& camera, float line_width_px) {
   camera_ = camera;
   half_line_m_ = 0.5 * static_cast<double>(line_width_px) / camera.pixels_per_m();
+  const ScreenRect& vp = camera.viewport();
+  view_min_ = camera.screen_to_world({vp.x, vp.y + vp.height});
+  view_max_ = camera.screen_to_world({vp.x + vp.width, vp.y});
   vertices_.clear();
+  circles_.clear();
+  marks_.clear();
+  in_circles_ = false;
+}
+
+void BatchRenderer::mark_run(bool circles) {
+  marks_.push_back({static_cast<std::uint32_t>(vertices_.size()), static_cast<std::uint32_t>(circles_.size())});
+  in_circles_ = circles;
 }
 
 void BatchRenderer::line(const Vec2& a, const Vec2& b, std::uint32_t rgba) {
@@ -154,7 +167,7 @@ int BatchRenderer::circle_segments(double radius_m) const {
   return std::clamp(static_cast<int>(std::ceil(radius_px * 0.4)), 12, 64);
 }
 
-void BatchRenderer::circle(const Vec2& center, double radius_m, const Color& fill, const Color& outline) {
+void BatchRenderer::tessellated_circle(const Vec2& center, double radius_m, const Color& fill, const Color& outline) {
   const int n = circle_segments(radius_m);
   const double step = 2.0 * kPi / n;
   circle_scratch_.clear();
@@ -185,7 +198,8 @@ void BatchRenderer::point(const Vec2& p, float size_px, const Color& color) {
 RenderStats BatchRenderer::flush(int fb_width, int fb_height, float framebuffer_scale) {
   RenderStats stats;
   stats.vertices = vertices_.size();
-  if (vertices_.empty() || fb_width <= 0 || fb_height <= 0) return stats;
+  stats.circles = circles_.size();
+  if ((vertices_.empty() && circles_.empty()) || fb_width <= 0 || fb_height <= 0) return stats;
   const ScreenRect& vp = camera_.viewport();
   // The camera works in window pixels; the framebuffer may be larger on HiDPI screens.
   const float s = framebuffer_scale;
@@ -197,8 +211,17 @@ RenderStats BatchRenderer::flush(int fb_width, int fb_height, float framebuffer_
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glUseProgram(program_->id());
   const auto clip = camera_.clip_from_world(static_cast<float>(fb_width) / s, static_cast<float>(fb_height) / s);
+  stats.draw_calls = draw_runs(clip);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_SCISSOR_TEST);
+  return stats;
+}
+
+// Each run of triangles or circles in the order submitted: one draw call each.
+int BatchRenderer::draw_runs(const std::array<float, 16>& clip) {
+  glUseProgram(program_->id());
   glUniformMatrix4fv(clip_uniform_, 1, GL_FALSE, clip.data());
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -207,13 +230,27 @@ RenderStats BatchRenderer::flush(int fb_width, int fb_height, float framebuffer_
     vbo_capacity_ = std::max(bytes, 2 * vbo_capacity_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vbo_capacity_), nullptr, GL_STREAM_DRAW);
   }
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), vertices_.data());
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
-  stats.draw_calls = 1;
-  glBindVertexArray(0);
-  glUseProgram(0);
-  glDisable(GL_SCISSOR_TEST);
-  return stats;
+  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), vertices_.data());
+  if (!circles_.empty()) prepare_circles(clip);
+  int calls = 0;
+  RunMark from{0, 0};
+  for (std::size_t i = 0; i <= marks_.size(); ++i) {
+    const RunMark to = i < marks_.size() ? marks_[i]
+                                         : RunMark{static_cast<std::uint32_t>(vertices_.size()),
+                                                   static_cast<std::uint32_t>(circles_.size())};
+    if (to.vertices > from.vertices) {
+      glUseProgram(program_->id());
+      glBindVertexArray(vao_);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(from.vertices), static_cast<GLsizei>(to.vertices - from.vertices));
+      ++calls;
+    }
+    if (to.circles > from.circles) {
+      draw_circles(from.circles, to.circles - from.circles);
+      ++calls;
+    }
+    from = to;
+  }
+  return calls;
 }
 
 }  // namespace sfgm::render

@@ -86,8 +86,10 @@ void Automation::print_bench(const BenchFrameStats& s, int frames) const {
   std::printf("first_frame_ms %.1f\n", first_frame_ms_);
   std::printf("frame_ms p50 %.2f p90 %.2f p99 %.2f max %.2f\n", percentile(frame_ms_, 0.5), percentile(frame_ms_, 0.9),
               percentile(frame_ms_, 0.99), percentile(frame_ms_, 1.0));
-  std::printf("last frame: scene %zu vertices in %d draw call(s); ui %d vertices in %d draw calls\n", s.scene_vertices,
-              s.scene_draw_calls, s.ui_vertices, s.ui_draw_calls);
+  std::printf(
+      "last frame: scene %zu vertices and %zu circles in %d draw call(s), its labels %d vertices; ui %d vertices in %d "
+      "draw calls\n",
+      s.scene_vertices, s.scene_circles, s.scene_draw_calls, s.overlay_vertices, s.ui_vertices, s.ui_draw_calls);
   std::printf("scene drawn in %d frames, copied from the cache in %d (unchanged batch)\n", scenes_drawn_,
               scenes_copied_);
   if (profiling() && !frame_ms_.empty()) print_phases();

@@ -20,7 +20,9 @@ struct BenchFrameStats {
   int width = 0, height = 0;
   std::string scenario;
   std::size_t scene_vertices = 0;
+  std::size_t scene_circles = 0;  // instanced, a square each
   int scene_draw_calls = 0;
+  int overlay_vertices = 0;  // the viewport's labels, legend and scale bar (drawn into the scene's copy)
   int ui_vertices = 0, ui_draw_calls = 0;
 };
 

@@ -40,6 +40,19 @@ void label(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, L
   list->AddText(ImVec2(o.x + look.pad.x, o.y + look.pad.y), look.text, text);
 }
 
+// As label(), for a label worth showing only near its spot: drawn if a row within
+// `near_moves` is free (LabelPlacer::place_near), else not at all.
+bool label_near(ImDrawList* list, LabelPlacer& placer, ImVec2 at, const char* text, LabelKind kind, int near_moves,
+                const LabelLook& look = {}) {
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  LabelBox box;
+  if (!placer.place_near(at.x, at.y, size.x + 2 * look.pad.x, size.y + 2 * look.pad.y, kind, near_moves, box))
+    return false;
+  list->AddRectFilled(ImVec2(box.x0, box.y0), ImVec2(box.x1, box.y1), look.back);
+  list->AddText(ImVec2(box.x0 + look.pad.x, box.y0 + look.pad.y), look.text, text);
+  return true;
+}
+
 LabelLook coloured(ImU32 text) {
   LabelLook look;
   look.text = text;
@@ -75,23 +88,43 @@ void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const rende
     char text[48];
     std::snprintf(text, sizeof text, "%s %.2f m/s2", person_force_name(a.term), a.mps2);
     const ImVec2 tip = screen(camera, a.tip);
-    label(list, placer, ImVec2(tip.x + 6, tip.y - 8), text, LabelKind::people_force,
-          coloured(to_u32(palette.people_forces[static_cast<std::size_t>(a.term)], 1.0f)));
+    label_near(list, placer, ImVec2(tip.x + 6, tip.y - 8), text, LabelKind::people_force, 8,
+               coloured(to_u32(palette.people_forces[static_cast<std::size_t>(a.term)], 1.0f)));
   }
 }
+
+namespace {
+
+// A person's name: the scenario's, else "person N"; a replayed one by its file's track id.
+// Replayed people (recorded crowds) come last in `people`.
+std::string person_name(const Scenario& scenario, const Frame& frame, std::size_t i) {
+  const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
+  if (i >= first_replayed) return "track " + std::to_string(frame.track_ids[i - first_replayed]) + " (recorded)";
+  if (i < scenario.people.size() && !scenario.people[i].name.empty()) return scenario.people[i].name;
+  return "person " + std::to_string(i);
+}
+
+// A replayed person before his track starts or after it ends waits far outside the scene.
+bool parked(const Scenario& scenario, const Frame& frame, std::size_t i) {
+  const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
+  return i >= first_replayed && frame.people[i].position.x() > scenario.bounds.max.x() + 500.0;
+}
+
+bool hovered_at(const render::Camera& camera, const Vec2& p, double radius_m, ImVec2 mouse) {
+  const ImVec2 s = screen(camera, p);
+  return std::hypot(s.x - mouse.x, s.y - mouse.y) <= radius_m * camera.pixels_per_m() + 10.0;
+}
+
+}  // namespace
 
 std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const Scenario& scenario, const Frame& frame, ImVec2 mouse, bool always) {
   std::string hovered;
-  const double pick_px = 10.0;
-  auto near = [&](const Vec2& p, double radius_m) {
-    const ImVec2 s = screen(camera, p);
-    const double r = radius_m * camera.pixels_per_m() + pick_px;
-    return std::hypot(s.x - mouse.x, s.y - mouse.y) <= r;
-  };
-  auto show = [&](const Vec2& p, double radius_m, const std::string& name, const std::string& detail) {
-    const bool hover = near(p, radius_m);
-    if (!hover && !always) return;
+  // `always` names the robot, the partner and the goal; a person only on hover here (the
+  // crowd's names come last, draw_crowd_labels).
+  auto show = [&](const Vec2& p, double radius_m, const std::string& name, const std::string& detail, bool named) {
+    const bool hover = hovered_at(camera, p, radius_m, mouse);
+    if (!hover && !named) return;
     const ImVec2 s = screen(camera, p);
     const float r = static_cast<float>(radius_m * camera.pixels_per_m());
     const std::string text = hover ? name + "  " + detail : name;
@@ -101,26 +134,35 @@ std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const rende
   char buf[128];
   std::snprintf(buf, sizeof buf, "(%.2f, %.2f) m  %.0f deg  %.2f m/s", frame.robot.position.x(),
                 frame.robot.position.y(), frame.robot.heading_rad * 180.0 / kPi, frame.robot_forward_mps);
-  show(frame.robot.position, 0.25, "robot", buf);
+  show(frame.robot.position, 0.25, "robot", buf, always);
   std::snprintf(buf, sizeof buf, "rho %.2f m  alpha %.0f deg  beta %.0f deg", frame.partner_features.rho_m,
                 frame.partner_features.alpha_rad * 180.0 / kPi, frame.partner_features.beta_rad * 180.0 / kPi);
-  show(frame.partner.position, frame.partner.radius_m, "partner", buf);
-  // Replayed people (recorded crowds) come last in `people`: named by their file's track id.
-  const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
+  show(frame.partner.position, frame.partner.radius_m, "partner", buf, always);
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
     const AgentState& p = frame.people[i];
-    if (i >= first_replayed && p.position.x() > scenario.bounds.max.x() + 500.0) continue;  // out of the scene
-    const std::string name =
-        i >= first_replayed ? "track " + std::to_string(frame.track_ids[i - first_replayed]) + " (recorded)"
-        : i < scenario.people.size() && !scenario.people[i].name.empty() ? scenario.people[i].name
-                                                                         : "person " + std::to_string(i);
+    if (parked(scenario, frame, i) || !hovered_at(camera, p.position, p.radius_m, mouse)) continue;
     std::snprintf(buf, sizeof buf, "%.2f m/s  %.2f m from the robot", p.velocity.norm(),
                   (p.position - frame.robot.position).norm());
-    show(p.position, p.radius_m, name, buf);
+    show(p.position, p.radius_m, person_name(scenario, frame, i), buf, false);
   }
   std::snprintf(buf, sizeof buf, "%.2f m away", (scenario.goal.position - frame.robot.position).norm());
-  show(scenario.goal.position, scenario.goal.radius_m, "goal", buf);
+  show(scenario.goal.position, scenario.goal.radius_m, "goal", buf, always);
   return hovered;
+}
+
+void draw_crowd_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Scenario& scenario,
+                       const Frame& frame, ImVec2 mouse) {
+  const render::ScreenRect& vp = camera.viewport();
+  for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    const AgentState& p = frame.people[i];
+    if (parked(scenario, frame, i) || hovered_at(camera, p.position, p.radius_m, mouse)) continue;  // named already
+    const ImVec2 s = screen(camera, p.position);
+    if (s.x < vp.x || s.y < vp.y || s.x > vp.x + vp.width || s.y > vp.y + vp.height) continue;  // off the viewport
+    const float r = static_cast<float>(p.radius_m * camera.pixels_per_m());
+    // Within two rows of its spot, or not at all: farther, nobody could tell whom it names.
+    label_near(list, placer, ImVec2(s.x + r + 3, s.y - r - 6), person_name(scenario, frame, i).c_str(),
+               LabelKind::agent, 2);
+  }
 }
 
 std::string draw_ghost_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,

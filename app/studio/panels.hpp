@@ -128,13 +128,20 @@ void draw_viewport_status(ImDrawList* list, const render::Camera& camera, const 
 // Every label of a frame goes through one `placer`, so labels of different kinds do not overlap.
 void draw_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                        const std::vector<ForceArrow>& arrows, const ScenePalette& palette);
-// The robot, partner, people (by their scenario names) and the goal: named when the mouse is
-// over them, with their numbers; named always when `always`. Returns the name hovered.
-// Each person's own force arrows (people-forces layer): term and m/s^2 at the tip.
+// Each person's own force arrows (people-forces layer): term and m/s^2 at the tip, where a
+// row near the tip is free (a crowd's are not moved far from their arrows).
 void draw_people_force_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const std::vector<PersonForceArrow>& arrows, const ScenePalette& palette);
+// The robot, partner, people (by their scenario names) and the goal: named when the mouse is
+// over them, with their numbers; the robot, the partner and the goal named always when
+// `always`. Returns the name hovered.
 std::string draw_agent_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera,
                               const Scenario& scenario, const Frame& frame, ImVec2 mouse, bool always);
+// With "name every agent", the people not hovered, last of the frame's labels: each person in
+// the viewport whose name fits within two rows of its spot (a crowd of 400 seen whole has room
+// for a few dozen; hover still names anyone).
+void draw_crowd_labels(ImDrawList* list, LabelPlacer& placer, const render::Camera& camera, const Scenario& scenario,
+                       const Frame& frame, ImVec2 mouse);
 // The state zones (s0-s4, d0-d4, p0-p3): the lit ones always named, the others on hover or
 // when `always`, each centred on its zone through the frame's `placer` like every other label;
 // `shown` gets every name drawn. Returns the zone hovered ("" if none).

@@ -158,6 +158,8 @@ int Studio::run() {
     stats.height = static_cast<int>(ImGui::GetIO().DisplaySize.y);
     stats.scenario = live_->scenario().name;
     stats.scene_vertices = scene_.stats.vertices;
+    stats.scene_circles = scene_.stats.circles;
+    stats.overlay_vertices = scene_.overlay ? scene_.overlay->VtxBuffer.Size : 0;
     stats.scene_draw_calls = scene_.stats.draw_calls;
     const ImDrawData* ui = ImGui::GetDrawData();
     for (int i = 0; ui != nullptr && i < ui->CmdListsCount; ++i) stats.ui_draw_calls += ui->CmdLists[i]->CmdBuffer.Size;

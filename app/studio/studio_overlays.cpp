@@ -35,7 +35,8 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
   // cover: the agents' discs, the force arrows (the robot's and, with their layer, the people's)
   // and the outcome banner; labels stay inside the viewport, below its status line and above
   // the legend. Then the agents' names: they keep their place; then the zones' names, centred on
-  // their zones unless a name is there; the force terms make way for both.
+  // their zones unless a name is there; the force terms make way for both. With "name every
+  // agent", the people not hovered come last, each only where its name fits beside it.
   LabelPlacer placer;
   const render::ScreenRect& vp = camera.viewport();
   const float line = ImGui::GetTextLineHeightWithSpacing();
@@ -75,6 +76,7 @@ void Studio::draw_scene_overlays(ImDrawList* list, const render::Camera& camera,
   if (layers.forces && options.force_labels) draw_force_labels(list, placer, camera, arrows, scene_.palette);
   if (layers.people_forces && options.force_labels)
     draw_people_force_labels(list, placer, camera, person_arrows, scene_.palette);
+  if (options.agent_labels) draw_crowd_labels(list, placer, camera, scenario, frame, mouse);
   if (hovered != nullptr) *hovered = agent;
   if (label_boxes != nullptr) *label_boxes = placer.placed();
   if (!options.legend) return;

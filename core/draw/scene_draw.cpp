@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "core/draw/scene_draw_detail.hpp"
+#include "core/draw/trail_line.hpp"
 #include "core/sim/obstacle_geometry.hpp"
 
 namespace sfgm {
@@ -84,29 +85,6 @@ void draw_lrf(DebugDraw& draw, const LrfScan& scan, int stride, double metres_pe
   }
 }
 
-// Trails are decimated to points at least `min_step_m` apart (a few pixels), which keeps
-// the vertex count flat however long the episode.
-void draw_trail(DebugDraw& draw, const SceneHistory& history, std::size_t first, double min_step_m, const Color& color,
-                const AgentState& (*pick)(const Frame&, std::size_t), std::size_t agent) {
-  const auto& frames = *history.frames;
-  const bool person = agent != static_cast<std::size_t>(-1);
-  std::size_t i = first;
-  while (i < history.end && person && agent >= frames[i].people.size()) ++i;
-  if (i >= history.end) return;
-  Vec2 last = pick(frames[i], agent).position;
-  for (++i; i < history.end; ++i) {
-    if (person && agent >= frames[i].people.size()) continue;
-    const Vec2& p = pick(frames[i], agent).position;
-    if ((p - last).squaredNorm() < min_step_m * min_step_m && i + 1 < history.end) continue;
-    draw.segment(last, p, color);
-    last = p;
-  }
-}
-
-const AgentState& pick_robot(const Frame& f, std::size_t) { return f.robot; }
-const AgentState& pick_partner(const Frame& f, std::size_t) { return f.partner; }
-const AgentState& pick_person(const Frame& f, std::size_t i) { return f.people[i]; }
-
 }  // namespace
 
 const std::array<bool SceneLayers::*, kSceneLayerCount>& scene_layer_members() {
@@ -172,21 +150,41 @@ void draw_routes(DebugDraw& draw, const Scenario& scenario, const ScenePalette& 
   }
 }
 
+// Trails as few segments as stay within half a pixel of the points they pass, thinned to 4
+// px apart (core/draw/trail_line). The people's frame by frame (each frame's people are read
+// in order, not every frame once per person); then the partner's and the robot's over them.
 void draw_trails(DebugDraw& draw, const Frame& frame, const SceneHistory& history, const SceneView& view,
                  const ScenePalette& palette) {
-  const std::size_t end = std::min(history.end, history.frames->size());
-  const SceneHistory h{history.frames, end};
+  const std::vector<Frame>& frames = *history.frames;
+  const std::size_t end = std::min(history.end, frames.size());
   const std::size_t first = end > view.trail_frames ? end - view.trail_frames : 0;
-  const double step = 4.0 * view.metres_per_pixel;
+  const double step = 4.0 * view.metres_per_pixel, tolerance = 0.5 * view.metres_per_pixel;
+  TrailSegment s;
   // Not the replayed people's (they enter from and leave to a parking place far away).
-  for (std::size_t i = 0; i + frame.track_ids.size() < frame.people.size(); ++i)
-    draw_trail(draw, h, first, step, with_alpha(palette.person, 0.35f), pick_person, i);
-  draw_trail(draw, h, first, step, with_alpha(palette.partner, 0.55f), pick_partner, static_cast<std::size_t>(-1));
-  draw_trail(draw, h, first, step, with_alpha(palette.robot, 0.75f), pick_robot, static_cast<std::size_t>(-1));
+  const std::size_t people = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
+  std::vector<TrailLine> lines(people, TrailLine(step, tolerance));
+  const Color person = with_alpha(palette.person, 0.35f);
+  for (std::size_t i = first; i < end; ++i) {
+    const std::vector<AgentState>& at = frames[i].people;
+    const std::size_t n = std::min(people, at.size());
+    for (std::size_t k = 0; k < n; ++k)
+      if (lines[k].add(at[k].position, i + 1 == end, s)) draw.segment(s.from, s.to, person);
+  }
+  for (const TrailLine& line : lines)
+    if (line.finish(s)) draw.segment(s.from, s.to, person);
+  auto agent_trail = [&](const AgentState& (*pick)(const Frame&), const Color& color) {
+    TrailLine line(step, tolerance);
+    for (std::size_t i = first; i < end; ++i)
+      if (line.add(pick(frames[i]).position, i + 1 == end, s)) draw.segment(s.from, s.to, color);
+    if (line.finish(s)) draw.segment(s.from, s.to, color);
+  };
+  agent_trail([](const Frame& f) -> const AgentState& { return f.partner; }, with_alpha(palette.partner, 0.55f));
+  agent_trail([](const Frame& f) -> const AgentState& { return f.robot; }, with_alpha(palette.robot, 0.75f));
 }
 
 // Replayed people (the last track_ids.size()) in their own colour, hollow: they follow a
-// recording and react to nobody.
+// recording and react to nobody. Every disc first, then the dots and headings over them: the
+// renderer draws a run of circles in one call, so a crowd is one run, not one per person.
 void draw_people(DebugDraw& draw, const Frame& frame, const ScenePalette& palette) {
   const std::size_t first_replayed = frame.people.size() - std::min(frame.people.size(), frame.track_ids.size());
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
@@ -194,6 +192,11 @@ void draw_people(DebugDraw& draw, const Frame& frame, const ScenePalette& palett
     const bool replayed = i >= first_replayed;
     const Color c = replayed ? palette.replayed : palette.person;
     draw.circle(person.position, person.radius_m, with_alpha(c, replayed ? 0.30f : 0.85f), c);
+  }
+  for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    const AgentState& person = frame.people[i];
+    const bool replayed = i >= first_replayed;
+    const Color c = replayed ? palette.replayed : palette.person;
     if (replayed) draw.point(person.position, 3.0f, c);
     if (person.velocity.norm() > 0.05)
       draw.segment(person.position, person.position + 0.8 * person.velocity, with_alpha(c, 0.8f));
@@ -259,11 +262,14 @@ void draw_scene(DebugDraw& draw, const Scenario& scenario, const Frame& frame, c
 
   if (layers.state_zones) draw_state_zones(draw, frame, robot_pose, view.zones, palette);
   if (layers.proxemics) {
-    for (const AgentState& person : frame.people) {
-      draw.circle(person.position, kSocial_m, kNone, palette.social);
+    // Zone by zone (every social ring, then the personal discs, then the intimate ones): the
+    // nearer zones read over the farther ones of the neighbours too, and each zone is one run
+    // of circles for the renderer.
+    for (const AgentState& person : frame.people) draw.circle(person.position, kSocial_m, kNone, palette.social);
+    for (const AgentState& person : frame.people)
       draw.circle(person.position, kPersonal_m, palette.personal, with_alpha(palette.personal, 0.5f));
+    for (const AgentState& person : frame.people)
       draw.circle(person.position, kIntimate_m, palette.intimate, with_alpha(palette.intimate, 0.7f));
-    }
   }
   if (layers.obstacles) draw_obstacles(draw, scenario, palette, view.wall_width_px * px);
   if (layers.path && view.global_path != nullptr && view.global_path->size() > 1)

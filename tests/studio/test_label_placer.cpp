@@ -83,6 +83,28 @@ TEST(LabelPlacer, KeptWithinTheViewport) {
   EXPECT_GE(placer.place(150, 25, 40, 14).y0, 50);
 }
 
+// A name worth showing only beside what it names: placed near like place(), or not at all
+// (nothing taken, so the labels after it see the space it would have used).
+TEST(LabelPlacer, PlaceNearTakesANearRowOrNothing) {
+  LabelPlacer placer;
+  placer.keep_within(0, 0, 400, 300);
+  placer.place(0, 100, 100, 14);  // a name: rows of 15 px
+  LabelBox box;
+  ASSERT_TRUE(placer.place_near(20, 102, 60, 14, LabelKind::agent, 1, box));
+  EXPECT_FLOAT_EQ(box.y0, 117);  // one row down, as place() would put it
+  ASSERT_EQ(placer.placed().size(), 2u);
+  // Wanted there again: one row down is taken, one up covers the first name, two rows are
+  // not allowed: not placed.
+  EXPECT_FALSE(placer.place_near(20, 102, 60, 14, LabelKind::agent, 1, box));
+  EXPECT_EQ(placer.placed().size(), 2u);
+  // place() still finds it a row (two down).
+  EXPECT_FLOAT_EQ(placer.place(20, 102, 60, 14, LabelKind::agent, 1).y0, 132);
+  // A disc under the wanted spot and every near row: not placed either.
+  placer.avoid_box(200, 0, 260, 300);
+  EXPECT_FALSE(placer.place_near(210, 50, 30, 14, LabelKind::agent, 3, box));
+  EXPECT_EQ(placer.placed().size(), 3u);
+}
+
 // A crowd of 400 labels among 400 discs, some far off screen and one huge box: the placer (which
 // looks only at what is near a box) keeps a label where it is wanted exactly when that spot
 // covers no label placed before and no disc, and never overlaps an earlier label.

@@ -119,26 +119,40 @@ bool LabelPlacer::free(const LabelBox& box) const {
   });
 }
 
-LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKind kind, int near_moves) {
+LabelBox LabelPlacer::clamped(float x, float y, float width, float height, LabelKind kind) const {
   if (bounded_) {  // inside the viewport where it fits: cut at its edge, a label cannot be read
     x = std::clamp(x, bounds_.x0, std::max(bounds_.x0, bounds_.x1 - width));
     y = std::clamp(y, bounds_.y0, std::max(bounds_.y0, bounds_.y1 - height));
   }
-  const LabelBox wanted{x, y, x + width, y + height, kind};
-  const float step = height + 1.0f;  // one pixel of gap, so two boxes never share an edge
+  return {x, y, x + width, y + height, kind};
+}
+
+// The nearest free row within `near_moves` rows, below first, then above: a label stays by
+// what it names.
+bool LabelPlacer::find_near(const LabelBox& wanted, int near_moves, LabelBox& box) const {
+  const float step = wanted.y1 - wanted.y0 + 1.0f;  // one pixel of gap, so two boxes never share an edge
   auto good = [this](const LabelBox& b) { return inside(b) && free(b); };
-  // The nearest free row, below first, then above: a label stays by what it names.
-  LabelBox box = wanted;
-  bool found = good(box);
-  for (int move = 1; move <= near_moves && !found; ++move) {
+  box = wanted;
+  if (good(box)) return true;
+  for (int move = 1; move <= near_moves; ++move)
     for (const float dy : {move * step, -move * step}) {
       box = shifted(wanted, dy);
-      if (good(box)) {
-        found = true;
-        break;
-      }
+      if (good(box)) return true;
     }
-  }
+  return false;
+}
+
+void LabelPlacer::take(const LabelBox& box) {
+  placed_cells_.add(static_cast<int>(placed_.size()), box.x0, box.y0, box.x1, box.y1);
+  placed_.push_back(box);
+}
+
+LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKind kind, int near_moves) {
+  const LabelBox wanted = clamped(x, y, width, height, kind);
+  const float step = height + 1.0f;
+  auto good = [this](const LabelBox& b) { return inside(b) && free(b); };
+  LabelBox box;
+  bool found = find_near(wanted, near_moves, box);
   // A crowd: the nearest row inside the bounds that covers nothing, below then above, else the
   // first row below that covers no label (only other labels are a hard limit: each move passes
   // at least one of them, so it ends).
@@ -157,9 +171,15 @@ LabelBox LabelPlacer::place(float x, float y, float width, float height, LabelKi
     box = shifted(wanted, (near_moves + 1) * step);
     while (!free_of_placed(box)) box = shifted(box, step);
   }
-  placed_cells_.add(static_cast<int>(placed_.size()), box.x0, box.y0, box.x1, box.y1);
-  placed_.push_back(box);
+  take(box);
   return box;
+}
+
+bool LabelPlacer::place_near(float x, float y, float width, float height, LabelKind kind, int near_moves,
+                             LabelBox& placed) {
+  if (!find_near(clamped(x, y, width, height, kind), near_moves, placed)) return false;
+  take(placed);
+  return true;
 }
 
 }  // namespace sfgm::studio

@@ -82,9 +82,16 @@ class LabelPlacer {
   // row within `near_moves` rows, below before above, else to the first free row below those.
   // It never overlaps a box placed before it; it covers nothing avoided unless every row does.
   LabelBox place(float x, float y, float width, float height, LabelKind kind = LabelKind::agent, int near_moves = 8);
+  // As place(), for a label that is worth showing only beside what it names (a crowd's names
+  // with "name every agent"): kept and taken if a free row within `near_moves` rows of the one
+  // wanted, inside the bounds, covers nothing; else nothing is placed and it returns false.
+  bool place_near(float x, float y, float width, float height, LabelKind kind, int near_moves, LabelBox& placed);
   const std::vector<LabelBox>& placed() const { return placed_; }
 
  private:
+  LabelBox clamped(float x, float y, float width, float height, LabelKind kind) const;
+  bool find_near(const LabelBox& wanted, int near_moves, LabelBox& box) const;
+  void take(const LabelBox& box);
   bool free(const LabelBox& box) const;
   bool inside(const LabelBox& box) const;
   bool free_of_placed(const LabelBox& box) const;
