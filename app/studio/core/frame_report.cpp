@@ -134,6 +134,11 @@ void add_drawn(const FrameReport& r, json& out) {
   out["help_rows"] = help;
   out["plots"] = plots;
   out["compare_best"] = best;
+  json headers = json::array();
+  for (const FrameReport::HeaderDrawn& h : r.compare_headers)
+    headers.push_back(
+        {{"name", h.name}, {"text_w", h.text_w}, {"cell_w", h.cell_w}, {"height", h.height}, {"line_h", h.line_h}});
+  out["compare_headers"] = headers;
   out["hovered"] = r.hovered;
   out["menu_open"] = r.menu_open;
   out["status_line"] = r.status_line;
@@ -143,7 +148,10 @@ void add_drawn(const FrameReport& r, json& out) {
   out["compact_open"] = r.compact_open;
   out["title"] = r.title;
   json exporting = r.export_job;
-  if (exporting.is_object()) exporting["cancel_px"] = r.export_cancel_px;
+  if (exporting.is_object()) {
+    exporting["cancel_px"] = r.export_cancel_px;
+    exporting["box_px"] = r.export_box_px;
+  }
   out["export"] = exporting;
 }
 
@@ -191,6 +199,9 @@ void add_studio(const FrameReport& r, json& out) {
   out["simulation_panel"] = r.simulation_panel;
   out["compact_panels"] = r.compact_panels;
   out["drag"] = r.drag;
+  out["pinned"] = r.pinned;
+  out["ruler"] = r.ruler;
+  out["jump"] = r.jump;
   out["perturbed_steps"] = r.perturbed_steps;
   out["notice"] = r.notice;
   out["follow_robot"] = r.follow_robot;
