@@ -1,16 +1,22 @@
 #pragma once
-// A fixed set of threads that runs fn(i) for i in [0, n) again and again (one call per
-// VectorEnv step) without starting threads each time. The caller's thread takes part. Thread t
-// of T runs the items i with i % T == t, always the same ones: no item is handed out at run
-// time, and since each i writes its own slots, which thread runs it changes no result.
+// A fixed set of threads that runs fn(i) for i in [0, n) again and again (one batch per
+// VectorEnv step) without starting threads each time. The caller's thread takes part.
+//
+// Items are claimed one at a time from a shared counter, not dealt out in advance: a thread
+// that is late (asleep, or descheduled on a loaded machine) leaves its share to the others
+// instead of holding the whole batch up, and a long item (an episode that ends and is reset)
+// does not leave the other threads idle. Each i writes only its own slots, so which thread
+// ran it changes no result.
+//
+// A batch is started (start) and then finished (finish) by the caller: between the two the
+// other threads already work while the caller does its own serial part of the step (making
+// the step's numpy arrays, with the GIL held); finish then claims what is left and waits.
 //
 // A VectorEnv step is short (a few decisions, some 20 us each), and between two steps the
-// caller spends a few microseconds in Python. Blocking on a condition variable at each step
-// costs a wake-up of a sleeping thread (tens of microseconds on a virtual machine, more than the
-// step's work), so each side first waits by spinning, up to kSpin, and only then sleeps. Not
-// where spinning does not pay: the budget shrinks when waits outlast it (batch_pool.cpp), and
-// is zero while the threads do not get whole cores (a loaded machine, where a spinning thread
-// takes the core the thread it waits for needs).
+// caller spends a few microseconds in Python. A wake-up of a sleeping thread costs tens of
+// microseconds on a virtual machine, so each waiting side first spins, up to a budget, and only
+// then sleeps. The budget adapts (batch_pool.cpp): it shrinks when waits outlast it, as on a
+// loaded machine, where a spinning thread takes the core the thread it waits for needs.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -18,7 +24,6 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
-#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -32,40 +37,47 @@ class BatchPool {
   BatchPool& operator=(const BatchPool&) = delete;
   ~BatchPool();
 
-  // Returns when every fn(i) has run; rethrows the exception of the lowest thread that threw.
+  // Starts the batch fn(0) .. fn(n - 1) on the other threads; fn must live until finish().
+  // At most one batch at a time.
+  void start(std::size_t n, const std::function<void(std::size_t)>& fn);
+  // Runs the items no thread has claimed yet, waits for the others, and rethrows the exception
+  // of the lowest item that threw.
+  void finish();
+  // start + finish.
   void run(std::size_t n, const std::function<void(std::size_t)>& fn);
-  int threads() const { return static_cast<int>(count_); }
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
   // The longest a waiting side spins before it sleeps.
   static constexpr std::chrono::microseconds kSpin{100};
-  // The shortest spin while the threads get whole cores.
-  static constexpr std::chrono::microseconds kMinSpin{8};
+  // The shortest spin budget: a budget cut down by a few long waits (a learner busy between
+  // steps) grows back once waits are short again.
+  static constexpr std::chrono::microseconds kMinSpin{4};
 
  private:
-  // One worker's state, on its own cache line: the caller polls `done` while others write theirs.
-  struct alignas(64) Slot {
-    std::atomic<std::uint64_t> done{0};  // the last generation this worker finished
-    std::exception_ptr error;            // what its items threw in that generation
-  };
-  void work_loop(std::size_t t);
-  void run_items(std::size_t t, std::exception_ptr& error);
-  int spin_budget(int budget_us) const;
-  bool all_done(std::uint64_t generation) const;
+  // The batch's claim word: generation (high 32 bits) and next unclaimed item (low 32 bits),
+  // so that a claim of a past batch's item fails instead of taking one of the present batch.
+  static std::uint64_t word(std::uint64_t generation, std::uint64_t next) { return generation << 32 | next; }
+  void work_loop();
+  // Claims and runs items of `generation` until none is left.
+  void run_claimed(std::uint64_t generation);
+  void record_error(std::size_t i);
 
-  const std::size_t count_;  // threads, the caller's included
   std::vector<std::thread> workers_;
-  std::unique_ptr<Slot[]> slots_;  // one per worker thread (the caller is thread 0)
-  // Written by the caller before it publishes a generation, read by the workers after.
-  const std::function<void(std::size_t)>* fn_ = nullptr;
-  std::size_t n_ = 0;
-  alignas(64) std::atomic<std::uint64_t> generation_{0};
-  std::atomic<bool> stopping_{false};
+  // Written by the caller before it publishes a batch (in claim_), read by the workers after.
+  std::atomic<const std::function<void(std::size_t)>*> fn_{nullptr};
+  std::atomic<std::size_t> n_{0};
+  alignas(64) std::atomic<std::uint64_t> claim_{0};
+  alignas(64) std::atomic<std::size_t> remaining_{0};  // items of the batch not finished yet
+  alignas(64) std::atomic<bool> stopping_{false};
   std::atomic<int> sleeping_workers_{0};
   std::atomic<bool> caller_sleeping_{false};
-  std::atomic<bool> crowded_{false};  // the last step's threads got less than 80 % of a core
+  bool started_ = false;
   int caller_spin_us_ = static_cast<int>(kSpin.count());
   std::mutex mutex_;
   std::condition_variable wake_, done_;
+  // The lowest item that threw in the batch, and what (under mutex_).
+  std::size_t error_item_ = 0;
+  std::exception_ptr error_;
 };
 
 }  // namespace sfgm::py

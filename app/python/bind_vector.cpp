@@ -1,7 +1,9 @@
 // _VectorEpisodes: VectorEpisodes with batched numpy arrays; sfgm.VectorEnv (sfgm/vector.py)
-// is the class around it. The arrays are made with the GIL held, then filled by the C++ threads
-// without it.
+// is the class around it. The C++ threads step the episodes without the GIL into buffers of
+// their own; the step's numpy arrays are made meanwhile and filled from them at the end.
 #include <pybind11/stl.h>
+
+#include <cstring>
 
 #include "app/python/arrays.hpp"
 #include "app/python/bindings.hpp"
@@ -20,44 +22,49 @@ class PyVector {
         arrays_(episodes_.fields(), rows()) {}
 
   pyb::dict reset(std::optional<std::uint64_t> seed) {
-    const ObsArrays obs = arrays_.make();
     {
       pyb::gil_scoped_release release;
-      episodes_.reset(seed, obs.buffers);
+      episodes_.reset(seed);
     }
+    const ObsArrays obs = arrays_.make();
+    copy_rows(episodes_.results().obs, obs);
     return obs.dict;
   }
 
+  // The other threads step their episodes while this one makes the step's numpy arrays (with
+  // the GIL); the results are then copied in (a few kilobytes).
   pyb::tuple step(const pyb::object& actions) {
     const std::vector<int> levels = levels_from(actions, rows());
-    const ObsArrays obs = arrays_.make();
-    const ObsArrays final_obs = arrays_.make();
-    const auto n = static_cast<pyb::ssize_t>(rows());
-    const pyb::array reward = new_vector(types_.float64, n), terminated = new_vector(types_.boolean, n),
-                     truncated = new_vector(types_.boolean, n), ended = new_vector(types_.boolean, n),
-                     status = new_vector(types_.int32, n), final_hash = new_vector(types_.uint64, n),
-                     final_seed = new_vector(types_.uint64, n);
-    const auto data = [](const pyb::array& a) { return pyb::detail::array_proxy(a.ptr())->data; };
-    BatchBuffers out{obs.buffers,
-                     final_obs.buffers,
-                     reinterpret_cast<double*>(data(reward)),
-                     reinterpret_cast<bool*>(data(terminated)),
-                     reinterpret_cast<bool*>(data(truncated)),
-                     reinterpret_cast<bool*>(data(ended)),
-                     reinterpret_cast<std::int32_t*>(data(status)),
-                     reinterpret_cast<std::uint64_t*>(data(final_hash)),
-                     reinterpret_cast<std::uint64_t*>(data(final_seed))};
+    episodes_.start_step(levels.data());
+    std::optional<Outputs> out;
+    try {
+      out.emplace(*this);
+    } catch (...) {
+      pyb::gil_scoped_release release;
+      episodes_.finish_step();
+      throw;
+    }
     {
       pyb::gil_scoped_release release;
-      episodes_.step(levels.data(), out);
+      episodes_.finish_step();
     }
+    const BatchResults& r = episodes_.results();
+    copy_rows(r.obs, out->obs);
+    copy_rows(r.final_obs, out->final_obs);
+    copy(r.reward, out->reward);
+    copy(r.terminated, out->terminated);
+    copy(r.truncated, out->truncated);
+    copy(r.ended, out->ended);
+    copy(r.status, out->status);
+    copy(r.final_hash, out->final_hash);
+    copy(r.final_seed, out->final_seed);
     pyb::dict info;
-    info[keys_.final_observation] = final_obs.dict;
-    info[keys_.final_mask] = ended;
-    info[keys_.status] = status;
-    info[keys_.trajectory_hash] = final_hash;
-    info[keys_.seed] = final_seed;
-    return pyb::make_tuple(obs.dict, reward, terminated, truncated, info);
+    info[keys_.final_observation] = out->final_obs.dict;
+    info[keys_.final_mask] = out->ended;
+    info[keys_.status] = out->status;
+    info[keys_.trajectory_hash] = out->final_hash;
+    info[keys_.seed] = out->final_seed;
+    return pyb::make_tuple(out->obs.dict, out->reward, out->terminated, out->truncated, info);
   }
 
   int size() const { return episodes_.size(); }
@@ -70,6 +77,30 @@ class PyVector {
     return out;
   }
   std::size_t rows() const { return static_cast<std::size_t>(episodes_.size()); }
+  // One step's fresh numpy arrays (a learner may keep the last ones).
+  struct Outputs {
+    explicit Outputs(const PyVector& v)
+        : obs(v.arrays_.make()),
+          final_obs(v.arrays_.make()),
+          reward(new_vector(v.types_.float64, v.n())),
+          terminated(new_vector(v.types_.boolean, v.n())),
+          truncated(new_vector(v.types_.boolean, v.n())),
+          ended(new_vector(v.types_.boolean, v.n())),
+          status(new_vector(v.types_.int32, v.n())),
+          final_hash(new_vector(v.types_.uint64, v.n())),
+          final_seed(new_vector(v.types_.uint64, v.n())) {}
+    ObsArrays obs, final_obs;
+    pyb::array reward, terminated, truncated, ended, status, final_hash, final_seed;
+  };
+  pyb::ssize_t n() const { return static_cast<pyb::ssize_t>(rows()); }
+  static void* data(const pyb::array& a) { return pyb::detail::array_proxy(a.ptr())->data; }
+  template <class T>
+  static void copy(const std::vector<T>& from, const pyb::array& to) {
+    std::memcpy(data(to), from.data(), from.size() * sizeof(T));
+  }
+  void copy_rows(const std::vector<std::vector<unsigned char>>& from, const ObsArrays& to) const {
+    for (std::size_t f = 0; f < from.size(); ++f) std::memcpy(to.buffers.fields[f], from[f].data(), from[f].size());
+  }
   VectorEpisodes episodes_;
   ObsArrayMaker arrays_;
   // Made once: each step makes seven arrays of these and an info dict of these keys.
