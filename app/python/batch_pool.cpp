@@ -1,5 +1,7 @@
 #include "app/python/batch_pool.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <utility>
 
@@ -35,6 +37,12 @@ bool spin_until(const Ready& ready, int& budget_us) {
 
 constexpr std::uint64_t kIndexMask = 0xffffffffULL;
 
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 BatchPool::BatchPool(int threads) {
@@ -58,7 +66,19 @@ void BatchPool::record_error(std::size_t i) {
   }
 }
 
+std::optional<bool> BatchPool::crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us) {
+  const double wall_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall).count();
+  // Judged on 30 us of work or more: the CPU clock's resolution and the reading's own cost.
+  if (wall_us < 30.0) return std::nullopt;
+  return thread_cpu_us() - cpu_us < kCrowdedShare * wall_us;
+}
+
 void BatchPool::run_claimed(std::uint64_t generation) {
+  // The CPU clock costs a system call (some microseconds on a virtual machine): sampled only.
+  const bool sample = generation % kSampleEvery == 0;
+  const auto wall = sample ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const double cpu_us = sample ? thread_cpu_us() : 0.0;
+  bool worked = false;
   for (;;) {
     std::uint64_t w = claim_.load();
     if (w >> 32 != generation) return;
@@ -66,6 +86,7 @@ void BatchPool::run_claimed(std::uint64_t generation) {
     // n_ may already be a later batch's here, but then claim_ has moved on and the claim fails.
     if (i >= n_.load()) return;
     if (!claim_.compare_exchange_weak(w, w + 1)) continue;
+    worked = true;
     // Claimed: the caller cannot start another batch before this item is finished.
     try {
       (*fn_.load())(static_cast<std::size_t>(i));
@@ -77,6 +98,7 @@ void BatchPool::run_claimed(std::uint64_t generation) {
       done_.notify_one();
     }
   }
+  if (sample && worked && crowded_since(wall, cpu_us).value_or(false)) crowded_.store(true);
 }
 
 void BatchPool::work_loop() {
@@ -102,20 +124,45 @@ void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn)
   error_ = nullptr;
   fn_.store(&fn);
   n_.store(n);
+  started_ = true;
+  if (solo_) return;
   remaining_.store(n);
   const std::uint64_t generation = ((claim_.load() >> 32) + 1) & kIndexMask;
+  if (generation % kSampleEvery == 0) crowded_.store(false);
   claim_.store(word(generation, 0));
-  started_ = true;
   if (sleeping_workers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     wake_.notify_all();
   }
 }
 
+void BatchPool::run_solo() {
+  const bool probe = ++solo_batches_ % kProbeEvery == 0;
+  const auto wall = std::chrono::steady_clock::now();
+  const double cpu_us = probe ? thread_cpu_us() : 0.0;
+  const std::size_t n = n_.load();
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      (*fn_.load())(i);
+    } catch (...) {
+      if (!error_) error_ = std::current_exception();
+    }
+  }
+  // Nearly a whole core for the caller alone: there may be room for the others again.
+  if (probe && !crowded_since(wall, cpu_us).value_or(true)) solo_ = false;
+}
+
 void BatchPool::finish() {
   if (!started_) return;
   started_ = false;
-  run_claimed(claim_.load() >> 32);
+  if (solo_) {
+    run_solo();
+    fn_.store(nullptr);
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return;
+  }
+  const std::uint64_t generation = claim_.load() >> 32;
+  run_claimed(generation);
   const auto finished = [&] { return remaining_.load() == 0; };
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -124,6 +171,10 @@ void BatchPool::finish() {
     caller_sleeping_ = false;
   }
   fn_.store(nullptr);
+  if (!workers_.empty() && generation % kSampleEvery == 0 && crowded_.load()) {
+    solo_ = true;
+    solo_batches_ = 0;
+  }
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 

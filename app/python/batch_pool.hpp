@@ -15,8 +15,15 @@
 // A VectorEnv step is short (a few decisions, some 20 us each), and between two steps the
 // caller spends a few microseconds in Python. A wake-up of a sleeping thread costs tens of
 // microseconds on a virtual machine, so each waiting side first spins, up to a budget, and only
-// then sleeps. The budget adapts (batch_pool.cpp): it shrinks when waits outlast it, as on a
-// loaded machine, where a spinning thread takes the core the thread it waits for needs.
+// then sleeps. The budget adapts (batch_pool.cpp): it shrinks when waits outlast it.
+//
+// Threads help only when they get cores. On a loaded machine they may not: with Linux's
+// autogroup scheduling a process gets its session's share of the machine however many threads
+// it runs, and its threads then take turns on that share, with a wake-up and a wait at every
+// batch. So the pool samples every kSampleEvery-th batch how much of a core each thread got
+// while it worked (its CPU time over the wall time); below kCrowdedShare, the caller runs the
+// batches alone (solo) and the others sleep, and every kProbeEvery solo batches, if the caller
+// alone got nearly a whole core, the threads are tried again.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -25,6 +32,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -52,6 +60,11 @@ class BatchPool {
   // The shortest spin budget: a budget cut down by a few long waits (a learner busy between
   // steps) grows back once waits are short again.
   static constexpr std::chrono::microseconds kMinSpin{4};
+  static constexpr std::uint64_t kSampleEvery = 16;
+  static constexpr double kCrowdedShare = 0.8;
+  static constexpr std::uint64_t kProbeEvery = 256;
+  // Whether the last batches ran on the caller's thread alone (see above).
+  bool solo() const { return solo_; }
 
  private:
   // The batch's claim word: generation (high 32 bits) and next unclaimed item (low 32 bits),
@@ -61,6 +74,10 @@ class BatchPool {
   // Claims and runs items of `generation` until none is left.
   void run_claimed(std::uint64_t generation);
   void record_error(std::size_t i);
+  void run_solo();
+  // Whether a thread that worked from (wall, cpu) until now got less than kCrowdedShare of a
+  // core; none when it worked too briefly to tell.
+  static std::optional<bool> crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us);
 
   std::vector<std::thread> workers_;
   // Written by the caller before it publishes a batch (in claim_), read by the workers after.
@@ -72,6 +89,9 @@ class BatchPool {
   std::atomic<int> sleeping_workers_{0};
   std::atomic<bool> caller_sleeping_{false};
   bool started_ = false;
+  bool solo_ = false;
+  std::uint64_t solo_batches_ = 0;    // batches run solo since the threads were last tried
+  std::atomic<bool> crowded_{false};  // a thread of the last sampled batch was crowded
   int caller_spin_us_ = static_cast<int>(kSpin.count());
   std::mutex mutex_;
   std::condition_variable wake_, done_;

@@ -69,6 +69,7 @@ class PyVector {
 
   int size() const { return episodes_.size(); }
   int threads() const { return episodes_.threads(); }
+  bool solo() const { return episodes_.solo(); }
 
  private:
   static std::vector<Scenario> load(const pyb::list& scenarios) {
@@ -124,7 +125,8 @@ void bind_vector(pyb::module_& m) {
       .def("reset", &PyVector::reset, pyb::arg("seed"))
       .def("step", &PyVector::step, pyb::arg("actions"))
       .def_property_readonly("size", &PyVector::size)
-      .def_property_readonly("threads", &PyVector::threads);
+      .def_property_readonly("threads", &PyVector::threads)
+      .def_property_readonly("solo", &PyVector::solo);
   pyb::list names;
   for (EpisodeStatus s : {EpisodeStatus::running, EpisodeStatus::success, EpisodeStatus::collision,
                           EpisodeStatus::partner_lost, EpisodeStatus::timeout})

@@ -47,6 +47,7 @@ class VectorEpisodes {
   void finish_step();
   const BatchResults& results() const { return results_; }
   int threads() const { return pool_.threads(); }
+  bool solo() const { return pool_.solo(); }
 
  private:
   void step_one(std::size_t i);
