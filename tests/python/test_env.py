@@ -192,3 +192,49 @@ def test_gymnasium_env():
     assert env.observation_space.contains(obs)
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
     assert env.observation_space.contains(obs)
+
+
+def test_vector_env_results_do_not_depend_on_threads_through_auto_resets():
+    # Random levels and 7-step episodes: rows end at different steps (collisions, time limit)
+    # and are reset in the middle of batches that the threads share out as they come.
+    rng = np.random.default_rng(11)
+    actions = [rng.integers(1, 26, size=(5, 12)) for _ in range(30)]
+    runs = {}
+    for threads in (1, 2, 3, 5):
+        venv = sfgm.VectorEnv([NARROW, scenario("test_indoor.json")], 5, seed=7, threads=threads, max_steps=7)
+        assert venv.threads == threads
+        first, _ = venv.reset()
+        runs[threads] = [first] + [venv.step(a) for a in actions]
+    ref = runs[1]
+    ended = sum(int(step[4]["_final_observation"].sum()) for step in ref[1:])
+    assert ended >= 15  # about one episode in 7 steps, in each of 5 rows
+    for threads, steps in runs.items():
+        assert all(np.array_equal(steps[0][k], ref[0][k]) for k in ref[0])
+        for (o, r, te, tr, info), (o1, r1, te1, tr1, info1) in zip(steps[1:], ref[1:]):
+            assert all(np.array_equal(o[k], o1[k]) for k in o1), threads
+            assert np.array_equal(r, r1) and np.array_equal(te, te1) and np.array_equal(tr, tr1)
+            for key in ("_final_observation", "status", "trajectory_hash", "seed"):
+                assert np.array_equal(info[key], info1[key]), (threads, key)
+            rows = info1["_final_observation"]
+            for k in o1:
+                assert np.array_equal(info["final_observation"][k][rows], info1["final_observation"][k][rows])
+
+
+def test_vector_env_returns_fresh_arrays_each_step():
+    venv = sfgm.VectorEnv(NARROW, 2, seed=1, threads=2)
+    venv.reset()
+    obs, reward, _, _, info = venv.step(np.full((2, 12), 13))
+    kept = ({k: v.copy() for k, v in obs.items()}, reward.copy(), info["status"].copy())
+    obs2, reward2, _, _, _ = venv.step(np.full((2, 12), 25))
+    assert all(obs2[k] is not obs[k] for k in obs) and reward2 is not reward
+    assert all(np.array_equal(obs[k], kept[0][k]) for k in obs)
+    assert np.array_equal(reward, kept[1]) and np.array_equal(info["status"], kept[2])
+    assert not np.array_equal(obs["robot"], obs2["robot"])
+
+
+def test_vector_env_step_before_reset_raises():
+    venv = sfgm.VectorEnv(NARROW, 2, seed=1, threads=2)
+    with pytest.raises(RuntimeError, match="before reset"):
+        venv.step(np.full((2, 12), 13))
+    venv.reset()
+    venv.step(np.full((2, 12), 13))
