@@ -73,20 +73,20 @@ std::optional<bool> BatchPool::crowded_since(std::chrono::steady_clock::time_poi
   return thread_cpu_us() - cpu_us < kCrowdedShare * wall_us;
 }
 
-void BatchPool::run_claimed(std::uint64_t generation) {
+std::size_t BatchPool::run_claimed(std::uint64_t generation) {
   // The CPU clock costs a system call (some microseconds on a virtual machine): sampled only.
   const bool sample = generation % kSampleEvery == 0;
   const auto wall = sample ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   const double cpu_us = sample ? thread_cpu_us() : 0.0;
-  bool worked = false;
+  std::size_t claimed = 0;
   for (;;) {
     std::uint64_t w = claim_.load();
-    if (w >> 32 != generation) return;
+    if (w >> 32 != generation) break;
     const std::uint64_t i = w & kIndexMask;
     // n_ may already be a later batch's here, but then claim_ has moved on and the claim fails.
-    if (i >= n_.load()) return;
+    if (i >= n_.load()) break;
     if (!claim_.compare_exchange_weak(w, w + 1)) continue;
-    worked = true;
+    ++claimed;
     // Claimed: the caller cannot start another batch before this item is finished.
     try {
       (*fn_.load())(static_cast<std::size_t>(i));
@@ -98,7 +98,8 @@ void BatchPool::run_claimed(std::uint64_t generation) {
       done_.notify_one();
     }
   }
-  if (sample && worked && crowded_since(wall, cpu_us).value_or(false)) crowded_.store(true);
+  if (sample && claimed > 0 && crowded_since(wall, cpu_us).value_or(false)) crowded_.store(true);
+  return claimed;
 }
 
 void BatchPool::work_loop() {
@@ -122,13 +123,18 @@ void BatchPool::work_loop() {
 
 void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn) {
   error_ = nullptr;
+  started_ = true;
+  if (solo_) {
+    // Apart from fn_ and n_, which a thread leaving the last batch may still read.
+    solo_fn_ = &fn;
+    solo_n_ = n;
+    return;
+  }
   fn_.store(&fn);
   n_.store(n);
-  started_ = true;
-  if (solo_) return;
   remaining_.store(n);
   const std::uint64_t generation = ((claim_.load() >> 32) + 1) & kIndexMask;
-  if (generation % kSampleEvery == 0) crowded_.store(false);
+  batch_start_ = std::chrono::steady_clock::now();
   claim_.store(word(generation, 0));
   if (sleeping_workers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -137,19 +143,47 @@ void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn)
 }
 
 void BatchPool::run_solo() {
-  const bool probe = ++solo_batches_ % kProbeEvery == 0;
+  const bool probe = ++solo_batches_ % probe_every_ == 0;
   const auto wall = std::chrono::steady_clock::now();
   const double cpu_us = probe ? thread_cpu_us() : 0.0;
-  const std::size_t n = n_.load();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < solo_n_; ++i) {
     try {
-      (*fn_.load())(i);
+      (*solo_fn_)(i);
     } catch (...) {
       if (!error_) error_ = std::current_exception();
     }
   }
   // Nearly a whole core for the caller alone: there may be room for the others again.
-  if (probe && !crowded_since(wall, cpu_us).value_or(true)) solo_ = false;
+  if (probe && !crowded_since(wall, cpu_us).value_or(true)) {
+    solo_ = false;
+    probing_ = true;
+    window_ = Window{};
+    crowded_.store(false);
+  }
+}
+
+void BatchPool::judge_window(std::size_t own_items, double own_us, double wait_us) {
+  window_.batches += 1;
+  window_.items += n_.load();
+  window_.own_items += own_items;
+  window_.batch_us += own_us + wait_us;
+  window_.wait_us += wait_us;
+  if (window_.batches < kSampleEvery) return;
+  // The caller waited for the others for half the batches' time (a thread was descheduled in
+  // the middle of an item, or there are too few items to share), or ran most items itself (the
+  // others were not running when the batches came).
+  const double own_share =
+      static_cast<double>(window_.own_items) / static_cast<double>(std::max<std::uint64_t>(window_.items, 1));
+  const bool crowded = crowded_.load() || window_.wait_us > kWaitShare * window_.batch_us ||
+                       own_share > kOwnExcess / static_cast<double>(threads());
+  if (probing_) probe_every_ = crowded ? std::min(2 * probe_every_, kMaxProbeEvery) : kProbeEvery;
+  probing_ = false;
+  window_ = Window{};
+  crowded_.store(false);
+  if (crowded) {
+    solo_ = true;
+    solo_batches_ = 0;
+  }
 }
 
 void BatchPool::finish() {
@@ -157,12 +191,12 @@ void BatchPool::finish() {
   started_ = false;
   if (solo_) {
     run_solo();
-    fn_.store(nullptr);
+    solo_fn_ = nullptr;
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     return;
   }
-  const std::uint64_t generation = claim_.load() >> 32;
-  run_claimed(generation);
+  const std::size_t own_items = run_claimed(claim_.load() >> 32);
+  const auto own_end = std::chrono::steady_clock::now();
   const auto finished = [&] { return remaining_.load() == 0; };
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -171,9 +205,9 @@ void BatchPool::finish() {
     caller_sleeping_ = false;
   }
   fn_.store(nullptr);
-  if (!workers_.empty() && generation % kSampleEvery == 0 && crowded_.load()) {
-    solo_ = true;
-    solo_batches_ = 0;
+  if (!workers_.empty()) {
+    const auto us = [](auto d) { return std::chrono::duration<double, std::micro>(d).count(); };
+    judge_window(own_items, us(own_end - batch_start_), us(std::chrono::steady_clock::now() - own_end));
   }
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }

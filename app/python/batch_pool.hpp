@@ -19,11 +19,16 @@
 //
 // Threads help only when they get cores. On a loaded machine they may not: with Linux's
 // autogroup scheduling a process gets its session's share of the machine however many threads
-// it runs, and its threads then take turns on that share, with a wake-up and a wait at every
-// batch. So the pool samples every kSampleEvery-th batch how much of a core each thread got
-// while it worked (its CPU time over the wall time); below kCrowdedShare, the caller runs the
-// batches alone (solo) and the others sleep, and every kProbeEvery solo batches, if the caller
-// alone got nearly a whole core, the threads are tried again.
+// it runs, and its threads then take turns on that share: the caller waits, at the end of a
+// batch, for a thread descheduled in the middle of an item, or runs most items itself while the
+// others are not running, and pays for waking them. So the pool judges windows of
+// kSampleEvery batches: crowded when the caller waited for the others for more than kWaitShare
+// of the batches' time, or ran more than kOwnExcess times its share of the items, or when a
+// thread got less than kCrowdedShare of a core while it worked (its CPU time over the wall
+// time, sampled once a window: the CPU clock is a system call).
+// Crowded, the caller runs the batches alone (solo) and the others sleep; every probe_every_
+// solo batches, if the caller alone got nearly a whole core, the threads are tried again for a
+// window (probe_every_ doubles, up to kMaxProbeEvery, each time the try fails).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -62,7 +67,11 @@ class BatchPool {
   static constexpr std::chrono::microseconds kMinSpin{4};
   static constexpr std::uint64_t kSampleEvery = 16;
   static constexpr double kCrowdedShare = 0.8;
+  static constexpr double kWaitShare = 0.5;
+  // Crowded too when the caller ran more than kOwnExcess times its fair share of the items.
+  static constexpr double kOwnExcess = 1.5;
   static constexpr std::uint64_t kProbeEvery = 256;
+  static constexpr std::uint64_t kMaxProbeEvery = 16 * kProbeEvery;
   // Whether the last batches ran on the caller's thread alone (see above).
   bool solo() const { return solo_; }
 
@@ -72,9 +81,12 @@ class BatchPool {
   static std::uint64_t word(std::uint64_t generation, std::uint64_t next) { return generation << 32 | next; }
   void work_loop();
   // Claims and runs items of `generation` until none is left.
-  void run_claimed(std::uint64_t generation);
+  std::size_t run_claimed(std::uint64_t generation);  // returns how many it ran
   void record_error(std::size_t i);
   void run_solo();
+  // Adds a batch (the caller's own time in it and its wait for the others) to the window, and
+  // at the window's end goes solo if it was crowded.
+  void judge_window(std::size_t own_items, double own_us, double wait_us);
   // Whether a thread that worked from (wall, cpu) until now got less than kCrowdedShare of a
   // core; none when it worked too briefly to tell.
   static std::optional<bool> crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us);
@@ -90,8 +102,18 @@ class BatchPool {
   std::atomic<bool> caller_sleeping_{false};
   bool started_ = false;
   bool solo_ = false;
-  std::uint64_t solo_batches_ = 0;    // batches run solo since the threads were last tried
-  std::atomic<bool> crowded_{false};  // a thread of the last sampled batch was crowded
+  const std::function<void(std::size_t)>* solo_fn_ = nullptr;  // the solo batch
+  std::size_t solo_n_ = 0;
+  std::uint64_t solo_batches_ = 0;  // batches run solo since the threads were last tried
+  std::uint64_t probe_every_ = kProbeEvery;
+  bool probing_ = false;              // the threads are on trial after solo batches
+  std::atomic<bool> crowded_{false};  // a thread of the window's sampled batch was crowded
+  struct Window {
+    std::uint64_t batches = 0;
+    std::uint64_t items = 0, own_items = 0;
+    double batch_us = 0.0, wait_us = 0.0;
+  } window_;
+  std::chrono::steady_clock::time_point batch_start_;
   int caller_spin_us_ = static_cast<int>(kSpin.count());
   std::mutex mutex_;
   std::condition_variable wake_, done_;
