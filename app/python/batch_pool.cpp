@@ -45,8 +45,9 @@ double thread_cpu_us() {
 
 }  // namespace
 
-BatchPool::BatchPool(int threads) {
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work_loop(); });
+BatchPool::BatchPool(int threads)
+    : lane_count_(static_cast<std::size_t>(std::max(threads, 1))), lanes_(std::make_unique<Lane[]>(lane_count_)) {
+  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work_loop(static_cast<std::size_t>(t)); });
 }
 
 BatchPool::~BatchPool() {
@@ -73,39 +74,45 @@ std::optional<bool> BatchPool::crowded_since(std::chrono::steady_clock::time_poi
   return thread_cpu_us() - cpu_us < kCrowdedShare * wall_us;
 }
 
-std::size_t BatchPool::run_claimed(std::uint64_t generation) {
+std::size_t BatchPool::run_claimed(std::uint64_t generation, std::size_t thread) {
   // The CPU clock costs a system call (some microseconds on a virtual machine): sampled only.
   const bool sample = generation % kSampleEvery == 0;
   const auto wall = sample ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   const double cpu_us = sample ? thread_cpu_us() : 0.0;
+  const std::size_t count = lane_count();
   std::size_t claimed = 0;
-  for (;;) {
-    std::uint64_t w = claim_.load();
-    if (w >> 32 != generation) break;
-    const std::uint64_t i = w & kIndexMask;
-    // n_ may already be a later batch's here, but then claim_ has moved on and the claim fails.
-    if (i >= n_.load()) break;
-    if (!claim_.compare_exchange_weak(w, w + 1)) continue;
-    ++claimed;
-    // Claimed: the caller cannot start another batch before this item is finished.
-    try {
-      (*fn_.load())(static_cast<std::size_t>(i));
-    } catch (...) {
-      record_error(static_cast<std::size_t>(i));
-    }
-    if (remaining_.fetch_sub(1) == 1 && caller_sleeping_.load()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_.notify_one();
+  // Its own lane first, then the others' (whose threads are late or slower).
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::size_t lane = (thread + l) % count;
+    std::atomic<std::uint64_t>& claim = lanes_[lane].claim;
+    for (;;) {
+      std::uint64_t w = claim.load();
+      if (w >> 32 != generation) break;
+      const std::uint64_t i = lane + (w & kIndexMask) * count;
+      // n_ may already be a later batch's here, but then the lane has moved on and the claim fails.
+      if (i >= n_.load()) break;
+      if (!claim.compare_exchange_weak(w, w + 1)) continue;
+      ++claimed;
+      // Claimed: the caller cannot start another batch before this item is finished.
+      try {
+        (*fn_.load())(static_cast<std::size_t>(i));
+      } catch (...) {
+        record_error(static_cast<std::size_t>(i));
+      }
+      if (remaining_.fetch_sub(1) == 1 && caller_sleeping_.load()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_.notify_one();
+      }
     }
   }
   if (sample && claimed > 0 && crowded_since(wall, cpu_us).value_or(false)) crowded_.store(true);
   return claimed;
 }
 
-void BatchPool::work_loop() {
+void BatchPool::work_loop(std::size_t thread) {
   std::uint64_t seen = 0;
   int spin_us = static_cast<int>(kSpin.count());
-  const auto published = [&] { return stopping_.load() || claim_.load() >> 32 != seen; };
+  const auto published = [&] { return stopping_.load() || generation_.load() != seen; };
   for (;;) {
     if (!spin_until(published, spin_us)) {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -116,8 +123,8 @@ void BatchPool::work_loop() {
       --sleeping_workers_;
     }
     if (stopping_) return;
-    seen = claim_.load() >> 32;
-    run_claimed(seen);
+    seen = generation_.load();
+    run_claimed(seen, thread);
   }
 }
 
@@ -133,9 +140,10 @@ void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn)
   fn_.store(&fn);
   n_.store(n);
   remaining_.store(n);
-  const std::uint64_t generation = ((claim_.load() >> 32) + 1) & kIndexMask;
+  const std::uint64_t generation = (generation_.load() + 1) & kIndexMask;
   batch_start_ = std::chrono::steady_clock::now();
-  claim_.store(word(generation, 0));
+  for (std::size_t l = 0; l < lane_count(); ++l) lanes_[l].claim.store(word(generation, 0));
+  generation_.store(generation);
   if (sleeping_workers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     wake_.notify_all();
@@ -195,7 +203,7 @@ void BatchPool::finish() {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     return;
   }
-  const std::size_t own_items = run_claimed(claim_.load() >> 32);
+  const std::size_t own_items = run_claimed(generation_.load(), 0);
   const auto own_end = std::chrono::steady_clock::now();
   const auto finished = [&] { return remaining_.load() == 0; };
   if (!spin_until(finished, caller_spin_us_)) {

@@ -2,11 +2,12 @@
 // A fixed set of threads that runs fn(i) for i in [0, n) again and again (one batch per
 // VectorEnv step) without starting threads each time. The caller's thread takes part.
 //
-// Items are claimed one at a time from a shared counter, not dealt out in advance: a thread
-// that is late (asleep, or descheduled on a loaded machine) leaves its share to the others
-// instead of holding the whole batch up, and a long item (an episode that ends and is reset)
-// does not leave the other threads idle. Each i writes only its own slots, so which thread
-// ran it changes no result.
+// Items are claimed one at a time, not dealt out in advance. Thread t of T first claims the
+// items of its own lane (i % T == t: the same episodes at every batch, whose state stays in its
+// core's caches), then those left in the other lanes: a thread that is late (asleep, or
+// descheduled on a loaded machine) leaves its share to the others instead of holding the whole
+// batch up, and a long item (an episode that ends and is reset) does not leave the other
+// threads idle. Each i writes only its own slots, so which thread ran it changes no result.
 //
 // A batch is started (start) and then finished (finish) by the caller: between the two the
 // other threads already work while the caller does its own serial part of the step (making
@@ -36,6 +37,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -58,7 +60,7 @@ class BatchPool {
   void finish();
   // start + finish.
   void run(std::size_t n, const std::function<void(std::size_t)>& fn);
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  int threads() const { return static_cast<int>(lane_count_); }
 
   // The longest a waiting side spins before it sleeps.
   static constexpr std::chrono::microseconds kSpin{100};
@@ -76,12 +78,18 @@ class BatchPool {
   bool solo() const { return solo_; }
 
  private:
-  // The batch's claim word: generation (high 32 bits) and next unclaimed item (low 32 bits),
-  // so that a claim of a past batch's item fails instead of taking one of the present batch.
+  // A lane's claim word: the batch's generation (high 32 bits) and the lane's next unclaimed
+  // item (low 32 bits: the k-th item of lane l is l + k x lanes), so that a claim of a past
+  // batch's item fails instead of taking one of the present batch.
   static std::uint64_t word(std::uint64_t generation, std::uint64_t next) { return generation << 32 | next; }
-  void work_loop();
-  // Claims and runs items of `generation` until none is left.
-  std::size_t run_claimed(std::uint64_t generation);  // returns how many it ran
+  struct alignas(64) Lane {
+    std::atomic<std::uint64_t> claim{0};
+  };
+  std::size_t lane_count() const { return lane_count_; }
+  void work_loop(std::size_t thread);
+  // Claims and runs items of `generation`, its own lane's first, until none is left; returns
+  // how many it ran.
+  std::size_t run_claimed(std::uint64_t generation, std::size_t thread);
   void record_error(std::size_t i);
   void run_solo();
   // Adds a batch (the caller's own time in it and its wait for the others) to the window, and
@@ -92,10 +100,12 @@ class BatchPool {
   static std::optional<bool> crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us);
 
   std::vector<std::thread> workers_;
-  // Written by the caller before it publishes a batch (in claim_), read by the workers after.
+  // Written by the caller before it publishes a batch (generation_), read by the workers after.
   std::atomic<const std::function<void(std::size_t)>*> fn_{nullptr};
   std::atomic<std::size_t> n_{0};
-  alignas(64) std::atomic<std::uint64_t> claim_{0};
+  const std::size_t lane_count_;   // the threads, the caller's included
+  std::unique_ptr<Lane[]> lanes_;  // one per thread, the caller's first
+  alignas(64) std::atomic<std::uint64_t> generation_{0};
   alignas(64) std::atomic<std::size_t> remaining_{0};  // items of the batch not finished yet
   alignas(64) std::atomic<bool> stopping_{false};
   std::atomic<int> sleeping_workers_{0};
