@@ -131,6 +131,7 @@ void BatchPool::work_loop(std::size_t thread) {
 void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn) {
   error_ = nullptr;
   started_ = true;
+  batch_start_ = std::chrono::steady_clock::now();
   if (solo_) {
     // Apart from fn_ and n_, which a thread leaving the last batch may still read.
     solo_fn_ = &fn;
@@ -141,7 +142,6 @@ void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn)
   n_.store(n);
   remaining_.store(n);
   const std::uint64_t generation = (generation_.load() + 1) & kIndexMask;
-  batch_start_ = std::chrono::steady_clock::now();
   for (std::size_t l = 0; l < lane_count(); ++l) lanes_[l].claim.store(word(generation, 0));
   generation_.store(generation);
   if (sleeping_workers_.load() > 0) {
@@ -161,6 +161,10 @@ void BatchPool::run_solo() {
       if (!error_) error_ = std::current_exception();
     }
   }
+  // The solo batches' mean time (from start()), over some kSampleEvery batches.
+  const double batch_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - batch_start_).count();
+  solo_us_ = solo_us_ > 0.0 ? solo_us_ + (batch_us - solo_us_) / static_cast<double>(kSampleEvery) : batch_us;
   // Nearly a whole core for the caller alone: there may be room for the others again.
   if (probe && !crowded_since(wall, cpu_us).value_or(true)) {
     solo_ = false;
@@ -182,8 +186,11 @@ void BatchPool::judge_window(std::size_t own_items, double own_us, double wait_u
   // others were not running when the batches came).
   const double own_share =
       static_cast<double>(window_.own_items) / static_cast<double>(std::max<std::uint64_t>(window_.items, 1));
+  // On trial, the threads must also beat the solo batches: with the cores shared out per
+  // session (autogroup), threads that each run when they can may together go no faster.
+  const bool slower = probing_ && window_.batch_us > kTrialGain * solo_us_ * static_cast<double>(window_.batches);
   const bool crowded = crowded_.load() || window_.wait_us > kWaitShare * window_.batch_us ||
-                       own_share > kOwnExcess / static_cast<double>(threads());
+                       own_share > kOwnExcess / static_cast<double>(threads()) || slower;
   if (probing_) probe_every_ = crowded ? std::min(2 * probe_every_, kMaxProbeEvery) : kProbeEvery;
   probing_ = false;
   window_ = Window{};

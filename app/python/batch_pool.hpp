@@ -29,7 +29,8 @@
 // time, sampled once a window: the CPU clock is a system call).
 // Crowded, the caller runs the batches alone (solo) and the others sleep; every probe_every_
 // solo batches, if the caller alone got nearly a whole core, the threads are tried again for a
-// window (probe_every_ doubles, up to kMaxProbeEvery, each time the try fails).
+// window, which must also be faster than the solo batches were (probe_every_ doubles, up to
+// kMaxProbeEvery, each time the trial fails).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -73,6 +74,8 @@ class BatchPool {
   // Crowded too when the caller ran more than kOwnExcess times its fair share of the items.
   static constexpr double kOwnExcess = 1.5;
   static constexpr std::uint64_t kProbeEvery = 256;
+  // A trial of the threads fails unless its batches take less than kTrialGain of the solo ones.
+  static constexpr double kTrialGain = 0.85;
   static constexpr std::uint64_t kMaxProbeEvery = 16 * kProbeEvery;
   // Whether the last batches ran on the caller's thread alone (see above).
   bool solo() const { return solo_; }
@@ -116,6 +119,7 @@ class BatchPool {
   std::size_t solo_n_ = 0;
   std::uint64_t solo_batches_ = 0;  // batches run solo since the threads were last tried
   std::uint64_t probe_every_ = kProbeEvery;
+  double solo_us_ = 0.0;              // the solo batches' mean time, start() to finish()'s end
   bool probing_ = false;              // the threads are on trial after solo batches
   std::atomic<bool> crowded_{false};  // a thread of the window's sampled batch was crowded
   struct Window {

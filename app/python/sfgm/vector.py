@@ -18,6 +18,8 @@ class VectorEnv:
     info["final_observation"] (the ended episode's last observation), info["trajectory_hash"]
     and info["seed"] (0 elsewhere; the hash 0 also without recording, record=False as GuideEnv's).
     info["status"] indexes sfgm.STATUS_NAMES.
+    Threads help only when they get cores: while they do not (a loaded machine), the calling
+    thread steps the batches alone and tries the others again now and then, with the same results.
     """
 
     def __init__(self, scenarios, n, seed=0, *, threads=None, lrf="analytic", max_steps=None, record=True):
