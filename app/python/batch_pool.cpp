@@ -89,7 +89,8 @@ std::size_t BatchPool::run_claimed(std::uint64_t generation, std::size_t thread)
       std::uint64_t w = claim.load();
       if (w >> 32 != generation) break;
       const std::uint64_t i = lane + (w & kIndexMask) * count;
-      // n_ may already be a later batch's here, but then the lane has moved on and the claim fails.
+      // n_ may already be a later batch's here, but then the lane has moved on (start()) and the
+      // claim fails.
       if (i >= n_.load()) break;
       if (!claim.compare_exchange_weak(w, w + 1)) continue;
       ++claimed;
@@ -138,11 +139,14 @@ void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn)
     solo_n_ = n;
     return;
   }
+  // The lanes move on before n_ does: a thread still leaving the last batch then either sees a
+  // lane of the new batch (and stops) or the old n_ (no item left), and never claims an item
+  // of the new batch under the old one's word.
   fn_.store(&fn);
-  n_.store(n);
-  remaining_.store(n);
   const std::uint64_t generation = (generation_.load() + 1) & kIndexMask;
   for (std::size_t l = 0; l < lane_count(); ++l) lanes_[l].claim.store(word(generation, 0));
+  n_.store(n);
+  remaining_.store(n);
   generation_.store(generation);
   if (sleeping_workers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
