@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace sfgm::py {
 namespace {
@@ -15,23 +16,26 @@ void cpu_relax() {
 
 // Spins until ready(), for at most budget_us, then gives up (the caller then sleeps). The budget
 // adapts, as adaptive mutexes do: it grows by a quarter (up to kSpin) when the wait ended while
-// spinning, and falls to a quarter when it did not. No sched_yield: on a loaded machine it hands
-// the core to another process for a whole time slice, far longer than a step.
+// spinning, and falls to a quarter when it did not. The clock is read every 64 rounds only (it
+// costs a system call on some virtual machines). No sched_yield: on a loaded machine it hands the
+// core to another process for a whole time slice, far longer than a step.
 template <class Ready>
 bool spin_until(const Ready& ready, int& budget_us) {
+  budget_us = std::max(budget_us, static_cast<int>(BatchPool::kMinSpin.count()));
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(budget_us);
   for (unsigned i = 1;; ++i) {
     if (ready()) {
       budget_us = std::min(budget_us + budget_us / 4 + 1, static_cast<int>(BatchPool::kSpin.count()));
       return true;
     }
-    if (budget_us == 0) break;
     cpu_relax();
     if (i % 64 == 0 && std::chrono::steady_clock::now() > give_up) break;
   }
   budget_us /= 4;
   return false;
 }
+
+constexpr std::uint64_t kIndexMask = 0xffffffffULL;
 
 double thread_cpu_us() {
   timespec t{};
@@ -42,7 +46,7 @@ double thread_cpu_us() {
 }  // namespace
 
 BatchPool::BatchPool(int threads)
-    : count_(static_cast<std::size_t>(std::max(threads, 1))), slots_(std::make_unique<Slot[]>(count_)) {
+    : lane_count_(static_cast<std::size_t>(std::max(threads, 1))), lanes_(std::make_unique<Lane[]>(lane_count_)) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work_loop(static_cast<std::size_t>(t)); });
 }
 
@@ -55,36 +59,62 @@ BatchPool::~BatchPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-int BatchPool::spin_budget(int budget_us) const {
-  // Crowded: sleep at once. Otherwise at least kMinSpin, so that a budget cut down by a few long
-  // waits (a learner busy between steps, a collection) grows back once waits are short again.
-  return crowded_.load() ? 0 : std::max(budget_us, static_cast<int>(kMinSpin.count()));
+void BatchPool::record_error(std::size_t i) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!error_ || i < error_item_) {
+    error_ = std::current_exception();
+    error_item_ = i;
+  }
 }
 
-void BatchPool::run_items(std::size_t t, std::exception_ptr& error) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_us();
-  for (std::size_t i = t; i < n_; i += count_) {
-    try {
-      (*fn_)(i);
-    } catch (...) {
-      if (!error) error = std::current_exception();
+std::optional<bool> BatchPool::crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us) {
+  const double wall_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall).count();
+  // Judged on 30 us of work or more: the CPU clock's resolution and the reading's own cost.
+  if (wall_us < 30.0) return std::nullopt;
+  return thread_cpu_us() - cpu_us < kCrowdedShare * wall_us;
+}
+
+std::size_t BatchPool::run_claimed(std::uint64_t generation, std::size_t thread) {
+  // The CPU clock costs a system call (some microseconds on a virtual machine): sampled only.
+  const bool sample = generation % kSampleEvery == 0;
+  const auto wall = sample ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const double cpu_us = sample ? thread_cpu_us() : 0.0;
+  const std::size_t count = lane_count();
+  std::size_t claimed = 0;
+  // Its own lane first, then the others' (whose threads are late or slower).
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::size_t lane = (thread + l) % count;
+    std::atomic<std::uint64_t>& claim = lanes_[lane].claim;
+    for (;;) {
+      std::uint64_t w = claim.load();
+      if (w >> 32 != generation) break;
+      const std::uint64_t i = lane + (w & kIndexMask) * count;
+      // n_ may already be a later batch's here, but then the lane has moved on (start()) and the
+      // claim fails.
+      if (i >= n_.load()) break;
+      if (!claim.compare_exchange_weak(w, w + 1)) continue;
+      ++claimed;
+      // Claimed: the caller cannot start another batch before this item is finished.
+      try {
+        (*fn_.load())(static_cast<std::size_t>(i));
+      } catch (...) {
+        record_error(static_cast<std::size_t>(i));
+      }
+      if (remaining_.fetch_sub(1) == 1 && caller_sleeping_.load()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_.notify_one();
+      }
     }
   }
-  // A thread that got less than 80 % of a core while it worked shares its cores with other
-  // processes: spinning would take the core its partner needs. Judged on 50 us of work or more.
-  const double wall_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall_start).count();
-  if (wall_us >= 50.0) crowded_.store(thread_cpu_us() - cpu_start < 0.8 * wall_us);
+  if (sample && claimed > 0 && crowded_since(wall, cpu_us).value_or(false)) crowded_.store(true);
+  return claimed;
 }
 
-void BatchPool::work_loop(std::size_t t) {
-  Slot& slot = slots_[t];
+void BatchPool::work_loop(std::size_t thread) {
   std::uint64_t seen = 0;
   int spin_us = static_cast<int>(kSpin.count());
   const auto published = [&] { return stopping_.load() || generation_.load() != seen; };
   for (;;) {
-    spin_us = spin_budget(spin_us);
     if (!spin_until(published, spin_us)) {
       std::unique_lock<std::mutex> lock(mutex_);
       // Counted before the check, and the caller reads it after publishing: one of the two sees
@@ -95,44 +125,115 @@ void BatchPool::work_loop(std::size_t t) {
     }
     if (stopping_) return;
     seen = generation_.load();
-    slot.error = nullptr;
-    run_items(t, slot.error);
-    slot.done.store(seen);
-    if (caller_sleeping_.load()) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_.notify_one();
-    }
+    run_claimed(seen, thread);
   }
 }
 
-bool BatchPool::all_done(std::uint64_t generation) const {
-  for (std::size_t t = 1; t < count_; ++t)
-    if (slots_[t].done.load() != generation) return false;
-  return true;
-}
-
-void BatchPool::run(std::size_t n, const std::function<void(std::size_t)>& fn) {
-  fn_ = &fn;
-  n_ = n;
-  const std::uint64_t generation = generation_.load() + 1;
+void BatchPool::start(std::size_t n, const std::function<void(std::size_t)>& fn) {
+  error_ = nullptr;
+  started_ = true;
+  batch_start_ = std::chrono::steady_clock::now();
+  if (solo_) {
+    // Apart from fn_ and n_, which a thread leaving the last batch may still read.
+    solo_fn_ = &fn;
+    solo_n_ = n;
+    return;
+  }
+  // The lanes move on before n_ does: a thread still leaving the last batch then either sees a
+  // lane of the new batch (and stops) or the old n_ (no item left), and never claims an item
+  // of the new batch under the old one's word.
+  fn_.store(&fn);
+  const std::uint64_t generation = (generation_.load() + 1) & kIndexMask;
+  for (std::size_t l = 0; l < lane_count(); ++l) lanes_[l].claim.store(word(generation, 0));
+  n_.store(n);
+  remaining_.store(n);
   generation_.store(generation);
   if (sleeping_workers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     wake_.notify_all();
   }
-  std::exception_ptr error;
-  run_items(0, error);
-  const auto finished = [&] { return all_done(generation); };
-  caller_spin_us_ = spin_budget(caller_spin_us_);
+}
+
+void BatchPool::run_solo() {
+  const bool probe = ++solo_batches_ % probe_every_ == 0;
+  const auto wall = std::chrono::steady_clock::now();
+  const double cpu_us = probe ? thread_cpu_us() : 0.0;
+  for (std::size_t i = 0; i < solo_n_; ++i) {
+    try {
+      (*solo_fn_)(i);
+    } catch (...) {
+      if (!error_) error_ = std::current_exception();
+    }
+  }
+  // The solo batches' mean time (from start()), over some kSampleEvery batches.
+  const double batch_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - batch_start_).count();
+  solo_us_ = solo_us_ > 0.0 ? solo_us_ + (batch_us - solo_us_) / static_cast<double>(kSampleEvery) : batch_us;
+  // Nearly a whole core for the caller alone: there may be room for the others again.
+  if (probe && !crowded_since(wall, cpu_us).value_or(true)) {
+    solo_ = false;
+    probing_ = true;
+    window_ = Window{};
+    crowded_.store(false);
+  }
+}
+
+void BatchPool::judge_window(std::size_t own_items, double own_us, double wait_us) {
+  window_.batches += 1;
+  window_.items += n_.load();
+  window_.own_items += own_items;
+  window_.batch_us += own_us + wait_us;
+  window_.wait_us += wait_us;
+  if (window_.batches < kSampleEvery) return;
+  // The caller waited for the others for half the batches' time (a thread was descheduled in
+  // the middle of an item, or there are too few items to share), or ran most items itself (the
+  // others were not running when the batches came).
+  const double own_share =
+      static_cast<double>(window_.own_items) / static_cast<double>(std::max<std::uint64_t>(window_.items, 1));
+  // On trial, the threads must also beat the solo batches: with the cores shared out per
+  // session (autogroup), threads that each run when they can may together go no faster.
+  const bool slower = probing_ && window_.batch_us > kTrialGain * solo_us_ * static_cast<double>(window_.batches);
+  const bool crowded = crowded_.load() || window_.wait_us > kWaitShare * window_.batch_us ||
+                       own_share > kOwnExcess / static_cast<double>(threads()) || slower;
+  if (probing_) probe_every_ = crowded ? std::min(2 * probe_every_, kMaxProbeEvery) : kProbeEvery;
+  probing_ = false;
+  window_ = Window{};
+  crowded_.store(false);
+  if (crowded) {
+    solo_ = true;
+    solo_batches_ = 0;
+  }
+}
+
+void BatchPool::finish() {
+  if (!started_) return;
+  started_ = false;
+  if (solo_) {
+    run_solo();
+    solo_fn_ = nullptr;
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return;
+  }
+  const std::size_t own_items = run_claimed(generation_.load(), 0);
+  const auto own_end = std::chrono::steady_clock::now();
+  const auto finished = [&] { return remaining_.load() == 0; };
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
     caller_sleeping_ = true;
     done_.wait(lock, finished);
     caller_sleeping_ = false;
   }
-  fn_ = nullptr;
-  for (std::size_t t = 1; !error && t < count_; ++t) error = slots_[t].error;
-  if (error) std::rethrow_exception(error);
+  fn_.store(nullptr);
+  if (!workers_.empty()) {
+    const auto us = [](auto d) { return std::chrono::duration<double, std::micro>(d).count(); };
+    judge_window(own_items, us(own_end - batch_start_), us(std::chrono::steady_clock::now() - own_end));
+  }
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+}
+
+void BatchPool::run(std::size_t n, const std::function<void(std::size_t)>& fn) {
+  start(n, fn);
+  finish();
 }
 
 }  // namespace sfgm::py
