@@ -12,17 +12,18 @@ namespace {
 
 SocialAgent social_agent(const AgentState& s) { return {s.position, s.velocity, s.radius_m}; }
 
-// The gap headway_factor (social_terms.hpp) measures to `other`, or +infinity if he is not on
-// self's walking line; without a branch: in a crowd, who stands on whose line is unpredictable,
-// and a mispredicted branch costs more than the root. The factor rises with the gap, so the
-// smallest of the crowd's factors is the factor of the smallest gap: one division and clamp
-// per person instead of one per neighbour, the same bits.
-double headway_gap(const SocialAgent& self, const Vec2& heading, const SocialAgent& other, const PedestrianModel& m) {
-  const Vec2 offset = other.position - self.position;
+// The gap headway_factor (social_terms.hpp) measures to the other at `r` = self - other, or
+// +infinity if he is not on self's walking line; without a branch: in a crowd, who stands on
+// whose line is unpredictable, and a mispredicted branch costs more than the root. The factor
+// rises with the gap, so the smallest of the crowd's factors is the factor of the smallest
+// gap: one division and clamp per person instead of one per neighbour, the same bits. The
+// distance is the repulsion's when it has one (the root of the same square: -r's square is
+// r's, either way round).
+double headway_gap(const Vec2& r, double r_ij, double distance_m, const Vec2& heading, const PedestrianModel& m) {
+  const Vec2 offset = -r;  // self -> other, exactly other - self
   const double along = offset.dot(heading);
-  const double r_ij = self.radius_m + other.radius_m;
   const double lateral = std::abs(heading.x() * offset.y() - heading.y() * offset.x());
-  const double gap_m = offset.norm() - r_ij;
+  const double gap_m = (distance_m >= 0.0 ? distance_m : std::sqrt(offset.squaredNorm())) - r_ij;
   const unsigned off = as_bit(along <= 0.0) | as_bit(lateral >= r_ij + m.headway_lane_margin_m);
   return off != 0 ? std::numeric_limits<double>::infinity() : gap_m;
 }
@@ -30,7 +31,7 @@ double headway_gap(const SocialAgent& self, const Vec2& heading, const SocialAge
 }  // namespace
 
 template <bool kTerms>
-Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms>& pairs, PersonForces& t) const {
+Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, SumBuffers& buffers, PersonForces& t) const {
   const PersonSpec& spec = people_[i];
   const PersonState& s = states_[i];
   const SocialAgent& self = now.people[i];
@@ -48,26 +49,49 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   }
   // The anisotropy looks along the walking direction (the desired one while walking).
   const Vec2 heading = v0 > 1e-6 ? e : unit_or_zero(self.velocity);
+  const double lambda = model_.person_anisotropy;
+  const double clearance_m = model_.person_passing_clearance_m;
+
+  // One pass over the others within reach, in index order, those before i and those after in
+  // two loops (no branch on j == i or on which side j is); the others add exactly nothing and
+  // have a headway factor of exactly 1 (crowd_neighbours.hpp). It gathers each neighbour's
+  // pushes, which depend on the heading only, and the smallest headway gap; the pushes are
+  // summed below, after the goal term that the headway scales, in the same order as always
+  // (the golden hashes). A pair's distance, exponential, time of closest approach and missed
+  // clearance are the same bits either way round (the same squares, products and sums):
+  // whoever of two moving people comes first leaves them for the other, in the pair's slot.
+  const CrowdNeighbours::Span<CrowdNeighbours::Lower> below = now.near.lower(i);
+  const CrowdNeighbours::Span<int> above = now.near.upper(i);
+  std::vector<Vec2>& pushes = buffers.pushes;
+  if (pushes.size() < 2 * (below.size() + above.size())) pushes.resize(2 * (below.size() + above.size()));
+  Vec2* push = pushes.data();
+  double gap_m = std::numeric_limits<double>::infinity();
+  auto pair_with = [&](std::size_t j, std::size_t slot, bool earlier) {
+    const SocialAgent& other = now.people[j];
+    const Vec2 r = self.position - other.position;  // other -> self
+    const Vec2 u = self.velocity - other.velocity;  // self relative to other
+    const double r_ij = self.radius_m + other.radius_m;
+    PairTerms pair;
+    if (earlier && now.moving[j]) {
+      pair = buffers.pairs[slot];
+    } else {
+      pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
+      pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
+      if (!earlier && now.moving[j]) buffers.pairs[slot] = pair;
+    }
+    gap_m = std::min(gap_m, headway_gap(r, r_ij, pair.repulsion.distance_m, heading, model_));
+    *push++ = repulsion_of(pair.repulsion, r, heading, lambda);
+    *push++ = anticipation_of(pair.anticipation, r, u, heading, model_);
+  };
+  for (const CrowdNeighbours::Lower& low : below)
+    pair_with(static_cast<std::size_t>(low.index), static_cast<std::size_t>(low.slot), true);
+  const auto first_slot = static_cast<std::size_t>(now.near.upper_slot(i));
+  for (std::size_t k = 0; k < above.size(); ++k) pair_with(static_cast<std::size_t>(above[k]), first_slot + k, false);
+
   double headway = 1.0;
   if (!(v0 <= 1e-9 || heading.squaredNorm() < 1e-12)) {  // else every factor is 1
-    // The others within reach, before and after i in two loops: no branch on j == i. Those
-    // out of reach have a factor of exactly 1 (crowd_neighbours.hpp).
-    if (now.near.lists_everyone()) {
-      // A small crowd (the paper's scenarios): few on anyone's line, a branch predicted well.
-      for (const CrowdNeighbours::Lower& low : now.near.lower(i))
-        headway = std::min(headway,
-                           headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(low.index)], model_));
-      for (int j : now.near.upper(i))
-        headway = std::min(headway, headway_factor(self, heading, v0, now.people[static_cast<std::size_t>(j)], model_));
-    } else {
-      double gap_m = std::numeric_limits<double>::infinity();
-      for (const CrowdNeighbours::Lower& low : now.near.lower(i))
-        gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(low.index)], model_));
-      for (int j : now.near.upper(i))
-        gap_m = std::min(gap_m, headway_gap(self, heading, now.people[static_cast<std::size_t>(j)], model_));
-      // headway_factor's expression on the smallest gap (off everyone's line: infinity, 1).
-      headway = std::min(headway, std::clamp(gap_m / (v0 * model_.headway_time_s), model_.headway_floor, 1.0));
-    }
+    // headway_factor's expression on the smallest gap (off everyone's line: infinity, 1).
+    headway = std::min(headway, std::clamp(gap_m / (v0 * model_.headway_time_s), model_.headway_floor, 1.0));
     if (spec.reacts_to_robot) {  // an impassive walker (format 3) does not slow for them
       headway = std::min(headway, headway_factor(self, heading, v0, now.partner, model_));
       headway = std::min(headway, headway_factor(self, heading, v0, now.robot, model_));
@@ -81,34 +105,10 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
     a += f;
     if constexpr (kTerms) term += f;
   };
-  const double lambda = model_.person_anisotropy;
-  const double clearance_m = model_.person_passing_clearance_m;
-  // The others within reach in index order, those before i and those after in two loops (no
-  // branch on which side j is); the others add exactly nothing. A pair's distance,
-  // exponential, time of closest approach and missed clearance are the same bits either way
-  // round (the same squares, products and sums): whoever of two moving people comes first
-  // leaves them for the other, in the pair's slot.
-  auto pair_with = [&](std::size_t j, std::size_t slot, bool earlier) {
-    const SocialAgent& other = now.people[j];
-    const Vec2 r = self.position - other.position;  // other -> self
-    const Vec2 u = self.velocity - other.velocity;  // self relative to other
-    PairTerms pair;
-    if (earlier && now.moving[j]) {
-      pair = pairs[slot];
-    } else {
-      const double r_ij = self.radius_m + other.radius_m;
-      pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
-      pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
-      if (!earlier && now.moving[j]) pairs[slot] = pair;
-    }
-    add(t.people, repulsion_of(pair.repulsion, r, heading, lambda));
-    add(t.anticipation, anticipation_of(pair.anticipation, r, u, heading, model_));
-  };
-  for (const CrowdNeighbours::Lower& low : now.near.lower(i))
-    pair_with(static_cast<std::size_t>(low.index), static_cast<std::size_t>(low.slot), true);
-  const CrowdNeighbours::Span<int> above = now.near.upper(i);
-  const auto first_slot = static_cast<std::size_t>(now.near.upper_slot(i));
-  for (std::size_t k = 0; k < above.size(); ++k) pair_with(static_cast<std::size_t>(above[k]), first_slot + k, false);
+  for (const Vec2* p = pushes.data(); p != push; p += 2) {
+    add(t.people, p[0]);
+    add(t.anticipation, p[1]);
+  }
   if (spec.reacts_to_robot) {  // an impassive walker (format 3) ignores the guided pair
     add(t.people,
         agent_repulsion(self, heading, now.partner, model_.person_strength_mps2, model_.person_range_m, lambda));
@@ -125,11 +125,10 @@ Vec2 Crowd::sum_forces(std::size_t i, const Snapshot& now, std::vector<PairTerms
   return Vec2(a.x(), a.y());
 }
 
-Vec2 Crowd::social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
-                                PersonForces* terms) const {
+Vec2 Crowd::social_acceleration(int index, const Snapshot& now, SumBuffers& buffers, PersonForces* terms) const {
   PersonForces unused;
   const std::size_t i = static_cast<std::size_t>(index);
-  return terms != nullptr ? sum_forces<true>(i, now, pairs, *terms) : sum_forces<false>(i, now, pairs, unused);
+  return terms != nullptr ? sum_forces<true>(i, now, buffers, *terms) : sum_forces<false>(i, now, buffers, unused);
 }
 
 void Crowd::take_snapshot(const World& world, Snapshot& now) const {
@@ -156,10 +155,12 @@ bool Crowd::moves_now(int index, double time_s) const {
 std::vector<PersonForces> Crowd::forces_now(const World& world) const {
   Snapshot now;
   take_snapshot(world, now);
-  std::vector<PairTerms> pairs(now.near.pair_count());
+  SumBuffers buffers;
+  buffers.pairs.resize(now.near.pair_count());
   std::vector<PersonForces> out(people_.size());
   for (int i = 0; i < static_cast<int>(people_.size()); ++i)
-    if (now.moving[static_cast<std::size_t>(i)]) social_acceleration(i, now, pairs, &out[static_cast<std::size_t>(i)]);
+    if (now.moving[static_cast<std::size_t>(i)])
+      social_acceleration(i, now, buffers, &out[static_cast<std::size_t>(i)]);
   return out;
 }
 

@@ -246,13 +246,13 @@ const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_
 
   // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
-  pairs_.resize(now_.near.pair_count());
+  buffers_.pairs.resize(now_.near.pair_count());
   resolve_face_offs(world, dt_s);
   velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
   for (int i = 0; i < count; ++i) {
     const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
     if (!now_.moving[static_cast<std::size_t>(i)]) continue;
-    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, pairs_);
+    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, buffers_);
     velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
   }
   for (int i = 0; i < count; ++i)

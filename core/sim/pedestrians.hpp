@@ -122,13 +122,19 @@ class Crowd {
     RepulsionPair repulsion;
     AnticipationPair anticipation;
   };
+  // What the sums of one snapshot share and reuse. `pairs` (now.near.pair_count() long) carries
+  // each pair's shared terms from the first of two moving people to the second; `pushes`
+  // holds one person's pushes from his neighbours (repulsion, look-ahead) until his headway,
+  // and so his goal term, is known. Kept from step to step: no step allocates.
+  struct SumBuffers {
+    std::vector<PairTerms> pairs;
+    std::vector<Vec2> pushes;
+  };
   // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
-  // `pairs` (now.near.pair_count() long) carries each pair's shared terms from the first of
-  // two moving people to the second; the callers go through the moving people in order.
-  Vec2 social_acceleration(int index, const Snapshot& now, std::vector<PairTerms>& pairs,
-                           PersonForces* terms = nullptr) const;
+  // The callers go through the moving people in order.
+  Vec2 social_acceleration(int index, const Snapshot& now, SumBuffers& buffers, PersonForces* terms = nullptr) const;
   template <bool kTerms>
-  Vec2 sum_forces(std::size_t index, const Snapshot& now, std::vector<PairTerms>& pairs, PersonForces& terms) const;
+  Vec2 sum_forces(std::size_t index, const Snapshot& now, SumBuffers& buffers, PersonForces& terms) const;
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
   Bounds area_;                          // where the neighbour grid lies
@@ -140,7 +146,7 @@ class Crowd {
   std::vector<PersonState> states_;
   std::vector<Intent> intents_;  // this step's, kept so no step allocates
   std::vector<Vec2> velocities_;
-  std::vector<PairTerms> pairs_;
+  SumBuffers buffers_;
   bool initialised_ = false;
   int give_ways_to_guide_ = 0;
 };
