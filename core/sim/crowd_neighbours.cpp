@@ -123,16 +123,18 @@ void CrowdNeighbours::fill_grid(const Bounds& area) {
   origin_x_ = area.min.x();
   origin_y_ = area.min.y();
   inverse_cell_ = 1.0 / cell_m_;
-  // A counting sort of the boxes into every cell each covers.
-  cell_begin_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
+  // A counting sort of the boxes into every cell each covers, each cell's boxes in four groups
+  // by where they start (group_of): a pair is taken in one cell only, the cell of its overlap's
+  // low corner, and which groups can meet there is known without a test (pairs_in_cell).
+  const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+  cell_begin_.assign(kGroups * cells + 1, 0);
   for (Box& b : boxes_) {
     b.column = cell_index(b.low_x, origin_x_, inverse_cell_, columns_);
     b.row = cell_index(b.low_y, origin_y_, inverse_cell_, rows_);
     b.last_column = cell_index(b.high_x, origin_x_, inverse_cell_, columns_);
     b.last_row = cell_index(b.high_y, origin_y_, inverse_cell_, rows_);
     for (int row = b.row; row <= b.last_row; ++row)
-      for (int column = b.column; column <= b.last_column; ++column)
-        ++cell_begin_[static_cast<std::size_t>(row * columns_ + column) + 1];
+      for (int column = b.column; column <= b.last_column; ++column) ++cell_begin_[group_slot(b, column, row) + 1];
   }
   for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
   entries_.resize(static_cast<std::size_t>(cell_begin_.back()));
@@ -140,33 +142,41 @@ void CrowdNeighbours::fill_grid(const Bounds& area) {
   for (const Box& b : boxes_) {
     for (int row = b.row; row <= b.last_row; ++row)
       for (int column = b.column; column <= b.last_column; ++column)
-        entries_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(row * columns_ + column)]++)] = b;
+        entries_[static_cast<std::size_t>(cursor_[group_slot(b, column, row)]++)] = b;
   }
 }
 
+std::size_t CrowdNeighbours::group_slot(const Box& b, int column, int row) const {
+  // 0: the box starts in this cell; 1: in this column, a row below; 2: in this row, a column
+  // to the left; 3: below and to the left.
+  const std::size_t group = (column == b.column ? 0u : 2u) + (row == b.row ? 0u : 1u);
+  return kGroups * static_cast<std::size_t>(row * columns_ + column) + group;
+}
+
 void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
-  const int column = static_cast<int>(cell % static_cast<std::size_t>(columns_));
-  const int row = static_cast<int>(cell / static_cast<std::size_t>(columns_));
-  const int first = cell_begin_[cell], last = cell_begin_[cell + 1];
-  // Written always, kept when it passes (no branch: in a crowd which way a test goes is
+  // The overlap of two boxes starts in the later of their low-corner cells on each axis
+  // (cell_index is monotone): here for a box starting here with any other (groups 0 with 0,
+  // 1, 2 and 3), and for a box from below with one from the left (1 with 2); any other two
+  // overlap first in a cell below or to the left of this one, where they are taken.
+  const int* begin = cell_begin_.data() + kGroups * cell;
+  const int here_end = begin[1], below_end = begin[2], left_end = begin[3], last = begin[4];
+  // Written always, kept when they overlap (no branch: in a crowd which way a test goes is
   // unpredictable, and a mispredicted branch costs more than the test). list_by_grid made
   // room for every pair of every cell.
   std::size_t found = pairs_found_;
-  for (int k = first; k < last; ++k) {
-    const Box& a = entries_[static_cast<std::size_t>(k)];
-    for (int l = k + 1; l < last; ++l) {
-      const Box& b = entries_[static_cast<std::size_t>(l)];
-      // Overlapping boxes are in every cell both cover; the pair is taken in one of them, the
-      // cell of the overlap's low corner (cell_index is monotone: that is the later of the
-      // two boxes' low-corner cells).
-      const unsigned overlap = as_bit(a.low_x <= b.high_x) & as_bit(b.low_x <= a.high_x) & as_bit(a.low_y <= b.high_y) &
-                               as_bit(b.low_y <= a.high_y) & as_bit(std::max(a.column, b.column) == column) &
-                               as_bit(std::max(a.row, b.row) == row);
-      pair_low_[found] = std::min(a.index, b.index);
-      pair_high_[found] = std::max(a.index, b.index);
-      found += overlap;
-    }
-  }
+  auto consider = [&](const Box& a, const Box& b) {
+    const unsigned overlap = as_bit(a.low_x <= b.high_x) & as_bit(b.low_x <= a.high_x) & as_bit(a.low_y <= b.high_y) &
+                             as_bit(b.low_y <= a.high_y);
+    pair_low_[found] = std::min(a.index, b.index);
+    pair_high_[found] = std::max(a.index, b.index);
+    found += overlap;
+  };
+  for (int k = begin[0]; k < here_end; ++k)
+    for (int l = k + 1; l < last; ++l)
+      consider(entries_[static_cast<std::size_t>(k)], entries_[static_cast<std::size_t>(l)]);
+  for (int k = here_end; k < below_end; ++k)
+    for (int l = below_end; l < left_end; ++l)
+      consider(entries_[static_cast<std::size_t>(k)], entries_[static_cast<std::size_t>(l)]);
   // Then the test itself on those.
   std::size_t kept = pairs_found_;
   for (std::size_t k = pairs_found_; k < found; ++k) {
@@ -224,14 +234,15 @@ void CrowdNeighbours::build(const std::vector<SocialAgent>& people, const std::v
 
 void CrowdNeighbours::list_by_grid(const Bounds& area) {
   fill_grid(area);
+  const std::size_t cells = (cell_begin_.size() - 1) / kGroups;
   std::size_t room = 0;
-  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) {
-    const auto count = static_cast<std::size_t>(cell_begin_[cell + 1] - cell_begin_[cell]);
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    const auto count = static_cast<std::size_t>(cell_begin_[kGroups * (cell + 1)] - cell_begin_[kGroups * cell]);
     room = std::max(room, count * (count - (count > 0 ? 1 : 0)) / 2);
   }
   // Kept from build to build: no allocation once they have held a crowd this large.
   pairs_found_ = 0;
-  for (std::size_t cell = 0; cell + 1 < cell_begin_.size(); ++cell) {
+  for (std::size_t cell = 0; cell < cells; ++cell) {
     if (pair_low_.size() < pairs_found_ + room) {
       pair_low_.resize(2 * (pairs_found_ + room));
       pair_high_.resize(pair_low_.size());

@@ -85,6 +85,10 @@ class CrowdNeighbours {
   void describe(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
                 const PedestrianModel& model);
   void fill_grid(const Bounds& area);
+  // Where box b goes among the boxes covering cell (column, row): cell_begin_'s index of its
+  // group there.
+  static constexpr std::size_t kGroups = 4;
+  std::size_t group_slot(const Box& b, int column, int row) const;
   // The pairs (lower, upper) of one cell's boxes that overlap there first and pass the test.
   void pairs_in_cell(std::size_t cell);
   void list_by_grid(const Bounds& area);
@@ -98,7 +102,7 @@ class CrowdNeighbours {
   double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
 
   // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes entries_ (the
-  // boxes covering each cell) cell by cell.
+  // boxes covering each cell) cell by cell, each cell's in kGroups groups.
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_m_ = 1.0, inverse_cell_ = 1.0;
   int columns_ = 1, rows_ = 1;
   std::vector<int> cell_begin_;
