@@ -44,7 +44,7 @@ void sort_small(int* v, std::size_t count) {
 
 }  // namespace
 
-bool CrowdNeighbours::may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m) {
+inline bool CrowdNeighbours::may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m) {
   // Within reach of each other: the repulsion's cut-off, the headway's and the face-off's.
   const double dx = a.x - b.x, dy = a.y - b.y;
   const double reach = (a.radius_m + b.radius_m + std::max(a.reach_m, b.reach_m)) * (1.0 + kRelativeSlack) + margin_m;
@@ -110,6 +110,14 @@ void CrowdNeighbours::describe(const std::vector<SocialAgent>& people, const std
   }
 }
 
+// Inline, as may_interact: both run for every box and pair of every step.
+inline std::size_t CrowdNeighbours::group_slot(const Box& b, int column, int row) const {
+  // 0: the box starts in this cell; 1: in this column, a row below; 2: in this row, a column
+  // to the left; 3: below and to the left.
+  const std::size_t group = (column == b.column ? 0u : 2u) + (row == b.row ? 0u : 1u);
+  return kGroups * static_cast<std::size_t>(row * columns_ + column) + group;
+}
+
 void CrowdNeighbours::fill_grid(const Bounds& area) {
   const std::size_t n = boxes_.size();
   const double width = std::max(area.max.x() - area.min.x(), 1e-3);
@@ -144,13 +152,6 @@ void CrowdNeighbours::fill_grid(const Bounds& area) {
       for (int column = b.column; column <= b.last_column; ++column)
         entries_[static_cast<std::size_t>(cursor_[group_slot(b, column, row)]++)] = b;
   }
-}
-
-std::size_t CrowdNeighbours::group_slot(const Box& b, int column, int row) const {
-  // 0: the box starts in this cell; 1: in this column, a row below; 2: in this row, a column
-  // to the left; 3: below and to the left.
-  const std::size_t group = (column == b.column ? 0u : 2u) + (row == b.row ? 0u : 1u);
-  return kGroups * static_cast<std::size_t>(row * columns_ + column) + group;
 }
 
 void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
