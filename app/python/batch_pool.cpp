@@ -185,16 +185,10 @@ void BatchPool::judge_window(std::size_t own_items, double own_us, double wait_u
   window_.batch_us += own_us + wait_us;
   window_.wait_us += wait_us;
   if (window_.batches < kSampleEvery) return;
-  // The caller waited for the others for half the batches' time (a thread was descheduled in
-  // the middle of an item, or there are too few items to share), or ran most items itself (the
-  // others were not running when the batches came).
-  const double own_share =
-      static_cast<double>(window_.own_items) / static_cast<double>(std::max<std::uint64_t>(window_.items, 1));
   // On trial, the threads must also beat the solo batches: with the cores shared out per
   // session (autogroup), threads that each run when they can may together go no faster.
   const bool slower = probing_ && window_.batch_us > kTrialGain * solo_us_ * static_cast<double>(window_.batches);
-  const bool crowded = crowded_.load() || window_.wait_us > kWaitShare * window_.batch_us ||
-                       own_share > kOwnExcess / static_cast<double>(threads()) || slower;
+  const bool crowded = crowded_.load() || slower;
   if (probing_) probe_every_ = crowded ? std::min(2 * probe_every_, kMaxProbeEvery) : kProbeEvery;
   probing_ = false;
   window_ = Window{};

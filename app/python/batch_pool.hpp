@@ -23,10 +23,10 @@
 // it runs, and its threads then take turns on that share: the caller waits, at the end of a
 // batch, for a thread descheduled in the middle of an item, or runs most items itself while the
 // others are not running, and pays for waking them. So the pool judges windows of
-// kSampleEvery batches: crowded when the caller waited for the others for more than kWaitShare
-// of the batches' time, or ran more than kOwnExcess times its share of the items, or when a
-// thread got less than kCrowdedShare of a core while it worked (its CPU time over the wall
-// time, sampled once a window: the CPU clock is a system call).
+// kSampleEvery batches: crowded when a thread got less than kCrowdedShare of a core while it
+// worked (its CPU time over the wall time, sampled once a window: the CPU clock is a system
+// call). The caller's waits and its share of the items are no test: on an idle machine they
+// vary with the items' lengths, and judged by them the pool went solo a third of the time.
 // Crowded, the caller runs the batches alone (solo) and the others sleep; every probe_every_
 // solo batches, if the caller alone got nearly a whole core, the threads are tried again for a
 // window, which must also be faster than the solo batches were (probe_every_ doubles, up to
@@ -69,10 +69,7 @@ class BatchPool {
   // steps) grows back once waits are short again.
   static constexpr std::chrono::microseconds kMinSpin{4};
   static constexpr std::uint64_t kSampleEvery = 16;
-  static constexpr double kCrowdedShare = 0.8;
-  static constexpr double kWaitShare = 0.5;
-  // Crowded too when the caller ran more than kOwnExcess times its fair share of the items.
-  static constexpr double kOwnExcess = 1.5;
+  static constexpr double kCrowdedShare = 0.5;
   static constexpr std::uint64_t kProbeEvery = 256;
   // A trial of the threads fails unless its batches take less than kTrialGain of the solo ones.
   static constexpr double kTrialGain = 0.85;
