@@ -90,6 +90,50 @@ TEST(RecordedGeneration, CliWritesScenariosBesideACopyOfTheTrackFile) {
   EXPECT_EQ(bad.exit_code, 1) << bad.out;
 }
 
+// The flow of flow_rows() as UCY splines, in pixels of 0.5 m (the homography halves them), the
+// image centre at the area's corner.
+std::string flow_splines() {
+  std::string text;
+  std::vector<std::string> splines;
+  int id = 0;
+  for (int start = 0; start < 750; start += start < 375 ? 8 : 2) {
+    ++id;
+    const double y = 1.0 + std::fmod(id * 3.7, 8.0);
+    std::string spline = "51 - Num of control points\n";
+    for (int k = 0; k <= 50; ++k)
+      spline += std::to_string(2.0 * 0.4 * k) + " " + std::to_string(2.0 * y) + " " + std::to_string(10 * (start + k)) +
+                " 0\n";
+    splines.push_back(spline);
+  }
+  text = std::to_string(splines.size()) + " - Num of splines\n";
+  for (const std::string& spline : splines) text += spline;
+  return text;
+}
+
+TEST(RecordedGeneration, UcySplinesTakeTheirHomographyAlong) {
+  const test::TempFolder folder("recorded_ucy");
+  const auto vsp = folder.write("crowd.vsp", flow_splines());
+  const std::string h_text = "0.5 0 0\n0 0.5 0\n0 0 1\n";
+  const auto h = folder.write("H.txt", h_text);
+  const auto out = folder.path() / "out";
+  const test::CliResult r =
+      test::run_sfgm("generate recorded --tracks " + vsp.string() + " --format ucy-vsp --frame-rate 25 --homography " +
+                     h.string() + " --count 2 --seed 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(read_file(out / "crowd.vsp"), flow_splines());
+  EXPECT_EQ(read_file(out / "H.txt"), h_text);
+  const Scenario s = load_scenario(out / "recorded_000.json");  // through the copies beside it
+  ASSERT_EQ(s.crowd_tracks.size(), 1u);
+  EXPECT_EQ(s.crowd_tracks[0].homography, "H.txt");
+  ASSERT_TRUE(s.crowd_tracks[0].replay);
+  EXPECT_FALSE(s.crowd_tracks[0].replay->empty());
+  // Without the homography the splines' pixels mean nothing: refused.
+  const test::CliResult missing =
+      test::run_sfgm("generate recorded --tracks " + vsp.string() +
+                     " --format ucy-vsp --frame-rate 25 --count 1 --out " + (folder.path() / "none").string());
+  EXPECT_EQ(missing.exit_code, 1) << missing.out;
+}
+
 // The section headings and table header rows of a report (what tables and measures it has).
 std::vector<std::string> report_layout(const std::string& md) {
   std::vector<std::string> layout;
