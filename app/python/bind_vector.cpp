@@ -3,6 +3,7 @@
 // their own; the step's numpy arrays are made meanwhile and filled from them at the end.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "app/python/arrays.hpp"
@@ -19,7 +20,8 @@ class PyVector {
   PyVector(const pyb::list& scenarios, int n, std::uint64_t seed, int threads, const std::string& lrf,
            std::optional<int> max_steps, bool record)
       : episodes_(load(scenarios), n, seed, threads, lrf_from(lrf), max_steps, record),
-        arrays_(episodes_.fields(), rows()) {}
+        arrays_(episodes_.fields(), rows()),
+        no_final_obs_(read_only_zeros(arrays_.make())) {}
 
   pyb::dict reset(std::optional<std::uint64_t> seed) {
     {
@@ -50,7 +52,14 @@ class PyVector {
     }
     const BatchResults& r = episodes_.results();
     copy_rows(r.obs, out->obs);
-    copy_rows(r.final_obs, out->final_obs);
+    // Final observations only in a step where an episode ended (one in some hundreds): else the
+    // same read-only zeros, no row of which the mask marks. 17 arrays fewer on most steps' path.
+    pyb::dict final_obs = no_final_obs_.dict;
+    if (std::any_of(r.ended.begin(), r.ended.end(), [](auto e) { return e != 0; })) {
+      const ObsArrays fresh = arrays_.make();
+      copy_rows(r.final_obs, fresh);
+      final_obs = fresh.dict;
+    }
     copy(r.reward, out->reward);
     copy(r.terminated, out->terminated);
     copy(r.truncated, out->truncated);
@@ -59,7 +68,7 @@ class PyVector {
     copy(r.final_hash, out->final_hash);
     copy(r.final_seed, out->final_seed);
     pyb::dict info;
-    info[keys_.final_observation] = out->final_obs.dict;
+    info[keys_.final_observation] = final_obs;
     info[keys_.final_mask] = out->ended;
     info[keys_.status] = out->status;
     info[keys_.trajectory_hash] = out->final_hash;
@@ -82,7 +91,6 @@ class PyVector {
   struct Outputs {
     explicit Outputs(const PyVector& v)
         : obs(v.arrays_.make()),
-          final_obs(v.arrays_.make()),
           reward(new_vector(v.types_.float64, v.n())),
           terminated(new_vector(v.types_.boolean, v.n())),
           truncated(new_vector(v.types_.boolean, v.n())),
@@ -90,7 +98,7 @@ class PyVector {
           status(new_vector(v.types_.int32, v.n())),
           final_hash(new_vector(v.types_.uint64, v.n())),
           final_seed(new_vector(v.types_.uint64, v.n())) {}
-    ObsArrays obs, final_obs;
+    ObsArrays obs;
     pyb::array reward, terminated, truncated, ended, status, final_hash, final_seed;
   };
   pyb::ssize_t n() const { return static_cast<pyb::ssize_t>(rows()); }
@@ -102,8 +110,16 @@ class PyVector {
   void copy_rows(const std::vector<std::vector<unsigned char>>& from, const ObsArrays& to) const {
     for (std::size_t f = 0; f < from.size(); ++f) std::memcpy(to.buffers.fields[f], from[f].data(), from[f].size());
   }
+  static ObsArrays read_only_zeros(ObsArrays a) {
+    for (std::size_t f = 0; f < a.arrays.size(); ++f) {
+      std::memset(a.buffers.fields[f], 0, static_cast<std::size_t>(a.arrays[f].nbytes()));
+      a.arrays[f].attr("setflags")(pyb::arg("write") = false);
+    }
+    return a;
+  }
   VectorEpisodes episodes_;
   ObsArrayMaker arrays_;
+  ObsArrays no_final_obs_;  // info["final_observation"] of a step where nothing ended
   // Made once: each step makes seven arrays of these and an info dict of these keys.
   struct {
     pyb::dtype float64 = pyb::dtype::of<double>(), boolean = pyb::dtype::of<bool>(),

@@ -238,3 +238,21 @@ def test_vector_env_step_before_reset_raises():
         venv.step(np.full((2, 12), 13))
     venv.reset()
     venv.step(np.full((2, 12), 13))
+
+
+def test_vector_env_final_observation_is_fresh_only_when_an_episode_ended():
+    venv = sfgm.VectorEnv(NARROW, 2, seed=1, threads=2, max_steps=3)
+    venv.reset()
+    mid = np.full((2, 12), 13)
+    _, _, _, _, first = venv.step(mid)
+    _, _, _, _, second = venv.step(mid)
+    # Nothing ended: no row marked, the same read-only zeros both times.
+    assert not first["_final_observation"].any() and not second["_final_observation"].any()
+    assert first["final_observation"] is second["final_observation"]
+    robot = first["final_observation"]["robot"]
+    assert not robot.flags.writeable and not robot.any()
+    # The third step truncates both: fresh arrays holding their last observations.
+    _, _, _, truncated, third = venv.step(mid)
+    assert truncated.all() and third["_final_observation"].all()
+    assert third["final_observation"] is not first["final_observation"]
+    assert third["final_observation"]["robot"].flags.writeable and third["final_observation"]["robot"].any()

@@ -17,6 +17,8 @@ class VectorEnv:
     first observation, and info holds, for the rows where info["_final_observation"] is True,
     info["final_observation"] (the ended episode's last observation), info["trajectory_hash"]
     and info["seed"] (0 elsewhere; the hash 0 also without recording, record=False as GuideEnv's).
+    In a step where no episode ended, info["final_observation"] is one read-only dict of zeros,
+    the same every such step (no row of it is marked).
     info["status"] indexes sfgm.STATUS_NAMES.
     Threads help only when they get cores: while they do not (a loaded machine), the calling
     thread steps the batches alone and tries the others again now and then, with the same results.
