@@ -315,7 +315,9 @@ TEST(TrajectoryIo, RecordedStructsHaveTheFieldsTheWriterKnows) {
   EXPECT_EQ(sizeof(LrfScan), 96u);
   EXPECT_EQ(sizeof(PersonForces), 5 * 16u);
   EXPECT_EQ(sizeof(Hand), 48u);
-  EXPECT_EQ(sizeof(Frame), 1040u);
+  // Frame::ahead (the situation ahead, 8 B and its padding) is derived for display and not
+  // written, like people_forces (trajectory.hpp says so).
+  EXPECT_EQ(sizeof(Frame), 1056u);
 }
 
 TEST(TrajectoryIo, RoundTripIsLosslessFieldByField) {
