@@ -178,12 +178,9 @@ void BatchPool::run_solo() {
   }
 }
 
-void BatchPool::judge_window(std::size_t own_items, double own_us, double wait_us) {
+void BatchPool::judge_window(double batch_us) {
   window_.batches += 1;
-  window_.items += n_.load();
-  window_.own_items += own_items;
-  window_.batch_us += own_us + wait_us;
-  window_.wait_us += wait_us;
+  window_.batch_us += batch_us;
   if (window_.batches < kSampleEvery) return;
   // On trial, the threads must also beat the solo batches: with the cores shared out per
   // session (autogroup), threads that each run when they can may together go no faster.
@@ -208,8 +205,7 @@ void BatchPool::finish() {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     return;
   }
-  const std::size_t own_items = run_claimed(generation_.load(), 0);
-  const auto own_end = std::chrono::steady_clock::now();
+  run_claimed(generation_.load(), 0);
   const auto finished = [&] { return remaining_.load() == 0; };
   if (!spin_until(finished, caller_spin_us_)) {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -218,10 +214,8 @@ void BatchPool::finish() {
     caller_sleeping_ = false;
   }
   fn_.store(nullptr);
-  if (!workers_.empty()) {
-    const auto us = [](auto d) { return std::chrono::duration<double, std::micro>(d).count(); };
-    judge_window(own_items, us(own_end - batch_start_), us(std::chrono::steady_clock::now() - own_end));
-  }
+  if (!workers_.empty())
+    judge_window(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - batch_start_).count());
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 

@@ -92,9 +92,9 @@ class BatchPool {
   std::size_t run_claimed(std::uint64_t generation, std::size_t thread);
   void record_error(std::size_t i);
   void run_solo();
-  // Adds a batch (the caller's own time in it and its wait for the others) to the window, and
-  // at the window's end goes solo if it was crowded.
-  void judge_window(std::size_t own_items, double own_us, double wait_us);
+  // Adds a batch's time (start() to the end of the wait for the others) to the window, and at
+  // the window's end goes solo if it was crowded.
+  void judge_window(double batch_us);
   // Whether a thread that worked from (wall, cpu) until now got less than kCrowdedShare of a
   // core; none when it worked too briefly to tell.
   static std::optional<bool> crowded_since(std::chrono::steady_clock::time_point wall, double cpu_us);
@@ -121,8 +121,7 @@ class BatchPool {
   std::atomic<bool> crowded_{false};  // a thread of the window's sampled batch was crowded
   struct Window {
     std::uint64_t batches = 0;
-    std::uint64_t items = 0, own_items = 0;
-    double batch_us = 0.0, wait_us = 0.0;
+    double batch_us = 0.0;
   } window_;
   std::chrono::steady_clock::time_point batch_start_;
   int caller_spin_us_ = static_cast<int>(kSpin.count());
