@@ -50,6 +50,7 @@ struct EvaluateOptions {
   bool by_tier = false;
   bool progress = false;                         // the progress line also when stderr is not a terminal
   bool heading_smoothness = false;               // the secondary smoothness measure (docs/LEARNING.md)
+  bool spl_test = false;                         // spl's paired t in the Holm family (docs/LEARNING.md)
   std::optional<std::uint32_t> trusted_updates;  // overrides of the policies' greedy rule
   std::optional<double> correction_margin;
   std::string command;
@@ -191,6 +192,7 @@ Contenders contenders(const EvaluateOptions& o, const EvaluationPlan& plan, cons
   std::vector<Method> tuned_methods;
   c.tuned.resize(plan.policies.size());
   c.significance.heading_smoothness = o.heading_smoothness;
+  c.significance.spl = o.spl_test;
   for (std::size_t i = 0; i < plan.policies.size(); ++i) {
     const std::string suffix = policy_suffix(plan.policies, i);
     c.methods.push_back(greedy_policy_method(plan.policies[i].learner, "ql-sfgm" + suffix));
@@ -348,6 +350,9 @@ void add_evaluate_command(CLI::App& app, EvaluationRunner runner) {
   cmd->add_flag("--heading-smoothness", o->heading_smoothness,
                 "Also test the mean filtered heading change per trial (deg; paired t, in the Holm family) and "
                 "write it to trials.csv");
+  cmd->add_flag("--spl-test", o->spl_test,
+                "Also test spl per trial (success-weighted path length; paired t, higher is better, in the Holm "
+                "family)");
   cmd->callback([o, cmd] {
     o->command = "sfgm evaluate";
     for (const std::string& s : o->scenarios) o->command += " " + s;
@@ -358,6 +363,7 @@ void add_evaluate_command(CLI::App& app, EvaluationRunner runner) {
     if (o->by_family) o->command += " --by-family";
     if (o->by_tier) o->command += " --by-tier";
     if (o->heading_smoothness) o->command += " --heading-smoothness";
+    if (o->spl_test) o->command += " --spl-test";
     if (o->trusted_updates) o->command += " --trusted-updates " + std::to_string(*o->trusted_updates);
     if (o->correction_margin) o->command += " --correction-margin " + fixed_decimals(*o->correction_margin);
     if (!o->tuned_baseline_from.empty()) o->command += " --tuned-baseline-from " + o->tuned_baseline_from;

@@ -36,13 +36,14 @@ std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& tri
     c.scenario = scenario;
     c.method = method;
     c.baseline = baseline;
-    std::vector<double> differences, heading_differences;
+    std::vector<double> differences, heading_differences, spl_differences;
     for (const auto& [trial, x] : a) {
       const auto y = b.find(trial);
       if (y == b.end()) continue;
       const int dx = x->metrics.smoothness, dy = y->second->metrics.smoothness;
       differences.push_back(static_cast<double>(dx - dy));
       heading_differences.push_back(x->metrics.heading_change_mean_deg - y->second->metrics.heading_change_mean_deg);
+      spl_differences.push_back(x->metrics.spl - y->second->metrics.spl);
       c.smoother += dx < dy;
       c.equal += dx == dy;
       c.rougher += dx > dy;
@@ -62,6 +63,10 @@ std::vector<PairedComparison> compare_paired(const std::vector<TrialResult>& tri
     c.heading_difference_mean = h.mean;
     c.heading_difference_ci95 = h.half_width;
     c.heading_difference_p = h.p_value;
+    const MeanInterval l = mean_interval(spl_differences);
+    c.spl_difference_mean = l.mean;
+    c.spl_difference_ci95 = l.half_width;
+    c.spl_difference_p = l.p_value;
     c.success_mcnemar_p = mcnemar_exact_p(c.only_method, c.only_baseline);
     out.push_back(c);
   }

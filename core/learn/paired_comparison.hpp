@@ -24,6 +24,11 @@ struct PairedComparison {
   double heading_difference_mean = 0.0;
   double heading_difference_ci95 = 0.0;
   double heading_difference_p = 1.0;
+  // spl (EpisodeMetrics::spl, 0 on a failure), method minus baseline: mean, 95 % t half-width
+  // and paired t test; higher is better.
+  double spl_difference_mean = 0.0;
+  double spl_difference_ci95 = 0.0;
+  double spl_difference_p = 1.0;
   int smoother = 0, equal = 0, rougher = 0;  // trials where method's count is <, =, > baseline's
   int both_succeed = 0, only_method = 0, only_baseline = 0, neither = 0;
   double success_mcnemar_p = 1.0;  // exact McNemar test on only_method vs only_baseline

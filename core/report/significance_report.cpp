@@ -20,11 +20,65 @@ std::string p_text(double p) {
 
 std::string verdict_text(int direction) { return direction > 0 ? "**better**" : direction < 0 ? "**worse**" : "-"; }
 
-int direction_of(bool success_better, bool success_worse, bool smooth_better, bool smooth_worse,
-                 bool heading_better = false, bool heading_worse = false) {
-  const bool better = success_better || smooth_better || heading_better;
-  const bool worse = success_worse || smooth_worse || heading_worse;
+struct Rates {  // one method on one scenario
+  double success_percent = 0.0, smoothness_mean = 0.0, heading_mean_deg = 0.0, spl_mean = 0.0;
+  bool present = false;
+};
+
+// The measures tested with a paired t beside success's McNemar test, in the tables' order:
+// sudden turns always, the heading change and spl when asked for. `sign` is +1 where a higher
+// value is better (spl), -1 where a lower one is.
+struct TMeasure {
+  const char* column;  // the table's header of its difference
+  double PairedComparison::*mean;
+  double PairedComparison::*ci95;
+  double PairedComparison::*p;
+  double Verdict::*adjusted;
+  double Rates::*rate;  // its per-method mean on a scenario, for the differences across seeds
+  int sign;
+  int decimals;
+};
+std::vector<TMeasure> t_measures(bool heading, bool spl) {
+  std::vector<TMeasure> out = {{"smoothness difference", &PairedComparison::smoothness_difference_mean,
+                                &PairedComparison::smoothness_difference_ci95,
+                                &PairedComparison::smoothness_difference_p, &Verdict::smoothness_p_adjusted,
+                                &Rates::smoothness_mean, -1, 2}};
+  if (heading)
+    out.push_back({"heading change difference (deg)", &PairedComparison::heading_difference_mean,
+                   &PairedComparison::heading_difference_ci95, &PairedComparison::heading_difference_p,
+                   &Verdict::heading_p_adjusted, &Rates::heading_mean_deg, -1, 2});
+  if (spl)
+    out.push_back({"spl difference", &PairedComparison::spl_difference_mean, &PairedComparison::spl_difference_ci95,
+                   &PairedComparison::spl_difference_p, &Verdict::spl_p_adjusted, &Rates::spl_mean, +1, 3});
+  return out;
+}
+std::vector<TMeasure> t_measures(const SignificanceConfig& config) {
+  return t_measures(config.heading_smoothness, config.spl);
+}
+
+// "success and smoothness", "success, smoothness and spl", ...
+std::string measures_text(const std::vector<TMeasure>& t) {
+  std::vector<std::string> names = {"success"};
+  for (const TMeasure& m : t) {
+    const std::string c = m.column;
+    names.push_back(c.substr(0, c.find(" difference")));
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+// +1 better in some measure and worse in none, -1 the reverse, 0 otherwise; each entry of
+// `effects` is +1 (significantly better), -1 (significantly worse) or 0.
+int direction_of(const std::vector<int>& effects) {
+  const bool better = std::find(effects.begin(), effects.end(), 1) != effects.end();
+  const bool worse = std::find(effects.begin(), effects.end(), -1) != effects.end();
   return better && !worse ? 1 : worse && !better ? -1 : 0;
+}
+int effect_of(double adjusted_p, double alpha, double signed_difference) {
+  if (!(adjusted_p < alpha)) return 0;
+  return signed_difference > 0 ? 1 : signed_difference < 0 ? -1 : 0;
 }
 
 std::vector<std::string> scenario_order(const std::vector<TrialResult>& trials) {
@@ -34,10 +88,6 @@ std::vector<std::string> scenario_order(const std::vector<TrialResult>& trials) 
   return order;
 }
 
-struct Rates {  // one method on one scenario
-  double success_percent = 0.0, smoothness_mean = 0.0, heading_mean_deg = 0.0;
-  bool present = false;
-};
 Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenario, const std::string& method) {
   Rates r;
   int n = 0;
@@ -47,12 +97,14 @@ Rates rates_of(const std::vector<TrialResult>& trials, const std::string& scenar
       r.success_percent += t.metrics.success ? 1.0 : 0.0;
       r.smoothness_mean += t.metrics.smoothness;
       r.heading_mean_deg += t.metrics.heading_change_mean_deg;
+      r.spl_mean += t.metrics.spl;
     }
   if (n == 0) return r;
   r.present = true;
   r.success_percent *= 100.0 / n;
   r.smoothness_mean /= n;
   r.heading_mean_deg /= n;
+  r.spl_mean /= n;
   return r;
 }
 
@@ -71,31 +123,27 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
   one.policies = {policy};
   const std::vector<PairedComparison> c = policy_comparisons(trials, one);
   if (c.empty()) return;
-  const bool heading = config.heading_smoothness;
-  const std::vector<Verdict> v = judge(c, config.alpha, heading);
+  const std::vector<TMeasure> t = t_measures(config);
+  const std::vector<Verdict> v = judge(c, config.alpha, config.heading_smoothness, config.spl);
   o << "\n### " << markdown_cell(policy.method) << "\n\n"
-    << "Holm-Bonferroni over m = " << (heading ? 3 : 2) * c.size() << " tests (" << c.size()
-    << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
-    << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
-    << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | smoothness difference "
-       "[95 % CI] | t p | adjusted | "
-    << (heading ? "heading change difference (deg) [95 % CI] | t p | adjusted | verdict "
-                  "|\n|---|---|---|---|---|---|---|---|---|"
-                  "---|---|---|\n"
-                : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
+    << "Holm-Bonferroni over m = " << (1 + t.size()) * c.size() << " tests (" << c.size() << " comparisons x "
+    << measures_text(t) << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
+    << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | ";
+  for (const TMeasure& m : t) o << m.column << " [95 % CI] | t p | adjusted | ";
+  o << "verdict |\n|---|---|---|---|---|";
+  for (std::size_t k = 0; k < t.size(); ++k) o << "---|---|---|";
+  o << "---|\n";
   for (std::size_t i = 0; i < c.size(); ++i) {
     const PairedComparison& p = c[i];
     o << "| " << markdown_cell(p.scenario) << " | " << baseline_label(p.baseline, policy) << " | " << p.only_method
       << " / " << p.only_baseline << " | " << p_text(p.success_mcnemar_p) << " | " << p_text(v[i].success_p_adjusted)
-      << " | " << fixed_decimals(p.smoothness_difference_mean) << " ["
-      << fixed_decimals(p.smoothness_difference_mean - p.smoothness_difference_ci95) << ", "
-      << fixed_decimals(p.smoothness_difference_mean + p.smoothness_difference_ci95) << "] | "
-      << p_text(p.smoothness_difference_p) << " | " << p_text(v[i].smoothness_p_adjusted) << " | ";
-    if (heading)
-      o << fixed_decimals(p.heading_difference_mean) << " ["
-        << fixed_decimals(p.heading_difference_mean - p.heading_difference_ci95) << ", "
-        << fixed_decimals(p.heading_difference_mean + p.heading_difference_ci95) << "] | "
-        << p_text(p.heading_difference_p) << " | " << p_text(v[i].heading_p_adjusted) << " | ";
+      << " | ";
+    for (const TMeasure& m : t) {
+      const double mean = p.*m.mean, half = p.*m.ci95;
+      o << fixed_decimals(mean, m.decimals) << " [" << fixed_decimals(mean - half, m.decimals) << ", "
+        << fixed_decimals(mean + half, m.decimals) << "] | " << p_text(p.*m.p) << " | " << p_text(v[i].*m.adjusted)
+        << " | ";
+    }
     o << verdict_text(v[i].direction) << " |\n";
   }
   // The target: better than the mid levels AND the tuned levels on a scenario, worse on none.
@@ -112,6 +160,66 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
     << " scenarios; significantly worse in " << worse << " comparisons.\n";
   if (!policy.tuned_method.empty())
     o << headroom_markdown(policy_headroom(trials, config, policy), policy, config.alpha);
+}
+
+// The seed is the unit: per seed, the policy's rate minus the baseline's on the same trials;
+// the mean over seeds, its t interval and a one-sample t test of 0, Holm over the table.
+void seed_difference_table(std::ostringstream& o, const std::vector<TrialResult>& trials,
+                           const SignificanceConfig& config, const std::vector<std::string>& scenarios) {
+  struct Row {
+    std::string scenario, baseline;
+    MeanInterval success;
+    std::vector<MeanInterval> t;  // by t_measures' order
+  };
+  const std::vector<TMeasure> t = t_measures(config);
+  std::vector<Row> rows;
+  std::vector<std::string> baselines = config.shared_baselines;
+  baselines.push_back("tuned-fixed");
+  for (const std::string& s : scenarios)
+    for (const std::string& b : baselines) {
+      std::vector<double> ds;
+      std::vector<std::vector<double>> dt(t.size());
+      for (const PolicyUnderTest& p : config.policies) {
+        const std::string against = b == "tuned-fixed" ? p.tuned_method : b;
+        const Rates q = rates_of(trials, s, p.method), x = rates_of(trials, s, against);
+        if (!q.present || !x.present) continue;
+        ds.push_back(q.success_percent - x.success_percent);
+        for (std::size_t k = 0; k < t.size(); ++k) dt[k].push_back(q.*t[k].rate - x.*t[k].rate);
+      }
+      if (ds.size() < 2) continue;
+      Row r{s, b, mean_interval(ds), {}};
+      for (const std::vector<double>& d : dt) r.t.push_back(mean_interval(d));
+      rows.push_back(r);
+    }
+  if (rows.empty()) return;
+  const std::size_t k = 1 + t.size();  // tests per comparison
+  std::vector<double> p;
+  for (const Row& r : rows) {
+    p.push_back(r.success.p_value);
+    for (const MeanInterval& m : r.t) p.push_back(m.p_value);
+  }
+  const std::vector<double> adjusted = holm_adjusted(p);
+  o << "\nDifference policy minus baseline per seed, mean over seeds [95 % t interval], one-sample t test of 0; "
+       "Holm-Bonferroni over m = "
+    << p.size() << " tests (" << rows.size() << " comparisons x " << measures_text(t)
+    << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
+    << "| scenario | against | success difference (points) | p | adjusted | ";
+  for (const TMeasure& m : t) o << m.column << " | p | adjusted | ";
+  o << "verdict |\n|---|---|---|---|---|";
+  for (std::size_t j = 0; j < t.size(); ++j) o << "---|---|---|";
+  o << "---|\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    std::vector<int> effects = {effect_of(adjusted[k * i], config.alpha, r.success.mean)};
+    o << "| " << markdown_cell(r.scenario) << " | " << markdown_cell(r.baseline) << " | " << interval_text(r.success, 1)
+      << " | " << p_text(r.success.p_value) << " | " << p_text(adjusted[k * i]) << " | ";
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      const double a = adjusted[k * i + 1 + j];
+      effects.push_back(effect_of(a, config.alpha, t[j].sign * r.t[j].mean));
+      o << interval_text(r.t[j], t[j].decimals) << " | " << p_text(r.t[j].p_value) << " | " << p_text(a) << " | ";
+    }
+    o << verdict_text(direction_of(effects)) << " |\n";
+  }
 }
 
 void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>& trials,
@@ -154,63 +262,7 @@ void across_seeds_section(std::ostringstream& o, const std::vector<TrialResult>&
     }
   }
 
-  // The seed is the unit: per seed, the policy's rate minus the baseline's on the same trials.
-  struct Row {
-    std::string scenario, baseline;
-    MeanInterval success, smoothness, heading;
-  };
-  const bool heading = config.heading_smoothness;
-  std::vector<Row> rows;
-  std::vector<std::string> baselines = config.shared_baselines;
-  baselines.push_back("tuned-fixed");
-  for (const std::string& s : scenarios)
-    for (const std::string& b : baselines) {
-      Row r{s, b, {}, {}, {}};
-      std::vector<double> ds, dm, dh;
-      for (const PolicyUnderTest& p : config.policies) {
-        const std::string against = b == "tuned-fixed" ? p.tuned_method : b;
-        const Rates q = rates_of(trials, s, p.method), x = rates_of(trials, s, against);
-        if (!q.present || !x.present) continue;
-        ds.push_back(q.success_percent - x.success_percent);
-        dm.push_back(q.smoothness_mean - x.smoothness_mean);
-        dh.push_back(q.heading_mean_deg - x.heading_mean_deg);
-      }
-      if (ds.size() < 2) continue;
-      r.success = mean_interval(ds);
-      r.smoothness = mean_interval(dm);
-      r.heading = mean_interval(dh);
-      rows.push_back(r);
-    }
-  if (rows.empty()) return;
-  const std::size_t k = heading ? 3 : 2;  // tests per comparison
-  std::vector<double> p;
-  for (const Row& r : rows) {
-    p.push_back(r.success.p_value), p.push_back(r.smoothness.p_value);
-    if (heading) p.push_back(r.heading.p_value);
-  }
-  const std::vector<double> adjusted = holm_adjusted(p);
-  o << "\nDifference policy minus baseline per seed, mean over seeds [95 % t interval], one-sample t test of 0; "
-       "Holm-Bonferroni over m = "
-    << p.size() << " tests (" << rows.size()
-    << (heading ? " comparisons x success, smoothness and heading change" : " comparisons x success and smoothness")
-    << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
-    << "| scenario | against | success difference (points) | p | adjusted | smoothness difference | p | adjusted | "
-    << (heading ? "heading change difference (deg) | p | adjusted | verdict "
-                  "|\n|---|---|---|---|---|---|---|---|---|---|---|"
-                  "---|\n"
-                : "verdict |\n|---|---|---|---|---|---|---|---|---|\n");
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    const double as = adjusted[k * i], am = adjusted[k * i + 1], ah = heading ? adjusted[k * i + 2] : 1.0;
-    const int d = direction_of(as < config.alpha && r.success.mean > 0, as < config.alpha && r.success.mean < 0,
-                               am < config.alpha && r.smoothness.mean < 0, am < config.alpha && r.smoothness.mean > 0,
-                               ah < config.alpha && r.heading.mean < 0, ah < config.alpha && r.heading.mean > 0);
-    o << "| " << markdown_cell(r.scenario) << " | " << markdown_cell(r.baseline) << " | " << interval_text(r.success, 1)
-      << " | " << p_text(r.success.p_value) << " | " << p_text(as) << " | " << interval_text(r.smoothness) << " | "
-      << p_text(r.smoothness.p_value) << " | " << p_text(am) << " | ";
-    if (heading) o << interval_text(r.heading) << " | " << p_text(r.heading.p_value) << " | " << p_text(ah) << " | ";
-    o << verdict_text(d) << " |\n";
-  }
+  seed_difference_table(o, trials, config, scenarios);
 }
 
 }  // namespace
@@ -241,25 +293,25 @@ std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>&
   return out;
 }
 
-std::vector<Verdict> judge(const std::vector<PairedComparison>& c, double alpha, bool heading_smoothness) {
-  const std::size_t k = heading_smoothness ? 3 : 2;  // tests per comparison
+std::vector<Verdict> judge(const std::vector<PairedComparison>& c, double alpha, bool heading_smoothness, bool spl) {
+  const std::vector<TMeasure> t = t_measures(heading_smoothness, spl);
+  const std::size_t k = 1 + t.size();  // tests per comparison
   std::vector<double> p;
   for (const PairedComparison& x : c) {
-    p.push_back(x.success_mcnemar_p), p.push_back(x.smoothness_difference_p);
-    if (heading_smoothness) p.push_back(x.heading_difference_p);
+    p.push_back(x.success_mcnemar_p);
+    for (const TMeasure& m : t) p.push_back(x.*m.p);
   }
   const std::vector<double> adjusted = holm_adjusted(p);
   std::vector<Verdict> out(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
     Verdict& v = out[i];
     v.success_p_adjusted = adjusted[k * i];
-    v.smoothness_p_adjusted = adjusted[k * i + 1];
-    if (heading_smoothness) v.heading_p_adjusted = adjusted[k * i + 2];
-    const bool s = v.success_p_adjusted < alpha, m = v.smoothness_p_adjusted < alpha;
-    const bool h = v.heading_p_adjusted < alpha;
-    v.direction = direction_of(s && c[i].only_method > c[i].only_baseline, s && c[i].only_method < c[i].only_baseline,
-                               m && c[i].smoothness_difference_mean < 0, m && c[i].smoothness_difference_mean > 0,
-                               h && c[i].heading_difference_mean < 0, h && c[i].heading_difference_mean > 0);
+    std::vector<int> effects = {effect_of(v.success_p_adjusted, alpha, c[i].only_method - c[i].only_baseline)};
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      v.*t[j].adjusted = adjusted[k * i + 1 + j];
+      effects.push_back(effect_of(v.*t[j].adjusted, alpha, t[j].sign * (c[i].*t[j].mean)));
+    }
+    v.direction = direction_of(effects);
   }
   return out;
 }

@@ -29,6 +29,9 @@ struct SignificanceConfig {
   // Also test the secondary smoothness measure (mean |filtered heading change| per trial, paired
   // t): 3 tests per comparison in the Holm family instead of 2 (`sfgm evaluate --heading-smoothness`).
   bool heading_smoothness = false;
+  // Also test spl per trial (paired t, higher is better): one more test per comparison in the
+  // Holm family (`sfgm evaluate --spl-test`).
+  bool spl = false;
 };
 
 // The baselines `policy` is compared with, in the report's order: the first shared baseline
@@ -40,17 +43,19 @@ std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>&
                                                  const SignificanceConfig& config);
 
 // Outcome of one comparison after the correction: +1 the policy is better (more successes
-// or fewer sudden turns at adjusted p < alpha, not worse in the other), -1 worse, 0 neither
-// (or better in one and worse in the other).
+// or fewer sudden turns, or a higher spl when tested, at adjusted p < alpha, worse in none),
+// -1 worse, 0 neither (or better in one and worse in another).
 struct Verdict {
   double success_p_adjusted = 1.0, smoothness_p_adjusted = 1.0;
   double heading_p_adjusted = 1.0;  // 1 unless the heading measure is tested
+  double spl_p_adjusted = 1.0;      // 1 unless spl is tested
   int direction = 0;
 };
-// Holm-Bonferroni over all 2 x comparisons.size() tests (success and smoothness of each), or
-// 3 x with the heading measure (then a verdict weighs all three measures alike).
+// Holm-Bonferroni over all 2 x comparisons.size() tests (success and smoothness of each), one
+// more per comparison with the heading measure and one more with spl (then a verdict weighs
+// every tested measure alike).
 std::vector<Verdict> judge(const std::vector<PairedComparison>& comparisons, double alpha,
-                           bool heading_smoothness = false);
+                           bool heading_smoothness = false, bool spl = false);
 
 std::string significance_markdown(const std::vector<TrialResult>& trials, const SignificanceConfig& config);
 
