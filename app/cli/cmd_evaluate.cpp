@@ -78,11 +78,13 @@ void check_distinct_scenarios(const std::vector<std::string>& files, const std::
   }
 }
 
-// --by-tier: tiers.md (per tier and family, each tier's headroom) and density.svg.
+// --by-tier: tiers.md (per tier and family, each tier's headroom), tier-significance.md (the
+// paired tests per tier) and density.svg.
 void write_by_tier(OutputDirectory& out, const std::vector<Scenario>& scenarios, const std::vector<TrialResult>& trials,
                    int trials_per_scenario, const SignificanceConfig& significance) {
   const std::map<std::string, ScenarioTag> tags = scenario_tags(scenarios);
   out.write("tiers.md", tiers_markdown(trials, tags, trials_per_scenario, significance));
+  out.write("tier-significance.md", tier_significance_markdown(trials, tags, trials_per_scenario, significance));
   std::map<std::string, double> density;
   for (const auto& [name, tag] : tags) density[name] = tag.density_per_m2;
   out.write("density.svg", density_svg(density_points(trials, density)));
@@ -343,8 +345,9 @@ void add_evaluate_command(CLI::App& app, EvaluationRunner runner) {
   cmd->add_flag("--by-family", o->by_family,
                 "Also write DIR/family-significance.md: the paired tests with each family's trials pooled");
   cmd->add_flag("--by-tier", o->by_tier,
-                "Also write DIR/tiers.md (results per tier and family, each tier's headroom) and DIR/density.svg "
-                "(success and spl against crowd density)");
+                "Also write DIR/tiers.md (results per tier and family, each tier's headroom), "
+                "DIR/tier-significance.md (the paired tests per tier, families pooled) and DIR/density.svg (success "
+                "and spl against crowd density)");
   cmd->add_flag("--progress", o->progress,
                 "Show the progress line (trials done, elapsed, ETA) on stderr also when it is not a terminal");
   cmd->add_flag("--heading-smoothness", o->heading_smoothness,

@@ -55,6 +55,16 @@ std::string density_line(const std::map<std::string, ScenarioTag>& tags, const s
          " people per m^2 of free floor (" + fixed_decimals(lo, 3) + "-" + fixed_decimals(hi, 3) + ")";
 }
 
+std::vector<TrialResult> trials_of_tier(const std::vector<TrialResult>& trials,
+                                        const std::map<std::string, ScenarioTag>& tags, const std::string& tier) {
+  std::vector<TrialResult> own;
+  for (const TrialResult& t : trials) {
+    const auto at = tags.find(t.scenario);
+    if (at != tags.end() && at->second.tier == tier) own.push_back(t);
+  }
+  return own;
+}
+
 }  // namespace
 
 std::string tier_label(const Scenario& scenario) { return scenario.tier.empty() ? "easy" : scenario.tier; }
@@ -94,18 +104,32 @@ std::string tiers_markdown(const std::vector<TrialResult>& trials, const std::ma
        "(exact McNemar, paired t, Holm-Bonferroni) with each family as one scenario. The figure `density.svg` shows "
        "success and spl against the crowd density.\n";
   for (const std::string& tier : tier_order(tags)) {
-    std::vector<TrialResult> own;
-    for (const TrialResult& t : trials) {
-      const auto at = tags.find(t.scenario);
-      if (at != tags.end() && at->second.tier == tier) own.push_back(t);
-    }
-    const std::vector<TrialResult> pooled = pool_by_family(own, trials_per_scenario);
+    const std::vector<TrialResult> pooled = pool_by_family(trials_of_tier(trials, tags, tier), trials_per_scenario);
     o << "\n## Tier " << markdown_cell(tier) << "\n\n" << density_line(tags, tier) << ".\n\n" << tier_table(pooled);
     for (const PolicyUnderTest& policy : significance.policies) {
       o << "\n### Headroom of the " << markdown_cell(tier) << " tier against " << markdown_cell(policy.method)
         << "'s baselines\n\nEach family's trials of this tier pooled: a 'scenario' below is a family.\n";
       o << headroom_markdown(policy_headroom(pooled, significance, policy), policy, significance.alpha);
     }
+  }
+  return o.str();
+}
+
+std::string tier_significance_markdown(const std::vector<TrialResult>& trials,
+                                       const std::map<std::string, ScenarioTag>& tags, int trials_per_scenario,
+                                       const SignificanceConfig& significance) {
+  std::ostringstream o;
+  o << "# Significance per tier and family\n\n"
+       "report.md's paired tests once per tier: the trials of that tier only, each family's trials pooled (a "
+       "'scenario' below is a family, paired across methods trial by trial as in family-significance.md), and "
+       "each tier's tests corrected as their own Holm-Bonferroni family.\n";
+  for (const std::string& tier : tier_order(tags)) {
+    const std::vector<TrialResult> pooled = pool_by_family(trials_of_tier(trials, tags, tier), trials_per_scenario);
+    std::string section = significance_markdown(pooled, significance);
+    // One level down: each tier's section sits under its own heading.
+    for (std::size_t at = section.find("\n#"); at != std::string::npos; at = section.find("\n#", at + 2))
+      section.insert(at + 1, "#");
+    o << "\n## Tier " << markdown_cell(tier) << "\n" << section;
   }
   return o.str();
 }

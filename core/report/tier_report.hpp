@@ -28,4 +28,11 @@ std::vector<std::string> tier_order(const std::map<std::string, ScenarioTag>& ta
 std::string tiers_markdown(const std::vector<TrialResult>& trials, const std::map<std::string, ScenarioTag>& tags,
                            int trials_per_scenario, const SignificanceConfig& significance);
 
+// The report's paired tests (significance_report.hpp) once per tier, each on that tier's trials
+// with each family pooled as one scenario: the per-tier, per-family verdicts a target such as
+// "better on 3 of the hard tier's 7 families" is read from, each tier its own Holm family.
+std::string tier_significance_markdown(const std::vector<TrialResult>& trials,
+                                       const std::map<std::string, ScenarioTag>& tags, int trials_per_scenario,
+                                       const SignificanceConfig& significance);
+
 }  // namespace sfgm

@@ -44,7 +44,7 @@ struct EpisodeConfig {
   // Who backs out of a passage too narrow for the robot and a person to pass: the robot waits
   // before one while somebody comes the other way through it (docs/MODEL.md, "Giving way
   // before a narrow passage"). Passages narrower than this are narrow; 0 turns the rule off.
-  double pass_width_m = 1.7;
+  double pass_width_m = kNarrowPassage_m;  // the passage-width feature's first bin (state_extras.hpp)
   bool end_on_partner_lost = true;
   bool record_frames = true;
   bool record_scans = true;

@@ -132,5 +132,39 @@ TEST(TierReport, TablesPerTierAndFamilyInTheTiersOrder) {
   EXPECT_NE(md.find("| hand made | fixed-mid | 4 | 100.0", c), std::string::npos) << md;
 }
 
+TEST(TierReport, PairedTestsPerTierEachItsOwnHolmFamily) {
+  // Two hard corridors and one easy one, 4 trials each: on the hard ones only the policy
+  // succeeds (8 discordant pairs of the pooled family: McNemar p = 2 / 2^8 = 0.0078; m = 2
+  // tests in the tier, success and smoothness: adjusted 0.0156, better); on the easy one both do.
+  Scenario a = room(4.0, 3.0), b = room(4.0, 3.0), e = room(4.0, 3.0);
+  a.name = "corridor_h001";
+  b.name = "corridor_h002";
+  a.tier = b.tier = "hard";
+  e.name = "corridor_001";
+  const std::map<std::string, ScenarioTag> tags = scenario_tags({a, b, e});
+  std::vector<TrialResult> trials;
+  for (int k = 0; k < 4; ++k)
+    for (const std::string& name : {a.name, b.name, e.name}) {
+      const bool hard = name != e.name;
+      trials.push_back(with_spl(name, "ql-sfgm", k, true, 0.9));
+      trials.push_back(with_spl(name, "fixed-mid", k, !hard, hard ? 0.0 : 0.9));
+    }
+  SignificanceConfig significance;
+  significance.policies.push_back({"ql-sfgm", "", 0});
+  significance.shared_baselines = {"fixed-mid"};
+  const std::string md = tier_significance_markdown(trials, tags, 4, significance);
+  const std::size_t easy = md.find("\n## Tier easy\n"), hard = md.find("\n## Tier hard\n");
+  ASSERT_NE(easy, std::string::npos) << md;
+  ASSERT_LT(easy, hard) << md;
+  // Each tier's report one heading level down, with its own Holm family.
+  EXPECT_NE(md.find("\n#### ql-sfgm\n", hard), std::string::npos) << md;
+  EXPECT_EQ(md.find("\n### ql-sfgm\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| corridor | fixed-mid | 8 / 0 | 0.0078 | 0.0156 |", hard), std::string::npos) << md;
+  EXPECT_NE(md.find("**better** |", hard), std::string::npos) << md;
+  const std::string easy_part = md.substr(easy, hard - easy);
+  EXPECT_NE(easy_part.find("| corridor | fixed-mid | 0 / 0 | 1.0000 | 1.0000 |"), std::string::npos) << md;
+  EXPECT_EQ(easy_part.find("**better**"), std::string::npos) << md;
+}
+
 }  // namespace
 }  // namespace sfgm
