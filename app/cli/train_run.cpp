@@ -49,11 +49,19 @@ Window last_100(const std::vector<EpisodeSummary>& h) {
   return w;
 }
 
+// A column per tier after the four overall ones (every point has the same tiers: the
+// validation scenarios do not change during a run).
 std::string validation_csv(const std::vector<ValidationPoint>& points) {
-  std::string csv = "episode,trials,success_rate,smoothness_mean\n";
-  for (const ValidationPoint& p : points)
+  std::string csv = "episode,trials,success_rate,smoothness_mean";
+  if (!points.empty())
+    for (const TierSuccess& t : points.front().tiers) csv += ",success_" + t.tier;
+  csv += "\n";
+  for (const ValidationPoint& p : points) {
     csv += std::to_string(p.episode) + "," + std::to_string(p.trials) + "," + std::to_string(p.success_rate) + "," +
-           std::to_string(p.smoothness_mean) + "\n";
+           std::to_string(p.smoothness_mean);
+    for (const TierSuccess& t : p.tiers) csv += "," + std::to_string(t.success_rate);
+    csv += "\n";
+  }
   return csv;
 }
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/base/seed.hpp"
+#include "core/gen/tiers.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/learn/parameter_source.hpp"
@@ -155,21 +156,45 @@ void Trainer::keep_recording(const EpisodeSummary& summary, const Trajectory& tr
 
 void Trainer::set_validation(ValidationConfig validation) { validation_ = std::move(validation); }
 
+std::string tier_of(const Scenario& scenario) { return scenario.tier.empty() ? "easy" : scenario.tier; }
+
+std::vector<std::string> validation_tiers(const std::vector<Scenario>& scenarios) {
+  std::vector<std::string> tiers;
+  auto has = [&](const std::string& t) { return std::find(tiers.begin(), tiers.end(), t) != tiers.end(); };
+  for (const Tier known : kAllTiers) {
+    const std::string name(tier_name(known));
+    for (const Scenario& s : scenarios)
+      if (tier_of(s) == name && !has(name)) tiers.push_back(name);
+  }
+  for (const Scenario& s : scenarios)
+    if (!has(tier_of(s))) tiers.push_back(tier_of(s));
+  return tiers;
+}
+
 ValidationPoint Trainer::validate_now() const {
   ValidationPoint p;
   p.episode = episodes_done();
   const Method greedy = greedy_policy_method(learner_);
+  for (const std::string& tier : validation_tiers(validation_.scenarios)) p.tiers.push_back({tier, 0, 0.0});
   double successes = 0.0, turns = 0.0;
-  for (const Scenario& scenario : validation_.scenarios)
+  for (const Scenario& scenario : validation_.scenarios) {
+    const std::string tier = tier_of(scenario);
+    TierSuccess& of_tier =
+        *std::find_if(p.tiers.begin(), p.tiers.end(), [&](const TierSuccess& t) { return t.tier == tier; });
     for (int t = 0; t < validation_.trials_per_scenario; ++t) {
       EpisodeConfig settings;
       settings.parameter_blend_time_s = config_.parameter_blend_time_s;
       settings.plan_cache = plans_;
       const TrialResult r = run_trial(scenario, greedy, t, trial_seed(validation_.seed, scenario.name, t), settings);
       successes += r.metrics.success ? 1.0 : 0.0;
+      of_tier.success_rate += r.metrics.success ? 1.0 : 0.0;  // a count until the division below
+      ++of_tier.trials;
       turns += r.metrics.smoothness;
       ++p.trials;
     }
+  }
+  for (TierSuccess& t : p.tiers)
+    if (t.trials > 0) t.success_rate /= t.trials;
   if (p.trials > 0) {
     p.success_rate = successes / p.trials;
     p.smoothness_mean = turns / p.trials;

@@ -103,12 +103,24 @@ struct ValidationConfig {
   int trials_per_scenario = 1;
   std::uint64_t seed = 7;
 };
+// The success of one difficulty tier's scenarios at a validation (docs/SCENARIO.md, "Difficulty
+// tiers"): tier is the tier's name, "easy" for the scenarios without one.
+struct TierSuccess {
+  std::string tier;
+  int trials = 0;
+  double success_rate = 0.0;  // 0..1
+};
 struct ValidationPoint {
   std::int64_t episode = 0;  // training episodes done when it was measured
   int trials = 0;
-  double success_rate = 0.0;     // 0..1
-  double smoothness_mean = 0.0;  // sudden turns per trial
+  double success_rate = 0.0;       // 0..1, over every trial
+  double smoothness_mean = 0.0;    // sudden turns per trial
+  std::vector<TierSuccess> tiers;  // one per tier of the validation scenarios, in validation_tiers order
 };
+// The tiers of `scenarios` (Scenario::tier, "" read as "easy"), each once: easy, medium, hard,
+// stress, then any other name in the order it first appears.
+std::vector<std::string> validation_tiers(const std::vector<Scenario>& scenarios);
+std::string tier_of(const Scenario& scenario);  // its tier's name, "easy" when it has none
 
 class Trainer {
  public:

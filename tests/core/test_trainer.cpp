@@ -248,5 +248,58 @@ TEST(TrainerWatching, ValidatesTheGreedyPolicyEveryKEpisodes) {
   EXPECT_DOUBLE_EQ(now.success_rate, successes / 2.0);
 }
 
+// A trial whose outcome is known without running the policy: the robot starts on the goal
+// with its partner 0.7 m behind (success at the first decision whatever the levels), or far
+// from it with 0.3 s to go (a timeout).
+Scenario sure_trial(const std::string& name, const std::string& tier, bool succeeds) {
+  Scenario s = open_hall();
+  s.name = name;
+  s.tier = tier;
+  if (succeeds) {
+    s.goal = {{2.5, 3.0}, 0.5};
+    s.partner.start = {1.8, 3.0};
+  } else {
+    s.time_limit_s = 0.3;
+  }
+  return s;
+}
+
+TEST(TrainerWatching, ValidationCountsTheSuccessOfEachTier) {
+  ASSERT_EQ(run_trial(sure_trial("a", "", true), random_levels_method(), 0, 1).metrics.success, true);
+  ASSERT_EQ(run_trial(sure_trial("b", "", false), random_levels_method(), 0, 1).metrics.success, false);
+  // Given out of order; by hand, "" and "easy" being one tier:
+  // easy: e1 success, e2 timeout, e3 ("easy") timeout -> 1/3; medium: both timeouts -> 0/2;
+  // hard: success -> 1/1; every trial: 2/6.
+  ValidationConfig v;
+  v.scenarios = {sure_trial("h1", "hard", true), sure_trial("e1", "", true),        sure_trial("m1", "medium", false),
+                 sure_trial("e2", "", false),    sure_trial("m2", "medium", false), sure_trial("e3", "easy", false)};
+  v.every_episodes = 1;
+  EXPECT_EQ(validation_tiers(v.scenarios), (std::vector<std::string>{"easy", "medium", "hard"}));
+  Trainer trainer({small_room()}, TrainingConfig{}, 9);
+  trainer.set_validation(v);
+  const ValidationPoint p = trainer.validate_now();
+  EXPECT_EQ(p.trials, 6);
+  EXPECT_DOUBLE_EQ(p.success_rate, 2.0 / 6.0);
+  ASSERT_EQ(p.tiers.size(), 3u);
+  EXPECT_EQ(p.tiers[0].tier, "easy");
+  EXPECT_EQ(p.tiers[0].trials, 3);
+  EXPECT_DOUBLE_EQ(p.tiers[0].success_rate, 1.0 / 3.0);
+  EXPECT_EQ(p.tiers[1].tier, "medium");
+  EXPECT_EQ(p.tiers[1].trials, 2);
+  EXPECT_DOUBLE_EQ(p.tiers[1].success_rate, 0.0);
+  EXPECT_EQ(p.tiers[2].tier, "hard");
+  EXPECT_EQ(p.tiers[2].trials, 1);
+  EXPECT_DOUBLE_EQ(p.tiers[2].success_rate, 1.0);
+  // Two trials a scenario count twice in their tier: the same rates.
+  v.trials_per_scenario = 2;
+  trainer.set_validation(v);
+  const ValidationPoint twice = trainer.validate_now();
+  EXPECT_EQ(twice.tiers[0].trials, 6);
+  EXPECT_DOUBLE_EQ(twice.tiers[0].success_rate, 1.0 / 3.0);
+  // A stray tier name comes after the known ones.
+  EXPECT_EQ(validation_tiers({sure_trial("x", "odd", true), sure_trial("y", "stress", true)}),
+            (std::vector<std::string>{"stress", "odd"}));
+}
+
 }  // namespace
 }  // namespace sfgm
