@@ -24,6 +24,55 @@ void plot(const char* label, const std::vector<float>& values, float height, con
   drawn[label] = draw_plot(label, values, style);
 }
 
+// Each tier's colour in the validation plot; the same tier keeps it whatever the others.
+Color tier_colour(const std::string& tier) {
+  if (tier == "easy") return {0.30f, 0.85f, 0.95f, 1.0f};    // cyan
+  if (tier == "medium") return {1.00f, 0.80f, 0.30f, 1.0f};  // yellow
+  if (tier == "hard") return {1.00f, 0.45f, 0.20f, 1.0f};    // orange
+  if (tier == "stress") return {0.90f, 0.40f, 0.95f, 1.0f};  // magenta
+  return {0.85f, 0.85f, 0.85f, 1.0f};
+}
+
+// What the greedy policy is validated on (set before a training starts).
+void draw_validation_inputs(TrainingInputs& in) {
+  const char* choices[] = {"none", "the training scenarios", "the tier folders (easy .. stress)", "a folder"};
+  ImGui::SetNextItemWidth(200);
+  ImGui::Combo("validate on", &in.validate_on, choices, 4);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the greedy policy every 25 episodes, one trial a scenario: the tier folders are\n"
+        "scenarios/validation (easy) and scenarios/tiers/{medium,hard,stress}");
+  if (in.validate_on == 3) {
+    char folder[512];
+    std::snprintf(folder, sizeof folder, "%s", in.validate_folder.c_str());
+    ImGui::SetNextItemWidth(200);
+    if (ImGui::InputText("folder##validate", folder, sizeof folder)) in.validate_folder = folder;
+  }
+  if (in.validate_on >= 2) {
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt("scenarios a tier", &in.validate_per_tier);
+    in.validate_per_tier = std::clamp(in.validate_per_tier, 1, 1000);
+  }
+}
+
+// The greedy policy's validation success, a curve per tier on the same 0..1 axes.
+void draw_validation_plot(const TrainingPlots& plots, PlotsDrawn& drawn) {
+  if (plots.validation_success.empty()) return;
+  PlotStyle style;
+  style.title = "validation success";
+  style.x_unit = "episode";
+  style.height_px = 70.0f * ImGui::GetFontSize() / 14.0f;
+  style.y_unit_interval = true;
+  style.x_first = plots.validation_every;  // measured after every validation_every-th episode
+  style.x_step = plots.validation_every;
+  std::vector<PlotSeries> series;
+  for (const ValidationCurve& c : plots.validation_tiers) series.push_back({c.tier, c.success, tier_colour(c.tier)});
+  drawn["validation success"] = draw_plot("validation", series, style);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s every %d episodes", plots.validation_on.c_str(), plots.validation_every);
+  ImGui::PopStyleColor();
+}
+
 }  // namespace
 
 void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, TrainingPhase phase,
@@ -49,6 +98,7 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
   ImGui::SetNextItemWidth(200);
   ImGui::Combo("layout", &in.layout, layouts, 2);
   ImGui::Checkbox("the three training scenarios", &in.training_set);
+  draw_validation_inputs(in);
   ImGui::EndDisabled();
   ImGui::SetNextItemWidth(120);
   ImGui::InputInt("show every n-th", &in.show_every);
@@ -93,22 +143,11 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
     ImGui::TextDisabled("%.1f episodes/s of core time", done / std::max(wall, 1e-9));
   }
   if (kept_episodes) kept_episodes();
+  draw_validation_plot(plots, drawn);  // first: what the policy would do, not the exploring episodes
   // Return per episode with its mean over the last 50; the training success rate over the
-  // same window; the greedy policy's validation success when measured; epsilon; steps.
+  // same window; epsilon; steps.
   plot("return", plots.returns, 90, "%.1f", 50, false, {0.55f, 0.75f, 1.0f, 1.0f}, drawn);
   plot("success (last 50)", plots.success_rate, 70, "%.2f", 0, true, {0.40f, 0.90f, 0.50f, 1.0f}, drawn);
-  if (!plots.validation_success.empty()) {
-    PlotStyle style;
-    style.title = "validation success";
-    style.x_unit = "episode";
-    style.height_px = 70.0f * ImGui::GetFontSize() / 14.0f;
-    style.y_unit_interval = true;
-    style.colour = {1.0f, 0.80f, 0.30f, 1.0f};
-    style.x_first = plots.validation_every;  // measured after every validation_every-th episode
-    style.x_step = plots.validation_every;
-    drawn["validation success"] = draw_plot("validation", plots.validation_success, style);
-    ImGui::TextDisabled("   the greedy policy on the training scenarios every %d episodes", plots.validation_every);
-  }
   plot("epsilon", plots.epsilon, 60, "%.3f", 0, false, {0.85f, 0.85f, 0.85f, 1.0f}, drawn);
   plot("steps", plots.steps, 70, "%.0f", 50, false, {0.95f, 0.65f, 0.35f, 1.0f}, drawn);
 }

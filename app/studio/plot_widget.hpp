@@ -30,4 +30,15 @@ struct PlotStyle {
 // What was drawn (PlotDrawn, core/plot_axes.hpp), for --info and tests.
 PlotDrawn draw_plot(const char* id, const std::vector<float>& values, const PlotStyle& style);
 
+// One curve of a plot of several.
+struct PlotSeries {
+  std::string label;  // named in the legend, in its colour, with its last value
+  std::vector<float> values;
+  Color colour;
+};
+// Several curves on the same axes (style.colour unused), each in its own colour, with a legend
+// on the title line: "title  easy 0.71  hard 0.29 ..."; every series has the same x (element i
+// of each at x_first + i x_step).
+PlotDrawn draw_plot(const char* id, const std::vector<PlotSeries>& series, const PlotStyle& style);
+
 }  // namespace sfgm::studio

@@ -67,6 +67,12 @@ Studio::Studio(StudioOptions options)
   if (options_.ghosts || automation_.bench()) toggle_ghosts();  // the bench measures them too
   if (!options_.layers.empty()) apply_layer_spec(options_.layers);
   if (options_.play || automation_.bench()) steps_.play();
+  if (!options_.validate_on.empty()) {
+    const std::string& v = options_.validate_on;
+    training_.inputs.validate_on = v == "none" ? 0 : v == "training" ? 1 : v == "tiers" ? 2 : 3;
+    if (training_.inputs.validate_on == 3) training_.inputs.validate_folder = v;
+  }
+  training_.inputs.validate_per_tier = options_.validate_per_tier;
   if (automation_.wants_training()) {
     training_.inputs.episodes = automation_.train_episodes();
     training_.inputs.view_live = true;

@@ -39,6 +39,12 @@ std::optional<int> parse_options(int argc, char** argv, StudioOptions& o) {
   app.add_option("--info", o.info_path, "With --screenshot: write what was shown (frame, camera) as JSON");
   app.add_option("--train-episodes", o.train_episodes, "Start a live training of N episodes from the UI")
       ->check(cli::whole_in(0, 10000000));
+  app.add_option("--validate-on", o.validate_on,
+                 "Training: validate the greedy policy on none, training (its scenarios), tiers (scenarios/validation "
+                 "and scenarios/tiers/*) or a FOLDER of scenarios, a curve per tier");
+  app.add_option("--validate-per-tier", o.validate_per_tier,
+                 "Training: at most K validation scenarios of each tier (7: one of each family)")
+      ->check(cli::whole_in(1, 1000));
   app.add_option("--tab", o.tab, "Right panel tab to show: inspector, q-values, forces, training")
       ->check(CLI::IsMember({"inspector", "q-values", "forces", "compare", "training"}));
   app.add_flag("--no-settings", o.no_settings, "Do not read or write the settings file");

@@ -23,6 +23,8 @@ struct StudioOptions {
   bool ghosts = false;              // --ghosts: side by side with the other parameter sources
   std::string info_path;            // --info OUT.json: what was shown (frame, camera, colours)
   int train_episodes = 0;           // --train-episodes N: start training from the UI first
+  std::string validate_on;          // --validate-on none|training|tiers|FOLDER: the Training tab's choice
+  int validate_per_tier = 7;        // --validate-per-tier K
   bool no_settings = false;         // --no-settings: neither read nor write the settings file
   // Edit mode (docs/EDITOR.md).
   bool edit = false;                // --edit: start in edit mode

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <stdexcept>
 
+#include "app/studio/core/validation_set.hpp"
 #include "app/studio/export.hpp"
 #include "app/studio/studio_app.hpp"
 #include "core/base/source_dir.hpp"
@@ -16,6 +19,35 @@
 #include "render/grid.hpp"
 
 namespace sfgm::studio {
+namespace {
+
+// The validation scenarios the Training tab asks for and the caption naming them; a folder
+// that cannot be read throws its loader's error (file, place, what).
+std::vector<Scenario> validation_scenarios(const TrainingInputs& in, const std::vector<Scenario>& training,
+                                           std::string& caption) {
+  const auto on = static_cast<ValidateOn>(std::clamp(in.validate_on, 0, 3));
+  if (on == ValidateOn::none) return {};
+  if (on == ValidateOn::training) {
+    caption = "the greedy policy on the training scenarios";
+    return training;
+  }
+  std::vector<Scenario> all;
+  const std::vector<std::filesystem::path> folders =
+      on == ValidateOn::tiers ? tier_folders(sfgm::data_dir()) : std::vector<std::filesystem::path>{in.validate_folder};
+  for (const auto& folder : folders) {
+    if (!std::filesystem::is_directory(folder)) throw std::runtime_error(folder.string() + ": not a folder");
+    std::vector<Scenario> some = load_folder(folder);
+    all.insert(all.end(), std::make_move_iterator(some.begin()), std::make_move_iterator(some.end()));
+  }
+  std::vector<Scenario> kept = sample_per_tier(all, in.validate_per_tier);
+  caption = "the greedy policy on " + std::to_string(kept.size()) + " held-out scenarios (at most " +
+            std::to_string(in.validate_per_tier) + " a tier) of " +
+            (on == ValidateOn::tiers ? std::string("the tier folders") : in.validate_folder);
+  return kept;
+}
+
+}  // namespace
+
 void Studio::start_training() {
   TrainingRequest r;
   const TrainingInputs& in = training_.inputs;
@@ -39,7 +71,15 @@ void Studio::start_training() {
   r.show_every = in.view_live ? std::max(in.show_every, 0) : 0;
   r.play_shown = in.view_live && in.play_whole;
   r.validation_every = training_.plots.validation_every;
+  std::string validation_on;
+  try {
+    r.validation = validation_scenarios(in, r.scenarios, validation_on);
+    if (in.validate_on > 1 && r.validation.empty()) notify("validate on: no scenario in " + in.validate_folder);
+  } catch (const std::exception& e) {
+    notify(std::string("validate on: ") + e.what() + " (training without validation)");
+  }
   training_.plots.clear();
+  training_.plots.validation_on = r.validation.empty() ? std::string() : validation_on;
   if (!policies_.in_use.learner) policies_.coverage.clear();
   training_.has_frame = false;
   training_.trail.clear();
@@ -63,11 +103,7 @@ void Studio::frame_training() {
   std::vector<EpisodeSummary> fresh;
   training_.worker.summaries_since(training_.plots.summaries.size(), fresh);
   for (const EpisodeSummary& s : fresh) training_.plots.append(s);
-  if (!fresh.empty()) {
-    training_.plots.validation_success.clear();
-    for (const ValidationPoint& p : training_.worker.validation())
-      training_.plots.validation_success.push_back(static_cast<float>(p.success_rate));
-  }
+  if (!fresh.empty()) training_.plots.set_validation(training_.worker.validation());
   if (auto latest = training_.worker.latest_frame()) {
     if (!training_.has_frame || latest->serial != training_.frame.serial) {
       if (training_.has_frame && latest->episode != training_.frame.episode) training_.trail.clear();

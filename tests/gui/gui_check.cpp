@@ -12,6 +12,10 @@
 //                                                    fewer than MIN
 //   gui_check clear INFO.json                        the scenario's bounds lie inside the viewport
 //                                                    and clear of the legend strip
+//   gui_check plot_series SHOT.png INFO.json TITLE MIN
+//                                                    each curve of the plot TITLE (its /series):
+//                                                    at least MIN pixels of its colour in the
+//                                                    plot's area and some in its legend entry
 //   gui_check gif FILE.gif INFO.json                 the GIF's first frame keeps the background
 //                                                    colour (most pixels within 3 of it)
 //   gui_check gif_colour FILE.gif R G B TOL MIN [absent]
@@ -509,6 +513,34 @@ int check_ghost_drawn(const std::string& png, const std::string& info_path, std:
   return failures == 0 ? 0 : 1;
 }
 
+// Pixels of `colour` (within 30 a channel) in the box x0, y0, x1, y1 grown by `margin`.
+int count_in_box(const Image& image, const nlohmann::json& box, int margin, const std::array<int, 3>& colour) {
+  int n = 0;
+  for (int y = static_cast<int>(box[1].get<double>()) - margin; y <= static_cast<int>(box[3].get<double>()) + margin;
+       ++y)
+    for (int x = static_cast<int>(box[0].get<double>()); x <= static_cast<int>(box[2].get<double>()); ++x)
+      if (x >= 0 && y >= 0 && x < image.width && y < image.height && near(image.at(x, y), colour, 30)) ++n;
+  return n;
+}
+
+int check_plot_series(const std::string& png, const std::string& info_path, const std::string& title, int min) {
+  const Image image = load_png(png);
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& plot = info.at("plots").at(title);
+  expect(plot.contains("series") && !plot["series"].empty(), title + " has curves");
+  if (failures > 0) return 1;
+  for (const nlohmann::json& s : plot["series"]) {
+    const std::array<int, 3> colour = rgb_of(s.at("colour"));
+    const std::string label = s.at("label").get<std::string>();
+    // A curve at 0 or 1 may lie over the border: a few pixels above and below the area count.
+    const int curve = count_in_box(image, plot.at("area_px"), 8, colour);
+    const int legend = count_in_box(image, s.at("legend_px"), 0, colour);
+    expect(curve >= min, title + " " + label + ": " + std::to_string(curve) + " pixels of its colour in the plot");
+    expect(legend >= 10, title + " " + label + ": " + std::to_string(legend) + " pixels of its colour in its legend");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
 int check_headers_whole(const std::string& info_path, std::size_t count) {
   const nlohmann::json headers = load_json(info_path).at("compare_headers");
   expect(headers.size() == count, "Compare drew " + std::to_string(headers.size()) + " headers");
@@ -620,6 +652,7 @@ int main(int argc, char** argv) {
       std::cout << robot[0].get<double>() << " " << robot[1].get<double>() << "\n";
       return 0;
     }
+    if (a.size() == 5 && a[0] == "plot_series") return check_plot_series(a[1], a[2], a[3], std::stoi(a[4]));
     if (a.size() == 3 && a[0] == "headers_whole") return check_headers_whole(a[1], std::stoul(a[2]));
     if (a.size() == 5 && a[0] == "ghost_drawn") return check_ghost_drawn(a[1], a[2], std::stoul(a[3]), a[4] == "drawn");
     if (a.size() >= 3 && a[0] == "info") return check_info(a[1], {a.begin() + 2, a.end()});

@@ -7,6 +7,6 @@ function(sfgm_studio_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 endfunction()
 foreach(name test_file_browser test_plot_axes test_live_hand test_label_placer test_frame_clock test_input_script
-             test_key_queue test_frame_report test_drag_controller test_viewer_tools)
+             test_key_queue test_frame_report test_drag_controller test_viewer_tools test_validation_set)
   sfgm_studio_test(${name})
 endforeach()

@@ -147,9 +147,17 @@ void add_drawn(const FrameReport& r, json& out) {
   json help = json::array();
   for (const HelpRow& row : r.help_rows) help.push_back({row.keys, row.what});
   json plots = json::object();
-  for (const auto& [title, p] : r.plots)
+  for (const auto& [title, p] : r.plots) {
     plots[title] = {{"points", p.points},   {"y_labels", p.y_labels}, {"x_labels", p.x_labels},
                     {"y_range", p.y_range}, {"area_px", p.area_px},   {"title_px", p.title_px}};
+    // A plot of several curves: each one's name, points, last value, colour and legend box.
+    for (const PlotDrawn::Series& s : p.series)
+      plots[title]["series"].push_back({{"label", s.label},
+                                        {"points", s.points},
+                                        {"last", s.last},
+                                        {"colour", s.colour},
+                                        {"legend_px", s.legend_px}});
+  }
   json best = json::object();  // each row's best source ("" none), as drawn
   for (const auto& [row, source] : r.compare_best) best[row] = source;
   out["label_boxes"] = boxes;
@@ -188,7 +196,10 @@ void add_training(const FrameReport& r, json& out) {
                      {"returns", plots.returns},
                      {"success_rate", plots.success_rate},
                      {"epsilon", plots.epsilon},
-                     {"steps", plots.steps}};
+                     {"steps", plots.steps},
+                     {"validation_on", plots.validation_on},
+                     {"validation_success", plots.validation_success}};
+  for (const ValidationCurve& c : plots.validation_tiers) out["training"]["validation_tiers"][c.tier] = c.success;
   out["training_done"] = plots.summaries.size();
   out["training_phase"] = r.training_phase;
   out["training_run"] = r.training_run;

@@ -16,6 +16,15 @@ struct PlotDrawn {
   std::array<float, 4> title_px{};  // the title line's box, above the curves
   std::vector<std::string> y_labels;
   std::vector<std::string> x_labels;
+  // A plot of several curves: each one's name, points, last value, colour and legend entry.
+  struct Series {
+    std::string label;
+    std::size_t points = 0;
+    double last = 0.0;
+    std::array<float, 3> colour{};
+    std::array<float, 4> legend_px{};
+  };
+  std::vector<Series> series;
 };
 
 // Ticks at a 1, 2 or 5 x 10^k step covering [lo, hi] with at most `max_ticks` inside it; the

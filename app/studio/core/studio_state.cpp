@@ -24,6 +24,20 @@ void TrainingPlots::clear() {
   epsilon.clear();
   steps.clear();
   validation_success.clear();
+  validation_tiers.clear();
+}
+
+void TrainingPlots::set_validation(const std::vector<ValidationPoint>& points) {
+  validation_success.clear();
+  validation_tiers.clear();
+  for (const ValidationPoint& p : points) {
+    validation_success.push_back(static_cast<float>(p.success_rate));
+    if (validation_tiers.size() < p.tiers.size())
+      for (std::size_t t = validation_tiers.size(); t < p.tiers.size(); ++t)
+        validation_tiers.push_back({p.tiers[t].tier, {}});
+    for (std::size_t t = 0; t < p.tiers.size(); ++t)
+      validation_tiers[t].success.push_back(static_cast<float>(p.tiers[t].success_rate));
+  }
 }
 
 }  // namespace sfgm::studio

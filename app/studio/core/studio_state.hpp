@@ -25,13 +25,22 @@ struct ViewState {
   bool follow_head = true;  // live: keep showing the newest frame
 };
 
+// The greedy policy's success on one tier's validation scenarios, at each validation.
+struct ValidationCurve {
+  std::string tier;  // "easy" for the scenarios without a tier
+  std::vector<float> success;
+};
+
 struct TrainingPlots {
   std::vector<float> returns, success_rate, epsilon, steps;
-  std::vector<float> validation_success;  // the greedy policy's, every validation_every episodes
+  std::vector<float> validation_success;          // the greedy policy's, every validation_every episodes
+  std::vector<ValidationCurve> validation_tiers;  // the same per tier (validation_tiers order)
+  std::string validation_on;                      // what it validates on, for the caption
   int validation_every = 25;
   std::vector<EpisodeSummary> summaries;
   int success_window = 50;
   void append(const EpisodeSummary& s);
+  void set_validation(const std::vector<ValidationPoint>& points);  // both validation series anew
   void clear();
 };
 
@@ -46,6 +55,12 @@ struct TrainingInputs {
   // Watching whole episodes: every n-th is played at the chosen speed once trained, and the
   // training waits for it (else: the latest frame of the episode running).
   bool play_whole = false;
+  // Validation of the greedy policy every TrainingPlots::validation_every episodes on
+  // (ValidateOn, app/studio/core/validation_set.hpp) none, the training scenarios, the tier
+  // folders or `validate_folder`, at most `validate_per_tier` scenarios of each tier.
+  int validate_on = 1;
+  std::string validate_folder;
+  int validate_per_tier = 7;
 };
 
 // A command of the action table (action_table.hpp) that a panel's button asks for; it runs

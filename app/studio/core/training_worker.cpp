@@ -138,7 +138,8 @@ void TrainingWorker::publish_q(const Trainer& trainer) {
 void TrainingWorker::run(TrainingRequest request) {
   auto trainer = std::make_shared<Trainer>(request.scenarios, request.config, request.seed);
   trainer->set_recording(recording_config());
-  if (request.validation_every > 0) trainer->set_validation({request.scenarios, request.validation_every, 1, 7});
+  if (request.validation_every > 0 && !request.validation.empty())
+    trainer->set_validation({std::move(request.validation), request.validation_every, 1, 7});
   std::uint64_t serial = 0;
   while (!stop_ && trainer->episodes_done() < request.episodes) {
     {

@@ -27,9 +27,10 @@ struct TrainingRequest {
   // (episode_to_play) and the training waits until the studio has played it (played()).
   // Otherwise the latest frame of every n-th episode is published as it runs.
   bool play_shown = false;
-  // The greedy policy's success on the training scenarios (one trial each) every n episodes
-  // (Trainer::set_validation); 0: none.
+  // The greedy policy's success on `validation` (one trial each, evaluation seed 7) every n
+  // episodes (Trainer::set_validation); 0 or no scenarios: none.
   std::int64_t validation_every = 0;
+  std::vector<Scenario> validation;
 };
 
 struct LiveTrainingFrame {
