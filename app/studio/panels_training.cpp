@@ -35,7 +35,7 @@ Color tier_colour(const std::string& tier) {
 
 // What the greedy policy is validated on (set before a training starts).
 void draw_validation_inputs(TrainingInputs& in) {
-  const char* choices[] = {"none", "the training scenarios", "the tier folders (easy .. stress)", "a folder"};
+  const char* choices[] = {"none", "the training scenarios", "the tier folders", "a folder"};
   ImGui::SetNextItemWidth(200);
   ImGui::Combo("validate on", &in.validate_on, choices, 4);
   if (ImGui::IsItemHovered())
@@ -98,7 +98,6 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
   ImGui::SetNextItemWidth(200);
   ImGui::Combo("layout", &in.layout, layouts, 2);
   ImGui::Checkbox("the three training scenarios", &in.training_set);
-  draw_validation_inputs(in);
   ImGui::EndDisabled();
   ImGui::SetNextItemWidth(120);
   ImGui::InputInt("show every n-th", &in.show_every);
@@ -143,6 +142,10 @@ void draw_training_panel(TrainingInputs& in, const TrainingPlots& plots, Trainin
     ImGui::TextDisabled("%.1f episodes/s of core time", done / std::max(wall, 1e-9));
   }
   if (kept_episodes) kept_episodes();
+  // What the validation plays, beside its plot (set before a training starts).
+  ImGui::BeginDisabled(active);
+  draw_validation_inputs(in);
+  ImGui::EndDisabled();
   draw_validation_plot(plots, drawn);  // first: what the policy would do, not the exploring episodes
   // Return per episode with its mean over the last 50; the training success rate over the
   // same window; epsilon; steps.

@@ -106,9 +106,20 @@ class Studio {
   bool draw_pinned_section(const ShownEpisode& s);  // the Inspector's pinned agent; false: unpinned
   // Side by side (studio_ghosts.cpp).
   void toggle_ghosts();
-  std::vector<GhostSource> ghost_sources();  // every source but the live one's
-  void refresh_ghosts();                     // after the live source changed
+  std::shared_ptr<const Policy> ghost_policy();  // the loaded policy, else the shipped one (or none)
+  std::vector<GhostSource> ghost_sources();      // every source but the live one's
+  void refresh_ghosts();                         // after the live source changed
+  // A kept training episode shown: its place in the session's episodes; the ghosts of its
+  // trial (the mid levels and the tuned fixed set; `note` says why there is no tuned one);
+  // started on it; kept with the view each frame (the live episode's ghosts or a kept one's).
+  std::optional<std::size_t> shown_training_episode() const;
+  std::vector<GhostSource> training_ghost_sources(std::string& note);
+  void start_training_ghosts(std::size_t episode);
+  void follow_ghosts();
+  void follow_ghost_trial();
+  bool ghosts_in_view() const;  // the ghosts run the trial shown, so they are drawn
   void draw_compare_panel();
+  void draw_compare_intro();  // side by side off: what it does and its Start button
   // The live episode's frame shown (the head unless the live view stepped back), and the frames
   // Compare counts: up to that frame when stepped back (for the ghosts too), else all.
   std::size_t live_cursor() const;
@@ -217,6 +228,7 @@ class Studio {
   DragController drag_;
   ViewerTools tools_;  // the pinned agent, the ruler, the frame jump
   GhostRuns ghosts_;
+  std::optional<std::size_t> ghost_episode_;  // the kept training episode whose trial they run; none: the live one
   Policies policies_;
   TrainingView training_;
   PanelState panels_;

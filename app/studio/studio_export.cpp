@@ -49,7 +49,7 @@ void Studio::export_gif(const std::string& path) {
   e.view = scene_view();
   e.overlays = overlay_options();
   // What the viewport shows goes in: the side-by-side ghosts of the live episode too.
-  if (ghosts_.active() && view_.source == ViewSource::live) e.ghosts = copy_ghosts(ghosts_);
+  if (ghosts_in_view()) e.ghosts = copy_ghosts(ghosts_);
   e.fb_scale = scale;
   // The viewport as it is now, moved to the target's origin.
   e.camera = camera_;

@@ -195,7 +195,7 @@ void Studio::frame_advance(double dt_s) {
   }
   if (view_.source == ViewSource::live && view_.follow_head && !steps_.paused())
     view_.cursor = live_->frame_count() - 1;
-  ghosts_.follow(*live_);  // side by side: the ghosts keep up with the live episode
+  follow_ghosts();  // side by side: the ghosts keep up with the live episode (or run a kept one's trial)
 }
 
 }  // namespace sfgm::studio

@@ -1,6 +1,6 @@
 // Side by side (G, Simulation menu, --ghosts): the live episode's trial run at once by the
 // other parameter sources, drawn as ghosts, with their metrics next to the live one's in the
-// Compare tab.
+// Compare tab; or a kept training episode's trial run by the tuned fixed set and the mid levels.
 #include <imgui.h>
 
 #include <cmath>
@@ -53,6 +53,13 @@ void outcome_row(const std::vector<EpisodeMetrics>& m) {
 
 constexpr std::size_t kWholeEpisode = static_cast<std::size_t>(-1);
 
+// A kept training episode's name without its scenario and outcome: "training ep 12" (with
+// "(run 2)" for a second training's), from its label "training ep 12 [(run 2) ]SCENARIO: STATUS".
+std::string training_column_name(const SessionEpisode& e) {
+  const std::size_t at = e.label.find(" " + e.recording->scenario.name);
+  return at == std::string::npos ? e.label.substr(0, e.label.find(':')) : e.label.substr(0, at);
+}
+
 double reward_sum(const Trajectory& t) {
   double sum = 0.0;
   for (const Frame& f : t.frames) sum += f.reward.total();
@@ -77,7 +84,7 @@ void draw_ghost_checkboxes(GhostRuns& ghosts) {
 
 }  // namespace
 
-std::vector<GhostSource> Studio::ghost_sources() {
+std::shared_ptr<const Policy> Studio::ghost_policy() {
   // The policy: the one loaded, else the shipped one (it also keeps the tuned fixed levels).
   std::shared_ptr<const Policy> policy = policies_.loaded;
   if (!policy) {
@@ -88,6 +95,11 @@ std::vector<GhostSource> Studio::ghost_sources() {
       notify(std::string("no policy for the ghosts: ") + e.what());
     }
   }
+  return policy;
+}
+
+std::vector<GhostSource> Studio::ghost_sources() {
+  const std::shared_ptr<const Policy> policy = ghost_policy();
   // Every source but the one driving the live episode; each keeps its colour whatever the others.
   std::vector<GhostSource> sources;
   const bool live_is_mid = policies_.in_use.learner == nullptr;
@@ -103,8 +115,9 @@ std::vector<GhostSource> Studio::ghost_sources() {
 }
 
 void Studio::refresh_ghosts() {
-  // The live episode changed hands (Drive with ...): the ghosts are the other sources again.
-  if (!ghosts_.active()) return;
+  // The live episode changed hands (Drive with ...): the ghosts are the other sources again
+  // (a kept training episode's ghosts do not depend on who drives the live one).
+  if (!ghosts_.active() || ghost_episode_) return;
   std::vector<GhostSource> sources = ghost_sources();
   if (sources.empty()) {
     ghosts_.clear();
@@ -114,10 +127,83 @@ void Studio::refresh_ghosts() {
   ghosts_.follow(*live_);
 }
 
+std::optional<std::size_t> Studio::shown_training_episode() const {
+  if (view_.source != ViewSource::episode) return std::nullopt;
+  for (const auto& entry : training_.listed)
+    if (entry.second == view_.episode && entry.second < session_.episodes.size()) return entry.second;
+  return std::nullopt;
+}
+
+std::vector<GhostSource> Studio::training_ghost_sources(std::string& note) {
+  // A training in the studio tunes no baseline of its own: the tuned set is the policy file's.
+  std::vector<GhostSource> sources{{kGhostMidLevels, fixed_mid_levels(), ghost_colour(kGhostMidLevels)}};
+  const std::shared_ptr<const Policy> policy = ghost_policy();
+  if (policy && policy->tuned_baseline)
+    sources.push_back({kGhostTuned, std::make_shared<FixedSource>(Decision::of_levels(policy->tuned_baseline->levels)),
+                       ghost_colour(kGhostTuned)});
+  else
+    note = policy ? "no tuned ghost: the policy loaded keeps no tuned set (sfgm train tunes one unless "
+                    "--no-tune-baseline), and a training in the studio tunes none"
+                  : "no tuned ghost: no policy could be read, and a training in the studio tunes none";
+  return sources;
+}
+
+void Studio::start_training_ghosts(std::size_t episode) {
+  std::string note;
+  ghosts_.set_sources(training_ghost_sources(note));
+  ghost_episode_ = episode;
+  follow_ghost_trial();
+  const SessionEpisode& e = session_.episodes[episode];
+  std::string names;
+  for (const GhostRun& g : ghosts_.runs()) names += (names.empty() ? "" : " and ") + g.source.name;
+  const std::string of = training_column_name(e);
+  notify("side by side on " + of + ": " + names + " on its trial (seed " +
+         std::to_string(e.recording->trajectory.seed) + ")" + (note.empty() ? "" : "; " + note));
+}
+
+void Studio::follow_ghost_trial() {
+  if (!ghost_episode_) return;
+  const RecordedEpisode& r = *session_.episodes[*ghost_episode_].recording;
+  ghosts_.follow_trial(r.scenario, r.trajectory.seed);
+}
+
+void Studio::follow_ghosts() {
+  if (!ghosts_.active()) return;
+  // The view went from the live episode to a kept training episode, from one kept episode to
+  // another or back: the ghosts run the trial shown (the live one's when none is).
+  const std::optional<std::size_t> kept = shown_training_episode();
+  if (kept && kept != ghost_episode_) {
+    start_training_ghosts(*kept);
+  } else if (!kept && ghost_episode_ && view_.source == ViewSource::live) {
+    ghost_episode_.reset();
+    std::vector<GhostSource> sources = ghost_sources();
+    if (sources.empty()) {
+      ghosts_.clear();
+      return;
+    }
+    ghosts_.set_sources(std::move(sources));
+  }
+  if (ghost_episode_)
+    follow_ghost_trial();
+  else
+    ghosts_.follow(*live_);
+}
+
+bool Studio::ghosts_in_view() const {
+  if (!ghosts_.active()) return false;
+  if (ghost_episode_) return view_.source == ViewSource::episode && view_.episode == *ghost_episode_;
+  return view_.source == ViewSource::live;
+}
+
 void Studio::toggle_ghosts() {
   if (ghosts_.active()) {
     ghosts_.clear();
+    ghost_episode_.reset();
     notify("side by side off");
+    return;
+  }
+  if (const std::optional<std::size_t> kept = shown_training_episode()) {
+    start_training_ghosts(*kept);
     return;
   }
   std::vector<GhostSource> sources = ghost_sources();
@@ -132,13 +218,16 @@ void Studio::toggle_ghosts() {
 
 void Studio::draw_compare_panel() {
   if (!ghosts_.active()) {
-    ImGui::TextWrapped(
-        "Side by side (G) runs the live episode's very trial (scenario and seed) with the other "
-        "parameter sources at once and draws them as ghosts.");
-    if (ImGui::Button("Start side by side (G)")) toggle_ghosts();
+    draw_compare_intro();
     return;
   }
-  ImGui::TextDisabled("live: %s", live_->source_name().c_str());
+  // The first column: the live episode, or the kept training episode whose trial the ghosts run.
+  const SessionEpisode* kept = ghost_episode_ ? &session_.episodes[*ghost_episode_] : nullptr;
+  const std::string first = kept != nullptr ? training_column_name(*kept) : std::string("live");
+  if (kept != nullptr)
+    ImGui::TextDisabled("%s: the training's exploring policy; the ghosts on its scenario and seed", first.c_str());
+  else
+    ImGui::TextDisabled("live: %s", live_->source_name().c_str());
   draw_ghost_checkboxes(ghosts_);
   // Stepped back, every column is cut at the frame shown: the table describes that frame, not
   // the live head (nor the ghosts' ends).
@@ -151,7 +240,8 @@ void Studio::draw_compare_panel() {
     return &prefixes.back();
   };
   if (end != kWholeEpisode) ImGui::TextDisabled("up to frame %zu (the frame shown)", end - 1);
-  std::vector<Column> columns{{"live", cut(live_->trajectory()), scene_.palette.robot}};
+  std::vector<Column> columns{
+      {first, cut(kept != nullptr ? kept->recording->trajectory : live_->trajectory()), scene_.palette.robot}};
   for (const GhostRun& g : ghosts_.runs())
     columns.push_back({g.source.name, cut(g.sim->trajectory()), g.source.colour});
   std::vector<EpisodeMetrics> m;
@@ -226,12 +316,24 @@ void Studio::draw_compare_panel() {
   if (ImGui::Button("Stop side by side (G)")) toggle_ghosts();
 }
 
+void Studio::draw_compare_intro() {
+  ImGui::TextWrapped(
+      "Side by side (G) runs the live episode's very trial (scenario and seed) with the other "
+      "parameter sources at once and draws them as ghosts; on a kept training episode, the tuned "
+      "fixed set and the mid levels on that episode's trial.");
+  if (ImGui::Button("Start side by side (G)")) toggle_ghosts();
+}
+
 std::size_t Studio::live_cursor() const {
   const std::size_t head = live_->frame_count() - 1;
   return view_.source == ViewSource::live ? std::min(view_.cursor, head) : head;
 }
 
 std::size_t Studio::compare_end() const {
+  if (ghost_episode_) {  // a kept training episode: cut at its frame shown
+    const std::size_t frames = session_.episodes[*ghost_episode_].recording->trajectory.frames.size();
+    return ghosts_in_view() && view_.cursor + 1 < frames ? view_.cursor + 1 : kWholeEpisode;
+  }
   return live_cursor() + 1 < live_->frame_count() ? live_cursor() + 1 : kWholeEpisode;
 }
 

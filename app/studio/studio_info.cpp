@@ -56,6 +56,16 @@ void Studio::fill_report_state(FrameReport& r, const ShownEpisode& s) const {
                     {"total", p.total}};
   }
   r.ghosts = ghosts_json(ghosts_, view_.cursor);
+  r.ghost_trial = nullptr;
+  if (ghost_episode_) {
+    const SessionEpisode& e = session_.episodes[*ghost_episode_];
+    r.ghost_trial = {{"episode", *ghost_episode_},
+                     {"label", e.label},
+                     {"scenario", e.recording->scenario.name},
+                     {"seed", e.recording->trajectory.seed},
+                     {"frames", e.recording->trajectory.frames.size()},
+                     {"in_view", ghosts_in_view()}};
+  }
   r.compare_frames =
       compare_end() == static_cast<std::size_t>(-1) ? nlohmann::json("all") : nlohmann::json(compare_end());
   const LiveFrameText live_text = live_frame_text(*live_, live_cursor());

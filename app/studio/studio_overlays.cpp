@@ -20,8 +20,9 @@ OverlayOptions Studio::overlay_options() const {
   o.force_log = settings_.force_log;
   o.drive_as_velocity = settings_.drive_as_velocity;
   o.force_scale_m_per_N = settings_.force_scale_m_per_N;
-  // The ghosts are drawn over the live episode only: named in the legend by their source.
-  if (ghosts_.active() && view_.source == ViewSource::live)
+  // The ghosts are drawn over the trial they run (the live episode or a kept training
+  // episode) only: named in the legend by their source.
+  if (ghosts_in_view())
     for (const GhostRun& g : ghosts_.runs())
       if (ghosts_.shown(g.source.name)) o.ghosts.push_back({"ghost: " + g.source.name, g.source.colour});
   // A recorded crowd's people have a colour of their own: the legend names it.

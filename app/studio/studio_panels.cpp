@@ -138,7 +138,7 @@ void Studio::draw_viewport_overlays(const ShownEpisode& s) {
     OverlayOptions options = overlay_options();
     options.banner_px = outcome_banner_px(s);
     options.drag_name = drag_.name();
-    if (ghosts_.active() && view_.source == ViewSource::live)
+    if (ghosts_in_view())
       for (const GhostRun& g : ghosts_.runs())
         if (ghosts_.shown(g.source.name))
           options.ghost_robots.push_back(

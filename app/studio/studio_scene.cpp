@@ -72,7 +72,7 @@ void Studio::draw_viewport_scene(const Scenario& scenario, const Frame& frame, S
   glfwGetWindowSize(window_->handle, &win_w, &win_h);
   SceneView view = scene_view();
   view.global_path = global_path;
-  const bool ghosts = ghosts_.active() && view_.source == ViewSource::live;
+  const bool ghosts = ghosts_in_view();
   build_scene(camera_, scenario, frame, history, settings_.layers, view, ghosts ? &ghosts_ : nullptr);
   phase_done(BenchPhase::scene_build, false);
   // Drawn only when the batch changed (a decision, the camera, a layer); else the last one is copied.

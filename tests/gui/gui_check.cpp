@@ -16,6 +16,14 @@
 //                                                    each curve of the plot TITLE (its /series):
 //                                                    at least MIN pixels of its colour in the
 //                                                    plot's area and some in its legend entry
+//   gui_check ghost_is_trial INFO.json G SCENARIO.json TRAINING_SEED EPISODE
+//                                                    the ghosts run the trial of training episode
+//                                                    EPISODE (0-based) of a training seeded
+//                                                    TRAINING_SEED (/ghost_trial/seed is
+//                                                    mix_seed(seed, episode, 0)), and ghost G is
+//                                                    that trial at the mid levels: its frames and
+//                                                    its robot at /ghosts/G/frame_index as
+//                                                    run_fixed_episode's
 //   gui_check gif FILE.gif INFO.json                 the GIF's first frame keeps the background
 //                                                    colour (most pixels within 3 of it)
 //   gui_check gif_colour FILE.gif R G B TOL MIN [absent]
@@ -65,6 +73,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/seed.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/io/trajectory_io.hpp"
 #include "core/model/parameters.hpp"
@@ -541,6 +550,32 @@ int check_plot_series(const std::string& png, const std::string& info_path, cons
   return failures == 0 ? 0 : 1;
 }
 
+int check_ghost_is_trial(const std::string& info_path, std::size_t g, const std::string& scenario_path,
+                         std::uint64_t training_seed, std::uint64_t episode) {
+  const nlohmann::json info = load_json(info_path);
+  const nlohmann::json& trial = info.at("ghost_trial");
+  expect(trial.is_object(), "the ghosts run a kept training episode's trial");
+  if (failures > 0) return 1;
+  const std::uint64_t seed = trial.at("seed").get<std::uint64_t>();
+  expect(seed == sfgm::mix_seed(training_seed, episode, 0),
+         "its seed " + std::to_string(seed) + " is that of training episode " + std::to_string(episode));
+  const sfgm::Trajectory t =
+      sfgm::run_fixed_episode(sfgm::load_scenario(scenario_path), seed, sfgm::default_parameters());
+  const nlohmann::json& ghost = info.at("ghosts").at(g);
+  expect(ghost.at("frames").get<std::size_t>() == t.frames.size(),
+         "ghost " + std::to_string(g) + ": " + ghost.at("frames").dump() + " frames, the mid-level run " +
+             std::to_string(t.frames.size()));
+  const std::size_t k = ghost.at("frame_index").get<std::size_t>();
+  if (k >= t.frames.size()) return 1;
+  const sfgm::AgentState& robot = t.frames[k].robot;
+  const nlohmann::json& at = ghost.at("robot");
+  expect(std::abs(at[0].get<double>() - robot.position.x()) < 1e-5 &&
+             std::abs(at[1].get<double>() - robot.position.y()) < 1e-5 &&
+             std::abs(at[2].get<double>() - robot.heading_rad) < 1e-5,
+         "its robot at frame " + std::to_string(k) + " is the mid-level run's (" + at.dump() + ")");
+  return failures == 0 ? 0 : 1;
+}
+
 int check_headers_whole(const std::string& info_path, std::size_t count) {
   const nlohmann::json headers = load_json(info_path).at("compare_headers");
   expect(headers.size() == count, "Compare drew " + std::to_string(headers.size()) + " headers");
@@ -652,6 +687,8 @@ int main(int argc, char** argv) {
       std::cout << robot[0].get<double>() << " " << robot[1].get<double>() << "\n";
       return 0;
     }
+    if (a.size() == 6 && a[0] == "ghost_is_trial")
+      return check_ghost_is_trial(a[1], std::stoul(a[2]), a[3], std::stoull(a[4]), std::stoull(a[5]));
     if (a.size() == 5 && a[0] == "plot_series") return check_plot_series(a[1], a[2], a[3], std::stoi(a[4]));
     if (a.size() == 3 && a[0] == "headers_whole") return check_headers_whole(a[1], std::stoul(a[2]));
     if (a.size() == 5 && a[0] == "ghost_drawn") return check_ghost_drawn(a[1], a[2], std::stoul(a[3]), a[4] == "drawn");

@@ -231,6 +231,7 @@ void add_studio(const FrameReport& r, json& out) {
                       {"preview", r.preview}};
   out["file_dialog"] = r.file_dialog;
   out["ghosts"] = r.ghosts;
+  out["ghost_trial"] = r.ghost_trial;
   out["compare_frames"] = r.compare_frames;
   out["simulation_panel"] = r.simulation_panel;
   out["compact_panels"] = r.compact_panels;

@@ -94,6 +94,7 @@ struct FrameReport {
   nlohmann::json file_dialog;                       // the file browser (null: closed)
   nlohmann::json export_job;                        // the replay export running (null: none)
   nlohmann::json ghosts = nlohmann::json::array();  // the side-by-side ghosts
+  nlohmann::json ghost_trial;                       // the kept training episode they run the trial of (null: live)
   nlohmann::json compare_frames;                    // the frames Compare counts ("all", or up to the frame shown)
   nlohmann::json simulation_panel;                  // what the Simulation panel says of the live frame shown
   bool compact_panels = false;

@@ -28,18 +28,25 @@ void GhostRuns::set_shown(const std::string& source_name, bool shown) {
     hidden_.insert(source_name);
 }
 
-void GhostRuns::restart(const LiveSimulation& live) {
+void GhostRuns::restart(const Scenario& scenario, std::uint64_t seed, const LiveSimulation* live) {
   runs_.clear();
   for (const GhostSource& s : sources_) {
-    GhostRun run{s, std::make_unique<LiveSimulation>(live.scenario(), live.seed(), s.source)};
+    GhostRun run{s, std::make_unique<LiveSimulation>(scenario, seed, s.source)};
     run.sim->set_source(s.source, s.name);
     runs_.push_back(std::move(run));
   }
-  live_ = &live;
-  seed_ = live.seed();
-  scenario_name_ = live.scenario().name;
+  live_ = live;
+  seed_ = seed;
+  scenario_name_ = scenario.name;
   live_frames_ = 0;
   stale_ = false;
+}
+
+void GhostRuns::follow_trial(const Scenario& scenario, std::uint64_t seed) {
+  if (sources_.empty()) return;
+  if (stale_ || live_ != nullptr || seed != seed_ || scenario.name != scenario_name_) restart(scenario, seed, nullptr);
+  for (GhostRun& g : runs_)
+    while (!g.sim->done()) g.sim->step();
 }
 
 void GhostRuns::follow(const LiveSimulation& live) {
@@ -47,7 +54,7 @@ void GhostRuns::follow(const LiveSimulation& live) {
   const std::size_t frames = live.trajectory().frames.size();
   if (stale_ || &live != live_ || live.seed() != seed_ || live.scenario().name != scenario_name_ ||
       frames < live_frames_)
-    restart(live);
+    restart(live.scenario(), live.seed(), &live);
   live_frames_ = frames;
   for (GhostRun& g : runs_) {
     g.sim->set_hand(live.hand());

@@ -60,6 +60,9 @@ class GhostRuns {
   // scenario, reset or branch restarts them; once the live episode has ended they run on
   // to their own end, so their metrics are whole.
   void follow(const LiveSimulation& live);
+  // A recorded trial instead (a kept training episode): its scenario and seed, each ghost run
+  // at once to its own end; a new scenario or seed restarts them.
+  void follow_trial(const Scenario& scenario, std::uint64_t seed);
   const std::vector<GhostRun>& runs() const { return runs_; }
   // Shown or hidden one source at a time, by its name (so a source hidden stays hidden when
   // the ghosts restart or come back); a hidden ghost still runs, so Compare keeps its column.
@@ -67,10 +70,10 @@ class GhostRuns {
   bool shown(const std::string& source_name) const { return hidden_.count(source_name) == 0; }
 
  private:
-  void restart(const LiveSimulation& live);
+  void restart(const Scenario& scenario, std::uint64_t seed, const LiveSimulation* live);
   std::vector<GhostSource> sources_;
   std::vector<GhostRun> runs_;
-  const LiveSimulation* live_ = nullptr;
+  const LiveSimulation* live_ = nullptr;  // null: a recorded trial
   std::uint64_t seed_ = 0;
   std::string scenario_name_;
   std::size_t live_frames_ = 0;
