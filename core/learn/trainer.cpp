@@ -9,7 +9,6 @@
 #include <type_traits>
 
 #include "core/base/seed.hpp"
-#include "core/gen/tiers.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/learn/parameter_source.hpp"
@@ -161,8 +160,10 @@ std::string tier_of(const Scenario& scenario) { return scenario.tier.empty() ? "
 std::vector<std::string> validation_tiers(const std::vector<Scenario>& scenarios) {
   std::vector<std::string> tiers;
   auto has = [&](const std::string& t) { return std::find(tiers.begin(), tiers.end(), t) != tiers.end(); };
-  for (const Tier known : kAllTiers) {
-    const std::string name(tier_name(known));
+  // The tiers' order of core/gen/tiers.hpp (Tier), which core/learn does not include: the
+  // names the scenario reader accepts.
+  for (const char* known : {"easy", "medium", "hard", "stress"}) {
+    const std::string name(known);
     for (const Scenario& s : scenarios)
       if (tier_of(s) == name && !has(name)) tiers.push_back(name);
   }
