@@ -142,9 +142,7 @@ std::vector<GhostSource> Studio::training_ghost_sources(std::string& note) {
     sources.push_back({kGhostTuned, std::make_shared<FixedSource>(Decision::of_levels(policy->tuned_baseline->levels)),
                        ghost_colour(kGhostTuned)});
   else
-    note = policy ? "no tuned ghost: the policy loaded keeps no tuned set (sfgm train tunes one unless "
-                    "--no-tune-baseline), and a training in the studio tunes none"
-                  : "no tuned ghost: no policy could be read, and a training in the studio tunes none";
+    note = policy ? "no tuned ghost: the policy loaded keeps no tuned set" : "no tuned ghost: no policy could be read";
   return sources;
 }
 
