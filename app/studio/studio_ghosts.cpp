@@ -142,7 +142,7 @@ std::vector<GhostSource> Studio::training_ghost_sources(std::string& note) {
     sources.push_back({kGhostTuned, std::make_shared<FixedSource>(Decision::of_levels(policy->tuned_baseline->levels)),
                        ghost_colour(kGhostTuned)});
   else
-    note = policy ? "no tuned ghost: the policy loaded keeps no tuned set" : "no tuned ghost: no policy could be read";
+    note = policy ? "no tuned ghost: the policy has no tuned set" : "no tuned ghost: no policy could be read";
   return sources;
 }
 
@@ -155,8 +155,12 @@ void Studio::start_training_ghosts(std::size_t episode) {
   std::string names;
   for (const GhostRun& g : ghosts_.runs()) names += (names.empty() ? "" : " and ") + g.source.name;
   const std::string of = training_column_name(e);
-  notify("side by side on " + of + ": " + names + " on its trial (seed " +
-         std::to_string(e.recording->trajectory.seed) + ")" + (note.empty() ? "" : "; " + note));
+  // The reason first, without the seed (the Inspector shows it): the line fits the viewport.
+  if (!note.empty())
+    notify(note + " (side by side on " + of + ": " + names + ")");
+  else
+    notify("side by side on " + of + ": " + names + " on its trial (seed " +
+           std::to_string(e.recording->trajectory.seed) + ")");
 }
 
 void Studio::follow_ghost_trial() {
@@ -222,9 +226,11 @@ void Studio::draw_compare_panel() {
   // The first column: the live episode, or the kept training episode whose trial the ghosts run.
   const SessionEpisode* kept = ghost_episode_ ? &session_.episodes[*ghost_episode_] : nullptr;
   const std::string first = kept != nullptr ? training_column_name(*kept) : std::string("live");
-  if (kept != nullptr)
+  if (kept != nullptr) {
+    ImGui::PushTextWrapPos(0.0f);  // the panel's width: the sentence is longer than a narrow panel
     ImGui::TextDisabled("%s: the training's exploring policy; the ghosts on its scenario and seed", first.c_str());
-  else
+    ImGui::PopTextWrapPos();
+  } else
     ImGui::TextDisabled("live: %s", live_->source_name().c_str());
   draw_ghost_checkboxes(ghosts_);
   // Stepped back, every column is cut at the frame shown: the table describes that frame, not
