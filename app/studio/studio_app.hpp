@@ -120,6 +120,8 @@ class Studio {
   bool ghosts_in_view() const;  // the ghosts run the trial shown, so they are drawn
   void draw_compare_panel();
   void draw_compare_intro();  // side by side off: what it does and its Start button
+  // Above the table: what the first column plays (the live source, or a kept training episode).
+  void draw_compare_first_column_note(const std::string& first, bool kept_episode) const;
   // The live episode's frame shown (the head unless the live view stepped back), and the frames
   // Compare counts: up to that frame when stepped back (for the ghosts too), else all.
   std::size_t live_cursor() const;

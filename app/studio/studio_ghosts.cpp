@@ -218,6 +218,16 @@ void Studio::toggle_ghosts() {
   notify("side by side: " + std::to_string(ghosts_.runs().size()) + " ghost(s) on the same trial");
 }
 
+void Studio::draw_compare_first_column_note(const std::string& first, bool kept_episode) const {
+  if (!kept_episode) {
+    ImGui::TextDisabled("live: %s", live_->source_name().c_str());
+    return;
+  }
+  ImGui::PushTextWrapPos(0.0f);  // the panel's width: the sentence is longer than a narrow panel
+  ImGui::TextDisabled("%s: the training's exploring policy; the ghosts on its scenario and seed", first.c_str());
+  ImGui::PopTextWrapPos();
+}
+
 void Studio::draw_compare_panel() {
   if (!ghosts_.active()) {
     draw_compare_intro();
@@ -226,12 +236,7 @@ void Studio::draw_compare_panel() {
   // The first column: the live episode, or the kept training episode whose trial the ghosts run.
   const SessionEpisode* kept = ghost_episode_ ? &session_.episodes[*ghost_episode_] : nullptr;
   const std::string first = kept != nullptr ? training_column_name(*kept) : std::string("live");
-  if (kept != nullptr) {
-    ImGui::PushTextWrapPos(0.0f);  // the panel's width: the sentence is longer than a narrow panel
-    ImGui::TextDisabled("%s: the training's exploring policy; the ghosts on its scenario and seed", first.c_str());
-    ImGui::PopTextWrapPos();
-  } else
-    ImGui::TextDisabled("live: %s", live_->source_name().c_str());
+  draw_compare_first_column_note(first, kept != nullptr);
   draw_ghost_checkboxes(ghosts_);
   // Stepped back, every column is cut at the frame shown: the table describes that frame, not
   // the live head (nor the ghosts' ends).
