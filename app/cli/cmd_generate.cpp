@@ -11,6 +11,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/generate_recorded.hpp"
 #include "app/cli/option_range.hpp"
+#include "core/base/tier_names.hpp"
 #include "core/gen/scenario_generator.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/json_reader.hpp"
@@ -66,7 +67,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--overwrite", o->overwrite, "Replace files of the same name that hold other scenarios");
   cmd->add_option("--tier", o->tier,
                   "Difficulty: easy (the families as they always were), medium, hard or stress (docs/SCENARIO.md)")
-      ->check(CLI::IsMember({"easy", "medium", "hard", "stress"}));
+      ->check(CLI::IsMember(std::vector<std::string>(kTierNames.begin(), kTierNames.end())));
   cmd->add_option("--solvable-trials", o->solvable_trials,
                   "Above easy: keep a draw only if fixed mid levels succeed in one of this many trials (0: no check)")
       ->check(whole_in(0, 100));

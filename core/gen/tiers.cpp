@@ -7,21 +7,14 @@
 #include <iterator>
 
 #include "core/base/field_count.hpp"
+#include "core/base/tier_names.hpp"
 
 namespace sfgm {
 
 std::string_view tier_name(Tier tier) {
-  switch (tier) {
-    case Tier::easy:
-      return "easy";
-    case Tier::medium:
-      return "medium";
-    case Tier::hard:
-      return "hard";
-    case Tier::stress:
-      return "stress";
-  }
-  return "easy";
+  // Tier's order is kTierNames's (core/base/tier_names.hpp), which the scenario reader accepts.
+  static_assert(std::size(kAllTiers) == kTierNames.size());
+  return kTierNames[static_cast<std::size_t>(tier)];
 }
 
 std::optional<Tier> tier_from_name(std::string_view name) {

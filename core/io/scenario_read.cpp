@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/tier_names.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/scenario_io_detail.hpp"
 
@@ -261,8 +262,8 @@ bool read_scenario_value(JsonReader& r, const Json& root, const Pointer& at, Sce
            version >= 3 ? std::vector<std::string_view>{"tier", "crowd_tracks"} : std::vector<std::string_view>{});
   if (auto v = r.string(root, at, "name")) s.name = *v;
   if (root.contains("tier") && version >= 3) {
-    static constexpr const char* kTiers[] = {"easy", "medium", "hard", "stress"};
-    if (auto v = r.choice(root, at, "tier", {kTiers[0], kTiers[1], kTiers[2], kTiers[3]})) s.tier = kTiers[*v];
+    if (auto v = r.choice(root, at, "tier", {kTierNames[0], kTierNames[1], kTierNames[2], kTierNames[3]}))
+      s.tier = kTierNames[*v];
   }
   if (auto v = r.string(root, at, "description")) s.description = *v;
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/base/seed.hpp"
+#include "core/base/tier_names.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/learn/metrics.hpp"
 #include "core/learn/parameter_source.hpp"
@@ -155,21 +156,10 @@ void Trainer::keep_recording(const EpisodeSummary& summary, const Trajectory& tr
 
 void Trainer::set_validation(ValidationConfig validation) { validation_ = std::move(validation); }
 
-std::string tier_of(const Scenario& scenario) { return scenario.tier.empty() ? "easy" : scenario.tier; }
-
 std::vector<std::string> validation_tiers(const std::vector<Scenario>& scenarios) {
-  std::vector<std::string> tiers;
-  auto has = [&](const std::string& t) { return std::find(tiers.begin(), tiers.end(), t) != tiers.end(); };
-  // The tiers' order of core/gen/tiers.hpp (Tier), which core/learn does not include: the
-  // names the scenario reader accepts.
-  for (const char* known : {"easy", "medium", "hard", "stress"}) {
-    const std::string name(known);
-    for (const Scenario& s : scenarios)
-      if (tier_of(s) == name && !has(name)) tiers.push_back(name);
-  }
-  for (const Scenario& s : scenarios)
-    if (!has(tier_of(s))) tiers.push_back(tier_of(s));
-  return tiers;
+  std::vector<std::string> names;
+  for (const Scenario& s : scenarios) names.push_back(tier_label(s));
+  return ordered_tiers(names);
 }
 
 ValidationPoint Trainer::validate_now() const {
@@ -179,7 +169,7 @@ ValidationPoint Trainer::validate_now() const {
   for (const std::string& tier : validation_tiers(validation_.scenarios)) p.tiers.push_back({tier, 0, 0.0});
   double successes = 0.0, turns = 0.0;
   for (const Scenario& scenario : validation_.scenarios) {
-    const std::string tier = tier_of(scenario);
+    const std::string tier = tier_label(scenario);
     TierSuccess& of_tier =
         *std::find_if(p.tiers.begin(), p.tiers.end(), [&](const TierSuccess& t) { return t.tier == tier; });
     for (int t = 0; t < validation_.trials_per_scenario; ++t) {

@@ -117,10 +117,8 @@ struct ValidationPoint {
   double smoothness_mean = 0.0;    // sudden turns per trial
   std::vector<TierSuccess> tiers;  // one per tier of the validation scenarios, in validation_tiers order
 };
-// The tiers of `scenarios` (Scenario::tier, "" read as "easy"), each once: easy, medium, hard,
-// stress, then any other name in the order it first appears.
+// The tiers of `scenarios` (tier_label), each once, in ordered_tiers's order (core/base/tier_names.hpp).
 std::vector<std::string> validation_tiers(const std::vector<Scenario>& scenarios);
-std::string tier_of(const Scenario& scenario);  // its tier's name, "easy" when it has none
 
 class Trainer {
  public:

@@ -13,8 +13,6 @@
 namespace sfgm {
 namespace {
 
-const char* const kKnownTiers[] = {"easy", "medium", "hard", "stress"};
-
 // One row per (family, method) of a tier's pooled trials, in first-seen order.
 std::string tier_table(const std::vector<TrialResult>& pooled) {
   std::ostringstream o;
@@ -67,8 +65,6 @@ std::vector<TrialResult> trials_of_tier(const std::vector<TrialResult>& trials,
 
 }  // namespace
 
-std::string tier_label(const Scenario& scenario) { return scenario.tier.empty() ? "easy" : scenario.tier; }
-
 std::map<std::string, ScenarioTag> scenario_tags(const std::vector<Scenario>& scenarios) {
   std::map<std::string, ScenarioTag> out;
   for (const Scenario& s : scenarios) out[s.name] = {tier_label(s), family_label(s.name), crowd_density_per_m2(s)};
@@ -76,20 +72,9 @@ std::map<std::string, ScenarioTag> scenario_tags(const std::vector<Scenario>& sc
 }
 
 std::vector<std::string> tier_order(const std::map<std::string, ScenarioTag>& tags) {
-  std::vector<std::string> known, other;
-  for (const char* tier : kKnownTiers)
-    for (const auto& [name, tag] : tags)
-      if (tag.tier == tier) {
-        known.push_back(tier);
-        break;
-      }
-  for (const auto& [name, tag] : tags)
-    if (std::find(std::begin(kKnownTiers), std::end(kKnownTiers), tag.tier) == std::end(kKnownTiers) &&
-        std::find(other.begin(), other.end(), tag.tier) == other.end())
-      other.push_back(tag.tier);
-  std::sort(other.begin(), other.end());
-  known.insert(known.end(), other.begin(), other.end());
-  return known;
+  std::vector<std::string> names;
+  for (const auto& [name, tag] : tags) names.push_back(tag.tier);
+  return ordered_tiers(names);
 }
 
 std::string tiers_markdown(const std::vector<TrialResult>& trials, const std::map<std::string, ScenarioTag>& tags,

@@ -8,13 +8,11 @@
 #include <vector>
 
 #include "core/base/scenario.hpp"
+#include "core/base/tier_names.hpp"
 #include "core/learn/evaluation.hpp"
 #include "core/report/significance_report.hpp"
 
 namespace sfgm {
-
-// A scenario's tier for the grouping: its "tier" key (format 3), "easy" when empty.
-std::string tier_label(const Scenario& scenario);
 
 struct ScenarioTag {
   std::string tier, family;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/base/tier_names.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/learn/trainer.hpp"
 
@@ -25,7 +26,7 @@ std::vector<Scenario> load_folder(const std::filesystem::path& folder) {
 
 std::vector<Scenario> sample_per_tier(const std::vector<Scenario>& scenarios, int per_tier) {
   std::map<std::string, std::vector<std::size_t>> of_tier;  // each tier's scenarios, in the order given
-  for (std::size_t i = 0; i < scenarios.size(); ++i) of_tier[tier_of(scenarios[i])].push_back(i);
+  for (std::size_t i = 0; i < scenarios.size(); ++i) of_tier[tier_label(scenarios[i])].push_back(i);
   std::vector<bool> kept(scenarios.size(), false);
   for (const auto& [tier, members] : of_tier) {
     const std::size_t n = members.size();
