@@ -81,6 +81,30 @@ int effect_of(double adjusted_p, double alpha, double signed_difference) {
   return signed_difference > 0 ? 1 : signed_difference < 0 ? -1 : 0;
 }
 
+// Holm-Bonferroni over every test of a table, given and returned row by row (a row's success
+// test, then its t measures' in t_measures's order).
+std::vector<std::vector<double>> holm_by_row(const std::vector<std::vector<double>>& p) {
+  std::vector<double> flat;
+  for (const std::vector<double>& row : p) flat.insert(flat.end(), row.begin(), row.end());
+  const std::vector<double> adjusted = holm_adjusted(flat);
+  std::vector<std::vector<double>> out;
+  auto at = adjusted.begin();
+  for (const std::vector<double>& row : p) {
+    out.emplace_back(at, at + static_cast<std::ptrdiff_t>(row.size()));
+    at += static_cast<std::ptrdiff_t>(row.size());
+  }
+  return out;
+}
+
+// The header's columns after a table's five leading ones: each t measure's difference (its
+// name, then `interval`), its p (`p_name`) and adjusted p, then the verdict; and the separator row.
+void t_measure_header(std::ostringstream& o, const std::vector<TMeasure>& t, const char* interval, const char* p_name) {
+  for (const TMeasure& m : t) o << m.column << interval << " | " << p_name << " | adjusted | ";
+  o << "verdict |\n|---|---|---|---|---|";
+  for (std::size_t k = 0; k < t.size(); ++k) o << "---|---|---|";
+  o << "---|\n";
+}
+
 std::vector<std::string> scenario_order(const std::vector<TrialResult>& trials) {
   std::vector<std::string> order;
   for (const TrialResult& t : trials)
@@ -112,9 +136,12 @@ std::string baseline_label(const std::string& baseline, const PolicyUnderTest& p
   return markdown_cell(baseline == p.tuned_method ? p.tuned_label : baseline);
 }
 
+std::string interval_text(double mean, double half_width, int decimals) {
+  return fixed_decimals(mean, decimals) + " [" + fixed_decimals(mean - half_width, decimals) + ", " +
+         fixed_decimals(mean + half_width, decimals) + "]";
+}
 std::string interval_text(const MeanInterval& m, int decimals = 2) {
-  return fixed_decimals(m.mean, decimals) + " [" + fixed_decimals(m.low(), decimals) + ", " +
-         fixed_decimals(m.high(), decimals) + "]";
+  return interval_text(m.mean, m.half_width, decimals);
 }
 
 void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& trials, const SignificanceConfig& config,
@@ -129,21 +156,15 @@ void per_policy_section(std::ostringstream& o, const std::vector<TrialResult>& t
     << "Holm-Bonferroni over m = " << (1 + t.size()) * c.size() << " tests (" << c.size() << " comparisons x "
     << measures_text(t) << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success: only policy / only baseline | McNemar p | adjusted | ";
-  for (const TMeasure& m : t) o << m.column << " [95 % CI] | t p | adjusted | ";
-  o << "verdict |\n|---|---|---|---|---|";
-  for (std::size_t k = 0; k < t.size(); ++k) o << "---|---|---|";
-  o << "---|\n";
+  t_measure_header(o, t, " [95 % CI]", "t p");
   for (std::size_t i = 0; i < c.size(); ++i) {
     const PairedComparison& p = c[i];
     o << "| " << markdown_cell(p.scenario) << " | " << baseline_label(p.baseline, policy) << " | " << p.only_method
       << " / " << p.only_baseline << " | " << p_text(p.success_mcnemar_p) << " | " << p_text(v[i].success_p_adjusted)
       << " | ";
-    for (const TMeasure& m : t) {
-      const double mean = p.*m.mean, half = p.*m.ci95;
-      o << fixed_decimals(mean, m.decimals) << " [" << fixed_decimals(mean - half, m.decimals) << ", "
-        << fixed_decimals(mean + half, m.decimals) << "] | " << p_text(p.*m.p) << " | " << p_text(v[i].*m.adjusted)
-        << " | ";
-    }
+    for (const TMeasure& m : t)
+      o << interval_text(p.*m.mean, p.*m.ci95, m.decimals) << " | " << p_text(p.*m.p) << " | "
+        << p_text(v[i].*m.adjusted) << " | ";
     o << verdict_text(v[i].direction) << " |\n";
   }
   // The target: better than the mid levels AND the tuned levels on a scenario, worse on none.
@@ -192,29 +213,25 @@ void seed_difference_table(std::ostringstream& o, const std::vector<TrialResult>
       rows.push_back(r);
     }
   if (rows.empty()) return;
-  const std::size_t k = 1 + t.size();  // tests per comparison
-  std::vector<double> p;
+  std::vector<std::vector<double>> p;
   for (const Row& r : rows) {
-    p.push_back(r.success.p_value);
-    for (const MeanInterval& m : r.t) p.push_back(m.p_value);
+    p.push_back({r.success.p_value});
+    for (const MeanInterval& m : r.t) p.back().push_back(m.p_value);
   }
-  const std::vector<double> adjusted = holm_adjusted(p);
+  const std::vector<std::vector<double>> adjusted = holm_by_row(p);
   o << "\nDifference policy minus baseline per seed, mean over seeds [95 % t interval], one-sample t test of 0; "
        "Holm-Bonferroni over m = "
-    << p.size() << " tests (" << rows.size() << " comparisons x " << measures_text(t)
+    << (1 + t.size()) * rows.size() << " tests (" << rows.size() << " comparisons x " << measures_text(t)
     << "), family-wise alpha = " << fixed_decimals(config.alpha) << ".\n\n"
     << "| scenario | against | success difference (points) | p | adjusted | ";
-  for (const TMeasure& m : t) o << m.column << " | p | adjusted | ";
-  o << "verdict |\n|---|---|---|---|---|";
-  for (std::size_t j = 0; j < t.size(); ++j) o << "---|---|---|";
-  o << "---|\n";
+  t_measure_header(o, t, "", "p");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    std::vector<int> effects = {effect_of(adjusted[k * i], config.alpha, r.success.mean)};
+    std::vector<int> effects = {effect_of(adjusted[i][0], config.alpha, r.success.mean)};
     o << "| " << markdown_cell(r.scenario) << " | " << markdown_cell(r.baseline) << " | " << interval_text(r.success, 1)
-      << " | " << p_text(r.success.p_value) << " | " << p_text(adjusted[k * i]) << " | ";
+      << " | " << p_text(r.success.p_value) << " | " << p_text(adjusted[i][0]) << " | ";
     for (std::size_t j = 0; j < t.size(); ++j) {
-      const double a = adjusted[k * i + 1 + j];
+      const double a = adjusted[i][1 + j];
       effects.push_back(effect_of(a, config.alpha, t[j].sign * r.t[j].mean));
       o << interval_text(r.t[j], t[j].decimals) << " | " << p_text(r.t[j].p_value) << " | " << p_text(a) << " | ";
     }
@@ -295,20 +312,19 @@ std::vector<PairedComparison> policy_comparisons(const std::vector<TrialResult>&
 
 std::vector<Verdict> judge(const std::vector<PairedComparison>& c, double alpha, bool heading_smoothness, bool spl) {
   const std::vector<TMeasure> t = t_measures(heading_smoothness, spl);
-  const std::size_t k = 1 + t.size();  // tests per comparison
-  std::vector<double> p;
+  std::vector<std::vector<double>> p;
   for (const PairedComparison& x : c) {
-    p.push_back(x.success_mcnemar_p);
-    for (const TMeasure& m : t) p.push_back(x.*m.p);
+    p.push_back({x.success_mcnemar_p});
+    for (const TMeasure& m : t) p.back().push_back(x.*m.p);
   }
-  const std::vector<double> adjusted = holm_adjusted(p);
+  const std::vector<std::vector<double>> adjusted = holm_by_row(p);
   std::vector<Verdict> out(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
     Verdict& v = out[i];
-    v.success_p_adjusted = adjusted[k * i];
+    v.success_p_adjusted = adjusted[i][0];
     std::vector<int> effects = {effect_of(v.success_p_adjusted, alpha, c[i].only_method - c[i].only_baseline)};
     for (std::size_t j = 0; j < t.size(); ++j) {
-      v.*t[j].adjusted = adjusted[k * i + 1 + j];
+      v.*t[j].adjusted = adjusted[i][1 + j];
       effects.push_back(effect_of(v.*t[j].adjusted, alpha, t[j].sign * (c[i].*t[j].mean)));
     }
     v.direction = direction_of(effects);
