@@ -22,6 +22,7 @@
 #include "core/gen/crowd_plaza.hpp"
 #include "core/io/scenario_io.hpp"
 #include "core/sim/episode.hpp"
+#include "core/sim/naive_world.hpp"
 #include "core/sim/stage_profile.hpp"
 
 namespace sfgm::cli {
@@ -83,9 +84,10 @@ class EpisodeRunner {
   std::optional<Episode> episode_;
 };
 
-// The naive program: the same Box2D world, two world steps and one b2World::RayCast
-// closest-hit cast per beam each decision; the people walk at their speed on circles so the
-// bodies stay awake. No pedestrian model, partner, forces, planner or learning.
+// The naive program: a plain Box2D world of every body (core/sim/naive_world.hpp), two world
+// steps and one b2World::RayCast closest-hit cast per beam each decision; the people walk at
+// their speed on circles so the bodies stay awake. No pedestrian model, partner, forces,
+// planner or learning.
 class NaiveRunner {
  public:
   explicit NaiveRunner(const Scenario& scenario) : scenario_(scenario), lrf_(lrf_model(scenario.lrf.preset)) {}
@@ -103,7 +105,7 @@ class NaiveRunner {
         world_->command_robot(0.5, 0.3);
         world_->step(0.05);
         world_->step(0.05);
-        reference_scan(*world_, lrf_, scenario_.lrf.noise_stddev_m, &rng_, scan_);
+        world_->scan(lrf_, scenario_.lrf.noise_stddev_m, rng_, scan_);
         ++steps_;
       }
     } while (seconds_since(start) < slice_s);
@@ -115,7 +117,7 @@ class NaiveRunner {
  private:
   const Scenario& scenario_;
   LrfModel lrf_;
-  std::optional<World> world_;
+  std::optional<NaiveWorld> world_;
   long steps_ = 0;
   std::mt19937_64 rng_{1};
   LrfScan scan_;

@@ -68,8 +68,9 @@ void run(const RunOptions& o) {
   std::vector<double> alone;
   {
     ProgressLine line("people alone (ped_extra_time_s)", o.progress, "simulated s");
-    alone = route_end_times_alone(scenario, seed, scenario.time_limit_s, EpisodeConfig{}.physics_step_s,
-                                  [&](double t) { line.update(seconds(t), total_s); });
+    const EpisodeConfig defaults;
+    alone = route_end_times_alone(scenario, seed, scenario.time_limit_s, defaults.decision_period_s,
+                                  defaults.physics_step_s, [&](double t) { line.update(seconds(t), total_s); });
   }
   add_ped_extra_time(scenario, trajectory, alone, metrics);
   if (!o.record.empty()) write_trajectory(trajectory, scenario, o.record);

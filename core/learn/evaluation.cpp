@@ -74,8 +74,8 @@ std::vector<TrialResult> evaluate_trials(const std::vector<Scenario>& scenarios,
         const std::size_t k = wanted[w];
         const Scenario& s = scenarios[k / trials];
         const int trial = static_cast<int>(k % trials);
-        alone[k] =
-            route_end_times_alone(s, trial_seed(config.seed, s.name, trial), s.time_limit_s, defaults.physics_step_s);
+        alone[k] = route_end_times_alone(s, trial_seed(config.seed, s.name, trial), s.time_limit_s,
+                                         defaults.decision_period_s, defaults.physics_step_s);
       },
       config.cancel);
   std::mutex progress_mutex;

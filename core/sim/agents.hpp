@@ -42,7 +42,8 @@ struct PersonForces {
 // An outside hand on one person or the partner (the studio's drag to perturb, as the Box2D
 // testbed's mouse joint): while set, every physics sub-step commands that agent towards
 // `target_m` with velocity (target - position) / time_constant_s, at most max_speed_mps,
-// instead of its own model. Box2D still resolves its contacts, so it can push and be hit.
+// instead of its own model. Its contacts are still resolved (Box2D for the partner, the
+// people's bodies for a person), so it can push and be hit.
 struct Hand {
   enum class Agent { person, partner };
   Agent agent = Agent::person;

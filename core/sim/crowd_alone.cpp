@@ -1,5 +1,6 @@
 #include "core/sim/crowd_alone.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/mt19937_64.hpp"
@@ -14,7 +15,8 @@ bool is_route_walker(const PersonSpec& person) {
 }
 
 std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_t seed, double until_s,
-                                          double physics_step_s, const std::function<void(double time_s)>& progress) {
+                                          double decision_period_s, double physics_step_s,
+                                          const std::function<void(double time_s)>& progress) {
   World world(scenario);
   world.remove_robot_and_partner();
   Crowd crowd(scenario);
@@ -31,17 +33,23 @@ std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_
         return false;
     return true;
   };
+  // The episode's sub-steps (Episode::advance).
+  const int substeps = std::max(1, static_cast<int>(std::lround(decision_period_s / physics_step_s)));
+  const double dt = decision_period_s / substeps;
   while (world.time_s() < until_s - 1e-9 && !all_arrived()) {
-    const std::vector<Vec2>& velocities = crowd.update(world, physics_step_s, rng);
-    for (int i = 0; i < count; ++i) {
-      if (crowd.has_left(i))
-        world.remove_person(i);
-      else
-        world.command_person(i, velocities[static_cast<std::size_t>(i)]);
+    crowd.begin_decision(world, decision_period_s, rng);
+    for (int s = 0; s < substeps; ++s) {
+      const std::vector<Vec2>& velocities = crowd.substep(world, dt);
+      for (int i = 0; i < count; ++i) {
+        if (crowd.has_left(i))
+          world.remove_person(i);
+        else
+          world.command_person(i, velocities[static_cast<std::size_t>(i)]);
+      }
+      replayed.command(world, dt);
+      world.step(dt);
+      replayed.take_contacts(world);
     }
-    replayed.command(world, physics_step_s);
-    world.step(physics_step_s);
-    replayed.take_contacts(world);
     if (progress) progress(world.time_s());
   }
   std::vector<double> out(static_cast<std::size_t>(count));

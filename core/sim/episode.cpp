@@ -277,7 +277,9 @@ void Episode::advance(const RobotCommand& command) {
     world_->command_partner(hold_partner ? held(world_->partner().position) : partner_velocity);
     partner_timer.stop();
     StageTimer crowd_timer(profile_, Stage::pedestrians);
-    const std::vector<Vec2>& velocities = crowd_.update(*world_, dt, rng_);
+    // The crowd's goals, face-offs and pair terms once a decision, its own terms every sub-step.
+    if (s == 0) crowd_.begin_decision(*world_, T, rng_);
+    const std::vector<Vec2>& velocities = crowd_.substep(*world_, dt);
     crowd_timer.stop();
     const int held_person = hand_ && hand_->agent == Hand::Agent::person ? hand_->person : -1;
     const StageTimer physics_timer(profile_, Stage::physics);
@@ -291,9 +293,12 @@ void Episode::advance(const RobotCommand& command) {
     replayed_.command(*world_, dt);
     forward = command.forward_mps + (forward - command.forward_mps) * relax;
     world_->command_robot(forward, command.turn_rps);
-    // Nothing reads the people's headings before the last sub-step: only it refreshes them.
+    // Nothing reads the headings before the last sub-step: only it refreshes them, and the
+    // people's only for frames that are recorded (nothing else reads them).
     const bool last = s + 1 == substeps;
-    world_->step(dt, last ? World::Headings::refresh : World::Headings::keep);
+    const World::Headings last_headings =
+        config_.record_frames ? World::Headings::refresh : World::Headings::partner_only;
+    world_->step(dt, last ? last_headings : World::Headings::keep);
     replayed_.take_contacts(*world_);
     bool robot_hit = false;
     for (std::size_t k = collisions_seen_; k < world_->collisions().size(); ++k)

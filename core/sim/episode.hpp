@@ -46,6 +46,8 @@ struct EpisodeConfig {
   // before a narrow passage"). Passages narrower than this are narrow; 0 turns the rule off.
   double pass_width_m = kNarrowPassage_m;  // the passage-width feature's first bin (state_extras.hpp)
   bool end_on_partner_lost = true;
+  // Without frames recorded, the people's headings (in World and the frame step() returns) are
+  // not refreshed: nothing but recordings and drawing reads them.
   bool record_frames = true;
   bool record_scans = true;
   // Each frame also carries every person's social-force terms (Frame::people_forces), for

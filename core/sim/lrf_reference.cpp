@@ -1,5 +1,6 @@
 // The reference LRF scan: one b2World::RayCast closest-hit query per beam, the way a plain
-// Box2D program casts a laser. LrfScanner must read the same on every beam (tests/core/test_lrf_scan.cpp).
+// Box2D program casts a laser, and Box2D's circle cast on each person's disc (the people are
+// not Box2D bodies, people_bodies.hpp). LrfScanner must read the same on every beam (tests/core/test_lrf_scan.cpp).
 #include <box2d/box2d.h>
 
 #include "core/sim/lrf_scan.hpp"
@@ -11,7 +12,7 @@ template <class Engine>
 void reference_scan(const World& world, const LrfModel& model, double noise_stddev_m, Engine* rng, LrfScan& out) {
   float p1x = 0, p1y = 0;
   std::vector<float> p2x, p2y;
-  lrf_detail::beam_fan(world, model, out, p1x, p1y, p2x, p2y);
+  lrf_detail::beam_fan(world.robot(), model, out, p1x, p1y, p2x, p2y);
   struct Closest : b2RayCastCallback {
     float fraction = 1.0f;
     HitKind kind = HitKind::none;
@@ -27,6 +28,7 @@ void reference_scan(const World& world, const LrfModel& model, double noise_stdd
   for (std::size_t k = 0; k < p2x.size(); ++k) {
     Closest closest;
     world.physics().RayCast(&closest, b2Vec2(p1x, p1y), b2Vec2(p2x[k], p2y[k]));
+    world.people_ray_cast(p1x, p1y, p2x[k], p2y[k], closest.fraction, closest.kind);  // their own discs
     fraction[k] = closest.fraction;
     out.hit_kinds[k] = closest.kind;
   }

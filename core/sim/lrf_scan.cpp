@@ -55,9 +55,8 @@ double approximate_atan2(double y, double x) {
 
 namespace lrf_detail {
 
-void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1x, float& p1y, std::vector<float>& p2x,
+void beam_fan(const AgentState& r, const LrfModel& model, LrfScan& out, float& p1x, float& p1y, std::vector<float>& p2x,
               std::vector<float>& p2y) {
-  const AgentState r = world.robot();
   out.sensor.heading_rad = r.heading_rad;
   out.sensor.position = r.position + model.mount_offset_m * unit_from_angle(r.heading_rad);
   out.max_range_m = model.max_range_m;
@@ -143,7 +142,7 @@ LrfScan LrfScanner::scan(const World& world, double noise_stddev_m, Mt19937_64* 
 }
 
 void LrfScanner::begin_fan(const World& world, LrfScan& out) {
-  lrf_detail::beam_fan(world, model_, out, p1x_, p1y_, dx_, dy_);
+  lrf_detail::beam_fan(world.robot(), model_, out, p1x_, p1y_, dx_, dy_);
   heading_rad_ = out.sensor.heading_rad;
   const std::size_t n = dx_.size();
   dd_.resize(n);

@@ -21,6 +21,7 @@
 
 #include "core/base/mt19937_64.hpp"
 #include "core/model/lrf.hpp"
+#include "core/sim/agents.hpp"
 
 namespace sfgm {
 
@@ -100,10 +101,10 @@ LrfScan reference_scan(const World& world, const LrfModel& model, double noise_s
 
 namespace lrf_detail {
 // Shared by both scans so they cast exactly the same segments and draw the same noise.
-// Sets the sensor pose and sizes `out`; writes each beam's segment end p2 (float, as Box2D
-// takes it) into p2x/p2y and the start into p1x/p1y.
-void beam_fan(const World& world, const LrfModel& model, LrfScan& out, float& p1x, float& p1y, std::vector<float>& p2x,
-              std::vector<float>& p2y);
+// Sets the sensor pose (on `robot`) and sizes `out`; writes each beam's segment end p2 (float,
+// as Box2D takes it) into p2x/p2y and the start into p1x/p1y.
+void beam_fan(const AgentState& robot, const LrfModel& model, LrfScan& out, float& p1x, float& p1y,
+              std::vector<float>& p2x, std::vector<float>& p2y);
 // Fraction -> range, with noise on the beams that hit: one std::normal_distribution draw per hit
 // beam, in beam order (the plain way, as the naive program and the reference scan draw it).
 template <class Engine>

@@ -22,9 +22,11 @@ Vec2 repulsion_from_point(const Vec2& position, const Vec2& surface_point, doubl
 
 WallGeometry wall_geometry(const Scenario& scenario) {
   WallGeometry g;
-  for (const Obstacle& obstacle : scenario.obstacles) {
+  for (std::size_t index = 0; index < scenario.obstacles.size(); ++index) {
+    const Obstacle& obstacle = scenario.obstacles[index];
     if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
       g.circles.push_back(*circle);
+      g.circle_obstacles.push_back(static_cast<int>(index));
       continue;
     }
     const std::vector<Vec2> outline = obstacle_outline(obstacle);
@@ -51,7 +53,8 @@ WallGeometry wall_geometry(const Scenario& scenario) {
       g.segments.push_back(seg);
     }
     if (g.segments.size() == first) continue;
-    WallGeometry::Outline box{g.segments[first].low, g.segments[first].high, first, g.segments.size()};
+    WallGeometry::Outline box{g.segments[first].low, g.segments[first].high, first, g.segments.size(),
+                              static_cast<int>(index)};
     for (std::size_t k = first; k < box.end; ++k) {
       box.low = box.low.cwiseMin(g.segments[k].low);
       box.high = box.high.cwiseMax(g.segments[k].high);

@@ -8,15 +8,6 @@
 #include "core/sim/world.hpp"
 
 namespace sfgm {
-namespace {
-
-Vec2 clamp_speed(const Vec2& v, double max_speed_mps) {
-  const double speed = v.norm();
-  if (max_speed_mps <= 0.0) return {0.0, 0.0};
-  return speed > max_speed_mps ? Vec2(v * (max_speed_mps / speed)) : v;
-}
-
-}  // namespace
 
 Crowd::Crowd(const Scenario& scenario, PedestrianModel model)
     : people_(scenario.people),
@@ -233,7 +224,7 @@ void Crowd::resolve_face_offs(const World& world, double dt_s) {
   }
 }
 
-const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_64& rng) {
+void Crowd::begin_decision(const World& world, double period_s, Mt19937_64& rng) {
   const int count = static_cast<int>(people_.size());
   if (!initialised_) {
     for (int i = 0; i < count; ++i)
@@ -242,22 +233,15 @@ const std::vector<Vec2>& Crowd::update(const World& world, double dt_s, Mt19937_
     initialised_ = true;
   }
   // Goals first (each reads only its own person), in index order so the draws are fixed.
-  for (int i = 0; i < count; ++i) advance_goal(i, world, world.person(i).position, dt_s, rng);
+  for (int i = 0; i < count; ++i) advance_goal(i, world, world.person(i).position, period_s, rng);
 
-  // Then every new velocity from one snapshot of the old state: semi-implicit Euler, v += a dt.
+  // Then every pair part from one snapshot of the old state.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
   buffers_.pairs.resize(now_.near.pair_count());
-  resolve_face_offs(world, dt_s);
-  velocities_.assign(static_cast<std::size_t>(count), Vec2(0.0, 0.0));
-  for (int i = 0; i < count; ++i) {
-    const PersonSpec& spec = people_[static_cast<std::size_t>(i)];
-    if (!now_.moving[static_cast<std::size_t>(i)]) continue;
-    const Vec2 v = now_.people[static_cast<std::size_t>(i)].velocity + dt_s * social_acceleration(i, now_, buffers_);
-    velocities_[static_cast<std::size_t>(i)] = clamp_speed(v, model_.max_speed_factor * spec.speed_mps);
-  }
-  for (int i = 0; i < count; ++i)
-    states_[static_cast<std::size_t>(i)].velocity = velocities_[static_cast<std::size_t>(i)];
-  return velocities_;
+  resolve_face_offs(world, period_s);
+  pair_parts_.assign(people_.size(), PairPart{});
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    if (now_.moving[i]) pair_parts_[i] = pair_part(i, now_, buffers_);
 }
 
 }  // namespace sfgm

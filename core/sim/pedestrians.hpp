@@ -13,48 +13,29 @@
 #include "core/sim/crowd_neighbours.hpp"
 #include "core/sim/pedestrian_model.hpp"
 #include "core/sim/social_terms.hpp"
+#include "core/sim/wall_geometry.hpp"
 
 namespace sfgm {
 
 class World;
 
-// The static obstacles as the wall term sees them: segments of every outline (a shared
-// corner belongs to one segment only, so it pushes once; the far faces of a solid shape do
-// not push through it) and exact circles. Built once.
-struct WallGeometry {
-  struct Segment {
-    Vec2 a{0, 0}, b{0, 0};
-    bool skip_a = false;         // a is the previous segment's b
-    bool skip_b = false;         // b is the first segment's a (closing edge)
-    Vec2 outward{0, 0};          // solid outlines: faces push only to their outer side; zero for walls
-    Vec2 low{0, 0}, high{0, 0};  // the bounding box of a-b: far from it, far from the segment
-  };
-  std::vector<Segment> segments;
-  // Each obstacle's segments [begin, end), in order, and their bounding box.
-  struct Outline {
-    Vec2 low{0, 0}, high{0, 0};
-    std::size_t begin = 0, end = 0;
-  };
-  std::vector<Outline> outlines;
-  std::vector<CircleObstacle> circles;
-  // Beyond the cut-off by this much from a bounding box, an obstacle is surely beyond it
-  // (far above the rounding of the exact distance).
-  double far_margin_m = 1e-6;
-};
-WallGeometry wall_geometry(const Scenario& scenario);
-// Sum over the wall segments and circles within the cutoff of W exp((r_i - d_iW)/B_W) n_iW,
-// each from its nearest point (so both sides of a corridor act).
-Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radius_m, const PedestrianModel& model);
-Vec2 wall_repulsion(const Scenario& scenario, const Vec2& position, double radius_m, const PedestrianModel& model);
-
 class Crowd {
  public:
   Crowd(const Scenario& scenario, PedestrianModel model = {});
 
-  // Two-phase update: every person's new velocity from the old state, then World applies
-  // them; so the order of people never matters.
-  // The returned velocities are the crowd's own buffer, valid until the next update.
-  const std::vector<Vec2>& update(const World& world, double dt_s, Mt19937_64& rng);
+  // Once per decision (period_s): the goals, the face-offs and the pair terms among people
+  // (repulsion, look-ahead, headway gap), from one snapshot of the world, so the order of
+  // people never matters (docs/MODEL.md, "People", the crowd's two rates).
+  void begin_decision(const World& world, double period_s, Mt19937_64& rng);
+  // Every physics sub-step of dt_s: each moving person's new velocity, from his own terms at
+  // the world's present state (goal, robot, partner, walls) and the decision's pair terms.
+  // The returned velocities are the crowd's own buffer, valid until the next call.
+  const std::vector<Vec2>& substep(const World& world, double dt_s);
+  // A decision of one sub-step: begin_decision then substep, both of dt_s.
+  const std::vector<Vec2>& update(const World& world, double dt_s, Mt19937_64& rng) {
+    begin_decision(world, dt_s, rng);
+    return substep(world, dt_s);
+  }
 
   int size() const { return static_cast<int>(states_.size()); }  // the world's first people
   Vec2 current_goal(int person) const;
@@ -80,7 +61,6 @@ class Crowd {
  private:
   struct PersonState {
     Vec2 goal{0, 0};
-    Vec2 velocity{0, 0};
     int next_waypoint = 0;
     bool route_finished = false;
     bool left = false;  // left the scene at the end of its route
@@ -122,19 +102,28 @@ class Crowd {
     RepulsionPair repulsion;
     AnticipationPair anticipation;
   };
-  // What the sums of one snapshot share and reuse. `pairs` (now.near.pair_count() long) carries
-  // each pair's shared terms from the first of two moving people to the second; `pushes`
-  // holds one person's pushes from his neighbours (repulsion, look-ahead) until his headway,
-  // and so his goal term, is known. Kept from step to step: no step allocates.
+  // What the pair sums of one snapshot share: each pair's terms, carried from the first of two
+  // moving people to the second (now.near.pair_count() long). Kept from step to step: no step
+  // allocates.
   struct SumBuffers {
     std::vector<PairTerms> pairs;
-    std::vector<Vec2> pushes;
   };
-  // The sum update() applies; with `terms`, each term also on its own (the sum is unchanged).
-  // The callers go through the moving people in order.
-  Vec2 social_acceleration(int index, const Snapshot& now, SumBuffers& buffers, PersonForces* terms = nullptr) const;
+  // A person's part of one decision's pair terms: his goal direction and speed, the heading his
+  // anisotropy looks along, the smallest headway gap among people, and the pushes of people.
+  struct PairPart {
+    Vec2 e{0, 0};
+    double v0 = 0.0;
+    Vec2 heading{0, 0};
+    double gap_m = std::numeric_limits<double>::infinity();
+    Vec2 people{0, 0}, anticipation{0, 0};
+  };
+  // The callers go through the moving people in order (the pairs' slots).
+  PairPart pair_part(std::size_t index, const Snapshot& now, SumBuffers& buffers) const;
+  // The acceleration from the pair part and the own terms of `self` now; with kTerms, each
+  // term also on its own into `terms` (the sum is unchanged).
   template <bool kTerms>
-  Vec2 sum_forces(std::size_t index, const Snapshot& now, SumBuffers& buffers, PersonForces& terms) const;
+  Vec2 own_part(std::size_t index, const PairPart& part, const SocialAgent& self, const SocialAgent& robot,
+                const SocialAgent& partner, PersonForces& terms) const;
   std::vector<PersonSpec> people_;  // a copy: the crowd never dangles on a moved scenario
   WallGeometry walls_;
   Bounds area_;                          // where the neighbour grid lies
@@ -147,6 +136,7 @@ class Crowd {
   std::vector<Intent> intents_;  // this step's, kept so no step allocates
   std::vector<Vec2> velocities_;
   SumBuffers buffers_;
+  std::vector<PairPart> pair_parts_;  // this decision's, by person
   bool initialised_ = false;
   int give_ways_to_guide_ = 0;
 };

@@ -26,7 +26,7 @@ namespace social_detail {
 // its threshold by this share decides the same as the exact test on the root.
 constexpr double kSquaredMargin = 1e-9;
 // The repulsion between people is cut off this many ranges B beyond the two radii.
-constexpr double kRepulsionCutoffRanges = 12.0;
+constexpr double kRepulsionCutoffRanges = 7.0;
 
 // Anisotropy of Helbing-Molnar: lambda + (1 - lambda)(1 + cos phi)/2, phi between the
 // walking direction and the direction to the other. A person with no walking direction
@@ -48,8 +48,8 @@ struct RepulsionPair {
 };
 inline RepulsionPair repulsion_pair(const Vec2& away, double r_ij, double strength_mps2, double range_m) {
   const double d2 = away.squaredNorm();
-  // Beyond 12 ranges the term is below 1e-5 of A: skipped, to keep crowds cheap. Pairs that
-  // far are told by the squared distance, without the root.
+  // Beyond 7 ranges the term is below 1e-3 of A (people: 2.1 m, 0.002 m/s^2): skipped, to keep
+  // crowds cheap. Pairs that far are told by the squared distance, without the root.
   const double cutoff_m = social_detail::kRepulsionCutoffRanges * range_m;
   const double reach_m = r_ij + cutoff_m;
   if (d2 > reach_m * reach_m * (1.0 + social_detail::kSquaredMargin)) return {};

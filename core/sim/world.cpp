@@ -1,58 +1,13 @@
 #include "core/sim/world.hpp"
 
-#include <box2d/box2d.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/sim/box2d_exact.hpp"
+#include "core/sim/box2d_bodies.hpp"
 #include "core/sim/obstacle_geometry.hpp"
 
 namespace sfgm {
-namespace {
-
-b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
-Vec2 from_b2(const b2Vec2& v) { return {v.x, v.y}; }
-
-constexpr double kPersonMass_kg = 70.0;
-
-// Box2D polygons hold at most b2_maxPolygonVertices convex vertices.
-bool is_small_convex(const std::vector<Vec2>& v) {
-  const std::size_t n = v.size();
-  if (n < 3 || n > static_cast<std::size_t>(b2_maxPolygonVertices)) return false;
-  int sign = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = v[(i + 1) % n] - v[i], b = v[(i + 2) % n] - v[(i + 1) % n];
-    const double cross = a.x() * b.y() - a.y() * b.x();
-    if (std::abs(cross) < 1e-9) return false;  // collinear: leave it to the chain
-    const int s = cross > 0 ? 1 : -1;
-    if (sign != 0 && s != sign) return false;
-    sign = s;
-  }
-  return true;
-}
-
-const BodyRef* tag_of(const b2Fixture* fixture) {
-  return reinterpret_cast<const BodyRef*>(const_cast<b2Fixture*>(fixture)->GetUserData().pointer);
-}
-
-HitKind hit_kind_of_tag(const BodyRef* tag) {
-  if (!tag) return HitKind::obstacle;
-  switch (tag->kind) {
-    case BodyKind::person:
-      return HitKind::person;
-    case BodyKind::partner:
-      return HitKind::partner;
-    case BodyKind::robot:
-      return HitKind::none;
-    case BodyKind::obstacle:
-      return HitKind::obstacle;
-  }
-  return HitKind::obstacle;
-}
-
-}  // namespace
 
 HitKind hit_kind_of(const b2Fixture& fixture) { return hit_kind_of_tag(tag_of(&fixture)); }
 
@@ -83,121 +38,15 @@ class World::ContactRecorder : public b2ContactListener {
   World& world_;
 };
 
-namespace {
-
-// The fixture user data naming a body: a BodyRef that `tags` owns.
-b2FixtureUserData tag_body(std::vector<std::unique_ptr<BodyRef>>& tags, BodyKind kind, int index) {
-  tags.push_back(std::make_unique<BodyRef>(BodyRef{kind, index}));
-  b2FixtureUserData data;
-  data.pointer = reinterpret_cast<uintptr_t>(tags.back().get());
-  return data;
-}
-
-// A static obstacle's body: one shape where Box2D has one that is the obstacle as given, else
-// edges or a chain.
-b2Body* add_obstacle_body(b2World& physics, const Obstacle& obstacle, std::vector<std::unique_ptr<BodyRef>>& tags,
-                          int index) {
-  b2BodyDef def;
-  def.type = b2_staticBody;
-  b2Body* body = physics.CreateBody(&def);
-  b2FixtureDef fixture;
-  fixture.userData = tag_body(tags, BodyKind::obstacle, index);
-  fixture.friction = 0.3f;
-  if (const auto* circle = std::get_if<CircleObstacle>(&obstacle)) {
-    b2CircleShape shape;
-    shape.m_p = to_b2(circle->center);
-    shape.m_radius = static_cast<float>(circle->radius_m);
-    fixture.shape = &shape;
-    body->CreateFixture(&fixture);
-  } else if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-    b2PolygonShape shape;
-    shape.SetAsBox(static_cast<float>(box->half_extents_m.x()), static_cast<float>(box->half_extents_m.y()),
-                   to_b2(box->center), static_cast<float>(box->angle_rad));
-    fixture.shape = &shape;
-    body->CreateFixture(&fixture);
-  } else if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle);
-             polygon && is_small_convex(polygon->vertices) && box2d_polygon_as_given(polygon->vertices)) {
-    // One shape to ray cast instead of one edge per side.
-    std::vector<b2Vec2> points;
-    for (const Vec2& p : polygon->vertices) points.push_back(to_b2(p));
-    b2PolygonShape shape;
-    shape.Set(points.data(), static_cast<int32>(points.size()));
-    fixture.shape = &shape;
-    body->CreateFixture(&fixture);
-  } else {
-    // Walls, and polygons that are concave or have more than 8 vertices, become edges or chains.
-    const std::vector<Vec2> outline = obstacle_outline(obstacle);
-    const bool closed = obstacle_is_closed(obstacle);
-    std::vector<b2Vec2> points;
-    for (const Vec2& p : outline) points.push_back(to_b2(p));
-    if (points.size() == 2) {
-      b2EdgeShape shape;
-      shape.SetTwoSided(points[0], points[1]);
-      fixture.shape = &shape;
-      body->CreateFixture(&fixture);
-    } else if (points.size() > 2) {
-      b2ChainShape shape;
-      if (closed) {
-        shape.CreateLoop(points.data(), static_cast<int32>(points.size()));
-      } else {
-        const b2Vec2 before = points[0] + (points[0] - points[1]);
-        const b2Vec2 after = points.back() + (points.back() - points[points.size() - 2]);
-        shape.CreateChain(points.data(), static_cast<int32>(points.size()), before, after);
-      }
-      fixture.shape = &shape;
-      body->CreateFixture(&fixture);
-    }
-  }
-  return body;
-}
-
-// The P3DX's box, its mass spread over its footprint.
-b2Body* add_robot_body(b2World& physics, const Pose& start, const RobotSpec& spec,
-                       std::vector<std::unique_ptr<BodyRef>>& tags) {
-  b2BodyDef def;
-  def.type = b2_dynamicBody;
-  def.position = to_b2(start.position);
-  def.angle = static_cast<float>(start.heading_rad);
-  b2Body* robot = physics.CreateBody(&def);
-  b2PolygonShape shape;
-  shape.SetAsBox(static_cast<float>(0.5 * spec.length_m), static_cast<float>(0.5 * spec.width_m));
-  b2FixtureDef fixture;
-  fixture.shape = &shape;
-  fixture.density = static_cast<float>(spec.mass_kg / (spec.length_m * spec.width_m));
-  fixture.friction = 0.3f;
-  fixture.userData = tag_body(tags, BodyKind::robot, 0);
-  robot->CreateFixture(&fixture);
-  return robot;
-}
-
-// A walker (the partner or a person): a disc that does not rotate.
-b2Body* add_person_body(b2World& physics, const Vec2& start, double radius_m, BodyKind kind, int index,
-                        std::vector<std::unique_ptr<BodyRef>>& tags) {
-  b2BodyDef def;
-  def.type = b2_dynamicBody;
-  def.position = to_b2(start);
-  def.fixedRotation = true;
-  b2Body* body = physics.CreateBody(&def);
-  b2CircleShape shape;
-  shape.m_radius = static_cast<float>(radius_m);
-  b2FixtureDef fixture;
-  fixture.shape = &shape;
-  fixture.density = static_cast<float>(kPersonMass_kg / (kPi * radius_m * radius_m));
-  fixture.friction = 0.3f;
-  fixture.userData = tag_body(tags, kind, index);
-  body->CreateFixture(&fixture);
-  return body;
-}
-
-}  // namespace
-
-// Bodies in a fixed order (obstacles, robot, partner, people): Box2D steps them in that order.
+// Bodies in a fixed order (obstacles, robot, partner): Box2D steps them in that order. The
+// people are discs of their own (people_bodies.hpp).
 World::World(const Scenario& scenario, RobotSpec robot)
     : scenario_(scenario),
       robot_spec_(robot),
       robot_radius_m_(0.5 * std::hypot(robot.length_m, robot.width_m)),
       physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
-      contacts_(std::make_unique<ContactRecorder>(*this)) {
+      contacts_(std::make_unique<ContactRecorder>(*this)),
+      people_(scenario_) {
   physics_->SetContactListener(contacts_.get());
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
     const Obstacle& obstacle = scenario_.obstacles[i];
@@ -213,21 +62,14 @@ World::World(const Scenario& scenario, RobotSpec robot)
   }
   robot_ = add_robot_body(*physics_, scenario_.robot_start, robot_spec_, tags_);
   partner_ =
-      add_person_body(*physics_, scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0, tags_);
-  for (std::size_t i = 0; i < scenario_.people.size(); ++i) {
-    people_.push_back(add_person_body(*physics_, scenario_.people[i].start, scenario_.people[i].radius_m,
-                                      BodyKind::person, static_cast<int>(i), tags_));
-    people_radii_m_.push_back(scenario_.people[i].radius_m);
-  }
+      add_walker_body(*physics_, scenario_.partner.start, scenario_.partner.radius_m, BodyKind::partner, 0, tags_);
+  std::vector<PersonBody>& people = people_.bodies();
+  for (const PersonSpec& spec : scenario_.people) people.push_back({spec.start, {0.0, 0.0}, spec.radius_m});
   for (const CrowdTracks& c : scenario_.crowd_tracks) {
     if (!c.replay) continue;
     for (std::size_t k = 0; k < c.replay->size(); ++k) {
-      const int index = static_cast<int>(people_.size());
-      b2Body* body = add_person_body(*physics_, Vec2(0.0, 0.0), c.radius_m, BodyKind::person, index, tags_);
-      body->SetType(b2_kinematicBody);
-      park(index, body);
-      people_.push_back(body);
-      people_radii_m_.push_back(c.radius_m);
+      people.push_back({{0.0, 0.0}, {0.0, 0.0}, c.radius_m, true, true});
+      park(static_cast<int>(people.size()) - 1);
     }
   }
   refresh_agent_states();
@@ -242,31 +84,30 @@ void World::command_robot(double forward_mps, double turn_rps) {
 
 void World::command_partner(const Vec2& velocity) { partner_->SetLinearVelocity(to_b2(velocity)); }
 
-bool World::person_present(int index) const { return people_.at(static_cast<std::size_t>(index))->IsEnabled(); }
+bool World::person_present(int index) const { return people_.bodies().at(static_cast<std::size_t>(index)).present; }
 
-void World::park(int index, b2Body* body) const {
-  const b2Vec2 parking(static_cast<float>(scenario_.bounds.max.x() + 1000.0 + 10.0 * index),
-                       static_cast<float>(scenario_.bounds.max.y() + 1000.0));
-  body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-  body->SetTransform(parking, 0.0f);
-  body->SetEnabled(false);
+void World::park(int index) {
+  PersonBody& body = people_.bodies().at(static_cast<std::size_t>(index));
+  body.position = Vec2(scenario_.bounds.max.x() + 1000.0 + 10.0 * index, scenario_.bounds.max.y() + 1000.0);
+  body.target = body.position;
+  body.velocity = Vec2(0.0, 0.0);
+  body.present = false;
 }
 
 void World::remove_person(int index) {
-  b2Body* body = people_.at(static_cast<std::size_t>(index));
-  if (!body->IsEnabled()) return;
-  park(index, body);
+  if (!person_present(index)) return;
+  park(index);
   refresh_agent_states();
 }
 
 void World::set_person_present(int index, bool present, const Vec2& at) {
-  b2Body* body = people_.at(static_cast<std::size_t>(index));
-  if (body->IsEnabled() == present) return;
+  if (person_present(index) == present) return;
   if (present) {
-    body->SetTransform(to_b2(at), 0.0f);
-    body->SetEnabled(true);
+    PersonBody& body = people_.bodies().at(static_cast<std::size_t>(index));
+    body.position = body.target = at;
+    body.present = true;
   } else {
-    park(index, body);
+    park(index);
   }
   refresh_agent_states();
 }
@@ -285,20 +126,20 @@ void World::remove_robot_and_partner() {
 }
 
 void World::move_kinematic(int index, const Vec2& to, double dt_s) {
-  b2Body* body = people_.at(static_cast<std::size_t>(index));
-  // Box2D integrates p + dt v in float: the step lands on `to` within a few float ulps, and the
-  // next one aims from where it landed, so no error accumulates.
-  body->SetLinearVelocity(to_b2((to - from_b2(body->GetPosition())) / dt_s));
+  PersonBody& body = people_.bodies().at(static_cast<std::size_t>(index));
+  body.target = to;  // reached exactly: nothing pushes a replayed person
+  body.velocity = (to - body.position) / dt_s;
 }
 
 void World::command_person(int index, const Vec2& velocity) {
-  people_.at(static_cast<std::size_t>(index))->SetLinearVelocity(to_b2(velocity));
+  people_.bodies().at(static_cast<std::size_t>(index)).velocity = velocity;
 }
 
 namespace {
-void update_person_state(AgentState& s, const b2Body* body, double radius_m, World::Headings headings) {
-  s.position = from_b2(body->GetPosition());
-  s.velocity = from_b2(body->GetLinearVelocity());
+void update_person_state(AgentState& s, const Vec2& position, const Vec2& velocity, double radius_m,
+                         World::Headings headings) {
+  s.position = position;
+  s.velocity = velocity;
   if (headings == World::Headings::refresh) s.heading_rad = s.velocity.norm() > 1e-6 ? angle_of(s.velocity) : 0.0;
   s.radius_m = radius_m;
 }
@@ -311,6 +152,15 @@ void World::step(double dt_s, Headings headings) {
   robot_->SetAngularVelocity(static_cast<float>(robot_turn_rps_));
   physics_->Step(static_cast<float>(dt_s), 8, 3);
   time_s_ += dt_s;
+  GuidedBodies guided;
+  guided.robot_present = robot_->IsEnabled();
+  guided.robot = {from_b2(robot_->GetPosition()), robot_->GetAngle()};
+  guided.robot_half_length_m = 0.5 * robot_spec_.length_m;
+  guided.robot_half_width_m = 0.5 * robot_spec_.width_m;
+  guided.partner_present = partner_->IsEnabled();
+  guided.partner = from_b2(partner_->GetPosition());
+  guided.partner_radius_m = scenario_.partner.radius_m;
+  people_.step(dt_s, time_s_, guided, collisions_);
   refresh_agent_states(headings);
 }
 
@@ -324,10 +174,13 @@ AgentState World::robot() const {
 }
 
 void World::refresh_agent_states(Headings headings) {
-  update_person_state(partner_state_, partner_, scenario_.partner.radius_m, headings);
-  people_states_.resize(people_.size());
-  for (std::size_t i = 0; i < people_.size(); ++i)
-    update_person_state(people_states_[i], people_[i], people_radii_m_[i], headings);
+  update_person_state(partner_state_, from_b2(partner_->GetPosition()), from_b2(partner_->GetLinearVelocity()),
+                      scenario_.partner.radius_m, headings == Headings::partner_only ? Headings::refresh : headings);
+  const std::vector<PersonBody>& people = people_.bodies();
+  people_states_.resize(people.size());
+  for (std::size_t i = 0; i < people.size(); ++i)
+    update_person_state(people_states_[i], people[i].position, people[i].velocity, people[i].radius_m,
+                        headings == Headings::partner_only ? Headings::keep : headings);
 }
 
 void World::refresh_headings() { refresh_agent_states(Headings::refresh); }
@@ -349,7 +202,30 @@ RayHit World::ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot) cons
   const b2Vec2 p1 = to_b2(from), p2 = to_b2(to);
   if (!((p2 - p1).LengthSquared() > 0.0f)) return {};
   physics_->RayCast(&callback, p1, p2);
+  float fraction = static_cast<float>(callback.hit.fraction);
+  people_ray_cast(p1.x, p1.y, p2.x, p2.y, fraction, callback.hit.kind);
+  callback.hit.fraction = fraction;
   return callback.hit;
+}
+
+void World::people_ray_cast(float p1x, float p1y, float p2x, float p2y, float& fraction, HitKind& kind) const {
+  // Box2D's own circle cast, on each present person's disc in float as a body would hold it.
+  b2RayCastInput input;
+  input.p1.Set(p1x, p1y);
+  input.p2.Set(p2x, p2y);
+  const b2Transform identity(b2Vec2(0.0f, 0.0f), b2Rot(0.0f));
+  for (const PersonBody& p : people_.bodies()) {
+    if (!p.present) continue;
+    b2CircleShape disc;
+    disc.m_p = to_b2(p.position);
+    disc.m_radius = static_cast<float>(p.radius_m);
+    input.maxFraction = fraction;
+    b2RayCastOutput output;
+    if (disc.RayCast(&output, input, identity, 0) && output.fraction < fraction) {
+      fraction = output.fraction;
+      kind = HitKind::person;
+    }
+  }
 }
 
 double World::distance_to_obstacles(const Vec2& point, Vec2* closest) const {

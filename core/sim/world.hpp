@@ -1,7 +1,8 @@
 #pragma once
-// The physical world: Box2D bodies for the robot, the partner, the people and the static
-// obstacles, built from a Scenario. World moves bodies by the velocities it is given and
-// records contacts; it decides nothing (see episode.hpp for the step loop). The LRF scans
+// The physical world, built from a Scenario: Box2D bodies for the robot, the partner and the
+// static obstacles, and the people as discs of their own (people_bodies.hpp), which touch
+// all of them. World moves bodies by the velocities it is given and records contacts; it
+// decides nothing (see episode.hpp for the step loop). The LRF scans
 // it (lrf_scan.hpp). Box2D's types are only declared here: its header is included by the
 // sources of core/sim alone, so no header outside core/sim reaches it.
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "core/base/scenario.hpp"
 #include "core/model/lrf.hpp"
 #include "core/sim/agents.hpp"
+#include "core/sim/people_bodies.hpp"
 #include "core/sim/robot_spec.hpp"
 
 class b2Body;
@@ -53,15 +55,16 @@ class World {
   // order. Their bodies are kinematic: they push and are seen, nothing pushes them. Each
   // starts absent (parked and out of the physics as a person who left).
   int replayed_begin() const { return static_cast<int>(scenario_.people.size()); }
-  // The next step of dt_s moves kinematic person `index` to `to`: velocity (to - position) / dt_s,
-  // which Box2D integrates (in float, so within a few ulps; the next move starts from there).
+  // The next step of dt_s moves kinematic person `index` to `to`, exactly, at velocity
+  // (to - position) / dt_s.
   void move_kinematic(int index, const Vec2& to, double dt_s);
   // A replayed person enters the scene at `at`, or leaves it (parked as by remove_person).
   void set_person_present(int index, bool present, const Vec2& at = {0.0, 0.0});
-  // What a step refreshes of the people's and partner's states: everything, or all but their
-  // headings (an atan2 each), for a caller that steps again before anyone reads them
+  // What a step refreshes of the people's and partner's states: everything, all but the
+  // people's headings (an atan2 each, read only by recorded frames and drawing), or all but
+  // both their headings, for a caller that steps again before anyone reads them
   // (Episode::advance's sub-steps); refresh_headings() catches them up.
-  enum class Headings : std::uint8_t { refresh, keep };
+  enum class Headings : std::uint8_t { refresh, partner_only, keep };
   void step(double dt_s, Headings headings = Headings::refresh);
   void refresh_headings();
 
@@ -69,19 +72,23 @@ class World {
   AgentState robot() const;
   const AgentState& partner() const { return partner_state_; }
   const AgentState& person(int index) const { return people_states_.at(static_cast<std::size_t>(index)); }
-  int person_count() const { return static_cast<int>(people_.size()); }
+  int person_count() const { return static_cast<int>(people_states_.size()); }
   const RobotSpec& robot_spec() const { return robot_spec_; }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
 
-  // One Box2D ray cast, closest hit. `ignore_robot` skips the robot's own body.
+  // One Box2D ray cast, closest hit, people included. `ignore_robot` skips the robot's own body.
   RayHit ray_cast(const Vec2& from, const Vec2& to, bool ignore_robot = true) const;
+  // The people's part of a cast from p1 to p2 (float, as Box2D takes it): Box2D's circle cast
+  // on each present person; a nearer hit than `fraction` lowers it and sets `kind`.
+  void people_ray_cast(float p1x, float p1y, float p2x, float p2y, float& fraction, HitKind& kind) const;
 
   // Distance from a point to the nearest static obstacle surface (exact geometry;
   // for pedestrians and validation, not for the robot, which senses through the LRF).
   double distance_to_obstacles(const Vec2& point, Vec2* closest = nullptr) const;
   bool point_in_obstacle(const Vec2& point, double clearance_m = 0.0) const;
 
+  // The rigid bodies: obstacles, robot and partner (not the people).
   const b2World& physics() const { return *physics_; }
 
  private:
@@ -91,18 +98,17 @@ class World {
   double robot_radius_m_;  // of the disc round its footprint, as robot() reports it
   std::unique_ptr<b2World> physics_;
   std::unique_ptr<ContactRecorder> contacts_;
+  PeopleBodies people_;                         // reads scenario_, declared before it
   std::vector<std::unique_ptr<BodyRef>> tags_;  // fixture user data, owned here
   b2Body* robot_ = nullptr;
   b2Body* partner_ = nullptr;
-  std::vector<b2Body*> people_;
-  std::vector<double> people_radii_m_;
   std::vector<b2Body*> obstacles_;
   std::vector<CollisionEvent> collisions_;
   std::vector<std::pair<Vec2, Vec2>> segments_;  // obstacle outlines, for exact distances
   std::vector<std::pair<Vec2, double>> circles_;
   double time_s_ = 0.0;
   void refresh_agent_states(Headings headings = Headings::refresh);  // once per step: read many times
-  void park(int index, b2Body* body) const;
+  void park(int index);
   AgentState partner_state_;
   std::vector<AgentState> people_states_;
   double robot_forward_mps_ = 0.0;

@@ -30,12 +30,12 @@ struct Golden {
 };
 const std::map<std::string, Golden> kGolden = {
     // BEGIN GOLDEN (scripts/golden rewrites nothing: it prints these lines for you to paste)
-    {"test_indoor", {0x9720d69e96fe30ecull, 0xb4933129d12f0d80ull}},
-    {"test_narrow", {0x64249e48043d5445ull, 0xef67fb64d4747f42ull}},
-    {"test_outdoor", {0xefe3eed3e409087cull, 0x873685dd17137e9aull}},
-    {"train_indoor", {0x25f53435658f81c8ull, 0x38a8fc5fc14d81aeull}},
-    {"train_narrow", {0x2e958e53452bebb6ull, 0xb4577a30e8d58b4dull}},
-    {"train_outdoor", {0x82250d4c9bfcaf01ull, 0x1287f2b9e7850494ull}},
+    {"test_indoor", {0x53a379411532c019ull, 0x596c00d76920a5afull}},
+    {"test_narrow", {0xa825538ba4851665ull, 0x68ab2c6b0211baa6ull}},
+    {"test_outdoor", {0x166b9d2a1dbb791bull, 0x1362835d38c9088cull}},
+    {"train_indoor", {0x53ffd4f0cdd5c7a0ull, 0x7af95db41251ba53ull}},
+    {"train_narrow", {0x1e0bdd287ab336f4ull, 0x9cad244cb6f34ea4ull}},
+    {"train_outdoor", {0xc7b920592ec22ad5ull, 0x1c2be85d469fa4c7ull}},
     // END GOLDEN
 };
 

@@ -215,7 +215,7 @@ sfgm_gui_test(gui_compact_panels
 # person's terms (from the pedestrian model, carried by the frame) are arrows from the person
 # in the screenshot, and without the key (the layer off by default) they are not drawn.
 sfgm_gui_test(gui_people_forces
-  "${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces.script --frames 10 --screenshot ${GUI_OUT}/people_forces_on.png --info ${GUI_OUT}/people_forces_on.json && ${CHECK} info ${GUI_OUT}/people_forces_on.json /layers/people_forces=true /people_forces_frames=2 /people_arrows/0/term=\\\"goal\\\" '/people_arrows/0/mps2>1.5' && ${CHECK} probe ${GUI_OUT}/people_forces_on.png ${GUI_OUT}/people_forces_on.json person_force 3 4 && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --frames 10 --screenshot ${GUI_OUT}/people_forces_off.png --info ${GUI_OUT}/people_forces_off.json && ${CHECK} info ${GUI_OUT}/people_forces_off.json /layers/people_forces=false && ${CHECK} probe ${GUI_OUT}/people_forces_off.png ${GUI_OUT}/people_forces_off.json person_force 3 4 absent")
+  "${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces.script --frames 10 --screenshot ${GUI_OUT}/people_forces_on.png --info ${GUI_OUT}/people_forces_on.json && ${CHECK} info ${GUI_OUT}/people_forces_on.json /layers/people_forces=true /people_forces_frames=2 /people_arrows/0/term=\\\"goal\\\" '/people_arrows/0/mps2>1.5' && ${CHECK} probe ${GUI_OUT}/people_forces_on.png ${GUI_OUT}/people_forces_on.json person_force 3 4 && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --layers -lrf --input-script ${ED}/people_forces_off.script --frames 10 --screenshot ${GUI_OUT}/people_forces_off.png --info ${GUI_OUT}/people_forces_off.json && ${CHECK} info ${GUI_OUT}/people_forces_off.json /layers/people_forces=false && ${CHECK} probe ${GUI_OUT}/people_forces_off.png ${GUI_OUT}/people_forces_off.json person_force 3 4 absent")
 
 # What the viewport shows goes into a video: the side-by-side ghosts (their blue trail and robot
 # outline) and the overlays (the legend's text) are in the exported GIF's last frame. The
@@ -352,7 +352,7 @@ foreach(run loop_collision loop_only)
   sfgm_gui_script(${run}.script ${GUI_OUT}/${run}.script LOOP_OUT ${GUI_OUT})
 endforeach()
 sfgm_gui_test(gui_loop_and_pause_on_collision
-  "rm -f ${GUI_OUT}/loop_*.json && ${SFGM_CLI} run ${SCENARIOS}/behaviour/t_junction_office.json --seed 16586202979074146734 --record ${GUI_OUT}/collision.jsonl >/dev/null && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_only.script && ${CHECK} info ${GUI_OUT}/loop_only.json /loop_playback=true /paused=false '/cursor<100' && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_collision.script && ${CHECK} info ${GUI_OUT}/loop_collision.json /pause_on_collision=true /paused=true '/cursor>100' '/cursor<142'")
+  "rm -f ${GUI_OUT}/loop_*.json && ${SFGM_CLI} run ${SCENARIOS}/behaviour/t_junction_office.json --seed 9 --record ${GUI_OUT}/collision.jsonl >/dev/null && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_only.script && ${CHECK} info ${GUI_OUT}/loop_only.json /loop_playback=true /paused=false '/cursor<100' && ${X} ${STUDIO} --no-settings --replay ${GUI_OUT}/collision.jsonl --frame-dt 0.1 --input-script ${GUI_OUT}/loop_collision.script && ${CHECK} info ${GUI_OUT}/loop_collision.json /pause_on_collision=true /paused=true '/cursor>100' '/cursor<142'")
 
 # Edit mode draws the metric grid of simulate mode under the drawing (before, none): on the blank
 # template the 1 m line x = 2 m is drawn at (2, 7.5), and the point (2.5, 7.5) between lines is not.
@@ -398,10 +398,11 @@ sfgm_gui_test(gui_export_clear_of_banner
 
 # A ghost is named on hover by its source (before, no legend entry, label or hover text told the
 # ghosts apart), and a hidden one is not: a first run finds the policy ghost's robot after 120
-# steps of test_narrow, a second (the same trial) hovers it, then hides it with Shift+2.
+# steps of test_indoor (both runs have ended by then, 1.6 m apart), a second (the same trial)
+# hovers it, then hides it with Shift+2.
 sfgm_gui_script(ghost_hover.script ${GUI_OUT}/ghost_hover.script HOVER_OUT ${GUI_OUT})
 sfgm_gui_test(gui_ghost_hover
-  "rm -f ${GUI_OUT}/ghost_where.json ${GUI_OUT}/ghost_hovered.json ${GUI_OUT}/ghost_hidden.json && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover.script && P=$(${CHECK} ghost_world ${GUI_OUT}/ghost_where.json 0) && printf 'wait 3\\nkey G\\nwait 3\\ntap RIGHT 60\\nwait 5\\ntap RIGHT 60\\nwait 5\\nmove %s\\nwait 3\\ninfo ${GUI_OUT}/ghost_hovered.json\\nkey 2 shift\\nwait 3\\ninfo ${GUI_OUT}/ghost_hidden.json\\nquit\\n' \"$P\" > ${GUI_OUT}/ghost_hover2.script && ${X} ${STUDIO} ${SCENARIOS}/test_narrow.json --no-settings --input-script ${GUI_OUT}/ghost_hover2.script && ${CHECK} info ${GUI_OUT}/ghost_where.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} info ${GUI_OUT}/ghost_hovered.json '/hovered=\"ghost: policy\"' && ${CHECK} info ${GUI_OUT}/ghost_hidden.json /ghosts/0/shown=false '/hovered!~ghost'")
+  "rm -f ${GUI_OUT}/ghost_where.json ${GUI_OUT}/ghost_hovered.json ${GUI_OUT}/ghost_hidden.json && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --input-script ${GUI_OUT}/ghost_hover.script && P=$(${CHECK} ghost_world ${GUI_OUT}/ghost_where.json 0) && printf 'wait 3\\nkey G\\nwait 3\\ntap RIGHT 60\\nwait 5\\ntap RIGHT 60\\nwait 5\\nmove %s\\nwait 3\\ninfo ${GUI_OUT}/ghost_hovered.json\\nkey 2 shift\\nwait 3\\ninfo ${GUI_OUT}/ghost_hidden.json\\nquit\\n' \"$P\" > ${GUI_OUT}/ghost_hover2.script && ${X} ${STUDIO} ${SCENARIOS}/test_indoor.json --no-settings --input-script ${GUI_OUT}/ghost_hover2.script && ${CHECK} info ${GUI_OUT}/ghost_where.json /ghosts/0/source=\\\"policy\\\" && ${CHECK} info ${GUI_OUT}/ghost_hovered.json '/hovered=\"ghost: policy\"' && ${CHECK} info ${GUI_OUT}/ghost_hidden.json /ghosts/0/shown=false '/hovered!~ghost'")
 
 # Recorded crowds (scenario format 3, bench_recorded_30): the replayed people are drawn in their
 # own colour, not the simulated people's; hovered, one is named by his track id; the timeline
