@@ -20,7 +20,68 @@ Vec2 repulsion_from_point(const Vec2& position, const Vec2& surface_point, doubl
 
 }  // namespace
 
-WallGeometry wall_geometry(const Scenario& scenario) {
+namespace {
+
+// Every part's bounding box widened by the reach, put into each cell it covers (a counting
+// sort, parts in ascending order within each cell).
+void fill_part_cells(const WallGeometry& g, const std::vector<std::pair<Vec2, Vec2>>& boxes, std::vector<int>& begin,
+                     std::vector<int>& entries) {
+  const std::size_t cells = static_cast<std::size_t>(g.grid_columns) * static_cast<std::size_t>(g.grid_rows);
+  begin.assign(cells + 1, 0);
+  auto range = [&g](const std::pair<Vec2, Vec2>& box, int& c0, int& c1, int& r0, int& r1) {
+    const double w = g.grid_reach_m;
+    // The query's own expression (WallGeometry::near), monotone in the coordinate: a point
+    // within the widened box falls in one of these cells.
+    const double k = g.grid_inverse_cell;
+    c0 = std::max(0, static_cast<int>(std::floor((box.first.x() - w - g.grid_origin.x()) * k)));
+    r0 = std::max(0, static_cast<int>(std::floor((box.first.y() - w - g.grid_origin.y()) * k)));
+    c1 = std::min(g.grid_columns - 1, static_cast<int>(std::floor((box.second.x() + w - g.grid_origin.x()) * k)));
+    r1 = std::min(g.grid_rows - 1, static_cast<int>(std::floor((box.second.y() + w - g.grid_origin.y()) * k)));
+  };
+  for (const auto& box : boxes) {
+    int c0, c1, r0, r1;
+    range(box, c0, c1, r0, r1);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) ++begin[static_cast<std::size_t>(r * g.grid_columns + c) + 1];
+  }
+  for (std::size_t c = 1; c < begin.size(); ++c) begin[c] += begin[c - 1];
+  entries.resize(static_cast<std::size_t>(begin.back()));
+  std::vector<int> cursor(begin.begin(), begin.end() - 1);
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    int c0, c1, r0, r1;
+    range(boxes[k], c0, c1, r0, r1);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c)
+        entries[static_cast<std::size_t>(cursor[static_cast<std::size_t>(r * g.grid_columns + c)]++)] =
+            static_cast<int>(k);
+  }
+}
+
+void build_part_grid(WallGeometry& g, double reach_m) {
+  std::vector<std::pair<Vec2, Vec2>> segment_boxes, circle_boxes;
+  for (const WallGeometry::Segment& s : g.segments) segment_boxes.emplace_back(s.low, s.high);
+  for (const CircleObstacle& c : g.circles)
+    circle_boxes.emplace_back(c.center - Vec2(c.radius_m, c.radius_m), c.center + Vec2(c.radius_m, c.radius_m));
+  if (segment_boxes.empty() && circle_boxes.empty()) return;  // no cells: every query is empty
+  // A margin far above the rounding of the widened boxes and of the distances tested.
+  g.grid_reach_m = reach_m + g.far_margin_m + 1e-6;
+  Vec2 low = (segment_boxes.empty() ? circle_boxes : segment_boxes).front().first, high = low;
+  for (const auto* boxes : {&segment_boxes, &circle_boxes})
+    for (const auto& [a, b] : *boxes) low = low.cwiseMin(a), high = high.cwiseMax(b);
+  g.grid_origin = low - Vec2(g.grid_reach_m, g.grid_reach_m);
+  const Vec2 size = high - low + Vec2(2.0 * g.grid_reach_m, 2.0 * g.grid_reach_m);
+  // Cells as wide as the reach, at most 2^16 of them (a larger site gets coarser cells).
+  g.grid_cell_m = std::max({g.grid_reach_m, std::sqrt(size.x() * size.y() / 65536.0), 1e-3});
+  g.grid_inverse_cell = 1.0 / g.grid_cell_m;
+  g.grid_columns = std::max(1, static_cast<int>(std::ceil(size.x() / g.grid_cell_m)));
+  g.grid_rows = std::max(1, static_cast<int>(std::ceil(size.y() / g.grid_cell_m)));
+  fill_part_cells(g, segment_boxes, g.cell_segments_begin, g.cell_segments);
+  fill_part_cells(g, circle_boxes, g.cell_circles_begin, g.cell_circles);
+}
+
+}  // namespace
+
+WallGeometry wall_geometry(const Scenario& scenario, double reach_m) {
   WallGeometry g;
   for (std::size_t index = 0; index < scenario.obstacles.size(); ++index) {
     const Obstacle& obstacle = scenario.obstacles[index];
@@ -59,6 +120,7 @@ WallGeometry wall_geometry(const Scenario& scenario) {
       box.low = box.low.cwiseMin(g.segments[k].low);
       box.high = box.high.cwiseMax(g.segments[k].high);
     }
+    for (std::size_t k = first; k < box.end; ++k) g.segments[k].outline = static_cast<int>(g.outlines.size());
     g.outlines.push_back(box);
   }
   // The exact distances round by a few units in the last place of the coordinates.
@@ -68,6 +130,7 @@ WallGeometry wall_geometry(const Scenario& scenario) {
   for (const CircleObstacle& c : g.circles)
     largest_m = std::max(largest_m, c.center.cwiseAbs().maxCoeff() + c.radius_m);
   g.far_margin_m = 1e-6 + 1e-9 * largest_m;
+  build_part_grid(g, reach_m);
   return g;
 }
 
@@ -80,29 +143,40 @@ Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radi
     return (low - position).cwiseMax(position - high).cwiseMax(0.0).squaredNorm() > far2;
   };
   Vec2 total(0.0, 0.0);
-  for (const WallGeometry::Outline& outline : walls.outlines) {
-    if (beyond(outline.low, outline.high)) continue;  // every segment of it is
-    for (std::size_t k = outline.begin; k < outline.end; ++k) {
-      const WallGeometry::Segment& s = walls.segments[k];
-      if (beyond(s.low, s.high)) continue;
-      Vec2 closest;
-      const double d = distance_to_segment(s.a, s.b, position, &closest);
-      if (d > m.wall_cutoff_m) continue;
-      if (s.skip_a && closest == s.a) continue;  // the corner pushes once
-      if (s.skip_b && closest == s.b) continue;
-      if ((position - s.a).dot(s.outward) < 0.0) continue;  // behind a solid's face
-      total += repulsion_from_point(position, closest, d, radius_m, m);
-    }
-  }
-  for (const CircleObstacle& c : walls.circles) {
+  // The grid's parts near him, in the order of all of them (the parts it leaves out are beyond
+  // the cut-off, skipped below too); all of them for a cut-off beyond the grid's reach.
+  auto segment_term = [&](const WallGeometry::Segment& s) {
+    if (beyond(s.low, s.high)) return;
+    Vec2 closest;
+    const double d = distance_to_segment(s.a, s.b, position, &closest);
+    if (d > m.wall_cutoff_m) return;
+    if (s.skip_a && closest == s.a) return;  // the corner pushes once
+    if (s.skip_b && closest == s.b) return;
+    if ((position - s.a).dot(s.outward) < 0.0) return;  // behind a solid's face
+    total += repulsion_from_point(position, closest, d, radius_m, m);
+  };
+  auto circle_term = [&](const CircleObstacle& c) {
     const Vec2 offset = position - c.center;
     const double far_m = c.radius_m + m.wall_cutoff_m + walls.far_margin_m;
-    if (offset.squaredNorm() > far_m * far_m) continue;
+    if (offset.squaredNorm() > far_m * far_m) return;
     const double r = offset.norm();
-    if (r < 1e-9) continue;
+    if (r < 1e-9) return;
     const double d = std::max(0.0, r - c.radius_m);
     total += repulsion_from_point(position, c.center + offset * (c.radius_m / r), d, radius_m, m);
+  };
+  if (m.wall_cutoff_m + walls.far_margin_m <= walls.grid_reach_m) {
+    const WallGeometry::Near near = walls.near(position);
+    for (const int* k = near.segments_first; k != near.segments_last; ++k)
+      segment_term(walls.segments[static_cast<std::size_t>(*k)]);
+    for (const int* k = near.circles_first; k != near.circles_last; ++k)
+      circle_term(walls.circles[static_cast<std::size_t>(*k)]);
+    return total;
   }
+  for (const WallGeometry::Outline& outline : walls.outlines) {
+    if (beyond(outline.low, outline.high)) continue;  // every segment of it is
+    for (std::size_t k = outline.begin; k < outline.end; ++k) segment_term(walls.segments[k]);
+  }
+  for (const CircleObstacle& c : walls.circles) circle_term(c);
   return total;
 }
 

@@ -71,48 +71,66 @@ BoxContact box_contact(const Vec2& p, const RobotBox& g) {
 
 // Calls touch(obstacle, closest point, distance, outward direction) for every obstacle part
 // within `reach` of a disc centred at p: wall segments from either side, solid faces from
-// their outer side, circles; and, if p lies inside a solid obstacle, its nearest face.
+// their outer side, circles; and, if p lies inside a solid obstacle, its nearest face. The
+// parts come from the grid's cell of p (all of them for a reach beyond the grid's).
 template <class Touched>
 void for_each_obstacle_near(const WallGeometry& walls, const Scenario& scenario, const Vec2& p, double reach,
                             Touched&& touch) {
   auto beyond = [&](const Vec2& low, const Vec2& high) {
     return (low - p).cwiseMax(p - high).cwiseMax(0.0).squaredNorm() > reach * reach;
   };
-  for (const WallGeometry::Outline& outline : walls.outlines) {
-    if (beyond(outline.low, outline.high)) continue;
-    bool behind_a_face = false;
-    double inner_distance = 0.0;
-    Vec2 inner_closest{0, 0}, inner_normal{0, 0};
-    for (std::size_t k = outline.begin; k < outline.end; ++k) {
-      const WallGeometry::Segment& s = walls.segments[k];
-      if (beyond(s.low, s.high)) continue;
-      Vec2 closest;
-      const double d = distance_to_segment(s.a, s.b, p, &closest);
-      if (d >= reach) continue;
-      const bool solid = s.outward.squaredNorm() > 0.0;
-      if (solid && (p - s.a).dot(s.outward) < 0.0) {
-        if (!behind_a_face || d < inner_distance) inner_distance = d, inner_closest = closest, inner_normal = s.outward;
-        behind_a_face = true;
-        continue;
-      }
-      Vec2 normal = d > 1e-12 ? Vec2((p - closest) / d)
-                    : solid   ? s.outward
-                              : unit_or_zero(Vec2(s.a.y() - s.b.y(), s.b.x() - s.a.x()));
-      touch(outline.obstacle, closest, d, normal);
+  // A solid's faces that p is behind, by outline: if p is inside it, out through the nearest.
+  int outline = -1;
+  bool behind_a_face = false;
+  double inner_distance = 0.0;
+  Vec2 inner_closest{0, 0}, inner_normal{0, 0};
+  auto finish_outline = [&] {
+    if (outline < 0 || !behind_a_face) return;
+    const int obstacle = walls.outlines[static_cast<std::size_t>(outline)].obstacle;
+    if (point_inside_obstacle(scenario.obstacles[static_cast<std::size_t>(obstacle)], p))
+      touch(obstacle, inner_closest, -inner_distance, inner_normal);
+  };
+  auto segment = [&](std::size_t k) {
+    const WallGeometry::Segment& s = walls.segments[k];
+    if (s.outline != outline) {
+      finish_outline();
+      outline = s.outline;
+      behind_a_face = false;
     }
-    if (behind_a_face && point_inside_obstacle(scenario.obstacles[static_cast<std::size_t>(outline.obstacle)], p))
-      touch(outline.obstacle, inner_closest, -inner_distance, inner_normal);
-  }
-  for (std::size_t k = 0; k < walls.circles.size(); ++k) {
+    if (beyond(s.low, s.high)) return;
+    Vec2 closest;
+    const double d = distance_to_segment(s.a, s.b, p, &closest);
+    if (d >= reach) return;
+    const bool solid = s.outward.squaredNorm() > 0.0;
+    if (solid && (p - s.a).dot(s.outward) < 0.0) {
+      if (!behind_a_face || d < inner_distance) inner_distance = d, inner_closest = closest, inner_normal = s.outward;
+      behind_a_face = true;
+      return;
+    }
+    const Vec2 normal = d > 1e-12 ? Vec2((p - closest) / d)
+                        : solid   ? s.outward
+                                  : unit_or_zero(Vec2(s.a.y() - s.b.y(), s.b.x() - s.a.x()));
+    touch(walls.outlines[static_cast<std::size_t>(s.outline)].obstacle, closest, d, normal);
+  };
+  auto circle = [&](std::size_t k) {
     const CircleObstacle& c = walls.circles[k];
     const Vec2 offset = p - c.center;
     const double far = c.radius_m + reach;
-    if (offset.squaredNorm() >= far * far) continue;  // the root only for the near ones
+    if (offset.squaredNorm() >= far * far) return;  // the root only for the near ones
     const double from_centre = offset.norm();
-    if (from_centre - c.radius_m >= reach) continue;
     const Vec2 normal = from_centre > 1e-12 ? Vec2(offset / from_centre) : Vec2(1.0, 0.0);
     touch(walls.circle_obstacles[k], Vec2(c.center + c.radius_m * normal), from_centre - c.radius_m, normal);
+  };
+  if (reach <= walls.grid_reach_m) {
+    const WallGeometry::Near near = walls.near(p);
+    for (const int* k = near.segments_first; k != near.segments_last; ++k) segment(static_cast<std::size_t>(*k));
+    finish_outline();
+    for (const int* k = near.circles_first; k != near.circles_last; ++k) circle(static_cast<std::size_t>(*k));
+    return;
   }
+  for (std::size_t k = 0; k < walls.segments.size(); ++k) segment(k);
+  finish_outline();
+  for (std::size_t k = 0; k < walls.circles.size(); ++k) circle(k);
 }
 
 }  // namespace

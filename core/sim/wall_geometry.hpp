@@ -1,6 +1,7 @@
 #pragma once
 // The static obstacles as the people see them: for the wall term of the social force
 // (pedestrian_forces.cpp) and for their bodies' contacts (people_bodies.hpp).
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct WallGeometry {
     bool skip_b = false;         // b is the first segment's a (closing edge)
     Vec2 outward{0, 0};          // solid outlines: faces push only to their outer side; zero for walls
     Vec2 low{0, 0}, high{0, 0};  // the bounding box of a-b: far from it, far from the segment
+    int outline = 0;             // the index of its outline
   };
   std::vector<Segment> segments;
   // Each obstacle's segments [begin, end), in order, and their bounding box.
@@ -33,8 +35,36 @@ struct WallGeometry {
   // Beyond the cut-off by this much from a bounding box, an obstacle is surely beyond it
   // (far above the rounding of the exact distance).
   double far_margin_m = 1e-6;
+
+  // Which parts lie near each cell of a grid over the obstacles (built once): a cell lists, in
+  // ascending order, the segments and circles whose bounding box comes within reach_m of any of
+  // its points. So a query of up to reach_m visits the parts near it only, in the order of a
+  // visit of all (the sums keep their bits); a point outside the grid is beyond reach_m of all.
+  struct Near {
+    const int *segments_first = nullptr, *segments_last = nullptr;
+    const int *circles_first = nullptr, *circles_last = nullptr;
+  };
+  double grid_reach_m = 0.0;
+  Vec2 grid_origin{0, 0};
+  double grid_cell_m = 1.0, grid_inverse_cell = 1.0;
+  int grid_columns = 0, grid_rows = 0;
+  std::vector<int> cell_segments_begin, cell_segments, cell_circles_begin, cell_circles;
+  // The parts near p, for a query of up to grid_reach_m. Inline: every person asks it for his
+  // wall term and his contacts at every sub-step.
+  Near near(const Vec2& p) const {
+    const double fx = std::floor((p.x() - grid_origin.x()) * grid_inverse_cell);
+    const double fy = std::floor((p.y() - grid_origin.y()) * grid_inverse_cell);
+    if (!(fx >= 0.0 && fx < grid_columns && fy >= 0.0 && fy < grid_rows)) return {};
+    const auto cell = static_cast<std::size_t>(static_cast<int>(fy) * grid_columns + static_cast<int>(fx));
+    const int* segments = cell_segments.data();
+    const int* circles = cell_circles.data();
+    return {segments + cell_segments_begin[cell], segments + cell_segments_begin[cell + 1],
+            circles + cell_circles_begin[cell], circles + cell_circles_begin[cell + 1]};
+  }
 };
-WallGeometry wall_geometry(const Scenario& scenario);
+// The obstacles of a scenario; the grid answers queries of up to `reach_m` (the wall term's
+// cut-off and its margin by default).
+WallGeometry wall_geometry(const Scenario& scenario, double reach_m = PedestrianModel{}.wall_cutoff_m);
 // Sum over the wall segments and circles within the cutoff of W exp((r_i - d_iW)/B_W) n_iW,
 // each from its nearest point (so both sides of a corridor act).
 Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radius_m, const PedestrianModel& model);
