@@ -66,49 +66,61 @@ class CrowdNeighbours {
 
  private:
   // One person as the test sees him.
-  struct Agent {
-    double x = 0, y = 0;
+  // x and y side by side, so that one 2-lane operation does both (pass_test()).
+  struct alignas(16) Agent {
+    double position[2] = {0, 0};
     double radius_m = 0;
-    double reach_m = 0;           // beyond the two radii: repulsion, headway, face-off
-    double low_x = 0, low_y = 0;  // the box swept by his look-ahead: p .. p + horizon v
-    double high_x = 0, high_y = 0;
+    double reach_m = 0;      // beyond the two radii: repulsion, headway, face-off
+    double low[2] = {0, 0};  // the box swept by his look-ahead: p .. p + horizon v
+    double high[2] = {0, 0};
   };
   static bool may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m);
-  // A box round everything of one person the test reads, so that two people whose boxes do
-  // not overlap never pass it (crowd_neighbours.cpp, describe()); kept in every cell it covers.
-  struct Box {
-    double low_x = 0, low_y = 0, high_x = 0, high_y = 0;
-    int index = 0;
-    int column = 0, row = 0;            // the cell of its low corner
-    int last_column = 0, last_row = 0;  // and of its high corner
+  // The same test, the same operations on each coordinate, two coordinates at a time.
+  static bool may_interact_by_lanes(const Agent& a, const Agent& b, double clearance_m, double margin_m);
+  // Two boxes round everything of one person the test reads, his reach's square and his
+  // widened swept box, so that two people neither of whose boxes overlap never pass it
+  // (crowd_neighbours.cpp, place_grid()). In floats rounded outwards, each as (low x, low y,
+  // -high x, -high y): still never smaller than the box, and one 4-lane comparison tests an
+  // overlap (pretest()). Kept in every cell the person's grid box, round both, covers.
+  struct alignas(16) Pretest {
+    float square[4] = {0, 0, 0, 0};
+    float swept[4] = {0, 0, 0, 0};
+  };
+  struct Cells {  // the cells of a box's low corner and of its high corner
+    int column = 0, row = 0, last_column = 0, last_row = 0;
   };
   void describe(const std::vector<SocialAgent>& people, const std::vector<double>& speed_bound_mps,
                 const PedestrianModel& model);
-  void fill_grid(const Bounds& area);
-  // Where box b goes among the boxes covering cell (column, row): cell_begin_'s index of its
-  // group there.
+  void place_grid(const Bounds& area);
+  void fill_grid();
+  // The boxes covering each cell are in kGroups groups by where they start (fill_grid).
   static constexpr std::size_t kGroups = 4;
-  std::size_t group_slot(const Box& b, int column, int row) const;
-  // The pairs (lower, upper) of one cell's boxes that overlap there first and pass the test.
+  // The pairs (lower, upper) of one cell's boxes whose overlap starts there and that pass the
+  // test: entry k with the entries [first, last).
   void pairs_in_cell(std::size_t cell);
+  void pretest_pairs(int k, int first, int last);
+  void pass_test();
   void list_by_grid(const Bounds& area);
+  void list_found_pairs();
   void list_all_pairs(std::size_t people);
   void list_lower();
 
-  std::vector<Agent> agents_;  // by person index
-  std::vector<Box> boxes_;     // by person index
-  double clearance_m_ = 0.0;   // the look-ahead's wanted gap beyond the radii
-  double margin_m_ = 0.0;      // far above the rounding of every distance and time tested
+  std::vector<Agent> agents_;      // by person index
+  std::vector<Pretest> pretests_;  // by person index
+  std::vector<Cells> cells_;       // by person index
+  double clearance_m_ = 0.0;       // the look-ahead's wanted gap beyond the radii
+  double margin_m_ = 0.0;          // far above the rounding of every distance and time tested
   double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
 
-  // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes entries_ (the
-  // boxes covering each cell) cell by cell, each cell's in kGroups groups.
+  // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes the entries (the
+  // boxes covering each cell, person and extent) cell by cell, each cell's in kGroups groups.
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_m_ = 1.0, inverse_cell_ = 1.0;
   int columns_ = 1, rows_ = 1;
   std::vector<int> cell_begin_;
-  std::vector<Box> entries_;
-  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order (room for more)
-  std::size_t pairs_found_ = 0;            // how many of them have passed the test
+  std::vector<int> entry_index_;
+  std::vector<Pretest> entry_pretest_;
+  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order (room for all)
+  std::size_t pairs_found_ = 0;            // how many of them have passed (pretest, then the test)
 
   std::vector<int> upper_begin_, upper_;
   std::vector<int> lower_begin_;

@@ -9,6 +9,7 @@
 #include "core/base/source_dir.hpp"
 #include "core/gen/crowd_plaza.hpp"
 #include "core/io/scenario_io.hpp"
+#include "core/sim/crowd_neighbours.hpp"
 #include "core/sim/episode.hpp"
 #include "core/sim/narrow_passages.hpp"
 #include "core/sim/path_planner.hpp"
@@ -177,6 +178,34 @@ void BM_CrowdStepPeopleSweep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.people.size()));
 }
 BENCHMARK(BM_CrowdStepPeopleSweep)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
+
+// The crowd's neighbour lists alone (CrowdNeighbours::build, once per crowd update) on a
+// snapshot of that plaza 5 s into an episode: the same people, speed bounds and area the
+// crowd hands it.
+void BM_CrowdNeighboursBuild(benchmark::State& state) {
+  const sfgm::Scenario s = sfgm::generation::crowd_plaza({static_cast<int>(state.range(0)), 0.1, 1});
+  sfgm::EpisodeConfig config;
+  config.record_frames = false;
+  sfgm::Episode episode(s, 1, config);
+  const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
+  for (int i = 0; i < 50 && !episode.done(); ++i) episode.step(d);
+  const sfgm::PedestrianModel model;
+  std::vector<sfgm::SocialAgent> people;
+  std::vector<double> speed_bounds;
+  for (int i = 0; i < episode.world().person_count(); ++i) {
+    const sfgm::AgentState& p = episode.world().person(i);
+    people.push_back({p.position, p.velocity, p.radius_m});
+    speed_bounds.push_back(s.people[static_cast<std::size_t>(i)].speed_mps * std::max(1.0, model.yield_speed_share));
+  }
+  sfgm::CrowdNeighbours near;
+  for (auto _ : state) {
+    near.build(people, speed_bounds, model, s.bounds);
+    benchmark::DoNotOptimize(near.pair_count());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(people.size()));
+  state.counters["pairs"] = static_cast<double>(near.pair_count());
+}
+BENCHMARK(BM_CrowdNeighboursBuild)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
 
 void BM_PlanPath(benchmark::State& state) {
   const sfgm::Scenario s = shipped("test_narrow");
