@@ -75,16 +75,6 @@ void for_each_group(const Cells& c, int columns, F&& f) {
   }
 }
 
-// Insertion sort: a person's upper neighbours are a handful, gathered nearly in order.
-void sort_small(int* v, std::size_t count) {
-  for (std::size_t k = 1; k < count; ++k) {
-    const int x = v[k];
-    std::size_t m = k;
-    for (; m > 0 && v[m - 1] > x; --m) v[m] = v[m - 1];
-    v[m] = x;
-  }
-}
-
 }  // namespace
 
 inline bool CrowdNeighbours::may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m) {
@@ -360,45 +350,68 @@ void CrowdNeighbours::list_by_grid(const Bounds& area) {
 }
 
 void CrowdNeighbours::pass_test() {
-  // The test itself on the pairs whose boxes overlap (kept in the same arrays, lower first).
+  // The test itself on the pairs whose boxes overlap (kept in the same arrays, lower first),
+  // each person's upper and lower neighbours counted on the way.
+  const std::size_t n = agents_.size();
+  upper_begin_.assign(n + 1, 0);
+  lower_begin_.assign(n + 1, 0);
+  int* upper_count = upper_begin_.data() + 1;
+  int* lower_count = lower_begin_.data() + 1;
+  int* low = pair_low_.data();
+  int* high = pair_high_.data();
+  const Agent* agent = agents_.data();
   std::size_t kept = 0;
   for (std::size_t k = 0; k < pairs_found_; ++k) {
-    const int i = pair_low_[k], j = pair_high_[k];
-    pair_low_[kept] = std::min(i, j);
-    pair_high_[kept] = std::max(i, j);
-    kept += as_bit(may_interact_by_lanes(agents_[static_cast<std::size_t>(i)], agents_[static_cast<std::size_t>(j)],
-                                         clearance_m_, margin_m_));
+    const int i = low[k], j = high[k];
+    const unsigned pass = as_bit(may_interact_by_lanes(agent[i], agent[j], clearance_m_, margin_m_));
+    const int first = std::min(i, j), second = std::max(i, j);
+    low[kept] = first;
+    high[kept] = second;
+    upper_count[first] += static_cast<int>(pass);
+    lower_count[second] += static_cast<int>(pass);
+    kept += pass;
   }
   pairs_found_ = kept;
 }
 
 void CrowdNeighbours::list_found_pairs() {
-  // Each person's upper neighbours counted, placed and put in ascending order (a handful
-  // each, found nearly in order); the lower lists counted while they are placed, and filled
-  // from them.
+  // Two stable counting sorts, by the upper person then by the lower one, put the pairs in
+  // (lower, upper) order: the upper lists, each ascending, and their slots. The lower lists are
+  // then filled from them in slot order, so each comes out ascending too. Every loop runs over
+  // all the pairs or all the people: no loop per list, whose length, and so whose end, a
+  // branch predictor could not foresee.
   const std::size_t n = agents_.size(), found = pairs_found_;
-  upper_begin_.assign(n + 1, 0);
-  for (std::size_t k = 0; k < found; ++k) ++upper_begin_[static_cast<std::size_t>(pair_low_[k]) + 1];
-  for (std::size_t i = 1; i <= n; ++i) upper_begin_[i] += upper_begin_[i - 1];
+  for (std::size_t i = 1; i <= n; ++i) {
+    upper_begin_[i] += upper_begin_[i - 1];
+    lower_begin_[i] += lower_begin_[i - 1];
+  }
+  staged_low_.resize(found);
+  staged_high_.resize(found);
   upper_.resize(found);
-  lower_begin_.assign(n + 1, 0);
-  cursor_.assign(upper_begin_.begin(), upper_begin_.end() - 1);
-  for (std::size_t k = 0; k < found; ++k) {
-    const int high = pair_high_[k];
-    upper_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair_low_[k])]++)] = high;
-    ++lower_begin_[static_cast<std::size_t>(high) + 1];
-  }
-  for (std::size_t i = 1; i <= n; ++i) lower_begin_[i] += lower_begin_[i - 1];
   lower_.resize(found);
+  const int* low = pair_low_.data();
+  const int* high = pair_high_.data();
+  int* staged_low = staged_low_.data();
+  int* staged_high = staged_high_.data();
   cursor_.assign(lower_begin_.begin(), lower_begin_.end() - 1);
-  // i ascending, so each lower list comes out ascending too.
-  for (std::size_t i = 0; i < n; ++i) {
-    sort_small(upper_.data() + upper_begin_[i], static_cast<std::size_t>(upper_begin_[i + 1] - upper_begin_[i]));
-    for (int slot = upper_begin_[i]; slot < upper_begin_[i + 1]; ++slot) {
-      const auto j = static_cast<std::size_t>(upper_[static_cast<std::size_t>(slot)]);
-      lower_[static_cast<std::size_t>(cursor_[j]++)] = {static_cast<int>(i), slot};
-    }
+  int* cursor = cursor_.data();
+  for (std::size_t k = 0; k < found; ++k) {
+    const auto at = static_cast<std::size_t>(cursor[high[k]]++);
+    staged_low[at] = low[k];
+    staged_high[at] = high[k];
   }
+  std::copy(upper_begin_.begin(), upper_begin_.end() - 1, cursor_.begin());
+  int* slot_low = pair_low_.data();  // the lower person of each slot
+  int* upper = upper_.data();
+  for (std::size_t k = 0; k < found; ++k) {
+    const auto slot = static_cast<std::size_t>(cursor[staged_low[k]]++);
+    upper[slot] = staged_high[k];
+    slot_low[slot] = staged_low[k];
+  }
+  std::copy(lower_begin_.begin(), lower_begin_.end() - 1, cursor_.begin());
+  Lower* lower = lower_.data();
+  for (std::size_t slot = 0; slot < found; ++slot)
+    lower[cursor[upper[slot]]++] = {slot_low[slot], static_cast<int>(slot)};
 }
 
 }  // namespace sfgm

@@ -119,8 +119,9 @@ class CrowdNeighbours {
   std::vector<int> cell_begin_;
   std::vector<int> entry_index_;
   std::vector<Pretest> entry_pretest_;
-  std::vector<int> pair_low_, pair_high_;  // the pairs found, in cell order (room for all)
-  std::size_t pairs_found_ = 0;            // how many of them have passed (pretest, then the test)
+  std::vector<int> pair_low_, pair_high_;      // the pairs found, in cell order (room for all)
+  std::size_t pairs_found_ = 0;                // how many of them have passed (pretest, then the test)
+  std::vector<int> staged_low_, staged_high_;  // the pairs by upper person (list_found_pairs)
 
   std::vector<int> upper_begin_, upper_;
   std::vector<int> lower_begin_;

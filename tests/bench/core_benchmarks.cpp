@@ -179,31 +179,39 @@ void BM_CrowdStepPeopleSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_CrowdStepPeopleSweep)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
 
-// The crowd's neighbour lists alone (CrowdNeighbours::build, once per crowd update) on a
-// snapshot of that plaza 5 s into an episode: the same people, speed bounds and area the
-// crowd hands it.
+// The crowd's neighbour lists alone (CrowdNeighbours::build, once per crowd update) on that
+// plaza from 5 s into an episode: 64 snapshots a decision apart, in turn, each with the people,
+// speed bounds and area the crowd hands it (one snapshot over and over would let the branch
+// predictors learn it).
 void BM_CrowdNeighboursBuild(benchmark::State& state) {
   const sfgm::Scenario s = sfgm::generation::crowd_plaza({static_cast<int>(state.range(0)), 0.1, 1});
   sfgm::EpisodeConfig config;
   config.record_frames = false;
   sfgm::Episode episode(s, 1, config);
   const sfgm::Decision d = sfgm::Decision::of_levels(sfgm::mid_levels());
-  for (int i = 0; i < 50 && !episode.done(); ++i) episode.step(d);
   const sfgm::PedestrianModel model;
-  std::vector<sfgm::SocialAgent> people;
   std::vector<double> speed_bounds;
-  for (int i = 0; i < episode.world().person_count(); ++i) {
-    const sfgm::AgentState& p = episode.world().person(i);
-    people.push_back({p.position, p.velocity, p.radius_m});
-    speed_bounds.push_back(s.people[static_cast<std::size_t>(i)].speed_mps * std::max(1.0, model.yield_speed_share));
+  for (const sfgm::PersonSpec& p : s.people)
+    speed_bounds.push_back(p.speed_mps * std::max(1.0, model.yield_speed_share));
+  std::vector<std::vector<sfgm::SocialAgent>> snapshots;
+  for (int i = 0; i < 50 + 64 && !episode.done(); ++i) {
+    episode.step(d);
+    if (i < 50) continue;
+    std::vector<sfgm::SocialAgent>& people = snapshots.emplace_back();
+    for (int k = 0; k < episode.world().person_count(); ++k) {
+      const sfgm::AgentState& p = episode.world().person(k);
+      people.push_back({p.position, p.velocity, p.radius_m});
+    }
   }
   sfgm::CrowdNeighbours near;
+  std::size_t next = 0, pairs = 0;
   for (auto _ : state) {
-    near.build(people, speed_bounds, model, s.bounds);
-    benchmark::DoNotOptimize(near.pair_count());
+    near.build(snapshots[next], speed_bounds, model, s.bounds);
+    next = next + 1 == snapshots.size() ? 0 : next + 1;
+    pairs += near.pair_count();
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(people.size()));
-  state.counters["pairs"] = static_cast<double>(near.pair_count());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.people.size()));
+  state.counters["pairs"] = static_cast<double>(pairs) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_CrowdNeighboursBuild)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
 

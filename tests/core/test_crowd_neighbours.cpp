@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -93,6 +94,103 @@ TEST(CrowdNeighbours, LongLookAheadBoxesAreListedOnceAndExactly) {
     EXPECT_EQ(total, 2 * grid.pair_count());
     EXPECT_GT(grid.pair_count(), c.people.size());  // fast runners meet many others
   }
+}
+
+// The reach test of docs/MODEL.md ("Neighbours") written out on its own, without any grid,
+// box or pretest: each pair (i < j) it passes, with the rounding of the model's test (the
+// same operations in the same order), so the lists must match it to the pair.
+std::vector<std::vector<int>> reference_upper(const RandomCrowd& c, const PedestrianModel& m) {
+  constexpr double kSlack = 1e-6;  // crowd_neighbours.cpp, kRelativeSlack
+  struct Agent {
+    double x, y, radius, reach, low_x, low_y, high_x, high_y;
+  };
+  const double clearance = std::max(0.0, m.person_passing_clearance_m);
+  const double horizon = std::max(0.0, m.anticipation_horizon_s);
+  const double fixed = std::max({0.0, social_detail::kRepulsionCutoffRanges * m.person_range_m, m.face_off_range_m});
+  std::vector<Agent> agents;
+  double extent = 0.0;
+  for (std::size_t i = 0; i < c.people.size(); ++i) {
+    const SocialAgent& p = c.people[i];
+    const double speed = i < c.speed_bounds.size() ? std::abs(c.speed_bounds[i]) : 0.0;
+    const double x = p.position.x(), y = p.position.y();
+    const double end_x = x + horizon * p.velocity.x(), end_y = y + horizon * p.velocity.y();
+    const Agent a{x,
+                  y,
+                  std::max(0.0, p.radius_m),
+                  std::max(fixed, std::max(0.0, m.headway_time_s) * speed),
+                  std::min(x, end_x),
+                  std::min(y, end_y),
+                  std::max(x, end_x),
+                  std::max(y, end_y)};
+    extent = std::max({extent, std::abs(x), std::abs(y), std::abs(end_x), std::abs(end_y), a.reach});
+    agents.push_back(a);
+  }
+  const double margin = kSlack * (1.0 + extent);
+  std::vector<std::vector<int>> upper(agents.size());
+  for (std::size_t i = 0; i < agents.size(); ++i)
+    for (std::size_t j = i + 1; j < agents.size(); ++j) {
+      const Agent& a = agents[i];
+      const Agent& b = agents[j];
+      const double dx = a.x - b.x, dy = a.y - b.y;
+      const double reach = (a.radius + b.radius + std::max(a.reach, b.reach)) * (1.0 + kSlack) + margin;
+      const bool near = !(dx * dx + dy * dy > reach * reach);
+      const double w = a.radius + b.radius + clearance + margin;
+      const bool boxes = !(a.low_x - b.high_x > w) && !(b.low_x - a.high_x > w) && !(a.low_y - b.high_y > w) &&
+                         !(b.low_y - a.high_y > w);
+      if (near || boxes) upper[i].push_back(static_cast<int>(j));
+    }
+  return upper;
+}
+
+// The grid's lists, slots and pair count are exactly those of the reach test over every pair,
+// on crowds of 25 to 500 people: walkers and runners whose look-ahead boxes span many cells,
+// people outside the area (a small area, the parked), people on top of each other (a crowd
+// huddled on one spot), speed bounds missing for some; one object reused for all, growing and
+// shrinking.
+TEST(CrowdNeighbours, GridListsAreThoseOfTheReachTestOverAllPairs) {
+  const PedestrianModel model;
+  CrowdNeighbours grid;
+  int crowds = 0;
+  std::size_t pairs = 0, people = 0;
+  for (const int count : {25, 30, 60, 120, 250, 500, 40, 300}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      RandomCrowd c = random_crowd(1000 * seed + static_cast<std::uint64_t>(count), count,
+                                   seed == 4 ? 8.0 : 0.75 * static_cast<double>(seed));
+      if (seed == 2) c.area = {{10.0, 8.0}, {14.0, 11.0}};         // most people outside it
+      if (seed == 3) c.area = {{-300.0, -200.0}, {500.0, 400.0}};  // coarse cells
+      if (seed == 3)
+        for (std::size_t i = 0; i < c.people.size(); i += 3) c.people[i].position = {15.0, 10.0};  // a huddle
+      if (seed == 4) c.speed_bounds.resize(c.speed_bounds.size() / 2);
+      grid.build(c.people, c.speed_bounds, model, c.area);
+      ASSERT_FALSE(grid.lists_everyone());
+      const std::vector<std::vector<int>> upper = reference_upper(c, model);
+      std::vector<std::vector<CrowdNeighbours::Lower>> lower(upper.size());
+      int slot = 0;
+      for (std::size_t i = 0; i < upper.size(); ++i) {
+        ASSERT_EQ(grid.upper_slot(i), slot) << count << " people, seed " << seed << ", person " << i;
+        for (int j : upper[i]) lower[static_cast<std::size_t>(j)].push_back({static_cast<int>(i), slot++});
+      }
+      ASSERT_EQ(grid.size(), upper.size());
+      ASSERT_EQ(grid.pair_count(), static_cast<std::size_t>(slot));
+      for (std::size_t i = 0; i < upper.size(); ++i) {
+        const auto u = grid.upper(i);
+        ASSERT_EQ(std::vector<int>(u.begin(), u.end()), upper[i])
+            << count << " people, seed " << seed << ", person " << i;
+        const auto l = grid.lower(i);
+        ASSERT_EQ(l.size(), lower[i].size()) << count << " people, seed " << seed << ", person " << i;
+        for (std::size_t k = 0; k < l.size(); ++k) {
+          EXPECT_EQ(l[k].index, lower[i][k].index);
+          EXPECT_EQ(l[k].slot, lower[i][k].slot);
+        }
+      }
+      EXPECT_GT(slot, 0);
+      pairs += static_cast<std::size_t>(slot);
+      people += c.people.size();
+      ++crowds;
+    }
+  }
+  EXPECT_EQ(crowds, 32);
+  EXPECT_GT(pairs, 2 * people);  // they do meet, several others each
 }
 
 TEST(CrowdNeighbours, ASmallCrowdListsEveryoneWithEveryone) {
