@@ -245,18 +245,8 @@ void CrowdNeighbours::fill_grid() {
   }
 }
 
-void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
-  // The overlap of two grid boxes starts in the later of their low-corner cells on each axis
-  // (cell_index is monotone): here for a box starting here with any other (groups 0 with 0,
-  // 1, 2 and 3), and for a box from below with one from the left (1 with 2); any other two
-  // overlap first in a cell below or to the left of this one, where they are taken.
-  const int* begin = cell_begin_.data() + kGroups * cell;
-  const int here_end = begin[1], below_end = begin[2], left_end = begin[3], last = begin[4];
-  for (int k = begin[0]; k < here_end; ++k) pretest_pairs(k, k + 1, last);
-  for (int k = here_end; k < below_end; ++k) pretest_pairs(k, below_end, left_end);
-}
-
-void CrowdNeighbours::pretest_pairs(int k, int first, int last) {
+// Inline: it runs for every box of every cell.
+inline void CrowdNeighbours::pretest_pairs(int k, int first, int last) {
   // Entry k with each of [first, last): whether the square or the swept box of one overlaps
   // the other's. Each pair written always and kept when it passes (no branch: in a crowd
   // which way a test goes is unpredictable, and a mispredicted branch costs more than the
@@ -295,6 +285,17 @@ void CrowdNeighbours::pretest_pairs(int k, int first, int last) {
   }
 #endif
   pairs_found_ = found;
+}
+
+void CrowdNeighbours::pairs_in_cell(std::size_t cell) {
+  // The overlap of two grid boxes starts in the later of their low-corner cells on each axis
+  // (cell_index is monotone): here for a box starting here with any other (groups 0 with 0,
+  // 1, 2 and 3), and for a box from below with one from the left (1 with 2); any other two
+  // overlap first in a cell below or to the left of this one, where they are taken.
+  const int* begin = cell_begin_.data() + kGroups * cell;
+  const int here_end = begin[1], below_end = begin[2], left_end = begin[3], last = begin[4];
+  for (int k = begin[0]; k < here_end; ++k) pretest_pairs(k, k + 1, last);
+  for (int k = here_end; k < below_end; ++k) pretest_pairs(k, below_end, left_end);
 }
 
 void CrowdNeighbours::list_all_pairs(std::size_t n) {

@@ -65,9 +65,9 @@ class CrowdNeighbours {
   bool may_interact(std::size_t i, std::size_t j) const;
 
  private:
-  // One person as the test sees him.
-  // x and y side by side, so that one 2-lane operation does both (pass_test()).
-  struct alignas(16) Agent {
+  // One person as the test sees him; x and y side by side, so that one 2-lane operation does
+  // both (may_interact_by_lanes).
+  struct alignas(64) Agent {
     double position[2] = {0, 0};
     double radius_m = 0;
     double reach_m = 0;      // beyond the two radii: repulsion, headway, face-off
@@ -75,14 +75,14 @@ class CrowdNeighbours {
     double high[2] = {0, 0};
   };
   static bool may_interact(const Agent& a, const Agent& b, double clearance_m, double margin_m);
-  // The same test, the same operations on each coordinate, two coordinates at a time.
+  // The same test: the same operations on each coordinate, two coordinates at a time.
   static bool may_interact_by_lanes(const Agent& a, const Agent& b, double clearance_m, double margin_m);
   // Two boxes round everything of one person the test reads, his reach's square and his
   // widened swept box, so that two people neither of whose boxes overlap never pass it
   // (crowd_neighbours.cpp, place_grid()). In floats rounded outwards, each as (low x, low y,
   // -high x, -high y): still never smaller than the box, and one 4-lane comparison tests an
-  // overlap (pretest()). Kept in every cell the person's grid box, round both, covers.
-  struct alignas(16) Pretest {
+  // overlap (pretest_pairs). Kept in every cell the person's grid box, round both, covers.
+  struct alignas(32) Pretest {
     float square[4] = {0, 0, 0, 0};
     float swept[4] = {0, 0, 0, 0};
   };
@@ -95,8 +95,8 @@ class CrowdNeighbours {
   void fill_grid();
   // The boxes covering each cell are in kGroups groups by where they start (fill_grid).
   static constexpr std::size_t kGroups = 4;
-  // The pairs (lower, upper) of one cell's boxes whose overlap starts there and that pass the
-  // test: entry k with the entries [first, last).
+  // The pairs of one cell's boxes whose overlap starts there and that pass the pretest: entry
+  // k with each of the entries [first, last). Then the test on all of them.
   void pairs_in_cell(std::size_t cell);
   void pretest_pairs(int k, int first, int last);
   void pass_test();
@@ -113,14 +113,15 @@ class CrowdNeighbours {
   double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
 
   // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes the entries (the
-  // boxes covering each cell, person and extent) cell by cell, each cell's in kGroups groups.
+  // boxes covering each cell: person and pretest boxes) cell by cell, each cell's in kGroups
+  // groups (fill_grid).
   double origin_x_ = 0.0, origin_y_ = 0.0, cell_m_ = 1.0, inverse_cell_ = 1.0;
   int columns_ = 1, rows_ = 1;
   std::vector<int> cell_begin_;
   std::vector<int> entry_index_;
   std::vector<Pretest> entry_pretest_;
   std::vector<int> pair_low_, pair_high_;      // the pairs found, in cell order (room for all)
-  std::size_t pairs_found_ = 0;                // how many of them have passed (pretest, then the test)
+  std::size_t pairs_found_ = 0;                // how many passed (the pretest, then the test)
   std::vector<int> staged_low_, staged_high_;  // the pairs by upper person (list_found_pairs)
 
   std::vector<int> upper_begin_, upper_;
