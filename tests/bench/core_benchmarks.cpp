@@ -203,6 +203,10 @@ void BM_CrowdNeighboursBuild(benchmark::State& state) {
       people.push_back({p.position, p.velocity, p.radius_m});
     }
   }
+  if (snapshots.empty()) {
+    state.SkipWithError("the episode ended within 5 s");
+    return;
+  }
   sfgm::CrowdNeighbours near;
   std::size_t next = 0, pairs = 0;
   for (auto _ : state) {
