@@ -123,7 +123,7 @@ void CrowdNeighbours::describe(const std::vector<SocialAgent>& people, const std
   const double horizon_s = std::max(0.0, m.anticipation_horizon_s);
   const double fixed_reach_m =
       std::max({0.0, social_detail::kRepulsionCutoffRanges * m.person_range_m, m.face_off_range_m});
-  largest_radius_m_ = largest_reach_m_ = 0.0;
+  largest_radius_m_ = largest_reach_m_ = mean_walk_m_ = 0.0;
   double extent_m = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const SocialAgent& p = people[i];
@@ -139,17 +139,22 @@ void CrowdNeighbours::describe(const std::vector<SocialAgent>& people, const std
     a.low[1] = std::min(y, end_y), a.high[1] = std::max(y, end_y);
     largest_radius_m_ = std::max(largest_radius_m_, a.radius_m);
     largest_reach_m_ = std::max(largest_reach_m_, a.reach_m);
+    mean_walk_m_ += horizon_s * speed;
     extent_m = std::max({extent_m, std::abs(x), std::abs(y), std::abs(end_x), std::abs(end_y), a.reach_m});
   }
   margin_m_ = kRelativeSlack * (1.0 + extent_m);
+  mean_walk_m_ /= static_cast<double>(std::max<std::size_t>(n, 1));
 }
 
 void CrowdNeighbours::place_grid(const Bounds& area) {
   const std::size_t n = agents_.size();
   const double width = std::max(area.max.x() - area.min.x(), 1e-3);
   const double height = std::max(area.max.y() - area.min.y(), 1e-3);
-  // Cells as wide as a standing person's box: a box covers about four of them.
-  cell_m_ = std::max(2.0 * largest_radius_m_ + largest_reach_m_, 0.5);
+  // Cells as wide as the grid box of a walker at the crowd's mean desired speed, or of one
+  // standing if wider: about the size of most boxes (smaller cells hand each box to more
+  // cells, larger ones pair more boxes in each; the mean, so that one runner does not widen
+  // them all).
+  cell_m_ = std::max(2.0 * largest_radius_m_ + std::max(largest_reach_m_, clearance_m_ + mean_walk_m_), 0.5);
   const double most = std::max<double>(kMinCells, kCellsPerPerson * static_cast<double>(n));
   if (width / cell_m_ * (height / cell_m_) > most) cell_m_ = std::sqrt(width * height / most);
   columns_ = std::max(1, static_cast<int>(std::ceil(width / cell_m_)));

@@ -111,6 +111,7 @@ class CrowdNeighbours {
   double clearance_m_ = 0.0;       // the look-ahead's wanted gap beyond the radii
   double margin_m_ = 0.0;          // far above the rounding of every distance and time tested
   double largest_radius_m_ = 0.0, largest_reach_m_ = 0.0;
+  double mean_walk_m_ = 0.0;  // the look-ahead's walk at the crowd's mean desired speed
 
   // The grid: cells of cell_m_, row-major from origin; cell_begin_ indexes the entries (the
   // boxes covering each cell: person and pretest boxes) cell by cell, each cell's in kGroups
