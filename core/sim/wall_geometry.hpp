@@ -56,10 +56,10 @@ struct WallGeometry {
     const double fy = std::floor((p.y() - grid_origin.y()) * grid_inverse_cell);
     if (!(fx >= 0.0 && fx < grid_columns && fy >= 0.0 && fy < grid_rows)) return {};
     const auto cell = static_cast<std::size_t>(static_cast<int>(fy) * grid_columns + static_cast<int>(fx));
-    const int* segments = cell_segments.data();
-    const int* circles = cell_circles.data();
-    return {segments + cell_segments_begin[cell], segments + cell_segments_begin[cell + 1],
-            circles + cell_circles_begin[cell], circles + cell_circles_begin[cell + 1]};
+    const int* listed_segments = cell_segments.data();
+    const int* listed_circles = cell_circles.data();
+    return {listed_segments + cell_segments_begin[cell], listed_segments + cell_segments_begin[cell + 1],
+            listed_circles + cell_circles_begin[cell], listed_circles + cell_circles_begin[cell + 1]};
   }
 };
 // The obstacles of a scenario; the grid answers queries of up to `reach_m` (the wall term's
