@@ -150,4 +150,18 @@ b2Body* add_walker_body(b2World& physics, const Vec2& start, double radius_m, Bo
   return body;
 }
 
+Box2dHit closest_box2d_hit(const b2World& physics, const b2Vec2& p1, const b2Vec2& p2) {
+  struct Closest : b2RayCastCallback {
+    Box2dHit hit;
+    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float hit_fraction) override {
+      const HitKind k = hit_kind_of_tag(tag_of(fixture));
+      if (k == HitKind::none) return -1.0f;  // the robot's own body
+      hit = {hit_fraction, k};
+      return hit_fraction;
+    }
+  } closest;
+  physics.RayCast(&closest, p1, p2);
+  return closest.hit;
+}
+
 }  // namespace sfgm

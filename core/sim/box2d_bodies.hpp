@@ -37,4 +37,12 @@ b2Body* add_robot_body(b2World& physics, const Pose& start, const RobotSpec& spe
 b2Body* add_walker_body(b2World& physics, const Vec2& start, double radius_m, BodyKind kind, int index,
                         std::vector<std::unique_ptr<BodyRef>>& tags);
 
+// The closest hit of one b2World::RayCast from p1 to p2, the robot's own body ignored: its
+// fraction of the segment (1 for none) and what it is. The reference scans cast their beams so.
+struct Box2dHit {
+  float fraction = 1.0f;
+  HitKind kind = HitKind::none;
+};
+Box2dHit closest_box2d_hit(const b2World& physics, const b2Vec2& p1, const b2Vec2& p2);
+
 }  // namespace sfgm

@@ -1,8 +1,7 @@
 // The reference LRF scan: one b2World::RayCast closest-hit query per beam, the way a plain
 // Box2D program casts a laser, and Box2D's circle cast on each person's disc (the people are
 // not Box2D bodies, people_bodies.hpp). LrfScanner must read the same on every beam (tests/core/test_lrf_scan.cpp).
-#include <box2d/box2d.h>
-
+#include "core/sim/box2d_bodies.hpp"
 #include "core/sim/lrf_scan.hpp"
 #include "core/sim/world.hpp"
 
@@ -13,24 +12,12 @@ void reference_scan(const World& world, const LrfModel& model, double noise_stdd
   float p1x = 0, p1y = 0;
   std::vector<float> p2x, p2y;
   lrf_detail::beam_fan(world.robot(), model, out, p1x, p1y, p2x, p2y);
-  struct Closest : b2RayCastCallback {
-    float fraction = 1.0f;
-    HitKind kind = HitKind::none;
-    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float hit_fraction) override {
-      const HitKind k = hit_kind_of(*fixture);
-      if (k == HitKind::none) return -1.0f;  // the robot's own body
-      fraction = hit_fraction;
-      kind = k;
-      return hit_fraction;
-    }
-  };
   std::vector<float> fraction(p2x.size(), 1.0f);
   for (std::size_t k = 0; k < p2x.size(); ++k) {
-    Closest closest;
-    world.physics().RayCast(&closest, b2Vec2(p1x, p1y), b2Vec2(p2x[k], p2y[k]));
-    world.people_ray_cast(p1x, p1y, p2x[k], p2y[k], closest.fraction, closest.kind);  // their own discs
-    fraction[k] = closest.fraction;
-    out.hit_kinds[k] = closest.kind;
+    Box2dHit hit = closest_box2d_hit(world.physics(), b2Vec2(p1x, p1y), b2Vec2(p2x[k], p2y[k]));
+    world.people_ray_cast(p1x, p1y, p2x[k], p2y[k], hit.fraction, hit.kind);  // their own discs
+    fraction[k] = hit.fraction;
+    out.hit_kinds[k] = hit.kind;
   }
   lrf_detail::finish_ranges(model, fraction, noise_stddev_m, rng, out);
 }

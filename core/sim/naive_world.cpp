@@ -41,23 +41,11 @@ void NaiveWorld::scan(const LrfModel& model, double noise_stddev_m, std::mt19937
   float p1x = 0, p1y = 0;
   std::vector<float> p2x, p2y;
   lrf_detail::beam_fan(robot, model, out, p1x, p1y, p2x, p2y);
-  struct Closest : b2RayCastCallback {
-    float fraction = 1.0f;
-    HitKind kind = HitKind::none;
-    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float hit_fraction) override {
-      const HitKind k = hit_kind_of_tag(tag_of(fixture));
-      if (k == HitKind::none) return -1.0f;  // the robot's own body
-      fraction = hit_fraction;
-      kind = k;
-      return hit_fraction;
-    }
-  };
   std::vector<float> fraction(p2x.size(), 1.0f);
   for (std::size_t k = 0; k < p2x.size(); ++k) {
-    Closest closest;
-    physics_->RayCast(&closest, b2Vec2(p1x, p1y), b2Vec2(p2x[k], p2y[k]));
-    fraction[k] = closest.fraction;
-    out.hit_kinds[k] = closest.kind;
+    const Box2dHit hit = closest_box2d_hit(*physics_, b2Vec2(p1x, p1y), b2Vec2(p2x[k], p2y[k]));
+    fraction[k] = hit.fraction;
+    out.hit_kinds[k] = hit.kind;
   }
   lrf_detail::finish_ranges(model, fraction, noise_stddev_m, &rng, out);
 }
