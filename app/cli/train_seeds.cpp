@@ -112,8 +112,12 @@ int run_seeds(const std::vector<unsigned long long>& seeds, const std::string& o
     while (pid < 0 && errno == EINTR);  // Ctrl-C reaches the children too: they save and exit
     if (pid < 0) throw std::runtime_error("--seeds: lost a training process");
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    std::cerr << "seed " << running[pid] << ": " << (code == 0 ? "done" : "failed, status " + std::to_string(code))
-              << " (" << seed_output(out, running[pid]) << ")\n";
+    // One write for the whole line: the trainings write to the same stream meanwhile, and
+    // std::cerr writes each piece at once (a line in pieces came out with theirs in between).
+    const std::string line = "seed " + std::to_string(running[pid]) + ": " +
+                             (code == 0 ? "done" : "failed, status " + std::to_string(code)) + " (" +
+                             seed_output(out, running[pid]) + ")\n";
+    std::cerr << line << std::flush;
     if (code != 0 && first_failure == 0) first_failure = code;
     running.erase(pid);
   };
