@@ -70,7 +70,7 @@ class EpisodeRunner {
     cpu_s += thread_cpu_s() - cpu_start;
   }
   double simulated_total_s() const { return simulated_s + (episode_ ? episode_->world().time_s() : 0.0); }
-  int substeps() const { return static_cast<int>(std::lround(config_.decision_period_s / config_.physics_step_s)); }
+  int substeps() const { return physics_substeps(config_.decision_period_s, config_.physics_step_s); }
 
   long decisions = 0;
   int episodes = 0;

@@ -1,9 +1,9 @@
 #include "core/sim/crowd_alone.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/base/mt19937_64.hpp"
+#include "core/sim/episode.hpp"
 #include "core/sim/pedestrians.hpp"
 #include "core/sim/replayed_crowd.hpp"
 #include "core/sim/world.hpp"
@@ -34,7 +34,7 @@ std::vector<double> route_end_times_alone(const Scenario& scenario, std::uint64_
     return true;
   };
   // The episode's sub-steps (Episode::advance).
-  const int substeps = std::max(1, static_cast<int>(std::lround(decision_period_s / physics_step_s)));
+  const int substeps = physics_substeps(decision_period_s, physics_step_s);
   const double dt = decision_period_s / substeps;
   while (world.time_s() < until_s - 1e-9 && !all_arrived()) {
     crowd.begin_decision(world, decision_period_s, rng);

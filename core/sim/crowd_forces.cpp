@@ -37,7 +37,7 @@ double headway_gap(const Vec2& r, double r_ij, double distance_m, const Vec2& he
 
 }  // namespace
 
-Crowd::PairPart Crowd::pair_part(std::size_t i, const Snapshot& now, SumBuffers& buffers) const {
+Crowd::PairPart Crowd::pair_part(std::size_t i, const Snapshot& now, std::vector<PairTerms>& pairs) const {
   const PersonSpec& spec = people_[i];
   const PersonState& s = states_[i];
   const SocialAgent& self = now.people[i];
@@ -76,11 +76,11 @@ Crowd::PairPart Crowd::pair_part(std::size_t i, const Snapshot& now, SumBuffers&
     const double r_ij = self.radius_m + other.radius_m;
     PairTerms pair;
     if (earlier && now.moving[j]) {
-      pair = buffers.pairs[slot];
+      pair = pairs[slot];
     } else {
       pair.repulsion = repulsion_pair(r, r_ij, model_.person_strength_mps2, model_.person_range_m);
       pair.anticipation = anticipation_pair(r, u, r_ij + clearance_m, model_);
-      if (!earlier && now.moving[j]) buffers.pairs[slot] = pair;
+      if (!earlier && now.moving[j]) pairs[slot] = pair;
     }
     gap_m = std::min(gap_m, headway_gap(r, r_ij, pair.repulsion.distance_m, heading, model_));
     people += repulsion_of(pair.repulsion, r, heading, lambda);
@@ -173,11 +173,10 @@ std::vector<PersonForces> Crowd::forces_now(const World& world) const {
   // takes them, and the own terms at the same state.
   Snapshot now;
   take_snapshot(world, now);
-  SumBuffers buffers;
-  buffers.pairs.resize(now.near.pair_count());
+  std::vector<PairTerms> pairs(now.near.pair_count());
   std::vector<PersonForces> out(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i)
-    if (now.moving[i]) own_part<true>(i, pair_part(i, now, buffers), now.people[i], now.robot, now.partner, out[i]);
+    if (now.moving[i]) own_part<true>(i, pair_part(i, now, pairs), now.people[i], now.robot, now.partner, out[i]);
   return out;
 }
 

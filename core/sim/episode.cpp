@@ -258,7 +258,7 @@ void Episode::advance(const RobotCommand& command) {
   // Physics sub-steps; the forward speed relaxes to its target with the exact solution of
   // eq. (1)'s relaxation, dv/dt = (v_target - v)/tau, so any step length is stable.
   const double T = config_.decision_period_s;
-  const int substeps = std::max(1, static_cast<int>(std::lround(T / config_.physics_step_s)));
+  const int substeps = physics_substeps(T, config_.physics_step_s);
   const double dt = T / substeps;
   const double relax = std::exp(-dt / config_.robot.relaxation_time_s);
   const AgentState robot = world_->robot();

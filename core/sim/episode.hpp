@@ -2,6 +2,8 @@
 // One episode's step loop: sense -> state -> (parameters from outside) -> forces -> PID ->
 // physics sub-steps -> record. The caller chooses the parameters each decision, so the
 // same loop serves fixed-parameter runs, Q-learning and the studio.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -27,6 +29,12 @@
 #include "core/sim/world.hpp"
 
 namespace sfgm {
+
+// The physics sub-steps of a decision: the period's nearest whole number of physics steps, at
+// least one (each then period / count long).
+inline int physics_substeps(double decision_period_s, double physics_step_s) {
+  return std::max(1, static_cast<int>(std::lround(decision_period_s / physics_step_s)));
+}
 
 struct EpisodeConfig {
   double decision_period_s = 0.1;          // 10 Hz decisions, as the URG-04LX scans

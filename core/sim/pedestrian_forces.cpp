@@ -3,6 +3,7 @@
 // pairwise terms between agents are in social_terms.hpp.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <variant>
 
 #include "core/sim/obstacle_geometry.hpp"
@@ -58,6 +59,10 @@ void fill_part_cells(const WallGeometry& g, const std::vector<std::pair<Vec2, Ve
 }
 
 void build_part_grid(WallGeometry& g, double reach_m) {
+  g.all_segments.resize(g.segments.size());
+  g.all_circles.resize(g.circles.size());
+  std::iota(g.all_segments.begin(), g.all_segments.end(), 0);
+  std::iota(g.all_circles.begin(), g.all_circles.end(), 0);
   std::vector<std::pair<Vec2, Vec2>> segment_boxes, circle_boxes;
   for (const WallGeometry::Segment& s : g.segments) segment_boxes.emplace_back(s.low, s.high);
   for (const CircleObstacle& c : g.circles)
@@ -144,39 +149,29 @@ Vec2 wall_repulsion(const WallGeometry& walls, const Vec2& position, double radi
   };
   Vec2 total(0.0, 0.0);
   // The grid's parts near him, in the order of all of them (the parts it leaves out are beyond
-  // the cut-off, skipped below too); all of them for a cut-off beyond the grid's reach.
-  auto segment_term = [&](const WallGeometry::Segment& s) {
-    if (beyond(s.low, s.high)) return;
+  // the cut-off, skipped below too).
+  const WallGeometry::Near near = walls.near(position, m.wall_cutoff_m + walls.far_margin_m);
+  for (const int* k = near.segments_first; k != near.segments_last; ++k) {
+    const WallGeometry::Segment& s = walls.segments[static_cast<std::size_t>(*k)];
+    if (beyond(s.low, s.high)) continue;
     Vec2 closest;
     const double d = distance_to_segment(s.a, s.b, position, &closest);
-    if (d > m.wall_cutoff_m) return;
-    if (s.skip_a && closest == s.a) return;  // the corner pushes once
-    if (s.skip_b && closest == s.b) return;
-    if ((position - s.a).dot(s.outward) < 0.0) return;  // behind a solid's face
+    if (d > m.wall_cutoff_m) continue;
+    if (s.skip_a && closest == s.a) continue;  // the corner pushes once
+    if (s.skip_b && closest == s.b) continue;
+    if ((position - s.a).dot(s.outward) < 0.0) continue;  // behind a solid's face
     total += repulsion_from_point(position, closest, d, radius_m, m);
-  };
-  auto circle_term = [&](const CircleObstacle& c) {
+  }
+  for (const int* k = near.circles_first; k != near.circles_last; ++k) {
+    const CircleObstacle& c = walls.circles[static_cast<std::size_t>(*k)];
     const Vec2 offset = position - c.center;
     const double far_m = c.radius_m + m.wall_cutoff_m + walls.far_margin_m;
-    if (offset.squaredNorm() > far_m * far_m) return;
+    if (offset.squaredNorm() > far_m * far_m) continue;
     const double r = offset.norm();
-    if (r < 1e-9) return;
+    if (r < 1e-9) continue;
     const double d = std::max(0.0, r - c.radius_m);
     total += repulsion_from_point(position, c.center + offset * (c.radius_m / r), d, radius_m, m);
-  };
-  if (m.wall_cutoff_m + walls.far_margin_m <= walls.grid_reach_m) {
-    const WallGeometry::Near near = walls.near(position);
-    for (const int* k = near.segments_first; k != near.segments_last; ++k)
-      segment_term(walls.segments[static_cast<std::size_t>(*k)]);
-    for (const int* k = near.circles_first; k != near.circles_last; ++k)
-      circle_term(walls.circles[static_cast<std::size_t>(*k)]);
-    return total;
   }
-  for (const WallGeometry::Outline& outline : walls.outlines) {
-    if (beyond(outline.low, outline.high)) continue;  // every segment of it is
-    for (std::size_t k = outline.begin; k < outline.end; ++k) segment_term(walls.segments[k]);
-  }
-  for (const CircleObstacle& c : walls.circles) circle_term(c);
   return total;
 }
 

@@ -237,11 +237,11 @@ void Crowd::begin_decision(const World& world, double period_s, Mt19937_64& rng)
 
   // Then every pair part from one snapshot of the old state.
   take_snapshot(world, now_);  // refilled in place: no allocation per step
-  buffers_.pairs.resize(now_.near.pair_count());
+  pairs_.resize(now_.near.pair_count());
   resolve_face_offs(world, period_s);
   pair_parts_.assign(people_.size(), PairPart{});
   for (std::size_t i = 0; i < people_.size(); ++i)
-    if (now_.moving[i]) pair_parts_[i] = pair_part(i, now_, buffers_);
+    if (now_.moving[i]) pair_parts_[i] = pair_part(i, now_, pairs_);
 }
 
 }  // namespace sfgm

@@ -102,12 +102,6 @@ class Crowd {
     RepulsionPair repulsion;
     AnticipationPair anticipation;
   };
-  // What the pair sums of one snapshot share: each pair's terms, carried from the first of two
-  // moving people to the second (now.near.pair_count() long). Kept from step to step: no step
-  // allocates.
-  struct SumBuffers {
-    std::vector<PairTerms> pairs;
-  };
   // A person's part of one decision's pair terms: his goal direction and speed, the heading his
   // anisotropy looks along, the smallest headway gap among people, and the pushes of people.
   struct PairPart {
@@ -117,8 +111,9 @@ class Crowd {
     double gap_m = std::numeric_limits<double>::infinity();
     Vec2 people{0, 0}, anticipation{0, 0};
   };
-  // The callers go through the moving people in order (the pairs' slots).
-  PairPart pair_part(std::size_t index, const Snapshot& now, SumBuffers& buffers) const;
+  // `pairs` (now.near.pair_count() long) carries each pair's terms from the first of two moving
+  // people to the second: the callers go through the moving people in order.
+  PairPart pair_part(std::size_t index, const Snapshot& now, std::vector<PairTerms>& pairs) const;
   // The acceleration from the pair part and the own terms of `self` now; with kTerms, each
   // term also on its own into `terms` (the sum is unchanged).
   template <bool kTerms>
@@ -135,7 +130,7 @@ class Crowd {
   std::vector<PersonState> states_;
   std::vector<Intent> intents_;  // this step's, kept so no step allocates
   std::vector<Vec2> velocities_;
-  SumBuffers buffers_;
+  std::vector<PairTerms> pairs_;      // this decision's, kept so no decision allocates
   std::vector<PairPart> pair_parts_;  // this decision's, by person
   bool initialised_ = false;
   int give_ways_to_guide_ = 0;

@@ -72,7 +72,7 @@ BoxContact box_contact(const Vec2& p, const RobotBox& g) {
 // Calls touch(obstacle, closest point, distance, outward direction) for every obstacle part
 // within `reach` of a disc centred at p: wall segments from either side, solid faces from
 // their outer side, circles; and, if p lies inside a solid obstacle, its nearest face. The
-// parts come from the grid's cell of p (all of them for a reach beyond the grid's).
+// parts are those WallGeometry::near lists.
 template <class Touched>
 void for_each_obstacle_near(const WallGeometry& walls, const Scenario& scenario, const Vec2& p, double reach,
                             Touched&& touch) {
@@ -121,16 +121,10 @@ void for_each_obstacle_near(const WallGeometry& walls, const Scenario& scenario,
     const Vec2 normal = from_centre > 1e-12 ? Vec2(offset / from_centre) : Vec2(1.0, 0.0);
     touch(walls.circle_obstacles[k], Vec2(c.center + c.radius_m * normal), from_centre - c.radius_m, normal);
   };
-  if (reach <= walls.grid_reach_m) {
-    const WallGeometry::Near near = walls.near(p);
-    for (const int* k = near.segments_first; k != near.segments_last; ++k) segment(static_cast<std::size_t>(*k));
-    finish_outline();
-    for (const int* k = near.circles_first; k != near.circles_last; ++k) circle(static_cast<std::size_t>(*k));
-    return;
-  }
-  for (std::size_t k = 0; k < walls.segments.size(); ++k) segment(k);
+  const WallGeometry::Near near = walls.near(p, reach);
+  for (const int* k = near.segments_first; k != near.segments_last; ++k) segment(static_cast<std::size_t>(*k));
   finish_outline();
-  for (std::size_t k = 0; k < walls.circles.size(); ++k) circle(k);
+  for (const int* k = near.circles_first; k != near.circles_last; ++k) circle(static_cast<std::size_t>(*k));
 }
 
 }  // namespace
@@ -189,7 +183,7 @@ void PeopleBodies::separate_pair(std::size_t i, std::size_t j) {
   b.position += (1.0 - share_a) * overlap * n;
 }
 
-void PeopleBodies::settle(std::size_t i, const GuidedBodies& g, double time_s) {
+void PeopleBodies::settle(std::size_t i, const GuidedBodies& g, const RobotBox& robot, double time_s) {
   PersonBody& p = bodies_[i];
   const bool movable = !p.kinematic;
   const double r = p.radius_m, reach = r + kTouchSlop_m;
@@ -201,9 +195,8 @@ void PeopleBodies::settle(std::size_t i, const GuidedBodies& g, double time_s) {
   // Out of the robot and the partner (neither gives way), then out of the obstacles, one part
   // at a time, each from where the last left him (a corner's two faces in turn); what he
   // touches then is recorded.
-  if (robot_.present &&
-      (p.position - robot_.centre).squaredNorm() < (reach + robot_.bound_m) * (reach + robot_.bound_m)) {
-    const BoxContact c = box_contact(p.position, robot_);
+  if (robot.present && (p.position - robot.centre).squaredNorm() < (reach + robot.bound_m) * (reach + robot.bound_m)) {
+    const BoxContact c = box_contact(p.position, robot);
     if (movable && c.distance_m < r) p.position += (r - c.distance_m) * c.normal;
     if (c.distance_m < reach) found(Touch::robot, 0, {BodyKind::robot, 0}, person, c.closest);
   }
@@ -232,12 +225,12 @@ void PeopleBodies::step(double dt_s, double time_s, const GuidedBodies& guided, 
   find_close_pairs();
   for (int pass = 0; pass < kPairPasses; ++pass)
     for (const auto& [i, j] : close_) separate_pair(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
-  robot_ = robot_box(guided);
+  const RobotBox robot = robot_box(guided);
   found_.clear();
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     PersonBody& b = bodies_[i];
     if (!b.present) continue;
-    settle(i, guided, time_s);
+    settle(i, guided, robot, time_s);
     if (!b.kinematic) b.velocity = (b.position - from_[i]) / dt_s;
   }
   record_contacts(time_s, events);

@@ -61,12 +61,11 @@ class PeopleBodies {
   void separate_pair(std::size_t i, std::size_t j);
   // Person i out of the robot, the partner and the obstacles (a replayed one stays), and what
   // he touches then into found_.
-  void settle(std::size_t i, const GuidedBodies& guided, double time_s);
+  void settle(std::size_t i, const GuidedBodies& guided, const RobotBox& robot, double time_s);
   // The people's pairs that touch into found_, then the contacts that began into `events`.
   void record_contacts(double time_s, std::vector<CollisionEvent>& events);
 
   const Scenario* scenario_;  // the World's, which owns this
-  RobotBox robot_;            // this step's
   WallGeometry walls_;
   std::vector<PersonBody> bodies_;
   std::vector<Vec2> from_;  // where each stood before the step's move

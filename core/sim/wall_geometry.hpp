@@ -49,9 +49,14 @@ struct WallGeometry {
   double grid_cell_m = 1.0, grid_inverse_cell = 1.0;
   int grid_columns = 0, grid_rows = 0;
   std::vector<int> cell_segments_begin, cell_segments, cell_circles_begin, cell_circles;
-  // The parts near p, for a query of up to grid_reach_m. Inline: every person asks it for his
-  // wall term and his contacts at every sub-step.
-  Near near(const Vec2& p) const {
+  std::vector<int> all_segments, all_circles;  // 0, 1, 2, ...: a query beyond the grid's reach
+  // The parts that may lie within `reach` of p: those of p's cell, or every part for a reach
+  // beyond the grid's. Inline: every person asks it for his wall term and his contacts at every
+  // sub-step.
+  Near near(const Vec2& p, double reach) const {
+    if (!(reach <= grid_reach_m))
+      return {all_segments.data(), all_segments.data() + all_segments.size(), all_circles.data(),
+              all_circles.data() + all_circles.size()};
     const double fx = std::floor((p.x() - grid_origin.x()) * grid_inverse_cell);
     const double fy = std::floor((p.y() - grid_origin.y()) * grid_inverse_cell);
     if (!(fx >= 0.0 && fx < grid_columns && fy >= 0.0 && fy < grid_rows)) return {};

@@ -164,7 +164,8 @@ void BM_DecisionPeopleSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_DecisionPeopleSweep)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400);
 
-// One physics step of the pedestrian model alone on that plaza, 5 s into an episode.
+// One update of the pedestrian model alone on that plaza, 5 s into an episode: a decision of one
+// physics step (its pair terms, then one sub-step's own terms).
 void BM_CrowdStepPeopleSweep(benchmark::State& state) {
   const sfgm::Scenario s = sfgm::generation::crowd_plaza({static_cast<int>(state.range(0)), 0.1, 1});
   sfgm::EpisodeConfig config;

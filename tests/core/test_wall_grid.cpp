@@ -43,12 +43,14 @@ TEST(WallGrid, ACellListsOnlyThePartsNearIt) {
   s.bounds = {{0.0, 0.0}, {40.0, 40.0}};
   s.obstacles = {CircleObstacle{{5.0, 5.0}, 0.5}, CircleObstacle{{35.0, 35.0}, 0.5}};
   const WallGeometry g = wall_geometry(s);
-  const WallGeometry::Near near = g.near({5.0, 7.0});
+  const WallGeometry::Near near = g.near({5.0, 7.0}, 2.0);
   ASSERT_EQ(near.circles_last - near.circles_first, 1);
   EXPECT_EQ(*near.circles_first, 0);
-  const WallGeometry::Near far = g.near({20.0, 20.0});
+  const WallGeometry::Near far = g.near({20.0, 20.0}, 2.0);
   EXPECT_EQ(far.circles_last - far.circles_first, 0);
-  EXPECT_EQ(g.near({-50.0, 5.0}).circles_first, nullptr);  // outside the grid: nothing
+  EXPECT_EQ(g.near({-50.0, 5.0}, 2.0).circles_first, nullptr);                         // outside the grid: nothing
+  const WallGeometry::Near beyond_reach = g.near({20.0, 20.0}, g.grid_reach_m + 1.0);  // every part
+  EXPECT_EQ(beyond_reach.circles_last - beyond_reach.circles_first, 2);
   expect_same_wall_term(s, 5000, 20);
 }
 
